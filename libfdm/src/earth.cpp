@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "planet_impl.hpp"
+
 namespace fdm {
 namespace {
 
@@ -56,6 +58,11 @@ GeodeticPosition geodetic_from_ecef(const Eigen::Vector3d& p_ecef_m, EarthModel 
 }
 
 GeodeticSolution geodetic_solution_from_ecef(const Eigen::Vector3d& p_ecef_m, EarthModel model) {
+  if (model == EarthModel::Wgs84Ellipsoid) {
+    GeodeticSolution solution = internal::wgs84_geodetic_without_angles(p_ecef_m);
+    internal::wgs84_geodetic_angles(p_ecef_m, solution);
+    return solution;
+  }
   const double x = p_ecef_m.x();
   const double y = p_ecef_m.y();
   const double z = p_ecef_m.z();
@@ -63,18 +70,26 @@ GeodeticSolution geodetic_solution_from_ecef(const Eigen::Vector3d& p_ecef_m, Ea
   GeodeticSolution solution;
   GeodeticPosition& out = solution.position;
   out.lon_rad = (p == 0.0) ? 0.0 : std::atan2(y, x);
-  if (model == EarthModel::Sphere) {
-    const double r = std::hypot(p, z);
-    out.lat_rad = (p == 0.0 && z == 0.0) ? 0.0 : std::atan2(z, p);
-    out.alt_m = r - kSphereEarthRadius_m;
-    if (r > 0.0) {
-      solution.sin_lat = z / r;
-      solution.cos_lat = p / r;
-    }
-    return solution;
+  const double r = std::hypot(p, z);
+  out.lat_rad = (p == 0.0 && z == 0.0) ? 0.0 : std::atan2(z, p);
+  out.alt_m = r - kSphereEarthRadius_m;
+  if (r > 0.0) {
+    solution.sin_lat = z / r;
+    solution.cos_lat = p / r;
   }
+  return solution;
+}
+
+namespace internal {
+
+GeodeticSolution wgs84_geodetic_without_angles(const Eigen::Vector3d& p_ecef_m) {
+  const double x = p_ecef_m.x();
+  const double y = p_ecef_m.y();
+  const double z = p_ecef_m.z();
+  const double p = std::sqrt(x * x + y * y);  // no overflow for any physical position
+  GeodeticSolution solution;
+  GeodeticPosition& out = solution.position;
   if (p == 0.0 && z == 0.0) {
-    out.lat_rad = 0.0;
     out.alt_m = -kB;
     return solution;
   }
@@ -102,7 +117,6 @@ GeodeticSolution geodetic_solution_from_ecef(const Eigen::Vector3d& p_ecef_m, Ea
     c = c_next;
     if (!(change > 5e-16)) break;  // a few ulp; also leaves on NaN
   }
-  out.lat_rad = std::atan2(s, c);
   // h = p cos(lat) + z sin(lat) - a^2 / N, valid at every latitude, evaluated as
   // cos(lat) (p - N cos(lat)) + sin(lat) (z - N (1 - e^2) sin(lat)) so that the large terms cancel
   // first.
@@ -112,6 +126,18 @@ GeodeticSolution geodetic_solution_from_ecef(const Eigen::Vector3d& p_ecef_m, Ea
   solution.cos_lat = c;
   return solution;
 }
+
+void wgs84_geodetic_angles(const Eigen::Vector3d& p_ecef_m, GeodeticSolution& solution) {
+  const double x = p_ecef_m.x();
+  const double y = p_ecef_m.y();
+  const double z = p_ecef_m.z();
+  const double p = std::sqrt(x * x + y * y);
+  GeodeticPosition& out = solution.position;
+  out.lon_rad = (p == 0.0) ? 0.0 : std::atan2(y, x);
+  out.lat_rad = (p == 0.0 && z == 0.0) ? 0.0 : std::atan2(solution.sin_lat, solution.cos_lat);
+}
+
+}  // namespace internal
 
 double geocentric_latitude_rad(const Eigen::Vector3d& p_ecef_m) {
   return std::atan2(p_ecef_m.z(), std::hypot(p_ecef_m.x(), p_ecef_m.y()));

@@ -6,16 +6,30 @@
 namespace fdm::internal {
 
 GeodeticSolution planet_geodetic(const Planet& planet, const Eigen::Vector3d& r_ecef_m) {
-  if (!planet.spherical()) return geodetic_solution_from_ecef(r_ecef_m);
+  GeodeticSolution s = planet_geodetic_without_angles(planet, r_ecef_m);
+  planet_geodetic_angles(planet, r_ecef_m, s);
+  return s;
+}
+
+GeodeticSolution planet_geodetic_without_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_m) {
+  if (!planet.spherical()) return wgs84_geodetic_without_angles(r_ecef_m);
   GeodeticSolution s;
   const double p_xy = std::hypot(r_ecef_m.x(), r_ecef_m.y());
   const double r = r_ecef_m.norm();
-  s.position.lat_rad = std::atan2(r_ecef_m.z(), p_xy);
-  s.position.lon_rad = p_xy > 0.0 ? std::atan2(r_ecef_m.y(), r_ecef_m.x()) : 0.0;
   s.position.alt_m = r - planet.semimajor_axis_m;
   s.sin_lat = r > 0.0 ? r_ecef_m.z() / r : 0.0;
   s.cos_lat = r > 0.0 ? p_xy / r : 1.0;
   return s;
+}
+
+void planet_geodetic_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_m, GeodeticSolution& s) {
+  if (!planet.spherical()) {
+    wgs84_geodetic_angles(r_ecef_m, s);
+    return;
+  }
+  const double p_xy = std::hypot(r_ecef_m.x(), r_ecef_m.y());
+  s.position.lat_rad = std::atan2(r_ecef_m.z(), p_xy);
+  s.position.lon_rad = p_xy > 0.0 ? std::atan2(r_ecef_m.y(), r_ecef_m.x()) : 0.0;
 }
 
 Eigen::Vector3d planet_ecef(const Planet& planet, const GeodeticPosition& position) {

@@ -33,6 +33,15 @@ struct Planet {
 // Geodetic position (and sine/cosine of the latitude) of an ECEF point on this planet. On a
 // sphere the latitude is geocentric and the height is measured from the sphere.
 GeodeticSolution planet_geodetic(const Planet& planet, const Eigen::Vector3d& r_ecef_m);
+// The same in two parts: the height and sin/cos of the latitude (position.lat_rad and lon_rad
+// left 0), then the two angles (two atan2 calls) filled into that solution. Together they give
+// planet_geodetic()'s result bit for bit; the model publishes the angles only when read.
+GeodeticSolution planet_geodetic_without_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_m);
+void planet_geodetic_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_m, GeodeticSolution& solution);
+
+// WGS-84 parts of fdm::geodetic_solution_from_ecef (earth.cpp), split as above.
+GeodeticSolution wgs84_geodetic_without_angles(const Eigen::Vector3d& p_ecef_m);
+void wgs84_geodetic_angles(const Eigen::Vector3d& p_ecef_m, GeodeticSolution& solution);
 
 // ECEF position of a geodetic point on this planet.
 Eigen::Vector3d planet_ecef(const Planet& planet, const GeodeticPosition& position);

@@ -74,11 +74,16 @@ PropertyCatalog::PropertyCatalog() {
   names_.reserve(n + 256);
   defaults_.reserve(n + 256);
   for (std::size_t i = 0; i < n; ++i) intern(kCoreNames[i]);
+  referenced_.assign(n, 0);
 }
 
 PropertyIndex PropertyCatalog::intern(std::string_view name, double default_value) {
   std::string c = canonical_property_name(name);
-  if (auto it = index_.find(c); it != index_.end()) return it->second;
+  if (auto it = index_.find(c); it != index_.end()) {
+    const auto i = static_cast<std::size_t>(it->second);
+    if (i < referenced_.size()) referenced_[i] = 1;
+    return it->second;
+  }
   if (!is_valid_property_name(c)) {
     throw Error("invalid property name '" + std::string(name) + "'");
   }

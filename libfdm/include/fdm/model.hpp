@@ -140,6 +140,11 @@ struct ModelOptions {
   GravityModel gravity{GravityModel::Wgs84J2};
   bool earth_rotation{true};         ///< false: the Earth does not rotate (ECI == ECEF)
   std::uint64_t seed{1};             ///< seeds turbulence and sensor noise of this instance
+  /// true: outputs that nothing in the aircraft's files reads (Euler angles, geodetic latitude and
+  /// longitude, flight-path angles, calibrated airspeed, pilot accelerations, atmosphere ratios
+  /// ...) are computed when first read after a step (property(), property_values(), state()),
+  /// with the same values as if computed in the step. false: every output every step.
+  bool outputs_on_demand{true};
   /// @return empty if valid, else what is wrong.
   std::string validate() const;
 };
@@ -147,12 +152,26 @@ struct ModelOptions {
 /// Initial conditions, in SI. Each optional field that is set is applied; speed and angle
 /// fields combine as in JSBSim's init files (one speed source: vt, vc, mach, body or NED
 /// components; attitude from psi/theta/phi, or alpha/beta/gamma with the speed).
+///
+/// A version-2 init file may give its position, attitude, velocity and rates in other frames;
+/// those land in the fields marked "(v2)", resolved by Model::set_initial_conditions() with the
+/// aircraft's planet. Precedence when several are set: position_ecef_m over latitude/longitude
+/// with radius_m over latitude/longitude/altitude; q_ecef_from_body over the Euler angles;
+/// velocity_eci_m_s, velocity_ecef_m_s, velocity_ned_m_s, velocity_body_m_s, then the airspeeds;
+/// body_rates_eci_rad_s, body_rates_ecef_rad_s, body_rates_local_rad_s, then body_rates_rad_s.
+/// ECI here is the model's: aligned with ECEF at the initial time (the loader rotates a file's
+/// ECI values by its planet_position_angle into it).
 struct InitialConditions {
   double latitude_geod_rad{0.0};       ///< geodetic latitude
   double longitude_rad{0.0};
   std::optional<double> altitude_msl_m;  ///< above mean sea level (the WGS-84 ellipsoid)
   std::optional<double> altitude_agl_m;  ///< above the terrain (used if altitude_msl_m unset)
   double terrain_elevation_m{0.0};     ///< terrain height above MSL
+  /// (v2) Distance from the planet's centre (m); with latitude_geod_rad and longitude_rad it
+  /// replaces the altitude fields (the height above the planet is solved for).
+  std::optional<double> radius_m;
+  /// (v2) ECEF position (m); replaces latitude, longitude, altitude and radius_m.
+  std::optional<Eigen::Vector3d> position_ecef_m;
 
   std::optional<double> true_airspeed_m_s;       ///< vt
   std::optional<double> calibrated_airspeed_m_s; ///< vc
@@ -166,8 +185,24 @@ struct InitialConditions {
   std::optional<double> alpha_rad;  ///< angle of attack (sets theta with gamma)
   std::optional<double> beta_rad;
   std::optional<double> gamma_rad;  ///< flight path angle (sets theta with alpha)
+  /// (v2) Attitude of the body relative to ECEF axes (rotates body components into ECEF ones);
+  /// replaces psi/theta/phi and alpha/gamma's pitch.
+  std::optional<Eigen::Quaterniond> q_ecef_from_body;
+
+  /// (v2) Velocity relative to the Earth in ECEF components (m/s).
+  std::optional<Eigen::Vector3d> velocity_ecef_m_s;
+  /// (v2) Inertial velocity in ECI components (m/s); the Earth's rotation is taken out.
+  std::optional<Eigen::Vector3d> velocity_eci_m_s;
 
   Eigen::Vector3d body_rates_rad_s{Eigen::Vector3d::Zero()};  ///< p, q, r relative to ECEF
+  /// (v2) Angular velocity of the body relative to the local NED frame (which itself turns as
+  /// the vehicle moves over the Earth), NED components (rad/s). A version-2 file without
+  /// <attitude_rate> sets this to zero, as JSBSim does.
+  std::optional<Eigen::Vector3d> body_rates_local_rad_s;
+  /// (v2) Angular velocity of the body relative to ECEF, ECEF components (rad/s).
+  std::optional<Eigen::Vector3d> body_rates_ecef_rad_s;
+  /// (v2) Angular velocity of the body relative to ECI (inertial), ECI components (rad/s).
+  std::optional<Eigen::Vector3d> body_rates_eci_rad_s;
 
   double wind_from_rad{0.0};  ///< direction the wind blows from (true)
   double wind_speed_m_s{0.0};
@@ -177,9 +212,23 @@ struct InitialConditions {
   std::vector<int> running_engines;
 };
 
-/// Reads a JSBSim init file (`<initialize>` version 1, and the version 2 `<position>`,
-/// `<orientation>`, `<velocity>` form as far as it maps onto the version 1 fields).
-/// @throws fdm::XmlError naming file and line.
+/// Reads a JSBSim init file, `<initialize>` version 1 (no version= or 1.x: latitude, longitude,
+/// altitude, vt, psi ...) or version 2 (version="2.x"):
+/// | element (v2)            | frame=                       | children, default unit          |
+/// |-------------------------|------------------------------|---------------------------------|
+/// | position (required)     | ECEF, ECI; geodetic, geocentric (avsim: lat/lon form) | x y z FT; or latitude RAD (type= geodetic/geocentric), longitude RAD and one of altitudeAGL, altitudeMSL, altitude (above elevation), radius FT |
+/// | orientation             | local, ECEF, ECI             | roll pitch yaw (or x y z) RAD   |
+/// | velocity                | local (N, E, D), body, ECEF, ECI | x y z FT/SEC                |
+/// | attitude_rate           | body, local, ECEF, ECI       | x y z RAD/SEC                   |
+/// | elevation               | -                            | terrain height FT               |
+/// | planet_position_angle (earth_position_angle) | -       | ECI-to-ECEF angle RAD           |
+/// | running                 | -                            | engine index, -1 all            |
+/// | targetNlf               | -                            | 1 only (other values warned)    |
+/// The unit= attribute sits on the frame element (a child's own unit= overrides it). Unsupported
+/// elements get a warning naming file and line. Geocentric latitudes given with an altitude are
+/// converted to geodetic on the WGS-84 ellipsoid (as for version 1).
+/// @throws fdm::XmlError naming file and line (unknown frame, missing coordinate, non-number,
+///         unsupported version).
 InitialConditions load_initial_conditions(const std::filesystem::path& file);
 
 /// Trim modes.
@@ -262,10 +311,12 @@ class Model {
 
   /// @return the index of `name`, or kNoProperty. Resolve once, then use property(index).
   PropertyIndex find_property(std::string_view name) const;
-  /// @return the value of property `index` (JSBSim units).
-  double property(PropertyIndex index) const { return values_[static_cast<std::size_t>(index)]; }
+  /// @return the value of property `index` (JSBSim units), 0 <= index < catalog().size().
+  ///         An output not yet computed for this step is computed first (see
+  ///         ModelOptions::outputs_on_demand): reading is not thread-safe on a shared Model.
+  double property(PropertyIndex index) const;
   /// @return the value of a core property.
-  double property(CoreProperty p) const { return values_[static_cast<std::size_t>(fdm::index(p))]; }
+  double property(CoreProperty p) const { return property(fdm::index(p)); }
   /// Writes property `index`; values read by the model (controls, ic/..., systems) take effect
   /// at the next step. Writes that JSBSim treats as actions (simulation/do_simple_trim,
   /// propulsion/set-running, ic/... then simulation/reset) are carried out.
@@ -283,8 +334,19 @@ class Model {
   /// existing one. Its value is only stored: the compiled model does not read it.
   /// @throws fdm::Error for an invalid name.
   PropertyIndex add_property(std::string_view name, double value = 0.0);
-  /// @return the raw value array (JSBSim units, catalog order).
-  const std::vector<double>& property_values() const { return values_; }
+  /// @return the raw value array (JSBSim units, catalog order), every output brought up to
+  ///         date first. Call it again after each step: outputs computed on demand are not
+  ///         refreshed in an array read earlier unless publish_every_step() asked for them.
+  const std::vector<double>& property_values() const;
+  /// @return the raw value array as it is, without computing deferred outputs: current for every
+  ///         property the model computes in each step (those the aircraft's files refer to, those
+  ///         given to publish_every_step(), all of them without ModelOptions::outputs_on_demand).
+  const double* property_data() const { return values_.data(); }
+  /// Computes the output `index` belongs to in every step from now on, so that it is current in
+  /// the raw array without a call (for readers that keep a pointer to property_values()). Other
+  /// properties are current anyway; this only changes when the work is done.
+  /// @throws fdm::Error if index is out of range.
+  void publish_every_step(PropertyIndex index);
 
   /// Sets a steady wind (NED, the velocity of the air, m/s).
   void set_wind_ned_m_s(const Eigen::Vector3d& wind_ned_m_s);
@@ -300,7 +362,9 @@ class Model {
 
  private:
   std::unique_ptr<Impl> impl_;
-  std::vector<double> values_;  // property values, JSBSim units, catalog layout
+  // Brings the outputs that `index` (or, with kNoProperty, every output) belongs to up to date.
+  void refresh_outputs(PropertyIndex index) const;
+  mutable std::vector<double> values_;  // property values, JSBSim units, catalog layout
 };
 
 }  // namespace fdm

@@ -273,7 +273,13 @@ class PropertyCatalog {
   /// @return every canonical name, in index order.
   const std::vector<std::string>& names() const { return names_; }
 
+  /// @return true if core property `p` was named to intern() after this catalog was made, i.e.
+  ///         an aircraft file (a function, system, sensor, output ...) refers to it. A Model
+  ///         computes every step the outputs its aircraft refers to, the others when read.
+  bool referenced(CoreProperty p) const { return referenced_[static_cast<std::size_t>(p)] != 0; }
+
  private:
+  std::vector<std::uint8_t> referenced_;  // per core property
   std::vector<std::string> names_;
   std::vector<double> defaults_;
   std::unordered_map<std::string, PropertyIndex> index_;

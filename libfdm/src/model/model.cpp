@@ -85,6 +85,20 @@ const AtmosphereState& ModelImpl::sea_level_atmosphere() {
   return sea_level;
 }
 
+namespace {
+
+// qdot = 1/2 q (x) (0, w), as (w, x, y, z).
+Eigen::Vector4d quaternion_rate(const Eigen::Quaterniond& q, const Eigen::Vector3d& w) {
+  Eigen::Vector4d q_dot;
+  q_dot << -0.5 * (q.x() * w.x() + q.y() * w.y() + q.z() * w.z()),
+      0.5 * (q.w() * w.x() + q.y() * w.z() - q.z() * w.y()),
+      0.5 * (q.w() * w.y() + q.z() * w.x() - q.x() * w.z()),
+      0.5 * (q.w() * w.z() + q.x() * w.y() - q.y() * w.x());
+  return q_dot;
+}
+
+}  // namespace
+
 RigidDerivative rigid_derivative(const ModelImpl& impl, const RigidState& s, double t, const Loads& loads) {
   RigidDerivative d;
   const Eigen::Matrix3d R_i_b = s.q_eci_from_body.toRotationMatrix();
@@ -93,12 +107,7 @@ RigidDerivative rigid_derivative(const ModelImpl& impl, const RigidState& s, dou
   const Eigen::Vector3d& w = s.omega_body_rad_s;
   const Eigen::Matrix3d& J = impl.mass.inertia_kg_m2;
   d.omega_dot = impl.mass.inertia_inv * (loads.moment_nm - w.cross(J * w));
-  const Eigen::Quaterniond& q = s.q_eci_from_body;
-  // qdot = 1/2 q (x) (0, w)
-  d.q_dot << -0.5 * (q.x() * w.x() + q.y() * w.y() + q.z() * w.z()),
-      0.5 * (q.w() * w.x() + q.y() * w.z() - q.z() * w.y()),
-      0.5 * (q.w() * w.y() + q.z() * w.x() - q.x() * w.z()),
-      0.5 * (q.w() * w.z() + q.x() * w.y() - q.y() * w.x());
+  d.q_dot = quaternion_rate(s.q_eci_from_body, w);
   return d;
 }
 
@@ -112,13 +121,6 @@ RigidState advance(const RigidState& s, const RigidDerivative& d, double h) {
                                          s.q_eci_from_body.y() + h * d.q_dot[2], s.q_eci_from_body.z() + h * d.q_dot[3]);
   o.omega_body_rad_s = s.omega_body_rad_s + h * d.omega_dot;
   return o;
-}
-
-Loads loads_at(const Loads& now, const Loads& slope, double tau) {
-  Loads l;
-  l.force_n = now.force_n + slope.force_n * tau;
-  l.moment_nm = now.moment_nm + slope.moment_nm * tau;
-  return l;
 }
 
 // Multistep update of one vector-valued group: x += dt * sum(c_k * xdot_{n-k}).
@@ -150,11 +152,9 @@ void integrate(ModelImpl& m) {
   const double t = m.time_s;
   const IntegratorOptions& io = m.options.integrators;
   if (io.translational_rate == Integrator::RungeKutta4) {
-    Loads slope;
-    if (m.have_previous_loads) {
-      slope.force_n = (m.loads.force_n - m.previous_loads.force_n) / dt;
-      slope.moment_nm = (m.loads.moment_nm - m.previous_loads.moment_nm) / dt;
-    }
+    const Eigen::Vector3d moment_slope = m.have_previous_loads
+                                             ? Eigen::Vector3d((m.loads.moment_nm - m.previous_loads.moment_nm) / dt)
+                                             : Eigen::Vector3d::Zero();
     // The force is extrapolated in inertial axes (the moment in body axes): a force whose
     // direction is fixed in space, such as the drag of a tumbling sphere, then stays fixed
     // within the step; extrapolated in body axes it would pick up a spurious second-order
@@ -163,11 +163,19 @@ void integrate(ModelImpl& m) {
     const Eigen::Vector3d force_eci_n = m.x.q_eci_from_body.toRotationMatrix() * m.loads.force_n;
     const Eigen::Vector3d force_eci_slope =
         m.have_previous_loads ? Eigen::Vector3d((force_eci_n - m.previous_force_eci_n) / dt) : Eigen::Vector3d::Zero();
+    // One stage: rigid_derivative() with the force already in inertial axes (so without the
+    // body-to-inertial rotation of a zero body force) and the moment extrapolated in body axes.
+    const double mass_kg = m.mass.mass_kg;
+    const Eigen::Matrix3d& J = m.mass.inertia_kg_m2;
+    const Eigen::Matrix3d& J_inv = m.mass.inertia_inv;
     auto stage = [&](const RigidState& s, double ts, double tau) {
-      Loads l = loads_at(m.loads, slope, tau);
-      l.force_n.setZero();
-      RigidDerivative k = rigid_derivative(m, s, ts, l);
-      k.v_dot += (force_eci_n + force_eci_slope * tau) / m.mass.mass_kg;
+      RigidDerivative k;
+      k.r_dot = s.v_eci_m_s;
+      k.v_dot = m.gravitation_eci(s.r_eci_m, ts) + (force_eci_n + force_eci_slope * tau) / mass_kg;
+      const Eigen::Vector3d& w = s.omega_body_rad_s;
+      const Eigen::Vector3d moment_nm = m.loads.moment_nm + moment_slope * tau;
+      k.omega_dot = J_inv * (moment_nm - w.cross(J * w));
+      k.q_dot = quaternion_rate(s.q_eci_from_body, w);
       return k;
     };
     const RigidDerivative k1 = stage(m.x, t, 0.0);
@@ -228,6 +236,18 @@ Eigen::Vector3d structural_to_body_ft(const Eigen::Vector3d& d_in) {
   return Eigen::Vector3d(-d_in.x(), d_in.y(), -d_in.z()) / 12.0;
 }
 
+// Inverse of a symmetric 3x3 matrix by its cofactors (the inertia tensor's own symmetry spares
+// half of a general inverse's work).
+Eigen::Matrix3d symmetric_inverse(const Eigen::Matrix3d& j) {
+  const double a = j(0, 0), b = j(0, 1), c = j(0, 2), d = j(1, 1), e = j(1, 2), f = j(2, 2);
+  const double A = d * f - e * e, B = c * e - b * f, C = b * e - c * d;
+  const double D = a * f - c * c, E = b * c - a * e, F = a * d - b * b;
+  const double k = 1.0 / (a * A + b * B + c * C);
+  Eigen::Matrix3d inv;
+  inv << A * k, B * k, C * k, B * k, D * k, E * k, C * k, E * k, F * k;
+  return inv;
+}
+
 Eigen::Matrix3d shape_inertia(const PointMass& p, double mass_slug) {
   const double r2 = p.radius_ft * p.radius_ft, l2 = p.length_ft * p.length_ft;
   Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
@@ -252,47 +272,59 @@ Eigen::Matrix3d shape_inertia(const PointMass& p, double mass_slug) {
 void update_mass(ModelImpl& m, double* v) {
   const Definition& d = *m.def;
   constexpr double g_ft = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.174 ft/s^2
-  double weight = d.empty_weight_lbs;
-  Eigen::Vector3d moment = d.empty_weight_lbs * d.empty_cg_in;
-  for (const PointMass& p : d.point_masses) {
-    const double w = v[p.weight_lbs];
-    weight += w;
-    moment += w * p.location_in;
+  // The empty aircraft and the point masses change only when a point mass's weight is written:
+  // their weight, moment and inertia about the empty CG are kept (m.mass_cache) and only the
+  // tanks, which drain every step, are added each time. Inertia about the CG by the parallel
+  // axis theorem: J_cg = J_ref - M (|c|^2 I - c c^T), c the CG's offset from the reference.
+  MassCache& mc = m.mass_cache;
+  const Eigen::Vector3d& ref_in = d.empty_cg_in;
+  bool same = mc.valid && mc.point_weights_lbs.size() == d.point_masses.size();
+  for (std::size_t i = 0; same && i < d.point_masses.size(); ++i) {
+    same = mc.point_weights_lbs[i] == v[d.point_masses[i].weight_lbs];
   }
+  if (!same) {
+    mc.point_weights_lbs.resize(d.point_masses.size());
+    double weight = d.empty_weight_lbs;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // about the reference
+    Eigen::Matrix3d j = d.empty_inertia_slug_ft2;
+    for (std::size_t i = 0; i < d.point_masses.size(); ++i) {
+      const PointMass& p = d.point_masses[i];
+      const double w = v[p.weight_lbs];
+      mc.point_weights_lbs[i] = w;
+      weight += w;
+      moment += w * (p.location_in - ref_in);
+      const double ms = w / g_ft;
+      j += shape_inertia(p, ms) + parallel_axis(ms, structural_to_body_ft(p.location_in - ref_in));
+    }
+    mc.static_weight_lbs = weight;
+    mc.static_moment_lbs_in = moment;
+    mc.static_inertia_slug_ft2 = j;
+    mc.valid = true;
+  }
+  double weight = mc.static_weight_lbs;
+  Eigen::Vector3d moment = mc.static_moment_lbs_in;
+  Eigen::Matrix3d j = mc.static_inertia_slug_ft2;
   const Propulsion& prop = *d.propulsion;
   const int tanks = d.has_propulsion ? prop.tank_count() : 0;
-  // Each tank's weight and location once (the usual few in a local buffer).
-  constexpr int kBuffered = 16;
-  double tank_w[kBuffered];
-  Eigen::Vector3d tank_at[kBuffered];
-  auto tank_weight = [&](int i) { return i < kBuffered ? tank_w[i] : prop.tank_weight_lbs(v, i); };
-  auto tank_location = [&](int i) { return i < kBuffered ? tank_at[i] : prop.tank_location_in(v, i); };
   for (int i = 0; i < tanks; ++i) {
     const double w = prop.tank_weight_lbs(v, i);
-    const Eigen::Vector3d at = prop.tank_location_in(v, i);
-    if (i < kBuffered) {
-      tank_w[i] = w;
-      tank_at[i] = at;
-    }
+    const Eigen::Vector3d at = prop.tank_location_in(v, i) - ref_in;
     weight += w;
     moment += w * at;
+    j += parallel_axis(w / g_ft, structural_to_body_ft(at));
   }
-  if (!(weight > 0.0)) weight = d.empty_weight_lbs;
-  const Eigen::Vector3d cg = moment / weight;
-  Eigen::Matrix3d j = d.empty_inertia_slug_ft2 +
-                      parallel_axis(d.empty_weight_lbs / g_ft, structural_to_body_ft(d.empty_cg_in - cg));
-  for (const PointMass& p : d.point_masses) {
-    const double ms = v[p.weight_lbs] / g_ft;
-    j += shape_inertia(p, ms) + parallel_axis(ms, structural_to_body_ft(p.location_in - cg));
+  if (!(weight > 0.0)) {
+    weight = d.empty_weight_lbs;
+    moment.setZero();
+    j = d.empty_inertia_slug_ft2;
   }
-  for (int i = 0; i < tanks; ++i) {
-    const double ms = tank_weight(i) / g_ft;
-    j += parallel_axis(ms, structural_to_body_ft(tank_location(i) - cg));
-  }
+  const Eigen::Vector3d c_in = moment / weight;  // the CG's offset from the reference
+  const Eigen::Vector3d cg = ref_in + c_in;
+  j -= parallel_axis(weight / g_ft, structural_to_body_ft(c_in));
   m.mass.mass_kg = weight * u::kLbmToKg;
   m.mass.cg_in = cg;
   m.mass.inertia_kg_m2 = j * u::kSlugFt2ToKgM2;
-  m.mass.inertia_inv = m.mass.inertia_kg_m2.inverse();
+  m.mass.inertia_inv = symmetric_inverse(m.mass.inertia_kg_m2);
   using CP = CoreProperty;
   auto set = [v](CP p, double x) { v[index(p)] = x; };
   set(CP::InertiaMassSlugs, weight / g_ft);
@@ -444,13 +476,19 @@ void compute_loads(ModelImpl& m, double* v, StepContext& ctx) {
   v[index(CP::ForcesLodNorm)] = std::abs(f_wind.x()) > 1e-9 ? -f_wind.z() / -f_wind.x() : 0.0;
 }
 
-void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
+namespace {
+
+// Everything the step itself needs (geodetic height, NED axes, air data, atmosphere at the
+// vehicle) and the cheap outputs; keeps in m.published what the deferred groups reuse.
+void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   using CP = CoreProperty;
   const double t = m.time_s;
   const Eigen::Matrix3d R_e_i = m.R_ecef_from_eci_at(t);
   const Eigen::Vector3d omega_e(0.0, 0.0, m.earth_rate());
   const Eigen::Vector3d r_ecef = R_e_i * m.x.r_eci_m;
-  const GeodeticSolution geo_trig = planet_geodetic(m.def->planet, r_ecef);
+  PublishedIntermediates& pub = m.published;
+  pub.geodetic = planet_geodetic_without_angles(m.def->planet, r_ecef);
+  const GeodeticSolution& geo_trig = pub.geodetic;
   const GeodeticPosition& geo = geo_trig.position;
   // NED axes from the geodetic latitude and the longitude, without trigonometric calls: the
   // latitude's sine and cosine from the geodetic conversion itself, the longitude's from the
@@ -466,18 +504,12 @@ void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   const Eigen::Vector3d v_ned = R_ned_ecef * v_ecef;
   const Eigen::Matrix3d R_i_b = m.x.q_eci_from_body.toRotationMatrix();
   const Eigen::Matrix3d R_ned_b = R_ned_ecef * R_e_i * R_i_b;
-  const double phi = std::atan2(R_ned_b(2, 1), R_ned_b(2, 2));
-  const double theta = -std::asin(std::clamp(R_ned_b(2, 0), -1.0, 1.0));
-  double psi = std::atan2(R_ned_b(1, 0), R_ned_b(0, 0));
-  if (psi < 0.0) psi += 2.0 * u::kPi;
   const Eigen::Vector3d v_body = R_ned_b.transpose() * v_ned;
   const Eigen::Vector3d w_bi = m.x.omega_body_rad_s;
   const Eigen::Vector3d w_be = w_bi - R_i_b.transpose() * omega_e;
 
   ModelState& s = m.state;
   s.time_s = t;
-  s.latitude_geod_rad = geo.lat_rad;
-  s.longitude_rad = geo.lon_rad;
   s.altitude_msl_m = geo.alt_m;
   s.altitude_agl_m = geo.alt_m - m.terrain_elevation_m;
   s.position_ecef_m = r_ecef;
@@ -485,9 +517,6 @@ void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   s.velocity_body_m_s = v_body;
   s.q_ned_from_body = Eigen::Quaterniond(R_ned_b);
   m.R_ned_from_body = R_ned_b;
-  s.phi_rad = phi;
-  s.theta_rad = theta;
-  s.psi_rad = psi;
   s.body_rates_rad_s = w_be;
   s.body_rates_inertial_rad_s = w_bi;
   s.mass_kg = m.mass.mass_kg;
@@ -501,6 +530,8 @@ void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   const double uw = std::sqrt(uw2);
   const double alpha = uw2 > 1e-12 ? std::atan2(v_air.z(), v_air.x()) : 0.0;
   const double beta = vt > 1e-9 ? std::atan2(v_air.y(), uw) : 0.0;
+  pub.v_air_body_m_s = v_air;
+  pub.uw2 = uw2;
   // Their sines and cosines from the velocity components (what the angles are made of), for the
   // wind-to-body rotation of the next loads.
   m.trig_alpha_rad = alpha;
@@ -509,19 +540,14 @@ void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   m.trig_beta_rad = beta;
   m.cos_beta = vt > 1e-9 ? uw / vt : 1.0;
   m.sin_beta = vt > 1e-9 ? v_air.y() / vt : 0.0;
-  const AtmosphereState atm = m.atmosphere.at_geometric(geo.alt_m);
-  const AtmosphereState& sl = m.sea_level_atmosphere();
+  pub.atmosphere = m.atmosphere.at_geometric(geo.alt_m);
+  const AtmosphereState& atm = pub.atmosphere;
   const double qbar = 0.5 * atm.density_kg_m3 * vt * vt;
   const double mach = vt / atm.speed_of_sound_m_s;
-  // Calibrated airspeed as calibrated_airspeed_from_mach_m_s computes it, keeping the impact
-  // pressure for the total pressure below.
+  // The impact pressure, for the total pressure here and the calibrated airspeed (Airspeeds).
   const double qc = impact_pressure_from_mach_pa(mach, atm.pressure_pa);
-  static const double a_sl = std::sqrt(kAirHeatCapacityRatio * kAirGasConstant_j_kg_k * kStdSeaLevelTemperature_k);
-  const double vc = a_sl * mach_from_impact_pressure(qc, kStdSeaLevelPressure_pa);
-  const double ve = equivalent_airspeed_m_s(vt, atm.density_kg_m3);
+  pub.impact_pressure_pa = qc;
   s.true_airspeed_m_s = vt;
-  s.calibrated_airspeed_m_s = vc;
-  s.equivalent_airspeed_m_s = ve;
   s.ground_speed_m_s = std::hypot(v_ned.x(), v_ned.y());
   s.mach = mach;
   s.alpha_rad = alpha;
@@ -529,17 +555,9 @@ void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   s.dynamic_pressure_pa = qbar;
   const Eigen::Vector3d w_turb = m.wind.turbulence_rates_body_rad_s();
   const Eigen::Vector3d w_aero = w_be - w_turb;
-
-  Eigen::Vector3d accel_body = Eigen::Vector3d::Zero();  // d/dt of Earth-relative body velocity
-  Eigen::Vector3d omega_dot = Eigen::Vector3d::Zero();
+  pub.have_derivative = deriv != nullptr;
+  pub.omega_dot_rad_s2 = deriv ? deriv->omega_dot : Eigen::Vector3d::Zero();
   const Eigen::Vector3d specific_force = m.loads.force_n / m.mass.mass_kg;
-  // Gravitation at the vehicle (its magnitude is the same in every frame).
-  const Eigen::Vector3d g_eci = m.gravitation_eci(m.x.r_eci_m, t);
-  if (deriv) {
-    const Eigen::Vector3d g_b = R_i_b.transpose() * g_eci;
-    accel_body = specific_force + g_b - w_bi.cross(v_body) - (R_i_b.transpose() * omega_e).cross(v_body);
-    omega_dot = deriv->omega_dot;
-  }
   s.accel_body_m_s2 = specific_force;
 
   const double ft = u::kFtToM;
@@ -552,28 +570,7 @@ void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   set(CP::PositionHAglFt, s.altitude_agl_m / ft);
   set(CP::PositionHAglKm, s.altitude_agl_m / 1000.0);
   set(CP::PositionGeodAltFt, geo.alt_m / ft);
-  set(CP::PositionLatGeodRad, geo.lat_rad);
-  set(CP::PositionLatGeodDeg, geo.lat_rad * u::kRadToDeg);
-  const double lat_gc = std::atan2(r_ecef.z(), p_xy);
-  set(CP::PositionLatGcRad, lat_gc);
-  set(CP::PositionLatGcDeg, lat_gc * u::kRadToDeg);
-  set(CP::PositionLongGcRad, geo.lon_rad);
-  set(CP::PositionLongGcDeg, geo.lon_rad * u::kRadToDeg);
-  set(CP::PositionRadiusToVehicleFt, r_ecef.norm() / ft);
   set(CP::PositionTerrainElevationAslFt, m.terrain_elevation_m / ft);
-  set(CP::PositionDistanceFromStartMagMt, (r_ecef - m.start_ecef_m).norm());
-  set(CP::PositionEcefXFt, r_ecef.x() / ft);
-  set(CP::PositionEcefYFt, r_ecef.y() / ft);
-  set(CP::PositionEcefZFt, r_ecef.z() / ft);
-  set(CP::AttitudePhiRad, phi);
-  set(CP::AttitudeThetaRad, theta);
-  set(CP::AttitudePsiRad, psi);
-  set(CP::AttitudePhiDeg, phi * u::kRadToDeg);
-  set(CP::AttitudeThetaDeg, theta * u::kRadToDeg);
-  set(CP::AttitudePsiDeg, psi * u::kRadToDeg);
-  set(CP::AttitudeRollRad, phi);
-  set(CP::AttitudePitchRad, theta);
-  set(CP::AttitudeHeadingTrueRad, psi);
   set(CP::VelocitiesUFps, v_body.x() / ft);
   set(CP::VelocitiesVFps, v_body.y() / ft);
   set(CP::VelocitiesWFps, v_body.z() / ft);
@@ -592,6 +589,83 @@ void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   set(CP::VelocitiesPiRadSec, w_bi.x());
   set(CP::VelocitiesQiRadSec, w_bi.y());
   set(CP::VelocitiesRiRadSec, w_bi.z());
+  set(CP::VelocitiesVtFps, vt / ft);
+  set(CP::VelocitiesVtrueFps, vt / ft);
+  set(CP::VelocitiesVtrueKts, vt / u::kKtToMPerS);
+  set(CP::VelocitiesVgFps, s.ground_speed_m_s / ft);
+  set(CP::VelocitiesMach, mach);
+  set(CP::VelocitiesHDotFps, -v_ned.z() / ft);
+  set(CP::AeroAlphaRad, alpha);
+  set(CP::AeroAlphaDeg, alpha * u::kRadToDeg);
+  set(CP::AeroBetaRad, beta);
+  set(CP::AeroBetaDeg, beta * u::kRadToDeg);
+  set(CP::AeroMagBetaRad, std::abs(beta));
+  set(CP::AeroMagBetaDeg, std::abs(beta) * u::kRadToDeg);
+  const double rho_slug = atm.density_kg_m3 / u::kSlugFt3ToKgM3;
+  const double qbar_psf = qbar / u::kPsfToPa;
+  set(CP::AeroQbarPsf, qbar_psf);
+  const Definition& d = *m.def;
+  set(CP::AeroQbarArea, qbar_psf * d.wing_area_ft2);
+  const double vt_fps = vt / ft;
+  set(CP::AeroBi2vel, vt_fps > 1e-6 ? d.wing_span_ft / (2.0 * vt_fps) : 0.0);
+  set(CP::AeroCi2vel, vt_fps > 1e-6 ? d.chord_ft / (2.0 * vt_fps) : 0.0);
+  set(CP::AeroAlphaWingRad, alpha + d.wing_incidence_rad);
+  const double agl_ft = s.altitude_agl_m / ft;
+  set(CP::AeroHBCgFt, d.wing_span_ft > 0 ? agl_ft / d.wing_span_ft : 0.0);
+  set(CP::AeroHBMacFt, d.wing_span_ft > 0 ? agl_ft / d.wing_span_ft : 0.0);
+  const double cl = qbar_psf * d.wing_area_ft2 > 1e-9 ? -v[index(CP::ForcesFwzAeroLbs)] / (qbar_psf * d.wing_area_ft2) : 0.0;
+  set(CP::AeroClSquared, cl * cl);
+  // Atmosphere, JSBSim units.
+  const double r_per_k = 1.8;
+  set(CP::AtmosphereTR, atm.temperature_k * r_per_k);
+  set(CP::AtmosphereRhoSlugsFt3, rho_slug);
+  set(CP::AtmospherePPsf, atm.pressure_pa / u::kPsfToPa);
+  set(CP::AtmosphereAFps, atm.speed_of_sound_m_s / ft);
+  set(CP::AtmosphereWindNorthFps, wind_ned.x() / ft);
+  set(CP::AtmosphereWindEastFps, wind_ned.y() / ft);
+  set(CP::AtmosphereWindDownFps, wind_ned.z() / ft);
+  set(CP::AtmosphereWindMagFps, wind_ned.norm() / ft);
+  // The wind's direction changes only with the wind (steady in most runs).
+  if (std::memcmp(wind_ned.data(), m.psiw_wind_ned_m_s.data(), 3 * sizeof(double)) != 0) {  // bits: -0 differs
+    double psiw = std::atan2(wind_ned.y(), wind_ned.x());
+    if (psiw < 0) psiw += 2.0 * u::kPi;
+    m.psiw_rad = psiw;
+    m.psiw_wind_ned_m_s = wind_ned;
+  }
+  set(CP::AtmospherePsiwRad, m.psiw_rad);
+  set(CP::AtmospherePTurbRadSec, w_turb.x());
+  set(CP::AtmosphereQTurbRadSec, w_turb.y());
+  set(CP::AtmosphereRTurbRadSec, w_turb.z());
+  set(CP::PropulsionPtLbsSqft, (atm.pressure_pa + qc) / u::kPsfToPa);
+}
+
+// True heading (0..2 pi) of the body x axis.
+double heading_rad(const Eigen::Matrix3d& R_ned_b) {
+  double psi = std::atan2(R_ned_b(1, 0), R_ned_b(0, 0));
+  if (psi < 0.0) psi += 2.0 * u::kPi;
+  return psi;
+}
+
+void publish_attitude(ModelImpl& m, double* v) {
+  using CP = CoreProperty;
+  auto set = [v](CP p, double x) { v[index(p)] = x; };
+  const Eigen::Matrix3d& R_ned_b = m.R_ned_from_body;
+  const Eigen::Vector3d& w_be = m.state.body_rates_rad_s;
+  const double phi = std::atan2(R_ned_b(2, 1), R_ned_b(2, 2));
+  const double theta = -std::asin(std::clamp(R_ned_b(2, 0), -1.0, 1.0));
+  const double psi = heading_rad(R_ned_b);
+  m.state.phi_rad = phi;
+  m.state.theta_rad = theta;
+  m.state.psi_rad = psi;
+  set(CP::AttitudePhiRad, phi);
+  set(CP::AttitudeThetaRad, theta);
+  set(CP::AttitudePsiRad, psi);
+  set(CP::AttitudePhiDeg, phi * u::kRadToDeg);
+  set(CP::AttitudeThetaDeg, theta * u::kRadToDeg);
+  set(CP::AttitudePsiDeg, psi * u::kRadToDeg);
+  set(CP::AttitudeRollRad, phi);
+  set(CP::AttitudePitchRad, theta);
+  set(CP::AttitudeHeadingTrueRad, psi);
   // Euler angle rates from Earth-relative body rates.
   // cos(theta) >= 0, cos/sin(phi) and tan(theta) from the rotation matrix itself (equal to the
   // trigonometric functions of the angles above up to rounding); near +-90 deg pitch, where the
@@ -610,24 +684,71 @@ void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   set(CP::VelocitiesPhidotRadSec, w_be.x() + (w_be.y() * sphi + w_be.z() * cphi) * tth);
   set(CP::VelocitiesThetadotRadSec, w_be.y() * cphi - w_be.z() * sphi);
   set(CP::VelocitiesPsidotRadSec, std::abs(cth) > 1e-9 ? (w_be.y() * sphi + w_be.z() * cphi) / cth : 0.0);
-  set(CP::VelocitiesVtFps, vt / ft);
-  set(CP::VelocitiesVtrueFps, vt / ft);
-  set(CP::VelocitiesVtrueKts, vt / u::kKtToMPerS);
-  set(CP::VelocitiesVcFps, vc / ft);
-  set(CP::VelocitiesVcKts, vc / u::kKtToMPerS);
-  set(CP::VelocitiesVeFps, ve / ft);
-  set(CP::VelocitiesVeKts, ve / u::kKtToMPerS);
-  set(CP::VelocitiesVgFps, s.ground_speed_m_s / ft);
-  set(CP::VelocitiesMach, mach);
-  set(CP::VelocitiesHDotFps, -v_ned.z() / ft);
+}
+
+void publish_position(ModelImpl& m, double* v) {
+  using CP = CoreProperty;
+  auto set = [v](CP p, double x) { v[index(p)] = x; };
+  const double ft = u::kFtToM;
+  const Eigen::Vector3d& r_ecef = m.state.position_ecef_m;
+  GeodeticSolution& geo_trig = m.published.geodetic;
+  planet_geodetic_angles(m.def->planet, r_ecef, geo_trig);
+  const GeodeticPosition& geo = geo_trig.position;
+  m.state.latitude_geod_rad = geo.lat_rad;
+  m.state.longitude_rad = geo.lon_rad;
+  set(CP::PositionLatGeodRad, geo.lat_rad);
+  set(CP::PositionLatGeodDeg, geo.lat_rad * u::kRadToDeg);
+  const double p_xy = std::sqrt(r_ecef.x() * r_ecef.x() + r_ecef.y() * r_ecef.y());
+  const double lat_gc = std::atan2(r_ecef.z(), p_xy);
+  set(CP::PositionLatGcRad, lat_gc);
+  set(CP::PositionLatGcDeg, lat_gc * u::kRadToDeg);
+  set(CP::PositionLongGcRad, geo.lon_rad);
+  set(CP::PositionLongGcDeg, geo.lon_rad * u::kRadToDeg);
+  set(CP::PositionRadiusToVehicleFt, r_ecef.norm() / ft);
+  set(CP::PositionDistanceFromStartMagMt, (r_ecef - m.start_ecef_m).norm());
+  set(CP::PositionEcefXFt, r_ecef.x() / ft);
+  set(CP::PositionEcefYFt, r_ecef.y() / ft);
+  set(CP::PositionEcefZFt, r_ecef.z() / ft);
   set(CP::VelocitiesEciVelocityMagFps, m.x.v_eci_m_s.norm() / ft);
-  set(CP::AeroAlphaRad, alpha);
-  set(CP::AeroAlphaDeg, alpha * u::kRadToDeg);
-  set(CP::AeroBetaRad, beta);
-  set(CP::AeroBetaDeg, beta * u::kRadToDeg);
-  set(CP::AeroMagBetaRad, std::abs(beta));
-  set(CP::AeroMagBetaDeg, std::abs(beta) * u::kRadToDeg);
+}
+
+void publish_flight_path(ModelImpl& m, double* v) {
+  using CP = CoreProperty;
+  auto set = [v](CP p, double x) { v[index(p)] = x; };
+  const Eigen::Vector3d& v_ned = m.state.velocity_ned_m_s;
+  const double vg = m.state.ground_speed_m_s;
+  const double gamma = (vg > 1e-9 || std::abs(v_ned.z()) > 1e-9) ? std::atan2(-v_ned.z(), vg) : 0.0;
+  set(CP::FlightPathGammaRad, gamma);
+  set(CP::FlightPathGammaDeg, gamma * u::kRadToDeg);
+  double track = vg > 1e-9 ? std::atan2(v_ned.y(), v_ned.x()) : heading_rad(m.R_ned_from_body);
+  if (track < 0) track += 2.0 * u::kPi;
+  set(CP::FlightPathPsiGtRad, track);
+  set(CP::FlightPathPsiGtDeg, track * u::kRadToDeg);
+}
+
+void publish_accelerations(ModelImpl& m, double* v) {
+  using CP = CoreProperty;
+  auto set = [v](CP p, double x) { v[index(p)] = x; };
+  const double ft = u::kFtToM;
+  const PublishedIntermediates& pub = m.published;
+  // Gravitation at the vehicle (its magnitude is the same in every frame).
+  const Eigen::Vector3d g_eci = m.gravitation_eci(m.x.r_eci_m, m.time_s);
+  Eigen::Vector3d accel_body = Eigen::Vector3d::Zero();  // d/dt of Earth-relative body velocity
+  if (pub.have_derivative) {
+    const Eigen::Matrix3d R_i_b = m.x.q_eci_from_body.toRotationMatrix();
+    const Eigen::Vector3d omega_e(0.0, 0.0, m.earth_rate());
+    const Eigen::Vector3d& v_body = m.state.velocity_body_m_s;
+    const Eigen::Vector3d& w_bi = m.x.omega_body_rad_s;
+    const Eigen::Vector3d g_b = R_i_b.transpose() * g_eci;
+    accel_body = m.state.accel_body_m_s2 + g_b - w_bi.cross(v_body) - (R_i_b.transpose() * omega_e).cross(v_body);
+  }
+  set(CP::AccelerationsUdotFtSec2, accel_body.x() / ft);
+  set(CP::AccelerationsVdotFtSec2, accel_body.y() / ft);
+  set(CP::AccelerationsWdotFtSec2, accel_body.z() / ft);
   // Angle-of-attack and sideslip rates from the body accelerations (air-mass acceleration ignored).
+  const Eigen::Vector3d& v_air = pub.v_air_body_m_s;
+  const double uw2 = pub.uw2;
+  const double vt = m.state.true_airspeed_m_s;
   const double adot = uw2 > 1e-9 ? (v_air.x() * accel_body.z() - v_air.z() * accel_body.x()) / uw2 : 0.0;
   const double bdot = vt > 1e-6 ? (accel_body.y() * uw2 - v_air.y() * (v_air.x() * accel_body.x() + v_air.z() * accel_body.z())) /
                                       (vt * vt * std::sqrt(std::max(uw2, 1e-12)))
@@ -636,40 +757,21 @@ void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   set(CP::AeroAlphadotDegSec, adot * u::kRadToDeg);
   set(CP::AeroBetadotRadSec, bdot);
   set(CP::AeroBetadotDegSec, bdot * u::kRadToDeg);
-  const double rho_slug = atm.density_kg_m3 / u::kSlugFt3ToKgM3;
-  const double qbar_psf = qbar / u::kPsfToPa;
-  set(CP::AeroQbarPsf, qbar_psf);
-  set(CP::AeroQbarUWPsf, 0.5 * rho_slug * uw2 / (ft * ft));
-  set(CP::AeroQbarUVPsf, 0.5 * rho_slug * (v_air.x() * v_air.x() + v_air.y() * v_air.y()) / (ft * ft));
-  const Definition& d = *m.def;
-  set(CP::AeroQbarArea, qbar_psf * d.wing_area_ft2);
-  const double vt_fps = vt / ft;
-  set(CP::AeroBi2vel, vt_fps > 1e-6 ? d.wing_span_ft / (2.0 * vt_fps) : 0.0);
-  set(CP::AeroCi2vel, vt_fps > 1e-6 ? d.chord_ft / (2.0 * vt_fps) : 0.0);
-  set(CP::AeroAlphaWingRad, alpha + d.wing_incidence_rad);
-  const double agl_ft = s.altitude_agl_m / ft;
-  set(CP::AeroHBCgFt, d.wing_span_ft > 0 ? agl_ft / d.wing_span_ft : 0.0);
-  set(CP::AeroHBMacFt, d.wing_span_ft > 0 ? agl_ft / d.wing_span_ft : 0.0);
-  const double weight_lbs = v[index(CP::InertiaWeightLbs)];
-  const double cl = qbar_psf * d.wing_area_ft2 > 1e-9 ? -v[index(CP::ForcesFwzAeroLbs)] / (qbar_psf * d.wing_area_ft2) : 0.0;
-  (void)weight_lbs;
-  set(CP::AeroClSquared, cl * cl);
-  set(CP::AeroRe, atm.kinematic_viscosity_m2_s > 0 ? vt * d.chord_ft * ft / atm.kinematic_viscosity_m2_s : 0.0);
-  const double vg = s.ground_speed_m_s;
-  const double gamma = (vg > 1e-9 || std::abs(v_ned.z()) > 1e-9) ? std::atan2(-v_ned.z(), vg) : 0.0;
-  set(CP::FlightPathGammaRad, gamma);
-  set(CP::FlightPathGammaDeg, gamma * u::kRadToDeg);
-  double track = vg > 1e-9 ? std::atan2(v_ned.y(), v_ned.x()) : psi;
-  if (track < 0) track += 2.0 * u::kPi;
-  set(CP::FlightPathPsiGtRad, track);
-  set(CP::FlightPathPsiGtDeg, track * u::kRadToDeg);
-  set(CP::AccelerationsUdotFtSec2, accel_body.x() / ft);
-  set(CP::AccelerationsVdotFtSec2, accel_body.y() / ft);
-  set(CP::AccelerationsWdotFtSec2, accel_body.z() / ft);
+  // JSBSim's accelerations/gravity-ft_sec2 is the gravitation (no centrifugal term).
+  set(CP::AccelerationsGravityFtSec2, g_eci.norm() / ft);
+}
+
+void publish_pilot(ModelImpl& m, double* v) {
+  using CP = CoreProperty;
+  auto set = [v](CP p, double x) { v[index(p)] = x; };
+  const double ft = u::kFtToM;
+  const Eigen::Vector3d& omega_dot = m.published.omega_dot_rad_s2;
+  const Eigen::Vector3d& specific_force = m.state.accel_body_m_s2;
+  const Eigen::Vector3d& w_bi = m.x.omega_body_rad_s;
   set(CP::AccelerationsPdotRadSec2, omega_dot.x());
   set(CP::AccelerationsQdotRadSec2, omega_dot.y());
   set(CP::AccelerationsRdotRadSec2, omega_dot.z());
-  const Eigen::Vector3d r_pilot = structural_to_body_ft(d.eyepoint_in - m.mass.cg_in) * ft;
+  const Eigen::Vector3d r_pilot = structural_to_body_ft(m.def->eyepoint_in - m.mass.cg_in) * ft;
   const Eigen::Vector3d a_pilot = specific_force + omega_dot.cross(r_pilot) + w_bi.cross(w_bi.cross(r_pilot));
   const double g0 = u::kStandardGravityMPerS2;
   set(CP::AccelerationsAPilotXFtSec2, a_pilot.x() / ft);
@@ -679,14 +781,38 @@ void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   set(CP::AccelerationsNPilotYNorm, a_pilot.y() / g0);
   set(CP::AccelerationsNPilotZNorm, a_pilot.z() / g0);
   set(CP::AccelerationsNz, -specific_force.z() / g0);
-  // JSBSim's accelerations/gravity-ft_sec2 is the gravitation (no centrifugal term).
-  set(CP::AccelerationsGravityFtSec2, g_eci.norm() / ft);
-  // Atmosphere, JSBSim units.
+}
+
+void publish_airspeeds(ModelImpl& m, double* v) {
+  using CP = CoreProperty;
+  auto set = [v](CP p, double x) { v[index(p)] = x; };
+  const double ft = u::kFtToM;
+  const AtmosphereState& atm = m.published.atmosphere;
+  // Calibrated airspeed as calibrated_airspeed_from_mach_m_s computes it, from the impact
+  // pressure the total pressure was made of.
+  static const double a_sl = std::sqrt(kAirHeatCapacityRatio * kAirGasConstant_j_kg_k * kStdSeaLevelTemperature_k);
+  const double vc = a_sl * mach_from_impact_pressure(m.published.impact_pressure_pa, kStdSeaLevelPressure_pa);
+  const double ve = equivalent_airspeed_m_s(m.state.true_airspeed_m_s, atm.density_kg_m3);
+  m.state.calibrated_airspeed_m_s = vc;
+  m.state.equivalent_airspeed_m_s = ve;
+  set(CP::VelocitiesVcFps, vc / ft);
+  set(CP::VelocitiesVcKts, vc / u::kKtToMPerS);
+  set(CP::VelocitiesVeFps, ve / ft);
+  set(CP::VelocitiesVeKts, ve / u::kKtToMPerS);
   const double r_per_k = 1.8;
-  set(CP::AtmosphereTR, atm.temperature_k * r_per_k);
-  set(CP::AtmosphereRhoSlugsFt3, rho_slug);
-  set(CP::AtmospherePPsf, atm.pressure_pa / u::kPsfToPa);
-  set(CP::AtmosphereAFps, atm.speed_of_sound_m_s / ft);
+  const double mach = m.state.mach;
+  const double tat_k = atm.temperature_k * (1.0 + 0.2 * mach * mach);
+  set(CP::PropulsionTatR, tat_k * r_per_k);
+  set(CP::PropulsionTatC, tat_k - u::kCelsiusOffsetK);
+}
+
+void publish_atmosphere(ModelImpl& m, double* v) {
+  using CP = CoreProperty;
+  auto set = [v](CP p, double x) { v[index(p)] = x; };
+  const double ft = u::kFtToM;
+  const AtmosphereState& atm = m.published.atmosphere;
+  const AtmosphereState& sl = m.sea_level_atmosphere();
+  const double r_per_k = 1.8;
   set(CP::AtmosphereTSlR, sl.temperature_k * r_per_k);
   set(CP::AtmosphereRhoSlSlugsFt3, sl.density_kg_m3 / u::kSlugFt3ToKgM3);
   set(CP::AtmospherePSlPsf, sl.pressure_pa / u::kPsfToPa);
@@ -697,33 +823,100 @@ void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   set(CP::AtmosphereARatio, atm.speed_of_sound_m_s / sl.speed_of_sound_m_s);
   // On a standard day the pressure and density altitudes are the geometric altitude itself
   // (the inverse functions would give it back up to rounding); inside the table's range.
+  const double alt_m = m.state.altitude_msl_m;
   const AtmosphereOptions& ao = m.atmosphere.options();
   const bool standard_day = ao.delta_temperature_k == 0.0 &&
                             ao.sea_level_pressure_pa == kStdSeaLevelPressure_pa &&
-                            geo.alt_m >= 0.0 && geo.alt_m <= 80000.0;
-  set(CP::AtmosphereDensityAltitude,
-      (standard_day ? geo.alt_m : density_altitude_m(atm.density_kg_m3)) / ft);
-  set(CP::AtmospherePressureAltitude,
-      (standard_day ? geo.alt_m : pressure_altitude_m(atm.pressure_pa)) / ft);
-  set(CP::AtmosphereWindNorthFps, wind_ned.x() / ft);
-  set(CP::AtmosphereWindEastFps, wind_ned.y() / ft);
-  set(CP::AtmosphereWindDownFps, wind_ned.z() / ft);
-  set(CP::AtmosphereWindMagFps, wind_ned.norm() / ft);
-  // The wind's direction changes only with the wind (steady in most runs).
-  if (std::memcmp(wind_ned.data(), m.psiw_wind_ned_m_s.data(), 3 * sizeof(double)) != 0) {  // bits: -0 differs
-    double psiw = std::atan2(wind_ned.y(), wind_ned.x());
-    if (psiw < 0) psiw += 2.0 * u::kPi;
-    m.psiw_rad = psiw;
-    m.psiw_wind_ned_m_s = wind_ned;
+                            alt_m >= 0.0 && alt_m <= 80000.0;
+  set(CP::AtmosphereDensityAltitude, (standard_day ? alt_m : density_altitude_m(atm.density_kg_m3)) / ft);
+  set(CP::AtmospherePressureAltitude, (standard_day ? alt_m : pressure_altitude_m(atm.pressure_pa)) / ft);
+  const Eigen::Vector3d& v_air = m.published.v_air_body_m_s;
+  const double rho_slug = atm.density_kg_m3 / u::kSlugFt3ToKgM3;
+  set(CP::AeroQbarUWPsf, 0.5 * rho_slug * m.published.uw2 / (ft * ft));
+  set(CP::AeroQbarUVPsf, 0.5 * rho_slug * (v_air.x() * v_air.x() + v_air.y() * v_air.y()) / (ft * ft));
+  const double vt = m.state.true_airspeed_m_s;
+  set(CP::AeroRe, atm.kinematic_viscosity_m2_s > 0 ? vt * m.def->chord_ft * ft / atm.kinematic_viscosity_m2_s : 0.0);
+}
+
+// The groups of each core property; 0 for those publish_core() and compute_loads() write.
+constexpr std::uint32_t core_output_group(CoreProperty p) {
+  using CP = CoreProperty;
+  switch (p) {
+    case CP::AttitudePhiRad: case CP::AttitudeThetaRad: case CP::AttitudePsiRad:
+    case CP::AttitudePhiDeg: case CP::AttitudeThetaDeg: case CP::AttitudePsiDeg:
+    case CP::AttitudeRollRad: case CP::AttitudePitchRad: case CP::AttitudeHeadingTrueRad:
+    case CP::VelocitiesPhidotRadSec: case CP::VelocitiesThetadotRadSec: case CP::VelocitiesPsidotRadSec:
+      return kOutputsAttitude;
+    case CP::PositionLatGeodRad: case CP::PositionLatGeodDeg: case CP::PositionLatGcRad:
+    case CP::PositionLatGcDeg: case CP::PositionLongGcRad: case CP::PositionLongGcDeg:
+    case CP::PositionRadiusToVehicleFt: case CP::PositionDistanceFromStartMagMt:
+    case CP::PositionEcefXFt: case CP::PositionEcefYFt: case CP::PositionEcefZFt:
+    case CP::VelocitiesEciVelocityMagFps:
+      return kOutputsPosition;
+    case CP::FlightPathGammaRad: case CP::FlightPathGammaDeg: case CP::FlightPathPsiGtRad:
+    case CP::FlightPathPsiGtDeg:
+      return kOutputsFlightPath;
+    case CP::AccelerationsUdotFtSec2: case CP::AccelerationsVdotFtSec2: case CP::AccelerationsWdotFtSec2:
+    case CP::AeroAlphadotRadSec: case CP::AeroAlphadotDegSec: case CP::AeroBetadotRadSec:
+    case CP::AeroBetadotDegSec: case CP::AccelerationsGravityFtSec2:
+      return kOutputsAccelerations;
+    case CP::AccelerationsPdotRadSec2: case CP::AccelerationsQdotRadSec2: case CP::AccelerationsRdotRadSec2:
+    case CP::AccelerationsAPilotXFtSec2: case CP::AccelerationsAPilotYFtSec2: case CP::AccelerationsAPilotZFtSec2:
+    case CP::AccelerationsNPilotXNorm: case CP::AccelerationsNPilotYNorm: case CP::AccelerationsNPilotZNorm:
+    case CP::AccelerationsNz:
+      return kOutputsPilot;
+    case CP::VelocitiesVcFps: case CP::VelocitiesVcKts: case CP::VelocitiesVeFps: case CP::VelocitiesVeKts:
+    case CP::PropulsionTatR: case CP::PropulsionTatC:
+      return kOutputsAirspeeds;
+    case CP::AtmosphereTSlR: case CP::AtmosphereRhoSlSlugsFt3: case CP::AtmospherePSlPsf:
+    case CP::AtmosphereASlFps: case CP::AtmosphereTheta: case CP::AtmosphereSigma: case CP::AtmosphereDelta:
+    case CP::AtmosphereARatio: case CP::AtmosphereDensityAltitude: case CP::AtmospherePressureAltitude:
+    case CP::AeroQbarUWPsf: case CP::AeroQbarUVPsf: case CP::AeroRe:
+      return kOutputsAtmosphere;
+    default: return 0;
   }
-  set(CP::AtmospherePsiwRad, m.psiw_rad);
-  set(CP::AtmospherePTurbRadSec, w_turb.x());
-  set(CP::AtmosphereQTurbRadSec, w_turb.y());
-  set(CP::AtmosphereRTurbRadSec, w_turb.z());
-  const double tat_k = atm.temperature_k * (1.0 + 0.2 * mach * mach);
-  set(CP::PropulsionTatR, tat_k * r_per_k);
-  set(CP::PropulsionTatC, tat_k - u::kCelsiusOffsetK);
-  set(CP::PropulsionPtLbsSqft, (atm.pressure_pa + qc) / u::kPsfToPa);
+}
+
+struct OutputGroupTable {
+  std::uint8_t group[static_cast<std::size_t>(CoreProperty::Count)];
+  constexpr OutputGroupTable() : group() {
+    for (std::size_t i = 0; i < static_cast<std::size_t>(CoreProperty::Count); ++i) {
+      group[i] = static_cast<std::uint8_t>(core_output_group(static_cast<CoreProperty>(i)));
+    }
+  }
+};
+constexpr OutputGroupTable kOutputGroups;
+static_assert(kOutputsAll <= 0xFF, "output groups fit the table's bytes");
+
+}  // namespace
+
+std::uint32_t output_group(PropertyIndex i) {
+  return i >= 0 && i < index(CoreProperty::Count) ? kOutputGroups.group[i] : 0u;
+}
+
+void publish_output_groups(ModelImpl& m, double* v, std::uint32_t groups) {
+  const std::uint32_t todo = groups & m.stale_outputs;
+  if (todo == 0) return;
+  if (todo & kOutputsAttitude) publish_attitude(m, v);
+  if (todo & kOutputsPosition) publish_position(m, v);
+  if (todo & kOutputsFlightPath) publish_flight_path(m, v);
+  if (todo & kOutputsAccelerations) publish_accelerations(m, v);
+  if (todo & kOutputsPilot) publish_pilot(m, v);
+  if (todo & kOutputsAirspeeds) publish_airspeeds(m, v);
+  if (todo & kOutputsAtmosphere) publish_atmosphere(m, v);
+  m.stale_outputs &= ~todo;
+}
+
+void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
+  publish_core(m, v, deriv);
+  m.stale_outputs = kOutputsAll;
+  publish_output_groups(m, v, kOutputsAll);
+}
+
+void publish_step_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
+  publish_core(m, v, deriv);
+  m.stale_outputs = kOutputsAll;
+  publish_output_groups(m, v, m.every_step_outputs);
 }
 
 }  // namespace internal
@@ -750,6 +943,14 @@ Model::Model(std::shared_ptr<const AircraftDefinition> definition, const ModelOp
   impl_->rudder_cmd = c.find("fcs/rudder-cmd-norm");
   for (int i = 0; i < impl_->definition->engine_count(); ++i) {
     impl_->throttle_cmd.push_back(c.find("fcs/throttle-cmd-norm[" + std::to_string(i) + "]"));
+  }
+  // Outputs the aircraft's files read are computed in every step, the others when read.
+  impl_->every_step_outputs = internal::kOutputsAll;
+  if (options.outputs_on_demand) {
+    impl_->every_step_outputs = 0;
+    for (PropertyIndex i = 0; i < index(CoreProperty::Count); ++i) {
+      if (c.referenced(static_cast<CoreProperty>(i))) impl_->every_step_outputs |= internal::output_group(i);
+    }
   }
   InitialConditions ic;
   ic.altitude_msl_m = 0.0;
@@ -795,7 +996,7 @@ void Model::step() {
     }
   }
   m.wind.step(m.options.dt_s, m.state.altitude_agl_m, m.state.true_airspeed_m_s, m.R_ned_from_body);
-  internal::publish_outputs(m, v, &m.last_derivative);
+  internal::publish_step_outputs(m, v, &m.last_derivative);
   if (!m.x.r_eci_m.allFinite() || !m.x.v_eci_m_s.allFinite() || !m.x.omega_body_rad_s.allFinite() ||
       !m.x.q_eci_from_body.coeffs().allFinite()) {
     m.diverged = true;
@@ -813,7 +1014,38 @@ void Model::run_until(double time_s) {
 
 double Model::time_s() const { return impl_->time_s; }
 bool Model::diverged() const { return impl_->diverged; }
-const ModelState& Model::state() const { return impl_->state; }
+const ModelState& Model::state() const {
+  // The state's Euler angles, latitude/longitude and calibrated/equivalent airspeeds.
+  internal::publish_output_groups(*impl_, values_.data(),
+                                  internal::kOutputsAttitude | internal::kOutputsPosition | internal::kOutputsAirspeeds);
+  return impl_->state;
+}
+
+void Model::refresh_outputs(PropertyIndex index) const {
+  internal::ModelImpl& m = *impl_;
+  if (m.stale_outputs == 0) return;
+  internal::publish_output_groups(m, values_.data(), index == kNoProperty ? internal::kOutputsAll : internal::output_group(index));
+}
+
+double Model::property(PropertyIndex index) const {
+  if (impl_->stale_outputs != 0) refresh_outputs(index);
+  return values_[static_cast<std::size_t>(index)];
+}
+
+const std::vector<double>& Model::property_values() const {
+  refresh_outputs(kNoProperty);
+  return values_;
+}
+
+void Model::publish_every_step(PropertyIndex index) {
+  if (index < 0 || static_cast<std::size_t>(index) >= values_.size()) {
+    throw Error("publish_every_step: index " + std::to_string(index) + " is out of range (0.." +
+                std::to_string(values_.size()) + ")");
+  }
+  const std::uint32_t g = internal::output_group(index);
+  impl_->every_step_outputs |= g;
+  refresh_outputs(index);
+}
 const ModelOptions& Model::options() const { return impl_->options; }
 const AircraftDefinition& Model::definition() const { return *impl_->definition; }
 const std::shared_ptr<const AircraftDefinition>& Model::definition_ptr() const { return impl_->definition; }
@@ -847,7 +1079,7 @@ PropertyIndex Model::add_property(std::string_view name, double value) {
 double Model::property(std::string_view name) const {
   const PropertyIndex i = find_property(name);
   if (i == kNoProperty) throw Error("unknown property '" + std::string(name) + "'");
-  return values_[static_cast<std::size_t>(i)];
+  return property(i);
 }
 
 void Model::set_property(std::string_view name, double value) {

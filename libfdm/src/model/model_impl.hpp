@@ -4,7 +4,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "fdm/atmosphere.hpp"
 #include "fdm/earth.hpp"
@@ -37,6 +39,17 @@ struct MassProperties {
   Eigen::Vector3d cg_in = Eigen::Vector3d::Zero();
   Eigen::Matrix3d inertia_kg_m2 = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d inertia_inv = Eigen::Matrix3d::Identity();
+};
+
+// The part of the mass properties that changes only when a point mass's weight is written
+// (update_mass() adds the tanks to it): weight, moment and inertia of the empty aircraft and the
+// point masses about the empty CG.
+struct MassCache {
+  bool valid = false;
+  std::vector<double> point_weights_lbs;  // the weights it was made with
+  double static_weight_lbs = 0.0;
+  Eigen::Vector3d static_moment_lbs_in = Eigen::Vector3d::Zero();     // about the empty CG
+  Eigen::Matrix3d static_inertia_slug_ft2 = Eigen::Matrix3d::Zero();  // about the empty CG, body axes
 };
 
 // External (non-gravitational) loads in body axes about the CG, SI.
@@ -72,6 +85,34 @@ class DeepCopyPtr {
   std::unique_ptr<T> p_;
 };
 
+// Outputs a Model computes only when something reads them (ModelOptions::outputs_on_demand),
+// in groups that share their intermediate results. Bits of ModelImpl::stale_outputs.
+enum OutputGroup : std::uint32_t {
+  kOutputsAttitude = 1u << 0,       // Euler angles and their rates
+  kOutputsPosition = 1u << 1,       // latitude, longitude, ECEF position, radius, distance
+  kOutputsFlightPath = 1u << 2,     // flight-path angle, ground track
+  kOutputsAccelerations = 1u << 3,  // body accelerations, alpha/beta rates, gravity
+  kOutputsPilot = 1u << 4,          // angular accelerations, pilot accelerations, load factor
+  kOutputsAirspeeds = 1u << 5,      // calibrated and equivalent airspeed, total temperature
+  kOutputsAtmosphere = 1u << 6,     // sea-level values, ratios, density/pressure altitude, Re
+  kOutputsAll = (1u << 7) - 1u,
+};
+
+// @return the output group of property `index`, 0 for a property the step always writes (or
+// one it does not write).
+std::uint32_t output_group(PropertyIndex index);
+
+// What the last publication computed that the deferred output groups reuse.
+struct PublishedIntermediates {
+  GeodeticSolution geodetic;  // height and sin/cos of the latitude (angles when published)
+  AtmosphereState atmosphere;
+  Eigen::Vector3d v_air_body_m_s = Eigen::Vector3d::Zero();
+  double uw2 = 0.0;           // u^2 + w^2 of the air velocity
+  double impact_pressure_pa = 0.0;
+  bool have_derivative = false;
+  Eigen::Vector3d omega_dot_rad_s2 = Eigen::Vector3d::Zero();
+};
+
 // The mutable state of one Model. Copyable member-wise (Model's copy constructor copies it);
 // the definition is shared, an own catalog (add_property) is copied.
 struct ModelImpl {
@@ -89,6 +130,7 @@ struct ModelImpl {
   bool diverged = false;
 
   MassProperties mass;
+  MassCache mass_cache;
   Loads loads, previous_loads;
   Eigen::Vector3d previous_force_eci_n = Eigen::Vector3d::Zero();  // previous_loads.force_n in ECI
   bool have_previous_loads = false;
@@ -112,6 +154,9 @@ struct ModelImpl {
   double trig_beta_rad = 0.0, cos_beta = 1.0, sin_beta = 0.0;     // of the published aero/beta-rad
   Eigen::Vector3d psiw_wind_ned_m_s = Eigen::Vector3d::Zero();    // the wind atmosphere/psiw-rad is of
   double psiw_rad = 0.0;
+  PublishedIntermediates published;
+  std::uint32_t stale_outputs = 0;              // groups not yet computed for the current state
+  std::uint32_t every_step_outputs = kOutputsAll;  // groups computed in every step
 
   // Frequently used property indices.
   PropertyIndex pitch_trim_cmd = kNoProperty, roll_trim_cmd = kNoProperty, yaw_trim_cmd = kNoProperty;
@@ -132,10 +177,15 @@ struct ModelImpl {
 // Runs the per-step model pipeline up to the loads (systems, propulsion, mass, aero, ground):
 // fills impl.loads and impl.mass from the current state and values.
 void compute_loads(ModelImpl& impl, double* values, StepContext& ctx);
-// Recomputes the published outputs (geodetic position, air data, ...) from impl.x and writes
-// them into values and impl.state. `accel` (may be null) gives the body accelerations used for
-// accelerations/* and alpha-dot.
+// Recomputes every published output (geodetic position, air data, ...) from impl.x and writes
+// them into values and impl.state. `derivative` (null or &impl.last_derivative) gives the
+// accelerations for accelerations/* and alpha-dot (zero when null).
 void publish_outputs(ModelImpl& impl, double* values, const RigidDerivative* derivative);
+// The same for a step: the output groups of impl.every_step_outputs and those always written;
+// the others are marked stale (impl.stale_outputs) for publish_output_groups().
+void publish_step_outputs(ModelImpl& impl, double* values, const RigidDerivative* derivative);
+// Computes the stale groups among `groups` from the last publication's state.
+void publish_output_groups(ModelImpl& impl, double* values, std::uint32_t groups);
 // Derivative of the rigid-body state with the given loads at time t.
 RigidDerivative rigid_derivative(const ModelImpl& impl, const RigidState& s, double t, const Loads& loads);
 // Mass properties from the definition and current values (point masses, tanks).

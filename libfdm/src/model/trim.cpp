@@ -283,6 +283,7 @@ void Model::set_property(PropertyIndex index, double value) {
     throw Error("set_property: index " + std::to_string(index) + " is out of range (0.." +
                 std::to_string(values_.size()) + ")");
   }
+  refresh_outputs(index);  // a deferred output computed later would overwrite the value written
   values_[static_cast<std::size_t>(index)] = value;
   const internal::Definition& d = *impl_->def;
   if (index == d.simulation_do_simple_trim) {
