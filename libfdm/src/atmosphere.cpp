@@ -210,7 +210,11 @@ double impact_pressure_from_mach_pa(double mach, double static_pressure_pa) {
   const double m2 = m * m;
   constexpr double kExp = kGamma / (kGamma - 1.0);
   if (m < 1.0) {
-    return static_pressure_pa * (std::pow(1.0 + 0.5 * (kGamma - 1.0) * m2, kExp) - 1.0);
+    // (1 + (gamma - 1)/2 M^2)^(gamma/(gamma - 1)); for air's gamma = 1.4 the exponent is 3.5,
+    // x^3 sqrt(x), within 2 ulp of pow() and a fraction of its cost.
+    const double x = 1.0 + 0.5 * (kGamma - 1.0) * m2;
+    static_assert(kGamma == 1.4, "the subsonic branch assumes the exponent 3.5");
+    return static_pressure_pa * (x * x * x * std::sqrt(x) - 1.0);
   }
   // Rayleigh pitot formula: total pressure behind a normal shock.
   const double a =

@@ -779,12 +779,12 @@ int avsim_property_find(avsim_property* out, const avsim_world* world, int vehic
 
 namespace {
 inline bool property_ok(const fdm::Model& m, avsim_property p) {
-  return p >= 0 && static_cast<std::size_t>(p) < m.property_values().size();
+  return p >= 0 && static_cast<std::size_t>(p) < m.catalog().size();
 }
 int bad_property(const char* fn, avsim_property p, const fdm::Model& m) {
   return set_error(AVSIM_E_RANGE, std::string(fn) + ": property handle " + std::to_string(p) +
                                       " out of range (the vehicle has " +
-                                      std::to_string(m.property_values().size()) + ")");
+                                      std::to_string(m.catalog().size()) + ")");
 }
 }  // namespace
 

@@ -71,7 +71,23 @@ Eigen::Vector3d ModelImpl::gravitation_eci(const Eigen::Vector3d& r_eci, double 
   // and rotating back gives the same vector (up to rounding) as evaluating the ECEF formula on
   // the ECI position directly, without the rotation angle's sin/cos and two matrix products.
   // The planet's GM, J2 and radius (<planet>; WGS-84 unless the aircraft file says otherwise).
-  return planet_gravitation(def->planet, r_eci, options.gravity == GravityModel::Wgs84J2);
+  // The last position asked for is asked again: the publication after a step and the first
+  // integration stage of the next step both evaluate it at the state's position.
+  if (have_gravitation && r_eci == gravitation_at_m) return gravitation_m_s2;
+  gravitation_m_s2 = planet_gravitation(def->planet, r_eci, options.gravity == GravityModel::Wgs84J2);
+  gravitation_at_m = r_eci;
+  have_gravitation = true;
+  return gravitation_m_s2;
+}
+
+const Eigen::Matrix3d& ModelImpl::R_eci_from_body() const {
+  const Eigen::Quaterniond& q = x.q_eci_from_body;
+  if (!have_R_eci_from_body || q.coeffs() != R_eci_from_body_q.coeffs()) {
+    R_eci_from_body_m = q.toRotationMatrix();
+    R_eci_from_body_q = q;
+    have_R_eci_from_body = true;
+  }
+  return R_eci_from_body_m;
 }
 
 const AtmosphereState& ModelImpl::sea_level_atmosphere() {
@@ -160,7 +176,7 @@ void integrate(ModelImpl& m) {
     // within the step; extrapolated in body axes it would pick up a spurious second-order
     // component of (omega dt)^2 along the stage rotations (NASA check cases 04/05: 5.8e-4 ft/s of
     // sideways drift in 30 s at 0.65 rad/s). For a body-fixed force both are accurate to O(dt^2).
-    const Eigen::Vector3d force_eci_n = m.x.q_eci_from_body.toRotationMatrix() * m.loads.force_n;
+    const Eigen::Vector3d force_eci_n = m.R_eci_from_body() * m.loads.force_n;
     const Eigen::Vector3d force_eci_slope =
         m.have_previous_loads ? Eigen::Vector3d((force_eci_n - m.previous_force_eci_n) / dt) : Eigen::Vector3d::Zero();
     // One stage: rigid_derivative() with the force already in inertial axes (so without the
@@ -502,7 +518,7 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   R_ned_ecef << -slat * clon, -slat * slon, clat, -slon, clon, 0.0, -clat * clon, -clat * slon, -slat;
   const Eigen::Vector3d v_ecef = R_e_i * (m.x.v_eci_m_s - omega_e.cross(m.x.r_eci_m));
   const Eigen::Vector3d v_ned = R_ned_ecef * v_ecef;
-  const Eigen::Matrix3d R_i_b = m.x.q_eci_from_body.toRotationMatrix();
+  const Eigen::Matrix3d R_i_b = m.R_eci_from_body();
   const Eigen::Matrix3d R_ned_b = R_ned_ecef * R_e_i * R_i_b;
   const Eigen::Vector3d v_body = R_ned_b.transpose() * v_ned;
   const Eigen::Vector3d w_bi = m.x.omega_body_rad_s;
@@ -548,7 +564,7 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   const double qc = impact_pressure_from_mach_pa(mach, atm.pressure_pa);
   pub.impact_pressure_pa = qc;
   s.true_airspeed_m_s = vt;
-  s.ground_speed_m_s = std::hypot(v_ned.x(), v_ned.y());
+  s.ground_speed_m_s = std::sqrt(v_ned.x() * v_ned.x() + v_ned.y() * v_ned.y());  // no overflow at any speed
   s.mach = mach;
   s.alpha_rad = alpha;
   s.beta_rad = beta;
@@ -735,7 +751,7 @@ void publish_accelerations(ModelImpl& m, double* v) {
   const Eigen::Vector3d g_eci = m.gravitation_eci(m.x.r_eci_m, m.time_s);
   Eigen::Vector3d accel_body = Eigen::Vector3d::Zero();  // d/dt of Earth-relative body velocity
   if (pub.have_derivative) {
-    const Eigen::Matrix3d R_i_b = m.x.q_eci_from_body.toRotationMatrix();
+    const Eigen::Matrix3d& R_i_b = m.R_eci_from_body();
     const Eigen::Vector3d omega_e(0.0, 0.0, m.earth_rate());
     const Eigen::Vector3d& v_body = m.state.velocity_body_m_s;
     const Eigen::Vector3d& w_bi = m.x.omega_body_rad_s;

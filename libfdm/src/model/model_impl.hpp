@@ -165,6 +165,13 @@ struct ModelImpl {
 
   // Gravitational acceleration in ECI at r (J2 or spherical), at Earth rotation angle.
   Eigen::Vector3d gravitation_eci(const Eigen::Vector3d& r_eci, double t) const;
+  mutable Eigen::Vector3d gravitation_at_m = Eigen::Vector3d::Zero(), gravitation_m_s2 = Eigen::Vector3d::Zero();
+  mutable bool have_gravitation = false;  // the last evaluation, reused for the same position
+  // x.q_eci_from_body as a rotation matrix (made again only when the quaternion changed).
+  const Eigen::Matrix3d& R_eci_from_body() const;
+  mutable Eigen::Matrix3d R_eci_from_body_m = Eigen::Matrix3d::Identity();
+  mutable Eigen::Quaterniond R_eci_from_body_q = Eigen::Quaterniond::Identity();
+  mutable bool have_R_eci_from_body = false;
   double earth_rate() const { return options.earth_rotation ? def->planet.rotation_rate_rad_s : 0.0; }
   Eigen::Matrix3d R_ecef_from_eci_at(double t) const;
   // The atmosphere at sea level, recomputed only when the atmosphere's options change.
