@@ -197,7 +197,7 @@ struct InitialConditions {
   Eigen::Vector3d body_rates_rad_s{Eigen::Vector3d::Zero()};  ///< p, q, r relative to ECEF
   /// (v2) Angular velocity of the body relative to the local NED frame (which itself turns as
   /// the vehicle moves over the Earth), NED components (rad/s). A version-2 file without
-  /// <attitude_rate> sets this to zero, as JSBSim does.
+  /// <attitude_rate> sets this to zero, as JSBSim does (reset() it to use body_rates_rad_s).
   std::optional<Eigen::Vector3d> body_rates_local_rad_s;
   /// (v2) Angular velocity of the body relative to ECEF, ECEF components (rad/s).
   std::optional<Eigen::Vector3d> body_rates_ecef_rad_s;
@@ -224,8 +224,10 @@ struct InitialConditions {
 /// | planet_position_angle (earth_position_angle) | -       | ECI-to-ECEF angle RAD           |
 /// | running                 | -                            | engine index, -1 all            |
 /// | targetNlf               | -                            | 1 only (other values warned)    |
-/// The unit= attribute sits on the frame element (a child's own unit= overrides it). Unsupported
-/// elements get a warning naming file and line. Geocentric latitudes given with an altitude are
+/// The unit= attribute sits on the frame element (a child's own unit= overrides it). A missing
+/// latitude or longitude reads 0, a missing orientation, velocity or rate component 0 (as in
+/// JSBSim); a missing x/y/z position coordinate or altitude is an error. Unsupported elements
+/// and defaulted coordinates get a warning naming file and line. Geocentric latitudes given with an altitude are
 /// converted to geodetic on the WGS-84 ellipsoid (as for version 1).
 /// @throws fdm::XmlError naming file and line (unknown frame, missing coordinate, non-number,
 ///         unsupported version).
