@@ -431,6 +431,12 @@ struct Loader {
       } catch (const std::exception& e) {
         o.fail_key("init_file", e.what());
       }
+      // Vehicles are placed and spaced by latitude, longitude and altitude, which an ECEF position
+      // or a radius (version-2 init files) would silently override.
+      if (base.initial.position_ecef_m || base.initial.radius_m) {
+        o.fail_key("init_file", "an init file with an x/y/z position or a radius is not supported for vehicles; give "
+                                "latitude, longitude and an altitude");
+      }
       if (o.has("initial")) o.fail("give init_file or initial, not both");
     } else {
       if (!o.has("initial")) o.fail_key("initial", "is required (or init_file)");

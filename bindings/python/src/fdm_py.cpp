@@ -7,6 +7,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "fdm/error.hpp"
@@ -111,6 +112,8 @@ systems looked up under `root_dir`). Raises avsim.fdm.Error with the loader's me
       .def_readwrite("earth_rotation", &fdm::ModelOptions::earth_rotation,
                      "False: the Earth does not rotate.")
       .def_readwrite("seed", &fdm::ModelOptions::seed, "Seed of turbulence and noise.")
+      .def_readwrite("outputs_on_demand", &fdm::ModelOptions::outputs_on_demand,
+                     "True: outputs the aircraft does not read are computed when read.")
       .def("validate", &fdm::ModelOptions::validate,
            "Empty string if valid, otherwise what is wrong.");
 
@@ -141,6 +144,35 @@ systems looked up under `root_dir`). Raises avsim.fdm.Error with the loader's me
       .def_readwrite("wind_from_rad", &IC::wind_from_rad, "Wind direction (from, true) [rad].")
       .def_readwrite("wind_speed_m_s", &IC::wind_speed_m_s, "Wind speed [m/s].")
       .def_readwrite("wind_ned_m_s", &IC::wind_ned_m_s, "Wind NED vector [m/s], overrides.")
+      .def_readwrite("radius_m", &IC::radius_m,
+                     "(v2) Distance from the planet's centre [m]; replaces the altitude.")
+      .def_readwrite("position_ecef_m", &IC::position_ecef_m,
+                     "(v2) ECEF position [m]; replaces latitude, longitude and altitude.")
+      .def_property(
+          "q_ecef_from_body_wxyz",
+          [](const IC& ic) -> std::optional<Eigen::Vector4d> {
+            if (!ic.q_ecef_from_body) return std::nullopt;
+            const Eigen::Quaterniond& q = *ic.q_ecef_from_body;
+            return Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
+          },
+          [](IC& ic, const std::optional<Eigen::Vector4d>& v) {
+            if (v) {
+              ic.q_ecef_from_body = Eigen::Quaterniond((*v)[0], (*v)[1], (*v)[2], (*v)[3]);
+            } else {
+              ic.q_ecef_from_body.reset();
+            }
+          },
+          "(v2) Body attitude relative to ECEF as (w, x, y, z); replaces psi, theta and phi.")
+      .def_readwrite("velocity_ecef_m_s", &IC::velocity_ecef_m_s,
+                     "(v2) Velocity relative to the Earth, ECEF components [m/s].")
+      .def_readwrite("velocity_eci_m_s", &IC::velocity_eci_m_s,
+                     "(v2) Inertial velocity, ECI components [m/s].")
+      .def_readwrite("body_rates_local_rad_s", &IC::body_rates_local_rad_s,
+                     "(v2) Rates relative to the local NED frame, NED components [rad/s].")
+      .def_readwrite("body_rates_ecef_rad_s", &IC::body_rates_ecef_rad_s,
+                     "(v2) Rates relative to ECEF, ECEF components [rad/s].")
+      .def_readwrite("body_rates_eci_rad_s", &IC::body_rates_eci_rad_s,
+                     "(v2) Rates relative to ECI, ECI components [rad/s].")
       .def_readwrite("running_engines", &IC::running_engines,
                      "Engines running at start (-1: all).");
 
