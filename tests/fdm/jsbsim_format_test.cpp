@@ -11,6 +11,7 @@
 #include <string>
 
 #include "fdm/error.hpp"
+#include "fdm/log.hpp"
 #include "fdm/model.hpp"
 #include "fdm/units.hpp"
 #include "model/definition_impl.hpp"
@@ -325,7 +326,7 @@ TEST_CASE("JSBSim's own propeller aircraft load and fly 10 s from their reset00 
     fs::path root, file;
   };
   std::vector<Candidate> found;
-  const char* names[] = {"c172x", "c172p", "c310", "J3Cub", "pa28", "Rascal"};
+  const char* names[] = {"c172x", "c172p", "c310", "J3Cub", "pa28", "Rascal", "B17", "SGS", "Camel", "Boeing314"};
   if (const char* env = std::getenv("AVSIM_JSBSIM_ROOT"); env && *env) {
     for (const char* n : names) {
       const fs::path f = fs::path(env) / "aircraft" / n / (std::string(n) + ".xml");
@@ -352,4 +353,81 @@ TEST_CASE("JSBSim's own propeller aircraft load and fly 10 s from their reset00 
     m.run_until(10.0);
     CHECK_FALSE(m.diverged());
   }
+}
+
+// Found by the local survey of JSBSim's own aircraft (docs/jsbsim-compatibility.md): JSBSim takes
+// a text as a number only if it is written with the characters of a decimal literal (its
+// is_number); strtod alone also took "nan", "inf" and hex literals, so `<weight>nan</weight>`
+// loaded a NaN mass without a word.
+TEST_CASE("numbers: decimal literals as JSBSim writes them; nan, inf and hex are not numbers", "[format][xml]") {
+  for (const char* text : {"1.34649e+06", ".58", "5400.", " -5400. ", "+2", "1E-3", "0"}) {
+    INFO(text);
+    CHECK(fdm::xml::parse_number(text).has_value());
+  }
+  CHECK(*fdm::xml::parse_number(".58") == 0.58);
+  CHECK(*fdm::xml::parse_number("1.34649e+06") == 1346490.0);
+  CHECK(*fdm::xml::parse_number(" -5400. ") == -5400.0);
+  for (const char* text : {"nan", "NaN", "inf", "-infinity", "0x10", "1e999", "1.0d0", "", "1 2"}) {
+    INFO(text);
+    CHECK_FALSE(fdm::xml::parse_number(text).has_value());
+  }
+  const auto doc = fdm::xml::load_string("<pointmass>\n<weight>nan</weight>\n</pointmass>", "nan_weight.xml");
+  CHECK_THROWS_WITH(doc.root().child("weight").number("LBS"),
+                    Contains("nan_weight.xml:2") && Contains("expected a number, found 'nan'"));
+}
+
+// JSBSim reads every triplet alike (FGXMLElement::FindElementTripletConvertTo): the first
+// component is <x> or else <roll>, and so on. Before, a <location> written with <roll> <pitch>
+// <yaw> read the origin silently, and a misspelt component (<Y>) read 0 silently.
+TEST_CASE("triplets: either naming in any triplet, as JSBSim; a partial triplet warns (exact)", "[format][xml]") {
+  std::string warnings;
+  fdm::set_log_sink([&](fdm::LogLevel, const std::string& m) { warnings += m + "\n"; });
+  const auto doc = fdm::xml::load_string(
+      "<r>\n<location unit=\"FT\"><roll>1</roll><pitch>-2</pitch><yaw>3</yaw></location>\n"
+      "<orient unit=\"DEG\"><x>90</x><y>0</y><z>-45</z></orient>\n"
+      "<location unit=\"IN\"><x>10</x><Y>5</Y><z>20</z></location>\n"
+      "<location name=\"CG\"/>\n</r>",
+      "triplets.xml");
+  const auto locs = doc.root().children("location");
+  const Eigen::Vector3d a = locs[0].triplet("IN");
+  const Eigen::Vector3d b = doc.root().child("orient").triplet("RAD", true);
+  CHECK(warnings.empty());
+  CHECK(a.x() == Approx(12.0).epsilon(1e-12));
+  CHECK(a.y() == Approx(-24.0).epsilon(1e-12));
+  CHECK(a.z() == Approx(36.0).epsilon(1e-12));
+  CHECK(b.x() == Approx(fdm::units::kPi / 2).epsilon(1e-12));
+  CHECK(b.y() == 0.0);
+  CHECK(b.z() == Approx(-fdm::units::kPi / 4).epsilon(1e-12));
+  const Eigen::Vector3d c = locs[1].triplet("IN");
+  CHECK(c.x() == 10.0);
+  CHECK(c.y() == 0.0);
+  CHECK(c.z() == 20.0);
+  CHECK_THAT(warnings, Contains("triplets.xml:4") && Contains("has no <y>") && Contains("unknown element <Y>"));
+  warnings.clear();
+  CHECK(locs[2].triplet("IN") == Eigen::Vector3d::Zero());  // no component at all: the origin, quietly
+  fdm::set_log_sink({});
+  CHECK(warnings.empty());
+}
+
+TEST_CASE("triplets: a point mass located with <roll> <pitch> <yaw> moves the CG as in JSBSim (1e-12)", "[format]") {
+  const fs::path root = fs::temp_directory_path() / "avsim_format_triplet";
+  const fs::path dir = root / "aircraft/trip";
+  fs::create_directories(dir);
+  std::ofstream(dir / "trip.xml")
+      << "<?xml version=\"1.0\"?>\n<fdm_config name=\"trip\">\n<metrics><wingarea>100</wingarea></metrics>\n"
+         "<mass_balance><ixx>1000</ixx><iyy>1000</iyy><izz>1500</izz><emptywt>1500</emptywt>"
+         "<location name=\"CG\" unit=\"IN\"><x>0</x><y>0</y><z>0</z></location>\n"
+         "<pointmass name=\"a\"><weight>500</weight><location unit=\"IN\"><roll>10</roll><pitch>4</pitch>"
+         "<yaw>20</yaw></location></pointmass>\n</mass_balance>\n</fdm_config>\n";
+  const auto d = fdm::AircraftDefinition::load(root, "trip");
+  CHECK(default_of(*d, "inertia/pointmass-location-X-inches[0]") == 10.0);
+  CHECK(default_of(*d, "inertia/pointmass-location-Y-inches[0]") == 4.0);
+  CHECK(default_of(*d, "inertia/pointmass-location-Z-inches[0]") == 20.0);
+  fdm::Model m(d);
+  m.run_until(0.05);
+  // CG = (1500 * 0 + 500 * r) / 2000
+  CHECK(m.property("inertia/cg-x-in") == Approx(2.5).epsilon(1e-12));
+  CHECK(m.property("inertia/cg-y-in") == Approx(1.0).epsilon(1e-12));
+  CHECK(m.property("inertia/cg-z-in") == Approx(5.0).epsilon(1e-12));
+  fs::remove_all(root);
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
@@ -243,10 +244,14 @@ void reject_undeclared_entities(const std::string& text, const std::string& file
 std::optional<double> parse_number(std::string_view text) {
   const std::string t = trim(text);
   if (t.empty()) return std::nullopt;
+  // JSBSim takes a text as a number only if it is made of the characters of a decimal literal
+  // (its is_number: "+-.0123456789Ee"); strtod alone would also take "nan", "inf" and hex
+  // literals, which JSBSim reads as property names or rejects.
+  if (t.find_first_not_of("+-.0123456789Ee") != std::string::npos) return std::nullopt;
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size() || errno == ERANGE) return std::nullopt;
+  if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
   return v;
 }
 
@@ -391,16 +396,43 @@ std::optional<double> Element::optional_child_number(const char* name, std::stri
 }
 
 Eigen::Vector3d Element::triplet(std::string_view to_unit, bool rpy) const {
-  const char* names[3] = {"x", "y", "z"};
-  if (rpy) {
-    names[0] = "roll";
-    names[1] = "pitch";
-    names[2] = "yaw";
-  }
+  // JSBSim reads every triplet alike (FGXMLElement::FindElementTripletConvertTo): the first
+  // component is <x> or else <roll>, the second <y> or <pitch>, the third <z> or <yaw>, so a
+  // <location> written with <roll>... or an <orient> written with <x>... reads the same there.
+  // `rpy` only says which naming is looked for first.
+  const char* xyz[3] = {"x", "y", "z"};
+  const char* angles[3] = {"roll", "pitch", "yaw"};
   const std::string unit = attribute("unit");
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  bool any = false;
+  int missing[3] = {0, 0, 0};
   for (int i = 0; i < 3; ++i) {
-    if (Element c = first_child(names[i])) v[i] = convert(c.number(), unit, to_unit, c);
+    const char* first = rpy ? angles[i] : xyz[i];
+    const char* second = rpy ? xyz[i] : angles[i];
+    Element c = first_child(first);
+    if (!c) c = first_child(second);
+    if (c) {
+      v[i] = convert(c.number(), unit, to_unit, c);
+      any = true;
+    } else {
+      missing[i] = 1;
+    }
+  }
+  if (any) {
+    // A partly written triplet (a misspelt or upper-case component name) would otherwise read 0
+    // silently; JSBSim prints "Could not find an X triplet item" there too. An element with no
+    // component at all (<location name="CG"/>) is the origin, as in JSBSim, without a warning.
+    for (int i = 0; i < 3; ++i) {
+      if (missing[i]) {
+        warn("<" + name() + "> has no <" + xyz[i] + "> (or <" + angles[i] + ">): that component is 0");
+      }
+    }
+    for (Element c = first_child(); c; c = c.next_sibling()) {
+      const std::string n = c.name();
+      bool known = n == "documentation" || n == "description";
+      for (int i = 0; i < 3; ++i) known = known || n == xyz[i] || n == angles[i];
+      if (!known) c.warn("unknown element <" + n + "> in <" + name() + "> ignored (a triplet has x y z or roll pitch yaw)");
+    }
   }
   return v;
 }

@@ -66,8 +66,10 @@ class Element {
   double required_child_number(const char* name, std::string_view to_unit) const;
   std::optional<double> optional_child_number(const char* name, std::string_view to_unit) const;
 
-  // <x>, <y>, <z> children (or <roll>, <pitch>, <yaw> when `rpy`), each defaulting to 0, converted
-  // from this element's unit= attribute to `to_unit`.
+  // <x>, <y>, <z> children (or <roll>, <pitch>, <yaw>: JSBSim takes either naming in any triplet;
+  // `rpy` says which is looked for first), each defaulting to 0, converted from this element's
+  // unit= attribute to `to_unit`. A triplet with some but not all components warns about the
+  // missing ones, and about children of other names.
   Eigen::Vector3d triplet(std::string_view to_unit, bool rpy = false) const;
 
   [[noreturn]] void fail(const std::string& message) const;
@@ -109,7 +111,8 @@ double convert(double value, std::string_view from, std::string_view to, const E
 bool is_known_unit(std::string_view unit);
 
 // Parses a number the way JSBSim files write them (leading/trailing white space allowed,
-// scientific notation). nullopt if the text is not exactly one number.
+// scientific notation). nullopt if the text is not exactly one finite decimal literal (as
+// JSBSim's is_number: "nan", "inf" and hex literals are not numbers).
 std::optional<double> parse_number(std::string_view text);
 
 }  // namespace fdm::xml
