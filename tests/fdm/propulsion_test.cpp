@@ -5,12 +5,19 @@
 // piston's brake torque is constant, so n^2 = 2 pi Q / (CP rho D^5) and T = CT rho n^2 D^4.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <memory>
+#include <random>
 #include <string>
 #include <unistd.h>
+#include <utility>
+#include <vector>
 
 #include "fdm/error.hpp"
 #include "fdm/log.hpp"
@@ -842,4 +849,216 @@ TEST_CASE("a missing engine or thruster file is an XmlError naming the including
     REQUIRE_THROWS_WITH(p.load(doc.root(), ac, dir.path, catalog),
                         Catch::Contains("jet.xml:1: <turbine_engine> is not supported"));
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The shaft integration: one full engine + propeller evaluation per step, a lagged Jacobian.
+
+namespace {
+
+// One time step of dt; with fresh_jacobian the lagged Jacobian is declared stale first, so that
+// it is recomputed at this step from a second balance, as the former scheme did every step.
+void shaft_step(Rig& rig, double dt, bool fresh_jacobian = false) {
+  if (fresh_jacobian) rig["propulsion/engine/internal/shaft-k-age"] = 1e9;
+  StepContext ctx{rig.v.data(), dt};
+  rig.propulsion.run(ctx, rig.force, rig.moment);
+}
+
+double shaft_evaluations(Rig& rig) { return rig["propulsion/engine/internal/shaft-evaluations"]; }
+
+}  // namespace
+
+TEST_CASE("after a throttle step the rpm follows the three-evaluation scheme's to 0.01 %, and a 16x finer step's as closely as that scheme (0.5 %)", "[fdm][propulsion]") {
+  // The former scheme evaluated the balance at rpm and rpm + drpm (a fresh Jacobian every step),
+  // advanced the shaft, then evaluated again at the new rpm. Its rpm after step n is the shaft
+  // state this scheme reaches at step n with a fresh Jacobian (internal/rpm-next): the rpm
+  // sequence is the same, only the loads are now published with the rpm at the step's start.
+  const double dt = 1.0 / 120.0;
+  auto make = [] {
+    auto r = std::make_unique<Rig>(flat_prop(0.1, 0.05));
+    r->propulsion.set_running(r->v.data(), -1, true);
+    (*r)["fcs/throttle-pos-norm"] = 0.5;
+    r->settle();
+    (*r)["fcs/throttle-pos-norm"] = 1.0;
+    return r;
+  };
+  auto lagged = make(), fresh = make(), fine = make();
+  const double rpm0 = (*lagged)["propulsion/engine/propeller-rpm"];
+  const double e0 = shaft_evaluations(*lagged);
+  double worst_fresh = 0.0, worst_fine = 0.0, worst_fresh_fine = 0.0, rpm_end = 0.0;
+  for (int n = 1; n <= 360; ++n) {
+    shaft_step(*lagged, dt);
+    shaft_step(*fresh, dt, true);
+    for (int m = 0; m < 16; ++m) shaft_step(*fine, dt / 16.0);
+    const double r = (*lagged)["propulsion/engine/internal/rpm-next"];  // the rpm at t = n dt
+    worst_fresh = std::max(worst_fresh, std::abs(r / (*fresh)["propulsion/engine/internal/rpm-next"] - 1.0));
+    worst_fine = std::max(worst_fine, std::abs(r / (*fine)["propulsion/engine/internal/rpm-next"] - 1.0));
+    worst_fresh_fine = std::max(worst_fresh_fine, std::abs((*fresh)["propulsion/engine/internal/rpm-next"] /
+                                                           (*fine)["propulsion/engine/internal/rpm-next"] - 1.0));
+    rpm_end = r;
+  }
+  INFO("rpm " << rpm0 << " -> " << rpm_end << " in 3 s; largest relative difference from the fresh-Jacobian "
+       "scheme " << worst_fresh << ", from dt/16 " << worst_fine << " (the fresh-Jacobian scheme's from dt/16 "
+       << worst_fresh_fine << ")");
+  CHECK(rpm_end > rpm0 + 300.0);  // a real transient: about 1660 -> 1960 rpm
+  CHECK(worst_fresh < 1e-4);
+  // the step's own (first-order) error, about 0.46 % at its largest in this transient, is the
+  // former scheme's: the lagged Jacobian adds less than 1e-4 to it
+  CHECK(worst_fine < 5e-3);
+  CHECK(worst_fine < worst_fresh_fine + 1e-4);
+  // the lagged scheme recomputed k when the manifold pressure and rpm moved, not every step
+  const double per_step = (shaft_evaluations(*lagged) - e0) / 360.0;
+  INFO("full + Jacobian evaluations per step over the transient: " << per_step);
+  CHECK(per_step < 1.5);
+  CHECK(per_step > 1.0);
+}
+
+TEST_CASE("a stiff propeller of 0.001 slug*ft2 follows throttle steps monotonically (1e-6)", "[fdm][propulsion]") {
+  // The test engine on the 6 ft flat propeller with JSBSim's minimum inertia: dt |k| / I is
+  // about 13 at 120 Hz, where explicit Euler (stable below 2) would diverge.
+  const double dt = 1.0 / 120.0;
+  const double ixx = 0.001;
+  auto steady_rpm = [&](double throttle) {
+    Rig r(flat_prop(0.1, 0.05, ixx));
+    r.propulsion.set_running(r.v.data(), -1, true);
+    r["fcs/throttle-pos-norm"] = throttle;
+    r.v[index(CoreProperty::VelocitiesUAeroFps)] = 60.0;
+    r.settle();
+    return r["propulsion/engine/propeller-rpm"];
+  };
+  Rig rig(flat_prop(0.1, 0.05, ixx));
+  rig.propulsion.set_running(rig.v.data(), -1, true);
+  rig.v[index(CoreProperty::VelocitiesUAeroFps)] = 60.0;
+  for (const auto& [from, to] : {std::pair{0.4, 1.0}, std::pair{1.0, 0.3}}) {
+    CAPTURE(from, to);
+    rig["fcs/throttle-pos-norm"] = from;
+    rig.settle();
+    const double start = rig["propulsion/engine/propeller-rpm"];
+    const double target = steady_rpm(to);  // the balance found by bisection (to 1e-6)
+    REQUIRE(std::abs(target - start) > 0.3 * start);
+    rig["fcs/throttle-pos-norm"] = to;
+    const double sign = target > start ? 1.0 : -1.0;
+    double prev = start, worst_reversal = 0.0, worst_overshoot = 0.0, stiffness = 0.0;
+    for (int n = 0; n < 600; ++n) {
+      shaft_step(rig, dt);
+      const double r = rig["propulsion/engine/propeller-rpm"];
+      worst_reversal = std::max(worst_reversal, -sign * (r - prev) / start);
+      worst_overshoot = std::max(worst_overshoot, sign * (r - target) / target);
+      stiffness = std::max(stiffness, -dt * rig["propulsion/engine/internal/shaft-k"] / ixx);
+      prev = r;
+    }
+    INFO("rpm " << start << " -> " << prev << " (steady " << target << "), dt |k| / I up to "
+         << stiffness << ", largest reversal " << worst_reversal << ", overshoot " << worst_overshoot);
+    CHECK(stiffness > 2.0);
+    CHECK(worst_reversal < 1e-6);
+    CHECK(worst_overshoot < 1e-6);
+    CHECK(prev == Approx(target).epsilon(1e-5));
+  }
+}
+
+TEST_CASE("one full shaft evaluation per step in steady running, 1.1 with the Jacobian refreshed every 10 steps", "[fdm][propulsion]") {
+  Rig rig(flat_prop(0.1, 0.05));
+  rig.propulsion.set_running(rig.v.data(), -1, true);
+  rig.v[index(CoreProperty::VelocitiesUAeroFps)] = 100.0;
+  rig.settle();
+  rig.step(1.0);
+  const double e0 = shaft_evaluations(rig);
+  rig.step(10.0);  // 1200 steps at a fixed condition
+  // each step: 1 full balance; every 10th step 1 more (torque only) for the Jacobian
+  CHECK((shaft_evaluations(rig) - e0) / 1200.0 == Approx(1.1).margin(1e-12));
+
+  SECTION("a discrete change (one magneto) recomputes the Jacobian at once") {
+    rig.step(1.0 / 120.0 * 5);  // mid-way between two periodic refreshes
+    const double e1 = shaft_evaluations(rig);
+    const double age = rig["propulsion/engine/internal/shaft-k-age"];
+    REQUIRE(age > 1.0);
+    rig["propulsion/engine/magneto_cmd"] = 1;
+    rig.step(1.0 / 120.0);
+    CHECK(shaft_evaluations(rig) - e1 == 2.0);
+    CHECK(rig["propulsion/engine/internal/shaft-k-age"] == 1.0);
+  }
+  SECTION("the published thrust and rpm belong together: the thrust is CT rho n^2 D^4 at the published rpm (1e-12)") {
+    rig["fcs/throttle-pos-norm"] = 0.6;
+    for (int k = 0; k < 30; ++k) {
+      rig.step(1.0 / 120.0);
+      const double n = rig["propulsion/engine/propeller-rpm"] / 60.0;
+      const double rho = rig.v[index(CoreProperty::AtmosphereRhoSlugsFt3)];
+      CHECK(rig["propulsion/engine/thrust-lbs"] == Approx(0.1 * rho * n * n * 1296.0).epsilon(1e-12));
+      CHECK(rig["propulsion/engine/advance-ratio"] == Approx(100.0 / (n * 6.0)).epsilon(1e-12));
+      CHECK(rig["propulsion/engine/engine-rpm"] == rig["propulsion/engine/propeller-rpm"]);
+    }
+    // while the rpm falls, the next step's rpm is below the published one
+    CHECK(rig["propulsion/engine/internal/rpm-next"] < rig["propulsion/engine/propeller-rpm"] - 1.0);
+  }
+  SECTION("a written propeller-rpm is the next step's rpm") {
+    rig["propulsion/engine/propeller-rpm"] = 1500.0;
+    rig.step(1.0 / 120.0);
+    CHECK(rig["propulsion/engine/propeller-rpm"] == 1500.0);
+    CHECK(rig["propulsion/engine/internal/rpm-next"] > 1500.0);  // accelerating back
+  }
+}
+
+TEST_CASE("a copy of the property values steps exactly as the original (lagged state in the values)", "[fdm][propulsion]") {
+  Rig a(flat_prop(0.1, 0.05));
+  a.propulsion.set_running(a.v.data(), -1, true);
+  a["fcs/throttle-pos-norm"] = 0.7;
+  a.settle();
+  a["fcs/throttle-pos-norm"] = 1.0;
+  a.step(0.3 + 1.0 / 120.0 * 3);  // mid-transient, between two Jacobian refreshes
+  Rig b(flat_prop(0.1, 0.05));
+  REQUIRE(b.v.size() == a.v.size());
+  b.v = a.v;
+  for (int k = 0; k < 240; ++k) {
+    a.step(1.0 / 120.0);
+    b.step(1.0 / 120.0);
+  }
+  CHECK(a.v == b.v);
+  // and a settle (trim, reset) restarts the shaft from the balance with a new Jacobian
+  a.settle();
+  CHECK(a["propulsion/engine/internal/rpm-next"] == a["propulsion/engine/propeller-rpm"]);
+  const double e0 = shaft_evaluations(a);
+  a.step(1.0 / 120.0);
+  CHECK(shaft_evaluations(a) - e0 == 2.0);
+}
+
+TEST_CASE("table lookups from a row hint give exactly the lookups without one (bit for bit)", "[fdm][propulsion]") {
+  // The default mixture curve (15 uneven rows, copied into the engine at load) and a 2-D table
+  // with uneven rows; points inside, outside, on breakpoints and NaN; hints right, wrong,
+  // fractional, out of range and NaN.
+  fdm::internal::PistonSpec s;
+  fdm::internal::load_piston(fdm::xml::load_string(kEngine, "e.xml").root(), s);
+  REQUIRE(s.mixture_efficiency.rows.size() == 15);
+  fdm::internal::LookupTable two;
+  two.rows = {-0.2, 0.0, 0.05, 0.4, 0.41, 1.3};
+  two.cols = {10.0, 20.0, 35.0};
+  for (std::size_t k = 0; k < two.rows.size() * two.cols.size(); ++k) two.data.push_back(std::sin(1.7 * k));
+  std::mt19937 rng(12345);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  int hinted = 0, checked = 0;
+  for (const fdm::internal::LookupTable* t : {&s.mixture_efficiency, &two}) {
+    const std::vector<double>& r = t->rows;
+    const double lo = r.front() - 0.1 * (r.back() - r.front()), hi = r.back() + 0.1 * (r.back() - r.front());
+    std::uniform_real_distribution<double> x(lo, hi), h(-2.0, r.size() + 2.0), c(5.0, 40.0);
+    double hint = 0.0;
+    for (int n = 0; n < 20000; ++n) {
+      double xr = n % 97 == 0 ? nan : n % 13 == 0 ? r[n % r.size()] : x(rng);
+      if (n % 2 == 1) xr = t->rows[static_cast<std::size_t>(std::max(0.0, std::min(hint, r.size() - 2.0)))] + 1e-9;
+      if (n % 5 == 0) hint = h(rng);
+      if (n % 211 == 0) hint = nan;
+      const double before = hint;
+      const double xc = c(rng);
+      const auto b0 = t->bracket(xr, xc);
+      const auto b1 = t->bracket_from(xr, xc, hint);
+      hinted += hint == before;  // kept: found from the hint (or the search gave the same row)
+      CHECK((b0.i == b1.i && b0.i1 == b1.i1 && b0.j == b1.j && b0.j1 == b1.j1 && b0.fr == b1.fr && b0.fc == b1.fc));
+      if (!t->two_d()) {
+        double h2 = before;
+        const double v0 = t->lookup(xr), v1 = t->lookup_from(xr, h2);
+        CHECK(std::memcmp(&v0, &v1, sizeof v0) == 0);
+      }
+      ++checked;
+    }
+  }
+  INFO(hinted << " of " << checked << " found from the hint");
+  CHECK(hinted > checked / 4);  // the hint is used, not only the search
 }

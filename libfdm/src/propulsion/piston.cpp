@@ -199,6 +199,8 @@ void load_piston(const xml::Element& e, PistonSpec& s) {
     f.warn("<function> in a piston engine is not supported; ignored");
   }
 
+  // the built-in curve when the file has none (a copy: no static guard per lookup)
+  if (s.mixture_efficiency.empty()) s.mixture_efficiency = default_mixture_curve();
   s.displacement_m3 = s.displacement_in3 * 1.6387064e-5;
   const double rated_speed_fps = mean_piston_speed_fps(s, s.maxrpm);
   if (!(s.isfc_lbs_hphr > 0.0)) {
@@ -236,6 +238,11 @@ double piston_equivalence_ratio(double mixture, double p_amb_psf) {
 double piston_mixture_efficiency(const PistonSpec& s, double phi) {
   const LookupTable& t = s.mixture_efficiency.empty() ? default_mixture_curve() : s.mixture_efficiency;
   return std::max(0.0, t.lookup(phi / kStoichiometric));
+}
+
+double piston_mixture_efficiency(const PistonSpec& s, double phi, double& row_hint) {
+  const LookupTable& t = s.mixture_efficiency.empty() ? default_mixture_curve() : s.mixture_efficiency;
+  return std::max(0.0, t.lookup_from(phi / kStoichiometric, row_hint));
 }
 
 double piston_tmap_target_pa(const PistonSpec& s, double throttle, double p_amb_psf,

@@ -49,6 +49,19 @@ inline void bracket_axis(const std::vector<double>& v, double x, std::size_t& i,
   f = span > 0.0 ? (x - v[i]) / span : 0.0;
 }
 
+// bracket_axis's i and f for x, found from the interval `hint` when x lies in it inside the
+// breakpoints (rows[hint] <= x < rows[hint + 1], x above the first): false otherwise (NaN,
+// out-of-range hint included), and then i and f are not set.
+inline bool hinted_axis(const std::vector<double>& v, double x, double hint, std::size_t& i, double& f) {
+  const std::size_t n = v.size();
+  if (n < 2 || !(hint >= 0.0 && hint < static_cast<double>(n - 1))) return false;
+  const std::size_t k = static_cast<std::size_t>(hint);
+  if (!(v[k] <= x && x < v[k + 1] && x > v.front())) return false;
+  i = k;
+  f = (x - v[k]) / (v[k + 1] - v[k]);  // the span is positive: breakpoints strictly increase
+  return true;
+}
+
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() &&
          (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
@@ -112,6 +125,32 @@ double LookupTable::interpolate(const Bracket& b) const {
 double LookupTable::lookup(double r, double c) const {
   if (rows.empty()) return 0.0;
   return interpolate(bracket(r, c));
+}
+
+double LookupTable::lookup_from(double r, double& row_hint) const {
+  std::size_t i;
+  double f;
+  if (cols.empty() && hinted_axis(rows, r, row_hint, i, f)) return data[i] + f * (data[i + 1] - data[i]);
+  if (rows.empty()) return 0.0;
+  const Bracket b = bracket(r);
+  row_hint = static_cast<double>(b.i);
+  return interpolate(b);
+}
+
+LookupTable::Bracket LookupTable::bracket_from(double r, double c, double& row_hint) const {
+  Bracket b;
+  if (hinted_axis(rows, r, row_hint, b.i, b.fr)) {
+    b.i1 = b.i + 1;
+    if (!cols.empty()) {
+      bracket_axis(cols, c, b.j, b.fc);
+      if (cols.size() == 1) b.j = 0, b.fc = 0.0;
+      b.j1 = cols.size() == 1 ? b.j : b.j + 1;
+    }
+    return b;
+  }
+  b = bracket(r, c);
+  row_hint = static_cast<double>(b.i);
+  return b;
 }
 
 bool LookupTable::same_breakpoints(const LookupTable& other) const {
@@ -220,7 +259,7 @@ void load_propeller(const xml::Element& e, PropellerSpec& s) {
 }
 
 PropOutput propeller_loads(const PropellerSpec& s, double rho, double a_fps, double v_axial_fps,
-                           double rpm, double pitch_deg, bool torque_only) {
+                           double rpm, double pitch_deg, bool torque_only, double* j_row) {
   PropOutput o;
   const double n = std::max(rpm, 0.0) / 60.0;
   const double d = s.diameter_ft;
@@ -229,7 +268,8 @@ PropOutput propeller_loads(const PropellerSpec& s, double rho, double a_fps, dou
     o.cp = s.c_power.lookup(o.j, pitch_deg) * s.cp_factor;
   } else if (s.shared_ct_cp_breakpoints) {
     // one bracketing for both tables (exactly what two lookups give)
-    const LookupTable::Bracket b = s.c_thrust.bracket(o.j, pitch_deg);
+    const LookupTable::Bracket b =
+        j_row ? s.c_thrust.bracket_from(o.j, pitch_deg, *j_row) : s.c_thrust.bracket(o.j, pitch_deg);
     o.ct = s.c_thrust.interpolate(b) * s.ct_factor;
     o.cp = s.c_power.interpolate(b) * s.cp_factor;
   } else {

@@ -24,6 +24,27 @@ constexpr double kDefaultFuelDensityLbsGal = 6.02;  // when an engine has no fee
 constexpr double kSetRunningIdle = -2.0;
 constexpr double kNoCommand = -1.0;
 
+// The shaft equation I d(omega)/dt = Q_net(omega) is stepped by a linearised implicit Euler step,
+// omega_new = omega + dt Q_net / (I - dt k), with k = dQ_net/d(omega) <= 0, which stays stable
+// however small the propeller's inertia I (with JSBSim's floor, 0.001 slug*ft2, dt |k| / I
+// reaches 10 or more at 120 Hz on a propeller sized for a 100 hp engine: explicit Euler, stable
+// only below 2, would diverge). k is a lagged Jacobian (a modified Newton /
+// Rosenbrock step with a frozen Jacobian): computed by a finite difference (a second balance at
+// rpm + drpm) and kept while the quantities it depends on stay within kJacobianRelative of where
+// it was computed (rpm, advance ratio, density, manifold pressure, equivalence ratio, throttle,
+// blade angle; magnetos, running, cranking and boost speed exactly), and at most
+// kJacobianRefreshSteps steps. The rpm the step reaches does not depend on k at its fixed point
+// (Q_net = 0); k only sets how fast it is approached. A k off by a fraction e changes one step's
+// rpm change by at most the fraction e (by e dt |k| / (I + dt |k|)), so the 2 % bounds keep the
+// transients within about 2 % of the exact Jacobian's; in the stiff case (dt |k| >> I) the
+// deviation from the balance left after a step is about e of the one before, so a 2 % stale k
+// still removes 98 % of it per step (no growth, no visible oscillation). Ten steps (1/12 s at
+// 120 Hz) bound what the watched quantities do not cover (temperature, speed of sound and tip
+// Mach number, ram pressure): they move k by far less than 1 % in that time in any flight, and
+// the refresh costs one torque-only balance per ten steps.
+constexpr double kJacobianRefreshSteps = 10.0;
+constexpr double kJacobianRelative = 0.02;
+
 std::string indexed(const std::string& base, int i) {
   return base + "[" + std::to_string(i) + "]";
 }
@@ -108,10 +129,24 @@ struct Balance {
   PropOutput prop;
 };
 
+// Whether x has left ref by more than rel * |ref| + abs (a NaN on either side counts as moved).
+bool moved(double x, double ref, double rel, double abs) {
+  return !(std::fabs(x - ref) <= rel * std::fabs(ref) + abs);
+}
+
+// The discrete part of the engine state as one number (magnetos, running, cranking, boost
+// speed): the lagged Jacobian is recomputed whenever it changes.
+double discrete_state(const Operating& op) {
+  return op.magnetos + 4.0 * (op.running ? 1.0 : 0.0) + 8.0 * (op.cranking ? 1.0 : 0.0) +
+         16.0 * op.boost_speed;
+}
+
 // With torque_only, only net_lbsft and engine_q_lbsft are meant to be read (the propeller's
 // thrust is not computed).
+// A non-null j_row is propeller_loads's search hint (same result).
 Balance shaft_balance(const EngineDef& e, const AirState& air, const Operating& op,
-                      double prop_rpm, double pitch_deg, bool torque_only = false) {
+                      double prop_rpm, double pitch_deg, bool torque_only = false,
+                      double* j_row = nullptr) {
   Balance b;
   const double g = e.prop.gear_ratio;
   const double engine_rpm = prop_rpm * g;
@@ -131,7 +166,7 @@ Balance shaft_balance(const EngineDef& e, const AirState& air, const Operating& 
     b.engine_q_lbsft = p / std::max(engine_rpm * kRpmToRadS, 5.0);
   }
   b.prop = propeller_loads(e.prop, air.rho_slugft3, air.a_fps, op.v_axial_fps, prop_rpm, pitch_deg,
-                           torque_only);
+                           torque_only, j_row);
   b.net_lbsft = b.engine_q_lbsft * g - b.prop.torque_lbsft;
   return b;
 }
@@ -306,6 +341,10 @@ void settle_engine(const EngineDef& e, double* v) {
   v[e.p.blade_angle] = pitch;
   v[e.p.propeller_rpm] = rpm;
   v[e.p.engine_rpm] = rpm * e.prop.gear_ratio;
+  // in balance: the next step starts from this rpm, with a new Jacobian
+  v[e.p.rpm_next] = rpm;
+  v[e.p.rpm_published] = rpm;
+  v[e.p.k_age] = kJacobianRefreshSteps;
   set_map(rpm * e.prop.gear_ratio);
 }
 
@@ -546,6 +585,22 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     p.running_seen = c.intern(engine_prop(i, "internal/running-seen"));
     p.tmap_pa = c.intern(engine_prop(i, "internal/tmap-pa"));
     c.set_default_value(p.tmap_pa, 29.92 * units::kInHgToPa);
+    p.rpm_next = c.intern(engine_prop(i, "internal/rpm-next"));
+    p.rpm_published = c.intern(engine_prop(i, "internal/rpm-published"));
+    p.shaft_k = c.intern(engine_prop(i, "internal/shaft-k"));
+    p.k_age = c.intern(engine_prop(i, "internal/shaft-k-age"));
+    c.set_default_value(p.k_age, kJacobianRefreshSteps);  // a new Model computes k at once
+    p.k_throttle = c.intern(engine_prop(i, "internal/shaft-k-throttle"));
+    p.k_phi = c.intern(engine_prop(i, "internal/shaft-k-phi"));
+    p.k_map = c.intern(engine_prop(i, "internal/shaft-k-map-pa"));
+    p.k_pitch = c.intern(engine_prop(i, "internal/shaft-k-pitch"));
+    p.k_j = c.intern(engine_prop(i, "internal/shaft-k-advance-ratio"));
+    p.k_rho = c.intern(engine_prop(i, "internal/shaft-k-rho"));
+    p.k_rpm = c.intern(engine_prop(i, "internal/shaft-k-rpm"));
+    p.k_state = c.intern(engine_prop(i, "internal/shaft-k-state"));
+    p.shaft_evaluations = c.intern(engine_prop(i, "internal/shaft-evaluations"));
+    p.mixture_row = c.intern(engine_prop(i, "internal/mixture-row"));
+    p.j_row = c.intern(engine_prop(i, "internal/advance-ratio-row"));
     if (e.type == EngineType::Electric) {
       c.set_default_value(p.running, 1.0);
       c.set_default_value(p.set_running, 1.0);
@@ -655,6 +710,12 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
     }
     const Axes ax = thruster_axes(v[p.pitch_angle], v[p.yaw_angle]);
     const double v_axial = uvw.dot(ax.x);
+    // The propeller rpm of this step: the one the previous step advanced the shaft to, unless
+    // propeller-rpm was written since it was published (then the written value).
+    const bool propeller = e.thruster == ThrusterType::Propeller;
+    const double step_rpm = propeller && v[p.propeller_rpm] == v[p.rpm_published]
+                                ? v[p.rpm_next]
+                                : v[p.propeller_rpm];
 
     Operating op;
     op.throttle = std::clamp(v[p.throttle], 0.0, 1.0);
@@ -668,9 +729,9 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
       const bool fuel = fuel_available(d, e, v) && v[p.cutoff] == 0.0;
       const bool spark = op.magnetos != 0;
       op.phi = piston_equivalence_ratio(op.mixture, air.p_psf);
-      op.me = piston_mixture_efficiency(s, op.phi);
+      op.me = piston_mixture_efficiency(s, op.phi, v[p.mixture_row]);
       op.have_mixture = true;
-      const double rpm_now = v[p.engine_rpm];
+      const double rpm_now = propeller && !settle ? step_rpm * e.prop.gear_ratio : v[p.engine_rpm];
       bool running = v[p.running] != 0.0;
       const bool cranking = v[p.starter] != 0.0;
       // JSBSim's rules: the engine stops without spark or fuel or below 80 % of <idlerpm>
@@ -727,24 +788,58 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
         op.tmap_pa = v[p.tmap_pa];  // the steady values at that rpm
         op.map_pa = v[p.map_pa];
       } else {
-        prop_rpm = std::max(0.0, v[p.propeller_rpm]);
+        prop_rpm = std::max(0.0, step_rpm);
         pitch = commanded_pitch(e, v);
         if (governed(e, v) && prop_rpm > 200.0) {
           // JSBSim's governor: blade angle rate 1 deg/s per rpm of error
           pitch = clamp_pitch(s, pitch + dt * (prop_rpm - governor_rpm(e, v)));
         }
-        // Implicit Euler on the shaft: I d(omega)/dt = Q_net(omega), linearised.
-        const Balance b0 = shaft_balance(e, air, op, prop_rpm, pitch, true);
-        const double drpm = std::max(1.0, 1e-3 * prop_rpm);
-        const Balance b1 = shaft_balance(e, air, op, prop_rpm + drpm, pitch, true);
-        const double k = std::min(0.0, (b1.net_lbsft - b0.net_lbsft) / (drpm * kRpmToRadS));
-        const double omega = prop_rpm * kRpmToRadS;
-        double omega_new = omega + dt * b0.net_lbsft / (s.ixx_slugft2 - dt * k);
-        if (!(omega_new > 0.0)) omega_new = 0.0;
-        prop_rpm = omega_new / kRpmToRadS;
       }
       v[p.blade_angle] = pitch;
-      const Balance b = shaft_balance(e, air, op, prop_rpm, pitch);
+      // The one full evaluation of the step, at the step's rpm: as JSBSim, the thrust, torques,
+      // power and fuel flow of this step are those at the rpm the shaft has at its start, and
+      // that rpm is what propeller-rpm and engine-rpm publish with them (so the published
+      // thrust, torque, advance ratio, gyroscopic moment and rpm belong together); the shaft
+      // is then advanced from its net torque, and the step after starts from the new rpm
+      // (kept in internal/rpm-next).
+      const Balance b = shaft_balance(e, air, op, prop_rpm, pitch, false, &v[p.j_row]);
+      if (settle) {
+        v[p.rpm_next] = prop_rpm;
+      } else {
+        // Implicit Euler on the shaft, I d(omega)/dt = Q_net(omega) linearised, with the lagged
+        // Jacobian k (see kJacobianRefreshSteps): recomputed from a second, torque-only balance
+        // at rpm + drpm only when it may be stale.
+        double evaluations = 1.0;
+        double k = v[p.shaft_k];
+        const double state = discrete_state(op);
+        const double rel = kJacobianRelative;
+        if (!(v[p.k_age] < kJacobianRefreshSteps) || v[p.k_state] != state ||
+            moved(prop_rpm, v[p.k_rpm], rel, 1.0) || moved(b.prop.j, v[p.k_j], rel, 0.002) ||
+            moved(air.rho_slugft3, v[p.k_rho], rel, 0.0) || moved(op.map_pa, v[p.k_map], rel, 0.0) ||
+            moved(op.phi, v[p.k_phi], rel, 0.0) || moved(op.throttle, v[p.k_throttle], rel, 0.005) ||
+            moved(pitch, v[p.k_pitch], 0.0, 0.25)) {
+          const double drpm = std::max(1.0, 1e-3 * prop_rpm);
+          const Balance b1 = shaft_balance(e, air, op, prop_rpm + drpm, pitch, true);
+          k = std::min(0.0, (b1.net_lbsft - b.net_lbsft) / (drpm * kRpmToRadS));
+          evaluations += 1.0;
+          v[p.shaft_k] = k;
+          v[p.k_age] = 0.0;
+          v[p.k_state] = state;
+          v[p.k_rpm] = prop_rpm;
+          v[p.k_j] = b.prop.j;
+          v[p.k_rho] = air.rho_slugft3;
+          v[p.k_map] = op.map_pa;
+          v[p.k_phi] = op.phi;
+          v[p.k_throttle] = op.throttle;
+          v[p.k_pitch] = pitch;
+        }
+        v[p.k_age] += 1.0;
+        v[p.shaft_evaluations] += evaluations;
+        const double omega = prop_rpm * kRpmToRadS;
+        double omega_new = omega + dt * b.net_lbsft / (s.ixx_slugft2 - dt * k);
+        if (!(omega_new > 0.0)) omega_new = 0.0;
+        v[p.rpm_next] = omega_new / kRpmToRadS;
+      }
       thrust = b.prop.thrust_lbs;
       prop_torque_lbsft = b.prop.torque_lbsft;
       engine_q = b.engine_q_lbsft;
@@ -758,6 +853,7 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
         engine_power_hp = op.running ? e.electric.power_hp * op.throttle : 0.0;
       }
       v[p.propeller_rpm] = prop_rpm;
+      v[p.rpm_published] = prop_rpm;
       v[p.engine_rpm] = engine_rpm;
       v[p.advance_ratio] = b.prop.j;
       v[p.thrust_coefficient] = b.prop.ct;

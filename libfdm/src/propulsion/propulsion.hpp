@@ -45,6 +45,11 @@
 //            density-lbs_per_gal, x-position, y-position, z-position (in), temperature-degC,
 //            propulsion/total-fuel-lbs, propulsion/total-oxidizer-lbs,
 //            forces/fb[xyz]-prop-lbs, moments/[lmn]-prop-lbsft.
+//   A propeller's outputs of a step are those at the rpm its shaft has at the start of the step
+//   (as JSBSim computes thrust, then advances the rpm), and engine-rpm / propeller-rpm publish
+//   that rpm; the rpm the step advances the shaft to is the next step's. The shaft step is an
+//   implicit Euler step with a lagged Jacobian (propulsion.cpp, kJacobianRefreshSteps), one full
+//   engine + propeller evaluation per step in steady running.
 #pragma once
 
 #include <Eigen/Core>

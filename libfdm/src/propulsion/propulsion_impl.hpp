@@ -31,6 +31,13 @@ struct LookupTable {
   };
   Bracket bracket(double r, double c = 0.0) const;  // the table must not be empty
   double interpolate(const Bracket& b) const;       // b from a table with the same breakpoints
+  // lookup(r) of a 1-D table, trying first the row interval `row_hint` (set to the interval
+  // found): exactly lookup(r)'s value, without the search while r stays in the same interval.
+  // Any hint is safe (NaN, out of range); a 2-D table ignores it.
+  double lookup_from(double r, double& row_hint) const;
+  // bracket(r, c), trying first the row interval `row_hint` (set to the row interval found):
+  // the same bracket, found without the row search while r stays in the same interval.
+  Bracket bracket_from(double r, double c, double& row_hint) const;  // the table must not be empty
   // Bit for bit the same row and column breakpoints.
   bool same_breakpoints(const LookupTable& other) const;
 };
@@ -125,6 +132,18 @@ struct EngineProps {
                 thrust_coefficient = kNoProperty, power_coefficient = kNoProperty,
                 boost_speed = kNoProperty, running_seen = kNoProperty,
                 tmap_pa = kNoProperty;
+  // state of the shaft integration (propulsion.cpp, Propulsion::run): the propeller rpm of the
+  // next step and the rpm published with this step's loads (a different propeller-rpm means it
+  // was written from outside); the lagged Jacobian k = d(net shaft torque)/d(omega) (lbf*ft*s),
+  // the steps since it was computed and the inputs it was computed at; a count of the shaft
+  // balances evaluated while time stepping
+  PropertyIndex rpm_next = kNoProperty, rpm_published = kNoProperty, shaft_k = kNoProperty,
+                k_age = kNoProperty, k_throttle = kNoProperty, k_phi = kNoProperty,
+                k_map = kNoProperty, k_pitch = kNoProperty, k_j = kNoProperty,
+                k_rho = kNoProperty, k_rpm = kNoProperty, k_state = kNoProperty,
+                shaft_evaluations = kNoProperty;
+  PropertyIndex mixture_row = kNoProperty;  // search hint of the mixture efficiency table
+  PropertyIndex j_row = kNoProperty;        // search hint of the advance ratio in C_THRUST
 };
 
 struct EngineDef {
@@ -210,6 +229,8 @@ int piston_boost_speed(const PistonSpec& s, int current, double p_amb_psf);
 double piston_equivalence_ratio(double mixture, double p_amb_psf);
 // Mixture efficiency at equivalence ratio `phi` (the MIXTURE table of fuel/air mass ratio).
 double piston_mixture_efficiency(const PistonSpec& s, double phi);
+// The same, starting the table search at `row_hint` (LookupTable::lookup_from): same value.
+double piston_mixture_efficiency(const PistonSpec& s, double phi, double& row_hint);
 // The engine's power and torque at manifold pressure `map_pa` (after boost), `tmap_pa` (before),
 // engine speed `rpm`, equivalence ratio `phi` with its mixture efficiency `me`, the magnetos
 // (0 off, 1 or 2 one, 3 both) and the running / cranking state.
@@ -231,7 +252,10 @@ struct PropOutput {
 };
 // With torque_only, thrust_lbs and ct stay 0 (the rest as without it): for the shaft torque
 // balance, which needs only the absorbed torque.
+// A non-null j_row is the search hint of the advance ratio's row in C_THRUST / C_POWER
+// (LookupTable::bracket_from): the same loads, found faster while J stays in one interval.
 PropOutput propeller_loads(const PropellerSpec& s, double rho, double a_fps, double v_axial_fps,
-                           double rpm, double pitch_deg, bool torque_only = false);
+                           double rpm, double pitch_deg, bool torque_only = false,
+                           double* j_row = nullptr);
 
 }  // namespace fdm::internal
