@@ -1,6 +1,8 @@
 // Scenario files: the shipped ones load with the documented contents; errors name file and path.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "avsim/scenario.hpp"
 #include "test_paths.hpp"
@@ -102,4 +104,29 @@ TEST_CASE("Scenario errors name the file, the JSON path and the problem", "[avsi
       Catch::Contains("'a-1' is used twice"));
   REQUIRE_THROWS_WITH(avsim::load_scenario(data_dir() / "scenarios" / "missing.json"),
                       Catch::Contains("cannot open"));
+}
+
+TEST_CASE("Scenario init files: a version-2 file by latitude/longitude/altitude is used, one with "
+          "an ECEF position is refused naming the key",
+          "[avsim][scenario]") {
+  const avsim::Scenario s = parse(R"({ "vehicles": [ { "id": "a", "aircraft": "light_aircraft",
+    "init_file": "cruise_v2.xml" } ] })");
+  REQUIRE(s.vehicles.size() == 1);
+  REQUIRE(s.vehicles[0].initial.altitude_msl_m);
+  CHECK(s.vehicles[0].initial.latitude_geod_rad == Approx(47.0 * kDeg).margin(1e-12));
+
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "avsim_scenario_ecef_v2.xml";
+  {
+    std::ofstream out(file);
+    out << R"(<?xml version="1.0"?>
+<initialize name="ecef" version="2.0">
+  <position frame="ECEF"><x unit="M">4345000</x><y unit="M">611000</y><z unit="M">4640000</z></position>
+  <velocity unit="FT/SEC" frame="BODY"><x>150</x></velocity>
+</initialize>
+)";
+  }
+  REQUIRE_THROWS_WITH(parse(R"({ "vehicles": [ { "id": "a", "aircraft": "light_aircraft", "init_file": ")" +
+                            file.string() + R"(" } ] })"),
+                      Catch::Contains("vehicles[0].init_file") && Catch::Contains("x/y/z position"));
+  std::filesystem::remove(file);
 }

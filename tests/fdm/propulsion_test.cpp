@@ -21,9 +21,11 @@
 
 #include "fdm/error.hpp"
 #include "fdm/log.hpp"
+#include "fdm/model.hpp"
 #include "fdm/properties.hpp"
 #include "propulsion/propulsion.hpp"
 #include "propulsion/propulsion_impl.hpp"
+#include "test_paths.hpp"
 #include "xml/element.hpp"
 
 namespace fs = std::filesystem;
@@ -1061,4 +1063,28 @@ TEST_CASE("table lookups from a row hint give exactly the lookups without one (b
   }
   INFO(hinted << " of " << checked << " found from the hint");
   CHECK(hinted > checked / 4);  // the hint is used, not only the search
+}
+
+TEST_CASE("engine[i]/set-running acts when written: controls written after it are kept, and the "
+          "propeller starts at no less than twice the idle rpm",
+          "[fdm][propulsion]") {
+  const auto def = fdm::AircraftDefinition::load(test_paths::source_dir() / "data", "tactical_uav");
+  fdm::Model m(def);
+  m.set_initial_conditions(fdm::load_initial_conditions(def->aircraft_dir() / "cruise.xml"));
+  m.set_engine_running(0, false);
+  m.set_property("fcs/throttle-cmd-norm", 0.0);
+  m.step(120);
+  REQUIRE(m.property("propulsion/engine/running") == 0.0);
+  m.set_property("propulsion/engine/set-running", 1.0);
+  // Before any step: running, its propeller at least 2 * idle (2000 rpm) / gear ratio 2.62.
+  CHECK(m.property("propulsion/engine/running") == 1.0);
+  const double start_rpm = 2.0 * 2000.0 / 2.62;
+  CHECK(m.property("propulsion/engine/propeller-rpm") >= start_rpm - 1e-9);
+  // A mixture written after it (in the same script event, say) is not overwritten by the start.
+  m.set_property("fcs/mixture-cmd-norm", 0.7);
+  m.step();
+  CHECK(m.property("fcs/mixture-cmd-norm") == 0.7);
+  CHECK(m.property("propulsion/engine/running") == 1.0);
+  m.step(240);
+  CHECK(m.property("propulsion/engine/running") == 1.0);  // it did not stop below idle
 }

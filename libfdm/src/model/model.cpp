@@ -531,8 +531,7 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   s.position_ecef_m = r_ecef;
   s.velocity_ned_m_s = v_ned;
   s.velocity_body_m_s = v_body;
-  s.q_ned_from_body = Eigen::Quaterniond(R_ned_b);
-  m.R_ned_from_body = R_ned_b;
+  m.R_ned_from_body = R_ned_b;  // s.q_ned_from_body is made from it with the attitude
   s.body_rates_rad_s = w_be;
   s.body_rates_inertial_rad_s = w_bi;
   s.mass_kg = m.mass.mass_kg;
@@ -670,6 +669,7 @@ void publish_attitude(ModelImpl& m, double* v) {
   const double phi = std::atan2(R_ned_b(2, 1), R_ned_b(2, 2));
   const double theta = -std::asin(std::clamp(R_ned_b(2, 0), -1.0, 1.0));
   const double psi = heading_rad(R_ned_b);
+  m.state.q_ned_from_body = Eigen::Quaterniond(R_ned_b);
   m.state.phi_rad = phi;
   m.state.theta_rad = theta;
   m.state.psi_rad = psi;
@@ -1070,8 +1070,7 @@ const WindModel& Model::wind() const { return impl_->wind; }
 
 void Model::set_wind_ned_m_s(const Eigen::Vector3d& wind_ned_m_s) {
   impl_->wind.set_steady_wind_ned(wind_ned_m_s);
-  impl_->wind.step(0.0, impl_->state.altitude_agl_m, impl_->state.true_airspeed_m_s,
-                   impl_->state.q_ned_from_body.toRotationMatrix());
+  impl_->wind.step(0.0, impl_->state.altitude_agl_m, impl_->state.true_airspeed_m_s, impl_->R_ned_from_body);
   internal::publish_outputs(*impl_, values_.data(), &impl_->last_derivative);
 }
 

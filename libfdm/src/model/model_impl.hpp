@@ -149,7 +149,7 @@ struct ModelImpl {
   // Derived quantities publish_outputs() computes and later stages of the step reuse instead of
   // recomputing them (each with the value it belongs to, so a value written in between by a user
   // or script is still honoured).
-  Eigen::Matrix3d R_ned_from_body = Eigen::Matrix3d::Identity();  // the matrix state.q_ned_from_body was made from
+  Eigen::Matrix3d R_ned_from_body = Eigen::Matrix3d::Identity();  // of the last publication (state.q_ned_from_body is made from it)
   double trig_alpha_rad = 0.0, cos_alpha = 1.0, sin_alpha = 0.0;  // of the published aero/alpha-rad
   double trig_beta_rad = 0.0, cos_beta = 1.0, sin_beta = 0.0;     // of the published aero/beta-rad
   Eigen::Vector3d psiw_wind_ned_m_s = Eigen::Vector3d::Zero();    // the wind atmosphere/psiw-rad is of

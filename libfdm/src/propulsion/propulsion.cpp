@@ -366,6 +366,18 @@ void apply_running(const PropulsionData& d, double* v, int i, bool running) {
     v[e.p.running] = 1.0;
     v[e.p.starved] = 0.0;
     settle_engine(e, v);
+    // JSBSim starts a running piston engine's propeller at no less than twice the idle rpm (at
+    // the engine), whatever the controls say: settled at idle throttle, a constant-speed
+    // propeller could sit below the 80 % of idle at which the engine stops on the first step.
+    if (e.type == EngineType::Piston && e.thruster == ThrusterType::Propeller && e.prop.gear_ratio > 0.0) {
+      const double start_rpm = 2.0 * e.piston.idlerpm / e.prop.gear_ratio;
+      if (v[e.p.propeller_rpm] < start_rpm) {
+        v[e.p.propeller_rpm] = start_rpm;
+        v[e.p.engine_rpm] = start_rpm * e.prop.gear_ratio;
+        v[e.p.rpm_next] = start_rpm;
+        v[e.p.rpm_published] = start_rpm;
+      }
+    }
   } else {
     v[e.p.magneto] = 0.0;
     v[e.p.running] = 0.0;
@@ -650,6 +662,13 @@ double Propulsion::total_fuel_lbs(const double* values) const {
     if (!t.oxidizer) sum += std::max(0.0, values[t.contents]);
   }
   return sum;
+}
+
+int Propulsion::engine_of_set_running(PropertyIndex index) const {
+  for (std::size_t i = 0; i < data_->engines.size(); ++i) {
+    if (data_->engines[i].p.set_running == index) return static_cast<int>(i);
+  }
+  return -1;
 }
 
 void Propulsion::set_running(double* values, int engine, bool running) const {

@@ -117,6 +117,8 @@ class Propulsion {
   // stops (magnetos off) engine `engine`, or every engine when engine == -1. Out-of-range
   // indices are ignored.
   void set_running(double* values, int engine, bool running) const;
+  // @return the engine whose propulsion/engine[i]/set-running is property `index`, or -1.
+  int engine_of_set_running(PropertyIndex index) const;
 
   int engine_count() const;
   int tank_count() const;
