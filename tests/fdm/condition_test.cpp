@@ -1,6 +1,7 @@
 // Tests of JSBSim conditions (math/condition.hpp).
 #include <catch2/catch.hpp>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -153,5 +154,56 @@ TEST_CASE("condition: malformed conditions throw XmlError naming file and line",
   SECTION("bad operand") {
     REQUIRE_THROWS_WITH(compile("<test>x/a == b$d</test>"),
                         Catch::Contains("bad.xml:1:") && Catch::Contains("b$d"));
+  }
+}
+
+TEST_CASE("condition: one comparison (evaluated without the tree) agrees with the same comparison "
+          "in a nested group, for NaN, signed zeros, infinities and constants",
+          "[fdm][condition]") {
+  const char* const ops[] = {"eq", "ne", "gt", "ge", "lt", "le"};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const double samples[] = {-inf, -2.5, -0.0, 0.0, 1e-300, 2.5, inf, nan};
+  for (const char* op : ops) {
+    for (const char* logic : {"AND", "OR"}) {
+      // The same comparison three ways: alone (the single-comparison form), alone with a negated
+      // property against a constant, and nested one level down (the tree).
+      CondRig single(std::string("<test logic=\"") + logic + "\">\n  s/a " + op + " s/b\n</test>");
+      CondRig constant(std::string("<test logic=\"") + logic + "\">\n  -s/a " + op + " 0.0\n</test>");
+      CondRig nested(std::string("<test logic=\"") + logic + "\">\n  <test>\n    s/a " + op +
+                     " s/b\n  </test>\n</test>");
+      CHECK(single.condition.comparison_count() == 1);
+      CHECK(nested.condition.comparison_count() == 1);
+      for (const double a : samples) {
+        constant["s/a"] = a;
+        const double na = -a;
+        bool want_constant = false;
+        const std::string o = op;
+        if (o == "eq") want_constant = na == 0.0;
+        if (o == "ne") want_constant = na != 0.0;
+        if (o == "gt") want_constant = na > 0.0;
+        if (o == "ge") want_constant = na >= 0.0;
+        if (o == "lt") want_constant = na < 0.0;
+        if (o == "le") want_constant = na <= 0.0;
+        INFO(op << " " << logic << " a " << a);
+        CHECK(constant.eval() == want_constant);
+        for (const double b : samples) {
+          single["s/a"] = a;
+          single["s/b"] = b;
+          nested["s/a"] = a;
+          nested["s/b"] = b;
+          bool want = false;
+          if (o == "eq") want = a == b;
+          if (o == "ne") want = a != b;
+          if (o == "gt") want = a > b;
+          if (o == "ge") want = a >= b;
+          if (o == "lt") want = a < b;
+          if (o == "le") want = a <= b;
+          INFO("b " << b);
+          CHECK(single.eval() == want);
+          CHECK(nested.eval() == want);
+        }
+      }
+    }
   }
 }

@@ -820,3 +820,76 @@ TEST_CASE("products and sums fold in argument order: same rounding as the n-ary 
   CHECK(env.eval(p) == ((x * -y) * std::fabs(z)) * 3.0);
   CHECK(env.eval(s) == (x + y * 7.0) + -z);
 }
+
+TEST_CASE("FunctionBatch: every flat product shape (0-5 factors, 0-3 constants, table, |x|, sign) "
+          "equals the left-to-right product bit for bit",
+          "[fdm][function]") {
+  // The batch evaluates products of up to 4 factors and 2 constants by straight-line code per
+  // shape, longer ones by loops: both must multiply in argument order.
+  const double props[] = {61.3, 21.52, -0.0371, 0.123456789, 3.0 / 7.0, -1.0 / 3.0};
+  const char* const names[] = {"t/p0", "t/p1", "t/p2", "t/p3", "t/p4", "t/p5"};
+  const double consts[] = {0.35, 1.7, -0.0123};
+  const double alpha = 0.0777;
+  // The table's value at alpha, as lookup_1d computes it.
+  const double table_value = -0.5 + (alpha - -0.2) / (0.1 - -0.2) * (0.3 - -0.5);
+  int shapes = 0;
+  for (int nf = 0; nf <= 5; ++nf) {
+    for (int nc = 0; nc <= 3; ++nc) {
+      for (int table = 0; table <= 1; ++table) {
+        for (int abs_at = -1; abs_at < nf; ++abs_at) {      // which factor is |x| (-1: none)
+          for (int neg_at = -1; neg_at < nf; ++neg_at) {    // which factor is negated (-1: none)
+            if (neg_at >= 0 && neg_at == abs_at) continue;
+            std::string xml = "<function name='t/out'><product><p>t/p0</p>";
+            double expected = props[0];
+            for (int k = 0; k < nf; ++k) {
+              const std::string n = names[k + 1];
+              double x = props[k + 1];
+              if (k == abs_at) {
+                xml += "<abs><p>" + n + "</p></abs>";
+                x = std::fabs(x);
+              } else if (k == neg_at) {
+                xml += "<p>-" + n + "</p>";
+                x = -x;
+              } else {
+                xml += "<p>" + n + "</p>";
+              }
+              expected *= x;
+            }
+            if (table) {
+              xml += "<table><independentVar>t/alpha</independentVar><tableData>-0.2 -0.5\n"
+                     "0.1 0.3\n0.4 0.9</tableData></table>";
+              expected *= table_value;
+            }
+            for (int k = 0; k < nc; ++k) {
+              std::ostringstream c;
+              c.precision(17);
+              c << consts[k];
+              xml += "<v>" + c.str() + "</v>";
+              expected *= consts[k];
+            }
+            xml += "</product></function>";
+            fdm::PropertyCatalog catalog;
+            const fdm::xml::Document doc = fdm::xml::load_string(xml, "shape.xml");
+            const Function f = compile_function(doc.root(), catalog);
+            fdm::internal::FunctionBatch batch;
+            batch.add(f, 0);
+            std::vector<double> v = catalog.make_values();
+            for (int k = 0; k < 6; ++k) {
+              const fdm::PropertyIndex i = catalog.find(names[k]);
+              if (i != fdm::kNoProperty) v[static_cast<std::size_t>(i)] = props[k];
+            }
+            if (table) v[static_cast<std::size_t>(catalog.find("t/alpha"))] = alpha;
+            double sum = 0.0;
+            batch.evaluate(v.data(), nullptr, &sum);
+            INFO(xml);
+            CHECK(sum == expected);
+            CHECK(v[static_cast<std::size_t>(f.output())] == expected);
+            CHECK(f.evaluate(v.data()) == expected);
+            ++shapes;
+          }
+        }
+      }
+    }
+  }
+  CHECK(shapes > 300);
+}

@@ -483,3 +483,58 @@ TEST_CASE("script: simulation/do_simple_trim from an event trims the default air
   CHECK(model.state().true_airspeed_m_s == Approx(tas0_m_s).margin(1.0));
 }
 
+
+TEST_CASE("script: a time-condition event fires on its step; once done (step, ramp) it never "
+          "writes again, while a persistent one re-arms (dt 1/128, exact times)",
+          "[fdm][script]") {
+  const fs::path root = make_root();
+  const std::string body = R"(
+    <property>test/a</property>
+    <property>test/b</property>
+    <property>test/c</property>
+    <event name="step at 0.25">
+      <condition>simulation/sim-time-sec ge 0.25</condition>
+      <set name="test/a" value="2"/>
+    </event>
+    <event name="ramp at 0.5">
+      <condition>simulation/sim-time-sec ge 0.5</condition>
+      <set name="test/b" value="1" action="FG_RAMP" tc="0.25"/>
+    </event>
+    <event name="persistent" persistent="true">
+      <condition>test/a ge 2</condition>
+      <set name="test/c" value="1" type="FG_DELTA"/>
+    </event>
+)";
+  const fdm::Script s = fdm::Script::load_string(script_text(body, R"(end="1.5" dt="0.0078125")"), "spent.xml");
+  fdm::Model model = s.make_model(root);
+  fdm::ScriptRunner runner(s, model);
+  const fdm::PropertyIndex a = model.find_property("test/a");
+  const fdm::PropertyIndex b = model.find_property("test/b");
+  const fdm::PropertyIndex c = model.find_property("test/c");
+  double a_at = -1.0, b_mid = -1.0;
+  bool b_done = false;
+  runner.run_to_end([&] {
+    const double t = model.time_s();
+    if (a_at < 0.0 && model.property(a) == 2.0) a_at = t;
+    if (std::abs(t - 0.6328125) < 1e-9) b_mid = model.property(b);
+    // After each event is done, writes from outside stick: the spent events do not act again.
+    if (std::abs(t - 0.5) < 1e-9) model.set_property(a, 0.0);   // persistent event re-arms
+    if (std::abs(t - 0.625) < 1e-9) model.set_property(a, 5.0);  // and fires again
+    if (!b_done && t > 0.8) {
+      b_done = true;
+      CHECK(model.property(b) == 1.0);
+      model.set_property(b, 7.0);
+    }
+  });
+  // Written in the pass at t = 0.25 (32 steps of 1/128 s), seen after the step that follows.
+  CHECK(a_at == Approx(0.2578125).margin(1e-9));
+  CHECK(model.property(a) == 5.0);
+  // The ramp started at t = 0.5: at the pass t = 0.625 it is half way (0.5).
+  CHECK(b_mid == Approx(0.5).margin(1e-9));
+  CHECK(model.property(b) == 7.0);
+  CHECK(runner.fire_count(0) == 1);
+  CHECK(runner.fire_count(1) == 1);
+  CHECK(runner.fire_count(2) == 2);
+  CHECK(model.property(c) == 2.0);
+  fs::remove_all(root);
+}

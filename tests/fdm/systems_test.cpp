@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -763,4 +764,91 @@ TEST_CASE("systems: a default-constructed Systems publishes the standard propert
   const std::size_t n = catalog.size();
   systems.set_engine_count(1, catalog);  // idempotent
   CHECK(catalog.size() == n);
+}
+
+TEST_CASE("systems: a clipped (constant or property bounds) and an unclipped component, each "
+          "writing plain and surface targets, give the clip's exact values",
+          "[fdm][systems]") {
+  // Three summers on the same input: constant bounds (the inline clip), the same bounds read
+  // from properties (clip()), and none. Each writes its own name, a plain <output> and a
+  // surface -rad or -deg (with the -deg/-rad and mag- companions).
+  Rig r;
+  r.channel(R"(
+    <summer name="Const Clip">
+      <input>x/in</input>
+      <clipto><min>-0.25</min><max>0.5</max></clipto>
+      <output>x/const</output>
+      <output>fcs/elevator-pos-rad</output>
+    </summer>
+    <summer name="Prop Clip">
+      <input>x/in</input>
+      <clipto><min>x/lo</min><max>x/hi</max></clipto>
+      <output>x/prop</output>
+      <output>fcs/rudder-pos-deg</output>
+    </summer>
+    <summer name="No Clip">
+      <input>x/in</input>
+      <output>x/none</output>
+    </summer>)");
+  r["x/lo"] = -0.25;
+  r["x/hi"] = 0.5;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const double in : {-3.0, -0.25, -0.1, 0.0, 0.3, 0.5, 0.7, nan}) {
+    INFO("input " << in);
+    r["x/in"] = in;
+    r.step(0.01);
+    const double clipped = in <= -0.25 ? -0.25 : (in >= 0.5 ? 0.5 : in);
+    auto same = [](double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; };
+    CHECK(same(r["x/none"], in));
+    CHECK(same(r["fcs/no-clip"], in));
+    CHECK(same(r["x/const"], clipped));
+    CHECK(same(r["fcs/const-clip"], clipped));
+    CHECK(same(r["x/prop"], clipped));
+    CHECK(same(r["fcs/prop-clip"], clipped));
+    // Surface companions, exactly as the component writes them.
+    CHECK(same(r["fcs/elevator-pos-rad"], clipped));
+    CHECK(same(r["fcs/elevator-pos-deg"], clipped * (180.0 / kPi)));
+    CHECK(same(r["fcs/mag-elevator-pos-rad"], std::fabs(clipped)));
+    // -deg written by the component; the surface sync may give it back from -rad (round trip
+    // within 1e-15 relative).
+    if (std::isnan(clipped)) CHECK(std::isnan(r["fcs/rudder-pos-deg"]));
+    else CHECK(r["fcs/rudder-pos-deg"] == Approx(clipped).epsilon(1e-15));
+    CHECK(same(r["fcs/rudder-pos-rad"], clipped * (kPi / 180.0)));
+    CHECK(same(r["fcs/mag-rudder-pos-rad"], std::fabs(clipped * (kPi / 180.0))));
+  }
+}
+
+TEST_CASE("systems: surfaces written inside the channels (targets, a distributor, mag- alone) are "
+          "synced after them; the others keep what the first sync made (exact)",
+          "[fdm][systems]") {
+  Rig r;
+  r.channel(R"(
+    <pure_gain name="Mag Writer">
+      <input>x/in</input>
+      <gain>1</gain>
+      <output>fcs/mag-elevator-pos-rad</output>
+    </pure_gain>
+    <distributor name="Dist" type="inclusive">
+      <case>
+        <property value="x/in">fcs/left-aileron-pos-deg</property>
+      </case>
+    </distributor>)");
+  r["fcs/elevator-pos-rad"] = -0.2;
+  r["x/in"] = 7.0;
+  r.step(0.01);
+  // The channel wrote mag- = 7; the sync after it restores |rad|.
+  CHECK(r["fcs/mag-elevator-pos-rad"] == std::fabs(-0.2));
+  CHECK(r["fcs/elevator-pos-deg"] == -0.2 * (180.0 / kPi));
+  // The distributor's -deg reaches -rad and mag- in the same run.
+  CHECK(r["fcs/left-aileron-pos-rad"] == 7.0 * (kPi / 180.0));
+  CHECK(r["fcs/mag-left-aileron-pos-rad"] == 7.0 * (kPi / 180.0));
+  // A surface nothing here writes: set from outside, synced before the channels.
+  r["fcs/rudder-pos-rad"] = 0.05;
+  r["x/in"] = -3.0;
+  r.step(0.01);
+  CHECK(r["fcs/rudder-pos-deg"] == 0.05 * (180.0 / kPi));
+  CHECK(r["fcs/mag-rudder-pos-rad"] == 0.05);
+  CHECK(r["fcs/left-aileron-pos-rad"] == -3.0 * (kPi / 180.0));
+  CHECK(r["fcs/mag-left-aileron-pos-rad"] == 3.0 * (kPi / 180.0));
+  CHECK(r["fcs/mag-elevator-pos-rad"] == std::fabs(-0.2));
 }

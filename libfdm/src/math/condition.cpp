@@ -124,28 +124,15 @@ std::size_t Condition::comparison_count() const {
       std::count_if(nodes_.begin(), nodes_.end(), [](const Node& n) { return !n.is_group; }));
 }
 
-namespace {
-
-// One comparison leaf.
-inline bool compare(const Condition::Node& n, const double* values) {
-  const double a = n.lhs.read(values);
-  const double b = n.rhs.read(values);
-  switch (n.op) {
-    case Comparison::Equal: return a == b;
-    case Comparison::NotEqual: return a != b;
-    case Comparison::Greater: return a > b;
-    case Comparison::GreaterEqual: return a >= b;
-    case Comparison::Less: return a < b;
-    case Comparison::LessEqual: return a <= b;
-  }
-  return false;
-}
-
-}  // namespace
-
-bool Condition::evaluate(const double* values) const {
+bool Condition::evaluate_tree(const double* values) const {
   if (nodes_.empty()) return true;
   return evaluate_node(0, values);
+}
+
+void Condition::plan() {
+  single_ = nodes_.size() == 2 && nodes_[0].is_group && nodes_[0].child_count == 1 &&
+            !nodes_[1].is_group;
+  leaf_ = single_ ? nodes_[1] : Node{};
 }
 
 bool Condition::evaluate_node(std::uint32_t index, const double* values) const {
@@ -229,6 +216,7 @@ Condition compile_condition(const xml::Element& element, PropertyCatalog& catalo
   Condition c;
   ConditionBuilder builder{c.nodes_, c.children_, catalog};
   builder.build(element);
+  c.plan();
   return c;
 }
 
@@ -242,6 +230,7 @@ Condition compile_condition_line(std::string_view text, PropertyCatalog& catalog
   c.nodes_.push_back(group);
   c.nodes_.push_back(make_leaf(text, catalog, where, line));
   c.children_.push_back(1);
+  c.plan();
   return c;
 }
 

@@ -74,7 +74,10 @@ class Condition {
 
   // True when every comparison (AND) or any comparison (OR) of the root group holds, nested
   // groups evaluated recursively. Comparisons are on doubles, == and != exact as in JSBSim.
-  bool evaluate(const double* values) const;
+  bool evaluate(const double* values) const {
+    if (single_) return compare(leaf_, values);  // one comparison: no call
+    return evaluate_tree(values);
+  }
 
   // True if the condition holds no comparison (default-constructed).
   bool empty() const { return nodes_.empty(); }
@@ -96,9 +99,29 @@ class Condition {
   friend Condition compile_condition(const xml::Element&, PropertyCatalog&);
   friend Condition compile_condition_line(std::string_view, PropertyCatalog&, const xml::Element&,
                                           int);
+  // One comparison leaf.
+  static bool compare(const Node& n, const double* values) {
+    const double a = n.lhs.read(values);
+    const double b = n.rhs.read(values);
+    switch (n.op) {
+      case Comparison::Equal: return a == b;
+      case Comparison::NotEqual: return a != b;
+      case Comparison::Greater: return a > b;
+      case Comparison::GreaterEqual: return a >= b;
+      case Comparison::Less: return a < b;
+      case Comparison::LessEqual: return a <= b;
+    }
+    return false;
+  }
+  bool evaluate_tree(const double* values) const;
   bool evaluate_node(std::uint32_t node, const double* values) const;
+  // Sets single_ and leaf_ when the tree is one group holding one comparison (AND or OR of one
+  // comparison is that comparison).
+  void plan();
   std::vector<Node> nodes_;                // nodes_[0] is the root
   std::vector<std::uint32_t> children_;    // child node indices of each group, contiguous
+  bool single_ = false;
+  Node leaf_;                              // the comparison, when single_
 };
 
 // Compiles a condition element (<test>, <condition>, or any element name: nested groups must have

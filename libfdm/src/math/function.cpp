@@ -1154,6 +1154,13 @@ void FunctionBatch::add(const Function& f, int slot) {
     constants_.insert(constants_.end(), p->constants.begin(), p->constants.end());
     e.table = p->table;
     e.data = p->data.data();
+    if (e.head == 1 && e.factor_count <= 4 && e.constant_count <= 2) {
+      for (int k = 0; k < e.factor_count; ++k) e.f[k] = p->factors[static_cast<std::size_t>(k)];
+      for (int k = 0; k < e.constant_count; ++k) e.c[k] = p->constants[static_cast<std::size_t>(k)];
+      e.shape = static_cast<std::uint8_t>(
+          1 + ((e.factor_count * 3 + e.constant_count) * 2 + (e.table >= 0 ? 1 : 0)) * 2 +
+          (e.kind == 2 ? 1 : 0));
+    }
   } else {
     e.kind = 1;
     e.general = static_cast<std::int32_t>(functions_.size() - 1);
@@ -1161,12 +1168,52 @@ void FunctionBatch::add(const Function& f, int slot) {
   entries_.push_back(e);
 }
 
+namespace {
+
+// A flat product of shape (F factors, C constants, T table, A: some factors are |property|,
+// index ~i) as the flat form computes it: the head property, times each factor in order, times
+// the table, times each constant in order.
+template <bool A>
+[[gnu::always_inline]] inline double factor(std::int32_t i, const double* values) {
+  if constexpr (A) return i >= 0 ? values[i] : std::fabs(values[~i]);
+  return values[i];
+}
+template <int F, int C, bool T, bool A, typename E>
+[[gnu::always_inline]] inline double shaped_product(const E& e, const double* values) {
+  double x = values[e.head_a];
+  if constexpr (F > 0) x *= factor<A>(e.f[0], values);
+  if constexpr (F > 1) x *= factor<A>(e.f[1], values);
+  if constexpr (F > 2) x *= factor<A>(e.f[2], values);
+  if constexpr (F > 3) x *= factor<A>(e.f[3], values);
+  if constexpr (T) x *= lookup_p(e.data, e.table, values);
+  if constexpr (C > 0) x *= e.c[0];
+  if constexpr (C > 1) x *= e.c[1];
+  return x;
+}
+
+}  // namespace
+
 void FunctionBatch::evaluate(double* values, Rng* rng, double* sums) const {
   const std::int32_t* factors = factors_.data();
   const double* constants = constants_.data();
   for (const Entry& e : entries_) {
     double x;
-    if (e.kind != 1) {
+    if (e.shape != 0) {
+      switch (e.shape) {
+#define AVSIM_SHAPE(F, C, T, A) \
+  case 1 + ((F * 3 + C) * 2 + T) * 2 + A: x = shaped_product<F, C, T, A>(e, values); break;
+#define AVSIM_SHAPES(F)                                                                  \
+  AVSIM_SHAPE(F, 0, 0, 0) AVSIM_SHAPE(F, 0, 1, 0) AVSIM_SHAPE(F, 1, 0, 0)                 \
+  AVSIM_SHAPE(F, 1, 1, 0) AVSIM_SHAPE(F, 2, 0, 0) AVSIM_SHAPE(F, 2, 1, 0)                 \
+  AVSIM_SHAPE(F, 0, 0, 1) AVSIM_SHAPE(F, 0, 1, 1) AVSIM_SHAPE(F, 1, 0, 1)                 \
+  AVSIM_SHAPE(F, 1, 1, 1) AVSIM_SHAPE(F, 2, 0, 1) AVSIM_SHAPE(F, 2, 1, 1)
+        AVSIM_SHAPES(0) AVSIM_SHAPES(1) AVSIM_SHAPES(2) AVSIM_SHAPES(3) AVSIM_SHAPES(4)
+#undef AVSIM_SHAPES
+#undef AVSIM_SHAPE
+        default: x = 0.0; break;  // not reached: add() sets only the shapes above
+      }
+      if (e.negative) x = -x;
+    } else if (e.kind != 1) {
       // As Function::evaluate's flat form.
       switch (e.head) {
         case 0: x = e.head_constant; break;

@@ -109,6 +109,12 @@ class FunctionBatch {
 
  private:
   struct Entry {
+    // 0: as `kind` says; else 1 + ((factors * 3 + constants) * 2 + table) * 2 + (kind == 2):
+    // a flat entry with a property head, at most 4 factors (in f) and 2 constants (in c),
+    // evaluated by straight-line code for that shape.
+    std::uint8_t shape = 0;
+    std::int32_t f[4] = {0, 0, 0, 0};
+    double c[2] = {0.0, 0.0};
     std::uint8_t kind = 0;      // 0: flat, 1: general (functions_[general])
     std::uint8_t head = 0;      // flat: 0 constant, 1 property, 2 |property|, 3 table
     bool negative = false;

@@ -368,6 +368,10 @@ struct BoundEvent {
   std::vector<PropertyIndex> notify_indices;
   bool triggered = false;
   bool notified = false;
+  // Fired, neither persistent nor continuous, every action written and notified: such an event
+  // can never act again (only a persistent or continuous event re-arms), so run_events() skips it
+  // without evaluating its condition (which has no side effects).
+  bool spent = false;
   double start_time_s = 0.0;
   int fire_count = 0;
 };
@@ -477,6 +481,11 @@ ScriptRunner::ScriptRunner(const Script& script, Model& model) : impl_(std::make
     for (const auto& np : ev.notify_properties) b.notify_indices.push_back(resolve(np.property, np.element));
     impl_->events.push_back(std::move(b));
   }
+  // The outputs the script reads are computed in every step, so that the raw values the
+  // events read (Model::property_data()) are current.
+  for (PropertyIndex i = 0; i < index(CoreProperty::Count); ++i) {
+    if (catalog.referenced(static_cast<CoreProperty>(i))) model.publish_every_step(i);
+  }
   for (std::size_t i = known; i < catalog.size(); ++i) {
     const PropertyIndex pi = static_cast<PropertyIndex>(i);
     const PropertyIndex got = model.add_property(catalog.name(pi), catalog.default_value(pi));
@@ -526,7 +535,8 @@ bool ScriptRunner::run_events() {
   }
   for (std::size_t i = 0; i < r.events.size(); ++i) {
     BoundEvent& ev = r.events[i];
-    const double* values = r.model->property_values().data();
+    if (ev.spent) continue;
+    const double* values = r.model->property_data();
     if (ev.condition.evaluate(values)) {
       if (!ev.triggered) {
         for (BoundSet& s : ev.sets) {
@@ -570,6 +580,10 @@ bool ScriptRunner::run_events() {
       r.write(ev, s, v);
     }
     if (ev.spec->notify && !ev.notified) r.notify(i, ev, t);
+    if (!ev.spec->persistent && !ev.spec->continuous &&
+        std::none_of(ev.sets.begin(), ev.sets.end(), [](const BoundSet& s) { return s.transiting; })) {
+      ev.spent = true;
+    }
   }
   return true;
 }

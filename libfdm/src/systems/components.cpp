@@ -155,6 +155,7 @@ Component::Component(const xml::Element& element, LoadContext& ctx,
     delay_frames_ = static_cast<int>(frames);
     if (delay_frames_ > 0) delay_state_ = ctx.state.allocate(1 + delay_frames_);
   }
+  plan_writes();
 }
 
 std::vector<Operand> Component::read_inputs(const xml::Element& element, PropertyCatalog& catalog,
@@ -209,16 +210,36 @@ double Component::clip(double x, const double* v) const {
   return x >= hi ? hi : x;
 }
 
-void Component::write(double x, double* v) const {
+void Component::plan_writes() {
+  plain_targets_.clear();
+  to_deg_.clear();
+  to_rad_.clear();
+  to_abs_.clear();
+  to_abs_rad_.clear();
   for (const OutputTarget& t : targets_) {
     switch (t.kind) {
-      case OutputTarget::Kind::Plain: v[t.index] = x; break;
-      case OutputTarget::Kind::RadToDeg: v[t.index] = x * units::kRadToDeg; break;
-      case OutputTarget::Kind::DegToRad: v[t.index] = x * units::kDegToRad; break;
-      case OutputTarget::Kind::Abs: v[t.index] = std::fabs(x); break;
-      case OutputTarget::Kind::AbsDegToRad: v[t.index] = std::fabs(x * units::kDegToRad); break;
+      case OutputTarget::Kind::Plain: plain_targets_.push_back(t.index); break;
+      case OutputTarget::Kind::RadToDeg: to_deg_.push_back(t.index); break;
+      case OutputTarget::Kind::DegToRad: to_rad_.push_back(t.index); break;
+      case OutputTarget::Kind::Abs: to_abs_.push_back(t.index); break;
+      case OutputTarget::Kind::AbsDegToRad: to_abs_rad_.push_back(t.index); break;
     }
   }
+  has_derived_ = plain_targets_.size() != targets_.size();
+  rad_pair_ = to_deg_.size() == 1 && to_abs_.size() == 1 && to_rad_.empty() && to_abs_rad_.empty();
+  simple_clip_ = clip_ && !cyclic_ && clip_min_.is_constant() && clip_max_.is_constant();
+}
+
+void Component::write_derived(double x, double* v) const {
+  if (rad_pair_) {  // the usual case: a surface's -rad, with its -deg and mag- companions
+    v[to_deg_[0]] = x * units::kRadToDeg;
+    v[to_abs_[0]] = std::fabs(x);
+    return;
+  }
+  for (const PropertyIndex i : to_deg_) v[i] = x * units::kRadToDeg;
+  for (const PropertyIndex i : to_abs_) v[i] = std::fabs(x);
+  for (const PropertyIndex i : to_rad_) v[i] = x * units::kDegToRad;
+  for (const PropertyIndex i : to_abs_rad_) v[i] = std::fabs(x * units::kDegToRad);
 }
 
 std::shared_ptr<const Component> make_component(const xml::Element& element, LoadContext& ctx) {

@@ -64,6 +64,12 @@ class Component {
   virtual void run(const RunContext& ctx) const = 0;
   const std::string& name() const { return name_; }
   const std::string& type() const { return type_; }
+  // Appends every property run() may write, hidden state slots aside: the targets and
+  // other_writes_ (Systems skips the surface sync for surfaces no component writes).
+  void add_writes(std::vector<PropertyIndex>& out) const {
+    for (const OutputTarget& t : targets_) out.push_back(t.index);
+    out.insert(out.end(), other_writes_.begin(), other_writes_.end());
+  }
 
  protected:
   // Reads name=, <output>s, <clipto>, <delay>; checks children against `known` (the common ones
@@ -78,17 +84,40 @@ class Component {
   // Delay (JSBSim semantics), then clip, then write to every target.
   void finish(double value, const RunContext& ctx) const {
     if (delay_frames_ > 0) value = delay(value, ctx);  // (the tests here spare most
-    if (clip_) value = clip(value, ctx.v);             //  components two calls)
+    if (simple_clip_) {                                //  components two calls)
+      // clip() with constant bounds, not cyclic: the same comparisons, here.
+      if (value <= clip_min_.constant) value = clip_min_.constant;
+      else if (value >= clip_max_.constant) value = clip_max_.constant;
+    } else if (clip_) {
+      value = clip(value, ctx.v);
+    }
     write(value, ctx.v);
   }
   double delay(double value, const RunContext& ctx) const;
   double clip(double value, const double* v) const;
-  void write(double value, double* v) const;
+  // Stores `value` in every plain target here; surface companions (-deg, mag-) out of line. The
+  // targets are distinct properties, so the order of the stores does not matter.
+  void write(double value, double* v) const {
+    for (const PropertyIndex i : plain_targets_) v[i] = value;
+    if (has_derived_) write_derived(value, v);
+  }
+  void write_derived(double value, double* v) const;
+  // Sorts targets_ by kind into plain_targets_ and the to_* lists, and sets simple_clip_: the
+  // constructor calls it, and a component that adds targets after it must call it again.
+  void plan_writes();
 
   std::string name_;
   std::string type_;
   std::string base_path_;               // fcs/<name> (for malfunction/... properties)
   std::vector<OutputTarget> targets_;
+  std::vector<PropertyIndex> plain_targets_;  // targets_ written as is
+  std::vector<PropertyIndex> to_deg_, to_rad_, to_abs_, to_abs_rad_;  // the other kinds
+  bool has_derived_ = false;                  // any to_* target
+  bool rad_pair_ = false;                     // to_* is one to_deg_ and one to_abs_ (a -rad output)
+  bool simple_clip_ = false;                  // clip_, not cyclic, constant bounds
+  // Properties run() writes besides the targets and hidden state (a derived class that writes
+  // any must list them here).
+  std::vector<PropertyIndex> other_writes_;
   bool clip_ = false;
   bool cyclic_ = false;
   Operand clip_min_, clip_max_;

@@ -168,6 +168,7 @@ class FcsFunction final : public Component {
     function_ = compile_function(f, ctx.catalog);
     if (function_.output() != kNoProperty) {
       add_output_targets(targets_, ctx.catalog.name(function_.output()), ctx.catalog);
+      plan_writes();
     }
   }
   void run(const RunContext& ctx) const override { finish(function_.evaluate(ctx.v, ctx.rng), ctx); }
@@ -307,6 +308,7 @@ class Distributor final : public Component {
         if (!is_valid_property_name(target)) p.fail("<property> must name a property, found '" + p.text() + "'");
         if (!p.has_attribute("value")) p.fail("<property> in a <case> needs a value= attribute");
         k.pairs.push_back({ctx.catalog.intern(target), parse_operand(p.attribute("value"), ctx.catalog, p)});
+        other_writes_.push_back(k.pairs.back().target);
       }
       cases_.push_back(std::move(k));
     }

@@ -232,6 +232,7 @@ class Actuator final : public Component {
     fail_hardover_ = intern_checked(e, ctx.catalog, base_path_ + "/malfunction/fail_hardover");
     fail_stuck_ = intern_checked(e, ctx.catalog, base_path_ + "/malfunction/fail_stuck");
     saturated_ = intern_checked(e, ctx.catalog, base_path_ + "/saturated");
+    other_writes_.push_back(saturated_);
     // initialised, previous output, lag input, lag output, rate-limit output, hysteresis output
     state_ = ctx.state.allocate(6);
   }
@@ -388,6 +389,7 @@ class Sensor final : public ChainedSensor {
     input_ = read_inputs(e, ctx.catalog, 1, 1)[0];
     if (base_path_.empty()) e.fail("<sensor> needs a name= attribute");
     chain_.load(e, ctx, base_path_);
+    if (chain_.quantized() != kNoProperty) other_writes_.push_back(chain_.quantized());
   }
 
  private:

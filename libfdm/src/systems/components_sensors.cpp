@@ -96,6 +96,7 @@ class OrientedSensor : public ChainedSensor {
       if (!std::isfinite(lag) || lag < 0) l.fail("<lag> must be a non-negative rate (1/s)");
     }
     chain_.load(e, ctx, base_path_);
+    if (chain_.quantized() != kNoProperty) other_writes_.push_back(chain_.quantized());
   }
 
  protected:

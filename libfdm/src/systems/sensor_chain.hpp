@@ -30,6 +30,8 @@ class SensorChain {
   double back(double value, double* v) const;
   /// Records the final (clipped) output for fail_stuck.
   void remember(double value, double* v) const { v[state_ + 3] = value; }
+  /// The quantized-count property back() writes (kNoProperty: none).
+  PropertyIndex quantized() const { return quantized_; }
 
  private:
   double lag_ = 0, drift_rate_ = 0, gain_ = 0, bias_ = 0, noise_ = 0;

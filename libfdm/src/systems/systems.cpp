@@ -1,6 +1,10 @@
 #include "systems/systems.hpp"
 
+#include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "fdm/error.hpp"
 #include "fdm/units.hpp"
@@ -72,6 +76,7 @@ void Systems::publish_standard(PropertyCatalog& catalog) {
     if (s.has_mag) surface.mag = catalog.intern(std::string("fcs/mag-") + s.stem + "-pos-rad");
     surface.last_rad = state.allocate(2);
     surface.last_deg = surface.last_rad + 1;
+    surface.paired = surface.deg == surface.rad + 1;
     surfaces_.push_back(surface);
   }
 }
@@ -115,6 +120,24 @@ void Systems::load(const xml::Element& element, PropertyCatalog& catalog,
   }
   load_functions(element, catalog);
   load_channels(element, catalog);
+  plan_surface_sync();
+}
+
+void Systems::plan_surface_sync() {
+  std::vector<PropertyIndex> written;
+  for (const auto& ch : channels_) {
+    for (const auto& comp : ch->components) comp->add_writes(written);
+  }
+  for (const Function& f : pre_functions_) written.push_back(f.output());
+  for (const Function& f : post_functions_) written.push_back(f.output());
+  std::sort(written.begin(), written.end());
+  auto is_written = [&](PropertyIndex i) {
+    return i != kNoProperty && std::binary_search(written.begin(), written.end(), i);
+  };
+  written_surfaces_.clear();
+  for (const Surface& s : surfaces_) {
+    if (is_written(s.rad) || is_written(s.deg) || is_written(s.mag)) written_surfaces_.push_back(s);
+  }
 }
 
 void Systems::load_properties(const xml::Element& element, PropertyCatalog& catalog,
@@ -196,16 +219,29 @@ std::vector<std::string> Systems::channel_names() const {
 
 // Keeps each surface's -rad, -deg and mag- in step whichever of -rad and -deg was last written
 // (by a component, a script or the user), as JSBSim's FGFCS setters do.
-void Systems::sync_surfaces(double* v) const {
-  for (const Surface& s : surfaces_) {
+void Systems::sync_surfaces(const std::vector<Surface>& surfaces, double* v) const {
+  for (const Surface& s : surfaces) {
+    bool same;
+#if defined(__SSE2__)
+    if (s.paired) {
+      // -rad, -deg and their remembered values side by side: both == tests at once
+      // (_mm_cmpeq_pd is IEEE ==, as the scalar test: false for NaN, true for -0 == +0).
+      const __m128d now = _mm_loadu_pd(v + s.rad);
+      const __m128d last = _mm_loadu_pd(v + s.last_rad);
+      same = _mm_movemask_pd(_mm_cmpeq_pd(now, last)) == 3;
+    } else
+#endif
+    {
+      same = v[s.rad] == v[s.last_rad] && v[s.deg] == v[s.last_deg];
+    }
     double r = v[s.rad];
-    double d = v[s.deg];
-    if (r == v[s.last_rad] && d == v[s.last_deg]) {
+    if (same) {
       // Neither written since: only mag- may need restoring (the other writes would store the
       // values already there).
       if (s.mag != kNoProperty) v[s.mag] = std::fabs(r);
       continue;
     }
+    double d = v[s.deg];
     if (r != v[s.last_rad]) d = r * units::kRadToDeg;
     else if (d != v[s.last_deg]) r = d * units::kDegToRad;
     v[s.rad] = r;
@@ -219,7 +255,7 @@ void Systems::sync_surfaces(double* v) const {
 void Systems::run(StepContext& ctx) const {
   double* v = ctx.values;
   if (!v) return;
-  sync_surfaces(v);
+  sync_surfaces(surfaces_, v);
   for (const Function& f : pre_functions_) v[f.output()] = f.evaluate(v, ctx.rng);
   for (const auto& engine : engines_) {
     for (const EnginePair& p : engine) v[p.pos] = v[p.cmd];
@@ -241,7 +277,9 @@ void Systems::run(StepContext& ctx) const {
     for (const auto& comp : ch->components) comp->run(rc);
   }
   for (const Function& f : post_functions_) v[f.output()] = f.evaluate(v, ctx.rng);
-  sync_surfaces(v);
+  // Only the surfaces written since the first sync can have changed: the others' check would
+  // find -rad and -deg as that sync left them and store mag- = |rad| again.
+  sync_surfaces(written_surfaces_, v);
 }
 
 }  // namespace fdm::internal

@@ -105,7 +105,6 @@ class Systems {
   void load_properties(const xml::Element& element, PropertyCatalog& catalog, bool override);
   void load_functions(const xml::Element& element, PropertyCatalog& catalog);
   void load_channels(const xml::Element& element, PropertyCatalog& catalog);
-  void sync_surfaces(double* values) const;
   void publish_standard(PropertyCatalog& catalog);
 
   SystemsOptions options_;
@@ -119,8 +118,14 @@ class Systems {
   struct Surface {
     PropertyIndex rad = kNoProperty, deg = kNoProperty, mag = kNoProperty;
     PropertyIndex last_rad = kNoProperty, last_deg = kNoProperty;  // hidden state
+    bool paired = false;  // deg == rad + 1 (last_deg == last_rad + 1 always): compared as pairs
   };
   std::vector<Surface> surfaces_;
+  // The surfaces whose -rad, -deg or mag- a component or function here writes: the only ones the
+  // sync after the channels can find changed (the sync before them made the others consistent).
+  std::vector<Surface> written_surfaces_;
+  void sync_surfaces(const std::vector<Surface>& surfaces, double* values) const;
+  void plan_surface_sync();
   PropertyIndex channel_dt_ = kNoProperty;
   std::set<std::string> declared_;  // properties declared by <property> (load-time only)
   int next_state_ = 0;              // load-time: next hidden state number to try
