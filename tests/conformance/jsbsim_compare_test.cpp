@@ -184,10 +184,10 @@ namespace {
 // The manoeuvres of the first pass (the files as they are, 47 deg N) in which libfdm and JSBSim
 // differ beyond the tolerances, all in altitude and all from JSBSim's geodesy (see the header),
 // not from the flight model: JSBSim's lighter, tilted gravity changes the climb once the heading
-// turns away from north (measured with the 2020.3 binary: tactical UAV aileron step 9.8 ft, 19.5
-// % of the 50 ft floor; tactical UAV throttle step 49.5 ft, 16.4 % of its 302 ft climb; light
-// aircraft aileron step 43.9 ft, 88 % of the floor). The same cases at the equator (second
-// pass) agree within 0.3 %, 0.3 % and 4.4 %.
+// turns away from north (measured with the 2020.3 binary: tactical UAV aileron step 9.7 ft, 19.3
+// % of the 50 ft floor; tactical UAV throttle step 49.8 ft, 16.6 % of its 301 ft climb; light
+// aircraft aileron step 42.8 ft, 85.5 % of the floor). The same cases at the equator (second
+// pass) agree within 0.3 %, 0.0 % and 0.2 %.
 bool known_difference(const std::string& name, bool at_equator) {
   if (at_equator) return false;
   for (const char* k : {"tactical_uav_aileron_step", "tactical_uav_throttle_step", "light_aircraft_aileron_step"}) {

@@ -71,12 +71,17 @@ Eigen::Vector3d ModelImpl::gravitation_eci(const Eigen::Vector3d& r_eci, double 
   // and rotating back gives the same vector (up to rounding) as evaluating the ECEF formula on
   // the ECI position directly, without the rotation angle's sin/cos and two matrix products.
   // The planet's GM, J2 and radius (<planet>; WGS-84 unless the aircraft file says otherwise).
-  // The last position asked for is asked again: the publication after a step and the first
-  // integration stage of the next step both evaluate it at the state's position.
-  if (have_gravitation && r_eci == gravitation_at_m) return gravitation_m_s2;
-  gravitation_m_s2 = planet_gravitation(def->planet, r_eci, options.gravity == GravityModel::Wgs84J2);
-  gravitation_at_m = r_eci;
-  have_gravitation = true;
+  return planet_gravitation(def->planet, r_eci, options.gravity == GravityModel::Wgs84J2);
+}
+
+Eigen::Vector3d ModelImpl::gravitation_at_state() const {
+  // Asked twice for the same position: by the publication after a step and by the first
+  // integration stage of the next step.
+  if (!have_gravitation || x.r_eci_m != gravitation_at_m) {
+    gravitation_m_s2 = gravitation_eci(x.r_eci_m, time_s);
+    gravitation_at_m = x.r_eci_m;
+    have_gravitation = true;
+  }
   return gravitation_m_s2;
 }
 
@@ -104,7 +109,7 @@ const AtmosphereState& ModelImpl::sea_level_atmosphere() {
 namespace {
 
 // qdot = 1/2 q (x) (0, w), as (w, x, y, z).
-Eigen::Vector4d quaternion_rate(const Eigen::Quaterniond& q, const Eigen::Vector3d& w) {
+[[gnu::always_inline]] inline Eigen::Vector4d quaternion_rate(const Eigen::Quaterniond& q, const Eigen::Vector3d& w) {
   Eigen::Vector4d q_dot;
   q_dot << -0.5 * (q.x() * w.x() + q.y() * w.y() + q.z() * w.z()),
       0.5 * (q.w() * w.x() + q.y() * w.z() - q.z() * w.y()),
@@ -187,7 +192,8 @@ void integrate(ModelImpl& m) {
     auto stage = [&](const RigidState& s, double ts, double tau) {
       RigidDerivative k;
       k.r_dot = s.v_eci_m_s;
-      k.v_dot = m.gravitation_eci(s.r_eci_m, ts) + (force_eci_n + force_eci_slope * tau) / mass_kg;
+      const Eigen::Vector3d g = &s == &m.x ? m.gravitation_at_state() : m.gravitation_eci(s.r_eci_m, ts);
+      k.v_dot = g + (force_eci_n + force_eci_slope * tau) / mass_kg;
       const Eigen::Vector3d& w = s.omega_body_rad_s;
       const Eigen::Vector3d moment_nm = m.loads.moment_nm + moment_slope * tau;
       k.omega_dot = J_inv * (moment_nm - w.cross(J * w));
@@ -748,7 +754,7 @@ void publish_accelerations(ModelImpl& m, double* v) {
   const double ft = u::kFtToM;
   const PublishedIntermediates& pub = m.published;
   // Gravitation at the vehicle (its magnitude is the same in every frame).
-  const Eigen::Vector3d g_eci = m.gravitation_eci(m.x.r_eci_m, m.time_s);
+  const Eigen::Vector3d g_eci = m.gravitation_at_state();
   Eigen::Vector3d accel_body = Eigen::Vector3d::Zero();  // d/dt of Earth-relative body velocity
   if (pub.have_derivative) {
     const Eigen::Matrix3d& R_i_b = m.R_eci_from_body();
@@ -756,7 +762,11 @@ void publish_accelerations(ModelImpl& m, double* v) {
     const Eigen::Vector3d& v_body = m.state.velocity_body_m_s;
     const Eigen::Vector3d& w_bi = m.x.omega_body_rad_s;
     const Eigen::Vector3d g_b = R_i_b.transpose() * g_eci;
-    accel_body = m.state.accel_body_m_s2 + g_b - w_bi.cross(v_body) - (R_i_b.transpose() * omega_e).cross(v_body);
+    // As JSBSim's vUVWdot: Coriolis and the centripetal acceleration of the rotating Earth frame
+    // included (without the latter, alphadot reads omega_e^2 r / V, 0.0007 rad/s at the equator).
+    const Eigen::Vector3d centripetal_i = omega_e.cross(omega_e.cross(m.x.r_eci_m));
+    accel_body = m.state.accel_body_m_s2 + g_b - w_bi.cross(v_body) - (R_i_b.transpose() * omega_e).cross(v_body) -
+                 R_i_b.transpose() * centripetal_i;
   }
   set(CP::AccelerationsUdotFtSec2, accel_body.x() / ft);
   set(CP::AccelerationsVdotFtSec2, accel_body.y() / ft);

@@ -165,8 +165,10 @@ struct ModelImpl {
 
   // Gravitational acceleration in ECI at r (J2 or spherical), at Earth rotation angle.
   Eigen::Vector3d gravitation_eci(const Eigen::Vector3d& r_eci, double t) const;
+  // The same at x.r_eci_m, kept for the position it was evaluated at.
+  Eigen::Vector3d gravitation_at_state() const;
   mutable Eigen::Vector3d gravitation_at_m = Eigen::Vector3d::Zero(), gravitation_m_s2 = Eigen::Vector3d::Zero();
-  mutable bool have_gravitation = false;  // the last evaluation, reused for the same position
+  mutable bool have_gravitation = false;
   // x.q_eci_from_body as a rotation matrix (made again only when the quaternion changed).
   const Eigen::Matrix3d& R_eci_from_body() const;
   mutable Eigen::Matrix3d R_eci_from_body_m = Eigen::Matrix3d::Identity();

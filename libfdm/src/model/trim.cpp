@@ -299,12 +299,20 @@ void Model::set_property(PropertyIndex index, double value) {
     }
   } else if (index == d.propulsion_set_running) {
     const int e = static_cast<int>(value);
-    if (e >= -1) set_engine_running(e, true);
+    if (e >= -1) {
+      const int n = impl_->definition->engine_count();
+      if (e >= n) {
+        throw Error("propulsion/set-running = " + std::to_string(e) + ": engine " + std::to_string(e) +
+                    " does not exist (the aircraft has " + std::to_string(n) + ")");
+      }
+      // as JSBSim: the property write leaves the mixture command (written before it) as it is
+      if (d.has_propulsion) d.propulsion->set_running(values_.data(), e, true, true);
+    }
   } else if (d.has_propulsion) {
     // propulsion/engine[i]/set-running acts when written, as in JSBSim (so that controls a
     // script writes after it, such as the mixture, are kept).
     if (const int e = d.propulsion->engine_of_set_running(index); e >= 0) {
-      d.propulsion->set_running(values_.data(), e, value != 0.0);
+      d.propulsion->set_running(values_.data(), e, value != 0.0, true);
     }
   } else if (index == d.simulation_reset && value != 0.0 && impl_->have_ic) {
     set_initial_conditions(impl_->last_ic);

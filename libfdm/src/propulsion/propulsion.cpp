@@ -348,7 +348,7 @@ void settle_engine(const EngineDef& e, double* v) {
   set_map(rpm * e.prop.gear_ratio);
 }
 
-void apply_running(const PropulsionData& d, double* v, int i, bool running) {
+void apply_running(const PropulsionData& d, double* v, int i, bool running, bool keep_mixture_command) {
   const EngineDef& e = d.engines[static_cast<std::size_t>(i)];
   if (e.type == EngineType::Electric) {
     // An electric motor runs from the start; stopping it (a failure) cuts its power.
@@ -358,7 +358,7 @@ void apply_running(const PropulsionData& d, double* v, int i, bool running) {
     // full rich at sea level)
     const double mixture = std::clamp(read_air(v).p_psf / kPslPsf, 0.05, 1.0);
     v[e.p.mixture] = mixture;
-    v[e.p.mixture_cmd] = mixture;
+    if (!keep_mixture_command) v[e.p.mixture_cmd] = mixture;
     v[e.p.magneto] = 3.0;
     v[e.p.starter] = 0.0;
     v[e.p.cranking] = 0.0;
@@ -671,12 +671,12 @@ int Propulsion::engine_of_set_running(PropertyIndex index) const {
   return -1;
 }
 
-void Propulsion::set_running(double* values, int engine, bool running) const {
+void Propulsion::set_running(double* values, int engine, bool running, bool keep_mixture_command) const {
   const int n = engine_count();
   if (engine == -1) {
-    for (int i = 0; i < n; ++i) apply_running(*data_, values, i, running);
+    for (int i = 0; i < n; ++i) apply_running(*data_, values, i, running, keep_mixture_command);
   } else if (engine >= 0 && engine < n) {
-    apply_running(*data_, values, engine, running);
+    apply_running(*data_, values, engine, running, keep_mixture_command);
   }
 }
 
@@ -706,8 +706,8 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
   if (v[d.set_running] != kSetRunningIdle) {
     const double req = v[d.set_running];
     v[d.set_running] = kSetRunningIdle;
-    if (req == -1.0) set_running(v, -1, true);
-    else if (req >= 0.0 && req == std::floor(req)) set_running(v, static_cast<int>(req), true);
+    if (req == -1.0) set_running(v, -1, true, true);
+    else if (req >= 0.0 && req == std::floor(req)) set_running(v, static_cast<int>(req), true, true);
   }
 
   const AirState air = read_air(v);
@@ -725,7 +725,7 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
     const EngineProps& p = e.p;
     // A written engine[i]/set-running starts or stops the engine now.
     if (v[p.set_running] != v[p.running_seen]) {
-      apply_running(d, v, static_cast<int>(ei), v[p.set_running] != 0.0);
+      apply_running(d, v, static_cast<int>(ei), v[p.set_running] != 0.0, true);
     }
     const Axes ax = thruster_axes(v[p.pitch_angle], v[p.yaw_angle]);
     const double v_axial = uvw.dot(ax.x);

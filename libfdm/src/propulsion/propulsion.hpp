@@ -115,8 +115,11 @@ class Propulsion {
   // p_amb / p_sl (full rich at sea level), rpm, blade angle and manifold pressure at their
   // steady state for the current controls and flight condition, as JSBSim's init `running`) or
   // stops (magnetos off) engine `engine`, or every engine when engine == -1. Out-of-range
-  // indices are ignored.
-  void set_running(double* values, int engine, bool running) const;
+  // indices are ignored. keep_mixture_command: a set-running property written by a script or
+  // the user (JSBSim's propulsion/set-running, engine[i]/set-running) leaves
+  // fcs/mixture-cmd-norm as it is, as JSBSim does (its mixture position follows the command from
+  // the next FCS pass on); only the initial condition's `running` sets the command too.
+  void set_running(double* values, int engine, bool running, bool keep_mixture_command = false) const;
   // @return the engine whose propulsion/engine[i]/set-running is property `index`, or -1.
   int engine_of_set_running(PropertyIndex index) const;
 
