@@ -54,3 +54,18 @@ TEST_CASE("set-running: engine[0]/set-running written after the mixture keeps th
   m.step();
   CHECK(m.property("fcs/mixture-pos-norm") == 0.95);
 }
+
+TEST_CASE("simulation/reset on an aircraft with engines goes back to the initial conditions",
+          "[fdm][model]") {
+  const auto def = fdm::AircraftDefinition::load(test_paths::source_dir() / "data", "tactical_uav");
+  fdm::Model m(def);
+  m.set_initial_conditions(fdm::load_initial_conditions(def->aircraft_dir() / "cruise.xml"));
+  const double h0 = m.state().altitude_msl_m;
+  m.set_property("fcs/elevator-cmd-norm", -0.3);
+  m.step(600);
+  REQUIRE(m.time_s() > 4.9);
+  REQUIRE(std::abs(m.state().altitude_msl_m - h0) > 1.0);
+  m.set_property("simulation/reset", 1.0);
+  CHECK(m.time_s() == 0.0);
+  CHECK(m.state().altitude_msl_m == Approx(h0).margin(1e-6));
+}

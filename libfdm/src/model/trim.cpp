@@ -308,14 +308,14 @@ void Model::set_property(PropertyIndex index, double value) {
       // as JSBSim: the property write leaves the mixture command (written before it) as it is
       if (d.has_propulsion) d.propulsion->set_running(values_.data(), e, true, true);
     }
+  } else if (index == d.simulation_reset) {
+    if (value != 0.0 && impl_->have_ic) set_initial_conditions(impl_->last_ic);
   } else if (d.has_propulsion) {
     // propulsion/engine[i]/set-running acts when written, as in JSBSim (so that controls a
     // script writes after it, such as the mixture, are kept).
     if (const int e = d.propulsion->engine_of_set_running(index); e >= 0) {
       d.propulsion->set_running(values_.data(), e, value != 0.0, true);
     }
-  } else if (index == d.simulation_reset && value != 0.0 && impl_->have_ic) {
-    set_initial_conditions(impl_->last_ic);
   }
 }
 
