@@ -118,18 +118,26 @@ namespace {
   return q_dot;
 }
 
+// The derivative of `s` with the inertial acceleration `v_dot` (ECI) and the moment about the CG
+// (body axes): Euler's equations for the rates, the quaternion rate for the attitude.
+[[gnu::always_inline]] inline RigidDerivative derivative_with(const MassProperties& mass, const RigidState& s,
+                                                              const Eigen::Vector3d& v_dot,
+                                                              const Eigen::Vector3d& moment_nm) {
+  RigidDerivative d;
+  d.r_dot = s.v_eci_m_s;
+  d.v_dot = v_dot;
+  const Eigen::Vector3d& w = s.omega_body_rad_s;
+  d.omega_dot = mass.inertia_inv * (moment_nm - w.cross(mass.inertia_kg_m2 * w));
+  d.q_dot = quaternion_rate(s.q_eci_from_body, w);
+  return d;
+}
+
 }  // namespace
 
 RigidDerivative rigid_derivative(const ModelImpl& impl, const RigidState& s, double t, const Loads& loads) {
-  RigidDerivative d;
   const Eigen::Matrix3d R_i_b = s.q_eci_from_body.toRotationMatrix();
-  d.r_dot = s.v_eci_m_s;
-  d.v_dot = impl.gravitation_eci(s.r_eci_m, t) + R_i_b * (loads.force_n / impl.mass.mass_kg);
-  const Eigen::Vector3d& w = s.omega_body_rad_s;
-  const Eigen::Matrix3d& J = impl.mass.inertia_kg_m2;
-  d.omega_dot = impl.mass.inertia_inv * (loads.moment_nm - w.cross(J * w));
-  d.q_dot = quaternion_rate(s.q_eci_from_body, w);
-  return d;
+  const Eigen::Vector3d v_dot = impl.gravitation_eci(s.r_eci_m, t) + R_i_b * (loads.force_n / impl.mass.mass_kg);
+  return derivative_with(impl.mass, s, v_dot, loads.moment_nm);
 }
 
 namespace {
@@ -186,19 +194,10 @@ void integrate(ModelImpl& m) {
         m.have_previous_loads ? Eigen::Vector3d((force_eci_n - m.previous_force_eci_n) / dt) : Eigen::Vector3d::Zero();
     // One stage: rigid_derivative() with the force already in inertial axes (so without the
     // body-to-inertial rotation of a zero body force) and the moment extrapolated in body axes.
-    const double mass_kg = m.mass.mass_kg;
-    const Eigen::Matrix3d& J = m.mass.inertia_kg_m2;
-    const Eigen::Matrix3d& J_inv = m.mass.inertia_inv;
     auto stage = [&](const RigidState& s, double ts, double tau) {
-      RigidDerivative k;
-      k.r_dot = s.v_eci_m_s;
       const Eigen::Vector3d g = &s == &m.x ? m.gravitation_at_state() : m.gravitation_eci(s.r_eci_m, ts);
-      k.v_dot = g + (force_eci_n + force_eci_slope * tau) / mass_kg;
-      const Eigen::Vector3d& w = s.omega_body_rad_s;
-      const Eigen::Vector3d moment_nm = m.loads.moment_nm + moment_slope * tau;
-      k.omega_dot = J_inv * (moment_nm - w.cross(J * w));
-      k.q_dot = quaternion_rate(s.q_eci_from_body, w);
-      return k;
+      const Eigen::Vector3d v_dot = g + (force_eci_n + force_eci_slope * tau) / m.mass.mass_kg;
+      return derivative_with(m.mass, s, v_dot, m.loads.moment_nm + moment_slope * tau);
     };
     const RigidDerivative k1 = stage(m.x, t, 0.0);
     const RigidDerivative k2 = stage(advance(m.x, k1, 0.5 * dt), t + 0.5 * dt, 0.5 * dt);
@@ -933,16 +932,21 @@ void publish_output_groups(ModelImpl& m, double* v, std::uint32_t groups) {
   m.stale_outputs &= ~todo;
 }
 
-void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
+namespace {
+
+// The outputs the step always writes, then the output groups `groups`; the others stale.
+void publish(ModelImpl& m, double* v, const RigidDerivative* deriv, std::uint32_t groups) {
   publish_core(m, v, deriv);
   m.stale_outputs = kOutputsAll;
-  publish_output_groups(m, v, kOutputsAll);
+  publish_output_groups(m, v, groups);
 }
 
+}  // namespace
+
+void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) { publish(m, v, deriv, kOutputsAll); }
+
 void publish_step_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
-  publish_core(m, v, deriv);
-  m.stale_outputs = kOutputsAll;
-  publish_output_groups(m, v, m.every_step_outputs);
+  publish(m, v, deriv, m.every_step_outputs);
 }
 
 }  // namespace internal
