@@ -7,6 +7,7 @@
 
 #include "fdm/error.hpp"
 #include "fdm/units.hpp"
+#include "model/fast_atan2.hpp"
 #include "model/model_impl.hpp"
 #include "propulsion/propulsion.hpp"
 #include "systems/systems.hpp"
@@ -142,16 +143,6 @@ RigidDerivative rigid_derivative(const ModelImpl& impl, const RigidState& s, dou
 
 namespace {
 
-RigidState advance(const RigidState& s, const RigidDerivative& d, double h) {
-  RigidState o;
-  o.r_eci_m = s.r_eci_m + h * d.r_dot;
-  o.v_eci_m_s = s.v_eci_m_s + h * d.v_dot;
-  o.q_eci_from_body = Eigen::Quaterniond(s.q_eci_from_body.w() + h * d.q_dot[0], s.q_eci_from_body.x() + h * d.q_dot[1],
-                                         s.q_eci_from_body.y() + h * d.q_dot[2], s.q_eci_from_body.z() + h * d.q_dot[3]);
-  o.omega_body_rad_s = s.omega_body_rad_s + h * d.omega_dot;
-  return o;
-}
-
 // Multistep update of one vector-valued group: x += dt * sum(c_k * xdot_{n-k}).
 template <class V>
 V multistep(const V& x, Integrator method, const V& d0, const V* d1, const V* d2, const V* d3, int history, double dt) {
@@ -176,41 +167,98 @@ V multistep(const V& x, Integrator method, const V& d0, const V* d1, const V* d2
   return x + dt * d0;
 }
 
+// What the four RK4 stages of one step share: the loads extrapolated linearly over the step
+// (the force in inertial axes, the moment in body axes), the mass properties, and the
+// gravitation at the step's start with its gradient.
+struct Rk4Frame {
+  const MassProperties* mass;
+  Eigen::Vector3d g0, r0;            // gravitation at r0 (m/s^2), r0 (m, ECI)
+  Eigen::Vector3d r0_unit;           // r0 / |r0|
+  double gm_r3 = 0.0;                // GM / |r0|^3 (1/s^2)
+  Eigen::Vector3d a_force, a_slope;  // F/m and d(F/m)/dt (m/s^2, m/s^3, ECI)
+  Eigen::Vector3d moment, moment_slope;  // N*m, N*m/s (body)
+};
+
+// The derivative of the state (r, v, q, w) at tau seconds into the step. The gravitation is
+// g0 + G (r - r0) with G = GM/|r0|^3 (3 u u^T - I) the gradient of the central term at r0 (J2's
+// share of the gradient, 1e-3 of it, is left out): over the metres a step moves, the
+// linearisation's error is below 1e-11 m/s^2 from the curvature and 1e-8 m/s^2 from the J2
+// gradient at 300 m/s, against the 1e-10 relative rounding of one evaluation. It spares the
+// three full J2 evaluations the later stages would otherwise make.
+[[gnu::always_inline]] inline RigidDerivative rk4_stage(const Rk4Frame& f, const Eigen::Vector3d& r,
+                                                        const Eigen::Vector3d& v, const Eigen::Quaterniond& q,
+                                                        const Eigen::Vector3d& w, double tau) {
+  RigidDerivative d;
+  d.r_dot = v;
+  const Eigen::Vector3d dr = r - f.r0;
+  const Eigen::Vector3d g = f.g0 + f.gm_r3 * (3.0 * f.r0_unit.dot(dr) * f.r0_unit - dr);
+  d.v_dot = g + f.a_force + tau * f.a_slope;
+  const MassProperties& mp = *f.mass;
+  d.omega_dot = mp.inertia_inv * (f.moment + tau * f.moment_slope - w.cross(mp.inertia_kg_m2 * w));
+  d.q_dot = quaternion_rate(q, w);
+  return d;
+}
+
+[[gnu::always_inline]] inline Eigen::Quaterniond advance_q(const Eigen::Quaterniond& q, const Eigen::Vector4d& q_dot, double h) {
+  return Eigen::Quaterniond(q.w() + h * q_dot[0], q.x() + h * q_dot[1], q.y() + h * q_dot[2], q.z() + h * q_dot[3]);
+}
+
+// One classical RK4 step of the rigid body under loads extrapolated over the step.
+void integrate_rk4(ModelImpl& m, double dt) {
+  const RigidState& x = m.x;
+  Rk4Frame f;
+  f.mass = &m.mass;
+  const double inv_mass = 1.0 / m.mass.mass_kg;
+  // The force is extrapolated in inertial axes (the moment in body axes): a force whose
+  // direction is fixed in space, such as the drag of a tumbling sphere, then stays fixed
+  // within the step; extrapolated in body axes it would pick up a spurious second-order
+  // component of (omega dt)^2 along the stage rotations (NASA check cases 04/05: 5.8e-4 ft/s of
+  // sideways drift in 30 s at 0.65 rad/s). For a body-fixed force both are accurate to O(dt^2).
+  const Eigen::Vector3d force_eci_n = m.R_eci_from_body() * m.loads.force_n;
+  f.a_force = force_eci_n * inv_mass;
+  if (m.have_previous_loads) {
+    f.a_slope = (force_eci_n - m.previous_force_eci_n) * (inv_mass / dt);
+    f.moment_slope = (m.loads.moment_nm - m.previous_loads.moment_nm) / dt;
+  } else {
+    f.a_slope.setZero();
+    f.moment_slope.setZero();
+  }
+  f.moment = m.loads.moment_nm;
+  f.g0 = m.gravitation_at_state();
+  f.r0 = x.r_eci_m;
+  const double r2 = f.r0.squaredNorm();
+  if (r2 > 0.0) {
+    const double r = std::sqrt(r2);
+    f.r0_unit = f.r0 / r;
+    f.gm_r3 = m.def->planet.gm_m3_s2 / (r2 * r);
+  } else {
+    f.r0_unit.setZero();
+  }
+  const double h = 0.5 * dt;
+  const RigidDerivative k1 = rk4_stage(f, x.r_eci_m, x.v_eci_m_s, x.q_eci_from_body, x.omega_body_rad_s, 0.0);
+  const RigidDerivative k2 = rk4_stage(f, x.r_eci_m + h * k1.r_dot, x.v_eci_m_s + h * k1.v_dot,
+                                       advance_q(x.q_eci_from_body, k1.q_dot, h), x.omega_body_rad_s + h * k1.omega_dot, h);
+  const RigidDerivative k3 = rk4_stage(f, x.r_eci_m + h * k2.r_dot, x.v_eci_m_s + h * k2.v_dot,
+                                       advance_q(x.q_eci_from_body, k2.q_dot, h), x.omega_body_rad_s + h * k2.omega_dot, h);
+  const RigidDerivative k4 = rk4_stage(f, x.r_eci_m + dt * k3.r_dot, x.v_eci_m_s + dt * k3.v_dot,
+                                       advance_q(x.q_eci_from_body, k3.q_dot, dt), x.omega_body_rad_s + dt * k3.omega_dot, dt);
+  m.previous_force_eci_n = force_eci_n;
+  const double w6 = dt / 6.0;
+  RigidState n;
+  n.r_eci_m = x.r_eci_m + w6 * (k1.r_dot + 2.0 * (k2.r_dot + k3.r_dot) + k4.r_dot);
+  n.v_eci_m_s = x.v_eci_m_s + w6 * (k1.v_dot + 2.0 * (k2.v_dot + k3.v_dot) + k4.v_dot);
+  n.q_eci_from_body = advance_q(x.q_eci_from_body, k1.q_dot + 2.0 * (k2.q_dot + k3.q_dot) + k4.q_dot, w6);
+  n.omega_body_rad_s = x.omega_body_rad_s + w6 * (k1.omega_dot + 2.0 * (k2.omega_dot + k3.omega_dot) + k4.omega_dot);
+  m.x = n;
+  m.last_derivative = k1;
+}
+
 void integrate(ModelImpl& m) {
   const double dt = m.options.dt_s;
   const double t = m.time_s;
   const IntegratorOptions& io = m.options.integrators;
   if (io.translational_rate == Integrator::RungeKutta4) {
-    const Eigen::Vector3d moment_slope = m.have_previous_loads
-                                             ? Eigen::Vector3d((m.loads.moment_nm - m.previous_loads.moment_nm) / dt)
-                                             : Eigen::Vector3d::Zero();
-    // The force is extrapolated in inertial axes (the moment in body axes): a force whose
-    // direction is fixed in space, such as the drag of a tumbling sphere, then stays fixed
-    // within the step; extrapolated in body axes it would pick up a spurious second-order
-    // component of (omega dt)^2 along the stage rotations (NASA check cases 04/05: 5.8e-4 ft/s of
-    // sideways drift in 30 s at 0.65 rad/s). For a body-fixed force both are accurate to O(dt^2).
-    const Eigen::Vector3d force_eci_n = m.R_eci_from_body() * m.loads.force_n;
-    const Eigen::Vector3d force_eci_slope =
-        m.have_previous_loads ? Eigen::Vector3d((force_eci_n - m.previous_force_eci_n) / dt) : Eigen::Vector3d::Zero();
-    // One stage: rigid_derivative() with the force already in inertial axes (so without the
-    // body-to-inertial rotation of a zero body force) and the moment extrapolated in body axes.
-    auto stage = [&](const RigidState& s, double ts, double tau) {
-      const Eigen::Vector3d g = &s == &m.x ? m.gravitation_at_state() : m.gravitation_eci(s.r_eci_m, ts);
-      const Eigen::Vector3d v_dot = g + (force_eci_n + force_eci_slope * tau) / m.mass.mass_kg;
-      return derivative_with(m.mass, s, v_dot, m.loads.moment_nm + moment_slope * tau);
-    };
-    const RigidDerivative k1 = stage(m.x, t, 0.0);
-    const RigidDerivative k2 = stage(advance(m.x, k1, 0.5 * dt), t + 0.5 * dt, 0.5 * dt);
-    const RigidDerivative k3 = stage(advance(m.x, k2, 0.5 * dt), t + 0.5 * dt, 0.5 * dt);
-    const RigidDerivative k4 = stage(advance(m.x, k3, dt), t + dt, dt);
-    m.previous_force_eci_n = force_eci_n;
-    RigidDerivative avg;
-    avg.r_dot = (k1.r_dot + 2.0 * k2.r_dot + 2.0 * k3.r_dot + k4.r_dot) / 6.0;
-    avg.v_dot = (k1.v_dot + 2.0 * k2.v_dot + 2.0 * k3.v_dot + k4.v_dot) / 6.0;
-    avg.q_dot = (k1.q_dot + 2.0 * k2.q_dot + 2.0 * k3.q_dot + k4.q_dot) / 6.0;
-    avg.omega_dot = (k1.omega_dot + 2.0 * k2.omega_dot + 2.0 * k3.omega_dot + k4.omega_dot) / 6.0;
-    m.x = advance(m.x, avg, dt);
-    m.last_derivative = k1;
+    integrate_rk4(m, dt);
   } else {
     const RigidDerivative d = rigid_derivative(m, m.x, t, m.loads);
     const int h = m.history_count;
@@ -243,7 +291,7 @@ void integrate(ModelImpl& m) {
 
 // Inertia of a point mass of `mass` at offset d (body axes): m (|d|^2 I - d d^T).
 // Element by element (symmetric), the same arithmetic as the matrix expression.
-Eigen::Matrix3d parallel_axis(double mass, const Eigen::Vector3d& d) {
+[[gnu::always_inline]] inline Eigen::Matrix3d parallel_axis(double mass, const Eigen::Vector3d& d) {
   const double sq = d.squaredNorm();
   const double xy = mass * -(d.x() * d.y()), xz = mass * -(d.x() * d.z()), yz = mass * -(d.y() * d.z());
   Eigen::Matrix3d j;
@@ -380,8 +428,8 @@ void ground_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbf, Eigen::Vector
   bool any = false;
   for (const Contact& c : d.contacts) {
     const Eigen::Vector3d r_b = structural_to_body_ft(c.location_in - m.mass.cg_in);
-    const Eigen::Vector3d r_ned = R_ned_b * r_b;
-    const double height = h_cg_ft - r_ned.z();
+    // the contact point's depth below the CG (the third row of R_ned_b r_b)
+    const double height = h_cg_ft - (R_ned_b(2, 0) * r_b.x() + R_ned_b(2, 1) * r_b.y() + R_ned_b(2, 2) * r_b.z());
     if (height >= 0.0) {
       v[c.wow] = 0.0;
       v[c.compression_ft] = 0.0;
@@ -504,30 +552,35 @@ namespace {
 void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   using CP = CoreProperty;
   const double t = m.time_s;
-  const Eigen::Matrix3d R_e_i = m.R_ecef_from_eci_at(t);
-  const Eigen::Vector3d omega_e(0.0, 0.0, m.earth_rate());
-  const Eigen::Vector3d r_ecef = R_e_i * m.x.r_eci_m;
+  // The Earth's rotation angle: ECEF is ECI turned by it about the z axis.
+  const double w_e = m.earth_rate();
+  const double earth_angle = w_e * t;
+  const double se = std::sin(earth_angle), ce = std::cos(earth_angle);
+  const Eigen::Vector3d& r_eci = m.x.r_eci_m;
+  const Eigen::Vector3d r_ecef(ce * r_eci.x() + se * r_eci.y(), ce * r_eci.y() - se * r_eci.x(), r_eci.z());
   PublishedIntermediates& pub = m.published;
   pub.geodetic = planet_geodetic_without_angles(m.def->planet, r_ecef);
   const GeodeticSolution& geo_trig = pub.geodetic;
   const GeodeticPosition& geo = geo_trig.position;
-  // NED axes from the geodetic latitude and the longitude, without trigonometric calls: the
-  // latitude's sine and cosine from the geodetic conversion itself, the longitude's from the
-  // ECEF position's own ratios.
-  const double p_xy = std::sqrt(r_ecef.x() * r_ecef.x() + r_ecef.y() * r_ecef.y());
+  // NED axes in ECI from the geodetic latitude and the inertial longitude (longitude plus Earth
+  // angle), without trigonometric calls: the latitude's sine and cosine from the geodetic
+  // conversion itself, the inertial longitude's from the ECI position's own ratios.
+  const double p_xy = std::sqrt(r_eci.x() * r_eci.x() + r_eci.y() * r_eci.y());
   const double slat = geo_trig.sin_lat, clat = geo_trig.cos_lat;
-  const double slon = p_xy > 0.0 ? r_ecef.y() / p_xy : 0.0;
-  const double clon = p_xy > 0.0 ? r_ecef.x() / p_xy : 1.0;
-  Eigen::Matrix3d R_ned_ecef;
-  // rows: North, East, Down in ECEF
-  R_ned_ecef << -slat * clon, -slat * slon, clat, -slon, clon, 0.0, -clat * clon, -clat * slon, -slat;
-  const Eigen::Vector3d v_ecef = R_e_i * (m.x.v_eci_m_s - omega_e.cross(m.x.r_eci_m));
-  const Eigen::Vector3d v_ned = R_ned_ecef * v_ecef;
-  const Eigen::Matrix3d R_i_b = m.R_eci_from_body();
-  const Eigen::Matrix3d R_ned_b = R_ned_ecef * R_e_i * R_i_b;
+  const double slon = p_xy > 0.0 ? r_eci.y() / p_xy : se;
+  const double clon = p_xy > 0.0 ? r_eci.x() / p_xy : ce;
+  Eigen::Matrix3d R_ned_eci;
+  // rows: North, East, Down in ECI
+  R_ned_eci << -slat * clon, -slat * slon, clat, -slon, clon, 0.0, -clat * clon, -clat * slon, -slat;
+  // velocity relative to the Earth: v - omega_e x r
+  const Eigen::Vector3d v_rel(m.x.v_eci_m_s.x() + w_e * r_eci.y(), m.x.v_eci_m_s.y() - w_e * r_eci.x(), m.x.v_eci_m_s.z());
+  const Eigen::Vector3d v_ned = R_ned_eci * v_rel;
+  const Eigen::Matrix3d& R_i_b = m.R_eci_from_body();
+  const Eigen::Matrix3d R_ned_b = R_ned_eci * R_i_b;
   const Eigen::Vector3d v_body = R_ned_b.transpose() * v_ned;
   const Eigen::Vector3d w_bi = m.x.omega_body_rad_s;
-  const Eigen::Vector3d w_be = w_bi - R_i_b.transpose() * omega_e;
+  // minus the Earth's rate in body axes: R_i_b^T (0, 0, w_e)
+  const Eigen::Vector3d w_be = w_bi - w_e * R_i_b.row(2).transpose();
 
   ModelState& s = m.state;
   s.time_s = t;
@@ -548,8 +601,8 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   const double vt = v_air.norm();
   const double uw2 = v_air.x() * v_air.x() + v_air.z() * v_air.z();
   const double uw = std::sqrt(uw2);
-  const double alpha = uw2 > 1e-12 ? std::atan2(v_air.z(), v_air.x()) : 0.0;
-  const double beta = vt > 1e-9 ? std::atan2(v_air.y(), uw) : 0.0;
+  const double alpha = uw2 > 1e-12 ? fast_atan2(v_air.z(), v_air.x()) : 0.0;
+  const double beta = vt > 1e-9 ? fast_atan2(v_air.y(), uw) : 0.0;
   pub.v_air_body_m_s = v_air;
   pub.uw2 = uw2;
   // Their sines and cosines from the velocity components (what the angles are made of), for the
@@ -757,15 +810,17 @@ void publish_accelerations(ModelImpl& m, double* v) {
   Eigen::Vector3d accel_body = Eigen::Vector3d::Zero();  // d/dt of Earth-relative body velocity
   if (pub.have_derivative) {
     const Eigen::Matrix3d& R_i_b = m.R_eci_from_body();
-    const Eigen::Vector3d omega_e(0.0, 0.0, m.earth_rate());
+    const double w_e = m.earth_rate();
     const Eigen::Vector3d& v_body = m.state.velocity_body_m_s;
     const Eigen::Vector3d& w_bi = m.x.omega_body_rad_s;
-    const Eigen::Vector3d g_b = R_i_b.transpose() * g_eci;
+    const Eigen::Vector3d& r = m.x.r_eci_m;
     // As JSBSim's vUVWdot: Coriolis and the centripetal acceleration of the rotating Earth frame
-    // included (without the latter, alphadot reads omega_e^2 r / V, 0.0007 rad/s at the equator).
-    const Eigen::Vector3d centripetal_i = omega_e.cross(omega_e.cross(m.x.r_eci_m));
-    accel_body = m.state.accel_body_m_s2 + g_b - w_bi.cross(v_body) - (R_i_b.transpose() * omega_e).cross(v_body) -
-                 R_i_b.transpose() * centripetal_i;
+    // included (without the latter, alphadot reads omega_e^2 r / V, 0.0007 rad/s at the equator):
+    // udot = f/m + R^T (g - w_e x (w_e x r)) - (w_bi + R^T w_e) x v, with
+    // -w_e x (w_e x r) = w_e^2 (x, y, 0) and R^T w_e = w_bi - w_be.
+    const Eigen::Vector3d g_rel(g_eci.x() + w_e * w_e * r.x(), g_eci.y() + w_e * w_e * r.y(), g_eci.z());
+    const Eigen::Vector3d w_sum = 2.0 * w_bi - m.state.body_rates_rad_s;
+    accel_body = m.state.accel_body_m_s2 + R_i_b.transpose() * g_rel - w_sum.cross(v_body);
   }
   set(CP::AccelerationsUdotFtSec2, accel_body.x() / ft);
   set(CP::AccelerationsVdotFtSec2, accel_body.y() / ft);
