@@ -117,11 +117,6 @@ void Model::trim(TrimMode mode) {
     }
   }
   const std::size_t n = vars.size();
-  std::vector<PropertyIndex> tank_contents;
-  for (int i = 0; d.has_propulsion && i < d.propulsion->tank_count(); ++i) {
-    tank_contents.push_back(catalog().find("propulsion/tank[" + std::to_string(i) + "]/contents-lbs"));
-  }
-
   // Sets the state for the variables, runs the model without advancing it, returns residuals.
   auto evaluate = [&](const std::vector<double>& x) {
     double alpha = 0, beta = 0, gamma = gamma0, theta = s0.theta_rad, phi = phi_turn, alt = alt0;
@@ -157,15 +152,9 @@ void Model::trim(TrimMode mode) {
     internal::publish_outputs(m, v, nullptr);
     internal::StepContext ctx{v, 0.0, &m.rng, true};
     d.systems->run(ctx);
-    // Engines to their steady state at these conditions (fuel restored afterwards).
-    std::vector<double> fuel;
-    for (PropertyIndex t : tank_contents) fuel.push_back(t == kNoProperty ? 0.0 : v[t]);
-    internal::StepContext pctx{v, 0.02, &m.rng, false};
-    Eigen::Vector3d f, mo;
-    for (int k = 0; k < 250 && engines > 0; ++k) d.propulsion->run(pctx, f, mo);
-    for (std::size_t i = 0; i < tank_contents.size(); ++i) {
-      if (tank_contents[i] != kNoProperty) v[tank_contents[i]] = fuel[i];
-    }
+    // The engines go to their steady state at these conditions inside compute_loads (the
+    // propulsion settles them when ctx.trimming: manifold pressure, governed blade angle, rpm
+    // at the torque balance; running engines kept running), and no fuel is drawn.
     internal::compute_loads(m, v, ctx);
     // Body-frame accelerations of the Earth-relative velocity and body rates.
     const Eigen::Vector3d f_m = m.loads.force_n / m.mass.mass_kg;
