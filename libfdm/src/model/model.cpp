@@ -66,6 +66,33 @@ Eigen::Matrix3d ModelImpl::R_ecef_from_eci_at(double t) const {
   return fdm::R_ecef_from_eci(earth_rate() * t);
 }
 
+void ModelImpl::earth_angle_sin_cos(double t, double& s, double& c) const {
+  const double angle = earth_rate() * t;
+  const double d = angle - earth_trig_angle_rad;
+  if (d == 0.0) {
+    s = earth_trig_sin;
+    c = earth_trig_cos;
+    return;
+  }
+  if (earth_trig_age >= kEarthTrigRefresh || !(std::fabs(d) < 1e-3)) {
+    s = std::sin(angle);
+    c = std::cos(angle);
+    earth_trig_age = 0;
+  } else {
+    // sin d and cos d to within 1e-17 (|d| < 1e-3: the next terms are d^5/120 and d^6/720),
+    // below the rounding of the results
+    const double d2 = d * d;
+    const double sd = d * (1.0 - d2 * (1.0 / 6.0));
+    const double cd = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0));
+    s = earth_trig_sin * cd + earth_trig_cos * sd;
+    c = earth_trig_cos * cd - earth_trig_sin * sd;
+    ++earth_trig_age;
+  }
+  earth_trig_angle_rad = angle;
+  earth_trig_sin = s;
+  earth_trig_cos = c;
+}
+
 Eigen::Vector3d ModelImpl::gravitation_eci(const Eigen::Vector3d& r_eci, double /*t*/) const {
   // Both gravitation models (spherical and J2) are symmetric about the Earth's spin axis, which
   // is also the axis of the ECI <-> ECEF rotation: rotating the position into ECEF, evaluating
@@ -554,8 +581,8 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   const double t = m.time_s;
   // The Earth's rotation angle: ECEF is ECI turned by it about the z axis.
   const double w_e = m.earth_rate();
-  const double earth_angle = w_e * t;
-  const double se = std::sin(earth_angle), ce = std::cos(earth_angle);
+  double se = 0.0, ce = 1.0;
+  m.earth_angle_sin_cos(t, se, ce);
   const Eigen::Vector3d& r_eci = m.x.r_eci_m;
   const Eigen::Vector3d r_ecef(ce * r_eci.x() + se * r_eci.y(), ce * r_eci.y() - se * r_eci.x(), r_eci.z());
   PublishedIntermediates& pub = m.published;

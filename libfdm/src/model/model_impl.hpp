@@ -176,6 +176,15 @@ struct ModelImpl {
   mutable bool have_R_eci_from_body = false;
   double earth_rate() const { return options.earth_rotation ? def->planet.rotation_rate_rad_s : 0.0; }
   Eigen::Matrix3d R_ecef_from_eci_at(double t) const;
+  // Sine and cosine of the Earth's rotation angle earth_rate() * t (ECEF is ECI turned by it
+  // about z). From one call to the next (a step) the angle moves by well under 1e-3 rad: the
+  // last sine and cosine are turned on by that small angle (its sine and cosine from their
+  // series, exact to rounding), and every kEarthTrigRefresh calls, or after a larger move,
+  // computed afresh, so that rounding cannot build up beyond about 1e-13 rad.
+  void earth_angle_sin_cos(double t, double& s, double& c) const;
+  static constexpr int kEarthTrigRefresh = 1024;
+  mutable double earth_trig_angle_rad = 0.0, earth_trig_sin = 0.0, earth_trig_cos = 1.0;
+  mutable int earth_trig_age = kEarthTrigRefresh;  // calls since the last full computation
   // The atmosphere at sea level, recomputed only when the atmosphere's options change.
   const AtmosphereState& sea_level_atmosphere();
   AtmosphereState sea_level;
