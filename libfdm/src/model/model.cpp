@@ -62,6 +62,9 @@ std::string ModelOptions::validate() const {
 
 namespace internal {
 
+// Metres to feet as a multiplication (the published JSBSim-unit outputs).
+constexpr double kFtPerM = 1.0 / units::kFtToM;
+
 Eigen::Matrix3d ModelImpl::R_ecef_from_eci_at(double t) const {
   return fdm::R_ecef_from_eci(earth_rate() * t);
 }
@@ -329,7 +332,7 @@ void integrate(ModelImpl& m) {
 
 // Structural (x aft, y right, z up, inches) difference to body axes (x fwd, y right, z down, ft).
 Eigen::Vector3d structural_to_body_ft(const Eigen::Vector3d& d_in) {
-  return Eigen::Vector3d(-d_in.x(), d_in.y(), -d_in.z()) / 12.0;
+  return Eigen::Vector3d(-d_in.x(), d_in.y(), -d_in.z()) * (1.0 / 12.0);
 }
 
 // Inverse of a symmetric 3x3 matrix by its cofactors (the inertia tensor's own symmetry spares
@@ -389,7 +392,7 @@ void update_mass(ModelImpl& m, double* v) {
       mc.point_weights_lbs[i] = w;
       weight += w;
       moment += w * (p.location_in - ref_in);
-      const double ms = w / g_ft;
+      const double ms = w * (1.0 / g_ft);
       j += shape_inertia(p, ms) + parallel_axis(ms, structural_to_body_ft(p.location_in - ref_in));
     }
     mc.static_weight_lbs = weight;
@@ -407,7 +410,7 @@ void update_mass(ModelImpl& m, double* v) {
     const Eigen::Vector3d at = prop.tank_location_in(v, i) - ref_in;
     weight += w;
     moment += w * at;
-    j += parallel_axis(w / g_ft, structural_to_body_ft(at));
+    j += parallel_axis(w * (1.0 / g_ft), structural_to_body_ft(at));
   }
   if (!(weight > 0.0)) {
     weight = d.empty_weight_lbs;
@@ -416,14 +419,14 @@ void update_mass(ModelImpl& m, double* v) {
   }
   const Eigen::Vector3d c_in = moment / weight;  // the CG's offset from the reference
   const Eigen::Vector3d cg = ref_in + c_in;
-  j -= parallel_axis(weight / g_ft, structural_to_body_ft(c_in));
+  j -= parallel_axis(weight * (1.0 / g_ft), structural_to_body_ft(c_in));
   m.mass.mass_kg = weight * u::kLbmToKg;
   m.mass.cg_in = cg;
   m.mass.inertia_kg_m2 = j * u::kSlugFt2ToKgM2;
   m.mass.inertia_inv = symmetric_inverse(m.mass.inertia_kg_m2);
   using CP = CoreProperty;
   auto set = [v](CP p, double x) { v[index(p)] = x; };
-  set(CP::InertiaMassSlugs, weight / g_ft);
+  set(CP::InertiaMassSlugs, weight * (1.0 / g_ft));
   set(CP::InertiaWeightLbs, weight);
   set(CP::InertiaEmptyWeightLbs, d.empty_weight_lbs);
   set(CP::InertiaCgXIn, cg.x());
@@ -449,8 +452,8 @@ void ground_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbf, Eigen::Vector
     return;
   }
   const Eigen::Matrix3d& R_ned_b = m.R_ned_from_body;
-  const double h_cg_ft = m.state.altitude_agl_m / u::kFtToM;
-  const Eigen::Vector3d v_ned_fps = m.state.velocity_ned_m_s / u::kFtToM;
+  const double h_cg_ft = m.state.altitude_agl_m * (1.0 / u::kFtToM);
+  const Eigen::Vector3d v_ned_fps = m.state.velocity_ned_m_s * (1.0 / u::kFtToM);
   const Eigen::Vector3d w_b = m.state.body_rates_rad_s;
   bool any = false;
   for (const Contact& c : d.contacts) {
@@ -660,26 +663,25 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   const Eigen::Vector3d specific_force = m.loads.force_n / m.mass.mass_kg;
   s.accel_body_m_s2 = specific_force;
 
-  const double ft = u::kFtToM;
   auto set = [v](CP p, double x) { v[index(p)] = x; };
   set(CP::SimulationSimTimeSec, t);
   set(CP::SimulationDtSec, m.options.dt_s);
   set(CP::SimulationFrame, static_cast<double>(m.frame));
-  set(CP::PositionHSlFt, geo.alt_m / ft);
+  set(CP::PositionHSlFt, geo.alt_m * kFtPerM);
   set(CP::PositionHSlMeters, geo.alt_m);
-  set(CP::PositionHAglFt, s.altitude_agl_m / ft);
-  set(CP::PositionHAglKm, s.altitude_agl_m / 1000.0);
-  set(CP::PositionGeodAltFt, geo.alt_m / ft);
-  set(CP::PositionTerrainElevationAslFt, m.terrain_elevation_m / ft);
-  set(CP::VelocitiesUFps, v_body.x() / ft);
-  set(CP::VelocitiesVFps, v_body.y() / ft);
-  set(CP::VelocitiesWFps, v_body.z() / ft);
-  set(CP::VelocitiesUAeroFps, v_air.x() / ft);
-  set(CP::VelocitiesVAeroFps, v_air.y() / ft);
-  set(CP::VelocitiesWAeroFps, v_air.z() / ft);
-  set(CP::VelocitiesVNorthFps, v_ned.x() / ft);
-  set(CP::VelocitiesVEastFps, v_ned.y() / ft);
-  set(CP::VelocitiesVDownFps, v_ned.z() / ft);
+  set(CP::PositionHAglFt, s.altitude_agl_m * kFtPerM);
+  set(CP::PositionHAglKm, s.altitude_agl_m * 1e-3);
+  set(CP::PositionGeodAltFt, geo.alt_m * kFtPerM);
+  set(CP::PositionTerrainElevationAslFt, m.terrain_elevation_m * kFtPerM);
+  set(CP::VelocitiesUFps, v_body.x() * kFtPerM);
+  set(CP::VelocitiesVFps, v_body.y() * kFtPerM);
+  set(CP::VelocitiesWFps, v_body.z() * kFtPerM);
+  set(CP::VelocitiesUAeroFps, v_air.x() * kFtPerM);
+  set(CP::VelocitiesVAeroFps, v_air.y() * kFtPerM);
+  set(CP::VelocitiesWAeroFps, v_air.z() * kFtPerM);
+  set(CP::VelocitiesVNorthFps, v_ned.x() * kFtPerM);
+  set(CP::VelocitiesVEastFps, v_ned.y() * kFtPerM);
+  set(CP::VelocitiesVDownFps, v_ned.z() * kFtPerM);
   set(CP::VelocitiesPRadSec, w_be.x());
   set(CP::VelocitiesQRadSec, w_be.y());
   set(CP::VelocitiesRRadSec, w_be.z());
@@ -689,28 +691,28 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   set(CP::VelocitiesPiRadSec, w_bi.x());
   set(CP::VelocitiesQiRadSec, w_bi.y());
   set(CP::VelocitiesRiRadSec, w_bi.z());
-  set(CP::VelocitiesVtFps, vt / ft);
-  set(CP::VelocitiesVtrueFps, vt / ft);
-  set(CP::VelocitiesVtrueKts, vt / u::kKtToMPerS);
-  set(CP::VelocitiesVgFps, s.ground_speed_m_s / ft);
+  set(CP::VelocitiesVtFps, vt * kFtPerM);
+  set(CP::VelocitiesVtrueFps, vt * kFtPerM);
+  set(CP::VelocitiesVtrueKts, vt * (1.0 / u::kKtToMPerS));
+  set(CP::VelocitiesVgFps, s.ground_speed_m_s * kFtPerM);
   set(CP::VelocitiesMach, mach);
-  set(CP::VelocitiesHDotFps, -v_ned.z() / ft);
+  set(CP::VelocitiesHDotFps, -v_ned.z() * kFtPerM);
   set(CP::AeroAlphaRad, alpha);
   set(CP::AeroAlphaDeg, alpha * u::kRadToDeg);
   set(CP::AeroBetaRad, beta);
   set(CP::AeroBetaDeg, beta * u::kRadToDeg);
   set(CP::AeroMagBetaRad, std::abs(beta));
   set(CP::AeroMagBetaDeg, std::abs(beta) * u::kRadToDeg);
-  const double rho_slug = atm.density_kg_m3 / u::kSlugFt3ToKgM3;
-  const double qbar_psf = qbar / u::kPsfToPa;
+  const double rho_slug = atm.density_kg_m3 * (1.0 / u::kSlugFt3ToKgM3);
+  const double qbar_psf = qbar * (1.0 / u::kPsfToPa);
   set(CP::AeroQbarPsf, qbar_psf);
   const Definition& d = *m.def;
   set(CP::AeroQbarArea, qbar_psf * d.wing_area_ft2);
-  const double vt_fps = vt / ft;
+  const double vt_fps = vt * kFtPerM;
   set(CP::AeroBi2vel, vt_fps > 1e-6 ? d.wing_span_ft / (2.0 * vt_fps) : 0.0);
   set(CP::AeroCi2vel, vt_fps > 1e-6 ? d.chord_ft / (2.0 * vt_fps) : 0.0);
   set(CP::AeroAlphaWingRad, alpha + d.wing_incidence_rad);
-  const double agl_ft = s.altitude_agl_m / ft;
+  const double agl_ft = s.altitude_agl_m * kFtPerM;
   set(CP::AeroHBCgFt, d.wing_span_ft > 0 ? agl_ft / d.wing_span_ft : 0.0);
   set(CP::AeroHBMacFt, d.wing_span_ft > 0 ? agl_ft / d.wing_span_ft : 0.0);
   const double cl = qbar_psf * d.wing_area_ft2 > 1e-9 ? -v[index(CP::ForcesFwzAeroLbs)] / (qbar_psf * d.wing_area_ft2) : 0.0;
@@ -719,12 +721,12 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   const double r_per_k = 1.8;
   set(CP::AtmosphereTR, atm.temperature_k * r_per_k);
   set(CP::AtmosphereRhoSlugsFt3, rho_slug);
-  set(CP::AtmospherePPsf, atm.pressure_pa / u::kPsfToPa);
-  set(CP::AtmosphereAFps, atm.speed_of_sound_m_s / ft);
-  set(CP::AtmosphereWindNorthFps, wind_ned.x() / ft);
-  set(CP::AtmosphereWindEastFps, wind_ned.y() / ft);
-  set(CP::AtmosphereWindDownFps, wind_ned.z() / ft);
-  set(CP::AtmosphereWindMagFps, wind_ned.norm() / ft);
+  set(CP::AtmospherePPsf, atm.pressure_pa * (1.0 / u::kPsfToPa));
+  set(CP::AtmosphereAFps, atm.speed_of_sound_m_s * kFtPerM);
+  set(CP::AtmosphereWindNorthFps, wind_ned.x() * kFtPerM);
+  set(CP::AtmosphereWindEastFps, wind_ned.y() * kFtPerM);
+  set(CP::AtmosphereWindDownFps, wind_ned.z() * kFtPerM);
+  set(CP::AtmosphereWindMagFps, wind_ned.norm() * kFtPerM);
   // The wind's direction changes only with the wind (steady in most runs).
   if (std::memcmp(wind_ned.data(), m.psiw_wind_ned_m_s.data(), 3 * sizeof(double)) != 0) {  // bits: -0 differs
     double psiw = std::atan2(wind_ned.y(), wind_ned.x());
@@ -736,7 +738,7 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   set(CP::AtmospherePTurbRadSec, w_turb.x());
   set(CP::AtmosphereQTurbRadSec, w_turb.y());
   set(CP::AtmosphereRTurbRadSec, w_turb.z());
-  set(CP::PropulsionPtLbsSqft, (atm.pressure_pa + qc) / u::kPsfToPa);
+  set(CP::PropulsionPtLbsSqft, (atm.pressure_pa + qc) * (1.0 / u::kPsfToPa));
 }
 
 // True heading (0..2 pi) of the body x axis.
@@ -790,7 +792,6 @@ void publish_attitude(ModelImpl& m, double* v) {
 void publish_position(ModelImpl& m, double* v) {
   using CP = CoreProperty;
   auto set = [v](CP p, double x) { v[index(p)] = x; };
-  const double ft = u::kFtToM;
   const Eigen::Vector3d& r_ecef = m.state.position_ecef_m;
   GeodeticSolution& geo_trig = m.published.geodetic;
   planet_geodetic_angles(m.def->planet, r_ecef, geo_trig);
@@ -805,12 +806,12 @@ void publish_position(ModelImpl& m, double* v) {
   set(CP::PositionLatGcDeg, lat_gc * u::kRadToDeg);
   set(CP::PositionLongGcRad, geo.lon_rad);
   set(CP::PositionLongGcDeg, geo.lon_rad * u::kRadToDeg);
-  set(CP::PositionRadiusToVehicleFt, r_ecef.norm() / ft);
+  set(CP::PositionRadiusToVehicleFt, r_ecef.norm() * kFtPerM);
   set(CP::PositionDistanceFromStartMagMt, (r_ecef - m.start_ecef_m).norm());
-  set(CP::PositionEcefXFt, r_ecef.x() / ft);
-  set(CP::PositionEcefYFt, r_ecef.y() / ft);
-  set(CP::PositionEcefZFt, r_ecef.z() / ft);
-  set(CP::VelocitiesEciVelocityMagFps, m.x.v_eci_m_s.norm() / ft);
+  set(CP::PositionEcefXFt, r_ecef.x() * kFtPerM);
+  set(CP::PositionEcefYFt, r_ecef.y() * kFtPerM);
+  set(CP::PositionEcefZFt, r_ecef.z() * kFtPerM);
+  set(CP::VelocitiesEciVelocityMagFps, m.x.v_eci_m_s.norm() * kFtPerM);
 }
 
 void publish_flight_path(ModelImpl& m, double* v) {
@@ -830,7 +831,6 @@ void publish_flight_path(ModelImpl& m, double* v) {
 void publish_accelerations(ModelImpl& m, double* v) {
   using CP = CoreProperty;
   auto set = [v](CP p, double x) { v[index(p)] = x; };
-  const double ft = u::kFtToM;
   const PublishedIntermediates& pub = m.published;
   // Gravitation at the vehicle (its magnitude is the same in every frame).
   const Eigen::Vector3d g_eci = m.gravitation_at_state();
@@ -849,9 +849,9 @@ void publish_accelerations(ModelImpl& m, double* v) {
     const Eigen::Vector3d w_sum = 2.0 * w_bi - m.state.body_rates_rad_s;
     accel_body = m.state.accel_body_m_s2 + R_i_b.transpose() * g_rel - w_sum.cross(v_body);
   }
-  set(CP::AccelerationsUdotFtSec2, accel_body.x() / ft);
-  set(CP::AccelerationsVdotFtSec2, accel_body.y() / ft);
-  set(CP::AccelerationsWdotFtSec2, accel_body.z() / ft);
+  set(CP::AccelerationsUdotFtSec2, accel_body.x() * kFtPerM);
+  set(CP::AccelerationsVdotFtSec2, accel_body.y() * kFtPerM);
+  set(CP::AccelerationsWdotFtSec2, accel_body.z() * kFtPerM);
   // Angle-of-attack and sideslip rates from the body accelerations (air-mass acceleration ignored).
   const Eigen::Vector3d& v_air = pub.v_air_body_m_s;
   const double uw2 = pub.uw2;
@@ -865,7 +865,7 @@ void publish_accelerations(ModelImpl& m, double* v) {
   set(CP::AeroBetadotRadSec, bdot);
   set(CP::AeroBetadotDegSec, bdot * u::kRadToDeg);
   // JSBSim's accelerations/gravity-ft_sec2 is the gravitation (no centrifugal term).
-  set(CP::AccelerationsGravityFtSec2, g_eci.norm() / ft);
+  set(CP::AccelerationsGravityFtSec2, g_eci.norm() * kFtPerM);
 }
 
 void publish_pilot(ModelImpl& m, double* v) {
@@ -881,9 +881,9 @@ void publish_pilot(ModelImpl& m, double* v) {
   const Eigen::Vector3d r_pilot = structural_to_body_ft(m.def->eyepoint_in - m.mass.cg_in) * ft;
   const Eigen::Vector3d a_pilot = specific_force + omega_dot.cross(r_pilot) + w_bi.cross(w_bi.cross(r_pilot));
   const double g0 = u::kStandardGravityMPerS2;
-  set(CP::AccelerationsAPilotXFtSec2, a_pilot.x() / ft);
-  set(CP::AccelerationsAPilotYFtSec2, a_pilot.y() / ft);
-  set(CP::AccelerationsAPilotZFtSec2, a_pilot.z() / ft);
+  set(CP::AccelerationsAPilotXFtSec2, a_pilot.x() * kFtPerM);
+  set(CP::AccelerationsAPilotYFtSec2, a_pilot.y() * kFtPerM);
+  set(CP::AccelerationsAPilotZFtSec2, a_pilot.z() * kFtPerM);
   set(CP::AccelerationsNPilotXNorm, a_pilot.x() / g0);
   set(CP::AccelerationsNPilotYNorm, a_pilot.y() / g0);
   set(CP::AccelerationsNPilotZNorm, a_pilot.z() / g0);
@@ -893,7 +893,6 @@ void publish_pilot(ModelImpl& m, double* v) {
 void publish_airspeeds(ModelImpl& m, double* v) {
   using CP = CoreProperty;
   auto set = [v](CP p, double x) { v[index(p)] = x; };
-  const double ft = u::kFtToM;
   const AtmosphereState& atm = m.published.atmosphere;
   // Calibrated airspeed as calibrated_airspeed_from_mach_m_s computes it, from the impact
   // pressure the total pressure was made of.
@@ -902,10 +901,10 @@ void publish_airspeeds(ModelImpl& m, double* v) {
   const double ve = equivalent_airspeed_m_s(m.state.true_airspeed_m_s, atm.density_kg_m3);
   m.state.calibrated_airspeed_m_s = vc;
   m.state.equivalent_airspeed_m_s = ve;
-  set(CP::VelocitiesVcFps, vc / ft);
-  set(CP::VelocitiesVcKts, vc / u::kKtToMPerS);
-  set(CP::VelocitiesVeFps, ve / ft);
-  set(CP::VelocitiesVeKts, ve / u::kKtToMPerS);
+  set(CP::VelocitiesVcFps, vc * kFtPerM);
+  set(CP::VelocitiesVcKts, vc * (1.0 / u::kKtToMPerS));
+  set(CP::VelocitiesVeFps, ve * kFtPerM);
+  set(CP::VelocitiesVeKts, ve * (1.0 / u::kKtToMPerS));
   const double r_per_k = 1.8;
   const double mach = m.state.mach;
   const double tat_k = atm.temperature_k * (1.0 + 0.2 * mach * mach);
@@ -921,9 +920,9 @@ void publish_atmosphere(ModelImpl& m, double* v) {
   const AtmosphereState& sl = m.sea_level_atmosphere();
   const double r_per_k = 1.8;
   set(CP::AtmosphereTSlR, sl.temperature_k * r_per_k);
-  set(CP::AtmosphereRhoSlSlugsFt3, sl.density_kg_m3 / u::kSlugFt3ToKgM3);
-  set(CP::AtmospherePSlPsf, sl.pressure_pa / u::kPsfToPa);
-  set(CP::AtmosphereASlFps, sl.speed_of_sound_m_s / ft);
+  set(CP::AtmosphereRhoSlSlugsFt3, sl.density_kg_m3 * (1.0 / u::kSlugFt3ToKgM3));
+  set(CP::AtmospherePSlPsf, sl.pressure_pa * (1.0 / u::kPsfToPa));
+  set(CP::AtmosphereASlFps, sl.speed_of_sound_m_s * kFtPerM);
   set(CP::AtmosphereTheta, atm.temperature_k / sl.temperature_k);
   set(CP::AtmosphereSigma, atm.density_kg_m3 / sl.density_kg_m3);
   set(CP::AtmosphereDelta, atm.pressure_pa / sl.pressure_pa);
@@ -935,10 +934,10 @@ void publish_atmosphere(ModelImpl& m, double* v) {
   const bool standard_day = ao.delta_temperature_k == 0.0 &&
                             ao.sea_level_pressure_pa == kStdSeaLevelPressure_pa &&
                             alt_m >= 0.0 && alt_m <= 80000.0;
-  set(CP::AtmosphereDensityAltitude, (standard_day ? alt_m : density_altitude_m(atm.density_kg_m3)) / ft);
-  set(CP::AtmospherePressureAltitude, (standard_day ? alt_m : pressure_altitude_m(atm.pressure_pa)) / ft);
+  set(CP::AtmosphereDensityAltitude, (standard_day ? alt_m : density_altitude_m(atm.density_kg_m3)) * kFtPerM);
+  set(CP::AtmospherePressureAltitude, (standard_day ? alt_m : pressure_altitude_m(atm.pressure_pa)) * kFtPerM);
   const Eigen::Vector3d& v_air = m.published.v_air_body_m_s;
-  const double rho_slug = atm.density_kg_m3 / u::kSlugFt3ToKgM3;
+  const double rho_slug = atm.density_kg_m3 * (1.0 / u::kSlugFt3ToKgM3);
   set(CP::AeroQbarUWPsf, 0.5 * rho_slug * m.published.uw2 / (ft * ft));
   set(CP::AeroQbarUVPsf, 0.5 * rho_slug * (v_air.x() * v_air.x() + v_air.y() * v_air.y()) / (ft * ft));
   const double vt = m.state.true_airspeed_m_s;
@@ -1099,7 +1098,7 @@ void Model::step() {
     // set_property) since the last publication becomes the steady wind, as JSBSim ties these
     // properties to its wind vector. Unwritten, they hold exactly what was published.
     using CP = CoreProperty;
-    const Eigen::Vector3d published_fps = m.state.wind_ned_m_s / u::kFtToM;
+    const Eigen::Vector3d published_fps = m.state.wind_ned_m_s * (1.0 / u::kFtToM);
     const Eigen::Vector3d written_fps(v[index(CP::AtmosphereWindNorthFps)],
                                       v[index(CP::AtmosphereWindEastFps)],
                                       v[index(CP::AtmosphereWindDownFps)]);
