@@ -283,36 +283,41 @@ void integrate_rk4(ModelImpl& m, double dt) {
   m.last_derivative = k1;
 }
 
-void integrate(ModelImpl& m) {
-  const double dt = m.options.dt_s;
+// One step of the multistep integrators (each state group with its own, IntegratorOptions).
+[[gnu::noinline]] void integrate_multistep(ModelImpl& m, double dt) {
   const double t = m.time_s;
   const IntegratorOptions& io = m.options.integrators;
-  if (io.translational_rate == Integrator::RungeKutta4) {
+  const RigidDerivative d = rigid_derivative(m, m.x, t, m.loads);
+  const int h = m.history_count;
+  const RigidDerivative* h1 = h >= 1 ? &m.history[0] : nullptr;
+  const RigidDerivative* h2 = h >= 2 ? &m.history[1] : nullptr;
+  const RigidDerivative* h3 = h >= 3 ? &m.history[2] : nullptr;
+  RigidState n;
+  n.r_eci_m = multistep<Eigen::Vector3d>(m.x.r_eci_m, io.translational_position, d.r_dot, h1 ? &h1->r_dot : nullptr,
+                                         h2 ? &h2->r_dot : nullptr, h3 ? &h3->r_dot : nullptr, h, dt);
+  n.v_eci_m_s = multistep<Eigen::Vector3d>(m.x.v_eci_m_s, io.translational_rate, d.v_dot, h1 ? &h1->v_dot : nullptr,
+                                           h2 ? &h2->v_dot : nullptr, h3 ? &h3->v_dot : nullptr, h, dt);
+  n.omega_body_rad_s =
+      multistep<Eigen::Vector3d>(m.x.omega_body_rad_s, io.rotational_rate, d.omega_dot, h1 ? &h1->omega_dot : nullptr,
+                                 h2 ? &h2->omega_dot : nullptr, h3 ? &h3->omega_dot : nullptr, h, dt);
+  const Eigen::Vector4d q0(m.x.q_eci_from_body.w(), m.x.q_eci_from_body.x(), m.x.q_eci_from_body.y(), m.x.q_eci_from_body.z());
+  const Eigen::Vector4d q1 = multistep<Eigen::Vector4d>(q0, io.rotational_position, d.q_dot, h1 ? &h1->q_dot : nullptr,
+                                                        h2 ? &h2->q_dot : nullptr, h3 ? &h3->q_dot : nullptr, h, dt);
+  n.q_eci_from_body = Eigen::Quaterniond(q1[0], q1[1], q1[2], q1[3]);
+  m.x = n;
+  m.history[2] = m.history[1];
+  m.history[1] = m.history[0];
+  m.history[0] = d;
+  m.history_count = std::min(3, m.history_count + 1);
+  m.last_derivative = d;
+}
+
+void integrate(ModelImpl& m) {
+  const double dt = m.options.dt_s;
+  if (m.options.integrators.translational_rate == Integrator::RungeKutta4) {
     integrate_rk4(m, dt);
   } else {
-    const RigidDerivative d = rigid_derivative(m, m.x, t, m.loads);
-    const int h = m.history_count;
-    const RigidDerivative* h1 = h >= 1 ? &m.history[0] : nullptr;
-    const RigidDerivative* h2 = h >= 2 ? &m.history[1] : nullptr;
-    const RigidDerivative* h3 = h >= 3 ? &m.history[2] : nullptr;
-    RigidState n;
-    n.r_eci_m = multistep<Eigen::Vector3d>(m.x.r_eci_m, io.translational_position, d.r_dot, h1 ? &h1->r_dot : nullptr,
-                                           h2 ? &h2->r_dot : nullptr, h3 ? &h3->r_dot : nullptr, h, dt);
-    n.v_eci_m_s = multistep<Eigen::Vector3d>(m.x.v_eci_m_s, io.translational_rate, d.v_dot, h1 ? &h1->v_dot : nullptr,
-                                             h2 ? &h2->v_dot : nullptr, h3 ? &h3->v_dot : nullptr, h, dt);
-    n.omega_body_rad_s =
-        multistep<Eigen::Vector3d>(m.x.omega_body_rad_s, io.rotational_rate, d.omega_dot, h1 ? &h1->omega_dot : nullptr,
-                                   h2 ? &h2->omega_dot : nullptr, h3 ? &h3->omega_dot : nullptr, h, dt);
-    const Eigen::Vector4d q0(m.x.q_eci_from_body.w(), m.x.q_eci_from_body.x(), m.x.q_eci_from_body.y(), m.x.q_eci_from_body.z());
-    const Eigen::Vector4d q1 = multistep<Eigen::Vector4d>(q0, io.rotational_position, d.q_dot, h1 ? &h1->q_dot : nullptr,
-                                                          h2 ? &h2->q_dot : nullptr, h3 ? &h3->q_dot : nullptr, h, dt);
-    n.q_eci_from_body = Eigen::Quaterniond(q1[0], q1[1], q1[2], q1[3]);
-    m.x = n;
-    m.history[2] = m.history[1];
-    m.history[1] = m.history[0];
-    m.history[0] = d;
-    m.history_count = std::min(3, m.history_count + 1);
-    m.last_derivative = d;
+    integrate_multistep(m, dt);
   }
   m.x.q_eci_from_body.normalize();
   m.previous_loads = m.loads;
@@ -366,6 +371,30 @@ Eigen::Matrix3d shape_inertia(const PointMass& p, double mass_slug) {
   return j;
 }
 
+// The empty aircraft plus the point masses (their weight, moment and inertia about the empty
+// CG) into mc. Out of line: it runs only when a point mass's weight changes.
+[[gnu::noinline, gnu::cold]] void cache_static_mass(const Definition& d, const double* v, MassCache& mc) {
+  constexpr double g_ft = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.174 ft/s^2
+  const Eigen::Vector3d& ref_in = d.empty_cg_in;
+  mc.point_weights_lbs.resize(d.point_masses.size());
+  double weight = d.empty_weight_lbs;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // about the reference
+  Eigen::Matrix3d j = d.empty_inertia_slug_ft2;
+  for (std::size_t i = 0; i < d.point_masses.size(); ++i) {
+    const PointMass& p = d.point_masses[i];
+    const double w = v[p.weight_lbs];
+    mc.point_weights_lbs[i] = w;
+    weight += w;
+    moment += w * (p.location_in - ref_in);
+    const double ms = w * (1.0 / g_ft);
+    j += shape_inertia(p, ms) + parallel_axis(ms, structural_to_body_ft(p.location_in - ref_in));
+  }
+  mc.static_weight_lbs = weight;
+  mc.static_moment_lbs_in = moment;
+  mc.static_inertia_slug_ft2 = j;
+  mc.valid = true;
+}
+
 }  // namespace
 
 void update_mass(ModelImpl& m, double* v) {
@@ -381,25 +410,7 @@ void update_mass(ModelImpl& m, double* v) {
   for (std::size_t i = 0; same && i < d.point_masses.size(); ++i) {
     same = mc.point_weights_lbs[i] == v[d.point_masses[i].weight_lbs];
   }
-  if (!same) {
-    mc.point_weights_lbs.resize(d.point_masses.size());
-    double weight = d.empty_weight_lbs;
-    Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // about the reference
-    Eigen::Matrix3d j = d.empty_inertia_slug_ft2;
-    for (std::size_t i = 0; i < d.point_masses.size(); ++i) {
-      const PointMass& p = d.point_masses[i];
-      const double w = v[p.weight_lbs];
-      mc.point_weights_lbs[i] = w;
-      weight += w;
-      moment += w * (p.location_in - ref_in);
-      const double ms = w * (1.0 / g_ft);
-      j += shape_inertia(p, ms) + parallel_axis(ms, structural_to_body_ft(p.location_in - ref_in));
-    }
-    mc.static_weight_lbs = weight;
-    mc.static_moment_lbs_in = moment;
-    mc.static_inertia_slug_ft2 = j;
-    mc.valid = true;
-  }
+  if (!same) cache_static_mass(d, v, mc);
   double weight = mc.static_weight_lbs;
   Eigen::Vector3d moment = mc.static_moment_lbs_in;
   Eigen::Matrix3d j = mc.static_inertia_slug_ft2;
@@ -443,6 +454,47 @@ void update_mass(ModelImpl& m, double* v) {
 namespace {
 
 // Ground contact loads (body axes, lbf and lbf*ft about the CG) on flat terrain.
+// The load of one contact point `compression` ft into the ground (r_b: its offset from the CG,
+// body ft), added to f_lbf and mom_lbsft. Out of line: airborne, no contact is evaluated.
+[[gnu::noinline]] void contact_load(const ModelImpl& m, double* v, const Contact& c, const Eigen::Vector3d& r_b,
+                                    double compression, Eigen::Vector3d& f_lbf, Eigen::Vector3d& mom_lbsft) {
+  const Eigen::Matrix3d& R_ned_b = m.R_ned_from_body;
+  const Eigen::Vector3d v_ned_fps = m.state.velocity_ned_m_s * (1.0 / u::kFtToM);
+  const Eigen::Vector3d& w_b = m.state.body_rates_rad_s;
+  const Eigen::Vector3d vp_ned = v_ned_fps + R_ned_b * w_b.cross(r_b);
+  const double damping = vp_ned.z() > 0.0 ? c.damping_lbs_ft_s : c.damping_rebound_lbs_ft_s;
+  const double normal = std::max(0.0, c.spring_lbs_ft * compression + damping * vp_ned.z());
+  Eigen::Vector3d f_ned(0.0, 0.0, -normal);
+  // Friction on the horizontal contact-point velocity, viscous below a relaxation speed.
+  const Eigen::Vector2d vh(vp_ned.x(), vp_ned.y());
+  constexpr double kRelaxFps = 0.5;
+  if (c.bogey) {
+    const Eigen::Vector3d fwd_ned = R_ned_b.col(0);
+    Eigen::Vector2d fwd(fwd_ned.x(), fwd_ned.y());
+    if (fwd.norm() < 1e-6) fwd = Eigen::Vector2d(1, 0);
+    fwd.normalize();
+    const Eigen::Vector2d side(-fwd.y(), fwd.x());
+    const double v_roll = vh.dot(fwd), v_side = vh.dot(side);
+    const double f_roll = -c.rolling_friction * normal * std::clamp(v_roll / kRelaxFps, -1.0, 1.0);
+    const double f_side = -c.dynamic_friction * normal * std::clamp(v_side / kRelaxFps, -1.0, 1.0);
+    const Eigen::Vector2d fh = f_roll * fwd + f_side * side;
+    f_ned.x() += fh.x();
+    f_ned.y() += fh.y();
+  } else {
+    const double speed = vh.norm();
+    if (speed > 1e-9) {
+      const double mag = c.dynamic_friction * normal * std::min(1.0, speed / kRelaxFps);
+      f_ned.x() -= mag * vh.x() / speed;
+      f_ned.y() -= mag * vh.y() / speed;
+    }
+  }
+  const Eigen::Vector3d f_b = R_ned_b.transpose() * f_ned;
+  f_lbf += f_b;
+  mom_lbsft += r_b.cross(f_b);
+  v[c.wow] = 1.0;
+  v[c.compression_ft] = compression;
+}
+
 void ground_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbf, Eigen::Vector3d& mom_lbsft) {
   f_lbf.setZero();
   mom_lbsft.setZero();
@@ -453,8 +505,6 @@ void ground_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbf, Eigen::Vector
   }
   const Eigen::Matrix3d& R_ned_b = m.R_ned_from_body;
   const double h_cg_ft = m.state.altitude_agl_m * (1.0 / u::kFtToM);
-  const Eigen::Vector3d v_ned_fps = m.state.velocity_ned_m_s * (1.0 / u::kFtToM);
-  const Eigen::Vector3d w_b = m.state.body_rates_rad_s;
   bool any = false;
   for (const Contact& c : d.contacts) {
     const Eigen::Vector3d r_b = structural_to_body_ft(c.location_in - m.mass.cg_in);
@@ -466,39 +516,7 @@ void ground_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbf, Eigen::Vector
       continue;
     }
     any = true;
-    const double compression = -height;
-    const Eigen::Vector3d vp_ned = v_ned_fps + R_ned_b * w_b.cross(r_b);
-    const double damping = vp_ned.z() > 0.0 ? c.damping_lbs_ft_s : c.damping_rebound_lbs_ft_s;
-    const double normal = std::max(0.0, c.spring_lbs_ft * compression + damping * vp_ned.z());
-    Eigen::Vector3d f_ned(0.0, 0.0, -normal);
-    // Friction on the horizontal contact-point velocity, viscous below a relaxation speed.
-    const Eigen::Vector2d vh(vp_ned.x(), vp_ned.y());
-    constexpr double kRelaxFps = 0.5;
-    if (c.bogey) {
-      const Eigen::Vector3d fwd_ned = R_ned_b.col(0);
-      Eigen::Vector2d fwd(fwd_ned.x(), fwd_ned.y());
-      if (fwd.norm() < 1e-6) fwd = Eigen::Vector2d(1, 0);
-      fwd.normalize();
-      const Eigen::Vector2d side(-fwd.y(), fwd.x());
-      const double v_roll = vh.dot(fwd), v_side = vh.dot(side);
-      const double f_roll = -c.rolling_friction * normal * std::clamp(v_roll / kRelaxFps, -1.0, 1.0);
-      const double f_side = -c.dynamic_friction * normal * std::clamp(v_side / kRelaxFps, -1.0, 1.0);
-      const Eigen::Vector2d fh = f_roll * fwd + f_side * side;
-      f_ned.x() += fh.x();
-      f_ned.y() += fh.y();
-    } else {
-      const double speed = vh.norm();
-      if (speed > 1e-9) {
-        const double mag = c.dynamic_friction * normal * std::min(1.0, speed / kRelaxFps);
-        f_ned.x() -= mag * vh.x() / speed;
-        f_ned.y() -= mag * vh.y() / speed;
-      }
-    }
-    const Eigen::Vector3d f_b = R_ned_b.transpose() * f_ned;
-    f_lbf += f_b;
-    mom_lbsft += r_b.cross(f_b);
-    v[c.wow] = 1.0;
-    v[c.compression_ft] = compression;
+    contact_load(m, v, c, r_b, -height, f_lbf, mom_lbsft);
   }
   v[index(CoreProperty::GearWowAny)] = any ? 1.0 : 0.0;
 }
