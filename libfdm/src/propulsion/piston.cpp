@@ -1,4 +1,7 @@
-// Piston engine (<piston_engine>): loading and the power / fuel-flow model.
+// Piston engine (<piston_engine>): loading and the power / fuel-flow model. The per-step
+// functions of the model (piston_tmap_target_pa ... piston_torque_at_mixture) are inline in
+// propulsion_impl.hpp, so that Propulsion::run evaluates them without calls; this file loads and
+// calibrates the spec they read.
 //
 // The model follows the equations JSBSim's piston engine documents and uses, so that a file flies
 // as it does in JSBSim (our own implementation; SI inside, as JSBSim computes this model):
@@ -40,18 +43,9 @@ namespace fdm::internal {
 namespace {
 
 constexpr double kStandardPressurePa = 101320.73;  // JSBSim's calibration pressure
-constexpr double kCarburettorPa = 101325.0;        // reference of the equivalence ratio
-constexpr double kAirGasConstant = 287.3;          // J/(kg K), as JSBSim
-constexpr double kHpToFtLbfPerS = 550.0;
-constexpr double kStoichiometric = 14.7;
-constexpr double kKgToLb = 2.2046;
-constexpr double kPumpingConstant = 22371.0;  // 0.5 * 60 * 745.7: Pa m3 rpm -> hp per cycle
-constexpr double kGammaIntake = 1.3;
-constexpr double kGammaBoost = 1.414;
-constexpr double kWattsPerHp = 745.7;
-constexpr double kFtToM = 0.3048;
-constexpr double kBoostHysteresisPa = 1000.0;
-constexpr double kFadeRpm = 30.0;
+using namespace piston_model;  // the constants the per-step model shares (propulsion_impl.hpp)
+
+}  // namespace
 
 // JSBSim's default mixture efficiency correlation (fuel/air mass ratio -> efficiency), used when
 // a file gives no <table name="MIXTURE">.
@@ -67,6 +61,8 @@ const LookupTable& default_mixture_curve() {
   return t;
 }
 
+namespace {
+
 // US standard atmosphere pressure (Pa) at a pressure altitude (ft), troposphere and the
 // isothermal layer above it.
 double standard_pressure_pa(double h_ft) {
@@ -78,10 +74,6 @@ double standard_pressure_pa(double h_ft) {
 double positive(const xml::Element& e, const char* name, double v) {
   if (!(v > 0.0)) e.required_child(name).fail("<" + std::string(name) + "> must be positive");
   return v;
-}
-
-double mean_piston_speed_fps(const PistonSpec& s, double rpm) {
-  return std::max(rpm, 0.0) * s.stroke_in / 360.0;
 }
 
 }  // namespace
@@ -231,111 +223,12 @@ void load_piston(const xml::Element& e, PistonSpec& s) {
   }
 }
 
-double piston_equivalence_ratio(double mixture, double p_amb_psf) {
-  return 1.3 * std::max(mixture, 0.0) * kCarburettorPa / std::max(p_amb_psf * units::kPsfToPa, 1.0);
-}
-
-double piston_mixture_efficiency(const PistonSpec& s, double phi) {
-  const LookupTable& t = s.mixture_efficiency.empty() ? default_mixture_curve() : s.mixture_efficiency;
-  return std::max(0.0, t.lookup(phi / kStoichiometric));
-}
-
-double piston_mixture_efficiency(const PistonSpec& s, double phi, double& row_hint) {
-  const LookupTable& t = s.mixture_efficiency.empty() ? default_mixture_curve() : s.mixture_efficiency;
-  return std::max(0.0, t.lookup_from(phi / kStoichiometric, row_hint));
-}
-
-double piston_tmap_target_pa(const PistonSpec& s, double throttle, double p_amb_psf,
-                             double p_total_psf, double engine_rpm) {
-  const double thr = std::clamp(throttle, 0.0, 1.0);
-  const double p_amb = p_amb_psf * units::kPsfToPa;
-  const double p_total = p_total_psf > 0.0 ? p_total_psf * units::kPsfToPa : p_amb;
-  const double p_ram = p_amb + s.ram_air_factor * (p_total - p_amb);
-  const double speed = mean_piston_speed_fps(s, engine_rpm);
-  const double z_engine = speed > 0.0 ? s.peak_piston_speed_fps / speed : 999999.0;
-  const double z_throttle = (1.0 - thr) * (1.0 - thr) * s.z_throttle;
-  return p_ram * z_engine / (z_engine + s.z_airbox + z_throttle);
-}
-
-double piston_boosted_map_pa(const PistonSpec& s, double tmap_pa, double engine_rpm,
-                             int boost_speed, double throttle) {
-  if (s.boost_speeds <= 0) return tmap_pa;
-  const int k = std::clamp(boost_speed, 0, s.boost_speeds - 1);
-  const double factor = (s.boost_multiplier[k] - 1.0) / s.rated_rpm[k] * std::max(engine_rpm, 0.0) + 1.0;
-  double map = tmap_pa * factor;
-  if (!s.boost_override) {
-    const double cap = s.takeoff_boost && throttle > 0.98 ? s.takeoff_map_pa[k] : s.rated_map_pa[k];
-    map = std::min(map, cap);
-  }
-  return map;
-}
-
-int piston_boost_speed(const PistonSpec& s, int current, double p_amb_psf) {
-  if (s.boost_speeds <= 0) return 0;
-  int k = std::clamp(current, 0, s.boost_speeds - 1);
-  if (s.boost_manual) return k;
-  const double p = p_amb_psf * units::kPsfToPa;
-  if (k < s.boost_speeds - 1 && p < s.switch_pressure_pa[k] - kBoostHysteresisPa) {
-    ++k;
-  } else if (k > 0 && p > s.switch_pressure_pa[k - 1] + kBoostHysteresisPa) {
-    --k;
-  }
-  return k;
-}
-
 PistonOutput piston_torque(const PistonSpec& s, const AirState& air, double map_inhg, double rpm,
                            double mixture, int magnetos, bool running, bool cranking) {
   const double phi = piston_equivalence_ratio(mixture, air.p_psf);
   const double map_pa = map_inhg * units::kInHgToPa;
   return piston_torque_at_mixture(s, air, map_pa, map_pa, rpm, phi,
                                   piston_mixture_efficiency(s, phi), magnetos, running, cranking);
-}
-
-PistonOutput piston_torque_at_mixture(const PistonSpec& s, const AirState& air, double map_pa,
-                                      double tmap_pa, double rpm, double phi, double me,
-                                      int magnetos, bool running, bool cranking) {
-  PistonOutput o;
-  const double n_rpm = std::max(rpm, 0.0);
-  const double p_amb = air.p_psf * units::kPsfToPa;
-  const double t_amb_k = air.t_r / 1.8;
-  const double cr = s.compression_ratio;
-  // air flow: the exhaust-to-manifold pressure ratio's loss of volumetric efficiency
-  const double ratio = map_pa < 1.0 ? cr : std::min(p_amb / map_pa, cr);
-  const double ve = (kGammaIntake - 1.0) / kGammaIntake + (cr - ratio) / (kGammaIntake * (cr - 1.0));
-  o.air_m3_s = s.displacement_m3 * (n_rpm / 60.0) / 2.0 * s.volumetric_efficiency * ve;
-  const double air_kg_s = o.air_m3_s * std::max(map_pa, 0.0) / (kAirGasConstant * t_amb_k);
-  const double fuel_pph = air_kg_s * phi / kStoichiometric * kKgToLb * 3600.0;
-
-  const double speed_m_s = mean_piston_speed_fps(s, n_rpm) * kFtToM;
-  double indicated_hp = -s.static_friction_hp;
-  double fmep = 0.0;
-  double starter_hp = 0.0;
-  if (running) {
-    const double spark = magnetos == 3 ? 1.0 : magnetos == 0 ? 0.0 : s.spark_fail_factor;
-    fmep = -(s.fmep_dynamic_pa_per_m_s * speed_m_s + s.fmep_static_pa);
-    indicated_hp = fuel_pph / s.isfc_lbs_hphr * me * spark - s.static_friction_hp;
-    o.fuel_pph = fuel_pph;
-  } else if (cranking) {
-    o.q_starter_lbsft = s.starter_torque_lbsft * std::max(0.0, 1.0 - n_rpm / s.starter_rpm);
-    starter_hp = o.q_starter_lbsft * std::max(n_rpm, 1.0) / 5252.0;
-    indicated_hp = starter_hp;
-  }
-  const double pmep = (tmap_pa - p_amb) * s.volumetric_efficiency;
-  const double pumping_hp = (pmep + fmep) * s.displacement_m3 * n_rpm / (s.cycles * kPumpingConstant);
-  double boost_loss_hp = 0.0;
-  if (s.boost_loss_factor > 0.0 && tmap_pa > 0.0 && map_pa > tmap_pa) {
-    const double g = kGammaBoost;
-    boost_loss_hp = tmap_pa * o.air_m3_s * g / (g - 1.0) * (std::pow(map_pa / tmap_pa, (g - 1.0) / g) - 1.0) *
-                    s.boost_loss_factor / kWattsPerHp;
-  }
-  o.indicated_hp = indicated_hp;
-  o.power_hp = indicated_hp + pumping_hp - boost_loss_hp;
-  // torque of everything but the starter, faded out below kFadeRpm
-  const double omega = n_rpm * 2.0 * units::kPi / 60.0;
-  const double omega_fade = kFadeRpm * 2.0 * units::kPi / 60.0;
-  const double other_hp = o.power_hp - starter_hp;
-  o.q_brake_lbsft = other_hp * kHpToFtLbfPerS / std::max(omega, omega_fade) * std::min(1.0, n_rpm / kFadeRpm);
-  return o;
 }
 
 }  // namespace fdm::internal

@@ -4,6 +4,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <system_error>
 
 #include "fdm/error.hpp"
@@ -76,8 +78,11 @@ AirState read_air(const double* v) {
 struct Axes {
   Eigen::Vector3d x, y, z;
 };
-Axes thruster_axes(double pitch_rad, double yaw_rad) {
-  if (pitch_rad == 0.0 && yaw_rad == 0.0 && !std::signbit(pitch_rad) && !std::signbit(yaw_rad)) {
+[[gnu::always_inline]] inline Axes thruster_axes(double pitch_rad, double yaw_rad) {
+  std::uint64_t pitch_bits, yaw_bits;
+  std::memcpy(&pitch_bits, &pitch_rad, sizeof pitch_bits);
+  std::memcpy(&yaw_bits, &yaw_rad, sizeof yaw_bits);
+  if ((pitch_bits | yaw_bits) == 0) {  // both +0.0
     // The usual unturned thruster: the general formulas below with cos 0 = 1, sin 0 = 0,
     // signed zeros included, without the trigonometric calls.
     Axes a;
@@ -104,6 +109,12 @@ int magneto_setting(double x) {
   return x >= 2.5 ? 3 : x >= 1.5 ? 2 : x >= 0.5 ? 1 : 0;
 }
 
+// std::floor(x) for x >= 1 (the only tank priorities the fuel draw compares), without the
+// library call: truncation is the floor there, and x >= 2^52 (+inf included) is integral already.
+inline double priority_floor(double x) {
+  return x < 4503599627370496.0 ? static_cast<double>(static_cast<long long>(x)) : x;
+}
+
 // Discrete engine state and controls for one evaluation of the shaft torque balance.
 struct Operating {
   double throttle = 0.0, mixture = 1.0;
@@ -123,8 +134,8 @@ struct Operating {
 };
 
 struct Balance {
-  double net_lbsft = 0.0;  // at the propeller shaft: engine torque * gear - propeller torque
-  double engine_q_lbsft = 0.0;
+  double net_lbsft;  // at the propeller shaft: engine torque * gear - propeller torque (always set)
+  double engine_q_lbsft;
   PistonOutput piston;
   PropOutput prop;
 };
@@ -137,16 +148,19 @@ bool moved(double x, double ref, double rel, double abs) {
 // The discrete part of the engine state as one number (magnetos, running, cranking, boost
 // speed): the lagged Jacobian is recomputed whenever it changes.
 double discrete_state(const Operating& op) {
-  return op.magnetos + 4.0 * (op.running ? 1.0 : 0.0) + 8.0 * (op.cranking ? 1.0 : 0.0) +
-         16.0 * op.boost_speed;
+  // the sum in integers: every term and partial sum is a small integer, exact in a double, so
+  // this is the value of the sum of doubles m + 4 r + 8 c + 16 b
+  return static_cast<double>(op.magnetos + (op.running ? 4 : 0) + (op.cranking ? 8 : 0) +
+                             16 * op.boost_speed);
 }
 
 // With torque_only, only net_lbsft and engine_q_lbsft are meant to be read (the propeller's
 // thrust is not computed).
 // A non-null j_row is propeller_loads's search hint (same result).
-Balance shaft_balance(const EngineDef& e, const AirState& air, const Operating& op,
-                      double prop_rpm, double pitch_deg, bool torque_only = false,
-                      double* j_row = nullptr) {
+[[gnu::always_inline]] inline Balance shaft_balance_inline(const EngineDef& e, const AirState& air,
+                                                       const Operating& op, double prop_rpm,
+                                                       double pitch_deg, bool torque_only,
+                                                       double* j_row) {
   Balance b;
   const double g = e.prop.gear_ratio;
   const double engine_rpm = prop_rpm * g;
@@ -169,6 +183,13 @@ Balance shaft_balance(const EngineDef& e, const AirState& air, const Operating& 
                            torque_only, j_row);
   b.net_lbsft = b.engine_q_lbsft * g - b.prop.torque_lbsft;
   return b;
+}
+
+// The same, out of line (the settling's bisections and the Jacobian's second balance).
+[[gnu::noinline]] Balance shaft_balance(const EngineDef& e, const AirState& air,
+                                        const Operating& op, double prop_rpm, double pitch_deg,
+                                        bool torque_only = false, double* j_row = nullptr) {
+  return shaft_balance_inline(e, air, op, prop_rpm, pitch_deg, torque_only, j_row);
 }
 
 // Steady propeller rpm at a fixed blade angle: the root of the shaft torque balance (bisection;
@@ -235,38 +256,52 @@ double commanded_pitch(const EngineDef& e, const double* v) {
 bool fuel_available(const PropulsionData& d, const EngineDef& e, const double* v) {
   if (e.type != EngineType::Piston) return true;
   if (v[d.fuel_freeze] != 0.0) return true;
-  for (int t : e.feeds) {
-    const TankDef& tank = d.tanks[static_cast<std::size_t>(t)];
-    if (tank.oxidizer) continue;
-    if (v[tank.priority] >= 1.0 && v[tank.contents] > tank.unusable_lbs) return true;
+  for (const FuelFeed& f : e.fuel_feeds) {
+    if (v[f.priority] >= 1.0 && v[f.contents] > f.unusable_lbs) return true;
   }
   return false;
 }
 
 // Draws `need_lbs` from the engine's feed tanks: the tanks of the best (lowest, >= 1) priority
 // that still hold usable fuel share it equally; what they cannot give comes from the next.
+// Priorities are floor(priority); below 1 (and NaN) a tank does not feed. Oxidizer tanks never
+// feed an engine (EngineDef::fuel_feeds leaves them out).
 // @return the amount drawn.
-double draw_fuel(const PropulsionData& d, const EngineDef& e, double* v, double need_lbs) {
+double draw_fuel(const EngineDef& e, double* v, double need_lbs) {
+  const FuelFeed* const begin = e.fuel_feeds.data();
+  const FuelFeed* const end = begin + e.fuel_feeds.size();
+  if (end - begin == 1) {
+    // One feed tank that holds the whole need (usable >= need > 1e-12, so contents > unusable)
+    // at a priority the rounds below accept (1 <= floor <= 1e30, their starting "best"): they
+    // take exactly the need from it in their first round (count 1, share = need - 0 = need,
+    // take = min(need, usable) = need, drawn = 0 + need) and stop there.
+    const double raw = v[begin->priority];
+    const double usable = v[begin->contents] - begin->unusable_lbs;
+    if (need_lbs > 1e-12 && raw >= 1.0 && priority_floor(raw) <= 1e30 && usable >= need_lbs) {
+      v[begin->contents] -= need_lbs;
+      return need_lbs;
+    }
+  }
   double drawn = 0.0;
   for (int round = 0; round < 8 && need_lbs - drawn > 1e-12; ++round) {
     double best = 1e30;
     int count = 0;
-    for (int t : e.feeds) {
-      const TankDef& tank = d.tanks[static_cast<std::size_t>(t)];
-      const double pr = std::floor(v[tank.priority]);
-      if (tank.oxidizer || pr < 1.0 || v[tank.contents] <= tank.unusable_lbs) continue;
+    for (const FuelFeed* f = begin; f != end; ++f) {
+      const double raw = v[f->priority];
+      if (!(raw >= 1.0) || v[f->contents] <= f->unusable_lbs) continue;
+      const double pr = priority_floor(raw);
       if (pr < best) best = pr, count = 0;
       if (pr == best) ++count;
     }
     if (count == 0) break;
     const double share = (need_lbs - drawn) / count;
-    for (int t : e.feeds) {
-      const TankDef& tank = d.tanks[static_cast<std::size_t>(t)];
-      if (tank.oxidizer || std::floor(v[tank.priority]) != best) continue;
-      const double usable = v[tank.contents] - tank.unusable_lbs;
+    for (const FuelFeed* f = begin; f != end; ++f) {
+      const double raw = v[f->priority];
+      if (!(raw >= 1.0) || priority_floor(raw) != best) continue;
+      const double usable = v[f->contents] - f->unusable_lbs;
       if (usable <= 0.0) continue;
       const double take = std::min(share, usable);
-      v[tank.contents] -= take;
+      v[f->contents] -= take;
       drawn += take;
     }
   }
@@ -544,6 +579,17 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     if (!thruster_o) thruster_o = th.child("orient");
     if (thruster_o) thruster_orient = thruster_o.triplet("RAD", true);
 
+    // Constants of the step, computed here as the step computed them
+    e.p_factor_applies = e.p_factor > 1e-4 && e.thruster == ThrusterType::Propeller;
+    e.disk_area_ft2 = units::kPi * 0.25 * e.prop.diameter_ft * e.prop.diameter_ft;
+    for (int t : e.feeds) {
+      const TankDef& tank = d->tanks[static_cast<std::size_t>(t)];
+      if (!tank.oxidizer) e.fuel_feeds.push_back({tank.priority, tank.contents, tank.unusable_lbs});
+    }
+    e.feed_density_lbs_gal =
+        e.feeds.empty() ? kDefaultFuelDensityLbsGal
+                        : d->tanks[static_cast<std::size_t>(e.feeds.front())].density_lbs_gal;
+
     // Properties
     EngineProps& p = e.p;
     p.throttle = c.intern(indexed("fcs/throttle-pos-norm", i));
@@ -633,28 +679,21 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
   for (const TankDef& t : d->tanks) (t.oxidizer ? oxidizer : fuel) += t.initial_contents_lbs;
   c.set_default_value(index(CoreProperty::PropulsionTotalFuelLbs), fuel);
   c.set_default_value(d->total_oxidizer, oxidizer);
+  std::vector<TankMass> tank_mass;
+  for (const TankDef& t : d->tanks) {
+    tank_mass.push_back({t.contents, t.capacity_lbs, t.location_in, t.drain_location_in});
+  }
   data_ = std::move(d);
+  tank_mass_ = std::move(tank_mass);
 }
 
 int Propulsion::engine_count() const { return static_cast<int>(data_->engines.size()); }
-int Propulsion::tank_count() const { return static_cast<int>(data_->tanks.size()); }
-
-double Propulsion::tank_weight_lbs(const double* values, int i) const {
-  if (i < 0 || i >= tank_count()) return 0.0;
-  return std::max(0.0, values[data_->tanks[static_cast<std::size_t>(i)].contents]);
-}
 
 Eigen::Vector3d Propulsion::tank_location_in(int i) const {
   if (i < 0 || i >= tank_count()) return Eigen::Vector3d::Zero();
   return data_->tanks[static_cast<std::size_t>(i)].location_in;
 }
 
-Eigen::Vector3d Propulsion::tank_location_in(const double* values, int i) const {
-  if (i < 0 || i >= tank_count()) return Eigen::Vector3d::Zero();
-  const TankDef& t = data_->tanks[static_cast<std::size_t>(i)];
-  const double f = std::clamp(values[t.contents] / t.capacity_lbs, 0.0, 1.0);
-  return t.drain_location_in + f * (t.location_in - t.drain_location_in);
-}
 
 double Propulsion::total_fuel_lbs(const double* values) const {
   double sum = 0.0;
@@ -694,14 +733,24 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
 
   // Global commands (JSBSim's setters): a written value is copied to every engine, then the
   // property reads "no command" (-1) again so the next write is seen even if it repeats.
-  const PropertyIndex globals[3] = {d.magneto_cmd, d.starter_cmd, d.cutoff_cmd};
-  for (int g = 0; g < 3; ++g) {
-    const double cmd = v[globals[g]];
-    if (cmd == kNoCommand) continue;
-    for (const EngineDef& e : d.engines) {
-      v[g == 0 ? e.p.magneto : g == 1 ? e.p.starter : e.p.cutoff] = cmd;
+  // (compared as bit patterns: only -1.0 itself has the pattern of -1.0, so "all three are the
+  // pattern" is "all three == -1.0"; anything else, NaN included, takes the comparisons below)
+  std::uint64_t cmd_bits[3];
+  std::memcpy(&cmd_bits[0], &v[d.magneto_cmd], sizeof(std::uint64_t));
+  std::memcpy(&cmd_bits[1], &v[d.starter_cmd], sizeof(std::uint64_t));
+  std::memcpy(&cmd_bits[2], &v[d.cutoff_cmd], sizeof(std::uint64_t));
+  constexpr std::uint64_t kNoCommandBits = 0xBFF0000000000000ull;  // -1.0
+  if (((cmd_bits[0] ^ kNoCommandBits) | (cmd_bits[1] ^ kNoCommandBits) |
+       (cmd_bits[2] ^ kNoCommandBits)) != 0) {
+    const PropertyIndex globals[3] = {d.magneto_cmd, d.starter_cmd, d.cutoff_cmd};
+    for (int g = 0; g < 3; ++g) {
+      const double cmd = v[globals[g]];
+      if (cmd == kNoCommand) continue;
+      for (const EngineDef& e : d.engines) {
+        v[g == 0 ? e.p.magneto : g == 1 ? e.p.starter : e.p.cutoff] = cmd;
+      }
+      v[globals[g]] = kNoCommand;
     }
-    v[globals[g]] = kNoCommand;
   }
   if (v[d.set_running] != kSetRunningIdle) {
     const double req = v[d.set_running];
@@ -821,7 +870,7 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
       // thrust, torque, advance ratio, gyroscopic moment and rpm belong together); the shaft
       // is then advanced from its net torque, and the step after starts from the new rpm
       // (kept in internal/rpm-next).
-      const Balance b = shaft_balance(e, air, op, prop_rpm, pitch, false, &v[p.j_row]);
+      const Balance b = shaft_balance_inline(e, air, op, prop_rpm, pitch, false, &v[p.j_row]);
       if (settle) {
         v[p.rpm_next] = prop_rpm;
       } else {
@@ -838,7 +887,9 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
             moved(op.phi, v[p.k_phi], rel, 0.0) || moved(op.throttle, v[p.k_throttle], rel, 0.005) ||
             moved(pitch, v[p.k_pitch], 0.0, 0.25)) {
           const double drpm = std::max(1.0, 1e-3 * prop_rpm);
-          const Balance b1 = shaft_balance(e, air, op, prop_rpm + drpm, pitch, true);
+          // a copy of the search hint: the hint property keeps the main lookup's row
+          double row_guess = v[p.j_row];
+          const Balance b1 = shaft_balance(e, air, op, prop_rpm + drpm, pitch, true, &row_guess);
           k = std::min(0.0, (b1.net_lbsft - b.net_lbsft) / (drpm * kRpmToRadS));
           evaluations += 1.0;
           v[p.shaft_k] = k;
@@ -883,8 +934,8 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
       // induced velocity from momentum theory, signs handled as JSBSim does: V|V| + 2 T / (rho A)
       // under the root, and where the slipstream would flow against the airspeed (momentum
       // theory no longer holds) the total V + 2 v_i saturates at 0
-      const double disk = units::kPi * 0.25 * s.diameter_ft * s.diameter_ft;
-      const double sum = v_axial * std::fabs(v_axial) + 2.0 * thrust / (air.rho_slugft3 * disk);
+      const double sum =
+          v_axial * std::fabs(v_axial) + 2.0 * thrust / (air.rho_slugft3 * e.disk_area_ft2);
       double vi = sum > 0.0 ? 0.5 * (-v_axial + std::sqrt(sum)) : 0.5 * (-v_axial - std::sqrt(-sum));
       if ((v_axial + 2.0 * vi) * v_axial < 0.0) vi = -0.5 * v_axial;
       v[p.induced_velocity] = vi;
@@ -912,15 +963,13 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
     if (!settle && fuel_pps > 0.0) {
       const double need = fuel_pps * dt;
       if (v[d.fuel_freeze] == 0.0) {
-        const double got = draw_fuel(d, e, v, need);
+        const double got = draw_fuel(e, v, need);
         v[p.fuel_used_lbs] += got;
         if (got < 0.999 * need) v[p.starved] = 1.0;
       }
     }
     v[p.fuel_flow_pps] = fuel_pps;
-    const double density = e.feeds.empty() ? kDefaultFuelDensityLbsGal
-                                           : d.tanks[static_cast<std::size_t>(e.feeds.front())].density_lbs_gal;
-    v[p.fuel_flow_gph] = fuel_pps * 3600.0 / density;
+    v[p.fuel_flow_gph] = fuel_pps * 3600.0 / e.feed_density_lbs_gal;
     v[p.power_hp] = engine_power_hp;
     v[p.torque_lbsft] = engine_q;
     v[p.thrust_lbs] = thrust;
@@ -930,7 +979,7 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
     // --- loads
     const Eigen::Vector3d f = thrust * ax.x;
     Eigen::Vector3d at = e.thruster_location_in;
-    if (e.p_factor > 1e-4 && e.thruster == ThrusterType::Propeller) {
+    if (e.p_factor_applies) {
       const double vt = uvw.dot(ax.y), wt = uvw.dot(ax.z);
       const double tangential = std::hypot(vt, wt);
       if (tangential > 1e-4) {
@@ -957,6 +1006,7 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
 
   // --- tanks
   double fuel = 0.0, oxidizer = 0.0;
+  const double air_temperature_degc = (air.t_r * 5.0 / 9.0) - units::kCelsiusOffsetK;
   for (const TankDef& t : d.tanks) {
     double contents = v[t.contents];
     if (!settle && v[t.external_flow] != 0.0) contents += v[t.external_flow] * dt;
@@ -969,7 +1019,7 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
     v[t.x] = xyz.x();
     v[t.y] = xyz.y();
     v[t.z] = xyz.z();
-    if (!t.has_temperature) v[t.temperature] = (air.t_r * 5.0 / 9.0) - units::kCelsiusOffsetK;
+    if (!t.has_temperature) v[t.temperature] = air_temperature_degc;
     (t.oxidizer ? oxidizer : fuel) += contents;
   }
   v[index(CoreProperty::PropulsionTotalFuelLbs)] = fuel;

@@ -53,6 +53,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -124,20 +125,38 @@ class Propulsion {
   int engine_of_set_running(PropertyIndex index) const;
 
   int engine_count() const;
-  int tank_count() const;
+  int tank_count() const { return static_cast<int>(tank_mass_.size()); }
 
   // Current weight of tank i (its contents), lbs; 0 for an invalid index.
-  double tank_weight_lbs(const double* values, int i) const;
+  double tank_weight_lbs(const double* values, int i) const {
+    if (i < 0 || i >= tank_count()) return 0.0;
+    return std::max(0.0, values[tank_mass_[static_cast<std::size_t>(i)].contents]);
+  }
   // Location of tank i's contents when full, structural frame, inches.
   Eigen::Vector3d tank_location_in(int i) const;
   // Current location of tank i's contents: moves linearly towards <drain_location> as it
   // empties (JSBSim), structural frame, inches.
-  Eigen::Vector3d tank_location_in(const double* values, int i) const;
+  Eigen::Vector3d tank_location_in(const double* values, int i) const {
+    if (i < 0 || i >= tank_count()) return Eigen::Vector3d::Zero();
+    const TankMass& t = tank_mass_[static_cast<std::size_t>(i)];
+    const double f = std::clamp(values[t.contents] / t.capacity_lbs, 0.0, 1.0);
+    return t.drain_location_in + f * (t.location_in - t.drain_location_in);
+  }
   // Sum of FUEL tank contents, lbs.
   double total_fuel_lbs(const double* values) const;
 
  private:
+  // What the mass properties read of each tank every step (a copy of the TankDef fields, here
+  // so that those reads are inline): contents property, capacity (lbs), full and drain
+  // locations (structural frame, in).
+  struct TankMass {
+    PropertyIndex contents = kNoProperty;
+    double capacity_lbs = 0.0;
+    Eigen::Vector3d location_in = Eigen::Vector3d::Zero();
+    Eigen::Vector3d drain_location_in = Eigen::Vector3d::Zero();
+  };
   std::unique_ptr<PropulsionData> data_;
+  std::vector<TankMass> tank_mass_;
 };
 
 }  // namespace fdm::internal

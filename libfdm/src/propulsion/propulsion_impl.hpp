@@ -3,11 +3,14 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "fdm/properties.hpp"
+#include "fdm/units.hpp"
 #include "xml/element.hpp"
 
 namespace fdm::internal {
@@ -41,6 +44,114 @@ struct LookupTable {
   // Bit for bit the same row and column breakpoints.
   bool same_breakpoints(const LookupTable& other) const;
 };
+
+// The lookup functions, inline for the per-step code (propeller.cpp parses the tables).
+namespace table_detail {
+// Index i with v[i] <= x < v[i+1], clamped to [0, n-2]; fraction in [0, 1]. A NaN reads the
+// first breakpoint. The breakpoints strictly increase (checked at load).
+[[gnu::always_inline]] inline void bracket_axis(const std::vector<double>& v, double x,
+                                                std::size_t& i, double& f) {
+  const std::size_t n = v.size();
+  if (n < 2 || !(x > v.front())) {
+    i = 0;
+    f = 0.0;
+    return;
+  }
+  if (x >= v.back()) {
+    i = n - 2;
+    f = 1.0;
+    return;
+  }
+  // The i that std::upper_bound gives (the last breakpoint not above x), found by a guess that
+  // is right for evenly spaced breakpoints and a short walk to it otherwise: propeller and
+  // mixture tables have a few tens of rows at most. Exact whatever the guess, as the walk stops
+  // only at v[i] <= x < v[i+1], which one i meets; it stays inside as v.front() < x < v.back().
+  std::size_t k = static_cast<std::size_t>((x - v.front()) / (v.back() - v.front()) *
+                                           static_cast<double>(n - 1));
+  if (k > n - 2) k = n - 2;
+  while (k > 0 && x < v[k]) --k;
+  while (!(x < v[k + 1])) ++k;
+  i = k;
+  const double span = v[i + 1] - v[i];
+  f = span > 0.0 ? (x - v[i]) / span : 0.0;
+}
+
+// bracket_axis's i and f for x, found from the interval `hint` when x lies in it inside the
+// breakpoints (rows[hint] <= x < rows[hint + 1], x above the first): false otherwise (NaN,
+// out-of-range hint included), and then i and f are not set.
+[[gnu::always_inline]] inline bool hinted_axis(const std::vector<double>& v, double x, double hint,
+                                               std::size_t& i, double& f) {
+  // 0 <= hint < n - 1 (none when n < 2); k = the hint truncated, as a signed conversion (one
+  // instruction; the value is small and non-negative)
+  if (!(hint >= 0.0 && hint < static_cast<double>(v.size()) - 1.0)) return false;
+  const double* const p = v.data();
+  const long k = static_cast<long>(hint);
+  if (!(p[k] <= x && x < p[k + 1] && x > p[0])) return false;
+  i = static_cast<std::size_t>(k);
+  f = (x - p[k]) / (p[k + 1] - p[k]);  // the span is positive: breakpoints strictly increase
+  return true;
+}
+
+}  // namespace table_detail
+
+[[gnu::always_inline]] inline LookupTable::Bracket LookupTable::bracket(double r, double c) const {
+  Bracket b;
+  table_detail::bracket_axis(rows, r, b.i, b.fr);
+  if (rows.size() == 1) b.i = 0, b.fr = 0.0;
+  b.i1 = rows.size() == 1 ? b.i : b.i + 1;
+  if (!cols.empty()) {
+    table_detail::bracket_axis(cols, c, b.j, b.fc);
+    if (cols.size() == 1) b.j = 0, b.fc = 0.0;
+    b.j1 = cols.size() == 1 ? b.j : b.j + 1;
+  }
+  return b;
+}
+
+[[gnu::always_inline]] inline double LookupTable::interpolate(const Bracket& b) const {
+  if (cols.empty()) {
+    if (rows.size() == 1) return data[0];
+    return data[b.i] + b.fr * (data[b.i1] - data[b.i]);
+  }
+  const std::size_t nc = cols.size();
+  const double* lo = data.data() + b.i * nc;
+  const double* hi = data.data() + b.i1 * nc;
+  const double a = lo[b.j] + b.fc * (lo[b.j1] - lo[b.j]);
+  const double c = hi[b.j] + b.fc * (hi[b.j1] - hi[b.j]);
+  return a + b.fr * (c - a);
+}
+
+[[gnu::always_inline]] inline double LookupTable::lookup(double r, double c) const {
+  if (rows.empty()) return 0.0;
+  return interpolate(bracket(r, c));
+}
+
+[[gnu::always_inline]] inline double LookupTable::lookup_from(double r, double& row_hint) const {
+  std::size_t i;
+  double f;
+  if (cols.empty() && table_detail::hinted_axis(rows, r, row_hint, i, f))
+    return data[i] + f * (data[i + 1] - data[i]);
+  if (rows.empty()) return 0.0;
+  const Bracket b = bracket(r);
+  row_hint = static_cast<double>(b.i);
+  return interpolate(b);
+}
+
+[[gnu::always_inline]] inline LookupTable::Bracket LookupTable::bracket_from(
+    double r, double c, double& row_hint) const {
+  Bracket b;
+  if (table_detail::hinted_axis(rows, r, row_hint, b.i, b.fr)) {
+    b.i1 = b.i + 1;
+    if (!cols.empty()) {
+      table_detail::bracket_axis(cols, c, b.j, b.fc);
+      if (cols.size() == 1) b.j = 0, b.fc = 0.0;
+      b.j1 = cols.size() == 1 ? b.j : b.j + 1;
+    }
+    return b;
+  }
+  b = bracket(r, c);
+  row_hint = static_cast<double>(b.i);
+  return b;
+}
 
 // Parses <table> with <tableData> (optionally an independentVar, ignored: the caller knows what
 // the table is a function of). Throws XmlError for malformed data.
@@ -146,6 +257,12 @@ struct EngineProps {
   PropertyIndex j_row = kNoProperty;        // search hint of the advance ratio in C_THRUST
 };
 
+// A FUEL tank an engine draws from (its <feed>s without the oxidizer tanks), in feed order.
+struct FuelFeed {
+  PropertyIndex priority = kNoProperty, contents = kNoProperty;
+  double unusable_lbs = 0.0;
+};
+
 struct EngineDef {
   std::string name;
   std::string file;
@@ -159,6 +276,12 @@ struct EngineDef {
   double sense = 1.0;     // +1: clockwise seen from behind
   double p_factor = 0.0;  // in/rad (JSBSim)
   std::vector<int> feeds;
+  std::vector<FuelFeed> fuel_feeds;  // derived at load from feeds
+  // derived at load: the propeller disk area pi D^2 / 4 (ft2) and the fuel density of the first
+  // feed tank (lbs/gal; 6.02 without a feed), for fuel-flow-rate-gph
+  double disk_area_ft2 = 0.0;
+  double feed_density_lbs_gal = 6.02;
+  bool p_factor_applies = false;  // p_factor > 1e-4 on a propeller
   EngineProps p;
 };
 
@@ -205,6 +328,29 @@ struct AirState {
   double a_fps = 1116.45;
 };
 
+// Constants of the per-step piston model (JSBSim's values; piston.cpp explains the model).
+namespace piston_model {
+inline constexpr double kCarburettorPa = 101325.0;  // reference of the equivalence ratio
+inline constexpr double kAirGasConstant = 287.3;    // J/(kg K), as JSBSim
+inline constexpr double kHpToFtLbfPerS = 550.0;
+inline constexpr double kStoichiometric = 14.7;
+inline constexpr double kKgToLb = 2.2046;
+inline constexpr double kPumpingConstant = 22371.0;  // 0.5 * 60 * 745.7: Pa m3 rpm -> hp per cycle
+inline constexpr double kGammaIntake = 1.3;
+inline constexpr double kGammaBoost = 1.414;
+inline constexpr double kWattsPerHp = 745.7;
+inline constexpr double kFtToM = 0.3048;
+inline constexpr double kBoostHysteresisPa = 1000.0;
+inline constexpr double kFadeRpm = 30.0;
+
+inline double mean_piston_speed_fps(const PistonSpec& s, double rpm) {
+  return std::max(rpm, 0.0) * s.stroke_in / 360.0;
+}
+}  // namespace piston_model
+
+// JSBSim's default mixture efficiency correlation (piston.cpp), for a spec without a MIXTURE table.
+const LookupTable& default_mixture_curve();
+
 // Piston engine model (JSBSim's equations). All torques on the crankshaft, lbf*ft, positive
 // driving.
 struct PistonOutput {
@@ -217,26 +363,125 @@ struct PistonOutput {
 };
 // The steady manifold pressure before any boost ("TMAP", Pa) at a throttle, engine speed (rpm)
 // and the ambient and total (pitot) pressures.
-double piston_tmap_target_pa(const PistonSpec& s, double throttle, double p_amb_psf,
-                             double p_total_psf, double engine_rpm);
+[[gnu::always_inline]] inline double piston_tmap_target_pa(const PistonSpec& s, double throttle,
+                                                           double p_amb_psf, double p_total_psf,
+                                                           double engine_rpm) {
+  using namespace piston_model;
+  const double thr = std::clamp(throttle, 0.0, 1.0);
+  const double p_amb = p_amb_psf * units::kPsfToPa;
+  const double p_total = p_total_psf > 0.0 ? p_total_psf * units::kPsfToPa : p_amb;
+  const double p_ram = p_amb + s.ram_air_factor * (p_total - p_amb);
+  const double speed = mean_piston_speed_fps(s, engine_rpm);
+  const double z_engine = speed > 0.0 ? s.peak_piston_speed_fps / speed : 999999.0;
+  const double z_throttle = (1.0 - thr) * (1.0 - thr) * s.z_throttle;
+  return p_ram * z_engine / (z_engine + s.z_airbox + z_throttle);
+}
 // Manifold pressure (Pa) the supercharger makes of TMAP at an engine speed and boost speed.
-double piston_boosted_map_pa(const PistonSpec& s, double tmap_pa, double engine_rpm,
-                             int boost_speed, double throttle);
+[[gnu::always_inline]] inline double piston_boosted_map_pa(const PistonSpec& s, double tmap_pa,
+                                                           double engine_rpm, int boost_speed,
+                                                           double throttle) {
+  using namespace piston_model;
+  if (s.boost_speeds <= 0) return tmap_pa;
+  const int k = std::clamp(boost_speed, 0, s.boost_speeds - 1);
+  const double factor =
+      (s.boost_multiplier[k] - 1.0) / s.rated_rpm[k] * std::max(engine_rpm, 0.0) + 1.0;
+  double map = tmap_pa * factor;
+  if (!s.boost_override) {
+    const double cap = s.takeoff_boost && throttle > 0.98 ? s.takeoff_map_pa[k] : s.rated_map_pa[k];
+    map = std::min(map, cap);
+  }
+  return map;
+}
 // The boost speed after `current` at an ambient pressure (JSBSim's automatic switching with
 // 1000 Pa of hysteresis).
-int piston_boost_speed(const PistonSpec& s, int current, double p_amb_psf);
+[[gnu::always_inline]] inline int piston_boost_speed(const PistonSpec& s, int current,
+                                                     double p_amb_psf) {
+  using namespace piston_model;
+  if (s.boost_speeds <= 0) return 0;
+  int k = std::clamp(current, 0, s.boost_speeds - 1);
+  if (s.boost_manual) return k;
+  const double p = p_amb_psf * units::kPsfToPa;
+  if (k < s.boost_speeds - 1 && p < s.switch_pressure_pa[k] - kBoostHysteresisPa) {
+    ++k;
+  } else if (k > 0 && p > s.switch_pressure_pa[k - 1] + kBoostHysteresisPa) {
+    --k;
+  }
+  return k;
+}
 // Equivalence ratio JSBSim's carburettor gives: 1.3 * mixture * 101325 Pa / p_amb.
-double piston_equivalence_ratio(double mixture, double p_amb_psf);
+[[gnu::always_inline]] inline double piston_equivalence_ratio(double mixture, double p_amb_psf) {
+  using namespace piston_model;
+  return 1.3 * std::max(mixture, 0.0) * kCarburettorPa / std::max(p_amb_psf * units::kPsfToPa, 1.0);
+}
 // Mixture efficiency at equivalence ratio `phi` (the MIXTURE table of fuel/air mass ratio).
-double piston_mixture_efficiency(const PistonSpec& s, double phi);
+[[gnu::always_inline]] inline double piston_mixture_efficiency(const PistonSpec& s, double phi) {
+  using namespace piston_model;
+  const LookupTable& t =
+      s.mixture_efficiency.empty() ? default_mixture_curve() : s.mixture_efficiency;
+  return std::max(0.0, t.lookup(phi / kStoichiometric));
+}
 // The same, starting the table search at `row_hint` (LookupTable::lookup_from): same value.
-double piston_mixture_efficiency(const PistonSpec& s, double phi, double& row_hint);
+[[gnu::always_inline]] inline double piston_mixture_efficiency(const PistonSpec& s, double phi,
+                                                               double& row_hint) {
+  using namespace piston_model;
+  const LookupTable& t =
+      s.mixture_efficiency.empty() ? default_mixture_curve() : s.mixture_efficiency;
+  return std::max(0.0, t.lookup_from(phi / kStoichiometric, row_hint));
+}
 // The engine's power and torque at manifold pressure `map_pa` (after boost), `tmap_pa` (before),
 // engine speed `rpm`, equivalence ratio `phi` with its mixture efficiency `me`, the magnetos
 // (0 off, 1 or 2 one, 3 both) and the running / cranking state.
-PistonOutput piston_torque_at_mixture(const PistonSpec& s, const AirState& air, double map_pa,
-                                      double tmap_pa, double rpm, double phi, double me,
-                                      int magnetos, bool running, bool cranking);
+[[gnu::always_inline]] inline PistonOutput piston_torque_at_mixture(
+    const PistonSpec& s, const AirState& air, double map_pa, double tmap_pa, double rpm, double phi,
+    double me, int magnetos, bool running, bool cranking) {
+  using namespace piston_model;
+  PistonOutput o;
+  const double n_rpm = std::max(rpm, 0.0);
+  const double p_amb = air.p_psf * units::kPsfToPa;
+  const double t_amb_k = air.t_r / 1.8;
+  const double cr = s.compression_ratio;
+  // air flow: the exhaust-to-manifold pressure ratio's loss of volumetric efficiency
+  const double ratio = map_pa < 1.0 ? cr : std::min(p_amb / map_pa, cr);
+  const double ve =
+      (kGammaIntake - 1.0) / kGammaIntake + (cr - ratio) / (kGammaIntake * (cr - 1.0));
+  o.air_m3_s = s.displacement_m3 * (n_rpm / 60.0) / 2.0 * s.volumetric_efficiency * ve;
+  const double air_kg_s = o.air_m3_s * std::max(map_pa, 0.0) / (kAirGasConstant * t_amb_k);
+  const double fuel_pph = air_kg_s * phi / kStoichiometric * kKgToLb * 3600.0;
+
+  const double speed_m_s = mean_piston_speed_fps(s, n_rpm) * kFtToM;
+  double indicated_hp = -s.static_friction_hp;
+  double fmep = 0.0;
+  double starter_hp = 0.0;
+  if (running) {
+    const double spark = magnetos == 3 ? 1.0 : magnetos == 0 ? 0.0 : s.spark_fail_factor;
+    fmep = -(s.fmep_dynamic_pa_per_m_s * speed_m_s + s.fmep_static_pa);
+    indicated_hp = fuel_pph / s.isfc_lbs_hphr * me * spark - s.static_friction_hp;
+    o.fuel_pph = fuel_pph;
+  } else if (cranking) {
+    o.q_starter_lbsft = s.starter_torque_lbsft * std::max(0.0, 1.0 - n_rpm / s.starter_rpm);
+    starter_hp = o.q_starter_lbsft * std::max(n_rpm, 1.0) / 5252.0;
+    indicated_hp = starter_hp;
+  }
+  const double pmep = (tmap_pa - p_amb) * s.volumetric_efficiency;
+  const double pumping_hp =
+      (pmep + fmep) * s.displacement_m3 * n_rpm / (s.cycles * kPumpingConstant);
+  double boost_loss_hp = 0.0;
+  if (s.boost_loss_factor > 0.0 && tmap_pa > 0.0 && map_pa > tmap_pa) {
+    const double g = kGammaBoost;
+    boost_loss_hp = tmap_pa * o.air_m3_s * g / (g - 1.0) *
+                    (std::pow(map_pa / tmap_pa, (g - 1.0) / g) - 1.0) * s.boost_loss_factor /
+                    kWattsPerHp;
+  }
+  o.indicated_hp = indicated_hp;
+  o.power_hp = indicated_hp + pumping_hp - boost_loss_hp;
+  // torque of everything but the starter, faded out below kFadeRpm
+  const double omega = n_rpm * 2.0 * units::kPi / 60.0;
+  const double omega_fade = kFadeRpm * 2.0 * units::kPi / 60.0;
+  const double other_hp = o.power_hp - starter_hp;
+  o.q_brake_lbsft =
+      other_hp * kHpToFtLbfPerS / std::max(omega, omega_fade) * std::min(1.0, n_rpm / kFadeRpm);
+  return o;
+}
 // The same, computing phi and me from `mixture`; without boost (map = tmap), MAP in inHg.
 PistonOutput piston_torque(const PistonSpec& s, const AirState& air, double map_inhg, double rpm,
                            double mixture, int magnetos, bool running, bool cranking);
@@ -254,8 +499,62 @@ struct PropOutput {
 // balance, which needs only the absorbed torque.
 // A non-null j_row is the search hint of the advance ratio's row in C_THRUST / C_POWER
 // (LookupTable::bracket_from): the same loads, found faster while J stays in one interval.
-PropOutput propeller_loads(const PropellerSpec& s, double rho, double a_fps, double v_axial_fps,
-                           double rpm, double pitch_deg, bool torque_only = false,
-                           double* j_row = nullptr);
+[[gnu::always_inline]] inline PropOutput propeller_loads(const PropellerSpec& s, double rho,
+                                                         double a_fps, double v_axial_fps,
+                                                         double rpm, double pitch_deg,
+                                                         bool torque_only = false,
+                                                         double* j_row = nullptr) {
+  constexpr double kStationaryRps = 0.1;  // below it, JSBSim's stationary-propeller torque
+  PropOutput o;
+  const double n = std::max(rpm, 0.0) / 60.0;
+  const double d = s.diameter_ft;
+  o.j = n > 0.01 ? v_axial_fps / (n * d) : (v_axial_fps > 0.0 ? 1000.0 : 0.0);
+  if (torque_only) {
+    // (any hint gives the bracket lookup() finds; the torque-only caller passes a copy)
+    o.cp = (j_row && !s.c_power.empty()
+                ? s.c_power.interpolate(s.c_power.bracket_from(o.j, pitch_deg, *j_row))
+                : s.c_power.lookup(o.j, pitch_deg)) *
+           s.cp_factor;
+  } else if (s.shared_ct_cp_breakpoints) {
+    // one bracketing for both tables (exactly what two lookups give)
+    const LookupTable::Bracket b = j_row ? s.c_thrust.bracket_from(o.j, pitch_deg, *j_row)
+                                         : s.c_thrust.bracket(o.j, pitch_deg);
+    o.ct = s.c_thrust.interpolate(b) * s.ct_factor;
+    o.cp = s.c_power.interpolate(b) * s.cp_factor;
+  } else {
+    o.ct = s.c_thrust.lookup(o.j, pitch_deg) * s.ct_factor;
+    o.cp = s.c_power.lookup(o.j, pitch_deg) * s.cp_factor;
+  }
+  const double tip = units::kPi * n * d;
+  o.tip_mach = a_fps > 0.0 ? std::sqrt(v_axial_fps * v_axial_fps + tip * tip) / a_fps : 0.0;
+  if (torque_only) {
+    if (!s.cp_mach.empty()) o.cp *= s.cp_mach.lookup(o.tip_mach);
+  } else if (s.shared_mach_breakpoints) {
+    const LookupTable::Bracket b = s.ct_mach.bracket(o.tip_mach);
+    o.ct *= s.ct_mach.interpolate(b);
+    o.cp *= s.cp_mach.interpolate(b);
+  } else {
+    if (!s.ct_mach.empty()) o.ct *= s.ct_mach.lookup(o.tip_mach);
+    if (!s.cp_mach.empty()) o.cp *= s.cp_mach.lookup(o.tip_mach);
+  }
+  const double n2 = n * n, d4 = d * d * d * d;
+  if (!torque_only) o.thrust_lbs = o.ct * rho * n2 * d4;
+  o.power_ftlbps = o.cp * rho * n2 * n * d4 * d;
+  // torque = P / omega = CP rho n^2 D^5 / (2 pi): finite at n = 0
+  o.torque_lbsft = o.cp * rho * n2 * d4 * d / (2.0 * units::kPi);
+  if (n <= kStationaryRps) {
+    // JSBSim's estimate for a (nearly) stationary propeller, so that the airflow can start it
+    // windmilling: the blades (area D^2 / 32 per blade) at a lift coefficient
+    // min((90 - blade angle) / 20, 1.5) give an absorbed power of -0.2 pi * 0.19 CL A D rho V|V|,
+    // applied over an angular speed of at least 1 rad/s
+    const double cl = std::min((90.0 - pitch_deg) / 20.0, 1.5);
+    const double blade_area_ft2 = d * d / 32.0 * s.blades;
+    const double drive =
+        blade_area_ft2 * d * std::fabs(v_axial_fps) * v_axial_fps * rho * 0.19 * cl;
+    o.power_ftlbps = -0.2 * units::kPi * drive;
+    o.torque_lbsft = o.power_ftlbps / std::max(2.0 * units::kPi * n, 1.0);
+  }
+  return o;
+}
 
 }  // namespace fdm::internal
