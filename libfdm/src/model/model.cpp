@@ -675,6 +675,7 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   s.beta_rad = beta;
   s.dynamic_pressure_pa = qbar;
   const Eigen::Vector3d w_turb = m.wind.turbulence_rates_body_rad_s();
+  pub.turbulence_rates_body_rad_s = w_turb;
   const Eigen::Vector3d w_aero = w_be - w_turb;
   pub.have_derivative = deriv != nullptr;
   pub.omega_dot_rad_s2 = deriv ? deriv->omega_dot : Eigen::Vector3d::Zero();
@@ -686,20 +687,10 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   set(CP::SimulationDtSec, m.options.dt_s);
   set(CP::SimulationFrame, static_cast<double>(m.frame));
   set(CP::PositionHSlFt, geo.alt_m * kFtPerM);
-  set(CP::PositionHSlMeters, geo.alt_m);
   set(CP::PositionHAglFt, s.altitude_agl_m * kFtPerM);
-  set(CP::PositionHAglKm, s.altitude_agl_m * 1e-3);
-  set(CP::PositionGeodAltFt, geo.alt_m * kFtPerM);
-  set(CP::PositionTerrainElevationAslFt, m.terrain_elevation_m * kFtPerM);
-  set(CP::VelocitiesUFps, v_body.x() * kFtPerM);
-  set(CP::VelocitiesVFps, v_body.y() * kFtPerM);
-  set(CP::VelocitiesWFps, v_body.z() * kFtPerM);
   set(CP::VelocitiesUAeroFps, v_air.x() * kFtPerM);
   set(CP::VelocitiesVAeroFps, v_air.y() * kFtPerM);
   set(CP::VelocitiesWAeroFps, v_air.z() * kFtPerM);
-  set(CP::VelocitiesVNorthFps, v_ned.x() * kFtPerM);
-  set(CP::VelocitiesVEastFps, v_ned.y() * kFtPerM);
-  set(CP::VelocitiesVDownFps, v_ned.z() * kFtPerM);
   set(CP::VelocitiesPRadSec, w_be.x());
   set(CP::VelocitiesQRadSec, w_be.y());
   set(CP::VelocitiesRRadSec, w_be.z());
@@ -709,18 +700,9 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   set(CP::VelocitiesPiRadSec, w_bi.x());
   set(CP::VelocitiesQiRadSec, w_bi.y());
   set(CP::VelocitiesRiRadSec, w_bi.z());
-  set(CP::VelocitiesVtFps, vt * kFtPerM);
-  set(CP::VelocitiesVtrueFps, vt * kFtPerM);
-  set(CP::VelocitiesVtrueKts, vt * (1.0 / u::kKtToMPerS));
-  set(CP::VelocitiesVgFps, s.ground_speed_m_s * kFtPerM);
   set(CP::VelocitiesMach, mach);
-  set(CP::VelocitiesHDotFps, -v_ned.z() * kFtPerM);
   set(CP::AeroAlphaRad, alpha);
-  set(CP::AeroAlphaDeg, alpha * u::kRadToDeg);
   set(CP::AeroBetaRad, beta);
-  set(CP::AeroBetaDeg, beta * u::kRadToDeg);
-  set(CP::AeroMagBetaRad, std::abs(beta));
-  set(CP::AeroMagBetaDeg, std::abs(beta) * u::kRadToDeg);
   const double rho_slug = atm.density_kg_m3 * (1.0 / u::kSlugFt3ToKgM3);
   const double qbar_psf = qbar * (1.0 / u::kPsfToPa);
   set(CP::AeroQbarPsf, qbar_psf);
@@ -729,10 +711,6 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   const double vt_fps = vt * kFtPerM;
   set(CP::AeroBi2vel, vt_fps > 1e-6 ? d.wing_span_ft / (2.0 * vt_fps) : 0.0);
   set(CP::AeroCi2vel, vt_fps > 1e-6 ? d.chord_ft / (2.0 * vt_fps) : 0.0);
-  set(CP::AeroAlphaWingRad, alpha + d.wing_incidence_rad);
-  const double agl_ft = s.altitude_agl_m * kFtPerM;
-  set(CP::AeroHBCgFt, d.wing_span_ft > 0 ? agl_ft / d.wing_span_ft : 0.0);
-  set(CP::AeroHBMacFt, d.wing_span_ft > 0 ? agl_ft / d.wing_span_ft : 0.0);
   const double cl = qbar_psf * d.wing_area_ft2 > 1e-9 ? -v[index(CP::ForcesFwzAeroLbs)] / (qbar_psf * d.wing_area_ft2) : 0.0;
   set(CP::AeroClSquared, cl * cl);
   // Atmosphere, JSBSim units.
@@ -744,6 +722,44 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   set(CP::AtmosphereWindNorthFps, wind_ned.x() * kFtPerM);
   set(CP::AtmosphereWindEastFps, wind_ned.y() * kFtPerM);
   set(CP::AtmosphereWindDownFps, wind_ned.z() * kFtPerM);
+  set(CP::PropulsionPtLbsSqft, (atm.pressure_pa + qc) * (1.0 / u::kPsfToPa));
+}
+
+// Unit conversions and duplicates of what publish_core() computed (altitudes, body and NED
+// velocities in ft/s, speeds, angles in degrees, wind magnitude and direction, turbulence rates).
+void publish_air_extras(ModelImpl& m, double* v) {
+  using CP = CoreProperty;
+  auto set = [v](CP p, double x) { v[index(p)] = x; };
+  const ModelState& s = m.state;
+  const Definition& d = *m.def;
+  set(CP::PositionHSlMeters, s.altitude_msl_m);
+  set(CP::PositionHAglKm, s.altitude_agl_m * 1e-3);
+  set(CP::PositionGeodAltFt, s.altitude_msl_m * kFtPerM);
+  set(CP::PositionTerrainElevationAslFt, m.terrain_elevation_m * kFtPerM);
+  const Eigen::Vector3d& v_body = s.velocity_body_m_s;
+  set(CP::VelocitiesUFps, v_body.x() * kFtPerM);
+  set(CP::VelocitiesVFps, v_body.y() * kFtPerM);
+  set(CP::VelocitiesWFps, v_body.z() * kFtPerM);
+  const Eigen::Vector3d& v_ned = s.velocity_ned_m_s;
+  set(CP::VelocitiesVNorthFps, v_ned.x() * kFtPerM);
+  set(CP::VelocitiesVEastFps, v_ned.y() * kFtPerM);
+  set(CP::VelocitiesVDownFps, v_ned.z() * kFtPerM);
+  const double vt = s.true_airspeed_m_s;
+  set(CP::VelocitiesVtFps, vt * kFtPerM);
+  set(CP::VelocitiesVtrueFps, vt * kFtPerM);
+  set(CP::VelocitiesVtrueKts, vt * (1.0 / u::kKtToMPerS));
+  set(CP::VelocitiesVgFps, s.ground_speed_m_s * kFtPerM);
+  set(CP::VelocitiesHDotFps, -v_ned.z() * kFtPerM);
+  const double alpha = s.alpha_rad, beta = s.beta_rad;
+  set(CP::AeroAlphaDeg, alpha * u::kRadToDeg);
+  set(CP::AeroBetaDeg, beta * u::kRadToDeg);
+  set(CP::AeroMagBetaRad, std::abs(beta));
+  set(CP::AeroMagBetaDeg, std::abs(beta) * u::kRadToDeg);
+  set(CP::AeroAlphaWingRad, alpha + d.wing_incidence_rad);
+  const double agl_ft = s.altitude_agl_m * kFtPerM;
+  set(CP::AeroHBCgFt, d.wing_span_ft > 0 ? agl_ft / d.wing_span_ft : 0.0);
+  set(CP::AeroHBMacFt, d.wing_span_ft > 0 ? agl_ft / d.wing_span_ft : 0.0);
+  const Eigen::Vector3d& wind_ned = s.wind_ned_m_s;
   set(CP::AtmosphereWindMagFps, wind_ned.norm() * kFtPerM);
   // The wind's direction changes only with the wind (steady in most runs).
   if (std::memcmp(wind_ned.data(), m.psiw_wind_ned_m_s.data(), 3 * sizeof(double)) != 0) {  // bits: -0 differs
@@ -753,10 +769,10 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
     m.psiw_wind_ned_m_s = wind_ned;
   }
   set(CP::AtmospherePsiwRad, m.psiw_rad);
+  const Eigen::Vector3d& w_turb = m.published.turbulence_rates_body_rad_s;
   set(CP::AtmospherePTurbRadSec, w_turb.x());
   set(CP::AtmosphereQTurbRadSec, w_turb.y());
   set(CP::AtmosphereRTurbRadSec, w_turb.z());
-  set(CP::PropulsionPtLbsSqft, (atm.pressure_pa + qc) * (1.0 / u::kPsfToPa));
 }
 
 // True heading (0..2 pi) of the body x axis.
@@ -997,6 +1013,16 @@ constexpr std::uint32_t core_output_group(CoreProperty p) {
     case CP::AtmosphereARatio: case CP::AtmosphereDensityAltitude: case CP::AtmospherePressureAltitude:
     case CP::AeroQbarUWPsf: case CP::AeroQbarUVPsf: case CP::AeroRe:
       return kOutputsAtmosphere;
+    case CP::PositionHSlMeters: case CP::PositionHAglKm: case CP::PositionGeodAltFt:
+    case CP::PositionTerrainElevationAslFt: case CP::VelocitiesUFps: case CP::VelocitiesVFps:
+    case CP::VelocitiesWFps: case CP::VelocitiesVNorthFps: case CP::VelocitiesVEastFps:
+    case CP::VelocitiesVDownFps: case CP::VelocitiesVtFps: case CP::VelocitiesVtrueFps:
+    case CP::VelocitiesVtrueKts: case CP::VelocitiesVgFps: case CP::VelocitiesHDotFps:
+    case CP::AeroAlphaDeg: case CP::AeroBetaDeg: case CP::AeroMagBetaRad: case CP::AeroMagBetaDeg:
+    case CP::AeroAlphaWingRad: case CP::AeroHBCgFt: case CP::AeroHBMacFt: case CP::AtmosphereWindMagFps:
+    case CP::AtmospherePsiwRad: case CP::AtmospherePTurbRadSec: case CP::AtmosphereQTurbRadSec:
+    case CP::AtmosphereRTurbRadSec:
+      return kOutputsAirExtras;
     default: return 0;
   }
 }
@@ -1028,6 +1054,7 @@ void publish_output_groups(ModelImpl& m, double* v, std::uint32_t groups) {
   if (todo & kOutputsPilot) publish_pilot(m, v);
   if (todo & kOutputsAirspeeds) publish_airspeeds(m, v);
   if (todo & kOutputsAtmosphere) publish_atmosphere(m, v);
+  if (todo & kOutputsAirExtras) publish_air_extras(m, v);
   m.stale_outputs &= ~todo;
 }
 

@@ -95,7 +95,8 @@ enum OutputGroup : std::uint32_t {
   kOutputsPilot = 1u << 4,          // angular accelerations, pilot accelerations, load factor
   kOutputsAirspeeds = 1u << 5,      // calibrated and equivalent airspeed, total temperature
   kOutputsAtmosphere = 1u << 6,     // sea-level values, ratios, density/pressure altitude, Re
-  kOutputsAll = (1u << 7) - 1u,
+  kOutputsAirExtras = 1u << 7,      // unit conversions and duplicates: ft/s, knots, degrees, wind
+  kOutputsAll = (1u << 8) - 1u,
 };
 
 // @return the output group of property `index`, 0 for a property the step always writes (or
@@ -111,6 +112,7 @@ struct PublishedIntermediates {
   double impact_pressure_pa = 0.0;
   bool have_derivative = false;
   Eigen::Vector3d omega_dot_rad_s2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d turbulence_rates_body_rad_s = Eigen::Vector3d::Zero();
 };
 
 // The mutable state of one Model. Copyable member-wise (Model's copy constructor copies it);

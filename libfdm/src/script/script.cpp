@@ -478,7 +478,13 @@ ScriptRunner::ScriptRunner(const Script& script, Model& model) : impl_(std::make
       }
       b.sets.push_back(std::move(bs));
     }
-    for (const auto& np : ev.notify_properties) b.notify_indices.push_back(resolve(np.property, np.element));
+    // A notify reads its properties through Model::property_values() (outputs computed on
+    // demand are brought up to date there), so an existing one is looked up without marking it
+    // as read every step.
+    for (const auto& np : ev.notify_properties) {
+      const PropertyIndex known_index = catalog.find(np.property);
+      b.notify_indices.push_back(known_index != kNoProperty ? known_index : resolve(np.property, np.element));
+    }
     impl_->events.push_back(std::move(b));
   }
   // The outputs the script reads are computed in every step, so that the raw values the
