@@ -242,6 +242,24 @@ void Component::write_derived(double x, double* v) const {
   for (const PropertyIndex i : to_abs_rad_) v[i] = std::fabs(x * units::kDegToRad);
 }
 
+bool Component::flatten_outputs(FlatOp& op) const {
+  if (delay_frames_ > 0) return false;
+  if (clip_ && !simple_clip_) return false;
+  if (plain_targets_.empty() || plain_targets_.size() > 2) return false;
+  if (has_derived_ && !rad_pair_) return false;
+  op.clip = simple_clip_;
+  op.lo = clip_min_.constant;
+  op.hi = clip_max_.constant;
+  op.out[0] = plain_targets_[0];
+  op.out[1] = plain_targets_.back();  // the first again when there is one: the same store twice
+  op.rad_pair = has_derived_;
+  if (has_derived_) {
+    op.deg = to_deg_[0];
+    op.mag = to_abs_[0];
+  }
+  return true;
+}
+
 std::shared_ptr<const Component> make_component(const xml::Element& element, LoadContext& ctx) {
   if (auto c = make_basic_component(element, ctx)) return c;
   if (auto c = make_dynamic_component(element, ctx)) return c;

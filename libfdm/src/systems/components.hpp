@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,10 +59,56 @@ void add_output_targets(std::vector<OutputTarget>& targets, const std::string& n
 // else "fcs/" + the name lower-cased with white space turned into '-'.
 std::string component_property_path(const std::string& name);
 
+class Component;
+
+// One <test> of a <switch>: when `condition` holds, the switch's value is `value`.
+struct SwitchTest {
+  Condition condition;
+  Operand value;
+};
+
+// A component of a common kind and shape as plain data, run by Systems' loop without a virtual
+// call: the same arithmetic in the same order as the component's run() and finish(). The gains
+// and the summer's bias are numbers here (a property gain or bias: Kind::Call).
+struct FlatOp {
+  enum class Kind : std::uint8_t {
+    Call,               // any component: component->run()
+    Summer1,            // k + in[0]                  (k: the bias)
+    Summer2,            // k + in[0] + in[1]
+    Summer3,            // k + in[0] + in[1] + in[2]
+    Summer4,            // k + in[0] + in[1] + in[2] + in[3]
+    PureGain,           // k * in[0]                  (k: the gain)
+    ScaleZeroCentered,  // aerosurface_scale: 0 at 0, in[0] / a * b above, in[0] / c * d below
+                        // (a, c non-zero), then times k
+    ScaleLinear,        // aerosurface_scale: (a + (in[0] - b) / c * d) * k
+    Switch,             // `fallback`, or the value of the first of `tests` that passes
+    Channel,            // a channel's header (Systems): in[0] its execute= property or
+                        // kNoProperty, in[1] its frame counter, k its execrate, count the
+                        // number of ops that follow it (its components)
+  };
+  static constexpr int kMaxInputs = 4;
+  Kind kind = Kind::Call;
+  bool clip = false;         // then clip to [lo, hi] (constants, not cyclic), as Component::finish
+  bool rad_pair = false;     // a surface's -rad output: also deg = x * rad-to-deg and mag = |x|
+  std::uint32_t count = 0;                               // Switch: tests; Channel: ops
+  PropertyIndex in[kMaxInputs] = {kNoProperty, kNoProperty, kNoProperty, kNoProperty};
+  PropertyIndex out[2] = {kNoProperty, kNoProperty};  // plain targets (out[1] == out[0]: one)
+  PropertyIndex deg = kNoProperty, mag = kNoProperty;  // rad_pair companions
+  double k = 0.0;
+  double lo = 0.0, hi = 0.0;
+  double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
+  Operand fallback;                                      // Switch: the <default>
+  const SwitchTest* tests = nullptr;                     // Switch: owned by the component
+  const Component* component = nullptr;                  // Call
+};
+
 class Component {
  public:
   virtual ~Component() = default;
   virtual void run(const RunContext& ctx) const = 0;
+  // Fills `op` with this component as plain data when its kind and shape have a FlatOp form
+  // (for Systems' loop); false: it must be run with run().
+  virtual bool flatten(FlatOp& op) const { return false; }
   const std::string& name() const { return name_; }
   const std::string& type() const { return type_; }
   // Appends every property run() may write, hidden state slots aside: the targets and
@@ -102,6 +149,10 @@ class Component {
     if (has_derived_) write_derived(value, v);
   }
   void write_derived(double value, double* v) const;
+  // The common part of flatten(): the targets and the clipping into `op`. False when they have
+  // no FlatOp form: a delay, a clip with property bounds or cyclic, no or more than two plain
+  // targets, surface companions other than one -rad pair.
+  bool flatten_outputs(FlatOp& op) const;
   // Sorts targets_ by kind into plain_targets_ and the to_* lists, and sets simple_clip_: the
   // constructor calls it, and a component that adds targets after it must call it again.
   void plan_writes();

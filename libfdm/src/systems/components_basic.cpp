@@ -23,6 +23,21 @@ class Summer final : public Component {
     for (const Operand& in : inputs_) sum += in.read(ctx.v);
     finish(sum, ctx);
   }
+  // 1 .. FlatOp::kMaxInputs inputs that are properties read as they are (no '-', no number),
+  // a number bias.
+  bool flatten(FlatOp& op) const override {
+    if (inputs_.empty() || inputs_.size() > FlatOp::kMaxInputs || !bias_.is_constant()) return false;
+    if (!flatten_outputs(op)) return false;
+    for (std::size_t k = 0; k < inputs_.size(); ++k) {
+      if (inputs_[k].is_constant() || inputs_[k].negate) return false;
+      op.in[k] = inputs_[k].index;
+    }
+    constexpr FlatOp::Kind kKinds[] = {FlatOp::Kind::Summer1, FlatOp::Kind::Summer2,
+                                       FlatOp::Kind::Summer3, FlatOp::Kind::Summer4};
+    op.kind = kKinds[inputs_.size() - 1];
+    op.k = bias_.constant;
+    return true;
+  }
 
  private:
   std::vector<Operand> inputs_;
@@ -91,6 +106,30 @@ class Gain final : public Component {
     }
     finish(out, ctx);
   }
+  // pure_gain and aerosurface_scale whose input is a property read as it is, with a number gain.
+  bool flatten(FlatOp& op) const override {
+    if (kind_ == Kind::Scheduled || input_.is_constant() || input_.negate) return false;
+    if (!gain_.is_constant() || !flatten_outputs(op)) return false;
+    op.in[0] = input_.index;
+    op.k = gain_.constant;
+    if (kind_ == Kind::Pure) {
+      op.kind = FlatOp::Kind::PureGain;
+    } else if (zero_centered_) {
+      if (in_max_ == 0.0 || in_min_ == 0.0) return false;  // (run() gives 0 on that side)
+      op.kind = FlatOp::Kind::ScaleZeroCentered;
+      op.a = in_max_;
+      op.b = out_max_;
+      op.c = in_min_;
+      op.d = out_min_;
+    } else {
+      op.kind = FlatOp::Kind::ScaleLinear;
+      op.a = out_min_;
+      op.b = in_min_;
+      op.c = in_max_ - in_min_;    // the differences run() takes, taken once: the same numbers
+      op.d = out_max_ - out_min_;
+    }
+    return true;
+  }
 
  private:
   Kind kind_;
@@ -108,7 +147,7 @@ class Switch final : public Component {
     if (defaults.size() > 1) defaults[1].fail("<switch> '" + name_ + "' has more than one <default>");
     if (!defaults.empty()) default_ = value_of(defaults[0], ctx.catalog);
     for (const xml::Element& t : e.children("test")) {
-      tests_.push_back({compile_condition(t, ctx.catalog), value_of(t, ctx.catalog)});
+      tests_.push_back(SwitchTest{compile_condition(t, ctx.catalog), value_of(t, ctx.catalog)});
     }
     if (tests_.empty() && defaults.empty()) {
       e.fail("<switch> '" + name_ + "' has neither <test> nor <default>");
@@ -116,7 +155,7 @@ class Switch final : public Component {
   }
   void run(const RunContext& ctx) const override {
     double out = default_.read(ctx.v);
-    for (const Test& t : tests_) {
+    for (const SwitchTest& t : tests_) {
       if (t.condition.evaluate(ctx.v)) {
         out = t.value.read(ctx.v);
         break;
@@ -124,18 +163,22 @@ class Switch final : public Component {
     }
     finish(out, ctx);
   }
+  bool flatten(FlatOp& op) const override {
+    if (!flatten_outputs(op)) return false;
+    op.kind = FlatOp::Kind::Switch;
+    op.fallback = default_;
+    op.tests = tests_.data();
+    op.count = static_cast<std::uint32_t>(tests_.size());
+    return true;
+  }
 
  private:
   static Operand value_of(const xml::Element& e, PropertyCatalog& catalog) {
     if (!e.has_attribute("value")) e.fail(std::string("<") + e.name() + "> of a <switch> needs a value= attribute");
     return parse_operand(e.attribute("value"), catalog, e);
   }
-  struct Test {
-    Condition condition;
-    Operand value;
-  };
   Operand default_;
-  std::vector<Test> tests_;
+  std::vector<SwitchTest> tests_;  // (FlatOp::tests points here: not changed after load)
 };
 
 // <deadband>: zero inside +-width/2, the input shifted towards zero outside, times <gain>.

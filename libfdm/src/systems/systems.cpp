@@ -41,6 +41,123 @@ constexpr const char* kCommands[] = {
     "fcs/steer-cmd-norm",      "gear/tailhook-pos-norm",  "fcs/wing-fold-pos-norm",
 };
 
+// Runs the flat program (Systems::program_): channel headers and components. The arithmetic of
+// each FlatOp kind is that of the component's run() (components_basic.cpp) and of
+// Component::finish() and write(), step for step; a channel header does what the channel loop
+// of JSBSim's FGFCS does (execute= test, frame count, the channel step).
+void run_program(const FlatOp* op, const FlatOp* const end, RunContext& rc, PropertyIndex channel_dt) {
+  double* const v = rc.v;
+  const double dt = rc.dt_s;  // the model step (the channels set rc.dt_s to theirs)
+  const bool trimming = rc.trimming;
+  for (; op != end; ++op) {
+    double x;
+    switch (op->kind) {
+      case FlatOp::Kind::Channel: {
+        if (op->in[0] != kNoProperty && v[op->in[0]] == 0.0) {
+          op += op->count;  // switched off: skip its components
+          continue;
+        }
+        double& count = v[op->in[1]];
+        if (dt != 0.0) {
+          if (count >= op->k) count = 0.0;
+          count += 1.0;
+        }
+        if (!trimming && count < op->k) {
+          op += op->count;  // not its frame
+          continue;
+        }
+        rc.dt_s = dt * op->k;
+        v[channel_dt] = rc.dt_s;
+        continue;
+      }
+      case FlatOp::Kind::Summer1:
+        x = op->k;
+        x += v[op->in[0]];
+        break;
+      case FlatOp::Kind::Summer2:
+        x = op->k;
+        x += v[op->in[0]];
+        x += v[op->in[1]];
+        break;
+      case FlatOp::Kind::Summer3:
+        x = op->k;
+        x += v[op->in[0]];
+        x += v[op->in[1]];
+        x += v[op->in[2]];
+        break;
+      case FlatOp::Kind::Summer4:
+        x = op->k;
+        x += v[op->in[0]];
+        x += v[op->in[1]];
+        x += v[op->in[2]];
+        x += v[op->in[3]];
+        break;
+      case FlatOp::Kind::PureGain:
+        x = op->k * v[op->in[0]];
+        break;
+      case FlatOp::Kind::ScaleZeroCentered: {
+        const double in = v[op->in[0]];
+        if (in == 0.0) x = 0.0;
+        else if (in > 0.0) x = in / op->a * op->b;
+        else x = in / op->c * op->d;
+        x *= op->k;
+        break;
+      }
+      case FlatOp::Kind::ScaleLinear:
+        x = op->a + (v[op->in[0]] - op->b) / op->c * op->d;
+        x *= op->k;
+        break;
+      case FlatOp::Kind::Switch: {
+        x = op->fallback.read(v);
+        for (const SwitchTest* t = op->tests, *e = op->tests + op->count; t != e; ++t) {
+          if (t->condition.evaluate(v)) {
+            x = t->value.read(v);
+            break;
+          }
+        }
+        break;
+      }
+      case FlatOp::Kind::Call:
+        op->component->run(rc);
+        continue;
+      default:
+        __builtin_unreachable();  // (every kind is a case: no range check in the dispatch)
+    }
+    if (op->clip) {
+      if (x <= op->lo) x = op->lo;
+      else if (x >= op->hi) x = op->hi;
+    }
+    v[op->out[0]] = x;
+    v[op->out[1]] = x;
+    if (op->rad_pair) {
+      v[op->deg] = x * units::kRadToDeg;
+      v[op->mag] = std::fabs(x);
+    }
+  }
+}
+
+#if defined(__SSE2__)
+// The usual case of Systems::sync_surfaces(): when no -rad or -deg of a set of paired surfaces
+// has changed since the last sync, its loop only stores mag- = |rad| for each surface. Does that
+// and returns true; false at the first changed surface (the mag- stored before it are stored
+// again, with the same values, by the loop). _mm_cmpeq_pd is IEEE ==, as the scalar test (false
+// for NaN, true for -0 == +0).
+template <class SyncSet>
+bool all_unchanged(const SyncSet& set, double* v) {
+  const PropertyIndex* p = set.with_mag.data();
+  for (const PropertyIndex* const e = p + set.with_mag.size(); p != e; p += 3) {
+    const __m128d now = _mm_loadu_pd(v + p[0]);  // -rad, -deg
+    if (_mm_movemask_pd(_mm_cmpeq_pd(now, _mm_loadu_pd(v + p[1]))) != 3) return false;
+    v[p[2]] = std::fabs(_mm_cvtsd_f64(now));
+  }
+  p = set.without_mag.data();
+  for (const PropertyIndex* const e = p + set.without_mag.size(); p != e; p += 2) {
+    if (_mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(v + p[0]), _mm_loadu_pd(v + p[1]))) != 3) return false;
+  }
+  return true;
+}
+#endif
+
 std::string indexed(const char* base, int i) {
   return i == 0 ? std::string(base) : std::string(base) + "[" + std::to_string(i) + "]";
 }
@@ -79,6 +196,7 @@ void Systems::publish_standard(PropertyCatalog& catalog) {
     surface.paired = surface.deg == surface.rad + 1;
     surfaces_.push_back(surface);
   }
+  all_sync_ = make_sync_set(surfaces_);
 }
 
 void Systems::set_engine_count(int n, PropertyCatalog& catalog) {
@@ -95,6 +213,7 @@ void Systems::set_engine_count(int n, PropertyCatalog& catalog) {
     for (const auto& p : kPairs) {
       pairs.push_back({catalog.intern(indexed(p[0], i)), catalog.intern(indexed(p[1], i))});
     }
+    engine_pairs_.insert(engine_pairs_.end(), pairs.begin(), pairs.end());
     engines_.push_back(std::move(pairs));
   }
 }
@@ -121,6 +240,28 @@ void Systems::load(const xml::Element& element, PropertyCatalog& catalog,
   load_functions(element, catalog);
   load_channels(element, catalog);
   plan_surface_sync();
+  plan_program();
+}
+
+void Systems::plan_program() {
+  program_.clear();
+  for (const auto& ch : channels_) {
+    FlatOp header;
+    header.kind = FlatOp::Kind::Channel;
+    header.in[0] = ch->on_off;
+    header.in[1] = ch->counter;
+    header.k = ch->rate;
+    header.count = static_cast<std::uint32_t>(ch->components.size());
+    program_.push_back(header);
+    for (const auto& comp : ch->components) {
+      FlatOp op;
+      if (!options_.flat || !comp->flatten(op)) {
+        op = FlatOp{};
+        op.component = comp.get();
+      }
+      program_.push_back(op);
+    }
+  }
 }
 
 void Systems::plan_surface_sync() {
@@ -138,6 +279,19 @@ void Systems::plan_surface_sync() {
   for (const Surface& s : surfaces_) {
     if (is_written(s.rad) || is_written(s.deg) || is_written(s.mag)) written_surfaces_.push_back(s);
   }
+  all_sync_ = make_sync_set(surfaces_);
+  written_sync_ = make_sync_set(written_surfaces_);
+}
+
+Systems::SyncSet Systems::make_sync_set(const std::vector<Surface>& surfaces) {
+  SyncSet set;
+  set.surfaces = surfaces;
+  set.paired = std::all_of(surfaces.begin(), surfaces.end(), [](const Surface& s) { return s.paired; });
+  for (const Surface& s : surfaces) {
+    if (s.mag != kNoProperty) set.with_mag.insert(set.with_mag.end(), {s.rad, s.last_rad, s.mag});
+    else set.without_mag.insert(set.without_mag.end(), {s.rad, s.last_rad});
+  }
+  return set;
 }
 
 void Systems::load_properties(const xml::Element& element, PropertyCatalog& catalog,
@@ -219,7 +373,11 @@ std::vector<std::string> Systems::channel_names() const {
 
 // Keeps each surface's -rad, -deg and mag- in step whichever of -rad and -deg was last written
 // (by a component, a script or the user), as JSBSim's FGFCS setters do.
-void Systems::sync_surfaces(const std::vector<Surface>& surfaces, double* v) const {
+void Systems::sync_surfaces(const SyncSet& set, double* v) const {
+#if defined(__SSE2__)
+  if (set.paired && all_unchanged(set, v)) return;
+#endif
+  const std::vector<Surface>& surfaces = set.surfaces;
   for (const Surface& s : surfaces) {
     bool same;
 #if defined(__SSE2__)
@@ -255,31 +413,20 @@ void Systems::sync_surfaces(const std::vector<Surface>& surfaces, double* v) con
 void Systems::run(StepContext& ctx) const {
   double* v = ctx.values;
   if (!v) return;
-  sync_surfaces(surfaces_, v);
+  sync_surfaces(all_sync_, v);
   for (const Function& f : pre_functions_) v[f.output()] = f.evaluate(v, ctx.rng);
-  for (const auto& engine : engines_) {
-    for (const EnginePair& p : engine) v[p.pos] = v[p.cmd];
-  }
+  for (const EnginePair& p : engine_pairs_) v[p.pos] = v[p.cmd];
   RunContext rc;
   rc.v = v;
+  rc.dt_s = ctx.dt_s;
   rc.trimming = ctx.trimming;
   rc.rng = ctx.rng;
-  for (const auto& ch : channels_) {
-    if (ch->on_off != kNoProperty && v[ch->on_off] == 0.0) continue;
-    double& count = v[ch->counter];
-    if (ctx.dt_s != 0.0) {
-      if (count >= ch->rate) count = 0.0;
-      count += 1.0;
-    }
-    if (!ctx.trimming && count < ch->rate) continue;
-    rc.dt_s = ctx.dt_s * ch->rate;
-    if (channel_dt_ != kNoProperty) v[channel_dt_] = rc.dt_s;
-    for (const auto& comp : ch->components) comp->run(rc);
-  }
+  // (a channel was loaded, so channel_dt_ was made with the standard properties)
+  run_program(program_.data(), program_.data() + program_.size(), rc, channel_dt_);
   for (const Function& f : post_functions_) v[f.output()] = f.evaluate(v, ctx.rng);
   // Only the surfaces written since the first sync can have changed: the others' check would
   // find -rad and -deg as that sync left them and store mag- = |rad| again.
-  sync_surfaces(written_surfaces_, v);
+  sync_surfaces(written_sync_, v);
 }
 
 }  // namespace fdm::internal

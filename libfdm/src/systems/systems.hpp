@@ -29,6 +29,7 @@
 // model instance is copied by copying its value array. Components are immutable after load.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <set>
 #include <string>
@@ -42,12 +43,18 @@
 namespace fdm::internal {
 
 class Component;  // defined in systems/components.hpp
+struct FlatOp;    // defined in systems/components.hpp
 
 // Load-time options.
 struct SystemsOptions {
   // Step length used to turn <delay> times into frame counts (JSBSim does the same with the dt
   // known at load). Run-time filters use the actual dt.
   double nominal_dt_s = 1.0 / 120.0;
+  // Runs summers, pure gains, aerosurface scales and switches of the common shapes (see
+  // FlatOp in systems/components.hpp) as plain data in Systems' own loop, with the same
+  // arithmetic as their run(); false: every component through its run() (for tests comparing
+  // the two: the results are bit for bit the same).
+  bool flat = true;
 };
 
 class Systems {
@@ -115,6 +122,12 @@ class Systems {
     PropertyIndex cmd, pos;
   };
   std::vector<std::vector<EnginePair>> engines_;  // per engine: throttle, mixture, advance, feather
+  std::vector<EnginePair> engine_pairs_;          // engines_ in one row, in the same order
+  // The channels as run() steps them, in one row: per channel a FlatOp::Kind::Channel header
+  // followed by its components in file order, each as a FlatOp (plain data, or a call of its
+  // run()). Rebuilt by plan_program() after every load().
+  std::vector<FlatOp> program_;
+  void plan_program();
   struct Surface {
     PropertyIndex rad = kNoProperty, deg = kNoProperty, mag = kNoProperty;
     PropertyIndex last_rad = kNoProperty, last_deg = kNoProperty;  // hidden state
@@ -124,7 +137,17 @@ class Systems {
   // The surfaces whose -rad, -deg or mag- a component or function here writes: the only ones the
   // sync after the channels can find changed (the sync before them made the others consistent).
   std::vector<Surface> written_surfaces_;
-  void sync_surfaces(const std::vector<Surface>& surfaces, double* values) const;
+  // Surfaces to sync, with plain index lists for the usual case of no -rad or -deg written.
+  struct SyncSet {
+    std::vector<Surface> surfaces;
+    std::vector<PropertyIndex> with_mag;     // rad, last_rad, mag of each surface with a mag-
+    std::vector<PropertyIndex> without_mag;  // rad, last_rad of each surface without
+    bool paired = false;                     // every surface is paired (the lists are used)
+  };
+  SyncSet all_sync_;      // surfaces_
+  SyncSet written_sync_;  // written_surfaces_
+  static SyncSet make_sync_set(const std::vector<Surface>& surfaces);
+  void sync_surfaces(const SyncSet& set, double* values) const;
   void plan_surface_sync();
   PropertyIndex channel_dt_ = kNoProperty;
   std::set<std::string> declared_;  // properties declared by <property> (load-time only)

@@ -1,0 +1,281 @@
+// The flat program of Systems (summers, gains, aerosurface scales and switches run as plain data,
+// channel headers in the same row) against every component run through its own run()
+// (SystemsOptions::flat = false): bit for bit the same property values after every step, for
+// component shapes that have a flat form and for those that do not.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "fdm/properties.hpp"
+#include "model/step_context.hpp"
+#include "systems/systems.hpp"
+#include "xml/element.hpp"
+
+using fdm::internal::Systems;
+using fdm::internal::SystemsOptions;
+
+namespace {
+
+struct FlatRig {
+  fdm::PropertyCatalog catalog;
+  Systems systems;
+  std::vector<double> v;
+  fdm::internal::Rng rng;
+
+  FlatRig(const std::string& xml, bool flat) : systems(catalog, options(flat)) {
+    auto doc = fdm::xml::load_string(xml, "flat.xml");
+    systems.set_engine_count(1, catalog);
+    systems.load(doc.root(), catalog);
+    v = catalog.make_values();
+  }
+  static SystemsOptions options(bool flat) {
+    SystemsOptions o;
+    o.flat = flat;
+    return o;
+  }
+  double& at(const std::string& name) {
+    const auto i = catalog.find(name);
+    INFO("property " << name);
+    REQUIRE(i != fdm::kNoProperty);
+    return v[static_cast<std::size_t>(i)];
+  }
+  void step(double dt, bool trimming = false) {
+    fdm::internal::StepContext ctx;
+    ctx.values = v.data();
+    ctx.dt_s = dt;
+    ctx.rng = &rng;
+    ctx.trimming = trimming;
+    systems.run(ctx);
+  }
+};
+
+// Index of the first value whose bits differ, or -1.
+long first_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (std::memcmp(&a[i], &b[i], sizeof(double)) != 0) return static_cast<long>(i);
+  }
+  return -1;
+}
+
+// Flies `xml` flat and not flat for `steps` steps, setting every property of `inputs` to a
+// value of `samples` (cycling, a different phase per input) before each step, and requires
+// the two value arrays to be bit-identical after every step. Returns the number of steps
+// compared.
+int compare_flat(const std::string& xml, const std::vector<std::string>& inputs,
+                 const std::vector<double>& samples, int steps, bool trim_first = false) {
+  FlatRig flat(xml, true);
+  FlatRig call(xml, false);
+  REQUIRE(flat.catalog.size() == call.catalog.size());
+  if (trim_first) {
+    flat.step(0.0, true);
+    call.step(0.0, true);
+  }
+  for (int k = 0; k < steps; ++k) {
+    for (std::size_t j = 0; j < inputs.size(); ++j) {
+      const double x = samples[(static_cast<std::size_t>(k) * 3 + j * 5) % samples.size()];
+      flat.at(inputs[j]) = x;
+      call.at(inputs[j]) = x;
+    }
+    const double dt = k % 7 == 6 ? 0.0 : 1.0 / 120.0;  // now and then an evaluation without time
+    flat.step(dt);
+    call.step(dt);
+    const long d = first_difference(flat.v, call.v);
+    INFO("step " << k << ", property " << (d >= 0 ? flat.catalog.name(static_cast<fdm::PropertyIndex>(d)) : ""));
+    REQUIRE(d == -1);
+  }
+  return steps;
+}
+
+const std::vector<double> kSamples = {
+    0.0, -0.0, 0.25, -0.75, 1.5, -3.0, 0.999, -1.0, 1.0, 1e-300, -2.5e7, 0.1, -0.1, 0.5,
+    std::numeric_limits<double>::quiet_NaN(), 0.3491, -0.3491, 7.0, -7.0, 2.0};
+
+}  // namespace
+
+TEST_CASE("systems flat program: summers of 1 to 5 inputs, signs, numbers, biases, clips equal "
+          "run() bit for bit",
+          "[fdm][systems][flat]") {
+  const std::string xml = R"(<flight_control name="t">
+    <channel name="sums">
+      <summer name="s1"><input>in/a</input></summer>
+      <summer name="s2"><input>in/a</input><input>in/b</input><bias>0.125</bias>
+        <clipto><min>-1</min><max>1</max></clipto><output>out/s2</output></summer>
+      <summer name="s3"><input>in/a</input><input>in/b</input><input>in/c</input>
+        <output>out/s3a</output><output>out/s3b</output></summer>
+      <summer name="s4"><input>in/a</input><input>in/b</input><input>in/c</input><input>in/d</input>
+        <bias>-0.5</bias></summer>
+      <summer name="s5"><input>in/a</input><input>in/b</input><input>in/c</input><input>in/d</input>
+        <input>in/e</input></summer>
+      <summer name="neg"><input>in/a</input><input>-in/b</input></summer>
+      <summer name="num"><input>in/a</input><input>2.5</input></summer>
+      <summer name="pbias"><input>in/a</input><bias>in/e</bias></summer>
+      <summer name="pclip"><input>in/a</input><input>in/b</input>
+        <clipto><min>in/lo</min><max>in/hi</max></clipto></summer>
+      <summer name="cyc"><input>in/a</input><clipto type="cyclic"><min>-3</min><max>3</max></clipto></summer>
+      <summer name="del"><input>in/a</input><delay type="frames">3</delay></summer>
+      <summer name="many"><input>in/a</input><output>out/m1</output><output>out/m2</output>
+        <output>out/m3</output></summer>
+      <summer name="self"><input>fcs/self</input><input>in/a</input>
+        <clipto><min>-100</min><max>100</max></clipto></summer>
+    </channel>
+  </flight_control>)";
+  CHECK(compare_flat(xml, {"in/a", "in/b", "in/c", "in/d", "in/e", "in/lo", "in/hi"}, kSamples, 400) == 400);
+}
+
+TEST_CASE("systems flat program: pure_gain, scheduled_gain, aerosurface_scale (zero centered, "
+          "linear, degenerate) equal run() bit for bit",
+          "[fdm][systems][flat]") {
+  const std::string xml = R"(<flight_control name="t">
+    <channel name="gains">
+      <pure_gain name="g1"><input>in/a</input><gain>-1</gain><output>out/g1</output></pure_gain>
+      <pure_gain name="g2"><input>in/a</input><gain>in/k</gain></pure_gain>
+      <pure_gain name="g3"><input>-in/a</input><gain>3</gain>
+        <clipto><min>0</min><max>1</max></clipto></pure_gain>
+      <pure_gain name="g4"><input>in/b</input></pure_gain>
+      <scheduled_gain name="sg"><input>in/a</input>
+        <table><independentVar>in/b</independentVar>
+          <tableData>
+            -1 0.5
+             0 1
+             1 2
+          </tableData></table></scheduled_gain>
+      <aerosurface_scale name="zc"><input>in/a</input>
+        <range><min>-0.4887</min><max>0.4014</max></range><output>fcs/elevator-pos-rad</output>
+      </aerosurface_scale>
+      <aerosurface_scale name="zcg"><input>in/b</input><gain>0.5</gain>
+        <domain><min>-2</min><max>3</max></domain>
+        <range><min>-0.2</min><max>0.3</max></range><output>fcs/rudder-pos-deg</output>
+      </aerosurface_scale>
+      <aerosurface_scale name="zc0"><input>in/a</input>
+        <domain><min>0</min><max>1</max></domain><range><min>-1</min><max>1</max></range>
+      </aerosurface_scale>
+      <aerosurface_scale name="lin"><input>fcs/elevator-pos-rad</input>
+        <domain><min>-0.4887</min><max>0.4014</max></domain>
+        <range><min>-1</min><max>1</max></range><zero_centered>0</zero_centered>
+        <output>fcs/elevator-pos-norm</output>
+      </aerosurface_scale>
+      <aerosurface_scale name="linpg"><input>in/a</input><gain>in/k</gain>
+        <range><min>0</min><max>10</max></range><zero_centered>false</zero_centered>
+      </aerosurface_scale>
+      <pure_gain name="left"><input>in/c</input><gain>0.2</gain>
+        <output>fcs/left-aileron-pos-rad</output></pure_gain>
+      <pure_gain name="right"><input>fcs/left-aileron-pos-rad</input><gain>-1</gain>
+        <output>fcs/right-aileron-pos-rad</output></pure_gain>
+    </channel>
+  </flight_control>)";
+  CHECK(compare_flat(xml, {"in/a", "in/b", "in/c", "in/k"}, kSamples, 400) == 400);
+}
+
+TEST_CASE("systems flat program: switches, channel rates and execute=, other components "
+          "between flat ones equal run() bit for bit",
+          "[fdm][systems][flat]") {
+  const std::string xml = R"(<flight_control name="t">
+    <channel name="fast">
+      <switch name="sw1"><default value="1.0"/>
+        <test logic="AND" value="in/a">in/a gt 0.0</test>
+        <output>out/sw1</output></switch>
+      <switch name="sw2"><default value="-in/b"/>
+        <test logic="OR" value="2">in/a lt -1
+          in/b ge 1.5</test>
+        <test value="in/c">
+          in/c ne 0
+          <test logic="OR">in/a == 0.25
+            in/b le -3</test>
+        </test>
+        <clipto><min>-1.5</min><max>1.5</max></clipto></switch>
+      <switch name="sw3"><test value="4">in/a gt 100</test></switch>
+      <lag_filter name="lag"><input>fcs/sw2</input><c1>20</c1></lag_filter>
+      <summer name="after"><input>fcs/lag</input><input>fcs/sw1</input></summer>
+    </channel>
+    <channel name="slow" execrate="3">
+      <pure_gain name="g"><input>fcs/after</input><gain>2</gain></pure_gain>
+      <actuator name="act"><input>fcs/g</input><rate_limit>5</rate_limit>
+        <clipto><min>-2</min><max>2</max></clipto><output>fcs/rudder-pos-rad</output></actuator>
+      <aerosurface_scale name="sc"><input>fcs/act</input>
+        <range><min>-1</min><max>1</max></range></aerosurface_scale>
+    </channel>
+    <channel name="switched" execute="in/on">
+      <summer name="count"><input>fcs/count</input><bias>1</bias></summer>
+      <integrator name="int"><input>in/a</input><c1>1</c1></integrator>
+    </channel>
+  </flight_control>)";
+  CHECK(compare_flat(xml, {"in/a", "in/b", "in/c", "in/on"}, kSamples, 500) == 500);
+  CHECK(compare_flat(xml, {"in/a", "in/b", "in/c", "in/on"}, kSamples, 100, true) == 100);
+}
+
+TEST_CASE("systems flat program: a skipped or switched-off channel's components do not run "
+          "(counts 1 of 3 frames, 0 while off)",
+          "[fdm][systems][flat]") {
+  const std::string xml = R"(<flight_control name="t">
+    <channel name="slow" execrate="3">
+      <summer name="n"><input>fcs/n</input><bias>1</bias></summer>
+    </channel>
+    <channel name="off" execute="in/on">
+      <summer name="m"><input>fcs/m</input><bias>1</bias></summer>
+    </channel>
+    <channel name="every">
+      <summer name="e"><input>fcs/e</input><bias>1</bias></summer>
+    </channel>
+  </flight_control>)";
+  FlatRig r(xml, true);
+  for (int k = 0; k < 30; ++k) {
+    r.at("in/on") = k < 10 ? 1.0 : 0.0;
+    r.step(0.01);
+  }
+  CHECK(r.at("fcs/n") == 10.0);  // frames 3, 6, ... 30
+  CHECK(r.at("fcs/m") == 10.0);  // the first 10 frames only
+  CHECK(r.at("fcs/e") == 30.0);
+  CHECK(r.at("simulation/channel-dt") == Approx(0.01).epsilon(1e-12));
+}
+
+TEST_CASE("systems flat program: surface triplets after outside writes of -rad, -deg and mag- "
+          "(1e-15)",
+          "[fdm][systems][flat]") {
+  const std::string xml = R"(<flight_control name="t">
+    <channel name="pitch">
+      <aerosurface_scale name="elev"><input>in/a</input>
+        <range><min>-0.35</min><max>0.35</max></range><output>fcs/elevator-pos-rad</output>
+      </aerosurface_scale>
+    </channel>
+  </flight_control>)";
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  for (const bool flat : {true, false}) {
+    INFO("flat " << flat);
+    FlatRig r(xml, flat);
+    r.at("in/a") = 0.5;
+    r.step(0.01);
+    CHECK(r.at("fcs/elevator-pos-rad") == Approx(0.175).epsilon(1e-15));
+    CHECK(r.at("fcs/elevator-pos-deg") == Approx(0.175 * kDeg).epsilon(1e-15));
+    CHECK(r.at("fcs/mag-elevator-pos-rad") == Approx(0.175).epsilon(1e-15));
+    // Outside writes of a surface nothing here writes: -deg sets -rad and mag-, -rad sets -deg.
+    r.at("fcs/rudder-pos-deg") = -10.0;
+    r.step(0.01);
+    CHECK(r.at("fcs/rudder-pos-rad") == Approx(-10.0 / kDeg).epsilon(1e-15));
+    CHECK(r.at("fcs/mag-rudder-pos-rad") == Approx(10.0 / kDeg).epsilon(1e-15));
+    r.at("fcs/rudder-pos-rad") = 0.2;
+    r.step(0.01);
+    CHECK(r.at("fcs/rudder-pos-deg") == Approx(0.2 * kDeg).epsilon(1e-15));
+    CHECK(r.at("fcs/mag-rudder-pos-rad") == Approx(0.2).epsilon(1e-15));
+    // mag- written from outside is restored from -rad, with nothing else changed.
+    r.at("fcs/mag-rudder-pos-rad") = 5.0;
+    r.at("fcs/mag-left-aileron-pos-rad") = 5.0;
+    r.step(0.01);
+    CHECK(r.at("fcs/mag-rudder-pos-rad") == Approx(0.2).epsilon(1e-15));
+    CHECK(r.at("fcs/mag-left-aileron-pos-rad") == 0.0);
+    // An outside -deg write of a surface a component writes loses to the component.
+    r.at("fcs/elevator-pos-deg") = 3.0;
+    r.step(0.01);
+    CHECK(r.at("fcs/elevator-pos-rad") == Approx(0.175).epsilon(1e-15));
+    CHECK(r.at("fcs/elevator-pos-deg") == Approx(0.175 * kDeg).epsilon(1e-15));
+    // A flap (no mag-) written in degrees.
+    r.at("fcs/flap-pos-deg") = 20.0;
+    r.step(0.01);
+    CHECK(r.at("fcs/flap-pos-rad") == Approx(20.0 / kDeg).epsilon(1e-15));
+  }
+}
