@@ -118,7 +118,7 @@ struct Bracket {
   double f;  // fraction towards i+1; 0 means exactly element i (i+1 not read)
 };
 
-inline Bracket bracket(const double* x, int n, double v) {
+[[gnu::always_inline]] inline Bracket bracket(const double* x, int n, double v) {
   if (!(v > x[0])) return {0, 0.0};  // below the range (or NaN): held at the first breakpoint
   if (v >= x[n - 1]) return {n - 1, 0.0};
   // x[0] < v < x[n-1], so n >= 2.
@@ -134,6 +134,24 @@ inline Bracket bracket(const double* x, int n, double v) {
     while (lo > 0 && v < x[lo]) --lo;
     while (x[lo + 1] <= v) ++lo;
   }
+  return {lo, (v - x[lo]) / (x[lo + 1] - x[lo])};
+}
+
+// bracket() for a 1-D table that has search starts: bk[0] buckets of equal width over
+// [x[0], x[n-1]], bk[1..2] the bits of the buckets per unit of v, bk[3 + k] the interval where
+// bucket k begins. The walks end at the one lo with x[lo] <= v < x[lo+1], as bracket()'s do, so
+// the result is bracket()'s whatever the start.
+[[gnu::always_inline]] inline Bracket bracket_from(const double* x, int n, double v,
+                                                   const std::int32_t* bk) {
+  if (!(v > x[0])) return {0, 0.0};
+  if (v >= x[n - 1]) return {n - 1, 0.0};
+  double scale;
+  std::memcpy(&scale, bk + 1, sizeof scale);
+  int k = static_cast<int>((v - x[0]) * scale);  // >= 0, as v > x[0]
+  if (k >= bk[0]) k = bk[0] - 1;
+  int lo = bk[3 + k];
+  while (v < x[lo]) --lo;  // stops at 0 at the latest, as x[0] < v
+  while (x[lo + 1] <= v) ++lo;
   return {lo, (v - x[lo]) / (x[lo + 1] - x[lo])};
 }
 
@@ -1132,110 +1150,619 @@ double Function::evaluate(const double* values, Rng* rng) const {
 
 bool Function::is_constant() const { return !program_ || program_->constant; }
 
-void FunctionBatch::add(const Function& f, int slot) {
-  Entry e;
-  e.output = f.output();
-  e.slot = slot;
-  functions_.push_back(f);
-  const Program* p = f.program_.get();
-  if (p && p->flat) {
-    // Flat entries: kind 0 without |property| factors (a plain loop), kind 2 with some (the loop
-    // tests each index's sign). Kind 1 is a general function.
-    e.kind = std::any_of(p->factors.begin(), p->factors.end(), [](std::int32_t i) { return i < 0; }) ? 2 : 0;
-    e.head = p->head == Op::Const ? 0 : p->head == Op::Prop ? 1 : p->head == Op::AbsProp ? 2 : 3;
-    e.negative = p->negative;
-    e.head_a = p->head_a;
-    e.head_constant = p->head_constant;
-    e.first_factor = static_cast<std::int32_t>(factors_.size());
-    e.factor_count = static_cast<std::int32_t>(p->factors.size());
-    factors_.insert(factors_.end(), p->factors.begin(), p->factors.end());
-    e.first_constant = static_cast<std::int32_t>(constants_.size());
-    e.constant_count = static_cast<std::int32_t>(p->constants.size());
-    constants_.insert(constants_.end(), p->constants.begin(), p->constants.end());
-    e.table = p->table;
-    e.data = p->data.data();
-    if (e.head == 1 && e.factor_count <= 4 && e.constant_count <= 2) {
-      for (int k = 0; k < e.factor_count; ++k) e.f[k] = p->factors[static_cast<std::size_t>(k)];
-      for (int k = 0; k < e.constant_count; ++k) e.c[k] = p->constants[static_cast<std::size_t>(k)];
-      e.shape = static_cast<std::uint8_t>(
-          1 + ((e.factor_count * 3 + e.constant_count) * 2 + (e.table >= 0 ? 1 : 0)) * 2 +
-          (e.kind == 2 ? 1 : 0));
-    }
-  } else {
-    e.kind = 1;
-    e.general = static_cast<std::int32_t>(functions_.size() - 1);
+// ---------------------------------------------------------------------------------------------
+// FunctionBatch: the functions compiled together into one flat array of operations on a running
+// value x (see function.hpp for why it gives the same bits).
+
+namespace {
+
+// FunctionBatch::Term::kind: how a factor reads (as the plain product of Function::evaluate).
+enum TermKind : std::uint8_t {
+  kTermProp,   // values[a]
+  kTermAbs,    // |values[a]|
+  kTermNeg,    // -values[a]
+  kTermConst,  // c
+  kTermTable,  // lookup_p(data, a, values)
+};
+
+// FunctionBatch::Instr::code. x is the running value, reg[] the kept prefix values; operands:
+// r a register read, a and b properties (or a 1-D table's input property a and its size b), d a
+// register written, o the output property, s the sum slot, c a constant, t table data.
+enum Code : std::uint8_t {
+  kEnd = 0,
+  kLoadReg,             // x = reg[r]
+  kLoadProp,            // x = values[a]
+  kLoadAbs,             // x = |values[a]|
+  kLoadNeg,             // x = -values[a]
+  kLoadConst,           // x = c
+  kLoadTable,           // x = lookup_p(t, a, values)
+  kLoadTable1,          // x = T(values[a]), T the 1-D table of b breakpoints at t (values after)
+  kMulProp,             // x *= values[a]
+  kMulAbs,              // x *= |values[a]|
+  kMulNeg,              // x *= -values[a]
+  kMulConst,            // x *= c
+  kMulTable,            // x *= lookup_p(t, a, values)
+  kMulTable1,           // x *= T(values[a])
+  kSave,                // reg[d] = x
+  kNeg,                 // x = -x
+  kOut,                 // values[o] = x
+  kSum,                 // sums[s] += x
+  kOutSum,              // values[o] = x; sums[s] += x
+  kGeneral,             // x = functions_[b].evaluate(values, rng)
+  // fused neighbours (the same operations in the same order)
+  kRegProp,             // x = reg[r] * values[a]
+  kRegAbs,              // x = reg[r] * |values[a]|
+  kMulPropConst,        // x = x * values[a] * c
+  kMulPropSave,         // x *= values[a]; reg[d] = x
+  kRegPropSave,         // x = reg[r] * values[a]; reg[d] = x
+  kPropPropSave,        // x = values[a] * values[b]; reg[d] = x
+  kConstOutSum,         // x *= c; then as kOutSum
+  kMulPropConstOutSum,  // x = x * values[a] * c; then as kOutSum
+  kMulAbsConstOutSum,   // x = x * |values[a]| * c; then as kOutSum
+  kRegPropConstOutSum,  // x = reg[r] * values[a] * c; then as kOutSum
+  kRegAbsConstOutSum,   // x = reg[r] * |values[a]| * c; then as kOutSum
+  kRegConstOutSum,      // x = reg[r] * c; then as kOutSum
+  kMulTable1OutSum,     // x *= T(values[a]); then as kOutSum
+  kRegTable1OutSum,     // x = reg[r] * T(values[a]); then as kOutSum
+  kRegPropSavePropConstOutSum,  // x = reg[r] * values[a]; reg[d] = x; x = x * values[b] * c;
+                                // then as kOutSum
+  kMulPropSaveConstOutSum,      // x *= values[a]; reg[d] = x; x *= c; then as kOutSum
+  kRegPropSaveConstOutSum,      // x = reg[r] * values[a]; reg[d] = x; x *= c; then as kOutSum
+  kRegPropSavePropSaveConstOutSum,  // x = reg[r] * values[a]; reg[d] = x; x *= values[b];
+                                    // reg[e] = x; x *= c; then as kOutSum
+};
+
+// The 1-D table operations. Their d says where the bracket goes: d >= 0, computed and kept in
+// bracket slot d (slot 0 is scratch); d < 0, the one kept in slot ~d by an earlier lookup of the
+// same breakpoints (bit for bit) on the same, unchanged property.
+constexpr bool is_table1(std::uint8_t code) {
+  return code == kLoadTable1 || code == kMulTable1 || code == kMulTable1OutSum ||
+         code == kRegTable1OutSum;
+}
+constexpr int kMaxBrackets = 16;
+
+// Fuses neighbours x, y by rule `rule` (0 .. kFuseRules-1, in priority order) into `out`.
+constexpr int kFuseRules = 13;
+bool fuse(const FunctionBatch::Instr& x, const FunctionBatch::Instr& y, int rule,
+          FunctionBatch::Instr& out) {
+  out = x;
+  switch (rule) {
+    case 0:
+      if (x.code != kMulConst || y.code != kOutSum) return false;
+      out.code = kConstOutSum;
+      break;
+    case 1:
+      if (x.code != kMulTable1 || y.code != kOutSum) return false;
+      out.code = kMulTable1OutSum;
+      break;
+    case 2:
+      if ((x.code != kMulProp && x.code != kMulAbs) || y.code != kConstOutSum) return false;
+      out.code = x.code == kMulProp ? kMulPropConstOutSum : kMulAbsConstOutSum;
+      out.c = y.c;
+      break;
+    case 3:
+      if (x.code != kLoadReg) return false;
+      out = y;
+      out.r = x.r;
+      switch (y.code) {
+        case kMulPropConstOutSum: out.code = kRegPropConstOutSum; break;
+        case kMulAbsConstOutSum: out.code = kRegAbsConstOutSum; break;
+        case kConstOutSum: out.code = kRegConstOutSum; break;
+        case kMulTable1OutSum: out.code = kRegTable1OutSum; break;
+        default: return false;
+      }
+      return true;
+    case 4:
+      if (x.code != kLoadReg || (y.code != kMulProp && y.code != kMulAbs)) return false;
+      out = y;
+      out.r = x.r;
+      out.code = y.code == kMulProp ? kRegProp : kRegAbs;
+      return true;
+    case 5:
+      if (x.code != kRegProp || y.code != kSave) return false;
+      out.code = kRegPropSave;
+      break;
+    case 6:
+      if (x.code != kMulProp || y.code != kSave) return false;
+      out.code = kMulPropSave;
+      break;
+    case 7:
+      if (x.code != kLoadProp || y.code != kMulPropSave) return false;
+      out.code = kPropPropSave;
+      out.b = y.a;
+      out.d = y.d;
+      return true;
+    case 8:
+      if (x.code != kMulProp || y.code != kMulConst) return false;
+      out.code = kMulPropConst;
+      out.c = y.c;
+      return true;
+    case 9:
+      if (x.code != kRegPropSave || y.code != kMulPropConstOutSum) return false;
+      out.code = kRegPropSavePropConstOutSum;
+      out.b = y.a;
+      out.c = y.c;
+      break;
+    case 10:
+      if (x.code != kMulPropSave || y.code != kConstOutSum) return false;
+      out.code = kMulPropSaveConstOutSum;
+      out.c = y.c;
+      break;
+    case 11:
+      if (x.code != kRegPropSave || y.code != kConstOutSum) return false;
+      out.code = kRegPropSaveConstOutSum;
+      out.c = y.c;
+      break;
+    case 12:
+      if (x.code != kRegPropSave || y.code != kMulPropSaveConstOutSum) return false;
+      out.code = kRegPropSavePropSaveConstOutSum;
+      out.b = y.a;
+      out.e = y.d;
+      out.c = y.c;
+      break;
+    default:
+      return false;
   }
-  entries_.push_back(e);
+  // rules 0, 1, 2, 5, 6, 9-12: y brings its output and slot, or the register it saves
+  out.o = y.o;
+  out.s = y.s;
+  if (y.code == kSave) out.d = y.d;
+  return true;
+}
+
+constexpr int kMaxRegisters = 64;  // prefix values kept at once (doubles on the C++ stack)
+
+// The content of the table with its header at `header` of `base` (header, then the 1-D or 2-D
+// grids without the 3-D offsets, which depend on where the table sits in its program).
+std::vector<double> table_key(const double* base, std::int32_t header) {
+  const double* h = base + header;
+  const int dim = static_cast<int>(h[0]);
+  std::vector<double> k(h, h + 1 + 2 * dim);
+  auto grid = [&](const double* g) {
+    const auto nr = static_cast<std::size_t>(g[1]);
+    const std::size_t len = g[0] == 1.0 ? 2 + 2 * nr
+                                        : 3 + nr + static_cast<std::size_t>(g[2]) * (nr + 1);
+    k.insert(k.end(), g, g + len);
+  };
+  const double* t = h + kTableHeader;
+  if (dim == 3) {
+    const auto nt = static_cast<std::size_t>(t[1]);
+    k.insert(k.end(), t, t + 2 + nt);
+    for (std::size_t j = 0; j < nt; ++j) grid(base + static_cast<std::ptrdiff_t>(t[2 + nt + j]));
+  } else {
+    grid(t);
+  }
+  return k;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// The properties a term reads.
+void term_reads(const FunctionBatch::Term& t, std::vector<PropertyIndex>& out) {
+  if (t.kind == kTermConst) return;
+  if (t.kind != kTermTable) {
+    out.push_back(t.a);
+    return;
+  }
+  const double* h = t.data + t.a;
+  for (int d = 0; d < static_cast<int>(h[0]); ++d) {
+    out.push_back(static_cast<PropertyIndex>(h[1 + 2 * d]));
+  }
+}
+
+// The identity of a term for prefix sharing: kind and (property, constant bits or table id).
+std::tuple<int, int, std::int64_t> term_key(int parent, const FunctionBatch::Term& t) {
+  std::int64_t k = t.a;
+  if (t.kind == kTermConst) std::memcpy(&k, &t.c, sizeof k);
+  if (t.kind == kTermTable) k = t.table_id;
+  return {parent, t.kind, k};
+}
+
+// The operation that loads (mul == false) or multiplies by (mul == true) term `t`.
+FunctionBatch::Instr term_op(const FunctionBatch::Term& t, bool mul) {
+  FunctionBatch::Instr o;
+  o.a = t.a;
+  switch (t.kind) {
+    case kTermProp: o.code = mul ? kMulProp : kLoadProp; break;
+    case kTermAbs: o.code = mul ? kMulAbs : kLoadAbs; break;
+    case kTermNeg: o.code = mul ? kMulNeg : kLoadNeg; break;
+    case kTermConst: o.code = mul ? kMulConst : kLoadConst; o.c = t.c; break;
+    default: {
+      const double* h = t.data + t.a;
+      if (h[0] == 1.0 && h[2] == 0.0) {
+        // A 1-D table of a plain property: its breakpoints and values directly.
+        const double* tab = h + kTableHeader;
+        o.code = mul ? kMulTable1 : kLoadTable1;
+        o.a = static_cast<std::int32_t>(h[1]);
+        o.b = static_cast<std::int32_t>(tab[1]);
+        o.t = tab + 2;
+      } else {
+        o.code = mul ? kMulTable : kLoadTable;
+        o.t = t.data;
+      }
+      break;
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
+std::int32_t FunctionBatch::table_id(const double* data, std::int32_t header) {
+  std::vector<double> k = table_key(data, header);
+  for (std::size_t i = 0; i < table_keys_.size(); ++i) {
+    if (same_bits(table_keys_[i], k)) return static_cast<std::int32_t>(i);
+  }
+  table_keys_.push_back(std::move(k));
+  return static_cast<std::int32_t>(table_keys_.size() - 1);
+}
+
+void FunctionBatch::add(const Function& f, int slot) {
+  functions_.push_back(f);
+  Item item;
+  item.output = f.output();
+  item.slot = slot;
+  const Program* p = f.program_.get();
+  auto table_term = [&](std::int32_t header) {
+    Term t;
+    t.kind = kTermTable;
+    t.a = header;
+    t.data = p->data.data();
+    t.table_id = table_id(t.data, header);
+    return t;
+  };
+  auto prop_term = [](std::uint8_t kind, std::int32_t a) {
+    Term t;
+    t.kind = kind;
+    t.a = a;
+    return t;
+  };
+  auto const_term = [](double c) {
+    Term t;
+    t.kind = kTermConst;
+    t.c = c;
+    return t;
+  };
+  // Programs of one operand followed only by folded factors (as Function::evaluate's plain
+  // product, or run() for a single operand).
+  auto plain = [&] {
+    for (std::size_t i = 0; i < p->nodes.size(); ++i) {
+      const Op op = p->nodes[i].op;
+      const bool ok = i == 0 ? (op == Op::Const || op == Op::Prop || op == Op::NegProp ||
+                                op == Op::AbsProp || op == Op::TableP)
+                             : (op == Op::MulConst || op == Op::MulProp || op == Op::MulNegProp ||
+                                op == Op::MulAbsProp || op == Op::MulTableP);
+      if (!ok) return false;
+    }
+    return !p->nodes.empty();
+  };
+  if (!p) {
+    item.constant = true;  // evaluates to 0
+  } else if (p->nodes.size() == 1 && p->nodes[0].op == Op::Const) {
+    item.constant = true;
+    item.value = p->nodes[0].v;
+  } else if (p->flat) {
+    // As Function::evaluate's flat form: head, factors, table, constants, then the sign.
+    switch (p->head) {
+      case Op::Const: item.terms.push_back(const_term(p->head_constant)); break;
+      case Op::Prop: item.terms.push_back(prop_term(kTermProp, p->head_a)); break;
+      case Op::AbsProp: item.terms.push_back(prop_term(kTermAbs, p->head_a)); break;
+      default: item.terms.push_back(table_term(p->head_a)); break;
+    }
+    for (const std::int32_t i : p->factors) {
+      item.terms.push_back(i >= 0 ? prop_term(kTermProp, i) : prop_term(kTermAbs, ~i));
+    }
+    if (p->table >= 0) item.terms.push_back(table_term(p->table));
+    for (const double c : p->constants) item.terms.push_back(const_term(c));
+    item.negative = p->negative;
+  } else if (plain()) {
+    for (const Node& n : p->nodes) {
+      switch (n.op) {
+        case Op::Const: case Op::MulConst: item.terms.push_back(const_term(n.v)); break;
+        case Op::Prop: case Op::MulProp: item.terms.push_back(prop_term(kTermProp, n.a)); break;
+        case Op::NegProp: case Op::MulNegProp: item.terms.push_back(prop_term(kTermNeg, n.a)); break;
+        case Op::AbsProp: case Op::MulAbsProp: item.terms.push_back(prop_term(kTermAbs, n.a)); break;
+        default: item.terms.push_back(table_term(n.a)); break;  // TableP, MulTableP
+      }
+    }
+  } else if (p->constant) {
+    // Reads no property and draws no random number: the same value every time.
+    item.constant = true;
+    item.value = f.evaluate(nullptr, nullptr);
+  } else {
+    item.general = static_cast<std::int32_t>(functions_.size() - 1);
+  }
+  items_.push_back(std::move(item));
+  plan_last();
+  build();
+}
+
+void FunctionBatch::plan_last() {
+  // Which prefix the new product can take from a register. A trie node is the product of a
+  // sequence of terms from the start; it is findable (in children_) while no function since its
+  // computation wrote a property it reads.
+  const Item& item = items_.back();
+  Plan plan;
+  if (!item.terms.empty()) {
+    int node = -1;
+    std::size_t k = 0;
+    for (; k < item.terms.size(); ++k) {
+      const auto it = children_.find(term_key(node, item.terms[k]));
+      if (it == children_.end()) break;
+      node = it->second;
+    }
+    plan.matched = k;
+    // From a register when that saves work: a prefix of two terms or more, or a table.
+    if (node >= 0 && (k >= 2 || item.terms[0].kind == kTermTable)) {
+      TrieNode& n = nodes_[static_cast<std::size_t>(node)];
+      if (!n.needed && needed_ < kMaxRegisters) {
+        n.needed = true;
+        ++needed_;
+      }
+      if (n.needed) plan.start = node;
+    }
+    for (; k < item.terms.size(); ++k) {
+      TrieNode n;
+      if (node >= 0) n.reads = nodes_[static_cast<std::size_t>(node)].reads;
+      term_reads(item.terms[k], n.reads);
+      nodes_.push_back(std::move(n));
+      const int id = static_cast<int>(nodes_.size() - 1);
+      children_[term_key(node, item.terms[k])] = id;
+      plan.created.push_back(id);
+      node = id;
+    }
+  }
+  plans_.push_back(std::move(plan));
+  // The function's output changes: prefixes that read it are no longer findable.
+  if (item.output != kNoProperty) {
+    for (auto it = children_.begin(); it != children_.end();) {
+      const auto& r = nodes_[static_cast<std::size_t>(it->second)].reads;
+      if (std::find(r.begin(), r.end(), item.output) != r.end()) it = children_.erase(it);
+      else ++it;
+    }
+  }
+}
+
+void FunctionBatch::build() {
+  std::vector<TrieNode>& nodes = nodes_;
+  int reg = 0;
+  for (TrieNode& n : nodes) {
+    if (n.needed) n.reg = reg++;
+  }
+  registers_ = reg;
+
+  // Pass 2: the operations, item by item, with the common neighbours fused.
+  ops_.clear();
+  std::vector<Instr> seq;
+  for (std::size_t i = 0; i < items_.size(); ++i) {
+    const Item& item = items_[i];
+    const Plan& plan = plans_[i];
+    seq.clear();
+    if (item.general >= 0) {
+      Instr o;
+      o.code = kGeneral;
+      o.b = item.general;
+      seq.push_back(o);
+    } else if (item.constant) {
+      Instr o;
+      o.code = kLoadConst;
+      o.c = item.value;
+      seq.push_back(o);
+    } else {
+      auto save = [&](std::size_t j) {
+        if (j < plan.matched) return;
+        const TrieNode& n = nodes[static_cast<std::size_t>(plan.created[j - plan.matched])];
+        if (n.reg < 0) return;
+        Instr o;
+        o.code = kSave;
+        o.d = n.reg;
+        seq.push_back(o);
+      };
+      std::size_t j = 0;
+      if (plan.start >= 0) {
+        Instr o;
+        o.code = kLoadReg;
+        o.r = static_cast<std::uint16_t>(nodes[static_cast<std::size_t>(plan.start)].reg);
+        seq.push_back(o);
+        j = plan.matched;
+      } else {
+        seq.push_back(term_op(item.terms[0], false));
+        save(0);
+        j = 1;
+      }
+      for (; j < item.terms.size(); ++j) {
+        seq.push_back(term_op(item.terms[j], true));
+        save(j);
+      }
+      if (item.negative) {
+        Instr o;
+        o.code = kNeg;
+        seq.push_back(o);
+      }
+    }
+    const bool out = item.output != kNoProperty, sum = item.slot >= 0;
+    if (out || sum) {
+      Instr o;
+      o.code = out && sum ? kOutSum : out ? kOut : kSum;
+      o.o = item.output;
+      o.s = item.slot;
+      seq.push_back(o);
+    }
+    // Fuse neighbours, rules in priority order, until nothing changes.
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (int rule = 0; rule < kFuseRules; ++rule) {
+        for (std::size_t k = 0; k + 1 < seq.size(); ++k) {
+          Instr f;
+          if (fuse(seq[k], seq[k + 1], rule, f)) {
+            seq[k] = f;
+            seq.erase(seq.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+            changed = true;
+          }
+        }
+      }
+    }
+    ops_.insert(ops_.end(), seq.begin(), seq.end());
+  }
+  ops_.push_back(Instr{});  // kEnd
+
+  // Brackets shared between 1-D tables of equal breakpoints on the same unchanged property.
+  struct Kept {
+    const double* x;
+    std::int32_t n, a;
+    std::size_t producer;
+    int slot;
+  };
+  std::vector<Kept> kept;
+  int slots = 1;
+  buckets_.clear();
+  for (std::size_t k = 0; k < ops_.size(); ++k) {
+    Instr& o = ops_[k];
+    if (is_table1(o.code)) {
+      // Search starts: 4 buckets per interval, each starting at the last breakpoint at or
+      // below its lower edge (any start gives the same bracket; a near one saves steps).
+      const double* x = o.t;
+      const int n = o.b;
+      const int nb = n >= 2 ? 4 * (n - 1) : 1;
+      const double width = n >= 2 ? x[n - 1] - x[0] : 0.0;
+      o.e = static_cast<std::int32_t>(buckets_.size());
+      const double scale = width > 0.0 ? nb / width : 0.0;
+      std::int32_t bits[2];
+      std::memcpy(bits, &scale, sizeof scale);
+      buckets_.push_back(nb);
+      buckets_.push_back(bits[0]);
+      buckets_.push_back(bits[1]);
+      for (int j = 0; j < nb; ++j) {
+        const double edge = x[0] + width * j / nb;
+        int lo = 0;
+        while (lo + 2 < n && x[lo + 1] <= edge) ++lo;
+        buckets_.push_back(lo);
+      }
+      o.d = 0;
+      auto it = std::find_if(kept.begin(), kept.end(), [&](const Kept& e) {
+        return e.n == o.b && e.a == o.a &&
+               std::memcmp(e.x, o.t, static_cast<std::size_t>(o.b) * sizeof(double)) == 0;
+      });
+      if (it == kept.end()) {
+        kept.push_back(Kept{o.t, o.b, o.a, k, -1});
+      } else {
+        if (it->slot < 0 && slots < kMaxBrackets) {
+          it->slot = slots++;
+          ops_[it->producer].d = it->slot;
+        }
+        if (it->slot > 0) o.d = ~it->slot;
+      }
+    }
+    const bool writes = o.code == kOut || o.code == kOutSum || o.code >= kConstOutSum;
+    if (writes) {
+      kept.erase(std::remove_if(kept.begin(), kept.end(),
+                                [&](const Kept& e) { return e.a == o.o; }),
+                 kept.end());
+    }
+  }
 }
 
 namespace {
 
-// A flat product of shape (F factors, C constants, T table, A: some factors are |property|,
-// index ~i) as the flat form computes it: the head property, times each factor in order, times
-// the table, times each constant in order.
-template <bool A>
-[[gnu::always_inline]] inline double factor(std::int32_t i, const double* values) {
-  if constexpr (A) return i >= 0 ? values[i] : std::fabs(values[~i]);
-  return values[i];
-}
-template <int F, int C, bool T, bool A, typename E>
-[[gnu::always_inline]] inline double shaped_product(const E& e, const double* values) {
-  double x = values[e.head_a];
-  if constexpr (F > 0) x *= factor<A>(e.f[0], values);
-  if constexpr (F > 1) x *= factor<A>(e.f[1], values);
-  if constexpr (F > 2) x *= factor<A>(e.f[2], values);
-  if constexpr (F > 3) x *= factor<A>(e.f[3], values);
-  if constexpr (T) x *= lookup_p(e.data, e.table, values);
-  if constexpr (C > 0) x *= e.c[0];
-  if constexpr (C > 1) x *= e.c[1];
-  return x;
+[[gnu::always_inline]] inline double table1(const FunctionBatch::Instr& o, const double* values,
+                                            const std::int32_t* buckets, int* bi, double* bf) {
+  Bracket b;
+  if (o.d >= 0) {
+    b = bracket_from(o.t, o.b, values[o.a], buckets + o.e);
+    bi[o.d] = b.i;
+    bf[o.d] = b.f;
+  } else {
+    b = Bracket{bi[~o.d], bf[~o.d]};
+  }
+  return lerp_at(o.t + o.b, b);
 }
 
 }  // namespace
 
 void FunctionBatch::evaluate(double* values, Rng* rng, double* sums) const {
-  const std::int32_t* factors = factors_.data();
-  const double* constants = constants_.data();
-  for (const Entry& e : entries_) {
-    double x;
-    if (e.shape != 0) {
-      switch (e.shape) {
-#define AVSIM_SHAPE(F, C, T, A) \
-  case 1 + ((F * 3 + C) * 2 + T) * 2 + A: x = shaped_product<F, C, T, A>(e, values); break;
-#define AVSIM_SHAPES(F)                                                                  \
-  AVSIM_SHAPE(F, 0, 0, 0) AVSIM_SHAPE(F, 0, 1, 0) AVSIM_SHAPE(F, 1, 0, 0)                 \
-  AVSIM_SHAPE(F, 1, 1, 0) AVSIM_SHAPE(F, 2, 0, 0) AVSIM_SHAPE(F, 2, 1, 0)                 \
-  AVSIM_SHAPE(F, 0, 0, 1) AVSIM_SHAPE(F, 0, 1, 1) AVSIM_SHAPE(F, 1, 0, 1)                 \
-  AVSIM_SHAPE(F, 1, 1, 1) AVSIM_SHAPE(F, 2, 0, 1) AVSIM_SHAPE(F, 2, 1, 1)
-        AVSIM_SHAPES(0) AVSIM_SHAPES(1) AVSIM_SHAPES(2) AVSIM_SHAPES(3) AVSIM_SHAPES(4)
-#undef AVSIM_SHAPES
-#undef AVSIM_SHAPE
-        default: x = 0.0; break;  // not reached: add() sets only the shapes above
-      }
-      if (e.negative) x = -x;
-    } else if (e.kind != 1) {
-      // As Function::evaluate's flat form.
-      switch (e.head) {
-        case 0: x = e.head_constant; break;
-        case 1: x = values[e.head_a]; break;
-        case 2: x = std::fabs(values[e.head_a]); break;
-        default: x = lookup_p(e.data, e.head_a, values); break;
-      }
-      const std::int32_t* i = factors + e.first_factor;
-      const std::int32_t* const end = i + e.factor_count;
-      if (e.kind == 0) {
-        for (; i != end; ++i) x *= values[*i];
-      } else {
-        for (; i != end; ++i) x *= *i >= 0 ? values[*i] : std::fabs(values[~*i]);
-      }
-      if (e.table >= 0) x *= lookup_p(e.data, e.table, values);
-      for (const double* c = constants + e.first_constant, *end = c + e.constant_count; c != end; ++c) x *= *c;
-      if (e.negative) x = -x;
-    } else {
-      x = functions_[static_cast<std::size_t>(e.general)].evaluate(values, rng);
+  double reg[kMaxRegisters];
+  int bi[kMaxBrackets];
+  double bf[kMaxBrackets];
+  const std::int32_t* buckets = buckets_.data();
+  double x = 0.0;
+  for (const Instr* o = ops_.data();; ++o) {
+    switch (o->code) {
+      case kEnd: return;
+      case kLoadReg: x = reg[o->r]; break;
+      case kLoadProp: x = values[o->a]; break;
+      case kLoadAbs: x = std::fabs(values[o->a]); break;
+      case kLoadNeg: x = -values[o->a]; break;
+      case kLoadConst: x = o->c; break;
+      case kLoadTable: x = lookup_p(o->t, o->a, values); break;
+      case kLoadTable1: x = table1(*o, values, buckets, bi, bf); break;
+      case kMulProp: x *= values[o->a]; break;
+      case kMulAbs: x *= std::fabs(values[o->a]); break;
+      case kMulNeg: x *= -values[o->a]; break;
+      case kMulConst: x *= o->c; break;
+      case kMulTable: x *= lookup_p(o->t, o->a, values); break;
+      case kMulTable1: x *= table1(*o, values, buckets, bi, bf); break;
+      case kSave: reg[o->d] = x; break;
+      case kNeg: x = -x; break;
+      case kOut: values[o->o] = x; break;
+      case kSum: sums[o->s] += x; break;
+      case kOutSum:
+        values[o->o] = x;
+        sums[o->s] += x;
+        break;
+      case kGeneral:
+        x = functions_[static_cast<std::size_t>(o->b)].evaluate(values, rng);
+        break;
+      case kRegProp: x = reg[o->r] * values[o->a]; break;
+      case kRegAbs: x = reg[o->r] * std::fabs(values[o->a]); break;
+      case kMulPropConst: x = x * values[o->a] * o->c; break;
+      case kMulPropSave:
+        x *= values[o->a];
+        reg[o->d] = x;
+        break;
+      case kRegPropSave:
+        x = reg[o->r] * values[o->a];
+        reg[o->d] = x;
+        break;
+      case kPropPropSave:
+        x = values[o->a] * values[o->b];
+        reg[o->d] = x;
+        break;
+#define AVSIM_OUT_SUM(expression) \
+  x = expression;                 \
+  values[o->o] = x;               \
+  sums[o->s] += x;                \
+  break;
+      case kConstOutSum: AVSIM_OUT_SUM(x * o->c)
+      case kMulPropConstOutSum: AVSIM_OUT_SUM(x * values[o->a] * o->c)
+      case kMulAbsConstOutSum: AVSIM_OUT_SUM(x * std::fabs(values[o->a]) * o->c)
+      case kRegPropConstOutSum: AVSIM_OUT_SUM(reg[o->r] * values[o->a] * o->c)
+      case kRegAbsConstOutSum: AVSIM_OUT_SUM(reg[o->r] * std::fabs(values[o->a]) * o->c)
+      case kRegConstOutSum: AVSIM_OUT_SUM(reg[o->r] * o->c)
+      case kMulTable1OutSum: AVSIM_OUT_SUM(x * table1(*o, values, buckets, bi, bf))
+      case kRegTable1OutSum: AVSIM_OUT_SUM(reg[o->r] * table1(*o, values, buckets, bi, bf))
+      case kRegPropSavePropConstOutSum:
+        x = reg[o->r] * values[o->a];
+        reg[o->d] = x;
+        AVSIM_OUT_SUM(x * values[o->b] * o->c)
+      case kMulPropSaveConstOutSum:
+        x *= values[o->a];
+        reg[o->d] = x;
+        AVSIM_OUT_SUM(x * o->c)
+      case kRegPropSaveConstOutSum:
+        x = reg[o->r] * values[o->a];
+        reg[o->d] = x;
+        AVSIM_OUT_SUM(x * o->c)
+      case kRegPropSavePropSaveConstOutSum:
+        x = reg[o->r] * values[o->a];
+        reg[o->d] = x;
+        x *= values[o->b];
+        reg[o->e] = x;
+        AVSIM_OUT_SUM(x * o->c)
+#undef AVSIM_OUT_SUM
+      default: __builtin_unreachable();  // build() emits only the codes above
     }
-    if (e.output != kNoProperty) values[e.output] = x;
-    if (e.slot >= 0) sums[e.slot] += x;
   }
 }
 

@@ -40,8 +40,10 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "fdm/properties.hpp"
@@ -94,44 +96,99 @@ class Function {
 };
 
 // Functions evaluated together in one pass, in the order added (a definition's aerodynamic
-// functions and terms): the common flat products run from one contiguous table without a call
-// per function; any other function runs as Function::evaluate. Same values, bit for bit, as
-// evaluating each Function in turn. Immutable after building; evaluation never allocates.
+// functions and terms). Same values, bit for bit, as evaluating each Function in turn, writing
+// its output and adding it to its sum before the next one runs (where two different NaNs meet
+// in one operation, which of them comes out is up to the compiler's operand order, here as
+// there). Immutable after building; evaluation never allocates and never throws.
+//
+// How: every function that is a plain product (an operand followed by property, |property|,
+// table and constant factors, as Function::evaluate multiplies them) becomes a list of terms;
+// a product's value after its first k terms is the same double wherever those k terms are
+// multiplied in the same order on the same values, so a prefix that an earlier function of the
+// batch already computed (qbar * S, qbar * S * b ...) is reused from a register, as long as no
+// function in between wrote a property the prefix reads. Each function then costs only its own
+// trailing terms; the whole batch runs as one flat array of operations with immediate operands
+// (fused forms for the common "register * property * constant -> output and sum" shape). A 1-D
+// table whose breakpoints equal (bit for bit) those of a table looked up earlier with the same
+// unchanged input reuses that lookup's bracket (index and fraction: the same numbers the search
+// would find again); the search itself starts from a per-table bucket of breakpoints and walks
+// to the one interval that holds the value, so it finds the same interval as before. Any other
+// function runs as Function::evaluate; constant ones are evaluated once when added.
 class FunctionBatch {
  public:
   // Appends `f`; after it is evaluated its value goes to f.output() (if any, before the next
   // function runs) and is added to sums[slot] (slot < 0: to no sum).
   void add(const Function& f, int slot = -1);
-  std::size_t size() const { return entries_.size(); }
+  std::size_t size() const { return items_.size(); }
   // Evaluates every function in order on `values` (see Function::evaluate), writing outputs
   // and adding to `sums` (which must hold every slot given to add()).
   void evaluate(double* values, Rng* rng, double* sums) const;
+  // Number of operations of the compiled batch (for tests and diagnostics).
+  std::size_t operation_count() const { return ops_.size(); }
+  // Number of prefix values kept in registers (for tests and diagnostics).
+  int register_count() const { return registers_; }
+
+  // One factor of a product: kind (see function.cpp), a property index or table header offset,
+  // a constant, and the table's program data.
+  struct Term {
+    std::uint8_t kind = 0;
+    std::int32_t a = 0;
+    double c = 0.0;
+    const double* data = nullptr;
+    std::int32_t table_id = -1;  // tables equal in content (and inputs) share an id
+  };
+  // One flat operation of the compiled batch (see function.cpp).
+  struct Instr {
+    std::uint8_t code = 0;
+    std::uint16_t r = 0;  // register read
+    std::int32_t a = 0;
+    std::int32_t b = 0;
+    std::int32_t d = 0;   // register written
+    std::int32_t o = 0;   // output property
+    std::int32_t s = 0;   // sum slot
+    std::int32_t e = 0;   // a second register written
+    union {
+      double c;
+      const double* t;
+    };
+    Instr() : c(0.0) {}
+  };
 
  private:
-  struct Entry {
-    // 0: as `kind` says; else 1 + ((factors * 3 + constants) * 2 + table) * 2 + (kind == 2):
-    // a flat entry with a property head, at most 4 factors (in f) and 2 constants (in c),
-    // evaluated by straight-line code for that shape.
-    std::uint8_t shape = 0;
-    std::int32_t f[4] = {0, 0, 0, 0};
-    double c[2] = {0.0, 0.0};
-    std::uint8_t kind = 0;      // 0: flat, 1: general (functions_[general])
-    std::uint8_t head = 0;      // flat: 0 constant, 1 property, 2 |property|, 3 table
+  struct Item {
+    std::vector<Term> terms;  // empty: a general or constant function
     bool negative = false;
-    std::int32_t head_a = 0;
-    double head_constant = 0.0;
-    std::int32_t first_factor = 0, factor_count = 0;
-    std::int32_t first_constant = 0, constant_count = 0;
-    std::int32_t table = -1;    // TableP header offset in *data
-    const double* data = nullptr;  // the program's data (kept alive by functions_)
+    bool constant = false;
+    double value = 0.0;      // constant functions
     std::int32_t general = -1;
     PropertyIndex output = kNoProperty;
     std::int32_t slot = -1;
   };
-  std::vector<Entry> entries_;
-  std::vector<std::int32_t> factors_;
-  std::vector<double> constants_;
+  // Load-time planning (see function.cpp): a node of the trie of product prefixes, and what
+  // each item takes from it.
+  struct TrieNode {
+    std::vector<PropertyIndex> reads;  // properties the prefix reads
+    bool needed = false;               // a later product starts from it: kept in a register
+    int reg = -1;
+  };
+  struct Plan {
+    int start = -1;            // node loaded from a register (-1: load the first term)
+    std::size_t matched = 0;   // leading terms that are existing nodes
+    std::vector<int> created;  // nodes of the terms after those
+  };
+  void plan_last();  // plans the item just added
+  void build();      // (re)emits ops_ from every item's plan
+  std::int32_t table_id(const double* data, std::int32_t header);
+  std::vector<Item> items_;
+  std::vector<Plan> plans_;
+  std::vector<TrieNode> nodes_;
+  std::map<std::tuple<int, int, std::int64_t>, int> children_;  // (parent, kind, key) -> node
+  int needed_ = 0;
+  std::vector<Instr> ops_ = std::vector<Instr>(1);  // an empty batch: just the end
+  std::vector<std::int32_t> buckets_;  // search starts of the 1-D tables (see function.cpp)
   std::vector<Function> functions_;  // every function added (keeps the programs alive)
+  std::vector<std::vector<double>> table_keys_;  // content of each distinct table (table_id)
+  int registers_ = 0;
 };
 
 // Compiles a <function> element (its one math child), or directly any math element (<sum>,
