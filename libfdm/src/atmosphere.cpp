@@ -30,6 +30,7 @@ struct LayerTable {
   std::array<double, kLayerCount> pressure_pa{};  // standard day, p_sl = 101325
   std::array<double, kLayerCount> density_kg_m3{};
   std::array<double, kLayerCount> pressure_exponent{};  // g0 / (R L) for gradient layers
+  std::array<double, kLayerCount> r_temperature{};      // R T_b, for the isothermal layers
 };
 
 double layer_pressure(double base_p, double base_t, double lapse, double exponent, double dh) {
@@ -50,6 +51,7 @@ LayerTable make_table() {
                                         kLapseRate_k_m[i - 1], t.pressure_exponent[i - 1], dh);
     }
     t.density_kg_m3[i] = t.pressure_pa[i] / (kR * t.temperature_k[i]);
+    t.r_temperature[i] = kR * t.temperature_k[i];
   }
   return t;
 }
@@ -72,20 +74,31 @@ double clamp_geopotential(double h) {
   return h;
 }
 
-int layer_of(double geopotential_m) {
-  int i = kLayerCount - 1;
-  while (i > 0 && !(geopotential_m >= kBaseAltitude_m[i])) --i;
+// The layer of a geopotential altitude: the highest whose base is at or below it (0 for NaN).
+// Searched upwards from the troposphere, where flight mostly is (one comparison there); the
+// bases increase, so this is the same layer as a search downwards from the top.
+inline int layer_of(double geopotential_m) {
+  int i = 0;
+  while (i < kLayerCount - 1 && geopotential_m >= kBaseAltitude_m[i + 1]) ++i;
   return i;
 }
 
-// Standard temperature and pressure at a clamped geopotential altitude.
-void standard_tp(double h, double* temperature_k, double* pressure_pa) {
+// Standard temperature and pressure at a clamped geopotential altitude: layer_pressure() with
+// the base temperature plus the gradient times the height in the layer as the temperature (the
+// same sum), R T_b from the table (the same product).
+inline void standard_tp(double h, double* temperature_k, double* pressure_pa) {
   const LayerTable& t = table();
   const int i = layer_of(h);
   const double dh = h - kBaseAltitude_m[i];
-  *temperature_k = t.temperature_k[i] + kLapseRate_k_m[i] * dh;
-  *pressure_pa = layer_pressure(t.pressure_pa[i], t.temperature_k[i], kLapseRate_k_m[i],
-                                t.pressure_exponent[i], dh);
+  const double lapse = kLapseRate_k_m[i];
+  const double base_t = t.temperature_k[i];
+  const double temperature = base_t + lapse * dh;
+  *temperature_k = temperature;
+  if (lapse == 0.0) {
+    *pressure_pa = t.pressure_pa[i] * std::exp(-kG0 * dh / t.r_temperature[i]);
+  } else {
+    *pressure_pa = t.pressure_pa[i] * std::pow(base_t / temperature, t.pressure_exponent[i]);
+  }
 }
 
 double clamp_geometric(double h) {
@@ -153,7 +166,7 @@ double sutherland_viscosity_pa_s(double temperature_k) {
 
 AtmosphereState atmosphere_at_geometric(double geometric_alt_m, double delta_temperature_k,
                                         double sea_level_pressure_pa) {
-  const double h = geopotential_from_geometric_m(clamp_geometric(geometric_alt_m));
+  const double h = geopotential(clamp_geometric(geometric_alt_m));
   double t_std = 0.0;
   double p_std = 0.0;
   standard_tp(h, &t_std, &p_std);
@@ -162,7 +175,8 @@ AtmosphereState atmosphere_at_geometric(double geometric_alt_m, double delta_tem
   s.pressure_pa = p_std * (sea_level_pressure_pa / kStdSeaLevelPressure_pa);
   s.density_kg_m3 = s.pressure_pa / (kR * s.temperature_k);
   s.speed_of_sound_m_s = std::sqrt(kGamma * kR * s.temperature_k);
-  s.dynamic_viscosity_pa_s = sutherland_viscosity_pa_s(s.temperature_k);
+  s.dynamic_viscosity_pa_s = kSutherlandBeta_kg_m_s_k05 * s.temperature_k * std::sqrt(s.temperature_k) /
+                             (s.temperature_k + kSutherlandTemperature_k);  // as sutherland_viscosity_pa_s
   s.kinematic_viscosity_m2_s = s.dynamic_viscosity_pa_s / s.density_kg_m3;
   return s;
 }
@@ -205,23 +219,19 @@ double density_altitude_m(double density_kg_m3) {
   return geometric_from_geopotential_m(clamp_geopotential(h));
 }
 
-double impact_pressure_from_mach_pa(double mach, double static_pressure_pa) {
-  const double m = mach > 0.0 ? mach : (std::isnan(mach) ? mach : 0.0);
-  const double m2 = m * m;
-  constexpr double kExp = kGamma / (kGamma - 1.0);
-  if (m < 1.0) {
-    // (1 + (gamma - 1)/2 M^2)^(gamma/(gamma - 1)); for air's gamma = 1.4 the exponent is 3.5,
-    // x^3 sqrt(x), within 2 ulp of pow() and a fraction of its cost.
-    const double x = 1.0 + 0.5 * (kGamma - 1.0) * m2;
-    static_assert(kGamma == 1.4, "the subsonic branch assumes the exponent 3.5");
-    return static_pressure_pa * (x * x * x * std::sqrt(x) - 1.0);
-  }
+namespace detail {
+
+double impact_pressure_supersonic_pa(double mach_squared, double static_pressure_pa) {
   // Rayleigh pitot formula: total pressure behind a normal shock.
+  const double m2 = mach_squared;
+  constexpr double kExp = kGamma / (kGamma - 1.0);
   const double a =
       (kGamma + 1.0) * (kGamma + 1.0) * m2 / (4.0 * kGamma * m2 - 2.0 * (kGamma - 1.0));
   const double b = (1.0 - kGamma + 2.0 * kGamma * m2) / (kGamma + 1.0);
   return static_pressure_pa * (std::pow(a, kExp) * b - 1.0);
 }
+
+}  // namespace detail
 
 double mach_from_impact_pressure(double impact_pressure_pa, double static_pressure_pa) {
   const double qc = impact_pressure_pa > 0.0

@@ -1,6 +1,8 @@
 // WGS-84 / spherical Earth geodesy, frame rotations and gravitation. See fdm/earth.hpp.
 #include "fdm/earth.hpp"
 
+#include <emmintrin.h>
+
 #include <cmath>
 
 #include "planet_impl.hpp"
@@ -12,7 +14,6 @@ constexpr double kA = kWgs84SemiMajorAxis_m;
 constexpr double kB = kWgs84SemiMinorAxis_m;
 constexpr double kE2 = kWgs84EccentricitySquared;
 constexpr double kEp2 = kE2 / (1.0 - kE2);  // second eccentricity squared
-constexpr double kGm = kWgs84GravitationalParameter_m3_s2;
 constexpr double kOmega = kWgs84RotationRate_rad_s;
 
 double prime_vertical(double sin_lat) { return kA / std::sqrt(1.0 - kE2 * sin_lat * sin_lat); }
@@ -89,34 +90,45 @@ GeodeticSolution wgs84_geodetic_without_angles(const Eigen::Vector3d& p_ecef_m) 
   const double p = std::sqrt(x * x + y * y);  // no overflow for any physical position
   GeodeticSolution solution;
   GeodeticPosition& out = solution.position;
-  if (p == 0.0 && z == 0.0) {
+  // p == 0 and z == 0 (one test: a sum of two non-negative numbers is 0 only when both are; NaN
+  // fails it as it fails both).
+  if (p + std::abs(z) == 0.0) {
     out.alt_m = -kB;
     return solution;
   }
   // Bowring's initial latitude (from the parametric latitude u), then the exact fixed-point
   // relation tan(lat) = (z + e^2 N sin(lat)) / p, iterated on (sin, cos) without trigonometric
   // calls; it contracts by about e^2 per iteration and is well defined at the poles (p = 0).
-  const double az = kA * z;
-  const double bp = kB * p;
-  const double ru = std::sqrt(az * az + bp * bp);
-  const double su = az / ru;
-  const double cu = bp / ru;
-  double sy = z + kEp2 * kB * su * su * su;
-  double cx = p - kE2 * kA * cu * cu * cu;
-  double r = std::sqrt(sy * sy + cx * cx);
-  double s = sy / r;
-  double c = cx / r;
+  // The (sine, cosine) pairs are kept in one SSE2 register, low lane the sine: every lane does
+  // the scalar formula's own operations in its order (the cosine's "p - X" as p + (-X), which is
+  // the same IEEE operation), so the results are those of the scalar code bit for bit.
+  const __m128d zp = _mm_set_pd(p, z);
+  const __m128d v = _mm_mul_pd(_mm_set_pd(kB, kA), zp);  // (a z, b p)
+  const __m128d v2 = _mm_mul_pd(v, v);
+  const double ru = std::sqrt(_mm_cvtsd_f64(v2) + _mm_cvtsd_f64(_mm_unpackhi_pd(v2, v2)));
+  const __m128d scu = _mm_div_pd(v, _mm_set1_pd(ru));  // (sin u, cos u)
+  // (e'^2 b su^3, -(e^2 a cu^3)), each as ((k u) u) u.
+  __m128d w = _mm_mul_pd(_mm_set_pd(-(kE2 * kA), kEp2 * kB), scu);
+  w = _mm_mul_pd(_mm_mul_pd(w, scu), scu);
+  const __m128d syx = _mm_add_pd(zp, w);  // (z + ..., p - ...)
+  const __m128d syx2 = _mm_mul_pd(syx, syx);
+  double r = std::sqrt(_mm_cvtsd_f64(syx2) + _mm_cvtsd_f64(_mm_unpackhi_pd(syx2, syx2)));
+  __m128d sc = _mm_div_pd(syx, _mm_set1_pd(r));  // (s, c)
+  const double pp = p * p;
+  const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
   for (int k = 0; k < 20; ++k) {
+    const double s = _mm_cvtsd_f64(sc);
     const double n = prime_vertical(s);
-    sy = z + kE2 * n * s;
-    r = std::sqrt(sy * sy + p * p);
-    const double s_next = sy / r;
-    const double c_next = p / r;
-    const double change = std::abs(s_next - s) + std::abs(c_next - c);
-    s = s_next;
-    c = c_next;
+    const double sy = z + kE2 * n * s;
+    r = std::sqrt(sy * sy + pp);
+    const __m128d next = _mm_div_pd(_mm_set_pd(p, sy), _mm_set1_pd(r));
+    const __m128d d = _mm_and_pd(_mm_sub_pd(next, sc), abs_mask);
+    const double change = _mm_cvtsd_f64(d) + _mm_cvtsd_f64(_mm_unpackhi_pd(d, d));
+    sc = next;
     if (!(change > 5e-16)) break;  // a few ulp; also leaves on NaN
   }
+  const double s = _mm_cvtsd_f64(sc);
+  const double c = _mm_cvtsd_f64(_mm_unpackhi_pd(sc, sc));
   // h = p cos(lat) + z sin(lat) - a^2 / N, valid at every latitude, evaluated as
   // cos(lat) (p - N cos(lat)) + sin(lat) (z - N (1 - e^2) sin(lat)) so that the large terms cancel
   // first.
@@ -188,34 +200,7 @@ Eigen::Matrix3d R_ecef_from_ned(double lat_rad, double lon_rad) {
   return r;
 }
 
-Eigen::Matrix3d R_eci_from_ecef(double earth_rotation_angle_rad) {
-  const double s = std::sin(earth_rotation_angle_rad);
-  const double c = std::cos(earth_rotation_angle_rad);
-  Eigen::Matrix3d r;
-  // clang-format off
-  r << c, -s, 0.0,
-       s,  c, 0.0,
-     0.0, 0.0, 1.0;
-  // clang-format on
-  return r;
-}
-
-Eigen::Matrix3d R_ecef_from_eci(double earth_rotation_angle_rad) {
-  return R_eci_from_ecef(earth_rotation_angle_rad).transpose();
-}
-
-Eigen::Vector3d gravitation_ecef(const Eigen::Vector3d& p_ecef_m, GravitationModel model) {
-  const double r2 = p_ecef_m.squaredNorm();
-  if (r2 == 0.0) return Eigen::Vector3d::Zero();
-  const double r = std::sqrt(r2);
-  const double k = -kGm / (r2 * r);
-  if (model == GravitationModel::Spherical) return k * p_ecef_m;
-  const double j = 1.5 * kWgs84J2 * (kA * kA) / r2;
-  const double z2r2 = p_ecef_m.z() * p_ecef_m.z() / r2;
-  const double fxy = 1.0 + j * (1.0 - 5.0 * z2r2);
-  const double fz = 1.0 + j * (3.0 - 5.0 * z2r2);
-  return Eigen::Vector3d(k * p_ecef_m.x() * fxy, k * p_ecef_m.y() * fxy, k * p_ecef_m.z() * fz);
-}
+// R_eci_from_ecef, R_ecef_from_eci and gravitation_ecef are inline in fdm/earth.hpp.
 
 Eigen::Vector3d centrifugal_ecef(const Eigen::Vector3d& p_ecef_m) {
   const double w2 = kOmega * kOmega;

@@ -11,8 +11,7 @@ GeodeticSolution planet_geodetic(const Planet& planet, const Eigen::Vector3d& r_
   return s;
 }
 
-GeodeticSolution planet_geodetic_without_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_m) {
-  if (!planet.spherical()) return wgs84_geodetic_without_angles(r_ecef_m);
+GeodeticSolution sphere_geodetic_without_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_m) {
   GeodeticSolution s;
   const double p_xy = std::hypot(r_ecef_m.x(), r_ecef_m.y());
   const double r = r_ecef_m.norm();
@@ -40,10 +39,7 @@ Eigen::Vector3d planet_ecef(const Planet& planet, const GeodeticPosition& positi
                          r * std::sin(position.lat_rad));
 }
 
-Eigen::Vector3d planet_gravitation(const Planet& planet, const Eigen::Vector3d& r_m, bool with_j2) {
-  if (planet.wgs84_gravitation()) {
-    return gravitation_ecef(r_m, with_j2 ? GravitationModel::J2 : GravitationModel::Spherical);
-  }
+Eigen::Vector3d planet_gravitation_general(const Planet& planet, const Eigen::Vector3d& r_m, bool with_j2) {
   const double r2 = r_m.squaredNorm();
   if (r2 <= 0.0) return Eigen::Vector3d::Zero();
   const double r = std::sqrt(r2);

@@ -36,12 +36,20 @@ GeodeticSolution planet_geodetic(const Planet& planet, const Eigen::Vector3d& r_
 // The same in two parts: the height and sin/cos of the latitude (position.lat_rad and lon_rad
 // left 0), then the two angles (two atan2 calls) filled into that solution. Together they give
 // planet_geodetic()'s result bit for bit; the model publishes the angles only when read.
-GeodeticSolution planet_geodetic_without_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_m);
+// (The ellipsoid dispatch is inline; the sphere's part is sphere_geodetic_without_angles.)
+inline GeodeticSolution planet_geodetic_without_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_m);
 void planet_geodetic_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_m, GeodeticSolution& solution);
 
 // WGS-84 parts of fdm::geodetic_solution_from_ecef (earth.cpp), split as above.
 GeodeticSolution wgs84_geodetic_without_angles(const Eigen::Vector3d& p_ecef_m);
 void wgs84_geodetic_angles(const Eigen::Vector3d& p_ecef_m, GeodeticSolution& solution);
+// planet_geodetic_without_angles() on a spherical planet.
+GeodeticSolution sphere_geodetic_without_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_m);
+
+inline GeodeticSolution planet_geodetic_without_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_m) {
+  if (!planet.spherical()) return wgs84_geodetic_without_angles(r_ecef_m);
+  return sphere_geodetic_without_angles(planet, r_ecef_m);
+}
 
 // ECEF position of a geodetic point on this planet.
 Eigen::Vector3d planet_ecef(const Planet& planet, const GeodeticPosition& position);
@@ -49,6 +57,14 @@ Eigen::Vector3d planet_ecef(const Planet& planet, const GeodeticPosition& positi
 // Gravitational attraction (no centrifugal term) at r, ECEF or ECI components: GM / r^2 with the
 // planet's J2 term (when with_j2 and J2 != 0), as fdm::gravitation_ecef() with the planet's GM, J2
 // and equatorial radius.
-Eigen::Vector3d planet_gravitation(const Planet& planet, const Eigen::Vector3d& r_m, bool with_j2);
+// Inline: the WGS-84 case is fdm::gravitation_ecef() (inline in fdm/earth.hpp); another planet's
+// gravitation is planet_gravitation_general().
+Eigen::Vector3d planet_gravitation_general(const Planet& planet, const Eigen::Vector3d& r_m, bool with_j2);
+inline Eigen::Vector3d planet_gravitation(const Planet& planet, const Eigen::Vector3d& r_m, bool with_j2) {
+  if (planet.wgs84_gravitation()) {
+    return gravitation_ecef(r_m, with_j2 ? GravitationModel::J2 : GravitationModel::Spherical);
+  }
+  return planet_gravitation_general(planet, r_m, with_j2);
+}
 
 }  // namespace fdm::internal

@@ -175,7 +175,13 @@ double dryden_roll_rate_sigma_rad_s(double sigma_w_m_s, double length_w_m, doubl
                                  (b * std::cbrt(length_w_m * length_w_m)));
 }
 
-WindModel::WindModel(std::uint64_t seed) : engine_(seed) {}
+WindModel::WindModel(std::uint64_t seed) : engine_(seed) { update_steady_mean(); }
+
+void WindModel::update_steady_mean() {
+  const double speed = speed_ref_m_s_;
+  const double from = from_direction_ref_rad_;
+  steady_mean_ned_m_s_ = Eigen::Vector3d(-speed * std::cos(from), -speed * std::sin(from), down_m_s_);
+}
 
 void WindModel::set_steady_wind_ned(const Eigen::Vector3d& wind_ned_m_s) {
   require(std::isfinite(wind_ned_m_s.x()), "WindModel::set_steady_wind_ned", "north_m_s",
@@ -188,6 +194,7 @@ void WindModel::set_steady_wind_ned(const Eigen::Vector3d& wind_ned_m_s) {
   from_direction_ref_rad_ =
       speed_ref_m_s_ > 0.0 ? std::atan2(-wind_ned_m_s.y(), -wind_ned_m_s.x()) : 0.0;
   down_m_s_ = wind_ned_m_s.z();
+  update_steady_mean();
 }
 
 void WindModel::set_steady_wind_from(double from_direction_rad, double speed_m_s, double down_m_s) {
@@ -200,6 +207,7 @@ void WindModel::set_steady_wind_from(double from_direction_rad, double speed_m_s
   speed_ref_m_s_ = speed_m_s;
   from_direction_ref_rad_ = from_direction_rad;
   down_m_s_ = down_m_s;
+  update_steady_mean();
 }
 
 void WindModel::set_linear_shear(double reference_altitude_agl_m, double speed_gradient_m_s_per_m,
@@ -316,43 +324,54 @@ void second_order_step(double* x1, double* x2, double h, double n1, double n2) {
 void WindModel::step(double dt_s, double altitude_agl_m, double airspeed_m_s,
                      const Eigen::Matrix3d& R_ned_from_body) {
   if (!std::isfinite(altitude_agl_m) || !std::isfinite(airspeed_m_s)) return;
-  if (w20_m_s_ > 0.0) {
-    parameters_ = dryden_parameters(altitude_agl_m, w20_m_s_);
-    const double v = std::max(airspeed_m_s, kMinAirspeed_m_s);
-    const double b = turbulence_.wingspan_m;
-    const bool fresh = !states_initialised_;
-    if (fresh) {
-      draw_stationary_states();
-      states_initialised_ = true;
-    } else if (std::isfinite(dt_s) && dt_s > 0.0) {
-      x_u_ = first_order_step(x_u_, dt_s * v / parameters_.length_u_m, next_normal());
-      double n1 = next_normal();
-      double n2 = next_normal();
-      second_order_step(&x_v1_, &x_v2_, dt_s * v / parameters_.length_v_m, n1, n2);
-      n1 = next_normal();
-      n2 = next_normal();
-      second_order_step(&x_w1_, &x_w2_, dt_s * v / parameters_.length_w_m, n1, n2);
-      x_p_ = first_order_step(x_p_, dt_s * kPi * v / (4.0 * b), next_normal());
-    }
-    const double ug = parameters_.sigma_u_m_s * x_u_;
-    const double vg = parameters_.sigma_v_m_s * (kSqrt3 * x_v1_ + (1.0 - kSqrt3) * x_v2_);
-    const double wg = parameters_.sigma_w_m_s * (kSqrt3 * x_w1_ + (1.0 - kSqrt3) * x_w2_);
-    const double pg =
-        dryden_roll_rate_sigma_rad_s(parameters_.sigma_w_m_s, parameters_.length_w_m, b) * x_p_;
-    if (fresh) {
-      lag_q_m_s_ = wg;
-      lag_r_m_s_ = vg;
-    } else if (std::isfinite(dt_s) && dt_s > 0.0) {
-      // First-order lags with tau_q = 4 b / (pi V), tau_r = 3 b / (pi V).
-      lag_q_m_s_ += -std::expm1(-dt_s * kPi * v / (4.0 * b)) * (wg - lag_q_m_s_);
-      lag_r_m_s_ += -std::expm1(-dt_s * kPi * v / (3.0 * b)) * (vg - lag_r_m_s_);
-    }
-    const double qg = kPi / (4.0 * b) * (wg - lag_q_m_s_);
-    const double rg = -kPi / (3.0 * b) * (vg - lag_r_m_s_);
-    turbulence_body_m_s_ = Eigen::Vector3d(ug, vg, wg);
-    turbulence_rates_body_rad_s_ = Eigen::Vector3d(pg, qg, rg);
+  if (w20_m_s_ > 0.0) advance_turbulence(dt_s, altitude_agl_m, airspeed_m_s);
+  // Without shear the mean wind is the steady one the setters made (the same bits as
+  // mean_wind_ned_m_s()). Without turbulence turbulence_body_m_s_ is zero, but its rotation is
+  // kept: R * 0 is -0, +0 or NaN by the signs and finiteness of R, and the sum keeps those bits.
+  if (shear_ == WindShearModel::None) {
+    wind_ned_m_s_ = steady_mean_ned_m_s_ + R_ned_from_body * turbulence_body_m_s_;
+  } else {
+    wind_ned_m_s_ = mean_wind_for_step(altitude_agl_m) + R_ned_from_body * turbulence_body_m_s_;
   }
-  wind_ned_m_s_ = mean_wind_for_step(altitude_agl_m) + R_ned_from_body * turbulence_body_m_s_;
+}
+
+// Out of line, so that step() without turbulence stays a small leaf function.
+[[gnu::noinline]] void WindModel::advance_turbulence(double dt_s, double altitude_agl_m,
+                                                     double airspeed_m_s) {
+  parameters_ = dryden_parameters(altitude_agl_m, w20_m_s_);
+  const double v = std::max(airspeed_m_s, kMinAirspeed_m_s);
+  const double b = turbulence_.wingspan_m;
+  const bool fresh = !states_initialised_;
+  if (fresh) {
+    draw_stationary_states();
+    states_initialised_ = true;
+  } else if (std::isfinite(dt_s) && dt_s > 0.0) {
+    x_u_ = first_order_step(x_u_, dt_s * v / parameters_.length_u_m, next_normal());
+    double n1 = next_normal();
+    double n2 = next_normal();
+    second_order_step(&x_v1_, &x_v2_, dt_s * v / parameters_.length_v_m, n1, n2);
+    n1 = next_normal();
+    n2 = next_normal();
+    second_order_step(&x_w1_, &x_w2_, dt_s * v / parameters_.length_w_m, n1, n2);
+    x_p_ = first_order_step(x_p_, dt_s * kPi * v / (4.0 * b), next_normal());
+  }
+  const double ug = parameters_.sigma_u_m_s * x_u_;
+  const double vg = parameters_.sigma_v_m_s * (kSqrt3 * x_v1_ + (1.0 - kSqrt3) * x_v2_);
+  const double wg = parameters_.sigma_w_m_s * (kSqrt3 * x_w1_ + (1.0 - kSqrt3) * x_w2_);
+  const double pg =
+      dryden_roll_rate_sigma_rad_s(parameters_.sigma_w_m_s, parameters_.length_w_m, b) * x_p_;
+  if (fresh) {
+    lag_q_m_s_ = wg;
+    lag_r_m_s_ = vg;
+  } else if (std::isfinite(dt_s) && dt_s > 0.0) {
+    // First-order lags with tau_q = 4 b / (pi V), tau_r = 3 b / (pi V).
+    lag_q_m_s_ += -std::expm1(-dt_s * kPi * v / (4.0 * b)) * (wg - lag_q_m_s_);
+    lag_r_m_s_ += -std::expm1(-dt_s * kPi * v / (3.0 * b)) * (vg - lag_r_m_s_);
+  }
+  const double qg = kPi / (4.0 * b) * (wg - lag_q_m_s_);
+  const double rg = -kPi / (3.0 * b) * (vg - lag_r_m_s_);
+  turbulence_body_m_s_ = Eigen::Vector3d(ug, vg, wg);
+  turbulence_rates_body_rad_s_ = Eigen::Vector3d(pg, qg, rg);
 }
 
 Eigen::Vector3d WindModel::mean_wind_for_step(double altitude_agl_m) {

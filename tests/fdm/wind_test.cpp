@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numbers>
 #include <vector>
 
@@ -275,4 +277,57 @@ TEST_CASE("Invalid turbulence options are rejected naming the slot", "[fdm][wind
                       Catch::Contains("wind_speed_20ft_m_s"));
   CHECK(fdm::to_string(fdm::TurbulenceSeverity::Moderate) == "Moderate");
   CHECK(fdm::to_string(fdm::WindShearModel::PowerLaw) == "PowerLaw");
+}
+
+TEST_CASE("Without shear step() uses the steady wind the setters made: the same bits as "
+          "mean_wind_ned_m_s() + R * 0 (signed zeros of calm air included)",
+          "[fdm][wind][bits]") {
+  auto bits = [](double x) {
+    std::uint64_t b = 0;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  auto same = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return bits(a.x()) == bits(b.x()) && bits(a.y()) == bits(b.y()) && bits(a.z()) == bits(b.z());
+  };
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  // Attitudes whose rows are all negative (R * 0 = -0 there), mixed, and the identity.
+  Eigen::Matrix3d negative;
+  negative << -0.6, -0.48, -0.64, -0.8, -0.36, -0.48, -0.0, -0.8, -0.6;
+  const Eigen::Matrix3d mixed =
+      Eigen::AngleAxisd(2.5, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d attitudes[] = {Eigen::Matrix3d::Identity(), negative, mixed};
+  fdm::WindModel wind;
+  int checked = 0;
+  auto check_all = [&](double h) {
+    for (const Eigen::Matrix3d& r : attitudes) {
+      wind.step(0.01, h, 40.0, r);
+      const Eigen::Vector3d expected = wind.mean_wind_ned_m_s(h) + r * zero;
+      CHECK(same(wind.wind_ned_m_s(), expected));
+      ++checked;
+    }
+  };
+  check_all(100.0);  // calm: (-0, -0, 0) plus R * 0
+  CHECK(std::signbit(wind.mean_wind_ned_m_s(100.0).x()));
+  wind.set_steady_wind_from(250.0 * kDeg, 7.5, -0.5);
+  check_all(100.0);
+  CHECK(std::abs(wind.wind_ned_m_s().x() - 7.5 * std::cos(70.0 * kDeg)) < 1e-12);
+  wind.set_steady_wind_ned(Eigen::Vector3d(-3.0, 4.0, 0.25));
+  check_all(50.0);
+  CHECK(std::abs(wind.wind_ned_m_s().y() - 4.0) < 1e-12);
+  // A shear in between, then cleared: back to the steady wind.
+  wind.set_power_law_shear(10.0, 1.0 / 7.0);
+  check_all(300.0);
+  CHECK(std::abs(std::hypot(wind.wind_ned_m_s().x(), wind.wind_ned_m_s().y()) -
+                 5.0 * std::pow(30.0, 1.0 / 7.0)) < 1e-9);
+  wind.clear_shear();
+  check_all(300.0);
+  wind.set_steady_wind_from(0.0, 0.0);
+  check_all(10.0);
+  // A copy carries the steady wind with it.
+  fdm::WindModel copy = wind;
+  wind.set_steady_wind_from(90.0 * kDeg, 3.0);
+  copy.step(0.01, 10.0, 40.0, mixed);
+  CHECK(same(copy.wind_ned_m_s(), copy.mean_wind_ned_m_s(10.0) + mixed * zero));
+  CHECK(checked == 18);
 }

@@ -30,6 +30,7 @@
 /// @endcode
 #pragma once
 
+#include <cmath>
 #include <string>
 
 namespace fdm {
@@ -148,7 +149,28 @@ double density_altitude_m(double density_kg_m3);
 /// @param mach Mach number, >= 0 (negative values are treated as 0).
 /// @param static_pressure_pa static pressure [Pa].
 /// @return impact pressure [Pa].
-double impact_pressure_from_mach_pa(double mach, double static_pressure_pa);
+inline double impact_pressure_from_mach_pa(double mach, double static_pressure_pa);
+
+namespace detail {
+/// The supersonic branch of impact_pressure_from_mach_pa() (out of line).
+/// @param mach_squared M^2, M >= 1.
+/// @param static_pressure_pa static pressure [Pa].
+/// @return impact pressure [Pa].
+double impact_pressure_supersonic_pa(double mach_squared, double static_pressure_pa);
+}  // namespace detail
+
+// Inline: the subsonic branch, (1 + (gamma - 1)/2 M^2)^(gamma/(gamma - 1)) - 1 times p; for air's
+// gamma = 1.4 the exponent is 3.5, x^3 sqrt(x), within 2 ulp of pow() and a fraction of its cost.
+inline double impact_pressure_from_mach_pa(double mach, double static_pressure_pa) {
+  const double m = mach > 0.0 ? mach : (std::isnan(mach) ? mach : 0.0);
+  const double m2 = m * m;
+  if (m < 1.0) {
+    static_assert(kAirHeatCapacityRatio == 1.4, "the subsonic branch assumes the exponent 3.5");
+    const double x = 1.0 + 0.5 * (kAirHeatCapacityRatio - 1.0) * m2;
+    return static_pressure_pa * (x * x * x * std::sqrt(x) - 1.0);
+  }
+  return detail::impact_pressure_supersonic_pa(m2, static_pressure_pa);
+}
 
 /// Mach number from impact pressure and static pressure, the inverse of
 /// impact_pressure_from_mach_pa() (closed form subsonic; fixed-point iteration of the Rayleigh

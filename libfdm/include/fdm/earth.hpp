@@ -31,6 +31,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <string_view>
 
 namespace fdm {
@@ -181,12 +182,33 @@ inline double earth_rotation_angle_rad(double time_s) { return kWgs84RotationRat
 /// (a rotation about z by +theta).
 /// @param earth_rotation_angle_rad theta [rad].
 /// @return R_eci_from_ecef.
-Eigen::Matrix3d R_eci_from_ecef(double earth_rotation_angle_rad);
+inline Eigen::Matrix3d R_eci_from_ecef(double earth_rotation_angle_rad) {
+  const double s = std::sin(earth_rotation_angle_rad);
+  const double c = std::cos(earth_rotation_angle_rad);
+  Eigen::Matrix3d r;
+  // clang-format off
+  r << c, -s, 0.0,
+       s,  c, 0.0,
+     0.0, 0.0, 1.0;
+  // clang-format on
+  return r;
+}
 
-/// Rotation taking ECI components to ECEF components, the transpose of R_eci_from_ecef().
+/// Rotation taking ECI components to ECEF components, the transpose of R_eci_from_ecef() (built
+/// directly: the same entries).
 /// @param earth_rotation_angle_rad theta [rad].
 /// @return R_ecef_from_eci.
-Eigen::Matrix3d R_ecef_from_eci(double earth_rotation_angle_rad);
+inline Eigen::Matrix3d R_ecef_from_eci(double earth_rotation_angle_rad) {
+  const double s = std::sin(earth_rotation_angle_rad);
+  const double c = std::cos(earth_rotation_angle_rad);
+  Eigen::Matrix3d r;
+  // clang-format off
+  r <<  c,   s, 0.0,
+       -s,   c, 0.0,
+      0.0, 0.0, 1.0;
+  // clang-format on
+  return r;
+}
 
 /// Earth angular velocity vector (0, 0, omega), the same in ECI and ECEF components [rad/s].
 /// @return omega_ecef_rad_s.
@@ -202,8 +224,19 @@ inline Eigen::Vector3d earth_angular_velocity_rad_s() {
 /// @param p_ecef_m position in ECEF (or ECI) [m].
 /// @param model Spherical or J2.
 /// @return gravitational acceleration [m/s^2], same frame as the input.
-Eigen::Vector3d gravitation_ecef(const Eigen::Vector3d& p_ecef_m,
-                                 GravitationModel model = GravitationModel::J2);
+inline Eigen::Vector3d gravitation_ecef(const Eigen::Vector3d& p_ecef_m,
+                                        GravitationModel model = GravitationModel::J2) {
+  const double r2 = p_ecef_m.squaredNorm();
+  if (r2 == 0.0) return Eigen::Vector3d::Zero();
+  const double r = std::sqrt(r2);
+  const double k = -kWgs84GravitationalParameter_m3_s2 / (r2 * r);
+  if (model == GravitationModel::Spherical) return k * p_ecef_m;
+  const double j = 1.5 * kWgs84J2 * (kWgs84SemiMajorAxis_m * kWgs84SemiMajorAxis_m) / r2;
+  const double z2r2 = p_ecef_m.z() * p_ecef_m.z() / r2;
+  const double fxy = 1.0 + j * (1.0 - 5.0 * z2r2);
+  const double fz = 1.0 + j * (3.0 - 5.0 * z2r2);
+  return Eigen::Vector3d(k * p_ecef_m.x() * fxy, k * p_ecef_m.y() * fxy, k * p_ecef_m.z() * fz);
+}
 
 /// Centrifugal acceleration of a point fixed in ECEF, -omega x (omega x r) = omega^2 (x, y, 0).
 /// @param p_ecef_m position in ECEF [m].

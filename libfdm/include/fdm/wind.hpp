@@ -239,6 +239,13 @@ class WindModel {
   // mean_wind_ned_m_s() as step() needs it, with the from-direction's cosine and sine kept from
   // the last step while the direction stays the same (its bits).
   Eigen::Vector3d mean_wind_for_step(double altitude_agl_m);
+  // The steady wind without shear, (-speed cos(from), -speed sin(from), down), as
+  // mean_wind_ned_m_s() computes it: made by the steady-wind setters (and the constructor), so
+  // that step() without shear reads it instead of computing it again.
+  void update_steady_mean();
+  // The Dryden part of step() (w20 > 0): parameters, filter states, turbulence velocity and rates.
+  void advance_turbulence(double dt_s, double altitude_agl_m, double airspeed_m_s);
+  Eigen::Vector3d steady_mean_ned_m_s_{Eigen::Vector3d::Zero()};
   double trig_from_rad_{0.0};  // the direction cos_from_/sin_from_ belong to
   double cos_from_{1.0};
   double sin_from_{0.0};
