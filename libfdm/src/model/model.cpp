@@ -209,20 +209,15 @@ struct Rk4Frame {
   Eigen::Vector3d moment, moment_slope;  // N*m, N*m/s (body)
 };
 
-// The derivative of the state (r, v, q, w) at tau seconds into the step. The gravitation is
-// g0 + G (r - r0) with G = GM/|r0|^3 (3 u u^T - I) the gradient of the central term at r0 (J2's
-// share of the gradient, 1e-3 of it, is left out): over the metres a step moves, the
-// linearisation's error is below 1e-11 m/s^2 from the curvature and 1e-8 m/s^2 from the J2
-// gradient at 300 m/s, against the 1e-10 relative rounding of one evaluation. It spares the
-// three full J2 evaluations the later stages would otherwise make.
-[[gnu::always_inline]] inline RigidDerivative rk4_stage(const Rk4Frame& f, const Eigen::Vector3d& r,
-                                                        const Eigen::Vector3d& v, const Eigen::Quaterniond& q,
-                                                        const Eigen::Vector3d& w, double tau) {
-  RigidDerivative d;
-  d.r_dot = v;
-  const Eigen::Vector3d dr = r - f.r0;
-  const Eigen::Vector3d g = f.g0 + f.gm_r3 * (3.0 * f.r0_unit.dot(dr) * f.r0_unit - dr);
-  d.v_dot = g + f.a_force + tau * f.a_slope;
+// The rotational part of the state's derivative (quaternion rate, Euler's equations) at tau
+// seconds into the step.
+struct RotationRate {
+  Eigen::Vector4d q_dot;
+  Eigen::Vector3d omega_dot;
+};
+[[gnu::always_inline]] inline RotationRate rk4_rotation_stage(const Rk4Frame& f, const Eigen::Quaterniond& q,
+                                                              const Eigen::Vector3d& w, double tau) {
+  RotationRate d;
   const MassProperties& mp = *f.mass;
   d.omega_dot = mp.inertia_inv * (f.moment + tau * f.moment_slope - w.cross(mp.inertia_kg_m2 * w));
   d.q_dot = quaternion_rate(q, w);
@@ -233,7 +228,15 @@ struct Rk4Frame {
   return Eigen::Quaterniond(q.w() + h * q_dot[0], q.x() + h * q_dot[1], q.y() + h * q_dot[2], q.z() + h * q_dot[3]);
 }
 
-// One classical RK4 step of the rigid body under loads extrapolated over the step.
+// One step of the rigid body under loads extrapolated linearly over the step: the classical RK4
+// for the attitude and body rates (Euler's equations are not linear), and for the position and
+// velocity the closed form that RK4 reproduces there. The translational equations are linear:
+// r'' = g0 + G (r - r0) + a + a' tau, with the gravitation linearised about the step's start
+// (G = GM/|r0|^3 (3 u u^T - I), the gradient of the central term; J2's share of the gradient,
+// 1e-3 of it, left out: over the metres a step moves that is below 1e-8 m/s^2 at 300 m/s, and
+// the curvature below 1e-11 m/s^2). RK4 integrates such a system exactly to fourth order in dt,
+// which is the Taylor polynomial written out below (what it leaves out, G^2 dt^4 and G a' dt^4,
+// is below 1e-15 m/s); the four stages are then needed for the rotation only.
 void integrate_rk4(ModelImpl& m, double dt) {
   const RigidState& x = m.x;
   Rk4Frame f;
@@ -264,23 +267,37 @@ void integrate_rk4(ModelImpl& m, double dt) {
   } else {
     f.r0_unit.setZero();
   }
-  const double h = 0.5 * dt;
-  const RigidDerivative k1 = rk4_stage(f, x.r_eci_m, x.v_eci_m_s, x.q_eci_from_body, x.omega_body_rad_s, 0.0);
-  const RigidDerivative k2 = rk4_stage(f, x.r_eci_m + h * k1.r_dot, x.v_eci_m_s + h * k1.v_dot,
-                                       advance_q(x.q_eci_from_body, k1.q_dot, h), x.omega_body_rad_s + h * k1.omega_dot, h);
-  const RigidDerivative k3 = rk4_stage(f, x.r_eci_m + h * k2.r_dot, x.v_eci_m_s + h * k2.v_dot,
-                                       advance_q(x.q_eci_from_body, k2.q_dot, h), x.omega_body_rad_s + h * k2.omega_dot, h);
-  const RigidDerivative k4 = rk4_stage(f, x.r_eci_m + dt * k3.r_dot, x.v_eci_m_s + dt * k3.v_dot,
-                                       advance_q(x.q_eci_from_body, k3.q_dot, dt), x.omega_body_rad_s + dt * k3.omega_dot, dt);
   m.previous_force_eci_n = force_eci_n;
-  const double w6 = dt / 6.0;
+
+  // Translation.
+  const auto gradient = [&f](const Eigen::Vector3d& d) -> Eigen::Vector3d {
+    return f.gm_r3 * (3.0 * f.r0_unit.dot(d) * f.r0_unit - d);
+  };
+  const Eigen::Vector3d& v0 = x.v_eci_m_s;
+  const Eigen::Vector3d a0 = f.g0 + f.a_force;              // acceleration at the start
+  const Eigen::Vector3d jerk = f.a_slope + gradient(v0);    // its rate
+  const Eigen::Vector3d snap = gradient(a0);                // and the rate of that
   RigidState n;
-  n.r_eci_m = x.r_eci_m + w6 * (k1.r_dot + 2.0 * (k2.r_dot + k3.r_dot) + k4.r_dot);
-  n.v_eci_m_s = x.v_eci_m_s + w6 * (k1.v_dot + 2.0 * (k2.v_dot + k3.v_dot) + k4.v_dot);
-  n.q_eci_from_body = advance_q(x.q_eci_from_body, k1.q_dot + 2.0 * (k2.q_dot + k3.q_dot) + k4.q_dot, w6);
-  n.omega_body_rad_s = x.omega_body_rad_s + w6 * (k1.omega_dot + 2.0 * (k2.omega_dot + k3.omega_dot) + k4.omega_dot);
+  n.v_eci_m_s = v0 + dt * (a0 + dt * (0.5 * jerk + dt * (1.0 / 6.0) * snap));
+  n.r_eci_m = x.r_eci_m + dt * (v0 + dt * (0.5 * a0 + dt * ((1.0 / 6.0) * jerk + dt * (1.0 / 24.0) * snap)));
+
+  // Rotation.
+  const double h = 0.5 * dt;
+  const Eigen::Quaterniond& q0 = x.q_eci_from_body;
+  const Eigen::Vector3d& w0 = x.omega_body_rad_s;
+  const RotationRate k1 = rk4_rotation_stage(f, q0, w0, 0.0);
+  const RotationRate k2 = rk4_rotation_stage(f, advance_q(q0, k1.q_dot, h), w0 + h * k1.omega_dot, h);
+  const RotationRate k3 = rk4_rotation_stage(f, advance_q(q0, k2.q_dot, h), w0 + h * k2.omega_dot, h);
+  const RotationRate k4 = rk4_rotation_stage(f, advance_q(q0, k3.q_dot, dt), w0 + dt * k3.omega_dot, dt);
+  const double w6 = dt / 6.0;
+  n.q_eci_from_body = advance_q(q0, k1.q_dot + 2.0 * (k2.q_dot + k3.q_dot) + k4.q_dot, w6);
+  n.omega_body_rad_s = w0 + w6 * (k1.omega_dot + 2.0 * (k2.omega_dot + k3.omega_dot) + k4.omega_dot);
   m.x = n;
-  m.last_derivative = k1;
+  RigidDerivative& d = m.last_derivative;  // at the step's start
+  d.r_dot = v0;
+  d.v_dot = a0;
+  d.q_dot = k1.q_dot;
+  d.omega_dot = k1.omega_dot;
 }
 
 // One step of the multistep integrators (each state group with its own, IntegratorOptions).
@@ -338,18 +355,6 @@ void integrate(ModelImpl& m) {
 // Structural (x aft, y right, z up, inches) difference to body axes (x fwd, y right, z down, ft).
 Eigen::Vector3d structural_to_body_ft(const Eigen::Vector3d& d_in) {
   return Eigen::Vector3d(-d_in.x(), d_in.y(), -d_in.z()) * (1.0 / 12.0);
-}
-
-// Inverse of a symmetric 3x3 matrix by its cofactors (the inertia tensor's own symmetry spares
-// half of a general inverse's work).
-Eigen::Matrix3d symmetric_inverse(const Eigen::Matrix3d& j) {
-  const double a = j(0, 0), b = j(0, 1), c = j(0, 2), d = j(1, 1), e = j(1, 2), f = j(2, 2);
-  const double A = d * f - e * e, B = c * e - b * f, C = b * e - c * d;
-  const double D = a * f - c * c, E = b * c - a * e, F = a * d - b * b;
-  const double k = 1.0 / (a * A + b * B + c * C);
-  Eigen::Matrix3d inv;
-  inv << A * k, B * k, C * k, B * k, D * k, E * k, C * k, E * k, F * k;
-  return inv;
 }
 
 Eigen::Matrix3d shape_inertia(const PointMass& p, double mass_slug) {
@@ -411,9 +416,21 @@ void update_mass(ModelImpl& m, double* v) {
     same = mc.point_weights_lbs[i] == v[d.point_masses[i].weight_lbs];
   }
   if (!same) cache_static_mass(d, v, mc);
+  // The six distinct elements of the symmetric inertia (slug*ft^2), element by element the
+  // arithmetic of parallel_axis() on full matrices.
+  const Eigen::Matrix3d& js = mc.static_inertia_slug_ft2;
+  double jxx = js(0, 0), jyy = js(1, 1), jzz = js(2, 2), jxy = js(0, 1), jxz = js(0, 2), jyz = js(1, 2);
+  const auto add_point = [&](double mass, const Eigen::Vector3d& dd, double sign) {
+    const double sq = dd.squaredNorm();
+    jxx += sign * (mass * (sq - dd.x() * dd.x()));
+    jyy += sign * (mass * (sq - dd.y() * dd.y()));
+    jzz += sign * (mass * (sq - dd.z() * dd.z()));
+    jxy += sign * (mass * -(dd.x() * dd.y()));
+    jxz += sign * (mass * -(dd.x() * dd.z()));
+    jyz += sign * (mass * -(dd.y() * dd.z()));
+  };
   double weight = mc.static_weight_lbs;
   Eigen::Vector3d moment = mc.static_moment_lbs_in;
-  Eigen::Matrix3d j = mc.static_inertia_slug_ft2;
   const Propulsion& prop = *d.propulsion;
   const int tanks = d.has_propulsion ? prop.tank_count() : 0;
   for (int i = 0; i < tanks; ++i) {
@@ -421,20 +438,27 @@ void update_mass(ModelImpl& m, double* v) {
     const Eigen::Vector3d at = prop.tank_location_in(v, i) - ref_in;
     weight += w;
     moment += w * at;
-    j += parallel_axis(w * (1.0 / g_ft), structural_to_body_ft(at));
+    add_point(w * (1.0 / g_ft), structural_to_body_ft(at), 1.0);
   }
   if (!(weight > 0.0)) {
     weight = d.empty_weight_lbs;
     moment.setZero();
-    j = d.empty_inertia_slug_ft2;
+    const Eigen::Matrix3d& je = d.empty_inertia_slug_ft2;
+    jxx = je(0, 0), jyy = je(1, 1), jzz = je(2, 2), jxy = je(0, 1), jxz = je(0, 2), jyz = je(1, 2);
   }
   const Eigen::Vector3d c_in = moment / weight;  // the CG's offset from the reference
   const Eigen::Vector3d cg = ref_in + c_in;
-  j -= parallel_axis(weight * (1.0 / g_ft), structural_to_body_ft(c_in));
+  add_point(weight * (1.0 / g_ft), structural_to_body_ft(c_in), -1.0);
   m.mass.mass_kg = weight * u::kLbmToKg;
   m.mass.cg_in = cg;
-  m.mass.inertia_kg_m2 = j * u::kSlugFt2ToKgM2;
-  m.mass.inertia_inv = symmetric_inverse(m.mass.inertia_kg_m2);
+  constexpr double k_si = u::kSlugFt2ToKgM2;
+  const double a = jxx * k_si, b = jxy * k_si, c = jxz * k_si, dd = jyy * k_si, e = jyz * k_si, f = jzz * k_si;
+  m.mass.inertia_kg_m2 << a, b, c, b, dd, e, c, e, f;
+  // its inverse by the cofactors (the symmetry spares half of a general inverse's work)
+  const double A = dd * f - e * e, B = c * e - b * f, C = b * e - c * dd;
+  const double D = a * f - c * c, E = b * c - a * e, F = a * dd - b * b;
+  const double k = 1.0 / (a * A + b * B + c * C);
+  m.mass.inertia_inv << A * k, B * k, C * k, B * k, D * k, E * k, C * k, E * k, F * k;
   using CP = CoreProperty;
   auto set = [v](CP p, double x) { v[index(p)] = x; };
   set(CP::InertiaMassSlugs, weight * (1.0 / g_ft));
@@ -443,12 +467,12 @@ void update_mass(ModelImpl& m, double* v) {
   set(CP::InertiaCgXIn, cg.x());
   set(CP::InertiaCgYIn, cg.y());
   set(CP::InertiaCgZIn, cg.z());
-  set(CP::InertiaIxxSlugsFt2, j(0, 0));
-  set(CP::InertiaIyySlugsFt2, j(1, 1));
-  set(CP::InertiaIzzSlugsFt2, j(2, 2));
-  set(CP::InertiaIxySlugsFt2, -j(0, 1));
-  set(CP::InertiaIxzSlugsFt2, -j(0, 2));
-  set(CP::InertiaIyzSlugsFt2, -j(1, 2));
+  set(CP::InertiaIxxSlugsFt2, jxx);
+  set(CP::InertiaIyySlugsFt2, jyy);
+  set(CP::InertiaIzzSlugsFt2, jzz);
+  set(CP::InertiaIxySlugsFt2, -jxy);
+  set(CP::InertiaIxzSlugsFt2, -jxz);
+  set(CP::InertiaIyzSlugsFt2, -jyz);
 }
 
 namespace {
