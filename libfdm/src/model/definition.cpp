@@ -1,6 +1,7 @@
 // Loading of the fdm_config aircraft file into an immutable Definition.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -453,6 +454,9 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   load_mass_balance(*d, section_content(*d, root.required_child("mass_balance")));
   if (xml::Element gr = root.child("ground_reactions")) load_ground_reactions(*d, section_content(*d, gr));
   if (xml::Element er = root.child("external_reactions")) load_external_reactions(*d, section_content(*d, er));
+  for (const Contact& c : d->contacts) {
+    d->contact_reach_in = std::max(d->contact_reach_in, (c.location_in - d->empty_cg_in).norm());
+  }
   d->propulsion = std::make_unique<Propulsion>();
   if (xml::Element pe = root.child("propulsion")) {
     pe = section_content(*d, pe);

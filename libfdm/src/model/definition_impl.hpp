@@ -85,6 +85,9 @@ struct Definition {
 
   // ground
   std::vector<Contact> contacts;
+  // The largest distance of a contact point from the empty CG (inches): with the CG anywhere
+  // within c of it, no contact can touch the ground while the CG is higher than this plus c.
+  double contact_reach_in = 0.0;
 
   // external forces (<external_reactions><force>): magnitude function, location, direction
   struct ExternalForce {

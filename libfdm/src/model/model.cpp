@@ -529,6 +529,16 @@ void ground_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbf, Eigen::Vector
   }
   const Eigen::Matrix3d& R_ned_b = m.R_ned_from_body;
   const double h_cg_ft = m.state.altitude_agl_m * (1.0 / u::kFtToM);
+  // Airborne with room to spare: every contact point is within contact_reach_in of the empty CG
+  // and the CG is |cg - empty CG| from it, so none is lower than that sum below the CG.
+  if (h_cg_ft * 12.0 > d.contact_reach_in + (m.mass.cg_in - d.empty_cg_in).norm()) {
+    for (const Contact& c : d.contacts) {
+      v[c.wow] = 0.0;
+      v[c.compression_ft] = 0.0;
+    }
+    v[index(CoreProperty::GearWowAny)] = 0.0;
+    return;
+  }
   bool any = false;
   for (const Contact& c : d.contacts) {
     const Eigen::Vector3d r_b = structural_to_body_ft(c.location_in - m.mass.cg_in);
