@@ -157,6 +157,7 @@ double discrete_state(const Operating& op) {
 // With torque_only, only net_lbsft and engine_q_lbsft are meant to be read (the propeller's
 // thrust is not computed).
 // A non-null j_row is propeller_loads's search hint (same result).
+template <int kType = -1>  // -1: e.type at run time; 0 piston, 1 electric
 [[gnu::always_inline]] inline Balance shaft_balance_inline(const EngineDef& e, const AirState& air,
                                                        const Operating& op, double prop_rpm,
                                                        double pitch_deg, bool torque_only,
@@ -164,7 +165,8 @@ double discrete_state(const Operating& op) {
   Balance b;
   const double g = e.prop.gear_ratio;
   const double engine_rpm = prop_rpm * g;
-  if (e.type == EngineType::Piston) {
+  const bool piston = kType < 0 ? e.type == EngineType::Piston : kType == 0;
+  if (piston) {
     double tmap = op.tmap_pa, map = op.map_pa;
     if (op.map_follows_rpm) {
       tmap = piston_tmap_target_pa(e.piston, op.throttle, air.p_psf, op.p_total_psf, engine_rpm);
@@ -245,12 +247,16 @@ double governor_rpm(const EngineDef& e, const double* v) {
 
 // Blade angle the controls command when no governor acts (fixed, feathered, or set from
 // fcs/advance-pos-norm), or the current one when governed.
-double commanded_pitch(const EngineDef& e, const double* v) {
+// gov: governed(e, v), when the caller has it.
+[[gnu::always_inline]] inline double commanded_pitch(const EngineDef& e, const double* v, bool gov) {
   const PropellerSpec& s = e.prop;
   if (!s.variable_pitch) return s.min_pitch_deg;
   if (v[e.p.feather] >= 0.5) return s.feather_pitch_deg;
-  if (governed(e, v)) return clamp_pitch(s, v[e.p.blade_angle]);
+  if (gov) return clamp_pitch(s, v[e.p.blade_angle]);
   return s.min_pitch_deg + std::clamp(v[e.p.advance], 0.0, 1.0) * (s.max_pitch_deg - s.min_pitch_deg);
+}
+double commanded_pitch(const EngineDef& e, const double* v) {
+  return commanded_pitch(e, v, governed(e, v));
 }
 
 bool fuel_available(const PropulsionData& d, const EngineDef& e, const double* v) {
@@ -262,26 +268,10 @@ bool fuel_available(const PropulsionData& d, const EngineDef& e, const double* v
   return false;
 }
 
-// Draws `need_lbs` from the engine's feed tanks: the tanks of the best (lowest, >= 1) priority
-// that still hold usable fuel share it equally; what they cannot give comes from the next.
-// Priorities are floor(priority); below 1 (and NaN) a tank does not feed. Oxidizer tanks never
-// feed an engine (EngineDef::fuel_feeds leaves them out).
-// @return the amount drawn.
-double draw_fuel(const EngineDef& e, double* v, double need_lbs) {
-  const FuelFeed* const begin = e.fuel_feeds.data();
-  const FuelFeed* const end = begin + e.fuel_feeds.size();
-  if (end - begin == 1) {
-    // One feed tank that holds the whole need (usable >= need > 1e-12, so contents > unusable)
-    // at a priority the rounds below accept (1 <= floor <= 1e30, their starting "best"): they
-    // take exactly the need from it in their first round (count 1, share = need - 0 = need,
-    // take = min(need, usable) = need, drawn = 0 + need) and stop there.
-    const double raw = v[begin->priority];
-    const double usable = v[begin->contents] - begin->unusable_lbs;
-    if (need_lbs > 1e-12 && raw >= 1.0 && priority_floor(raw) <= 1e30 && usable >= need_lbs) {
-      v[begin->contents] -= need_lbs;
-      return need_lbs;
-    }
-  }
+// draw_fuel's general case: rounds over the feed tanks by priority (out of line: a one-tank
+// engine with fuel enough never gets here).
+[[gnu::noinline]] double draw_fuel_rounds(const FuelFeed* begin, const FuelFeed* end, double* v,
+                                          double need_lbs) {
   double drawn = 0.0;
   for (int round = 0; round < 8 && need_lbs - drawn > 1e-12; ++round) {
     double best = 1e30;
@@ -308,9 +298,32 @@ double draw_fuel(const EngineDef& e, double* v, double need_lbs) {
   return drawn;
 }
 
+// Draws `need_lbs` from the engine's feed tanks: the tanks of the best (lowest, >= 1) priority
+// that still hold usable fuel share it equally; what they cannot give comes from the next.
+// Priorities are floor(priority); below 1 (and NaN) a tank does not feed. Oxidizer tanks never
+// feed an engine (EngineDef::fuel_feeds leaves them out).
+// @return the amount drawn.
+double draw_fuel(const EngineDef& e, double* v, double need_lbs) {
+  const FuelFeed* const begin = e.fuel_feeds.data();
+  const FuelFeed* const end = begin + e.fuel_feeds.size();
+  if (end - begin == 1) {
+    // One feed tank that holds the whole need (usable >= need > 1e-12, so contents > unusable)
+    // at a priority the rounds below accept (1 <= floor <= 1e30, their starting "best"): they
+    // take exactly the need from it in their first round (count 1, share = need - 0 = need,
+    // take = min(need, usable) = need, drawn = 0 + need) and stop there.
+    const double raw = v[begin->priority];
+    const double usable = v[begin->contents] - begin->unusable_lbs;
+    if (need_lbs > 1e-12 && raw >= 1.0 && priority_floor(raw) <= 1e30 && usable >= need_lbs) {
+      v[begin->contents] -= need_lbs;
+      return need_lbs;
+    }
+  }
+  return draw_fuel_rounds(begin, end, v, need_lbs);
+}
+
 // Puts one engine in its steady state at the current controls and flight condition: manifold
 // pressure at its target, governed blade angle, propeller rpm at the torque balance.
-void settle_engine(const EngineDef& e, double* v) {
+[[gnu::noinline]] void settle_engine(const EngineDef& e, double* v) {
   const AirState air = read_air(v);
   const Axes ax = thruster_axes(v[e.p.pitch_angle], v[e.p.yaw_angle]);
   const Eigen::Vector3d uvw(v[index(CoreProperty::VelocitiesUAeroFps)],
@@ -383,7 +396,8 @@ void settle_engine(const EngineDef& e, double* v) {
   set_map(rpm * e.prop.gear_ratio);
 }
 
-void apply_running(const PropulsionData& d, double* v, int i, bool running, bool keep_mixture_command) {
+[[gnu::noinline, gnu::cold]] void apply_running(const PropulsionData& d, double* v, int i, bool running,
+                                                bool keep_mixture_command) {
   const EngineDef& e = d.engines[static_cast<std::size_t>(i)];
   if (e.type == EngineType::Electric) {
     // An electric motor runs from the start; stopping it (a failure) cuts its power.
@@ -722,6 +736,315 @@ void Propulsion::set_running(double* values, int engine, bool running, bool keep
 // ---------------------------------------------------------------------------------------------
 // Stepping
 
+namespace {
+
+// The lagged Jacobian's refresh (see kJacobianRefreshSteps): a second, torque-only balance at
+// rpm + drpm; stores k and the inputs it was computed at. Out of line: at most one step in ten.
+// (air and op by value: copies made on this path only; measured no different from references)
+[[gnu::noinline]] double refresh_jacobian(const EngineDef& e, const AirState air,
+                                          const Operating op, double prop_rpm, double pitch,
+                                          double net_lbsft, double j, double state, double* v) {
+  const EngineProps& p = e.p;
+  const double drpm = std::max(1.0, 1e-3 * prop_rpm);
+  // a copy of the search hint: the hint property keeps the main lookup's row
+  double row_guess = v[p.j_row];
+  const Balance b1 = shaft_balance(e, air, op, prop_rpm + drpm, pitch, true, &row_guess);
+  const double k = std::min(0.0, (b1.net_lbsft - net_lbsft) / (drpm * kRpmToRadS));
+  v[p.shaft_k] = k;
+  v[p.k_age] = 0.0;
+  v[p.k_state] = state;
+  v[p.k_rpm] = prop_rpm;
+  v[p.k_j] = j;
+  v[p.k_rho] = air.rho_slugft3;
+  v[p.k_map] = op.map_pa;
+  v[p.k_phi] = op.phi;
+  v[p.k_throttle] = op.throttle;
+  v[p.k_pitch] = pitch;
+  return k;
+}
+
+// Copies a written global magneto/starter/cutoff command to every engine and resets it to
+// "no command" (rare: out of the step's code).
+[[gnu::noinline, gnu::cold]] void apply_global_commands(const PropulsionData& d, double* v) {
+  const PropertyIndex globals[3] = {d.magneto_cmd, d.starter_cmd, d.cutoff_cmd};
+  for (int g = 0; g < 3; ++g) {
+    const double cmd = v[globals[g]];
+    if (cmd == kNoCommand) continue;
+    for (const EngineDef& e : d.engines) {
+      v[g == 0 ? e.p.magneto : g == 1 ? e.p.starter : e.p.cutoff] = cmd;
+    }
+    v[globals[g]] = kNoCommand;
+  }
+}
+
+// What every engine of a step reads of the flight condition.
+struct StepEnv {
+  AirState air;
+  Eigen::Vector3d uvw, pqr_i, cg_in;
+  double dt_s;
+};
+
+// One engine and its thruster for one step (the body of Propulsion::run's engine loop), for one
+// engine kind, thruster kind and mode (kSettle: trimming or dt == 0), so that no branch on
+// them is left in the step; run() picks the instantiation per engine. The arithmetic is the
+// general loop's, unchanged.
+template <bool kPiston, bool kProp, bool kSettle>
+[[gnu::always_inline]] inline void engine_step(const PropulsionData& d, std::size_t ei, double* v,
+                                               const StepEnv& env, Eigen::Vector3d& force,
+                                               Eigen::Vector3d& moment) {
+  const double dt = env.dt_s;
+  const AirState& air = env.air;
+  const Eigen::Vector3d& uvw = env.uvw;
+  const Eigen::Vector3d& pqr_i = env.pqr_i;
+  const Eigen::Vector3d& cg_in = env.cg_in;
+  const EngineDef& e = d.engines[ei];
+  const EngineProps& p = e.p;
+  // A written engine[i]/set-running starts or stops the engine now.
+  if (v[p.set_running] != v[p.running_seen]) {
+    apply_running(d, v, static_cast<int>(ei), v[p.set_running] != 0.0, true);
+  }
+  const Axes ax = thruster_axes(v[p.pitch_angle], v[p.yaw_angle]);
+  const double v_axial = uvw.dot(ax.x);
+  // The propeller rpm of this step: the one the previous step advanced the shaft to, unless
+  // propeller-rpm was written since it was published (then the written value).
+  constexpr bool propeller = kProp;
+  const double step_rpm = propeller && v[p.propeller_rpm] == v[p.rpm_published]
+                              ? v[p.rpm_next]
+                              : v[p.propeller_rpm];
+
+  Operating op;
+  op.throttle = std::clamp(v[p.throttle], 0.0, 1.0);
+  op.mixture = std::clamp(v[p.mixture], 0.0, 1.0);
+  op.magnetos = magneto_setting(v[p.magneto]);
+  op.v_axial_fps = v_axial;
+
+  // --- engine state machine (piston)
+  if (kPiston) {
+    const PistonSpec& s = e.piston;
+    const bool fuel = fuel_available(d, e, v) && v[p.cutoff] == 0.0;
+    const bool spark = op.magnetos != 0;
+    op.phi = piston_equivalence_ratio(op.mixture, air.p_psf);
+    op.me = piston_mixture_efficiency(s, op.phi, v[p.mixture_row]);
+    op.have_mixture = true;
+    const double rpm_now = propeller && !kSettle ? step_rpm * e.prop.gear_ratio : v[p.engine_rpm];
+    bool running = v[p.running] != 0.0;
+    const bool cranking = v[p.starter] != 0.0;
+    // JSBSim's rules: the engine stops without spark or fuel or below 80 % of <idlerpm>
+    // (and, below, when its indicated power falls under 1/8 hp); it fires with spark and fuel
+    // above 80 % of <idlerpm>, windmilling or on the starter. While settling (trim) a running
+    // engine is kept running whatever its speed, as JSBSim's trim restarts its engines, so
+    // that the throttle keeps its effect; the time steps after the trim apply the rules.
+    const bool fuel_flows = fuel && op.phi > 0.0;
+    if (running && (!spark || !fuel_flows || (!kSettle && rpm_now < 0.8 * s.idlerpm))) running = false;
+    if (!running && spark && fuel_flows && rpm_now > 0.8 * s.idlerpm) running = true;
+    v[p.running] = running ? 1.0 : 0.0;
+    v[p.cranking] = cranking ? 1.0 : 0.0;
+    v[p.starved] = fuel ? 0.0 : 1.0;
+    op.running = running;
+    op.cranking = cranking;
+    op.boost_speed = piston_boost_speed(s, static_cast<int>(v[p.boost_speed]), air.p_psf);
+    // at the current engine speed (the direct thruster's engine runs at its throttle rpm)
+    const double map_rpm = !kProp && running
+                               ? s.idlerpm + op.throttle * (s.maxrpm - s.idlerpm)
+                               : rpm_now;
+    const double target = piston_tmap_target_pa(s, op.throttle, air.p_psf,
+                                                v[index(CoreProperty::PropulsionPtLbsSqft)], map_rpm);
+    // JSBSim's lag: an Euler step of the first-order lag, the whole way when the lag is
+    // shorter than the step
+    double tmap = v[p.tmap_pa];
+    if (kSettle || s.man_press_lag_s <= dt) {
+      tmap = target;
+    } else {
+      tmap += (target - tmap) * dt / s.man_press_lag_s;
+    }
+    const double map = piston_boosted_map_pa(s, tmap, map_rpm, op.boost_speed, op.throttle);
+    v[p.tmap_pa] = tmap;
+    v[p.map_pa] = map;
+    v[p.map_inhg] = map / units::kInHgToPa;
+    v[p.boost_speed] = op.boost_speed;
+    op.tmap_pa = tmap;
+    op.map_pa = map;
+  } else {
+    op.running = v[p.running] != 0.0;
+    v[p.cranking] = 0.0;
+    v[p.starved] = 0.0;
+  }
+
+  double thrust = 0.0, prop_torque_lbsft = 0.0, engine_power_hp = 0.0, fuel_pph = 0.0;
+  double prop_rpm = 0.0, engine_q = 0.0;
+  if (kProp) {
+    const PropellerSpec& s = e.prop;
+    double pitch;
+    if (kSettle) {
+      v[p.running_seen] = v[p.running];
+      settle_engine(e, v);
+      pitch = v[p.blade_angle];
+      prop_rpm = v[p.propeller_rpm];
+      op.tmap_pa = v[p.tmap_pa];  // the steady values at that rpm
+      op.map_pa = v[p.map_pa];
+    } else {
+      prop_rpm = std::max(0.0, step_rpm);
+      const bool gov = governed(e, v);
+      pitch = commanded_pitch(e, v, gov);
+      if (gov && prop_rpm > 200.0) {
+        // JSBSim's governor: blade angle rate 1 deg/s per rpm of error
+        pitch = clamp_pitch(s, pitch + dt * (prop_rpm - governor_rpm(e, v)));
+      }
+    }
+    v[p.blade_angle] = pitch;
+    // The one full evaluation of the step, at the step's rpm: as JSBSim, the thrust, torques,
+    // power and fuel flow of this step are those at the rpm the shaft has at its start, and
+    // that rpm is what propeller-rpm and engine-rpm publish with them (so the published
+    // thrust, torque, advance ratio, gyroscopic moment and rpm belong together); the shaft
+    // is then advanced from its net torque, and the step after starts from the new rpm
+    // (kept in internal/rpm-next).
+    const Balance b = shaft_balance_inline<kPiston ? 0 : 1>(e, air, op, prop_rpm, pitch, false, &v[p.j_row]);
+    if (kSettle) {
+      v[p.rpm_next] = prop_rpm;
+    } else {
+      // Implicit Euler on the shaft, I d(omega)/dt = Q_net(omega) linearised, with the lagged
+      // Jacobian k (see kJacobianRefreshSteps): recomputed from a second, torque-only balance
+      // at rpm + drpm only when it may be stale.
+      double evaluations = 1.0;
+      double k = v[p.shaft_k];
+      const double state = discrete_state(op);
+      const double rel = kJacobianRelative;
+      if (!(v[p.k_age] < kJacobianRefreshSteps) || v[p.k_state] != state ||
+          moved(prop_rpm, v[p.k_rpm], rel, 1.0) || moved(b.prop.j, v[p.k_j], rel, 0.002) ||
+          moved(air.rho_slugft3, v[p.k_rho], rel, 0.0) || moved(op.map_pa, v[p.k_map], rel, 0.0) ||
+          moved(op.phi, v[p.k_phi], rel, 0.0) || moved(op.throttle, v[p.k_throttle], rel, 0.005) ||
+          moved(pitch, v[p.k_pitch], 0.0, 0.25)) {
+        k = refresh_jacobian(e, air, op, prop_rpm, pitch, b.net_lbsft, b.prop.j, state, v);
+        evaluations += 1.0;
+      }
+      v[p.k_age] += 1.0;
+      v[p.shaft_evaluations] += evaluations;
+      const double omega = prop_rpm * kRpmToRadS;
+      double omega_new = omega + dt * b.net_lbsft / (s.ixx_slugft2 - dt * k);
+      if (!(omega_new > 0.0)) omega_new = 0.0;
+      v[p.rpm_next] = omega_new / kRpmToRadS;
+    }
+    thrust = b.prop.thrust_lbs;
+    prop_torque_lbsft = b.prop.torque_lbsft;
+    engine_q = b.engine_q_lbsft;
+    const double engine_rpm = prop_rpm * s.gear_ratio;
+    if (kPiston) {
+      engine_power_hp = b.piston.power_hp;
+      fuel_pph = b.piston.fuel_pph;
+      // JSBSim stops an engine whose indicated power falls below 1/8 hp
+      if (!kSettle && op.running && b.piston.indicated_hp < 0.125) v[p.running] = 0.0;
+    } else {
+      engine_power_hp = op.running ? e.electric.power_hp * op.throttle : 0.0;
+    }
+    v[p.propeller_rpm] = prop_rpm;
+    v[p.rpm_published] = prop_rpm;
+    v[p.engine_rpm] = engine_rpm;
+    v[p.advance_ratio] = b.prop.j;
+    v[p.thrust_coefficient] = b.prop.ct;
+    v[p.power_coefficient] = b.prop.cp;
+    v[p.helical_tip_mach] = b.prop.tip_mach;
+    v[p.prop_torque] = b.prop.torque_lbsft;
+    v[p.prop_power] = b.prop.power_ftlbps;
+    // induced velocity from momentum theory, signs handled as JSBSim does: V|V| + 2 T / (rho A)
+    // under the root, and where the slipstream would flow against the airspeed (momentum
+    // theory no longer holds) the total V + 2 v_i saturates at 0
+    const double sum =
+        v_axial * std::fabs(v_axial) + 2.0 * thrust / (air.rho_slugft3 * e.disk_area_ft2);
+    double vi = sum > 0.0 ? 0.5 * (-v_axial + std::sqrt(sum)) : 0.5 * (-v_axial - std::sqrt(-sum));
+    if ((v_axial + 2.0 * vi) * v_axial < 0.0) vi = -0.5 * v_axial;
+    v[p.induced_velocity] = vi;
+  } else {
+    // Direct thruster: JSBSim passes the engine's power (ft*lbf/s) through as thrust (lbs).
+    double engine_rpm = 0.0;
+    if (kPiston) {
+      const PistonSpec& s = e.piston;
+      engine_rpm = op.running ? s.idlerpm + op.throttle * (s.maxrpm - s.idlerpm) : 0.0;
+      const PistonOutput po = piston_torque_at_mixture(s, air, op.map_pa, op.tmap_pa, engine_rpm,
+                                                       op.phi, op.me, op.magnetos, op.running,
+                                                       op.cranking);
+      engine_power_hp = po.power_hp;
+      engine_q = po.q_brake_lbsft;
+      fuel_pph = po.fuel_pph;
+    } else {
+      engine_power_hp = op.running ? e.electric.power_hp * op.throttle : 0.0;
+    }
+    thrust = std::max(0.0, engine_power_hp) * kHpToFtLbfPerS * std::cos(v[p.reverser_angle]);
+    v[p.engine_rpm] = engine_rpm;
+  }
+
+  // --- fuel
+  double fuel_pps = fuel_pph / 3600.0;
+  if (!kSettle && fuel_pps > 0.0) {
+    const double need = fuel_pps * dt;
+    if (v[d.fuel_freeze] == 0.0) {
+      const double got = draw_fuel(e, v, need);
+      v[p.fuel_used_lbs] += got;
+      if (got < 0.999 * need) v[p.starved] = 1.0;
+    }
+  }
+  v[p.fuel_flow_pps] = fuel_pps;
+  v[p.fuel_flow_gph] = fuel_pps * 3600.0 / e.feed_density_lbs_gal;
+  v[p.power_hp] = engine_power_hp;
+  v[p.torque_lbsft] = engine_q;
+  v[p.thrust_lbs] = thrust;
+  v[p.set_running] = v[p.running];
+  v[p.running_seen] = v[p.running];
+
+  // --- loads
+  const Eigen::Vector3d f = thrust * ax.x;
+  Eigen::Vector3d at = e.thruster_location_in;
+  if (e.p_factor_applies) {
+    const double vt = uvw.dot(ax.y), wt = uvw.dot(ax.z);
+    const double tangential = std::hypot(vt, wt);
+    if (tangential > 1e-4) {
+      const double angle = std::atan2(tangential, v_axial);
+      const double factor = e.sense * e.p_factor * angle / tangential;
+      at.y() += factor * wt;
+      at.z() += factor * vt;
+    }
+  }
+  const Eigen::Vector3d arm_ft((cg_in.x() - at.x()) / 12.0, (at.y() - cg_in.y()) / 12.0,
+                               (cg_in.z() - at.z()) / 12.0);
+  Eigen::Vector3d m = arm_ft.cross(f);
+  if (kProp) {
+    // reaction of the propeller's aerodynamic torque (JSBSim's: the absorbed torque)
+    m += -e.sense * prop_torque_lbsft * ax.x;
+    // gyroscopic moment of the spinning propeller: H x omega; JSBSim's legacy sign (omega x H)
+    // for propeller files of version <= 1.0, so that they fly as in JSBSim
+    const Eigen::Vector3d h = e.prop.ixx_slugft2 * prop_rpm * kRpmToRadS * e.sense * ax.x;
+    m += e.prop.legacy_gyro_sign ? pqr_i.cross(h) : h.cross(pqr_i);
+  }
+  force += f;
+  moment += m;
+}
+
+// The instantiations run() steps with, one per engine kind and thruster kind (inlined there:
+// a call boundary costs more than it saves; a normal step runs one of them per engine, so the
+// others never enter the instruction cache).
+template <bool kPiston, bool kProp>
+[[gnu::always_inline]] inline void engine_step_timed(const PropulsionData& d, std::size_t ei, double* v,
+                                         const StepEnv& env, Eigen::Vector3d& force,
+                                         Eigen::Vector3d& moment) {
+  engine_step<kPiston, kProp, false>(d, ei, v, env, force, moment);
+}
+
+// The settling (trim, dt == 0) pass over every engine: out of the time step's code.
+[[gnu::noinline, gnu::cold]] void settle_engines(const PropulsionData& d, double* v,
+                                                 const StepEnv& env, Eigen::Vector3d& force,
+                                                 Eigen::Vector3d& moment) {
+  for (std::size_t ei = 0; ei < d.engines.size(); ++ei) {
+    const EngineDef& e = d.engines[ei];
+    const bool piston = e.type == EngineType::Piston;
+    const bool prop = e.thruster == ThrusterType::Propeller;
+    if (piston && prop) engine_step<true, true, true>(d, ei, v, env, force, moment);
+    else if (piston) engine_step<true, false, true>(d, ei, v, env, force, moment);
+    else if (prop) engine_step<false, true, true>(d, ei, v, env, force, moment);
+    else engine_step<false, false, true>(d, ei, v, env, force, moment);
+  }
+}
+
+}  // namespace
+
 void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
                      Eigen::Vector3d& moment_body_lbsft) const {
   const PropulsionData& d = *data_;
@@ -742,15 +1065,7 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
   constexpr std::uint64_t kNoCommandBits = 0xBFF0000000000000ull;  // -1.0
   if (((cmd_bits[0] ^ kNoCommandBits) | (cmd_bits[1] ^ kNoCommandBits) |
        (cmd_bits[2] ^ kNoCommandBits)) != 0) {
-    const PropertyIndex globals[3] = {d.magneto_cmd, d.starter_cmd, d.cutoff_cmd};
-    for (int g = 0; g < 3; ++g) {
-      const double cmd = v[globals[g]];
-      if (cmd == kNoCommand) continue;
-      for (const EngineDef& e : d.engines) {
-        v[g == 0 ? e.p.magneto : g == 1 ? e.p.starter : e.p.cutoff] = cmd;
-      }
-      v[globals[g]] = kNoCommand;
-    }
+    apply_global_commands(d, v);
   }
   if (v[d.set_running] != kSetRunningIdle) {
     const double req = v[d.set_running];
@@ -769,239 +1084,20 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
   const Eigen::Vector3d cg_in(v[index(CoreProperty::InertiaCgXIn)], v[index(CoreProperty::InertiaCgYIn)],
                               v[index(CoreProperty::InertiaCgZIn)]);
 
-  for (std::size_t ei = 0; ei < d.engines.size(); ++ei) {
-    const EngineDef& e = d.engines[ei];
-    const EngineProps& p = e.p;
-    // A written engine[i]/set-running starts or stops the engine now.
-    if (v[p.set_running] != v[p.running_seen]) {
-      apply_running(d, v, static_cast<int>(ei), v[p.set_running] != 0.0, true);
-    }
-    const Axes ax = thruster_axes(v[p.pitch_angle], v[p.yaw_angle]);
-    const double v_axial = uvw.dot(ax.x);
-    // The propeller rpm of this step: the one the previous step advanced the shaft to, unless
-    // propeller-rpm was written since it was published (then the written value).
-    const bool propeller = e.thruster == ThrusterType::Propeller;
-    const double step_rpm = propeller && v[p.propeller_rpm] == v[p.rpm_published]
-                                ? v[p.rpm_next]
-                                : v[p.propeller_rpm];
-
-    Operating op;
-    op.throttle = std::clamp(v[p.throttle], 0.0, 1.0);
-    op.mixture = std::clamp(v[p.mixture], 0.0, 1.0);
-    op.magnetos = magneto_setting(v[p.magneto]);
-    op.v_axial_fps = v_axial;
-
-    // --- engine state machine (piston)
-    if (e.type == EngineType::Piston) {
-      const PistonSpec& s = e.piston;
-      const bool fuel = fuel_available(d, e, v) && v[p.cutoff] == 0.0;
-      const bool spark = op.magnetos != 0;
-      op.phi = piston_equivalence_ratio(op.mixture, air.p_psf);
-      op.me = piston_mixture_efficiency(s, op.phi, v[p.mixture_row]);
-      op.have_mixture = true;
-      const double rpm_now = propeller && !settle ? step_rpm * e.prop.gear_ratio : v[p.engine_rpm];
-      bool running = v[p.running] != 0.0;
-      const bool cranking = v[p.starter] != 0.0;
-      // JSBSim's rules: the engine stops without spark or fuel or below 80 % of <idlerpm>
-      // (and, below, when its indicated power falls under 1/8 hp); it fires with spark and fuel
-      // above 80 % of <idlerpm>, windmilling or on the starter. While settling (trim) a running
-      // engine is kept running whatever its speed, as JSBSim's trim restarts its engines, so
-      // that the throttle keeps its effect; the time steps after the trim apply the rules.
-      const bool fuel_flows = fuel && op.phi > 0.0;
-      if (running && (!spark || !fuel_flows || (!settle && rpm_now < 0.8 * s.idlerpm))) running = false;
-      if (!running && spark && fuel_flows && rpm_now > 0.8 * s.idlerpm) running = true;
-      v[p.running] = running ? 1.0 : 0.0;
-      v[p.cranking] = cranking ? 1.0 : 0.0;
-      v[p.starved] = fuel ? 0.0 : 1.0;
-      op.running = running;
-      op.cranking = cranking;
-      op.boost_speed = piston_boost_speed(s, static_cast<int>(v[p.boost_speed]), air.p_psf);
-      // at the current engine speed (the direct thruster's engine runs at its throttle rpm)
-      const double map_rpm = e.thruster == ThrusterType::Direct && running
-                                 ? s.idlerpm + op.throttle * (s.maxrpm - s.idlerpm)
-                                 : rpm_now;
-      const double target = piston_tmap_target_pa(s, op.throttle, air.p_psf,
-                                                  v[index(CoreProperty::PropulsionPtLbsSqft)], map_rpm);
-      // JSBSim's lag: an Euler step of the first-order lag, the whole way when the lag is
-      // shorter than the step
-      double tmap = v[p.tmap_pa];
-      if (settle || s.man_press_lag_s <= dt) {
-        tmap = target;
-      } else {
-        tmap += (target - tmap) * dt / s.man_press_lag_s;
-      }
-      const double map = piston_boosted_map_pa(s, tmap, map_rpm, op.boost_speed, op.throttle);
-      v[p.tmap_pa] = tmap;
-      v[p.map_pa] = map;
-      v[p.map_inhg] = map / units::kInHgToPa;
-      v[p.boost_speed] = op.boost_speed;
-      op.tmap_pa = tmap;
-      op.map_pa = map;
-    } else {
-      op.running = v[p.running] != 0.0;
-      v[p.cranking] = 0.0;
-      v[p.starved] = 0.0;
-    }
-
-    double thrust = 0.0, prop_torque_lbsft = 0.0, engine_power_hp = 0.0, fuel_pph = 0.0;
-    double prop_rpm = 0.0, engine_q = 0.0;
-    if (e.thruster == ThrusterType::Propeller) {
-      const PropellerSpec& s = e.prop;
-      double pitch;
-      if (settle) {
-        v[p.running_seen] = v[p.running];
-        settle_engine(e, v);
-        pitch = v[p.blade_angle];
-        prop_rpm = v[p.propeller_rpm];
-        op.tmap_pa = v[p.tmap_pa];  // the steady values at that rpm
-        op.map_pa = v[p.map_pa];
-      } else {
-        prop_rpm = std::max(0.0, step_rpm);
-        pitch = commanded_pitch(e, v);
-        if (governed(e, v) && prop_rpm > 200.0) {
-          // JSBSim's governor: blade angle rate 1 deg/s per rpm of error
-          pitch = clamp_pitch(s, pitch + dt * (prop_rpm - governor_rpm(e, v)));
-        }
-      }
-      v[p.blade_angle] = pitch;
-      // The one full evaluation of the step, at the step's rpm: as JSBSim, the thrust, torques,
-      // power and fuel flow of this step are those at the rpm the shaft has at its start, and
-      // that rpm is what propeller-rpm and engine-rpm publish with them (so the published
-      // thrust, torque, advance ratio, gyroscopic moment and rpm belong together); the shaft
-      // is then advanced from its net torque, and the step after starts from the new rpm
-      // (kept in internal/rpm-next).
-      const Balance b = shaft_balance_inline(e, air, op, prop_rpm, pitch, false, &v[p.j_row]);
-      if (settle) {
-        v[p.rpm_next] = prop_rpm;
-      } else {
-        // Implicit Euler on the shaft, I d(omega)/dt = Q_net(omega) linearised, with the lagged
-        // Jacobian k (see kJacobianRefreshSteps): recomputed from a second, torque-only balance
-        // at rpm + drpm only when it may be stale.
-        double evaluations = 1.0;
-        double k = v[p.shaft_k];
-        const double state = discrete_state(op);
-        const double rel = kJacobianRelative;
-        if (!(v[p.k_age] < kJacobianRefreshSteps) || v[p.k_state] != state ||
-            moved(prop_rpm, v[p.k_rpm], rel, 1.0) || moved(b.prop.j, v[p.k_j], rel, 0.002) ||
-            moved(air.rho_slugft3, v[p.k_rho], rel, 0.0) || moved(op.map_pa, v[p.k_map], rel, 0.0) ||
-            moved(op.phi, v[p.k_phi], rel, 0.0) || moved(op.throttle, v[p.k_throttle], rel, 0.005) ||
-            moved(pitch, v[p.k_pitch], 0.0, 0.25)) {
-          const double drpm = std::max(1.0, 1e-3 * prop_rpm);
-          // a copy of the search hint: the hint property keeps the main lookup's row
-          double row_guess = v[p.j_row];
-          const Balance b1 = shaft_balance(e, air, op, prop_rpm + drpm, pitch, true, &row_guess);
-          k = std::min(0.0, (b1.net_lbsft - b.net_lbsft) / (drpm * kRpmToRadS));
-          evaluations += 1.0;
-          v[p.shaft_k] = k;
-          v[p.k_age] = 0.0;
-          v[p.k_state] = state;
-          v[p.k_rpm] = prop_rpm;
-          v[p.k_j] = b.prop.j;
-          v[p.k_rho] = air.rho_slugft3;
-          v[p.k_map] = op.map_pa;
-          v[p.k_phi] = op.phi;
-          v[p.k_throttle] = op.throttle;
-          v[p.k_pitch] = pitch;
-        }
-        v[p.k_age] += 1.0;
-        v[p.shaft_evaluations] += evaluations;
-        const double omega = prop_rpm * kRpmToRadS;
-        double omega_new = omega + dt * b.net_lbsft / (s.ixx_slugft2 - dt * k);
-        if (!(omega_new > 0.0)) omega_new = 0.0;
-        v[p.rpm_next] = omega_new / kRpmToRadS;
-      }
-      thrust = b.prop.thrust_lbs;
-      prop_torque_lbsft = b.prop.torque_lbsft;
-      engine_q = b.engine_q_lbsft;
-      const double engine_rpm = prop_rpm * s.gear_ratio;
+  const StepEnv env{air, uvw, pqr_i, cg_in, dt};
+  if (settle) {
+    settle_engines(d, v, env, force_body_lbf, moment_body_lbsft);
+  } else {
+    for (std::size_t ei = 0; ei < d.engines.size(); ++ei) {
+      const EngineDef& e = d.engines[ei];
       if (e.type == EngineType::Piston) {
-        engine_power_hp = b.piston.power_hp;
-        fuel_pph = b.piston.fuel_pph;
-        // JSBSim stops an engine whose indicated power falls below 1/8 hp
-        if (!settle && op.running && b.piston.indicated_hp < 0.125) v[p.running] = 0.0;
+        if (e.thruster == ThrusterType::Propeller) engine_step_timed<true, true>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
+        else engine_step_timed<true, false>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
       } else {
-        engine_power_hp = op.running ? e.electric.power_hp * op.throttle : 0.0;
-      }
-      v[p.propeller_rpm] = prop_rpm;
-      v[p.rpm_published] = prop_rpm;
-      v[p.engine_rpm] = engine_rpm;
-      v[p.advance_ratio] = b.prop.j;
-      v[p.thrust_coefficient] = b.prop.ct;
-      v[p.power_coefficient] = b.prop.cp;
-      v[p.helical_tip_mach] = b.prop.tip_mach;
-      v[p.prop_torque] = b.prop.torque_lbsft;
-      v[p.prop_power] = b.prop.power_ftlbps;
-      // induced velocity from momentum theory, signs handled as JSBSim does: V|V| + 2 T / (rho A)
-      // under the root, and where the slipstream would flow against the airspeed (momentum
-      // theory no longer holds) the total V + 2 v_i saturates at 0
-      const double sum =
-          v_axial * std::fabs(v_axial) + 2.0 * thrust / (air.rho_slugft3 * e.disk_area_ft2);
-      double vi = sum > 0.0 ? 0.5 * (-v_axial + std::sqrt(sum)) : 0.5 * (-v_axial - std::sqrt(-sum));
-      if ((v_axial + 2.0 * vi) * v_axial < 0.0) vi = -0.5 * v_axial;
-      v[p.induced_velocity] = vi;
-    } else {
-      // Direct thruster: JSBSim passes the engine's power (ft*lbf/s) through as thrust (lbs).
-      double engine_rpm = 0.0;
-      if (e.type == EngineType::Piston) {
-        const PistonSpec& s = e.piston;
-        engine_rpm = op.running ? s.idlerpm + op.throttle * (s.maxrpm - s.idlerpm) : 0.0;
-        const PistonOutput po = piston_torque_at_mixture(s, air, op.map_pa, op.tmap_pa, engine_rpm,
-                                                         op.phi, op.me, op.magnetos, op.running,
-                                                         op.cranking);
-        engine_power_hp = po.power_hp;
-        engine_q = po.q_brake_lbsft;
-        fuel_pph = po.fuel_pph;
-      } else {
-        engine_power_hp = op.running ? e.electric.power_hp * op.throttle : 0.0;
-      }
-      thrust = std::max(0.0, engine_power_hp) * kHpToFtLbfPerS * std::cos(v[p.reverser_angle]);
-      v[p.engine_rpm] = engine_rpm;
-    }
-
-    // --- fuel
-    double fuel_pps = fuel_pph / 3600.0;
-    if (!settle && fuel_pps > 0.0) {
-      const double need = fuel_pps * dt;
-      if (v[d.fuel_freeze] == 0.0) {
-        const double got = draw_fuel(e, v, need);
-        v[p.fuel_used_lbs] += got;
-        if (got < 0.999 * need) v[p.starved] = 1.0;
+        if (e.thruster == ThrusterType::Propeller) engine_step_timed<false, true>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
+        else engine_step_timed<false, false>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
       }
     }
-    v[p.fuel_flow_pps] = fuel_pps;
-    v[p.fuel_flow_gph] = fuel_pps * 3600.0 / e.feed_density_lbs_gal;
-    v[p.power_hp] = engine_power_hp;
-    v[p.torque_lbsft] = engine_q;
-    v[p.thrust_lbs] = thrust;
-    v[p.set_running] = v[p.running];
-    v[p.running_seen] = v[p.running];
-
-    // --- loads
-    const Eigen::Vector3d f = thrust * ax.x;
-    Eigen::Vector3d at = e.thruster_location_in;
-    if (e.p_factor_applies) {
-      const double vt = uvw.dot(ax.y), wt = uvw.dot(ax.z);
-      const double tangential = std::hypot(vt, wt);
-      if (tangential > 1e-4) {
-        const double angle = std::atan2(tangential, v_axial);
-        const double factor = e.sense * e.p_factor * angle / tangential;
-        at.y() += factor * wt;
-        at.z() += factor * vt;
-      }
-    }
-    const Eigen::Vector3d arm_ft((cg_in.x() - at.x()) / 12.0, (at.y() - cg_in.y()) / 12.0,
-                                 (cg_in.z() - at.z()) / 12.0);
-    Eigen::Vector3d m = arm_ft.cross(f);
-    if (e.thruster == ThrusterType::Propeller) {
-      // reaction of the propeller's aerodynamic torque (JSBSim's: the absorbed torque)
-      m += -e.sense * prop_torque_lbsft * ax.x;
-      // gyroscopic moment of the spinning propeller: H x omega; JSBSim's legacy sign (omega x H)
-      // for propeller files of version <= 1.0, so that they fly as in JSBSim
-      const Eigen::Vector3d h = e.prop.ixx_slugft2 * prop_rpm * kRpmToRadS * e.sense * ax.x;
-      m += e.prop.legacy_gyro_sign ? pqr_i.cross(h) : h.cross(pqr_i);
-    }
-    force_body_lbf += f;
-    moment_body_lbsft += m;
   }
 
   // --- tanks
