@@ -51,9 +51,13 @@ struct Set {
 
   // Runs both on `values` (each from its own copy); counts the values, outputs and sums whose
   // bits differ. Random functions draw from two generators with the same seed.
-  int differences(const std::vector<double>& values, bool strict = false) const {
+  // `initial`: the sums' values before (all 0 if empty).
+  int differences(const std::vector<double>& values, bool strict = false,
+                  const std::vector<double>& initial = {}) const {
     std::vector<double> a = values, b = values;
-    std::vector<double> sums_a(static_cast<std::size_t>(slot_count), 0.0), sums_b = sums_a;
+    std::vector<double> sums_a(static_cast<std::size_t>(slot_count), 0.0);
+    for (std::size_t i = 0; i < initial.size() && i < sums_a.size(); ++i) sums_a[i] = initial[i];
+    std::vector<double> sums_b = sums_a;
     fdm::internal::Rng rng_a, rng_b;
     for (std::size_t i = 0; i < functions.size(); ++i) {
       const double x = functions[i].evaluate(a.data(), &rng_a);
@@ -220,4 +224,48 @@ TEST_CASE("FunctionBatch: plain products that are not of the flat shape (a negat
   empty.evaluate(v.data(), nullptr, &sum);
   CHECK(sum == 1.25);
   CHECK(empty.operation_count() == 1);
+}
+
+TEST_CASE("FunctionBatch: axis sums kept in a register across slots that interleave (0 1 0 2 1, "
+          "functions without a slot or without an output between) equal sums[s] += x each time, "
+          "from non-zero starting sums",
+          "[fdm][function]") {
+  Set set;
+  const std::string t1 =
+      "<table><independentVar>t/alpha</independentVar><tableData>-0.2 -0.5\n0.1 0.3\n0.4 0.9"
+      "</tableData></table>";
+  set.add("<function name='t/a'><product><p>t/q</p><p>t/s</p>" + t1 + "</product></function>", 0);
+  set.add("<function name='t/b'><product><p>t/q</p><p>t/s</p><p>t/beta</p><v>0.3</v></product></function>", 1);
+  set.add("<function name='t/c'><product><p>t/q</p><p>t/s</p><p>t/r</p><v>-2</v></product></function>", 0);
+  // no slot: an output only, read by the next function
+  set.add("<function name='t/d'><product><p>t/q</p><p>t/beta</p></product></function>", -1);
+  set.add("<function name='t/e'><product><p>t/q</p><p>t/s</p><p>t/d</p><v>1.5</v></product></function>", 2);
+  // no output: a sum only; then a general function (a sum of products)
+  set.add("<function><product><p>t/q</p><p>t/s</p><abs><p>t/r</p></abs><v>0.7</v></product></function>", 1);
+  set.add("<function name='t/f'><sum><p>t/q</p><product><p>t/s</p><v>3</v></product></sum></function>", 1);
+  set.add("<function name='t/g'><product><p>t/q</p><p>t/s</p><p>t/alpha</p><v>0.1</v></product></function>", 2);
+  set.add("<function name='t/h'><product><p>t/q</p><p>t/s</p><p>t/alpha</p><v>0.2</v></product></function>", 0);
+  std::vector<double> v = set.catalog.make_values();
+  Inputs in;
+  in.nan = false;
+  int bad = 0, strict_bad = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    for (double& x : v) x = in.next();
+    // starting sums: zeros of either sign, large and ordinary values
+    const std::vector<double> initial = {in.next() * 1e10, -0.0, trial % 2 ? 0.0 : -1e300};
+    bad += set.differences(v, false, initial);
+    strict_bad += set.differences(v, true, initial);
+  }
+  CHECK(bad == 0);
+  CHECK(strict_bad == 0);
+  // no sum at all: the sums are left untouched
+  Set no_sums;
+  no_sums.add("<function name='t/a'><product><p>t/q</p><p>t/s</p></product></function>", -1);
+  std::vector<double> w = no_sums.catalog.make_values();
+  w[0] = 3.0;
+  w[1] = 5.0;
+  double sum = -2.5;
+  no_sums.batch.evaluate(w.data(), nullptr, &sum);
+  CHECK(sum == -2.5);
+  CHECK(no_sums.differences(w, true) == 0);
 }

@@ -1210,6 +1210,7 @@ enum Code : std::uint8_t {
   kRegPropSaveConstOutSum,      // x = reg[r] * values[a]; reg[d] = x; x *= c; then as kOutSum
   kRegPropSavePropSaveConstOutSum,  // x = reg[r] * values[a]; reg[d] = x; x *= values[b];
                                     // reg[e] = x; x *= c; then as kOutSum
+  kCodeCount                        // number of codes (not an operation)
 };
 
 // The 1-D table operations. Their d says where the bracket goes: d >= 0, computed and kept in
@@ -1220,6 +1221,13 @@ constexpr bool is_table1(std::uint8_t code) {
          code == kRegTable1OutSum;
 }
 constexpr int kMaxBrackets = 16;
+
+// The operations that add x to sums[s]. In the built batch each of them is either its code
+// (the running total is sums[s]'s: add to it) or its code + kCodeCount (store the running
+// total to sums[p], then start from sums[s]).
+constexpr bool adds_to_sum(std::uint8_t code) {
+  return code == kSum || code == kOutSum || (code >= kConstOutSum && code < kCodeCount);
+}
 
 // Fuses neighbours x, y by rule `rule` (0 .. kFuseRules-1, in priority order) into `out`.
 constexpr int kFuseRules = 13;
@@ -1662,6 +1670,22 @@ void FunctionBatch::build() {
                  kept.end());
     }
   }
+
+  // The axis sums: the running total of the current slot stays in a register while the
+  // operations add to the same slot; an operation adding to another slot first stores the
+  // total (in its p) and loads its own slot's. The additions are the same, in the same order,
+  // as sums[s] += x each time (sums never overlap values, and nothing else reads them).
+  first_slot_ = last_slot_ = -1;
+  for (Instr& o : ops_) {
+    if (!adds_to_sum(o.code)) continue;
+    if (last_slot_ < 0) {
+      first_slot_ = o.s;
+    } else if (o.s != last_slot_) {
+      o.p = last_slot_;
+      o.code = static_cast<std::uint8_t>(o.code + kCodeCount);
+    }
+    last_slot_ = o.s;
+  }
 }
 
 namespace {
@@ -1681,90 +1705,118 @@ namespace {
 
 }  // namespace
 
+// Threaded dispatch: every operation ends with its own jump to the next one's code (GCC and
+// Clang's labels as values), a load and an indirect jump instead of the switch loop's bounds
+// test, table lookup and jump back; each operation's jump is predicted on its own, so a batch
+// whose neighbours follow the same pattern every step dispatches without mispredictions.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpedantic"
 void FunctionBatch::evaluate(double* values, Rng* rng, double* sums) const {
+  // kLabels[code]; the second half: the sum operations that switch slots (see build()); the
+  // other entries of that half are never emitted.
+  static const void* const kLabels[] = {
+      &&end, &&load_reg, &&load_prop, &&load_abs, &&load_neg, &&load_const, &&load_table,
+      &&load_table1, &&mul_prop, &&mul_abs, &&mul_neg, &&mul_const, &&mul_table, &&mul_table1,
+      &&save, &&neg, &&out, &&sum, &&out_sum, &&general, &&reg_prop, &&reg_abs,
+      &&mul_prop_const, &&mul_prop_save, &&reg_prop_save, &&prop_prop_save, &&const_out_sum,
+      &&mul_prop_const_out_sum, &&mul_abs_const_out_sum, &&reg_prop_const_out_sum,
+      &&reg_abs_const_out_sum, &&reg_const_out_sum, &&mul_table1_out_sum,
+      &&reg_table1_out_sum, &&reg_prop_save_prop_const_out_sum, &&mul_prop_save_const_out_sum,
+      &&reg_prop_save_const_out_sum, &&reg_prop_save_prop_save_const_out_sum,
+      // + kCodeCount
+      &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end,
+      &&end, &&end, &&end, &&end, &&end, &&sum_sw, &&out_sum_sw, &&end, &&end, &&end, &&end,
+      &&end, &&end, &&end, &&const_out_sum_sw, &&mul_prop_const_out_sum_sw,
+      &&mul_abs_const_out_sum_sw, &&reg_prop_const_out_sum_sw, &&reg_abs_const_out_sum_sw,
+      &&reg_const_out_sum_sw, &&mul_table1_out_sum_sw, &&reg_table1_out_sum_sw,
+      &&reg_prop_save_prop_const_out_sum_sw, &&mul_prop_save_const_out_sum_sw,
+      &&reg_prop_save_const_out_sum_sw, &&reg_prop_save_prop_save_const_out_sum_sw};
+  static_assert(sizeof kLabels / sizeof kLabels[0] == 2 * kCodeCount, "two labels per code");
+  static_assert(kSum == 17 && kOutSum == 18 && kConstOutSum == 26, "the table above");
   double reg[kMaxRegisters];
   int bi[kMaxBrackets];
   double bf[kMaxBrackets];
   const std::int32_t* buckets = buckets_.data();
   double x = 0.0;
-  for (const Instr* o = ops_.data();; ++o) {
-    switch (o->code) {
-      case kEnd: return;
-      case kLoadReg: x = reg[o->r]; break;
-      case kLoadProp: x = values[o->a]; break;
-      case kLoadAbs: x = std::fabs(values[o->a]); break;
-      case kLoadNeg: x = -values[o->a]; break;
-      case kLoadConst: x = o->c; break;
-      case kLoadTable: x = lookup_p(o->t, o->a, values); break;
-      case kLoadTable1: x = table1(*o, values, buckets, bi, bf); break;
-      case kMulProp: x *= values[o->a]; break;
-      case kMulAbs: x *= std::fabs(values[o->a]); break;
-      case kMulNeg: x *= -values[o->a]; break;
-      case kMulConst: x *= o->c; break;
-      case kMulTable: x *= lookup_p(o->t, o->a, values); break;
-      case kMulTable1: x *= table1(*o, values, buckets, bi, bf); break;
-      case kSave: reg[o->d] = x; break;
-      case kNeg: x = -x; break;
-      case kOut: values[o->o] = x; break;
-      case kSum: sums[o->s] += x; break;
-      case kOutSum:
-        values[o->o] = x;
-        sums[o->s] += x;
-        break;
-      case kGeneral:
-        x = functions_[static_cast<std::size_t>(o->b)].evaluate(values, rng);
-        break;
-      case kRegProp: x = reg[o->r] * values[o->a]; break;
-      case kRegAbs: x = reg[o->r] * std::fabs(values[o->a]); break;
-      case kMulPropConst: x = x * values[o->a] * o->c; break;
-      case kMulPropSave:
-        x *= values[o->a];
-        reg[o->d] = x;
-        break;
-      case kRegPropSave:
-        x = reg[o->r] * values[o->a];
-        reg[o->d] = x;
-        break;
-      case kPropPropSave:
-        x = values[o->a] * values[o->b];
-        reg[o->d] = x;
-        break;
-#define AVSIM_OUT_SUM(expression) \
-  x = expression;                 \
-  values[o->o] = x;               \
-  sums[o->s] += x;                \
-  break;
-      case kConstOutSum: AVSIM_OUT_SUM(x * o->c)
-      case kMulPropConstOutSum: AVSIM_OUT_SUM(x * values[o->a] * o->c)
-      case kMulAbsConstOutSum: AVSIM_OUT_SUM(x * std::fabs(values[o->a]) * o->c)
-      case kRegPropConstOutSum: AVSIM_OUT_SUM(reg[o->r] * values[o->a] * o->c)
-      case kRegAbsConstOutSum: AVSIM_OUT_SUM(reg[o->r] * std::fabs(values[o->a]) * o->c)
-      case kRegConstOutSum: AVSIM_OUT_SUM(reg[o->r] * o->c)
-      case kMulTable1OutSum: AVSIM_OUT_SUM(x * table1(*o, values, buckets, bi, bf))
-      case kRegTable1OutSum: AVSIM_OUT_SUM(reg[o->r] * table1(*o, values, buckets, bi, bf))
-      case kRegPropSavePropConstOutSum:
-        x = reg[o->r] * values[o->a];
-        reg[o->d] = x;
-        AVSIM_OUT_SUM(x * values[o->b] * o->c)
-      case kMulPropSaveConstOutSum:
-        x *= values[o->a];
-        reg[o->d] = x;
-        AVSIM_OUT_SUM(x * o->c)
-      case kRegPropSaveConstOutSum:
-        x = reg[o->r] * values[o->a];
-        reg[o->d] = x;
-        AVSIM_OUT_SUM(x * o->c)
-      case kRegPropSavePropSaveConstOutSum:
-        x = reg[o->r] * values[o->a];
-        reg[o->d] = x;
-        x *= values[o->b];
-        reg[o->e] = x;
-        AVSIM_OUT_SUM(x * o->c)
+  double acc = first_slot_ >= 0 ? sums[first_slot_] : 0.0;  // the current slot's total
+  const Instr* o = ops_.data();
+#define AVSIM_NEXT  \
+  ++o;              \
+  goto* kLabels[o->code];
+// An operation ending in "values[o] = x; sums[s] += x", in its two forms: the second stores
+// the running total to sums[p], starts from sums[s] and continues as the first.
+#define AVSIM_OUT_SUM(name, before, ...) \
+  name##_sw:                             \
+  sums[o->p] = acc;                      \
+  acc = sums[o->s];                      \
+  goto name;                             \
+  name:                                  \
+  before;                                \
+  x = __VA_ARGS__;                       \
+  values[o->o] = x;                      \
+  acc += x;                              \
+  AVSIM_NEXT
+  goto* kLabels[o->code];
+load_reg: x = reg[o->r]; AVSIM_NEXT
+load_prop: x = values[o->a]; AVSIM_NEXT
+load_abs: x = std::fabs(values[o->a]); AVSIM_NEXT
+load_neg: x = -values[o->a]; AVSIM_NEXT
+load_const: x = o->c; AVSIM_NEXT
+load_table: x = lookup_p(o->t, o->a, values); AVSIM_NEXT
+load_table1: x = table1(*o, values, buckets, bi, bf); AVSIM_NEXT
+mul_prop: x *= values[o->a]; AVSIM_NEXT
+mul_abs: x *= std::fabs(values[o->a]); AVSIM_NEXT
+mul_neg: x *= -values[o->a]; AVSIM_NEXT
+mul_const: x *= o->c; AVSIM_NEXT
+mul_table: x *= lookup_p(o->t, o->a, values); AVSIM_NEXT
+mul_table1: x *= table1(*o, values, buckets, bi, bf); AVSIM_NEXT
+save: reg[o->d] = x; AVSIM_NEXT
+neg: x = -x; AVSIM_NEXT
+out: values[o->o] = x; AVSIM_NEXT
+sum_sw:
+  sums[o->p] = acc;
+  acc = sums[o->s];
+  goto sum;
+sum: acc += x; AVSIM_NEXT
+AVSIM_OUT_SUM(out_sum, (void)0, x)
+general: x = functions_[static_cast<std::size_t>(o->b)].evaluate(values, rng); AVSIM_NEXT
+reg_prop: x = reg[o->r] * values[o->a]; AVSIM_NEXT
+reg_abs: x = reg[o->r] * std::fabs(values[o->a]); AVSIM_NEXT
+mul_prop_const: x = x * values[o->a] * o->c; AVSIM_NEXT
+mul_prop_save:
+  x *= values[o->a];
+  reg[o->d] = x;
+  AVSIM_NEXT
+reg_prop_save:
+  x = reg[o->r] * values[o->a];
+  reg[o->d] = x;
+  AVSIM_NEXT
+prop_prop_save:
+  x = values[o->a] * values[o->b];
+  reg[o->d] = x;
+  AVSIM_NEXT
+AVSIM_OUT_SUM(const_out_sum, (void)0, x * o->c)
+AVSIM_OUT_SUM(mul_prop_const_out_sum, (void)0, x * values[o->a] * o->c)
+AVSIM_OUT_SUM(mul_abs_const_out_sum, (void)0, x * std::fabs(values[o->a]) * o->c)
+AVSIM_OUT_SUM(reg_prop_const_out_sum, (void)0, reg[o->r] * values[o->a] * o->c)
+AVSIM_OUT_SUM(reg_abs_const_out_sum, (void)0, reg[o->r] * std::fabs(values[o->a]) * o->c)
+AVSIM_OUT_SUM(reg_const_out_sum, (void)0, reg[o->r] * o->c)
+AVSIM_OUT_SUM(mul_table1_out_sum, (void)0, x * table1(*o, values, buckets, bi, bf))
+AVSIM_OUT_SUM(reg_table1_out_sum, (void)0, reg[o->r] * table1(*o, values, buckets, bi, bf))
+AVSIM_OUT_SUM(reg_prop_save_prop_const_out_sum,
+              x = reg[o->r] * values[o->a]; reg[o->d] = x, x * values[o->b] * o->c)
+AVSIM_OUT_SUM(mul_prop_save_const_out_sum, x *= values[o->a]; reg[o->d] = x, x * o->c)
+AVSIM_OUT_SUM(reg_prop_save_const_out_sum,
+              x = reg[o->r] * values[o->a]; reg[o->d] = x, x * o->c)
+AVSIM_OUT_SUM(reg_prop_save_prop_save_const_out_sum,
+              x = reg[o->r] * values[o->a]; reg[o->d] = x; x *= values[o->b]; reg[o->e] = x,
+              x * o->c)
 #undef AVSIM_OUT_SUM
-      default: __builtin_unreachable();  // build() emits only the codes above
-    }
-  }
+#undef AVSIM_NEXT
+end:
+  if (last_slot_ >= 0) sums[last_slot_] = acc;
 }
+#pragma GCC diagnostic pop
 
 const std::vector<PropertyIndex>& Function::inputs() const {
   static const std::vector<PropertyIndex> kNone;

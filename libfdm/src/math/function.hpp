@@ -121,7 +121,8 @@ class FunctionBatch {
   void add(const Function& f, int slot = -1);
   std::size_t size() const { return items_.size(); }
   // Evaluates every function in order on `values` (see Function::evaluate), writing outputs
-  // and adding to `sums` (which must hold every slot given to add()).
+  // and adding to `sums` (which must hold every slot given to add() and must not overlap
+  // `values`).
   void evaluate(double* values, Rng* rng, double* sums) const;
   // Number of operations of the compiled batch (for tests and diagnostics).
   std::size_t operation_count() const { return ops_.size(); }
@@ -147,6 +148,7 @@ class FunctionBatch {
     std::int32_t o = 0;   // output property
     std::int32_t s = 0;   // sum slot
     std::int32_t e = 0;   // a second register written
+    std::int32_t p = 0;   // the sum slot whose running total is stored first (see function.cpp)
     union {
       double c;
       const double* t;
@@ -189,6 +191,10 @@ class FunctionBatch {
   std::vector<Function> functions_;  // every function added (keeps the programs alive)
   std::vector<std::vector<double>> table_keys_;  // content of each distinct table (table_id)
   int registers_ = 0;
+  // The axis sums run in a register: the slot loaded before the first operation and the one
+  // stored at the end (-1: none).
+  std::int32_t first_slot_ = -1;
+  std::int32_t last_slot_ = -1;
 };
 
 // Compiles a <function> element (its one math child), or directly any math element (<sum>,
