@@ -85,6 +85,10 @@ struct FlatOp {
     Channel,            // a channel's header (Systems): in[0] its execute= property or
                         // kNoProperty, in[1] its frame counter, k its execrate, count the
                         // number of ops that follow it (its components)
+    ChannelEvery,       // the header of a channel with execrate 1 and no execute= (in[1]
+                        // its frame counter, k = 1, count its ops): Channel's work without
+                        // the execute= test and the dt * execrate product (dt * 1 is dt)
+    End,                // the end of Systems' row (no operands)
   };
   static constexpr int kMaxInputs = 4;
   Kind kind = Kind::Call;

@@ -44,30 +44,53 @@ constexpr const char* kCommands[] = {
 // Runs the flat program (Systems::program_): channel headers and components. The arithmetic of
 // each FlatOp kind is that of the component's run() (components_basic.cpp) and of
 // Component::finish() and write(), step for step; a channel header does what the channel loop
-// of JSBSim's FGFCS does (execute= test, frame count, the channel step).
-void run_program(const FlatOp* op, const FlatOp* const end, RunContext& rc, PropertyIndex channel_dt) {
+// of JSBSim's FGFCS does (execute= test, frame count, the channel step). The row ends with a
+// FlatOp::Kind::End op. kTimed: rc.dt_s != 0 and not rc.trimming (the usual step; the copy
+// without it serves trims and evaluations without time), so the headers need not test them.
+template <bool kTimed>
+void run_program(const FlatOp* op, RunContext& rc, PropertyIndex channel_dt) {
   double* const v = rc.v;
   const double dt = rc.dt_s;  // the model step (the channels set rc.dt_s to theirs)
-  const bool trimming = rc.trimming;
-  for (; op != end; ++op) {
+  const bool trimming = !kTimed && rc.trimming;
+  const bool timed = kTimed || dt != 0.0;
+  for (;;) {
     double x;
     switch (op->kind) {
+      case FlatOp::Kind::End:
+        return;
       case FlatOp::Kind::Channel: {
         if (op->in[0] != kNoProperty && v[op->in[0]] == 0.0) {
-          op += op->count;  // switched off: skip its components
+          op += op->count + 1;  // switched off: skip its components
           continue;
         }
         double& count = v[op->in[1]];
-        if (dt != 0.0) {
+        if (timed) {
           if (count >= op->k) count = 0.0;
           count += 1.0;
         }
         if (!trimming && count < op->k) {
-          op += op->count;  // not its frame
+          op += op->count + 1;  // not its frame
           continue;
         }
         rc.dt_s = dt * op->k;
         v[channel_dt] = rc.dt_s;
+        ++op;
+        continue;
+      }
+      case FlatOp::Kind::ChannelEvery: {
+        // Channel with k = 1 and no execute=: the same tests and stores (dt * 1.0 is dt).
+        double& count = v[op->in[1]];
+        if (timed) {
+          if (count >= 1.0) count = 0.0;
+          count += 1.0;
+        }
+        if (!trimming && count < 1.0) {
+          op += op->count + 1;
+          continue;
+        }
+        rc.dt_s = dt;
+        v[channel_dt] = dt;
+        ++op;
         continue;
       }
       case FlatOp::Kind::Summer1:
@@ -119,6 +142,7 @@ void run_program(const FlatOp* op, const FlatOp* const end, RunContext& rc, Prop
       }
       case FlatOp::Kind::Call:
         op->component->run(rc);
+        ++op;
         continue;
       default:
         __builtin_unreachable();  // (every kind is a case: no range check in the dispatch)
@@ -133,17 +157,22 @@ void run_program(const FlatOp* op, const FlatOp* const end, RunContext& rc, Prop
       v[op->deg] = x * units::kRadToDeg;
       v[op->mag] = std::fabs(x);
     }
+    ++op;
   }
 }
 
 #if defined(__SSE2__)
 // The usual case of Systems::sync_surfaces(): when no -rad or -deg of a set of paired surfaces
-// has changed since the last sync, its loop only stores mag- = |rad| for each surface. Does that
-// and returns true; false at the first changed surface (the mag- stored before it are stored
-// again, with the same values, by the loop). _mm_cmpeq_pd is IEEE ==, as the scalar test (false
-// for NaN, true for -0 == +0).
+// has changed since the last sync, its loop only stores mag- = |rad| for each surface. Both
+// functions here store those and return whether every surface is unchanged; false: the loop
+// runs (and stores every mag- again, from the values it settles on; the stores here touch no
+// -rad, -deg or remembered value, so they change nothing the loop reads). _mm_cmpeq_pd is IEEE
+// ==, as the scalar test (false for NaN, true for -0 == +0).
+//
+// all_unchanged() returns at the first changed surface: for the set the channels write, changed
+// on every step the surfaces move.
 template <class SyncSet>
-bool all_unchanged(const SyncSet& set, double* v) {
+[[gnu::always_inline]] inline bool all_unchanged(const SyncSet& set, double* v) {
   const PropertyIndex* p = set.with_mag.data();
   for (const PropertyIndex* const e = p + set.with_mag.size(); p != e; p += 3) {
     const __m128d now = _mm_loadu_pd(v + p[0]);  // -rad, -deg
@@ -156,7 +185,34 @@ bool all_unchanged(const SyncSet& set, double* v) {
   }
   return true;
 }
+
+// all_unchanged_fixed() for a set of exactly kMag surfaces with a mag- and kPlain without (the
+// shape of Systems::all_sync_, the standard surfaces), nearly always unchanged (the sync before
+// the channels: only writes from outside change it): the loops unrolled, the tests of all
+// surfaces ANDed and tested once (no branch per surface).
+template <std::size_t kMag, std::size_t kPlain, class SyncSet>
+[[gnu::always_inline]] inline bool all_unchanged_fixed(const SyncSet& set, double* v) {
+  __m128d same = _mm_castsi128_pd(_mm_set1_epi32(-1));
+  const PropertyIndex* p = set.with_mag.data();
+  for (std::size_t i = 0; i < kMag; ++i, p += 3) {
+    const __m128d now = _mm_loadu_pd(v + p[0]);  // -rad, -deg
+    same = _mm_and_pd(same, _mm_cmpeq_pd(now, _mm_loadu_pd(v + p[1])));
+    v[p[2]] = std::fabs(_mm_cvtsd_f64(now));
+  }
+  p = set.without_mag.data();
+  for (std::size_t i = 0; i < kPlain; ++i, p += 2) {
+    same = _mm_and_pd(same, _mm_cmpeq_pd(_mm_loadu_pd(v + p[0]), _mm_loadu_pd(v + p[1])));
+  }
+  return _mm_movemask_pd(same) == 3;
+}
 #endif
+
+constexpr std::size_t kMagSurfaces = [] {
+  std::size_t n = 0;
+  for (const SurfaceSpec& s : kSurfaceSpecs) n += s.has_mag ? 1 : 0;
+  return n;
+}();
+constexpr std::size_t kPlainSurfaces = std::size(kSurfaceSpecs) - kMagSurfaces;
 
 std::string indexed(const char* base, int i) {
   return i == 0 ? std::string(base) : std::string(base) + "[" + std::to_string(i) + "]";
@@ -208,6 +264,7 @@ void Systems::set_engine_count(int n, PropertyCatalog& catalog) {
       {"fcs/advance-cmd-norm", "fcs/advance-pos-norm"},
       {"fcs/feather-cmd-norm", "fcs/feather-pos-norm"},
   };
+  static_assert(std::size(kPairs) == 4, "run() copies four pairs per engine");
   for (int i = static_cast<int>(engines_.size()); i < n; ++i) {
     std::vector<EnginePair> pairs;
     for (const auto& p : kPairs) {
@@ -247,7 +304,8 @@ void Systems::plan_program() {
   program_.clear();
   for (const auto& ch : channels_) {
     FlatOp header;
-    header.kind = FlatOp::Kind::Channel;
+    header.kind = options_.flat && ch->rate == 1 && ch->on_off == kNoProperty ? FlatOp::Kind::ChannelEvery
+                                                                             : FlatOp::Kind::Channel;
     header.in[0] = ch->on_off;
     header.in[1] = ch->counter;
     header.k = ch->rate;
@@ -261,6 +319,11 @@ void Systems::plan_program() {
       }
       program_.push_back(op);
     }
+  }
+  if (!program_.empty()) {
+    FlatOp end;
+    end.kind = FlatOp::Kind::End;
+    program_.push_back(end);
   }
 }
 
@@ -291,6 +354,8 @@ Systems::SyncSet Systems::make_sync_set(const std::vector<Surface>& surfaces) {
     if (s.mag != kNoProperty) set.with_mag.insert(set.with_mag.end(), {s.rad, s.last_rad, s.mag});
     else set.without_mag.insert(set.without_mag.end(), {s.rad, s.last_rad});
   }
+  set.standard = set.paired && set.with_mag.size() == 3 * kMagSurfaces &&
+                 set.without_mag.size() == 2 * kPlainSurfaces;
   return set;
 }
 
@@ -373,10 +438,8 @@ std::vector<std::string> Systems::channel_names() const {
 
 // Keeps each surface's -rad, -deg and mag- in step whichever of -rad and -deg was last written
 // (by a component, a script or the user), as JSBSim's FGFCS setters do.
+// (run() calls it only when its fast test, all_unchanged(), does not settle the set.)
 void Systems::sync_surfaces(const SyncSet& set, double* v) const {
-#if defined(__SSE2__)
-  if (set.paired && all_unchanged(set, v)) return;
-#endif
   const std::vector<Surface>& surfaces = set.surfaces;
   for (const Surface& s : surfaces) {
     bool same;
@@ -413,20 +476,39 @@ void Systems::sync_surfaces(const SyncSet& set, double* v) const {
 void Systems::run(StepContext& ctx) const {
   double* v = ctx.values;
   if (!v) return;
+#if defined(__SSE2__)
+  if (!all_sync_.standard || !all_unchanged_fixed<kMagSurfaces, kPlainSurfaces>(all_sync_, v)) {
+    sync_surfaces(all_sync_, v);
+  }
+#else
   sync_surfaces(all_sync_, v);
+#endif
   for (const Function& f : pre_functions_) v[f.output()] = f.evaluate(v, ctx.rng);
-  for (const EnginePair& p : engine_pairs_) v[p.pos] = v[p.cmd];
+  // Four pairs per engine (throttle, mixture, advance, feather), copied in order.
+  for (const EnginePair *p = engine_pairs_.data(), *const e = p + engine_pairs_.size(); p != e; p += 4) {
+    v[p[0].pos] = v[p[0].cmd];
+    v[p[1].pos] = v[p[1].cmd];
+    v[p[2].pos] = v[p[2].cmd];
+    v[p[3].pos] = v[p[3].cmd];
+  }
   RunContext rc;
   rc.v = v;
   rc.dt_s = ctx.dt_s;
   rc.trimming = ctx.trimming;
   rc.rng = ctx.rng;
   // (a channel was loaded, so channel_dt_ was made with the standard properties)
-  run_program(program_.data(), program_.data() + program_.size(), rc, channel_dt_);
+  if (!program_.empty()) {
+    if (rc.dt_s != 0.0 && !rc.trimming) run_program<true>(program_.data(), rc, channel_dt_);
+    else run_program<false>(program_.data(), rc, channel_dt_);
+  }
   for (const Function& f : post_functions_) v[f.output()] = f.evaluate(v, ctx.rng);
   // Only the surfaces written since the first sync can have changed: the others' check would
   // find -rad and -deg as that sync left them and store mag- = |rad| again.
+#if defined(__SSE2__)
+  if (!written_sync_.paired || !all_unchanged(written_sync_, v)) sync_surfaces(written_sync_, v);
+#else
   sync_surfaces(written_sync_, v);
+#endif
 }
 
 }  // namespace fdm::internal

@@ -123,9 +123,10 @@ class Systems {
   };
   std::vector<std::vector<EnginePair>> engines_;  // per engine: throttle, mixture, advance, feather
   std::vector<EnginePair> engine_pairs_;          // engines_ in one row, in the same order
-  // The channels as run() steps them, in one row: per channel a FlatOp::Kind::Channel header
+  // The channels as run() steps them, in one row: per channel a Channel (or ChannelEvery) header
   // followed by its components in file order, each as a FlatOp (plain data, or a call of its
-  // run()). Rebuilt by plan_program() after every load().
+  // run()), and a FlatOp::Kind::End op (none when no channel is loaded: then it is empty).
+  // Rebuilt by plan_program() after every load().
   std::vector<FlatOp> program_;
   void plan_program();
   struct Surface {
@@ -143,11 +144,14 @@ class Systems {
     std::vector<PropertyIndex> with_mag;     // rad, last_rad, mag of each surface with a mag-
     std::vector<PropertyIndex> without_mag;  // rad, last_rad of each surface without
     bool paired = false;                     // every surface is paired (the lists are used)
+    bool standard = false;  // paired, and as many surfaces with and without mag- as the standard set
   };
   SyncSet all_sync_;      // surfaces_
   SyncSet written_sync_;  // written_surfaces_
   static SyncSet make_sync_set(const std::vector<Surface>& surfaces);
-  void sync_surfaces(const SyncSet& set, double* values) const;
+  // The whole sync of `set` (any surface changed, or not every surface paired): out of line,
+  // run() first tries the usual case of nothing changed.
+  [[gnu::noinline]] void sync_surfaces(const SyncSet& set, double* values) const;
   void plan_surface_sync();
   PropertyIndex channel_dt_ = kNoProperty;
   std::set<std::string> declared_;  // properties declared by <property> (load-time only)
