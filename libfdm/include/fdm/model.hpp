@@ -110,9 +110,12 @@ enum class Integrator {
   AdamsBashforth2,     ///< 2nd-order Adams-Bashforth
   AdamsBashforth3,     ///< 3rd-order Adams-Bashforth
   AdamsBashforth4,     ///< 4th-order Adams-Bashforth
-  RungeKutta4,         ///< classical RK4 on the rigid-body equations (gravity, Coriolis,
+  RungeKutta4,         ///< classical RK4 on the rigid-body equations in the inertial frame:
                        ///< gyroscopic terms and quaternion kinematics re-evaluated at each
-                       ///< stage; external forces and moments linearly extrapolated in time)
+                       ///< stage; position and velocity by the closed form RK4 gives for the
+                       ///< translational equations with the gravitation linearised about the
+                       ///< step's start; external forces and moments linearly extrapolated
+                       ///< in time
 };
 /// @return the name of an integrator, e.g. "RungeKutta4".
 const char* to_string(Integrator i);
