@@ -352,6 +352,18 @@ void integrate(ModelImpl& m) {
   return j;
 }
 
+// Inverse of a symmetric 3x3 matrix by its cofactors (the inertia tensor's own symmetry spares
+// half of a general inverse's work).
+Eigen::Matrix3d symmetric_inverse(const Eigen::Matrix3d& j) {
+  const double a = j(0, 0), b = j(0, 1), c = j(0, 2), d = j(1, 1), e = j(1, 2), f = j(2, 2);
+  const double A = d * f - e * e, B = c * e - b * f, C = b * e - c * d;
+  const double D = a * f - c * c, E = b * c - a * e, F = a * d - b * b;
+  const double k = 1.0 / (a * A + b * B + c * C);
+  Eigen::Matrix3d inv;
+  inv << A * k, B * k, C * k, B * k, D * k, E * k, C * k, E * k, F * k;
+  return inv;
+}
+
 // Structural (x aft, y right, z up, inches) difference to body axes (x fwd, y right, z down, ft).
 Eigen::Vector3d structural_to_body_ft(const Eigen::Vector3d& d_in) {
   return Eigen::Vector3d(-d_in.x(), d_in.y(), -d_in.z()) * (1.0 / 12.0);
@@ -416,21 +428,9 @@ void update_mass(ModelImpl& m, double* v) {
     same = mc.point_weights_lbs[i] == v[d.point_masses[i].weight_lbs];
   }
   if (!same) cache_static_mass(d, v, mc);
-  // The six distinct elements of the symmetric inertia (slug*ft^2), element by element the
-  // arithmetic of parallel_axis() on full matrices.
-  const Eigen::Matrix3d& js = mc.static_inertia_slug_ft2;
-  double jxx = js(0, 0), jyy = js(1, 1), jzz = js(2, 2), jxy = js(0, 1), jxz = js(0, 2), jyz = js(1, 2);
-  const auto add_point = [&](double mass, const Eigen::Vector3d& dd, double sign) {
-    const double sq = dd.squaredNorm();
-    jxx += sign * (mass * (sq - dd.x() * dd.x()));
-    jyy += sign * (mass * (sq - dd.y() * dd.y()));
-    jzz += sign * (mass * (sq - dd.z() * dd.z()));
-    jxy += sign * (mass * -(dd.x() * dd.y()));
-    jxz += sign * (mass * -(dd.x() * dd.z()));
-    jyz += sign * (mass * -(dd.y() * dd.z()));
-  };
   double weight = mc.static_weight_lbs;
   Eigen::Vector3d moment = mc.static_moment_lbs_in;
+  Eigen::Matrix3d j = mc.static_inertia_slug_ft2;
   const Propulsion& prop = *d.propulsion;
   const int tanks = d.has_propulsion ? prop.tank_count() : 0;
   for (int i = 0; i < tanks; ++i) {
@@ -438,27 +438,20 @@ void update_mass(ModelImpl& m, double* v) {
     const Eigen::Vector3d at = prop.tank_location_in(v, i) - ref_in;
     weight += w;
     moment += w * at;
-    add_point(w * (1.0 / g_ft), structural_to_body_ft(at), 1.0);
+    j += parallel_axis(w * (1.0 / g_ft), structural_to_body_ft(at));
   }
   if (!(weight > 0.0)) {
     weight = d.empty_weight_lbs;
     moment.setZero();
-    const Eigen::Matrix3d& je = d.empty_inertia_slug_ft2;
-    jxx = je(0, 0), jyy = je(1, 1), jzz = je(2, 2), jxy = je(0, 1), jxz = je(0, 2), jyz = je(1, 2);
+    j = d.empty_inertia_slug_ft2;
   }
   const Eigen::Vector3d c_in = moment / weight;  // the CG's offset from the reference
   const Eigen::Vector3d cg = ref_in + c_in;
-  add_point(weight * (1.0 / g_ft), structural_to_body_ft(c_in), -1.0);
+  j -= parallel_axis(weight * (1.0 / g_ft), structural_to_body_ft(c_in));
   m.mass.mass_kg = weight * u::kLbmToKg;
   m.mass.cg_in = cg;
-  constexpr double k_si = u::kSlugFt2ToKgM2;
-  const double a = jxx * k_si, b = jxy * k_si, c = jxz * k_si, dd = jyy * k_si, e = jyz * k_si, f = jzz * k_si;
-  m.mass.inertia_kg_m2 << a, b, c, b, dd, e, c, e, f;
-  // its inverse by the cofactors (the symmetry spares half of a general inverse's work)
-  const double A = dd * f - e * e, B = c * e - b * f, C = b * e - c * dd;
-  const double D = a * f - c * c, E = b * c - a * e, F = a * dd - b * b;
-  const double k = 1.0 / (a * A + b * B + c * C);
-  m.mass.inertia_inv << A * k, B * k, C * k, B * k, D * k, E * k, C * k, E * k, F * k;
+  m.mass.inertia_kg_m2 = j * u::kSlugFt2ToKgM2;
+  m.mass.inertia_inv = symmetric_inverse(m.mass.inertia_kg_m2);
   using CP = CoreProperty;
   auto set = [v](CP p, double x) { v[index(p)] = x; };
   set(CP::InertiaMassSlugs, weight * (1.0 / g_ft));
@@ -467,12 +460,12 @@ void update_mass(ModelImpl& m, double* v) {
   set(CP::InertiaCgXIn, cg.x());
   set(CP::InertiaCgYIn, cg.y());
   set(CP::InertiaCgZIn, cg.z());
-  set(CP::InertiaIxxSlugsFt2, jxx);
-  set(CP::InertiaIyySlugsFt2, jyy);
-  set(CP::InertiaIzzSlugsFt2, jzz);
-  set(CP::InertiaIxySlugsFt2, -jxy);
-  set(CP::InertiaIxzSlugsFt2, -jxz);
-  set(CP::InertiaIyzSlugsFt2, -jyz);
+  set(CP::InertiaIxxSlugsFt2, j(0, 0));
+  set(CP::InertiaIyySlugsFt2, j(1, 1));
+  set(CP::InertiaIzzSlugsFt2, j(2, 2));
+  set(CP::InertiaIxySlugsFt2, -j(0, 1));
+  set(CP::InertiaIxzSlugsFt2, -j(0, 2));
+  set(CP::InertiaIyzSlugsFt2, -j(1, 2));
 }
 
 namespace {
