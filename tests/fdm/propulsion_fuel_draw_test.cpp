@@ -4,9 +4,7 @@
 // tanks never feed an engine). The step's draw loops over a per-engine list of fuel feeds made at
 // load with a truncating floor; this test holds it to the plain rules, bit for bit, through
 // non-integer, sub-1, NaN, huge and infinite priorities and tanks running dry.
-#include <unistd.h>
 
-#include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -17,6 +15,7 @@
 
 #include "fdm/properties.hpp"
 #include "propulsion/propulsion.hpp"
+#include "test_paths.hpp"
 #include "xml/element.hpp"
 
 namespace fs = std::filesystem;
@@ -24,22 +23,6 @@ using fdm::CoreProperty;
 using fdm::index;
 
 namespace {
-
-struct ScratchDir {
-  fs::path path;
-  ScratchDir() {
-    static std::atomic<int> counter{0};
-    path = fs::temp_directory_path() /
-           ("avsim_fuel_draw_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(path / "Engines");
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 const char* kEngine = R"(<?xml version="1.0"?>
 <piston_engine name="e80">
@@ -163,10 +146,10 @@ TEST_CASE(
     "two engines draw from five tanks exactly by JSBSim's priority rules, step by step (bit for "
     "bit)",
     "[fdm][propulsion]") {
-  ScratchDir dir;
-  write(dir.path / "Engines" / "e80.xml", kEngine);
-  write(dir.path / "Engines" / "fixed.xml", kFixedProp);
-  write(dir.path / "Engines" / "governed.xml", kGovernedProp);
+  const test_paths::ScratchDir dir{"avsim_fuel_draw"};
+  dir.write(fs::path("Engines") / "e80.xml", kEngine);
+  dir.write(fs::path("Engines") / "fixed.xml", kFixedProp);
+  dir.write(fs::path("Engines") / "governed.xml", kGovernedProp);
   const auto doc = fdm::xml::load_string(aircraft(), (dir.path / "twin.xml").string());
   fdm::PropertyCatalog catalog;
   fdm::internal::Propulsion propulsion;
@@ -276,10 +259,10 @@ TEST_CASE(
 
 TEST_CASE("an engine whose feed tanks all have priorities below 1 (or NaN) is starved and stops",
           "[fdm][propulsion]") {
-  ScratchDir dir;
-  write(dir.path / "Engines" / "e80.xml", kEngine);
-  write(dir.path / "Engines" / "fixed.xml", kFixedProp);
-  write(dir.path / "Engines" / "governed.xml", kGovernedProp);
+  const test_paths::ScratchDir dir{"avsim_fuel_draw"};
+  dir.write(fs::path("Engines") / "e80.xml", kEngine);
+  dir.write(fs::path("Engines") / "fixed.xml", kFixedProp);
+  dir.write(fs::path("Engines") / "governed.xml", kGovernedProp);
   const auto doc = fdm::xml::load_string(aircraft(), (dir.path / "twin.xml").string());
   fdm::PropertyCatalog catalog;
   fdm::internal::Propulsion propulsion;

@@ -3,17 +3,16 @@
 // one <propulsion> must fly exactly as each flies alone.
 #include <catch2/catch.hpp>
 
-#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "fdm/properties.hpp"
 #include "propulsion/propulsion.hpp"
+#include "test_paths.hpp"
 #include "xml/element.hpp"
 
 namespace fs = std::filesystem;
@@ -23,23 +22,6 @@ using fdm::internal::Propulsion;
 using fdm::internal::StepContext;
 
 namespace {
-
-struct KindsDir {
-  fs::path path;
-  KindsDir() {
-    static std::atomic<int> counter{0};
-    path = fs::temp_directory_path() /
-           ("avsim_prop_kinds_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(path / "aircraft" / "Engines");
-  }
-  ~KindsDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  void write(const std::string& name, const std::string& text) const {
-    std::ofstream(path / "aircraft" / "Engines" / name) << text;
-  }
-};
 
 const char* kPiston = R"(<piston_engine name="p">
   <minmp unit="INHG"> 6.0 </minmp> <maxmp unit="INHG"> 28.0 </maxmp>
@@ -100,7 +82,7 @@ struct Flight {
   Propulsion propulsion;
   std::vector<double> v;
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-  Flight(const KindsDir& dir, const std::string& xml) {
+  Flight(const test_paths::ScratchDir& dir, const std::string& xml) {
     const auto doc = fdm::xml::load_string(xml, (dir.path / "aircraft" / "a.xml").string());
     propulsion.load(doc.root(), dir.path / "aircraft", dir.path, catalog);
     v = catalog.make_values();
@@ -134,11 +116,11 @@ std::string throttle_name(int i) {
 
 TEST_CASE("engines of all four kinds in one propulsion fly bit for bit as each alone, settled and stepped",
           "[fdm][propulsion]") {
-  KindsDir dir;
-  dir.write("p.xml", kPiston);
-  dir.write("m.xml", kMotor);
-  dir.write("d.xml", kDirect);
-  dir.write("pr.xml", kProp);
+  const test_paths::ScratchDir dir{"avsim_prop_kinds"};
+  dir.write(fs::path("aircraft") / "Engines" / "p.xml", kPiston);
+  dir.write(fs::path("aircraft") / "Engines" / "m.xml", kMotor);
+  dir.write(fs::path("aircraft") / "Engines" / "d.xml", kDirect);
+  dir.write(fs::path("aircraft") / "Engines" / "pr.xml", kProp);
 
   // all four together: the piston engines feed from tanks 0 and 1
   std::string all = "<propulsion>\n";

@@ -6,7 +6,6 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -15,7 +14,6 @@
 #include <memory>
 #include <random>
 #include <string>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -42,20 +40,6 @@ constexpr double kRhoSl = 0.0023768924;  // slug/ft3
 constexpr double kInHg = 3386.389 / (4.4482216152605 / 0.09290304);  // psf per inHg (70.726)
 
 // A scratch folder deleted at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path = fs::temp_directory_path() /
-           ("avsim_prop_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
 void write(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
   std::ofstream(p) << text;
@@ -143,7 +127,7 @@ void set_air(std::vector<double>& v, double h_ft) {
 }
 
 struct Rig {
-  TempDir dir;
+  const test_paths::ScratchDir dir{"avsim_prop"};
   fdm::PropertyCatalog catalog;
   Propulsion propulsion;
   std::vector<double> v;
@@ -803,7 +787,7 @@ TEST_CASE("a supercharger multiplies the manifold pressure in proportion to rpm 
 }
 
 TEST_CASE("engine files are found in the aircraft folder, Engines/, engine/, then the root's engine/", "[fdm][propulsion]") {
-  TempDir dir;
+  const test_paths::ScratchDir dir{"avsim_prop"};
   const fs::path ac = dir.path / "aircraft" / "uav";
   const fs::path root = dir.path;
   const auto doc = fdm::xml::load_string("<propulsion>\n  <engine file=\"e\"/>\n</propulsion>", (ac / "uav.xml").string());
@@ -820,7 +804,7 @@ TEST_CASE("engine files are found in the aircraft folder, Engines/, engine/, the
 }
 
 TEST_CASE("a missing engine or thruster file is an XmlError naming the including file and line", "[fdm][propulsion]") {
-  TempDir dir;
+  const test_paths::ScratchDir dir{"avsim_prop"};
   const fs::path ac = dir.path / "aircraft" / "uav";
   write(ac / "Engines" / "test100.xml", kEngine);
   const std::string file = (ac / "uav.xml").string();
