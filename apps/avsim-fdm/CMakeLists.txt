@@ -1,7 +1,7 @@
 # avsim-fdm: the command-line runner of libfdm (JSBSim's standalone program, in our style).
 find_package(CLI11 REQUIRED)
 add_executable(avsim-fdm main.cpp)
-target_link_libraries(avsim-fdm PRIVATE avsim::fdm CLI11::CLI11 spdlog::spdlog avsim_warnings)
+target_link_libraries(avsim-fdm PRIVATE avsim::fdm CLI11::CLI11 avsim_warnings)
 # Default --root when none is given: the source tree's data/ (an installed copy is found next).
 target_compile_definitions(avsim-fdm PRIVATE
   AVSIM_FDM_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -8,9 +8,6 @@
 //
 // Exit status: 0 success; 1 load or run error (XmlError lines read file:line: message; a failed
 // trim in --summary also gives 1 after the run); 2 bad arguments.
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
-
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
@@ -196,7 +193,7 @@ int run(int argc, char** argv) {
     throw UsageError{"--rate=" + std::to_string(o.rate_hz) + ": the output rate must be positive"};
   }
   if (!o.properties.empty() && o.csv.empty()) {
-    spdlog::warn("--property given without --csv: nothing is written");
+    std::cerr << "avsim-fdm: warning: --property given without --csv: nothing is written\n";
   }
 
   std::error_code ec;
@@ -370,9 +367,8 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Library warnings (unknown elements ...) go to standard error, never into a CSV on stdout.
-  spdlog::set_default_logger(spdlog::stderr_color_mt("avsim-fdm"));
-  spdlog::set_pattern("avsim-fdm: %l: %v");
+  // libfdm's warnings (unknown elements ...) go to standard error (its default sink), never into
+  // a CSV on standard output.
   try {
     return run(argc, argv);
   } catch (const UsageError& e) {

@@ -229,6 +229,16 @@ TEST_CASE("avsim-fdm: without --csv nothing is written", "[apps][avsim-fdm]") {
   CHECK(files == 2);  // only stdout.txt and stderr.txt
 }
 
+TEST_CASE("avsim-fdm: --property without --csv warns on standard error and still flies", "[apps][avsim-fdm]") {
+  if (!have_app()) return;
+  Root root;
+  const Run r = run_app(root, "--root='" + root.dir.string() +
+                                  "' --aircraft=app_test_body --initfile=start --end=1 --property=position/h-sl-ft");
+  CHECK(r.status == 0);
+  CHECK(r.out.empty());
+  CHECK(r.err == "avsim-fdm: warning: --property given without --csv: nothing is written\n");
+}
+
 TEST_CASE("avsim-fdm: --script runs the events, notifies and sets the end and dt", "[apps][avsim-fdm]") {
   if (!have_app()) return;
   Root root;

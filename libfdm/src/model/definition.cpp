@@ -1,6 +1,4 @@
 // Loading of the fdm_config aircraft file into an immutable Definition.
-#include <spdlog/spdlog.h>
-
 #include <algorithm>
 #include <cmath>
 #include <set>
