@@ -382,6 +382,7 @@ struct ScriptRunner::Impl {
   std::shared_ptr<const Script::Impl> script;
   Model* model = nullptr;
   std::vector<BoundEvent> events;
+  std::size_t live_events = 0;  // events not yet spent: once none is left a step looks at none
   double end_s = 0.0;
   bool finished = false;
   NotifyHandler handler;
@@ -404,6 +405,9 @@ struct ScriptRunner::Impl {
                   ev.spec->name + "\": setting " + s.spec->property + ": " + e.what());
     }
   }
+
+  // Evaluates every event that is not spent at time t (eps: the clock's rounding allowance).
+  [[gnu::noinline]] void run_event_list(double t, double eps);
 
   void notify(std::size_t index, BoundEvent& ev, double time_s) {
     ev.notified = true;
@@ -487,6 +491,7 @@ ScriptRunner::ScriptRunner(const Script& script, Model& model) : impl_(std::make
     }
     impl_->events.push_back(std::move(b));
   }
+  impl_->live_events = impl_->events.size();
   // The outputs the script reads are computed in every step, so that the raw values the
   // events read (Model::property_data()) are current.
   for (PropertyIndex i = 0; i < index(CoreProperty::Count); ++i) {
@@ -539,6 +544,12 @@ bool ScriptRunner::run_events() {
     r.finished = true;
     return false;
   }
+  if (r.live_events != 0) r.run_event_list(t, eps);
+  return true;
+}
+
+void ScriptRunner::Impl::run_event_list(double t, double eps) {
+  Impl& r = *this;
   for (std::size_t i = 0; i < r.events.size(); ++i) {
     BoundEvent& ev = r.events[i];
     if (ev.spent) continue;
@@ -589,9 +600,9 @@ bool ScriptRunner::run_events() {
     if (!ev.spec->persistent && !ev.spec->continuous &&
         std::none_of(ev.sets.begin(), ev.sets.end(), [](const BoundSet& s) { return s.transiting; })) {
       ev.spent = true;
+      --r.live_events;
     }
   }
-  return true;
 }
 
 std::int64_t ScriptRunner::run_to_end(const std::function<void()>& after_step) {
