@@ -12,6 +12,7 @@
 
 #include "fdm/properties.hpp"
 #include "propulsion/propulsion.hpp"
+#include "propulsion/propulsion_impl.hpp"
 #include "test_paths.hpp"
 #include "xml/element.hpp"
 
@@ -82,7 +83,10 @@ struct Flight {
   Propulsion propulsion;
   std::vector<double> v;
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-  Flight(const test_paths::ScratchDir& dir, const std::string& xml) {
+  // named_first: properties another part of the aircraft names before the propulsion loads
+  Flight(const test_paths::ScratchDir& dir, const std::string& xml,
+         const std::vector<std::string>& named_first = {}) {
+    for (const std::string& n : named_first) catalog.intern(n);
     const auto doc = fdm::xml::load_string(xml, (dir.path / "aircraft" / "a.xml").string());
     propulsion.load(doc.root(), dir.path / "aircraft", dir.path, catalog);
     v = catalog.make_values();
@@ -200,4 +204,70 @@ TEST_CASE("engines of all four kinds in one propulsion fly bit for bit as each a
   CHECK(together[engine_name(1, "starved")] == 1.0);
   CHECK(together[engine_name(2, "thrust-lbs")] > 1.0);
   CHECK(together[engine_name(3, "thrust-lbs")] > 1.0);
+}
+
+TEST_CASE("engines whose properties were named before the propulsion loaded fly bit for bit as "
+          "engines whose properties are one block",
+          "[fdm][propulsion]") {
+  // Propulsion::run addresses an engine's properties from one base when load interned them as
+  // one block (new names, in EngineProps order), else through each index: both must give the
+  // same flight. Here a system named three of them first (an input, an output and a state).
+  const test_paths::ScratchDir dir{"avsim_prop_blocks"};
+  dir.write(fs::path("aircraft") / "Engines" / "p.xml", kPiston);
+  dir.write(fs::path("aircraft") / "Engines" / "m.xml", kMotor);
+  dir.write(fs::path("aircraft") / "Engines" / "d.xml", kDirect);
+  dir.write(fs::path("aircraft") / "Engines" / "pr.xml", kProp);
+  std::string all = "<propulsion>\n";
+  for (int i = 0; i < 4; ++i) all += engine_xml(kKinds[i], i, i == 0 ? 0 : 1);
+  all += tank_xml(30.0) + tank_xml(0.004) + "</propulsion>";
+  Flight block(dir, all);
+  Flight named(dir, all, {"fcs/throttle-pos-norm[1]", "propulsion/engine[2]/thrust-lbs",
+                          "propulsion/engine[3]/internal/rpm-next"});
+  // the layouts: one block per engine in the first (each field at its kEngineBlockLayout offset
+  // from the throttle), not in the second
+  const fdm::internal::EngineProps& layout = fdm::internal::kEngineBlockLayout;
+  for (int i = 0; i < 4; ++i) {
+    CHECK(block.at(engine_name(i, "thrust-lbs")) == block.at(throttle_name(i)) + layout.thrust_lbs);
+    CHECK(block.at(engine_name(i, "internal/advance-ratio-row")) == block.at(throttle_name(i)) + layout.j_row);
+  }
+  CHECK(named.at(engine_name(2, "thrust-lbs")) != named.at(throttle_name(2)) + layout.thrust_lbs);
+
+  const char* leaves[] = {"thrust-lbs", "engine-rpm", "propeller-rpm", "power-hp", "torque-lbsft",
+                          "fuel-flow-rate-pps", "fuel-used-lbs", "running", "starved", "map-inhg",
+                          "advance-ratio", "propeller-torque-ftlb", "blade-angle",
+                          "prop-induced-velocity_fps", "internal/rpm-next", "internal/shaft-k",
+                          "internal/shaft-evaluations"};
+  for (Flight* f : {&block, &named}) {
+    f->v[index(CoreProperty::VelocitiesUAeroFps)] = 95.0;
+    f->v[index(CoreProperty::VelocitiesWAeroFps)] = 6.0;
+    f->v[index(CoreProperty::VelocitiesQiRadSec)] = 0.05;
+    for (int i = 0; i < 4; ++i) (*f)[throttle_name(i)] = 0.55 + 0.1 * i;
+    f->propulsion.set_running(f->v.data(), -1, true);
+    f->run(0.0);
+  }
+  int compared = 0, mismatches = 0;
+  for (int step = 0; step < 1200; ++step) {
+    if (step == 300) for (Flight* f : {&block, &named}) for (int i = 0; i < 4; ++i) (*f)[throttle_name(i)] = 0.9 - 0.2 * i;
+    if (step == 700) for (Flight* f : {&block, &named}) f->v[index(CoreProperty::VelocitiesUAeroFps)] = 60.0;
+    if (step == 900) for (Flight* f : {&block, &named}) (*f)[engine_name(0, "propeller-rpm")] = 1500.0;
+    block.run(1.0 / 120.0);
+    named.run(1.0 / 120.0);
+    for (int i = 0; i < 4; ++i) {
+      for (const char* leaf : leaves) {
+        const double x = block[engine_name(i, leaf)], y = named[engine_name(i, leaf)];
+        ++compared;
+        if (!(x == y || (std::isnan(x) && std::isnan(y)))) {
+          ++mismatches;
+          if (mismatches <= 5) WARN("step " << step << " engine " << i << " " << leaf << ": " << x << " != " << y);
+        }
+      }
+    }
+    CHECK(block.force == named.force);
+    CHECK(block.moment == named.moment);
+  }
+  CHECK(compared == 1200 * 4 * 17);
+  CHECK(mismatches == 0);
+  CHECK(block.force.x() > 10.0);
+  CHECK(block[engine_name(0, "running")] == 1.0);
+  CHECK(block[engine_name(1, "starved")] == 1.0);
 }

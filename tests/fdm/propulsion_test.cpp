@@ -661,6 +661,7 @@ TEST_CASE("CT_MACH and CP_MACH scale the coefficients at the helical tip Mach nu
   s.ct_mach.data = {1.0, 0.5};
   s.cp_mach.rows = {0.85, 1.05};
   s.cp_mach.data = {1.0, 1.4};
+  fdm::internal::derive_propeller_constants(s);
   // 3000 rpm, 200 ft/s: tip speed pi * 50 * 6 = 942.5 ft/s, helical 963.4 ft/s, Mach 0.8629 / ...
   const double a = 1000.0;
   const double tip = std::hypot(200.0, kPi * 50.0 * 6.0) / a;
@@ -714,6 +715,7 @@ TEST_CASE("a stopped propeller in an airflow is turned by JSBSim's stationary-pr
         s.c_thrust.data = {0.0};
         s.c_power.rows = {0.0};
         s.c_power.data = {0.05};
+        fdm::internal::derive_propeller_constants(s);
         return s;
       }(),
       kRhoSl, 1116.0, 150.0, 0.0, 0.0);

@@ -207,6 +207,15 @@ void load_piston(const xml::Element& e, PistonSpec& s) {
                       (s.maxmp_inhg / 29.92) / denominator;
   }
 
+  // The per-step model's merged constant factors (PistonSpec::k_*).
+  const double swept_m3_per_rpm = s.displacement_m3 * s.volumetric_efficiency / 120.0;
+  s.k_piston_speed_fps_per_rpm = s.stroke_in / 360.0;
+  s.k_air0_m3 = swept_m3_per_rpm * ((kGammaIntake - 1.0) / kGammaIntake);
+  s.k_air1_m3 = swept_m3_per_rpm / (kGammaIntake * (s.compression_ratio - 1.0));
+  s.k_fmep_pa_per_rpm = s.fmep_dynamic_pa_per_m_s * s.stroke_in / 360.0 * kFtToM;
+  s.k_pumping = s.displacement_m3 / (s.cycles * kPumpingConstant);
+  s.k_inverse_isfc = 1.0 / s.isfc_lbs_hphr;
+
   // Intake impedances (MAP = p_ram Ze / (Ze + Za + Zt)).
   const double idle_speed_fps = mean_piston_speed_fps(s, s.idlerpm);
   const double map_full_pa = std::min(s.maxmp_inhg, 29.9) * units::kInHgToPa;

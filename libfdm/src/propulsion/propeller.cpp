@@ -158,6 +158,7 @@ void load_propeller(const xml::Element& e, PropellerSpec& s) {
   if (s.c_power.empty()) e.fail("<propeller> needs a <table name=\"C_POWER\">");
   s.shared_ct_cp_breakpoints = s.c_thrust.same_breakpoints(s.c_power);
   s.shared_mach_breakpoints = !s.ct_mach.empty() && s.ct_mach.same_breakpoints(s.cp_mach);
+  derive_propeller_constants(s);
 }
 
 }  // namespace fdm::internal

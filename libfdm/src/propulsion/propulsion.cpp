@@ -3,10 +3,16 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <system_error>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "fdm/error.hpp"
 #include "fdm/units.hpp"
@@ -141,8 +147,44 @@ struct Balance {
 };
 
 // Whether x has left ref by more than rel * |ref| + abs (a NaN on either side counts as moved).
-bool moved(double x, double ref, double rel, double abs) {
+[[maybe_unused]] bool moved(double x, double ref, double rel, double abs) {
   return !(std::fabs(x - ref) <= rel * std::fabs(ref) + abs);
+}
+
+// Whether any of the seven inputs the lagged Jacobian watches has moved from where it was computed
+// (see kJacobianRefreshSteps): moved(x, ref, rel, abs) of each, as one test. With SSE2 the seven
+// tests run in pairs (an eighth lane that never moves pads the last pair): the same subtraction,
+// absolute value, multiplication, addition and comparison per lane as the scalar test, so the
+// same answer for every input, NaN included (a NaN fails <= in either form).
+[[gnu::always_inline]] inline bool jacobian_inputs_moved(const double* v, const EngineProps& p,
+                                                         double rpm, double j, double rho,
+                                                         double map_pa, double phi,
+                                                         double throttle, double pitch) {
+  constexpr double rel = kJacobianRelative;
+#if defined(__SSE2__)
+  const __m128d sign = _mm_set1_pd(-0.0);
+  const auto pair_ok = [sign](double x0, double x1, double r0, double r1, double rel0,
+                              double rel1, double abs0, double abs1) {
+    const __m128d ref = _mm_set_pd(r1, r0);
+    const __m128d diff = _mm_andnot_pd(sign, _mm_sub_pd(_mm_set_pd(x1, x0), ref));
+    const __m128d tol = _mm_add_pd(_mm_mul_pd(_mm_set_pd(rel1, rel0), _mm_andnot_pd(sign, ref)),
+                                   _mm_set_pd(abs1, abs0));
+    return _mm_cmple_pd(diff, tol);
+  };
+  // (paired in EngineProps order, k_throttle ... k_rpm, so that each pair of references is
+  // one load in an engine's block)
+  const __m128d ok =
+      _mm_and_pd(_mm_and_pd(pair_ok(throttle, phi, v[p.k_throttle], v[p.k_phi], rel, rel, 0.005, 0.0),
+                            pair_ok(map_pa, pitch, v[p.k_map], v[p.k_pitch], rel, 0.0, 0.0, 0.25)),
+                 _mm_and_pd(pair_ok(j, rho, v[p.k_j], v[p.k_rho], rel, rel, 0.002, 0.0),
+                            pair_ok(rpm, 0.0, v[p.k_rpm], 0.0, rel, 0.0, 1.0, 1.0)));
+  return _mm_movemask_pd(ok) != 3;
+#else
+  return moved(rpm, v[p.k_rpm], rel, 1.0) || moved(j, v[p.k_j], rel, 0.002) ||
+         moved(rho, v[p.k_rho], rel, 0.0) || moved(map_pa, v[p.k_map], rel, 0.0) ||
+         moved(phi, v[p.k_phi], rel, 0.0) || moved(throttle, v[p.k_throttle], rel, 0.005) ||
+         moved(pitch, v[p.k_pitch], 0.0, 0.25);
+#endif
 }
 
 // The discrete part of the engine state as one number (magnetos, running, cranking, boost
@@ -234,29 +276,36 @@ double clamp_pitch(const PropellerSpec& s, double pitch) {
   return std::clamp(pitch, s.min_pitch_deg, s.max_pitch_deg);
 }
 
-bool governed(const EngineDef& e, const double* v) {
+// (p, vb: the engine's property indices and the values they index, e.p and the value array, or
+// kEngineBlockLayout and the engine's block; see EngineDef::block_base)
+[[gnu::always_inline]] inline bool governed(const EngineDef& e, const EngineProps& p,
+                                            const double* vb) {
   return e.thruster == ThrusterType::Propeller && e.prop.variable_pitch &&
-         e.prop.max_rpm > e.prop.min_rpm && v[e.p.constant_speed_mode] != 0.0 &&
-         v[e.p.feather] < 0.5;
+         e.prop.max_rpm > e.prop.min_rpm && vb[p.constant_speed_mode] != 0.0 &&
+         vb[p.feather] < 0.5;
 }
+bool governed(const EngineDef& e, const double* v) { return governed(e, e.p, v); }
 
-double governor_rpm(const EngineDef& e, const double* v) {
-  const double adv = std::clamp(v[e.p.advance], 0.0, 1.0);
+[[gnu::always_inline]] inline double governor_rpm(const EngineDef& e, const EngineProps& p,
+                                                  const double* vb) {
+  const double adv = std::clamp(vb[p.advance], 0.0, 1.0);
   return e.prop.min_rpm + adv * (e.prop.max_rpm - e.prop.min_rpm);
 }
+double governor_rpm(const EngineDef& e, const double* v) { return governor_rpm(e, e.p, v); }
 
 // Blade angle the controls command when no governor acts (fixed, feathered, or set from
 // fcs/advance-pos-norm), or the current one when governed.
 // gov: governed(e, v), when the caller has it.
-[[gnu::always_inline]] inline double commanded_pitch(const EngineDef& e, const double* v, bool gov) {
+[[gnu::always_inline]] inline double commanded_pitch(const EngineDef& e, const EngineProps& p,
+                                                     const double* vb, bool gov) {
   const PropellerSpec& s = e.prop;
   if (!s.variable_pitch) return s.min_pitch_deg;
-  if (v[e.p.feather] >= 0.5) return s.feather_pitch_deg;
-  if (gov) return clamp_pitch(s, v[e.p.blade_angle]);
-  return s.min_pitch_deg + std::clamp(v[e.p.advance], 0.0, 1.0) * (s.max_pitch_deg - s.min_pitch_deg);
+  if (vb[p.feather] >= 0.5) return s.feather_pitch_deg;
+  if (gov) return clamp_pitch(s, vb[p.blade_angle]);
+  return s.min_pitch_deg + std::clamp(vb[p.advance], 0.0, 1.0) * (s.max_pitch_deg - s.min_pitch_deg);
 }
 double commanded_pitch(const EngineDef& e, const double* v) {
-  return commanded_pitch(e, v, governed(e, v));
+  return commanded_pitch(e, e.p, v, governed(e, v));
 }
 
 bool fuel_available(const PropulsionData& d, const EngineDef& e, const double* v) {
@@ -269,9 +318,27 @@ bool fuel_available(const PropulsionData& d, const EngineDef& e, const double* v
 }
 
 // draw_fuel's general case: rounds over the feed tanks by priority (out of line: a one-tank
-// engine with fuel enough never gets here).
+// engine with fuel enough never gets here), with a short way for the usual two-tank case.
 [[gnu::noinline]] double draw_fuel_rounds(const FuelFeed* begin, const FuelFeed* end, double* v,
                                           double need_lbs) {
+  if (end - begin == 2) {
+    // Two feed tanks at one priority the rounds accept (1 <= floor <= 1e30), each holding half
+    // the need: their first round counts both (usable >= share > 0), shares the need between
+    // them (share = (need - 0) / 2, exact), takes min(share, usable) = share from each
+    // (drawn = 0 + share + share = need exactly: halving is exact above 1e-12) and stops there.
+    const double raw0 = v[begin[0].priority], raw1 = v[begin[1].priority];
+    const double share = need_lbs / 2.0;
+    const double usable0 = v[begin[0].contents] - begin[0].unusable_lbs;
+    const double usable1 = v[begin[1].contents] - begin[1].unusable_lbs;
+    if (need_lbs > 1e-12 && raw0 >= 1.0 && raw1 >= 1.0) {
+      const double pr = priority_floor(raw0);
+      if (pr == priority_floor(raw1) && pr <= 1e30 && usable0 >= share && usable1 >= share) {
+        v[begin[0].contents] -= share;
+        v[begin[1].contents] -= share;
+        return share + share;
+      }
+    }
+  }
   double drawn = 0.0;
   for (int round = 0; round < 8 && need_lbs - drawn > 1e-12; ++round) {
     double best = 1e30;
@@ -303,7 +370,7 @@ bool fuel_available(const PropulsionData& d, const EngineDef& e, const double* v
 // Priorities are floor(priority); below 1 (and NaN) a tank does not feed. Oxidizer tanks never
 // feed an engine (EngineDef::fuel_feeds leaves them out).
 // @return the amount drawn.
-double draw_fuel(const EngineDef& e, double* v, double need_lbs) {
+[[gnu::always_inline]] inline double draw_fuel(const EngineDef& e, double* v, double need_lbs) {
   const FuelFeed* const begin = e.fuel_feeds.data();
   const FuelFeed* const end = begin + e.fuel_feeds.size();
   if (end - begin == 1) {
@@ -517,6 +584,7 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     t.temperature = c.intern(tank_prop(i, "temperature-degC"));
     c.set_default_value(t.temperature, t.has_temperature ? t.temperature_degc : 15.0);
     t.external_flow = c.intern(tank_prop(i, "external-flow-rate-pps"));
+    t.drain_to_full_in = t.location_in - t.drain_location_in;  // as the step computed it
     d->tanks.push_back(t);
   }
 
@@ -603,6 +671,10 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     e.feed_density_lbs_gal =
         e.feeds.empty() ? kDefaultFuelDensityLbsGal
                         : d->tanks[static_cast<std::size_t>(e.feeds.front())].density_lbs_gal;
+    e.gph_per_pps = 3600.0 / e.feed_density_lbs_gal;
+    e.spin_momentum_per_rpm = e.thruster == ThrusterType::Propeller
+                                  ? e.prop.ixx_slugft2 * kRpmToRadS * e.sense
+                                  : 0.0;
 
     // Properties
     EngineProps& p = e.p;
@@ -673,6 +745,14 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     p.shaft_evaluations = c.intern(engine_prop(i, "internal/shaft-evaluations"));
     p.mixture_row = c.intern(engine_prop(i, "internal/mixture-row"));
     p.j_row = c.intern(engine_prop(i, "internal/advance-ratio-row"));
+    // One block when every index is the first plus the field's position (kEngineBlockLayout):
+    // so when load interned them all just now, in declaration order
+    const auto slots = std::bit_cast<std::array<PropertyIndex, kEnginePropCount>>(p);
+    bool block = true;
+    for (std::size_t k = 0; k < slots.size(); ++k) {
+      if (slots[k] != slots[0] + static_cast<PropertyIndex>(k)) block = false;
+    }
+    e.block_base = block ? slots[0] : kNoProperty;
     if (e.type == EngineType::Electric) {
       c.set_default_value(p.running, 1.0);
       c.set_default_value(p.set_running, 1.0);
@@ -681,6 +761,8 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     d->engines.push_back(std::move(e));
   }
 
+  d->engine_blocks = std::all_of(d->engines.begin(), d->engines.end(),
+                                 [](const EngineDef& e) { return e.block_base != kNoProperty; });
   d->magneto_cmd = c.intern("propulsion/magneto_cmd");
   d->starter_cmd = c.intern("propulsion/starter_cmd");
   d->cutoff_cmd = c.intern("propulsion/cutoff_cmd");
@@ -788,7 +870,7 @@ struct StepEnv {
 // engine kind, thruster kind and mode (kSettle: trimming or dt == 0), so that no branch on
 // them is left in the step; run() picks the instantiation per engine. The arithmetic is the
 // general loop's, unchanged.
-template <bool kPiston, bool kProp, bool kSettle>
+template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
 [[gnu::always_inline]] inline void engine_step(const PropulsionData& d, std::size_t ei, double* v,
                                                const StepEnv& env, Eigen::Vector3d& force,
                                                Eigen::Vector3d& moment) {
@@ -798,37 +880,41 @@ template <bool kPiston, bool kProp, bool kSettle>
   const Eigen::Vector3d& pqr_i = env.pqr_i;
   const Eigen::Vector3d& cg_in = env.cg_in;
   const EngineDef& e = d.engines[ei];
-  const EngineProps& p = e.p;
+  // kBlock: the engine's properties are one block (EngineDef::block_base), addressed from its
+  // base with the constant offsets of kEngineBlockLayout: the same values as v[e.p.x], without
+  // loading each index. Else v[e.p.x].
+  const EngineProps& p = kBlock ? kEngineBlockLayout : e.p;
+  double* const vb = kBlock ? v + e.block_base : v;
   // A written engine[i]/set-running starts or stops the engine now.
-  if (v[p.set_running] != v[p.running_seen]) {
-    apply_running(d, v, static_cast<int>(ei), v[p.set_running] != 0.0, true);
+  if (vb[p.set_running] != vb[p.running_seen]) {
+    apply_running(d, v, static_cast<int>(ei), vb[p.set_running] != 0.0, true);
   }
-  const Axes ax = thruster_axes(v[p.pitch_angle], v[p.yaw_angle]);
+  const Axes ax = thruster_axes(vb[p.pitch_angle], vb[p.yaw_angle]);
   const double v_axial = uvw.dot(ax.x);
   // The propeller rpm of this step: the one the previous step advanced the shaft to, unless
   // propeller-rpm was written since it was published (then the written value).
   constexpr bool propeller = kProp;
-  const double step_rpm = propeller && v[p.propeller_rpm] == v[p.rpm_published]
-                              ? v[p.rpm_next]
-                              : v[p.propeller_rpm];
+  const double step_rpm = propeller && vb[p.propeller_rpm] == vb[p.rpm_published]
+                              ? vb[p.rpm_next]
+                              : vb[p.propeller_rpm];
 
   Operating op;
-  op.throttle = std::clamp(v[p.throttle], 0.0, 1.0);
-  op.mixture = std::clamp(v[p.mixture], 0.0, 1.0);
-  op.magnetos = magneto_setting(v[p.magneto]);
+  op.throttle = std::clamp(vb[p.throttle], 0.0, 1.0);
+  op.mixture = std::clamp(vb[p.mixture], 0.0, 1.0);
+  op.magnetos = magneto_setting(vb[p.magneto]);
   op.v_axial_fps = v_axial;
 
   // --- engine state machine (piston)
   if (kPiston) {
     const PistonSpec& s = e.piston;
-    const bool fuel = fuel_available(d, e, v) && v[p.cutoff] == 0.0;
+    const bool fuel = fuel_available(d, e, v) && vb[p.cutoff] == 0.0;
     const bool spark = op.magnetos != 0;
     op.phi = piston_equivalence_ratio(op.mixture, air.p_psf);
-    op.me = piston_mixture_efficiency(s, op.phi, v[p.mixture_row]);
+    op.me = piston_mixture_efficiency(s, op.phi, vb[p.mixture_row]);
     op.have_mixture = true;
-    const double rpm_now = propeller && !kSettle ? step_rpm * e.prop.gear_ratio : v[p.engine_rpm];
-    bool running = v[p.running] != 0.0;
-    const bool cranking = v[p.starter] != 0.0;
+    const double rpm_now = propeller && !kSettle ? step_rpm * e.prop.gear_ratio : vb[p.engine_rpm];
+    bool running = vb[p.running] != 0.0;
+    const bool cranking = vb[p.starter] != 0.0;
     // JSBSim's rules: the engine stops without spark or fuel or below 80 % of <idlerpm>
     // (and, below, when its indicated power falls under 1/8 hp); it fires with spark and fuel
     // above 80 % of <idlerpm>, windmilling or on the starter. While settling (trim) a running
@@ -837,12 +923,12 @@ template <bool kPiston, bool kProp, bool kSettle>
     const bool fuel_flows = fuel && op.phi > 0.0;
     if (running && (!spark || !fuel_flows || (!kSettle && rpm_now < 0.8 * s.idlerpm))) running = false;
     if (!running && spark && fuel_flows && rpm_now > 0.8 * s.idlerpm) running = true;
-    v[p.running] = running ? 1.0 : 0.0;
-    v[p.cranking] = cranking ? 1.0 : 0.0;
-    v[p.starved] = fuel ? 0.0 : 1.0;
+    vb[p.running] = running ? 1.0 : 0.0;
+    vb[p.cranking] = cranking ? 1.0 : 0.0;
+    vb[p.starved] = fuel ? 0.0 : 1.0;
     op.running = running;
     op.cranking = cranking;
-    op.boost_speed = piston_boost_speed(s, static_cast<int>(v[p.boost_speed]), air.p_psf);
+    op.boost_speed = piston_boost_speed(s, static_cast<int>(vb[p.boost_speed]), air.p_psf);
     // at the current engine speed (the direct thruster's engine runs at its throttle rpm)
     const double map_rpm = !kProp && running
                                ? s.idlerpm + op.throttle * (s.maxrpm - s.idlerpm)
@@ -851,23 +937,23 @@ template <bool kPiston, bool kProp, bool kSettle>
                                                 v[index(CoreProperty::PropulsionPtLbsSqft)], map_rpm);
     // JSBSim's lag: an Euler step of the first-order lag, the whole way when the lag is
     // shorter than the step
-    double tmap = v[p.tmap_pa];
+    double tmap = vb[p.tmap_pa];
     if (kSettle || s.man_press_lag_s <= dt) {
       tmap = target;
     } else {
       tmap += (target - tmap) * dt / s.man_press_lag_s;
     }
     const double map = piston_boosted_map_pa(s, tmap, map_rpm, op.boost_speed, op.throttle);
-    v[p.tmap_pa] = tmap;
-    v[p.map_pa] = map;
-    v[p.map_inhg] = map / units::kInHgToPa;
-    v[p.boost_speed] = op.boost_speed;
+    vb[p.tmap_pa] = tmap;
+    vb[p.map_pa] = map;
+    vb[p.map_inhg] = map / units::kInHgToPa;
+    vb[p.boost_speed] = op.boost_speed;
     op.tmap_pa = tmap;
     op.map_pa = map;
   } else {
-    op.running = v[p.running] != 0.0;
-    v[p.cranking] = 0.0;
-    v[p.starved] = 0.0;
+    op.running = vb[p.running] != 0.0;
+    vb[p.cranking] = 0.0;
+    vb[p.starved] = 0.0;
   }
 
   double thrust = 0.0, prop_torque_lbsft = 0.0, engine_power_hp = 0.0, fuel_pph = 0.0;
@@ -876,53 +962,50 @@ template <bool kPiston, bool kProp, bool kSettle>
     const PropellerSpec& s = e.prop;
     double pitch;
     if (kSettle) {
-      v[p.running_seen] = v[p.running];
+      vb[p.running_seen] = vb[p.running];
       settle_engine(e, v);
-      pitch = v[p.blade_angle];
-      prop_rpm = v[p.propeller_rpm];
-      op.tmap_pa = v[p.tmap_pa];  // the steady values at that rpm
-      op.map_pa = v[p.map_pa];
+      pitch = vb[p.blade_angle];
+      prop_rpm = vb[p.propeller_rpm];
+      op.tmap_pa = vb[p.tmap_pa];  // the steady values at that rpm
+      op.map_pa = vb[p.map_pa];
     } else {
       prop_rpm = std::max(0.0, step_rpm);
-      const bool gov = governed(e, v);
-      pitch = commanded_pitch(e, v, gov);
+      const bool gov = governed(e, p, vb);
+      pitch = commanded_pitch(e, p, vb, gov);
       if (gov && prop_rpm > 200.0) {
         // JSBSim's governor: blade angle rate 1 deg/s per rpm of error
-        pitch = clamp_pitch(s, pitch + dt * (prop_rpm - governor_rpm(e, v)));
+        pitch = clamp_pitch(s, pitch + dt * (prop_rpm - governor_rpm(e, p, vb)));
       }
     }
-    v[p.blade_angle] = pitch;
+    vb[p.blade_angle] = pitch;
     // The one full evaluation of the step, at the step's rpm: as JSBSim, the thrust, torques,
     // power and fuel flow of this step are those at the rpm the shaft has at its start, and
     // that rpm is what propeller-rpm and engine-rpm publish with them (so the published
     // thrust, torque, advance ratio, gyroscopic moment and rpm belong together); the shaft
     // is then advanced from its net torque, and the step after starts from the new rpm
     // (kept in internal/rpm-next).
-    const Balance b = shaft_balance_inline<kPiston ? 0 : 1>(e, air, op, prop_rpm, pitch, false, &v[p.j_row]);
+    const Balance b = shaft_balance_inline<kPiston ? 0 : 1>(e, air, op, prop_rpm, pitch, false, &vb[p.j_row]);
     if (kSettle) {
-      v[p.rpm_next] = prop_rpm;
+      vb[p.rpm_next] = prop_rpm;
     } else {
       // Implicit Euler on the shaft, I d(omega)/dt = Q_net(omega) linearised, with the lagged
       // Jacobian k (see kJacobianRefreshSteps): recomputed from a second, torque-only balance
       // at rpm + drpm only when it may be stale.
       double evaluations = 1.0;
-      double k = v[p.shaft_k];
+      double k = vb[p.shaft_k];
       const double state = discrete_state(op);
-      const double rel = kJacobianRelative;
-      if (!(v[p.k_age] < kJacobianRefreshSteps) || v[p.k_state] != state ||
-          moved(prop_rpm, v[p.k_rpm], rel, 1.0) || moved(b.prop.j, v[p.k_j], rel, 0.002) ||
-          moved(air.rho_slugft3, v[p.k_rho], rel, 0.0) || moved(op.map_pa, v[p.k_map], rel, 0.0) ||
-          moved(op.phi, v[p.k_phi], rel, 0.0) || moved(op.throttle, v[p.k_throttle], rel, 0.005) ||
-          moved(pitch, v[p.k_pitch], 0.0, 0.25)) {
+      if (!(vb[p.k_age] < kJacobianRefreshSteps) || vb[p.k_state] != state ||
+          jacobian_inputs_moved(vb, p, prop_rpm, b.prop.j, air.rho_slugft3, op.map_pa, op.phi,
+                                op.throttle, pitch)) {
         k = refresh_jacobian(e, air, op, prop_rpm, pitch, b.net_lbsft, b.prop.j, state, v);
         evaluations += 1.0;
       }
-      v[p.k_age] += 1.0;
-      v[p.shaft_evaluations] += evaluations;
+      vb[p.k_age] += 1.0;
+      vb[p.shaft_evaluations] += evaluations;
       const double omega = prop_rpm * kRpmToRadS;
       double omega_new = omega + dt * b.net_lbsft / (s.ixx_slugft2 - dt * k);
       if (!(omega_new > 0.0)) omega_new = 0.0;
-      v[p.rpm_next] = omega_new / kRpmToRadS;
+      vb[p.rpm_next] = omega_new / kRpmToRadS;
     }
     thrust = b.prop.thrust_lbs;
     prop_torque_lbsft = b.prop.torque_lbsft;
@@ -932,19 +1015,19 @@ template <bool kPiston, bool kProp, bool kSettle>
       engine_power_hp = b.piston.power_hp;
       fuel_pph = b.piston.fuel_pph;
       // JSBSim stops an engine whose indicated power falls below 1/8 hp
-      if (!kSettle && op.running && b.piston.indicated_hp < 0.125) v[p.running] = 0.0;
+      if (!kSettle && op.running && b.piston.indicated_hp < 0.125) vb[p.running] = 0.0;
     } else {
       engine_power_hp = op.running ? e.electric.power_hp * op.throttle : 0.0;
     }
-    v[p.propeller_rpm] = prop_rpm;
-    v[p.rpm_published] = prop_rpm;
-    v[p.engine_rpm] = engine_rpm;
-    v[p.advance_ratio] = b.prop.j;
-    v[p.thrust_coefficient] = b.prop.ct;
-    v[p.power_coefficient] = b.prop.cp;
-    v[p.helical_tip_mach] = b.prop.tip_mach;
-    v[p.prop_torque] = b.prop.torque_lbsft;
-    v[p.prop_power] = b.prop.power_ftlbps;
+    vb[p.propeller_rpm] = prop_rpm;
+    vb[p.rpm_published] = prop_rpm;
+    vb[p.engine_rpm] = engine_rpm;
+    vb[p.advance_ratio] = b.prop.j;
+    vb[p.thrust_coefficient] = b.prop.ct;
+    vb[p.power_coefficient] = b.prop.cp;
+    vb[p.helical_tip_mach] = b.prop.tip_mach;
+    vb[p.prop_torque] = b.prop.torque_lbsft;
+    vb[p.prop_power] = b.prop.power_ftlbps;
     // induced velocity from momentum theory, signs handled as JSBSim does: V|V| + 2 T / (rho A)
     // under the root, and where the slipstream would flow against the airspeed (momentum
     // theory no longer holds) the total V + 2 v_i saturates at 0
@@ -952,7 +1035,7 @@ template <bool kPiston, bool kProp, bool kSettle>
         v_axial * std::fabs(v_axial) + 2.0 * thrust / (air.rho_slugft3 * e.disk_area_ft2);
     double vi = sum > 0.0 ? 0.5 * (-v_axial + std::sqrt(sum)) : 0.5 * (-v_axial - std::sqrt(-sum));
     if ((v_axial + 2.0 * vi) * v_axial < 0.0) vi = -0.5 * v_axial;
-    v[p.induced_velocity] = vi;
+    vb[p.induced_velocity] = vi;
   } else {
     // Direct thruster: JSBSim passes the engine's power (ft*lbf/s) through as thrust (lbs).
     double engine_rpm = 0.0;
@@ -968,8 +1051,8 @@ template <bool kPiston, bool kProp, bool kSettle>
     } else {
       engine_power_hp = op.running ? e.electric.power_hp * op.throttle : 0.0;
     }
-    thrust = std::max(0.0, engine_power_hp) * kHpToFtLbfPerS * std::cos(v[p.reverser_angle]);
-    v[p.engine_rpm] = engine_rpm;
+    thrust = std::max(0.0, engine_power_hp) * kHpToFtLbfPerS * std::cos(vb[p.reverser_angle]);
+    vb[p.engine_rpm] = engine_rpm;
   }
 
   // --- fuel
@@ -978,17 +1061,17 @@ template <bool kPiston, bool kProp, bool kSettle>
     const double need = fuel_pps * dt;
     if (v[d.fuel_freeze] == 0.0) {
       const double got = draw_fuel(e, v, need);
-      v[p.fuel_used_lbs] += got;
-      if (got < 0.999 * need) v[p.starved] = 1.0;
+      vb[p.fuel_used_lbs] += got;
+      if (got < 0.999 * need) vb[p.starved] = 1.0;
     }
   }
-  v[p.fuel_flow_pps] = fuel_pps;
-  v[p.fuel_flow_gph] = fuel_pps * 3600.0 / e.feed_density_lbs_gal;
-  v[p.power_hp] = engine_power_hp;
-  v[p.torque_lbsft] = engine_q;
-  v[p.thrust_lbs] = thrust;
-  v[p.set_running] = v[p.running];
-  v[p.running_seen] = v[p.running];
+  vb[p.fuel_flow_pps] = fuel_pps;
+  vb[p.fuel_flow_gph] = fuel_pps * e.gph_per_pps;
+  vb[p.power_hp] = engine_power_hp;
+  vb[p.torque_lbsft] = engine_q;
+  vb[p.thrust_lbs] = thrust;
+  vb[p.set_running] = vb[p.running];
+  vb[p.running_seen] = vb[p.running];
 
   // --- loads
   const Eigen::Vector3d f = thrust * ax.x;
@@ -1011,7 +1094,7 @@ template <bool kPiston, bool kProp, bool kSettle>
     m += -e.sense * prop_torque_lbsft * ax.x;
     // gyroscopic moment of the spinning propeller: H x omega; JSBSim's legacy sign (omega x H)
     // for propeller files of version <= 1.0, so that they fly as in JSBSim
-    const Eigen::Vector3d h = e.prop.ixx_slugft2 * prop_rpm * kRpmToRadS * e.sense * ax.x;
+    const Eigen::Vector3d h = (prop_rpm * e.spin_momentum_per_rpm) * ax.x;
     m += e.prop.legacy_gyro_sign ? pqr_i.cross(h) : h.cross(pqr_i);
   }
   force += f;
@@ -1025,7 +1108,24 @@ template <bool kPiston, bool kProp>
 [[gnu::always_inline]] inline void engine_step_timed(const PropulsionData& d, std::size_t ei, double* v,
                                          const StepEnv& env, Eigen::Vector3d& force,
                                          Eigen::Vector3d& moment) {
-  engine_step<kPiston, kProp, false>(d, ei, v, env, force, moment);
+  engine_step<kPiston, kProp, false, true>(d, ei, v, env, force, moment);
+}
+
+// The time step of an aircraft with an engine whose properties are not one block (another part
+// of the aircraft named one of them before the propulsion loaded): the same bodies, indexing
+// through e.p; out of the usual step's code.
+[[gnu::noinline, gnu::cold]] void step_engines_indexed(const PropulsionData& d, double* v,
+                                                       const StepEnv& env, Eigen::Vector3d& force,
+                                                       Eigen::Vector3d& moment) {
+  for (std::size_t ei = 0; ei < d.engines.size(); ++ei) {
+    const EngineDef& e = d.engines[ei];
+    const bool piston = e.type == EngineType::Piston;
+    const bool prop = e.thruster == ThrusterType::Propeller;
+    if (piston && prop) engine_step<true, true, false>(d, ei, v, env, force, moment);
+    else if (piston) engine_step<true, false, false>(d, ei, v, env, force, moment);
+    else if (prop) engine_step<false, true, false>(d, ei, v, env, force, moment);
+    else engine_step<false, false, false>(d, ei, v, env, force, moment);
+  }
 }
 
 // The settling (trim, dt == 0) pass over every engine: out of the time step's code.
@@ -1087,6 +1187,8 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
   const StepEnv env{air, uvw, pqr_i, cg_in, dt};
   if (settle) {
     settle_engines(d, v, env, force_body_lbf, moment_body_lbsft);
+  } else if (!d.engine_blocks) {
+    step_engines_indexed(d, v, env, force_body_lbf, moment_body_lbsft);
   } else {
     for (std::size_t ei = 0; ei < d.engines.size(); ++ei) {
       const EngineDef& e = d.engines[ei];
@@ -1111,7 +1213,7 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
     const double frac = contents / t.capacity_lbs;
     v[t.pct_full] = 100.0 * frac;
     v[t.volume_gal] = contents / t.density_lbs_gal;
-    const Eigen::Vector3d xyz = t.drain_location_in + frac * (t.location_in - t.drain_location_in);
+    const Eigen::Vector3d xyz = t.drain_location_in + frac * t.drain_to_full_in;
     v[t.x] = xyz.x();
     v[t.y] = xyz.y();
     v[t.z] = xyz.z();

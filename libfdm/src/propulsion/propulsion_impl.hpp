@@ -5,7 +5,9 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -77,8 +79,8 @@ namespace table_detail {
 }
 
 // bracket_axis's i and f for x, found from the interval `hint` when x lies in it inside the
-// breakpoints (rows[hint] <= x < rows[hint + 1], x above the first): false otherwise (NaN,
-// out-of-range hint included), and then i and f are not set.
+// breakpoints (rows[hint] <= x < rows[hint + 1]): false otherwise (NaN, out-of-range hint
+// included), and then i and f are not set.
 [[gnu::always_inline]] inline bool hinted_axis(const std::vector<double>& v, double x, double hint,
                                                std::size_t& i, double& f) {
   // 0 <= hint < n - 1 (none when n < 2); k = the hint truncated, as a signed conversion (one
@@ -86,7 +88,8 @@ namespace table_detail {
   if (!(hint >= 0.0 && hint < static_cast<double>(v.size()) - 1.0)) return false;
   const double* const p = v.data();
   const long k = static_cast<long>(hint);
-  if (!(p[k] <= x && x < p[k + 1] && x > p[0])) return false;
+  // (x == p[0] falls in interval 0 with fraction +0, what bracket_axis gives there)
+  if (!(p[k] <= x && x < p[k + 1])) return false;
   i = static_cast<std::size_t>(k);
   f = (x - p[k]) / (p[k + 1] - p[k]);  // the span is positive: breakpoints strictly increase
   return true;
@@ -193,6 +196,23 @@ struct PistonSpec {
       switch_pressure_pa{};
   // derived at load
   double displacement_m3 = 0.0;
+  // Constant factors of the per-step model, merged at load (load_piston, after the calibration)
+  // from the fields above, so that the step multiplies once where the equations multiply and
+  // divide by several constants (the same equations; the merged products round differently, by
+  // an ulp or so):
+  //   mean piston speed (ft/s) = rpm * k_piston_speed_fps_per_rpm         (stroke / 360)
+  //   air flow (m3/s) = rpm * (k_air0 + (CR - p_amb / MAP) * k_air1)     (displacement * VE / 120
+  //                     times (g - 1) / g, and times 1 / (g (CR - 1)))
+  //   FMEP (Pa) = -(rpm * k_fmep_per_rpm + <static-fmep>)                (<dynamic-fmep> * stroke /
+  //                                                                        360 * 0.3048)
+  //   pumping hp = (PMEP + FMEP) * rpm * k_pumping                       (displacement / (cycles *
+  //                                                                        22371))
+  //   indicated hp = fuel (lbs/hr) * k_inverse_isfc * efficiency * spark - friction
+  double k_piston_speed_fps_per_rpm = 0.0;
+  double k_air0_m3 = 0.0, k_air1_m3 = 0.0;
+  double k_fmep_pa_per_rpm = 0.0;
+  double k_pumping = 0.0;
+  double k_inverse_isfc = 0.0;
 };
 
 // Electric engine (<electric_engine>)
@@ -222,7 +242,19 @@ struct PropellerSpec {
   // one bracketing serves both lookups.
   bool shared_ct_cp_breakpoints = false;
   bool shared_mach_breakpoints = false;
+  // Powers of the diameter the loads use, set by derive_propeller_constants (load_propeller
+  // calls it; a spec built by hand must too): D^4 (ft^4), D^5 (ft^5), D^5 / (2 pi), pi D (ft).
+  double d4_ft4 = 0.0, d5_ft5 = 0.0, torque_d5_ft5 = 0.0, tip_ft = 0.0;
 };
+
+// Sets PropellerSpec's derived powers of the diameter from diameter_ft.
+inline void derive_propeller_constants(PropellerSpec& s) {
+  const double d = s.diameter_ft;
+  s.d4_ft4 = d * d * d * d;  // as the loads multiplied it out
+  s.d5_ft5 = s.d4_ft4 * d;
+  s.torque_d5_ft5 = s.d5_ft5 / (2.0 * units::kPi);
+  s.tip_ft = units::kPi * d;
+}
 
 // Indices of one engine's properties.
 struct EngineProps {
@@ -257,6 +289,19 @@ struct EngineProps {
   PropertyIndex j_row = kNoProperty;        // search hint of the advance ratio in C_THRUST
 };
 
+// EngineProps is nothing but property indices, in this order: kEnginePropCount of them.
+inline constexpr std::size_t kEnginePropCount = sizeof(EngineProps) / sizeof(PropertyIndex);
+static_assert(sizeof(EngineProps) == kEnginePropCount * sizeof(PropertyIndex) &&
+                  std::is_trivially_copyable_v<EngineProps>,
+              "EngineProps must hold only PropertyIndex fields");
+// The layout of an engine's properties interned as one block (EngineDef::block_base): each field
+// holds its position, the offset of that property from the block's first.
+inline constexpr EngineProps kEngineBlockLayout = [] {
+  std::array<PropertyIndex, kEnginePropCount> offsets{};
+  for (std::size_t k = 0; k < offsets.size(); ++k) offsets[k] = static_cast<PropertyIndex>(k);
+  return std::bit_cast<EngineProps>(offsets);
+}();
+
 // A FUEL tank an engine draws from (its <feed>s without the oxidizer tanks), in feed order.
 struct FuelFeed {
   PropertyIndex priority = kNoProperty, contents = kNoProperty;
@@ -281,14 +326,23 @@ struct EngineDef {
   // feed tank (lbs/gal; 6.02 without a feed), for fuel-flow-rate-gph
   double disk_area_ft2 = 0.0;
   double feed_density_lbs_gal = 6.02;
+  double gph_per_pps = 3600.0 / 6.02;  // 3600 / feed_density_lbs_gal
+  // the propeller's angular momentum per rpm along the thrust axis, slug*ft2*rad/s:
+  // ixx * 2 pi / 60 * sense (0 for a direct thruster)
+  double spin_momentum_per_rpm = 0.0;
   bool p_factor_applies = false;  // p_factor > 1e-4 on a propeller
   EngineProps p;
+  // p.throttle when the engine's properties are one block in kEngineBlockLayout's order
+  // (p.x == block_base + kEngineBlockLayout.x for every field: they were new names when load
+  // interned them), else kNoProperty
+  PropertyIndex block_base = kNoProperty;
 };
 
 struct TankDef {
   bool oxidizer = false;
   Eigen::Vector3d location_in = Eigen::Vector3d::Zero();
   Eigen::Vector3d drain_location_in = Eigen::Vector3d::Zero();
+  Eigen::Vector3d drain_to_full_in = Eigen::Vector3d::Zero();  // location_in - drain_location_in
   double capacity_lbs = 0.0;
   double unusable_lbs = 0.0;
   double standpipe_lbs = 0.0;
@@ -309,6 +363,7 @@ struct PropulsionData {
   std::vector<EngineDef> engines;
   std::vector<TankDef> tanks;
   // globals
+  bool engine_blocks = false;  // every engine's block_base is set
   PropertyIndex magneto_cmd = kNoProperty, starter_cmd = kNoProperty, cutoff_cmd = kNoProperty,
                 set_running = kNoProperty, fuel_freeze = kNoProperty,
                 total_oxidizer = kNoProperty;
@@ -342,6 +397,10 @@ inline constexpr double kWattsPerHp = 745.7;
 inline constexpr double kFtToM = 0.3048;
 inline constexpr double kBoostHysteresisPa = 1000.0;
 inline constexpr double kFadeRpm = 30.0;
+// fuel flow (lbs/hr) = air flow (m3/s) * MAP (Pa) * phi / T_amb (R) * kFuelPph: the manifold
+// density MAP / (R T_amb / 1.8), over the stoichiometric ratio, kg/s -> lbs/hr
+inline constexpr double kFuelPph = 1.8 / kAirGasConstant / kStoichiometric * kKgToLb * 3600.0;
+inline constexpr double kRpmToRadS = 2.0 * units::kPi / 60.0;
 
 inline double mean_piston_speed_fps(const PistonSpec& s, double rpm) {
   return std::max(rpm, 0.0) * s.stroke_in / 360.0;
@@ -371,7 +430,7 @@ struct PistonOutput {
   const double p_amb = p_amb_psf * units::kPsfToPa;
   const double p_total = p_total_psf > 0.0 ? p_total_psf * units::kPsfToPa : p_amb;
   const double p_ram = p_amb + s.ram_air_factor * (p_total - p_amb);
-  const double speed = mean_piston_speed_fps(s, engine_rpm);
+  const double speed = std::max(engine_rpm, 0.0) * s.k_piston_speed_fps_per_rpm;
   const double z_engine = speed > 0.0 ? s.peak_piston_speed_fps / speed : 999999.0;
   const double z_throttle = (1.0 - thr) * (1.0 - thr) * s.z_throttle;
   return p_ram * z_engine / (z_engine + s.z_airbox + z_throttle);
@@ -438,24 +497,22 @@ struct PistonOutput {
   PistonOutput o;
   const double n_rpm = std::max(rpm, 0.0);
   const double p_amb = air.p_psf * units::kPsfToPa;
-  const double t_amb_k = air.t_r / 1.8;
   const double cr = s.compression_ratio;
-  // air flow: the exhaust-to-manifold pressure ratio's loss of volumetric efficiency
+  // air flow: half the swept volume per revolution times the volumetric efficiency and the
+  // exhaust-to-manifold pressure ratio's loss of it, (g - 1) / g + (CR - ratio) / (g (CR - 1))
+  // (the constant factors merged at load: PistonSpec::k_air0_m3, k_air1_m3)
   const double ratio = map_pa < 1.0 ? cr : std::min(p_amb / map_pa, cr);
-  const double ve =
-      (kGammaIntake - 1.0) / kGammaIntake + (cr - ratio) / (kGammaIntake * (cr - 1.0));
-  o.air_m3_s = s.displacement_m3 * (n_rpm / 60.0) / 2.0 * s.volumetric_efficiency * ve;
-  const double air_kg_s = o.air_m3_s * std::max(map_pa, 0.0) / (kAirGasConstant * t_amb_k);
-  const double fuel_pph = air_kg_s * phi / kStoichiometric * kKgToLb * 3600.0;
+  o.air_m3_s = n_rpm * (s.k_air0_m3 + (cr - ratio) * s.k_air1_m3);
+  // fuel: the air's mass flow at the manifold density MAP / (R T_amb) times phi / 14.7
+  const double fuel_pph = o.air_m3_s * std::max(map_pa, 0.0) * phi * kFuelPph / air.t_r;
 
-  const double speed_m_s = mean_piston_speed_fps(s, n_rpm) * kFtToM;
   double indicated_hp = -s.static_friction_hp;
   double fmep = 0.0;
   double starter_hp = 0.0;
   if (running) {
     const double spark = magnetos == 3 ? 1.0 : magnetos == 0 ? 0.0 : s.spark_fail_factor;
-    fmep = -(s.fmep_dynamic_pa_per_m_s * speed_m_s + s.fmep_static_pa);
-    indicated_hp = fuel_pph / s.isfc_lbs_hphr * me * spark - s.static_friction_hp;
+    fmep = -(n_rpm * s.k_fmep_pa_per_rpm + s.fmep_static_pa);
+    indicated_hp = fuel_pph * s.k_inverse_isfc * me * spark - s.static_friction_hp;
     o.fuel_pph = fuel_pph;
   } else if (cranking) {
     o.q_starter_lbsft = s.starter_torque_lbsft * std::max(0.0, 1.0 - n_rpm / s.starter_rpm);
@@ -463,8 +520,7 @@ struct PistonOutput {
     indicated_hp = starter_hp;
   }
   const double pmep = (tmap_pa - p_amb) * s.volumetric_efficiency;
-  const double pumping_hp =
-      (pmep + fmep) * s.displacement_m3 * n_rpm / (s.cycles * kPumpingConstant);
+  const double pumping_hp = (pmep + fmep) * n_rpm * s.k_pumping;
   double boost_loss_hp = 0.0;
   if (s.boost_loss_factor > 0.0 && tmap_pa > 0.0 && map_pa > tmap_pa) {
     const double g = kGammaBoost;
@@ -475,8 +531,8 @@ struct PistonOutput {
   o.indicated_hp = indicated_hp;
   o.power_hp = indicated_hp + pumping_hp - boost_loss_hp;
   // torque of everything but the starter, faded out below kFadeRpm
-  const double omega = n_rpm * 2.0 * units::kPi / 60.0;
-  const double omega_fade = kFadeRpm * 2.0 * units::kPi / 60.0;
+  const double omega = n_rpm * kRpmToRadS;
+  constexpr double omega_fade = kFadeRpm * kRpmToRadS;
   const double other_hp = o.power_hp - starter_hp;
   o.q_brake_lbsft =
       other_hp * kHpToFtLbfPerS / std::max(omega, omega_fade) * std::min(1.0, n_rpm / kFadeRpm);
@@ -525,7 +581,7 @@ struct PropOutput {
     o.ct = s.c_thrust.lookup(o.j, pitch_deg) * s.ct_factor;
     o.cp = s.c_power.lookup(o.j, pitch_deg) * s.cp_factor;
   }
-  const double tip = units::kPi * n * d;
+  const double tip = n * s.tip_ft;
   o.tip_mach = a_fps > 0.0 ? std::sqrt(v_axial_fps * v_axial_fps + tip * tip) / a_fps : 0.0;
   if (torque_only) {
     if (!s.cp_mach.empty()) o.cp *= s.cp_mach.lookup(o.tip_mach);
@@ -537,12 +593,13 @@ struct PropOutput {
     if (!s.ct_mach.empty()) o.ct *= s.ct_mach.lookup(o.tip_mach);
     if (!s.cp_mach.empty()) o.cp *= s.cp_mach.lookup(o.tip_mach);
   }
-  const double n2 = n * n, d4 = d * d * d * d;
-  if (!torque_only) o.thrust_lbs = o.ct * rho * n2 * d4;
-  o.power_ftlbps = o.cp * rho * n2 * n * d4 * d;
-  // torque = P / omega = CP rho n^2 D^5 / (2 pi): finite at n = 0
-  o.torque_lbsft = o.cp * rho * n2 * d4 * d / (2.0 * units::kPi);
-  if (n <= kStationaryRps) {
+  // thrust CT rho n^2 D^4, power CP rho n^3 D^5 and torque = P / omega = CP rho n^2 D^5 / (2 pi)
+  // (finite at n = 0), the powers of D from the spec
+  const double cp_rho_n2 = o.cp * rho * (n * n);
+  if (!torque_only) o.thrust_lbs = o.ct * rho * (n * n) * s.d4_ft4;
+  o.power_ftlbps = cp_rho_n2 * n * s.d5_ft5;
+  o.torque_lbsft = cp_rho_n2 * s.torque_d5_ft5;
+  if (n <= kStationaryRps) [[unlikely]] {
     // JSBSim's estimate for a (nearly) stationary propeller, so that the airflow can start it
     // windmilling: the blades (area D^2 / 32 per blade) at a lift coefficient
     // min((90 - blade angle) / 20, 1.5) give an absorbed power of -0.2 pi * 0.19 CL A D rho V|V|,
