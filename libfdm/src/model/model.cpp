@@ -69,28 +69,12 @@ Eigen::Matrix3d ModelImpl::R_ecef_from_eci_at(double t) const {
   return fdm::R_ecef_from_eci(earth_rate() * t);
 }
 
-void ModelImpl::earth_angle_sin_cos(double t, double& s, double& c) const {
-  const double angle = earth_rate() * t;
-  const double d = angle - earth_trig_angle_rad;
-  if (d == 0.0) {
-    s = earth_trig_sin;
-    c = earth_trig_cos;
-    return;
-  }
-  if (earth_trig_age >= kEarthTrigRefresh || !(std::fabs(d) < 1e-3)) {
-    s = std::sin(angle);
-    c = std::cos(angle);
-    earth_trig_age = 0;
-  } else {
-    // sin d and cos d to within 1e-17 (|d| < 1e-3: the next terms are d^5/120 and d^6/720),
-    // below the rounding of the results
-    const double d2 = d * d;
-    const double sd = d * (1.0 - d2 * (1.0 / 6.0));
-    const double cd = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0));
-    s = earth_trig_sin * cd + earth_trig_cos * sd;
-    c = earth_trig_cos * cd - earth_trig_sin * sd;
-    ++earth_trig_age;
-  }
+// The out-of-line part of earth_angle_sin_cos(): sine and cosine afresh (every kEarthTrigRefresh
+// calls, or after a move of 1e-3 rad or more).
+void ModelImpl::earth_angle_sin_cos_refresh(double angle, double& s, double& c) const {
+  s = std::sin(angle);
+  c = std::cos(angle);
+  earth_trig_age = 0;
   earth_trig_angle_rad = angle;
   earth_trig_sin = s;
   earth_trig_cos = c;
@@ -102,28 +86,22 @@ Eigen::Vector3d ModelImpl::gravitation_eci(const Eigen::Vector3d& r_eci, double 
   // and rotating back gives the same vector (up to rounding) as evaluating the ECEF formula on
   // the ECI position directly, without the rotation angle's sin/cos and two matrix products.
   // The planet's GM, J2 and radius (<planet>; WGS-84 unless the aircraft file says otherwise).
+  if (gravitation_wgs84_j2) return gravitation_ecef(r_eci, GravitationModel::J2);
   return planet_gravitation(def->planet, r_eci, options.gravity == GravityModel::Wgs84J2);
 }
 
-Eigen::Vector3d ModelImpl::gravitation_at_state() const {
+void ModelImpl::update_gravitation_at_state() const {
   // Asked twice for the same position: by the publication after a step and by the first
   // integration stage of the next step.
-  if (!have_gravitation || x.r_eci_m != gravitation_at_m) {
-    gravitation_m_s2 = gravitation_eci(x.r_eci_m, time_s);
-    gravitation_at_m = x.r_eci_m;
-    have_gravitation = true;
-  }
-  return gravitation_m_s2;
+  gravitation_m_s2 = gravitation_eci(x.r_eci_m, time_s);
+  gravitation_at_m = x.r_eci_m;
+  have_gravitation = true;
 }
 
-const Eigen::Matrix3d& ModelImpl::R_eci_from_body() const {
-  const Eigen::Quaterniond& q = x.q_eci_from_body;
-  if (!have_R_eci_from_body || q.coeffs() != R_eci_from_body_q.coeffs()) {
-    R_eci_from_body_m = q.toRotationMatrix();
-    R_eci_from_body_q = q;
-    have_R_eci_from_body = true;
-  }
-  return R_eci_from_body_m;
+void ModelImpl::update_R_eci_from_body() const {
+  R_eci_from_body_m = x.q_eci_from_body.toRotationMatrix();
+  R_eci_from_body_q = x.q_eci_from_body;
+  have_R_eci_from_body = true;
 }
 
 const AtmosphereState& ModelImpl::sea_level_atmosphere() {
@@ -158,7 +136,7 @@ namespace {
   d.r_dot = s.v_eci_m_s;
   d.v_dot = v_dot;
   const Eigen::Vector3d& w = s.omega_body_rad_s;
-  d.omega_dot = mass.inertia_inv * (moment_nm - w.cross(mass.inertia_kg_m2 * w));
+  d.omega_dot = mass.inverse_inertia_matrix() * (moment_nm - w.cross(mass.inertia_matrix_kg_m2() * w));
   d.q_dot = quaternion_rate(s.q_eci_from_body, w);
   return d;
 }
@@ -197,35 +175,55 @@ V multistep(const V& x, Integrator method, const V& d0, const V* d1, const V* d2
   return x + dt * d0;
 }
 
-// What the four RK4 stages of one step share: the loads extrapolated linearly over the step
-// (the force in inertial axes, the moment in body axes), the mass properties, and the
-// gravitation at the step's start with its gradient.
-struct Rk4Frame {
-  const MassProperties* mass;
-  Eigen::Vector3d g0, r0;            // gravitation at r0 (m/s^2), r0 (m, ECI)
-  Eigen::Vector3d r0_unit;           // r0 / |r0|
-  double gm_r3 = 0.0;                // GM / |r0|^3 (1/s^2)
-  Eigen::Vector3d a_force, a_slope;  // F/m and d(F/m)/dt (m/s^2, m/s^3, ECI)
-  Eigen::Vector3d moment, moment_slope;  // N*m, N*m/s (body)
+// Body rates (rad/s) or their rates, and an attitude quaternion (w, x, y, z) or twice its rate.
+struct Rates {
+  double p, q, r;
+};
+// (w, x) and (y, z) in pairs (GCC's and Clang's vector extension: SSE2 registers), so that an
+// element-wise update takes one instruction for two elements.
+typedef double Pair __attribute__((vector_size(16)));
+struct Quat {
+  Pair wx, yz;
 };
 
-// The rotational part of the state's derivative (quaternion rate, Euler's equations) at tau
-// seconds into the step.
-struct RotationRate {
-  Eigen::Vector4d q_dot;
-  Eigen::Vector3d omega_dot;
+// Euler's equations in the angular momentum H = J w (body axes): dH/dt = M - w x H, w = K H,
+// with the inertia's inverse K as a symmetric tensor. K's first two rows as columns of pairs:
+// one instruction for two products.
+struct InverseInertia {
+  Pair c0, c1, c2;        // (Kxx, Kxy), (Kxy, Kyy), (Kxz, Kyz)
+  double kxz, kyz, kzz;   // the third row
 };
-[[gnu::always_inline]] inline RotationRate rk4_rotation_stage(const Rk4Frame& f, const Eigen::Quaterniond& q,
-                                                              const Eigen::Vector3d& w, double tau) {
-  RotationRate d;
-  const MassProperties& mp = *f.mass;
-  d.omega_dot = mp.inertia_inv * (f.moment + tau * f.moment_slope - w.cross(mp.inertia_kg_m2 * w));
-  d.q_dot = quaternion_rate(q, w);
-  return d;
+[[gnu::always_inline]] inline Rates rates_of(const InverseInertia& K, const Rates& H) {
+  const Pair pq = K.c0 * H.p + K.c1 * H.q + K.c2 * H.r;
+  return Rates{pq[0], pq[1], K.kxz * H.p + K.kyz * H.q + K.kzz * H.r};
+}
+[[gnu::always_inline]] inline Rates momentum_rate(const Rates& w, const Rates& H, double mx, double my, double mz) {
+  return Rates{mx - (w.q * H.r - w.r * H.q), my - (w.r * H.p - w.p * H.r), mz - (w.p * H.q - w.q * H.p)};
+}
+[[gnu::always_inline]] inline Rates rates_plus(const Rates& a, double h, const Rates& d) {
+  return Rates{a.p + h * d.p, a.q + h * d.q, a.r + h * d.r};
 }
 
-[[gnu::always_inline]] inline Eigen::Quaterniond advance_q(const Eigen::Quaterniond& q, const Eigen::Vector4d& q_dot, double h) {
-  return Eigen::Quaterniond(q.w() + h * q_dot[0], q.x() + h * q_dot[1], q.y() + h * q_dot[2], q.z() + h * q_dot[3]);
+// Twice the quaternion rate: q (x) (0, w), i.e.
+// (w', x') = p (-x, w) + q (-y, -z) + r (-z, y), (y', z') = p (z, -y) + q (w, x) + r (-x, w).
+[[gnu::always_inline]] inline Quat quaternion_rate2(const Quat& s, const Rates& w) {
+  const Pair u{-s.wx[1], s.wx[0]}, t{-s.yz[1], s.yz[0]};  // (-x, w), (-z, y)
+  return Quat{w.p * u - w.q * s.yz + w.r * t, w.q * s.wx + w.r * u - w.p * t};
+}
+[[gnu::always_inline]] inline Quat quat_plus(const Quat& a, double h, const Quat& d) {
+  return Quat{a.wx + h * d.wx, a.yz + h * d.yz};
+}
+
+// True when none of the state's 13 numbers is infinite or NaN (x * 0 is 0 for finite x, NaN
+// otherwise), by pairs.
+[[gnu::always_inline]] inline bool state_finite(const RigidState& x) {
+  const Eigen::Vector3d& r = x.r_eci_m;
+  const Eigen::Vector3d& v = x.v_eci_m_s;
+  const Eigen::Vector3d& w = x.omega_body_rad_s;
+  const Eigen::Quaterniond& q = x.q_eci_from_body;
+  const Pair z = ((Pair{r.x(), r.y()} * 0.0 + Pair{r.z(), v.x()} * 0.0) + (Pair{v.y(), v.z()} * 0.0 + Pair{q.x(), q.y()} * 0.0)) +
+                 ((Pair{q.z(), q.w()} * 0.0 + Pair{w.x(), w.y()} * 0.0) + Pair{w.z(), 0.0} * 0.0);
+  return z[0] + z[1] == 0.0;
 }
 
 // One step of the rigid body under loads extrapolated linearly over the step: the classical RK4
@@ -236,72 +234,108 @@ struct RotationRate {
 // 1e-3 of it, left out: over the metres a step moves that is below 1e-8 m/s^2 at 300 m/s, and
 // the curvature below 1e-11 m/s^2). RK4 integrates such a system exactly to fourth order in dt,
 // which is the Taylor polynomial written out below (what it leaves out, G^2 dt^4 and G a' dt^4,
-// is below 1e-15 m/s); the four stages are then needed for the rotation only.
-void integrate_rk4(ModelImpl& m, double dt) {
-  const RigidState& x = m.x;
-  Rk4Frame f;
-  f.mass = &m.mass;
-  const double inv_mass = 1.0 / m.mass.mass_kg;
+// is below 1e-15 m/s); the four stages are then needed for the rotation only. Scalar code on the
+// symmetric inertia and its inverse (six elements each); the moment at the stages' times
+// 0, dt/2 and dt is the step's moment plus 0, 1/2 and 1 times its change over the last step.
+// @return false when the new state is not finite.
+bool integrate_rk4(ModelImpl& m, double dt) {
+  RigidState& x = m.x;
+  const MassProperties& mp = m.mass;
+  const double inv_mass = 1.0 / mp.mass_kg;
   // The force is extrapolated in inertial axes (the moment in body axes): a force whose
   // direction is fixed in space, such as the drag of a tumbling sphere, then stays fixed
   // within the step; extrapolated in body axes it would pick up a spurious second-order
   // component of (omega dt)^2 along the stage rotations (NASA check cases 04/05: 5.8e-4 ft/s of
   // sideways drift in 30 s at 0.65 rad/s). For a body-fixed force both are accurate to O(dt^2).
-  const Eigen::Vector3d force_eci_n = m.R_eci_from_body() * m.loads.force_n;
-  f.a_force = force_eci_n * inv_mass;
+  const Eigen::Matrix3d& R = m.R_eci_from_body();
+  const Eigen::Vector3d& F = m.loads.force_n;
+  const Eigen::Vector3d& M0 = m.loads.moment_nm;
+  const Eigen::Vector3d force_eci_n(R(0, 0) * F.x() + R(0, 1) * F.y() + R(0, 2) * F.z(),
+                                    R(1, 0) * F.x() + R(1, 1) * F.y() + R(1, 2) * F.z(),
+                                    R(2, 0) * F.x() + R(2, 1) * F.y() + R(2, 2) * F.z());
+  Eigen::Vector3d a_slope = Eigen::Vector3d::Zero();  // d(F/m)/dt, ECI (m/s^3)
+  Eigen::Vector3d dM = Eigen::Vector3d::Zero();       // the moment's change over the last step
   if (m.have_previous_loads) {
-    f.a_slope = (force_eci_n - m.previous_force_eci_n) * (inv_mass / dt);
-    f.moment_slope = (m.loads.moment_nm - m.previous_loads.moment_nm) / dt;
-  } else {
-    f.a_slope.setZero();
-    f.moment_slope.setZero();
-  }
-  f.moment = m.loads.moment_nm;
-  f.g0 = m.gravitation_at_state();
-  f.r0 = x.r_eci_m;
-  const double r2 = f.r0.squaredNorm();
-  if (r2 > 0.0) {
-    const double r = std::sqrt(r2);
-    f.r0_unit = f.r0 / r;
-    f.gm_r3 = m.def->planet.gm_m3_s2 / (r2 * r);
-  } else {
-    f.r0_unit.setZero();
+    a_slope = (force_eci_n - m.previous_force_eci_n) * (inv_mass / dt);
+    dM = M0 - m.previous_loads.moment_nm;
   }
   m.previous_force_eci_n = force_eci_n;
 
   // Translation.
-  const auto gradient = [&f](const Eigen::Vector3d& d) -> Eigen::Vector3d {
-    return f.gm_r3 * (3.0 * f.r0_unit.dot(d) * f.r0_unit - d);
-  };
-  const Eigen::Vector3d& v0 = x.v_eci_m_s;
-  const Eigen::Vector3d a0 = f.g0 + f.a_force;              // acceleration at the start
-  const Eigen::Vector3d jerk = f.a_slope + gradient(v0);    // its rate
-  const Eigen::Vector3d snap = gradient(a0);                // and the rate of that
-  RigidState n;
-  n.v_eci_m_s = v0 + dt * (a0 + dt * (0.5 * jerk + dt * (1.0 / 6.0) * snap));
-  n.r_eci_m = x.r_eci_m + dt * (v0 + dt * (0.5 * a0 + dt * ((1.0 / 6.0) * jerk + dt * (1.0 / 24.0) * snap)));
+  const Eigen::Vector3d g0 = m.gravitation_at_state();
+  const Eigen::Vector3d r0 = x.r_eci_m, v0 = x.v_eci_m_s;
+  const double r2 = r0.squaredNorm();
+  // G d = gm_r3 (3 (r0.d) r0 / |r0|^2 - d)
+  double gm_r3 = 0.0, k3 = 0.0;
+  if (r2 > 0.0) {
+    gm_r3 = m.def->planet.gm_m3_s2 / (r2 * std::sqrt(r2));
+    k3 = 3.0 * gm_r3 / r2;
+  }
+  const Eigen::Vector3d a0 = g0 + force_eci_n * inv_mass;            // acceleration at the start
+  const Eigen::Vector3d jerk = a_slope + (k3 * r0.dot(v0)) * r0 - gm_r3 * v0;  // its rate
+  const Eigen::Vector3d snap = (k3 * r0.dot(a0)) * r0 - gm_r3 * a0;   // and the rate of that
+  const double dt6 = dt * (1.0 / 6.0), dt24 = dt * (1.0 / 24.0);
+  x.v_eci_m_s = v0 + dt * (a0 + dt * (0.5 * jerk + dt6 * snap));
+  x.r_eci_m = r0 + dt * (v0 + dt * (0.5 * a0 + dt * ((1.0 / 6.0) * jerk + dt24 * snap)));
 
   // Rotation.
-  const double h = 0.5 * dt;
+  const SymmetricTensor& J = mp.inertia_sym_kg_m2;
+  const SymmetricTensor& K = mp.inertia_inv_sym;
   const Eigen::Quaterniond& q0 = x.q_eci_from_body;
   const Eigen::Vector3d& w0 = x.omega_body_rad_s;
-  const RotationRate k1 = rk4_rotation_stage(f, q0, w0, 0.0);
-  const RotationRate k2 = rk4_rotation_stage(f, advance_q(q0, k1.q_dot, h), w0 + h * k1.omega_dot, h);
-  const RotationRate k3 = rk4_rotation_stage(f, advance_q(q0, k2.q_dot, h), w0 + h * k2.omega_dot, h);
-  const RotationRate k4 = rk4_rotation_stage(f, advance_q(q0, k3.q_dot, dt), w0 + dt * k3.omega_dot, dt);
-  const double w6 = dt / 6.0;
-  n.q_eci_from_body = advance_q(q0, k1.q_dot + 2.0 * (k2.q_dot + k3.q_dot) + k4.q_dot, w6);
-  n.omega_body_rad_s = w0 + w6 * (k1.omega_dot + 2.0 * (k2.omega_dot + k3.omega_dot) + k4.omega_dot);
-  m.x = n;
-  RigidDerivative& d = m.last_derivative;  // at the step's start
-  d.r_dot = v0;
-  d.v_dot = a0;
-  d.q_dot = k1.q_dot;
-  d.omega_dot = k1.omega_dot;
+  // The body rates do not depend on the attitude: their four stages first (keeping each
+  // stage's rates), then the attitude's with those rates; two passes with fewer values live.
+  // The rates' stages integrate the angular momentum H = J w (J constant over the step, RK4 on
+  // H is RK4 on w: the method commutes with a linear change of variables), one matrix product
+  // a stage fewer than Euler's equations in w.
+  const Rates w1{w0.x(), w0.y(), w0.z()};
+  const Rates H1{J[kXX] * w1.p + J[kXY] * w1.q + J[kXZ] * w1.r, J[kXY] * w1.p + J[kYY] * w1.q + J[kYZ] * w1.r,
+                 J[kXZ] * w1.p + J[kYZ] * w1.q + J[kZZ] * w1.r};
+  const InverseInertia Kp{Pair{K[kXX], K[kXY]}, Pair{K[kXY], K[kYY]}, Pair{K[kXZ], K[kYZ]}, K[kXZ], K[kYZ], K[kZZ]};
+  const double mhx = M0.x() + 0.5 * dM.x(), mhy = M0.y() + 0.5 * dM.y(), mhz = M0.z() + 0.5 * dM.z();
+  const double h = 0.5 * dt;
+  const Rates k1 = momentum_rate(w1, H1, M0.x(), M0.y(), M0.z());
+  const Rates H2 = rates_plus(H1, h, k1);
+  const Rates w2 = rates_of(Kp, H2);
+  const Rates k2 = momentum_rate(w2, H2, mhx, mhy, mhz);
+  const Rates H3 = rates_plus(H1, h, k2);
+  const Rates w3 = rates_of(Kp, H3);
+  const Rates k3s = momentum_rate(w3, H3, mhx, mhy, mhz);
+  const Rates H4 = rates_plus(H1, dt, k3s);
+  const Rates w4 = rates_of(Kp, H4);
+  const Rates k4 = momentum_rate(w4, H4, M0.x() + dM.x(), M0.y() + dM.y(), M0.z() + dM.z());
+  const Rates H5{H1.p + dt6 * (k1.p + 2.0 * (k2.p + k3s.p) + k4.p), H1.q + dt6 * (k1.q + 2.0 * (k2.q + k3s.q) + k4.q),
+                 H1.r + dt6 * (k1.r + 2.0 * (k2.r + k3s.r) + k4.r)};
+  const Rates w5 = rates_of(Kp, H5);
+  x.omega_body_rad_s = Eigen::Vector3d(w5.p, w5.q, w5.r);
+  const Quat a1{Pair{q0.w(), q0.x()}, Pair{q0.y(), q0.z()}};
+  const Quat d1 = quaternion_rate2(a1, w1);
+  Quat sum = d1;
+  Quat d = quaternion_rate2(quat_plus(a1, 0.5 * h, d1), w2);
+  sum = quat_plus(sum, 2.0, d);
+  d = quaternion_rate2(quat_plus(a1, 0.5 * h, d), w3);
+  sum = quat_plus(sum, 2.0, d);
+  d = quaternion_rate2(quat_plus(a1, h, d), w4);
+  sum = quat_plus(sum, 1.0, d);
+  const Quat s1 = quat_plus(a1, dt * (1.0 / 12.0), sum);
+  // the quaternion normalised
+  const Pair n2 = s1.wx * s1.wx + s1.yz * s1.yz;
+  const double qn2 = n2[0] + n2[1];
+  const double qk = qn2 > 0.0 ? 1.0 / std::sqrt(qn2) : 1.0;
+  const Pair wx = s1.wx * qk, yz = s1.yz * qk;
+  x.q_eci_from_body = Eigen::Quaterniond(wx[0], wx[1], yz[0], yz[1]);
+
+  RigidDerivative& last = m.last_derivative;  // at the step's start
+  last.r_dot = v0;
+  last.v_dot = a0;
+  last.q_dot = Eigen::Vector4d(0.5 * d1.wx[0], 0.5 * d1.wx[1], 0.5 * d1.yz[0], 0.5 * d1.yz[1]);
+  const Rates w_dot = rates_of(Kp, k1);
+  last.omega_dot = Eigen::Vector3d(w_dot.p, w_dot.q, w_dot.r);
+  return state_finite(x);
 }
 
 // One step of the multistep integrators (each state group with its own, IntegratorOptions).
-[[gnu::noinline]] void integrate_multistep(ModelImpl& m, double dt) {
+[[gnu::noinline]] bool integrate_multistep(ModelImpl& m, double dt) {
   const double t = m.time_s;
   const IntegratorOptions& io = m.options.integrators;
   const RigidDerivative d = rigid_derivative(m, m.x, t, m.loads);
@@ -321,47 +355,46 @@ void integrate_rk4(ModelImpl& m, double dt) {
   const Eigen::Vector4d q1 = multistep<Eigen::Vector4d>(q0, io.rotational_position, d.q_dot, h1 ? &h1->q_dot : nullptr,
                                                         h2 ? &h2->q_dot : nullptr, h3 ? &h3->q_dot : nullptr, h, dt);
   n.q_eci_from_body = Eigen::Quaterniond(q1[0], q1[1], q1[2], q1[3]);
+  n.q_eci_from_body.normalize();
   m.x = n;
   m.history[2] = m.history[1];
   m.history[1] = m.history[0];
   m.history[0] = d;
   m.history_count = std::min(3, m.history_count + 1);
   m.last_derivative = d;
+  return state_finite(m.x);
 }
 
-void integrate(ModelImpl& m) {
+// One step of the state; @return false when the new state is not finite.
+bool integrate(ModelImpl& m) {
   const double dt = m.options.dt_s;
-  if (m.options.integrators.translational_rate == Integrator::RungeKutta4) {
-    integrate_rk4(m, dt);
-  } else {
-    integrate_multistep(m, dt);
-  }
-  m.x.q_eci_from_body.normalize();
+  const bool finite = m.options.integrators.translational_rate == Integrator::RungeKutta4 ? integrate_rk4(m, dt)
+                                                                                            : integrate_multistep(m, dt);
   m.previous_loads = m.loads;
   m.have_previous_loads = true;
+  return finite;
 }
 
-// Inertia of a point mass of `mass` at offset d (body axes): m (|d|^2 I - d d^T).
-// Element by element (symmetric), the same arithmetic as the matrix expression.
-[[gnu::always_inline]] inline Eigen::Matrix3d parallel_axis(double mass, const Eigen::Vector3d& d) {
-  const double sq = d.squaredNorm();
-  const double xy = mass * -(d.x() * d.y()), xz = mass * -(d.x() * d.z()), yz = mass * -(d.y() * d.z());
-  Eigen::Matrix3d j;
-  j << mass * (sq - d.x() * d.x()), xy, xz, xy, mass * (sq - d.y() * d.y()), yz, xz, yz,
-      mass * (sq - d.z() * d.z());
-  return j;
+// Inertia of a point mass of `mass` at offset (dx, dy, dz) (body axes): m (|d|^2 I - d d^T), as
+// a symmetric tensor.
+[[gnu::always_inline]] inline SymmetricTensor parallel_axis(double mass, double dx, double dy, double dz) {
+  const double sq = dx * dx + dy * dy + dz * dz;
+  return SymmetricTensor{mass * (sq - dx * dx), mass * -(dx * dy), mass * -(dx * dz),
+                         mass * (sq - dy * dy), mass * -(dy * dz), mass * (sq - dz * dz)};
 }
 
-// Inverse of a symmetric 3x3 matrix by its cofactors (the inertia tensor's own symmetry spares
+SymmetricTensor symmetric_of(const Eigen::Matrix3d& j) {
+  return SymmetricTensor{j(0, 0), j(0, 1), j(0, 2), j(1, 1), j(1, 2), j(2, 2)};
+}
+
+// Inverse of a symmetric 3x3 tensor by its cofactors (the inertia tensor's own symmetry spares
 // half of a general inverse's work).
-Eigen::Matrix3d symmetric_inverse(const Eigen::Matrix3d& j) {
-  const double a = j(0, 0), b = j(0, 1), c = j(0, 2), d = j(1, 1), e = j(1, 2), f = j(2, 2);
+SymmetricTensor symmetric_inverse(const SymmetricTensor& j) {
+  const double a = j[kXX], b = j[kXY], c = j[kXZ], d = j[kYY], e = j[kYZ], f = j[kZZ];
   const double A = d * f - e * e, B = c * e - b * f, C = b * e - c * d;
   const double D = a * f - c * c, E = b * c - a * e, F = a * d - b * b;
   const double k = 1.0 / (a * A + b * B + c * C);
-  Eigen::Matrix3d inv;
-  inv << A * k, B * k, C * k, B * k, D * k, E * k, C * k, E * k, F * k;
-  return inv;
+  return SymmetricTensor{A * k, B * k, C * k, D * k, E * k, F * k};
 }
 
 // Structural (x aft, y right, z up, inches) difference to body axes (x fwd, y right, z down, ft).
@@ -388,10 +421,11 @@ Eigen::Matrix3d shape_inertia(const PointMass& p, double mass_slug) {
   return j;
 }
 
+constexpr double kGravityFtS2 = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.174 ft/s^2
+
 // The empty aircraft plus the point masses (their weight, moment and inertia about the empty
 // CG) into mc. Out of line: it runs only when a point mass's weight changes.
 [[gnu::noinline, gnu::cold]] void cache_static_mass(const Definition& d, const double* v, MassCache& mc) {
-  constexpr double g_ft = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.174 ft/s^2
   const Eigen::Vector3d& ref_in = d.empty_cg_in;
   mc.point_weights_lbs.resize(d.point_masses.size());
   double weight = d.empty_weight_lbs;
@@ -403,69 +437,118 @@ Eigen::Matrix3d shape_inertia(const PointMass& p, double mass_slug) {
     mc.point_weights_lbs[i] = w;
     weight += w;
     moment += w * (p.location_in - ref_in);
-    const double ms = w * (1.0 / g_ft);
-    j += shape_inertia(p, ms) + parallel_axis(ms, structural_to_body_ft(p.location_in - ref_in));
+    const double ms = w * (1.0 / kGravityFtS2);
+    const Eigen::Vector3d b = structural_to_body_ft(p.location_in - ref_in);
+    j += shape_inertia(p, ms) + matrix_of(parallel_axis(ms, b.x(), b.y(), b.z()));
   }
   mc.static_weight_lbs = weight;
   mc.static_moment_lbs_in = moment;
-  mc.static_inertia_slug_ft2 = j;
+  mc.static_inertia_slug_ft2 = symmetric_of(j);
   mc.valid = true;
+  mc.have_result = false;
+}
+
+// The mass properties from the weight, moment (lbs in) and inertia (slug ft^2, body axes) of the
+// whole aircraft about the empty CG into m.mass and mc.published: about the CG by the parallel
+// axis theorem, J_cg = J_ref - M (|c|^2 I - c c^T), c the CG's offset from the reference. Out
+// of line: it runs only when an input changed.
+[[gnu::noinline]] void finish_mass(ModelImpl& m, MassCache& mc, double weight, double mx, double my, double mz,
+                                   SymmetricTensor j) {
+  const Definition& d = *m.def;
+  const Eigen::Vector3d& ref_in = d.empty_cg_in;
+  if (!(weight > 0.0)) {
+    weight = d.empty_weight_lbs;
+    mx = my = mz = 0.0;
+    j = symmetric_of(d.empty_inertia_slug_ft2);
+  }
+  const double cx = mx / weight, cy = my / weight, cz = mz / weight;  // the CG's offset from the reference
+  const double mass_slug = weight * (1.0 / kGravityFtS2);
+  const SymmetricTensor shift = parallel_axis(mass_slug, -cx * (1.0 / 12.0), cy * (1.0 / 12.0), -cz * (1.0 / 12.0));
+  for (int k = 0; k < 6; ++k) j[k] -= shift[k];
+  MassProperties& mp = m.mass;
+  mp.mass_kg = weight * u::kLbmToKg;
+  mp.cg_in = Eigen::Vector3d(ref_in.x() + cx, ref_in.y() + cy, ref_in.z() + cz);
+  for (int k = 0; k < 6; ++k) mp.inertia_sym_kg_m2[k] = j[k] * u::kSlugFt2ToKgM2;
+  mp.inertia_inv_sym = symmetric_inverse(mp.inertia_sym_kg_m2);
+  // inertia/*, in CoreProperty order from InertiaMassSlugs
+  mc.published = {mass_slug, weight, d.empty_weight_lbs, mp.cg_in.x(), mp.cg_in.y(), mp.cg_in.z(),
+                  j[kXX],    j[kYY], j[kZZ],             -j[kXY],     -j[kXZ],     -j[kYZ]};
+  mc.have_result = true;
+}
+
+// A tank's location changed (or is read for the first time): its offset and inertia per pound.
+[[gnu::noinline]] void tank_moved(const Definition& d, TankMassInput& t, const Eigen::Vector3d& at_in) {
+  t.location_in = at_in;
+  t.offset_in = at_in - d.empty_cg_in;
+  t.inertia_per_lbs = parallel_axis(1.0 / kGravityFtS2, -t.offset_in.x() * (1.0 / 12.0), t.offset_in.y() * (1.0 / 12.0),
+                                    -t.offset_in.z() * (1.0 / 12.0));
+}
+
+// The tanks read for the first time.
+[[gnu::noinline, gnu::cold]] void first_tank_inputs(const Definition& d, const double* v, MassCache& mc) {
+  const int n = d.propulsion->tank_count();
+  mc.tanks.assign(static_cast<std::size_t>(n), TankMassInput{});
+  for (int i = 0; i < n; ++i) tank_moved(d, mc.tanks[static_cast<std::size_t>(i)], d.propulsion->tank_location_in(v, i));
 }
 
 }  // namespace
 
 void update_mass(ModelImpl& m, double* v) {
   const Definition& d = *m.def;
-  constexpr double g_ft = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.174 ft/s^2
   // The empty aircraft and the point masses change only when a point mass's weight is written:
-  // their weight, moment and inertia about the empty CG are kept (m.mass_cache) and only the
-  // tanks, which drain every step, are added each time. Inertia about the CG by the parallel
-  // axis theorem: J_cg = J_ref - M (|c|^2 I - c c^T), c the CG's offset from the reference.
+  // their weight, moment and inertia about the empty CG are kept (m.mass_cache). The tanks
+  // (weight and location each) are read every step; the mass properties are made again only
+  // when one of these inputs differs from the last update's.
   MassCache& mc = m.mass_cache;
-  const Eigen::Vector3d& ref_in = d.empty_cg_in;
-  bool same = mc.valid && mc.point_weights_lbs.size() == d.point_masses.size();
-  for (std::size_t i = 0; same && i < d.point_masses.size(); ++i) {
-    same = mc.point_weights_lbs[i] == v[d.point_masses[i].weight_lbs];
+  const std::size_t n_pm = d.point_masses.size();
+  bool same = mc.valid && mc.point_weights_lbs.size() == n_pm;
+  if (same) {
+    const double* w = mc.point_weights_lbs.data();
+    const PointMass* p = d.point_masses.data();
+    for (std::size_t i = 0; i < n_pm; ++i) same &= w[i] == v[p[i].weight_lbs];
   }
   if (!same) cache_static_mass(d, v, mc);
+  bool changed = !mc.have_result;
+  // the empty aircraft and the point masses plus each tank's weight times its moment arm and
+  // inertia per pound, about the empty CG
   double weight = mc.static_weight_lbs;
-  Eigen::Vector3d moment = mc.static_moment_lbs_in;
-  Eigen::Matrix3d j = mc.static_inertia_slug_ft2;
-  const Propulsion& prop = *d.propulsion;
-  const int tanks = d.has_propulsion ? prop.tank_count() : 0;
-  for (int i = 0; i < tanks; ++i) {
-    const double w = prop.tank_weight_lbs(v, i);
-    const Eigen::Vector3d at = prop.tank_location_in(v, i) - ref_in;
-    weight += w;
-    moment += w * at;
-    j += parallel_axis(w * (1.0 / g_ft), structural_to_body_ft(at));
+  double mx = mc.static_moment_lbs_in.x(), my = mc.static_moment_lbs_in.y(), mz = mc.static_moment_lbs_in.z();
+  SymmetricTensor j = mc.static_inertia_slug_ft2;
+  if (d.has_propulsion) {
+    const Propulsion& prop = *d.propulsion;
+    const int n = prop.tank_count();
+    if (mc.tanks.size() != static_cast<std::size_t>(n)) {
+      first_tank_inputs(d, v, mc);
+      changed = true;
+    }
+    TankMassInput* t = mc.tanks.data();
+    for (int i = 0; i < n; ++i, ++t) {
+      const double w = prop.tank_weight_lbs(v, i);
+      // the location follows the contents: read again when the weight changed or is 0 (an empty
+      // tank's location is that of its (clamped) contents, which need not be 0)
+      if (w != t->weight_lbs || w == 0.0) {
+        const Eigen::Vector3d at = prop.tank_location_in(v, i);
+        if ((at.x() != t->location_in.x()) | (at.y() != t->location_in.y()) | (at.z() != t->location_in.z())) {
+          tank_moved(d, *t, at);
+          changed = true;
+        }
+        changed |= w != t->weight_lbs;
+        t->weight_lbs = w;
+      }
+      weight += w;
+      mx += w * t->offset_in.x();
+      my += w * t->offset_in.y();
+      mz += w * t->offset_in.z();
+      for (int k = 0; k < 6; ++k) j[k] += w * t->inertia_per_lbs[k];
+    }
   }
-  if (!(weight > 0.0)) {
-    weight = d.empty_weight_lbs;
-    moment.setZero();
-    j = d.empty_inertia_slug_ft2;
-  }
-  const Eigen::Vector3d c_in = moment / weight;  // the CG's offset from the reference
-  const Eigen::Vector3d cg = ref_in + c_in;
-  j -= parallel_axis(weight * (1.0 / g_ft), structural_to_body_ft(c_in));
-  m.mass.mass_kg = weight * u::kLbmToKg;
-  m.mass.cg_in = cg;
-  m.mass.inertia_kg_m2 = j * u::kSlugFt2ToKgM2;
-  m.mass.inertia_inv = symmetric_inverse(m.mass.inertia_kg_m2);
-  using CP = CoreProperty;
-  auto set = [v](CP p, double x) { v[index(p)] = x; };
-  set(CP::InertiaMassSlugs, weight * (1.0 / g_ft));
-  set(CP::InertiaWeightLbs, weight);
-  set(CP::InertiaEmptyWeightLbs, d.empty_weight_lbs);
-  set(CP::InertiaCgXIn, cg.x());
-  set(CP::InertiaCgYIn, cg.y());
-  set(CP::InertiaCgZIn, cg.z());
-  set(CP::InertiaIxxSlugsFt2, j(0, 0));
-  set(CP::InertiaIyySlugsFt2, j(1, 1));
-  set(CP::InertiaIzzSlugsFt2, j(2, 2));
-  set(CP::InertiaIxySlugsFt2, -j(0, 1));
-  set(CP::InertiaIxzSlugsFt2, -j(0, 2));
-  set(CP::InertiaIyzSlugsFt2, -j(1, 2));
+  if (changed) finish_mass(m, mc, weight, mx, my, mz, j);
+  static_assert(index(CoreProperty::InertiaIyzSlugsFt2) - index(CoreProperty::InertiaMassSlugs) == 11 &&
+                    index(CoreProperty::InertiaCgXIn) - index(CoreProperty::InertiaMassSlugs) == 3 &&
+                    index(CoreProperty::InertiaIxxSlugsFt2) - index(CoreProperty::InertiaMassSlugs) == 6 &&
+                    index(CoreProperty::InertiaIxySlugsFt2) - index(CoreProperty::InertiaMassSlugs) == 9,
+                "inertia/* are 12 consecutive core properties in MassCache::published's order");
+  std::memcpy(v + index(CoreProperty::InertiaMassSlugs), mc.published.data(), sizeof mc.published);
 }
 
 namespace {
@@ -512,28 +595,13 @@ namespace {
   v[c.compression_ft] = compression;
 }
 
-void ground_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbf, Eigen::Vector3d& mom_lbsft) {
-  f_lbf.setZero();
-  mom_lbsft.setZero();
-  const Definition& d = *m.def;
-  if (d.contacts.empty()) {
-    v[index(CoreProperty::GearWowAny)] = 0.0;
-    return;
-  }
+// The ground loads when some contact may touch: each contact point's depth, and the loads of
+// those in the ground. Out of line: airborne with room to spare, ground_loads() needs none of it.
+[[gnu::noinline]] void contact_loads(ModelImpl& m, double* v, double h_cg_ft, Eigen::Vector3d& f_lbf,
+                                     Eigen::Vector3d& mom_lbsft) {
   const Eigen::Matrix3d& R_ned_b = m.R_ned_from_body;
-  const double h_cg_ft = m.state.altitude_agl_m * (1.0 / u::kFtToM);
-  // Airborne with room to spare: every contact point is within contact_reach_in of the empty CG
-  // and the CG is |cg - empty CG| from it, so none is lower than that sum below the CG.
-  if (h_cg_ft * 12.0 > d.contact_reach_in + (m.mass.cg_in - d.empty_cg_in).norm()) {
-    for (const Contact& c : d.contacts) {
-      v[c.wow] = 0.0;
-      v[c.compression_ft] = 0.0;
-    }
-    v[index(CoreProperty::GearWowAny)] = 0.0;
-    return;
-  }
   bool any = false;
-  for (const Contact& c : d.contacts) {
+  for (const Contact& c : m.def->contacts) {
     const Eigen::Vector3d r_b = structural_to_body_ft(c.location_in - m.mass.cg_in);
     // the contact point's depth below the CG (the third row of R_ned_b r_b)
     const double height = h_cg_ft - (R_ned_b(2, 0) * r_b.x() + R_ned_b(2, 1) * r_b.y() + R_ned_b(2, 2) * r_b.z());
@@ -546,6 +614,26 @@ void ground_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbf, Eigen::Vector
     contact_load(m, v, c, r_b, -height, f_lbf, mom_lbsft);
   }
   v[index(CoreProperty::GearWowAny)] = any ? 1.0 : 0.0;
+}
+
+// Ground contact loads (body axes, lbf and lbf*ft about the CG) on flat terrain into f_lbf and
+// mom_lbsft (zero on entry).
+[[gnu::always_inline]] inline void ground_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbf,
+                                                Eigen::Vector3d& mom_lbsft) {
+  const Definition& d = *m.def;
+  const double h_cg_ft = m.state.altitude_agl_m * (1.0 / u::kFtToM);
+  // Airborne with room to spare: every contact point is within contact_reach_in of the empty CG
+  // and the CG is |cg - empty CG| from it, so none is lower than that sum below the CG. (No
+  // contacts: nothing to zero but the gear/wow flag.)
+  if (d.contacts.empty() || h_cg_ft * 12.0 > d.contact_reach_in + (m.mass.cg_in - d.empty_cg_in).norm()) {
+    for (const Contact& c : d.contacts) {
+      v[c.wow] = 0.0;
+      v[c.compression_ft] = 0.0;
+    }
+    v[index(CoreProperty::GearWowAny)] = 0.0;
+    return;
+  }
+  contact_loads(m, v, h_cg_ft, f_lbf, mom_lbsft);
 }
 
 }  // namespace
@@ -568,56 +656,66 @@ void compute_loads(ModelImpl& m, double* v, StepContext& ctx) {
   const bool same_a = a == m.trig_alpha_rad, same_b = b == m.trig_beta_rad;
   const double ca = same_a ? m.cos_alpha : std::cos(a), sa = same_a ? m.sin_alpha : std::sin(a);
   const double cb = same_b ? m.cos_beta : std::cos(b), sb = same_b ? m.sin_beta : std::sin(b);
-  Eigen::Matrix3d T_b_w;
-  T_b_w << ca * cb, -ca * sb, -sa, sb, cb, 0.0, sa * cb, -sa * sb, ca;
-  const auto ax = [&](AeroAxis e) { return axis[static_cast<int>(e)]; };
-  const Eigen::Vector3d f_wind(-ax(AeroAxis::Drag), ax(AeroAxis::Side), -ax(AeroAxis::Lift));
-  Eigen::Vector3d f_aero = T_b_w * f_wind +
-                           Eigen::Vector3d(ax(AeroAxis::X) - ax(AeroAxis::Axial), ax(AeroAxis::Y),
-                                           ax(AeroAxis::Z) - ax(AeroAxis::Normal));
-  Eigen::Vector3d m_arp(ax(AeroAxis::Roll), ax(AeroAxis::Pitch), ax(AeroAxis::Yaw));
+  const auto ax = [&axis](AeroAxis e) { return axis[static_cast<int>(e)]; };
+  // The wind-axis force (drag, side force and lift) into body axes: T_b_w f_wind, with
+  // T_b_w = [ca cb, -ca sb, -sa; sb, cb, 0; sa cb, -sa sb, ca].
+  const double fwx = -ax(AeroAxis::Drag), fwy = ax(AeroAxis::Side), fwz = -ax(AeroAxis::Lift);
+  const double cacb = ca * cb, casb = ca * sb, sacb = sa * cb, sasb = sa * sb;
+  const double fax = cacb * fwx - casb * fwy - sa * fwz + (ax(AeroAxis::X) - ax(AeroAxis::Axial));
+  const double fay = sb * fwx + cb * fwy + ax(AeroAxis::Y);
+  const double faz = sacb * fwx - sasb * fwy + ca * fwz + (ax(AeroAxis::Z) - ax(AeroAxis::Normal));
+  double mx = ax(AeroAxis::Roll), my = ax(AeroAxis::Pitch), mz = ax(AeroAxis::Yaw);
   if (d.moment_frame == MomentFrame::Stability) {
-    Eigen::Matrix3d T_b_s;
-    T_b_s << ca, 0.0, -sa, 0.0, 1.0, 0.0, sa, 0.0, ca;
-    m_arp = T_b_s * m_arp;
+    const double sx = ca * mx - sa * mz, sz = sa * mx + ca * mz;
+    mx = sx;
+    mz = sz;
   } else if (d.moment_frame == MomentFrame::Wind) {
-    m_arp = T_b_w * m_arp;
+    const double wx = cacb * mx - casb * my - sa * mz, wy = sb * mx + cb * my, wz = sacb * mx - sasb * my + ca * mz;
+    mx = wx;
+    my = wy;
+    mz = wz;
   }
-  const Eigen::Vector3d r_arp = structural_to_body_ft(d.aero_rp_in - m.mass.cg_in);
-  const Eigen::Vector3d m_aero = m_arp + r_arp.cross(f_aero);
+  // the moment about the CG: plus r_arp x f_aero, r_arp the reference point's offset (body ft)
+  const Eigen::Vector3d& cg_in = m.mass.cg_in;
+  const double rx = (cg_in.x() - d.aero_rp_in.x()) * (1.0 / 12.0), ry = (d.aero_rp_in.y() - cg_in.y()) * (1.0 / 12.0),
+               rz = (cg_in.z() - d.aero_rp_in.z()) * (1.0 / 12.0);
+  const double max_ = mx + (ry * faz - rz * fay), may = my + (rz * fax - rx * faz), maz = mz + (rx * fay - ry * fax);
 
-  Eigen::Vector3d f_gear, m_gear;
+  Eigen::Vector3d f_gear = Eigen::Vector3d::Zero(), m_gear = Eigen::Vector3d::Zero();
   ground_loads(m, v, f_gear, m_gear);
 
-  Eigen::Vector3d f_ext = Eigen::Vector3d::Zero(), m_ext = Eigen::Vector3d::Zero();
-  for (const Definition::ExternalForce& e : d.external_forces) {
-    const Eigen::Vector3d f = e.direction_body * v[e.magnitude_lbs];
-    f_ext += f;
-    m_ext += structural_to_body_ft(e.location_in - m.mass.cg_in).cross(f);
+  Eigen::Vector3d f_total = Eigen::Vector3d(fax, fay, faz) + f_prop + f_gear;
+  Eigen::Vector3d m_total = Eigen::Vector3d(max_, may, maz) + m_prop + m_gear;
+  if (!d.external_forces.empty()) {
+    Eigen::Vector3d f_ext = Eigen::Vector3d::Zero(), m_ext = Eigen::Vector3d::Zero();
+    for (const Definition::ExternalForce& e : d.external_forces) {
+      const Eigen::Vector3d f = e.direction_body * v[e.magnitude_lbs];
+      f_ext += f;
+      m_ext += structural_to_body_ft(e.location_in - cg_in).cross(f);
+    }
+    f_total += f_ext;
+    m_total += m_ext;
   }
-
-  const Eigen::Vector3d f_total = f_aero + f_prop + f_gear + f_ext;
-  const Eigen::Vector3d m_total = m_aero + m_prop + m_gear + m_ext;
   m.loads.force_n = f_total * u::kLbfToN;
   m.loads.moment_nm = m_total * u::kFtLbfToNm;
 
-  auto set3 = [v](CP x, const Eigen::Vector3d& val) {
-    v[index(x)] = val.x();
-    v[index(x) + 1] = val.y();
-    v[index(x) + 2] = val.z();
+  auto set3 = [v](CP p, double x, double y, double z) {
+    v[index(p)] = x;
+    v[index(p) + 1] = y;
+    v[index(p) + 2] = z;
   };
-  set3(CP::ForcesFbxAeroLbs, f_aero);
-  set3(CP::ForcesFwxAeroLbs, f_wind);
-  set3(CP::ForcesFbxPropLbs, f_prop);
-  set3(CP::ForcesFbxGearLbs, f_gear);
-  set3(CP::ForcesFbxTotalLbs, f_total);
-  set3(CP::MomentsLAeroLbsft, m_aero);
-  set3(CP::MomentsLPropLbsft, m_prop);
-  set3(CP::MomentsLGearLbsft, m_gear);
-  set3(CP::MomentsLTotalLbsft, m_total);
+  set3(CP::ForcesFbxAeroLbs, fax, fay, faz);
+  set3(CP::ForcesFwxAeroLbs, fwx, fwy, fwz);
+  set3(CP::ForcesFbxPropLbs, f_prop.x(), f_prop.y(), f_prop.z());
+  set3(CP::ForcesFbxGearLbs, f_gear.x(), f_gear.y(), f_gear.z());
+  set3(CP::ForcesFbxTotalLbs, f_total.x(), f_total.y(), f_total.z());
+  set3(CP::MomentsLAeroLbsft, max_, may, maz);
+  set3(CP::MomentsLPropLbsft, m_prop.x(), m_prop.y(), m_prop.z());
+  set3(CP::MomentsLGearLbsft, m_gear.x(), m_gear.y(), m_gear.z());
+  set3(CP::MomentsLTotalLbsft, m_total.x(), m_total.y(), m_total.z());
   const double weight = v[index(CP::InertiaWeightLbs)];
   v[index(CP::ForcesLoadFactor)] = weight > 0 ? -f_total.z() / weight : 0.0;
-  v[index(CP::ForcesLodNorm)] = std::abs(f_wind.x()) > 1e-9 ? -f_wind.z() / -f_wind.x() : 0.0;
+  v[index(CP::ForcesLodNorm)] = std::abs(fwx) > 1e-9 ? -fwz / -fwx : 0.0;
 }
 
 namespace {
@@ -1128,6 +1226,7 @@ Model::Model(std::shared_ptr<const AircraftDefinition> definition, const ModelOp
     impl_->throttle_cmd.push_back(c.find("fcs/throttle-cmd-norm[" + std::to_string(i) + "]"));
   }
   // Outputs the aircraft's files read are computed in every step, the others when read.
+  impl_->gravitation_wgs84_j2 = options.gravity == GravityModel::Wgs84J2 && impl_->def->planet.wgs84_gravitation();
   impl_->every_step_outputs = internal::kOutputsAll;
   if (options.outputs_on_demand) {
     impl_->every_step_outputs = 0;
@@ -1162,7 +1261,7 @@ void Model::step() {
   double* v = values_.data();
   internal::StepContext ctx{v, m.options.dt_s, &m.rng, false};
   internal::compute_loads(m, v, ctx);
-  internal::integrate(m);
+  const bool finite = internal::integrate(m);
   m.time_s += m.options.dt_s;
   ++m.frame;
   {
@@ -1180,10 +1279,7 @@ void Model::step() {
   }
   m.wind.step(m.options.dt_s, m.state.altitude_agl_m, m.state.true_airspeed_m_s, m.R_ned_from_body);
   internal::publish_step_outputs(m, v, &m.last_derivative);
-  if (!m.x.r_eci_m.allFinite() || !m.x.v_eci_m_s.allFinite() || !m.x.omega_body_rad_s.allFinite() ||
-      !m.x.q_eci_from_body.coeffs().allFinite()) {
-    m.diverged = true;
-  }
+  if (!finite) m.diverged = true;
 }
 
 void Model::step(int n) {

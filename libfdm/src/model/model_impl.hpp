@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -33,23 +34,51 @@ struct RigidDerivative {
   Eigen::Vector3d omega_dot = Eigen::Vector3d::Zero();
 };
 
-// Mass properties at the current instant (SI; CG also in structural inches).
+// A symmetric 3x3 tensor as its six distinct elements, in the order xx, xy, xz, yy, yz, zz.
+using SymmetricTensor = std::array<double, 6>;
+enum SymmetricElement : int { kXX = 0, kXY = 1, kXZ = 2, kYY = 3, kYZ = 4, kZZ = 5 };
+
+// The full matrix of a symmetric tensor.
+inline Eigen::Matrix3d matrix_of(const SymmetricTensor& j) {
+  Eigen::Matrix3d m;
+  m << j[kXX], j[kXY], j[kXZ], j[kXY], j[kYY], j[kYZ], j[kXZ], j[kYZ], j[kZZ];
+  return m;
+}
+
+// Mass properties at the current instant (SI; CG also in structural inches). The inertia about
+// the CG (body axes) and its inverse as symmetric tensors; inertia_matrix() and
+// inverse_inertia_matrix() give the full matrices.
 struct MassProperties {
   double mass_kg = 1.0;
   Eigen::Vector3d cg_in = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d inertia_kg_m2 = Eigen::Matrix3d::Identity();
-  Eigen::Matrix3d inertia_inv = Eigen::Matrix3d::Identity();
+  SymmetricTensor inertia_sym_kg_m2{1.0, 0.0, 0.0, 1.0, 0.0, 1.0};
+  SymmetricTensor inertia_inv_sym{1.0, 0.0, 0.0, 1.0, 0.0, 1.0};  // 1/(kg m^2)
+  Eigen::Matrix3d inertia_matrix_kg_m2() const { return matrix_of(inertia_sym_kg_m2); }
+  Eigen::Matrix3d inverse_inertia_matrix() const { return matrix_of(inertia_inv_sym); }
+};
+
+// What update_mass() last read of one tank, and the inertia about the empty CG it gives per
+// pound of contents at that location.
+struct TankMassInput {
+  double weight_lbs = 0.0;
+  Eigen::Vector3d location_in = Eigen::Vector3d::Zero();  // structural frame
+  Eigen::Vector3d offset_in = Eigen::Vector3d::Zero();    // location_in less the empty CG
+  SymmetricTensor inertia_per_lbs{};                       // slug ft^2 / lbs, body axes
 };
 
 // The part of the mass properties that changes only when a point mass's weight is written
 // (update_mass() adds the tanks to it): weight, moment and inertia of the empty aircraft and the
-// point masses about the empty CG.
+// point masses about the empty CG. And what the last update was made of (point-mass weights,
+// tank weights and locations), so that an update with the same inputs keeps its result.
 struct MassCache {
   bool valid = false;
   std::vector<double> point_weights_lbs;  // the weights it was made with
   double static_weight_lbs = 0.0;
-  Eigen::Vector3d static_moment_lbs_in = Eigen::Vector3d::Zero();     // about the empty CG
-  Eigen::Matrix3d static_inertia_slug_ft2 = Eigen::Matrix3d::Zero();  // about the empty CG, body axes
+  Eigen::Vector3d static_moment_lbs_in = Eigen::Vector3d::Zero();  // about the empty CG
+  SymmetricTensor static_inertia_slug_ft2{};                      // about the empty CG, body axes
+  bool have_result = false;
+  std::vector<TankMassInput> tanks;
+  std::array<double, 12> published{};  // the inertia/* values of the last update, CoreProperty order
 };
 
 // External (non-gravitational) loads in body axes about the CG, SI.
@@ -167,12 +196,23 @@ struct ModelImpl {
 
   // Gravitational acceleration in ECI at r (J2 or spherical), at Earth rotation angle.
   Eigen::Vector3d gravitation_eci(const Eigen::Vector3d& r_eci, double t) const;
+  // True when the gravitation is WGS-84's J2 model (the options and the planet say so), decided
+  // once when the model is made: gravitation_eci() is then fdm::gravitation_ecef() inline.
+  bool gravitation_wgs84_j2 = false;
   // The same at x.r_eci_m, kept for the position it was evaluated at.
-  Eigen::Vector3d gravitation_at_state() const;
+  Eigen::Vector3d gravitation_at_state() const {
+    if (!have_gravitation || x.r_eci_m != gravitation_at_m) update_gravitation_at_state();
+    return gravitation_m_s2;
+  }
+  void update_gravitation_at_state() const;
   mutable Eigen::Vector3d gravitation_at_m = Eigen::Vector3d::Zero(), gravitation_m_s2 = Eigen::Vector3d::Zero();
   mutable bool have_gravitation = false;
   // x.q_eci_from_body as a rotation matrix (made again only when the quaternion changed).
-  const Eigen::Matrix3d& R_eci_from_body() const;
+  const Eigen::Matrix3d& R_eci_from_body() const {
+    if (!have_R_eci_from_body || x.q_eci_from_body.coeffs() != R_eci_from_body_q.coeffs()) update_R_eci_from_body();
+    return R_eci_from_body_m;
+  }
+  void update_R_eci_from_body() const;
   mutable Eigen::Matrix3d R_eci_from_body_m = Eigen::Matrix3d::Identity();
   mutable Eigen::Quaterniond R_eci_from_body_q = Eigen::Quaterniond::Identity();
   mutable bool have_R_eci_from_body = false;
@@ -183,7 +223,27 @@ struct ModelImpl {
   // last sine and cosine are turned on by that small angle (its sine and cosine from their
   // series, exact to rounding), and every kEarthTrigRefresh calls, or after a larger move,
   // computed afresh, so that rounding cannot build up beyond about 1e-13 rad.
-  void earth_angle_sin_cos(double t, double& s, double& c) const;
+  // (The common case inline: turned on by a small angle; the rest out of line.)
+  void earth_angle_sin_cos(double t, double& s, double& c) const {
+    const double angle = earth_rate() * t;
+    const double d = angle - earth_trig_angle_rad;
+    if (earth_trig_age < kEarthTrigRefresh && std::fabs(d) < 1e-3) {
+      // sin d and cos d to within 1e-17 (|d| < 1e-3: the next terms are d^5/120 and d^6/720),
+      // below the rounding of the results; d = 0 gives the last values back exactly
+      const double d2 = d * d;
+      const double sd = d * (1.0 - d2 * (1.0 / 6.0));
+      const double cd = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0));
+      s = earth_trig_sin * cd + earth_trig_cos * sd;
+      c = earth_trig_cos * cd - earth_trig_sin * sd;
+      earth_trig_age += d != 0.0;
+      earth_trig_angle_rad = angle;
+      earth_trig_sin = s;
+      earth_trig_cos = c;
+    } else {
+      earth_angle_sin_cos_refresh(angle, s, c);
+    }
+  }
+  void earth_angle_sin_cos_refresh(double angle, double& s, double& c) const;
   static constexpr int kEarthTrigRefresh = 1024;
   mutable double earth_trig_angle_rad = 0.0, earth_trig_sin = 0.0, earth_trig_cos = 1.0;
   mutable int earth_trig_age = kEarthTrigRefresh;  // calls since the last full computation

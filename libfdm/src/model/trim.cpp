@@ -166,8 +166,8 @@ void Model::trim(TrimMode mode) {
         w_e * w_e * Eigen::Vector3d(r_ecef.x(), r_ecef.y(), 0.0);
     const Eigen::Vector3d g_b = R_ned_b.transpose() * (R_ecef_from_ned(lat, lon).transpose() * g_ecef);
     const Eigen::Vector3d acc = f_m + g_b - w_body.cross(v_body);
-    const Eigen::Matrix3d& J = m.mass.inertia_kg_m2;
-    const Eigen::Vector3d wdot = m.mass.inertia_inv * (m.loads.moment_nm - w_body.cross(J * w_body));
+    const Eigen::Matrix3d J = m.mass.inertia_matrix_kg_m2();
+    const Eigen::Vector3d wdot = m.mass.inverse_inertia_matrix() * (m.loads.moment_nm - w_body.cross(J * w_body));
     std::vector<double> r;
     r.reserve(res.size());
     for (const Residual& rr : res) {
