@@ -164,21 +164,111 @@ double sutherland_viscosity_pa_s(double temperature_k) {
          (temperature_k + kSutherlandTemperature_k);
 }
 
+namespace {
+
+// The state from the standard temperature and pressure at the altitude.
+inline AtmosphereState state_from_standard(double t_std, double p_std, double delta_temperature_k,
+                                           double sea_level_pressure_pa, bool viscosity = true) {
+  AtmosphereState s;
+  s.temperature_k = t_std + delta_temperature_k;
+  s.pressure_pa = p_std * (sea_level_pressure_pa / kStdSeaLevelPressure_pa);
+  s.density_kg_m3 = s.pressure_pa / (kR * s.temperature_k);
+  s.speed_of_sound_m_s = std::sqrt(kGamma * kR * s.temperature_k);
+  if (!viscosity) return s;
+  s.dynamic_viscosity_pa_s = kSutherlandBeta_kg_m_s_k05 * s.temperature_k * std::sqrt(s.temperature_k) /
+                             (s.temperature_k + kSutherlandTemperature_k);  // as sutherland_viscosity_pa_s
+  s.kinematic_viscosity_m2_s = s.dynamic_viscosity_pa_s / s.density_kg_m3;
+  return s;
+}
+
+// Largest |g0 dH / (R T_ref)| inside a track: the first term the five-term series leaves out is
+// then below 1e-17 of the pressure in every layer (|binomial(k, 6)| (0.004 / |k|)^6 for the
+// layers' exponents k = -g0 / (R L), 5.3 <= |k| <= 34.2; 0.004^6 / 6! in the isothermal ones).
+constexpr double kTrackScaleFraction = 0.004;
+
+// The closed form at h, which becomes the track's reference (out of line: once every few tens of
+// metres of climb or descent). Its pressure is evaluated in long double (where that is wider than
+// double, as on x86-64): the double pow/exp form loses |g0 / (R L)| / 2 ulp to the rounding of
+// T_b / T (up to 17 ulp at 20..32 km) and g0 dH / (R T_b) ulp to that of the exponent above
+// 86 km, which every pressure of the track would carry.
+[[gnu::noinline]] void new_track(double h, AtmosphereTrack& track, double* t_std, double* p_std) {
+  standard_tp(h, t_std, p_std);
+  if (!(std::isfinite(h) && std::isfinite(*p_std) && *p_std > 0.0)) {
+    track = AtmosphereTrack{};
+    return;
+  }
+  const int i = layer_of(h);
+  const double temperature = *t_std;
+  {
+    const LayerTable& t = table();
+    const long double dh = static_cast<long double>(h) - kBaseAltitude_m[i];
+    const long double base_t = t.temperature_k[i];
+    const long double ratio =
+        kLapseRate_k_m[i] == 0.0
+            ? std::exp(-static_cast<long double>(kG0) * dh / (static_cast<long double>(kR) * base_t))
+            : std::pow(base_t / (base_t + static_cast<long double>(kLapseRate_k_m[i]) * dh),
+                       static_cast<long double>(t.pressure_exponent[i]));
+    *p_std = static_cast<double>(t.pressure_pa[i] * ratio);
+  }
+  const double half_width = kTrackScaleFraction * kR * temperature / kG0;
+  double lo = h - half_width;
+  double hi = h + half_width;
+  if (i > 0 && lo < kBaseAltitude_m[i]) lo = kBaseAltitude_m[i];
+  if (i < kLayerCount - 1 && hi > kBaseAltitude_m[i + 1]) hi = kBaseAltitude_m[i + 1];
+  track.lo_m = lo;
+  track.hi_m = hi;
+  track.reference_m = h;
+  track.pressure_pa = *p_std;
+  track.layer = i;
+  const double lapse = kLapseRate_k_m[i];
+  if (lapse == 0.0) {
+    // exp(a dH), a = -g0 / (R T): c_n = a^n / n!
+    const double a = -kG0 / (kR * temperature);
+    double c = 1.0;
+    for (int n = 1; n <= 5; ++n) {
+      c *= a / n;
+      track.c[n - 1] = c;
+    }
+  } else {
+    // (1 + x)^k with x = L dH / T_ref, k = -g0 / (R L): c_n = binomial(k, n) (L / T_ref)^n
+    const double k = -table().pressure_exponent[i];
+    const double xs = lapse / temperature;
+    double c = 1.0;
+    for (int n = 1; n <= 5; ++n) {
+      c *= (k - (n - 1)) / n * xs;
+      track.c[n - 1] = c;
+    }
+  }
+}
+
+}  // namespace
+
 AtmosphereState atmosphere_at_geometric(double geometric_alt_m, double delta_temperature_k,
                                         double sea_level_pressure_pa) {
   const double h = geopotential(clamp_geometric(geometric_alt_m));
   double t_std = 0.0;
   double p_std = 0.0;
   standard_tp(h, &t_std, &p_std);
-  AtmosphereState s;
-  s.temperature_k = t_std + delta_temperature_k;
-  s.pressure_pa = p_std * (sea_level_pressure_pa / kStdSeaLevelPressure_pa);
-  s.density_kg_m3 = s.pressure_pa / (kR * s.temperature_k);
-  s.speed_of_sound_m_s = std::sqrt(kGamma * kR * s.temperature_k);
-  s.dynamic_viscosity_pa_s = kSutherlandBeta_kg_m_s_k05 * s.temperature_k * std::sqrt(s.temperature_k) /
-                             (s.temperature_k + kSutherlandTemperature_k);  // as sutherland_viscosity_pa_s
-  s.kinematic_viscosity_m2_s = s.dynamic_viscosity_pa_s / s.density_kg_m3;
-  return s;
+  return state_from_standard(t_std, p_std, delta_temperature_k, sea_level_pressure_pa);
+}
+
+AtmosphereState atmosphere_at_geometric(double geometric_alt_m, double delta_temperature_k,
+                                        double sea_level_pressure_pa, AtmosphereTrack& track,
+                                        bool viscosity) {
+  const double h = geopotential(clamp_geometric(geometric_alt_m));
+  double t_std = 0.0;
+  double p_std = 0.0;
+  if (h >= track.lo_m && h < track.hi_m) {  // NaN fails
+    const int i = track.layer;
+    t_std = table().temperature_k[i] + kLapseRate_k_m[i] * (h - kBaseAltitude_m[i]);  // as standard_tp
+    const double d = h - track.reference_m;
+    const double* c = track.c;
+    const double rel = d * (c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * c[4]))));
+    p_std = track.pressure_pa + track.pressure_pa * rel;
+  } else {
+    new_track(h, track, &t_std, &p_std);
+  }
+  return state_from_standard(t_std, p_std, delta_temperature_k, sea_level_pressure_pa, viscosity);
 }
 
 double pressure_altitude_m(double pressure_pa) {

@@ -139,6 +139,45 @@ GeodeticSolution wgs84_geodetic_without_angles(const Eigen::Vector3d& p_ecef_m) 
   return solution;
 }
 
+bool wgs84_geodetic_near(const Eigen::Vector3d& p_ecef_m, GeodeticSolution& solution) {
+  // The latitude lat* solves lat = g(lat), g(lat) = atan((z + e^2 N(lat) sin(lat)) / p), the map
+  // the full solution iterates. From the nearby lat0 one round gives lat1 = g(lat0), off by
+  // g' (lat* - lat0) with g' <= e^2; the Newton step for lat - g(lat) = 0 adds
+  // eps = (lat1 - lat0) g' / (1 - g'), g'(lat) = e^2 N cos(lat) cos(g(lat)) / (W^2 r) (p = r cos g)
+  // taken half way between lat0 and lat1 (cos(lat) as the mean of the two cosines; N, W and r, which
+  // change e^2 times slower, at lat0). What is left is of order e^4 (lat1 - lat0)^2, below 5e-17
+  // rad for a start within 1e-6 rad (a sweep finds the result as close to the exact latitude as
+  // the full solution is).
+  const double x = p_ecef_m.x();
+  const double y = p_ecef_m.y();
+  const double z = p_ecef_m.z();
+  const double p = std::sqrt(x * x + y * y);
+  const double s0 = solution.sin_lat;
+  const double c0 = solution.cos_lat;
+  const double w2 = 1.0 - kE2 * s0 * s0;
+  const double n0 = kA / std::sqrt(w2);
+  const double sy = z + kE2 * n0 * s0;
+  const double r = std::sqrt(sy * sy + p * p);
+  const double s1 = sy / r;
+  const double c1 = p / r;
+  // sin and cos of lat1 - lat0 (times the start's norm): within 1e-6 rad, and (s0, c0) a unit
+  // vector to 1e-12 (so a start that is no latitude's sine and cosine is refused); NaN fails.
+  const double d = s1 * c0 - c1 * s0;
+  const double dc = c1 * c0 + s1 * s0;
+  if (!(std::abs(d) < 1e-6 && std::abs(dc - 1.0) < 1e-12)) return false;
+  const double g1 = kE2 * n0 * (0.5 * (c0 + c1)) * c1 / (w2 * r);
+  const double eps = d * g1 / (1.0 - g1);
+  const double s = s1 + eps * c1;
+  const double c = c1 - eps * s1;
+  const double n = prime_vertical(s);
+  GeodeticPosition& out = solution.position;
+  out = GeodeticPosition{};
+  out.alt_m = c * (p - n * c) + s * (z - n * (1.0 - kE2) * s);  // as wgs84_geodetic_without_angles
+  solution.sin_lat = s;
+  solution.cos_lat = c;
+  return true;
+}
+
 void wgs84_geodetic_angles(const Eigen::Vector3d& p_ecef_m, GeodeticSolution& solution) {
   const double x = p_ecef_m.x();
   const double y = p_ecef_m.y();

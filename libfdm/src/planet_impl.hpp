@@ -43,12 +43,27 @@ void planet_geodetic_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_
 // WGS-84 parts of fdm::geodetic_solution_from_ecef (earth.cpp), split as above.
 GeodeticSolution wgs84_geodetic_without_angles(const Eigen::Vector3d& p_ecef_m);
 void wgs84_geodetic_angles(const Eigen::Vector3d& p_ecef_m, GeodeticSolution& solution);
+// wgs84_geodetic_without_angles() started from the latitude of `solution` (sin_lat, cos_lat; a
+// nearby point's, e.g. the last step's): one round of the fixed-point map from there and a Newton
+// correction, within about an ulp of the full solution. Returns false, leaving `solution` as it
+// was, when the start is more than 1e-6 rad from the solution (or not finite), for the caller to
+// use the full solution.
+bool wgs84_geodetic_near(const Eigen::Vector3d& p_ecef_m, GeodeticSolution& solution);
 // planet_geodetic_without_angles() on a spherical planet.
 GeodeticSolution sphere_geodetic_without_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_m);
 
 inline GeodeticSolution planet_geodetic_without_angles(const Planet& planet, const Eigen::Vector3d& r_ecef_m) {
   if (!planet.spherical()) return wgs84_geodetic_without_angles(r_ecef_m);
   return sphere_geodetic_without_angles(planet, r_ecef_m);
+}
+
+// planet_geodetic_without_angles() for a point near the one `solution` holds (near: true when it
+// holds a solution at all): on the ellipsoid from its latitude (wgs84_geodetic_near), else, or
+// when that start is too far, the full solution.
+inline void planet_geodetic_near(const Planet& planet, const Eigen::Vector3d& r_ecef_m, bool near,
+                                 GeodeticSolution& solution) {
+  if (near && !planet.spherical() && wgs84_geodetic_near(r_ecef_m, solution)) return;
+  solution = planet_geodetic_without_angles(planet, r_ecef_m);
 }
 
 // ECEF position of a geodetic point on this planet.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "fdm/atmosphere.hpp"
 #include "fdm/model.hpp"
 #include "fdm/script.hpp"
 #include "test_paths.hpp"
@@ -190,4 +191,45 @@ TEST_CASE("outputs on demand: a script event on a deferred output fires on the s
   INFO("lazy " << fired_at[0] << " s, eager " << fired_at[1] << " s");
   CHECK(fired_at[0] > 1.5);  // it took a while to roll 20 deg
   CHECK(fired_at[0] == fired_at[1]);
+}
+
+TEST_CASE("outputs on demand: dt, frame, h-sl-ft, h-agl-ft, p/q/r, Mach, qbar-area and cl-squared "
+          "(which the step does not read) are computed when read, with their values (1e-15)",
+          "[fdm][model][outputs]") {
+  const auto def = aircraft("tactical_uav");
+  using CP = fdm::CoreProperty;
+  for (CP p : {CP::VelocitiesMach, CP::AeroQbarArea, CP::AeroClSquared, CP::PositionHAglFt,
+               CP::VelocitiesPRadSec, CP::SimulationFrame}) {
+    CHECK_FALSE(def->catalog().referenced(p));
+  }
+  fdm::Model m = trimmed(def, true);
+  m.set_property("fcs/elevator-cmd-norm", -0.05);
+  const std::size_t mach_i = static_cast<std::size_t>(fdm::index(CP::VelocitiesMach));
+  const std::size_t frame_i = static_cast<std::size_t>(fdm::index(CP::SimulationFrame));
+  const double mach_before = m.property_data()[mach_i];
+  const double frame_before = m.property(CP::SimulationFrame);
+  m.step(120);
+  CHECK(m.property_data()[mach_i] == mach_before);  // not computed yet
+  CHECK(m.property_data()[frame_i] == frame_before);
+  const fdm::ModelState& s = m.state();
+  CHECK(m.property(CP::SimulationFrame) == frame_before + 120.0);
+  CHECK(m.property(CP::SimulationDtSec) == m.options().dt_s);
+  CHECK(m.property(CP::VelocitiesMach) == s.mach);
+  CHECK(m.property_data()[mach_i] != mach_before);
+  CHECK(m.property(CP::PositionHSlFt) == Approx(s.altitude_msl_m / 0.3048).epsilon(1e-15));
+  CHECK(m.property(CP::PositionHAglFt) == Approx(s.altitude_agl_m / 0.3048).epsilon(1e-15));
+  CHECK(m.property(CP::VelocitiesPRadSec) == s.body_rates_rad_s.x());
+  CHECK(m.property(CP::VelocitiesQRadSec) == s.body_rates_rad_s.y());
+  CHECK(m.property(CP::VelocitiesRRadSec) == s.body_rates_rad_s.z());
+  const double qbar_psf = m.property(CP::AeroQbarPsf);
+  const double area_ft2 = m.property("metrics/Sw-sqft");
+  REQUIRE(area_ft2 > 0.0);
+  CHECK(m.property(CP::AeroQbarArea) == Approx(qbar_psf * area_ft2).epsilon(1e-15));
+  const double cl = -m.property(CP::ForcesFwzAeroLbs) / (qbar_psf * area_ft2);
+  CHECK(cl > 0.1);  // lift in cruise
+  CHECK(m.property(CP::AeroClSquared) == Approx(cl * cl).epsilon(1e-14));
+  // The Reynolds number with the viscosity the step no longer computes (Sutherland's law).
+  const fdm::AtmosphereState atm = fdm::atmosphere_at_geometric(s.altitude_msl_m);
+  const double re = s.true_airspeed_m_s * m.property("metrics/cbarw-ft") * 0.3048 / atm.kinematic_viscosity_m2_s;
+  CHECK(m.property(CP::AeroRe) == Approx(re).epsilon(1e-12));
 }

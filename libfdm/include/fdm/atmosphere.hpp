@@ -124,6 +124,42 @@ double standard_pressure_pa(double geopotential_alt_m);
 AtmosphereState atmosphere_at_geometric(double geometric_alt_m, double delta_temperature_k = 0.0,
                                         double sea_level_pressure_pa = kStdSeaLevelPressure_pa);
 
+/// A reference point on the standard pressure profile that atmosphere_at_geometric(double, double,
+/// double, AtmosphereTrack&) keeps between calls, for altitudes that change little from one call
+/// to the next (a flight path). Value type; a value-initialised track holds no reference. Its
+/// fields belong to that function (callers only keep it, copy it or reset it to {}).
+struct AtmosphereTrack {
+  double lo_m{1.0};          ///< validity interval [lo_m, hi_m) of geopotential altitude [m'] (empty)
+  double hi_m{0.0};          ///< (see lo_m) [m']
+  double reference_m{0.0};   ///< geopotential altitude of the reference [m']
+  double pressure_pa{0.0};   ///< standard pressure there, as standard_pressure_pa() gives it [Pa]
+  double c[5]{};             ///< p / p_ref - 1 = sum c[n-1] (H - reference_m)^n, n = 1..5 [m'^-n]
+  int layer{0};              ///< the US1976 layer of the interval
+};
+
+/// atmosphere_at_geometric() along a flight path: inside a few tens of metres of the track's
+/// reference altitude (and in the same layer) the standard pressure is the reference pressure
+/// times the first five terms of its series in the height above the reference, (1 + L dH / T_ref)
+/// ^(-g0 / (R L)) binomially (exp(-g0 dH / (R T)) in the isothermal layers), with |g0 dH / (R T)|
+/// <= 0.004 so that the first term left out is below 1e-17; elsewhere (and the first time) the
+/// closed form at the altitude itself, in long double where that is wider than double, which
+/// becomes the new reference. The pressure is within 1.5 ulp of the exact value of the formula
+/// (a test sweeps -5 km..1000 km); atmosphere_at_geometric()'s double pow/exp form is off by up to
+/// |g0 / (R L)| / 2 ulp (17 ulp at 20..32 km, 3 in the troposphere) and, above 86 km, by
+/// g0 dH / (R T) ulp (100 ulp at 1000 km), so the two differ by that error. The temperature is the
+/// same; the other fields are made from it and the pressure in the same way.
+/// @param geometric_alt_m geometric altitude above mean sea level [m], clamped as above.
+/// @param delta_temperature_k temperature offset [K].
+/// @param sea_level_pressure_pa sea-level pressure scaling the pressure profile [Pa].
+/// @param track the reference, updated when a new one is made.
+/// @param viscosity false: the two viscosities are left 0, for a caller that needs them rarely
+///        (sutherland_viscosity_pa_s() of the temperature, divided by the density, gives them as
+///        this function would).
+/// @return the state.
+AtmosphereState atmosphere_at_geometric(double geometric_alt_m, double delta_temperature_k,
+                                        double sea_level_pressure_pa, AtmosphereTrack& track,
+                                        bool viscosity = true);
+
 /// Dynamic viscosity of air by Sutherland's law, mu = beta T^1.5 / (T + S).
 /// @param temperature_k static temperature [K], > 0.
 /// @return dynamic viscosity [Pa s].
@@ -231,6 +267,17 @@ class Atmosphere {
   [[nodiscard]] AtmosphereState at_geometric(double geometric_alt_m) const {
     return atmosphere_at_geometric(geometric_alt_m, options_.delta_temperature_k,
                                    options_.sea_level_pressure_pa);
+  }
+  /// State at a geometric altitude near the track's reference (see the AtmosphereTrack overload
+  /// of atmosphere_at_geometric()).
+  /// @param geometric_alt_m geometric altitude above mean sea level [m] (clamped to the model).
+  /// @param track the reference kept between calls, updated when a new one is made.
+  /// @param viscosity false: the viscosities are left 0 (see that function).
+  /// @return the air state (pressure within a few ulp of at_geometric()'s).
+  [[nodiscard]] AtmosphereState at_geometric(double geometric_alt_m, AtmosphereTrack& track,
+                                             bool viscosity = true) const {
+    return atmosphere_at_geometric(geometric_alt_m, options_.delta_temperature_k,
+                                   options_.sea_level_pressure_pa, track, viscosity);
   }
   /// @return the options this atmosphere was built from.
   [[nodiscard]] const AtmosphereOptions& options() const { return options_; }

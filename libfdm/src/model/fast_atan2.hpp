@@ -56,4 +56,38 @@ inline double fast_atan2(double y, double x) {
   return std::signbit(y) ? -r : r;
 }
 
+/// The reference of tracked_atan2(): a direction (y, x), not normalised, and its fast_atan2 angle.
+/// Value-initialised: no reference.
+struct Atan2Track {
+  double y = 0.0;
+  double x = 0.0;
+  double angle_rad = 0.0;
+  bool valid = false;
+};
+
+/// atan2(y, x) of a direction that turns little from one call to the next (the angle of attack,
+/// the sideslip): the reference's angle plus atan of the turn from the reference, whose tangent
+/// q = (y x_r - x y_r) / (x x_r + y y_r) is below 1/64 (the series to q^9 leaves out less than
+/// 1e-20 of it). A larger turn, or a reference beyond +-3 rad (so that the sum stays inside
+/// (-pi, pi]), takes fast_atan2 and makes this direction the reference. Within a few ulp of
+/// std::atan2 plus about 2e-16 (|angle| + |reference angle|) rad, the rounding of the two products
+/// (a test sweeps it); the sign of a zero angle may differ from std::atan2's when the reference
+/// is not that direction.
+inline double tracked_atan2(double y, double x, Atan2Track& track) {
+  const double cross = y * track.x - x * track.y;  // |v| |r| sin(angle - reference)
+  const double dot = x * track.x + y * track.y;    // |v| |r| cos(angle - reference)
+  if (track.valid && dot > 0.0 && std::fabs(cross) < dot * (1.0 / 64.0)) {  // NaN fails
+    if (cross == 0.0) return track.angle_rad;  // the reference's direction (its signed zero too)
+    const double q = cross / dot;
+    const double q2 = q * q;
+    return track.angle_rad + (q + q * q2 * (-1.0 / 3.0 + q2 * (1.0 / 5.0 + q2 * (-1.0 / 7.0 + q2 * (1.0 / 9.0)))));
+  }
+  const double a = fast_atan2(y, x);
+  track.y = y;
+  track.x = x;
+  track.angle_rad = a;
+  track.valid = std::fabs(a) < 3.0 && std::isfinite(x) && std::isfinite(y) && (x != 0.0 || y != 0.0);
+  return a;
+}
+
 }  // namespace fdm::internal

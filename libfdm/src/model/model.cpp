@@ -622,9 +622,12 @@ void compute_loads(ModelImpl& m, double* v, StepContext& ctx) {
 
 namespace {
 
+inline void publish_accelerations_with(ModelImpl& m, double* v, const Eigen::Matrix3d& R_i_b);
+
 // Everything the step itself needs (geodetic height, NED axes, air data, atmosphere at the
 // vehicle) and the cheap outputs; keeps in m.published what the deferred groups reuse.
-void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
+// accelerations: also the accelerations group (with this publication's R_eci_from_body).
+void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv, bool accelerations) {
   using CP = CoreProperty;
   const double t = m.time_s;
   // The Earth's rotation angle: ECEF is ECI turned by it about the z axis.
@@ -634,7 +637,9 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   const Eigen::Vector3d& r_eci = m.x.r_eci_m;
   const Eigen::Vector3d r_ecef(ce * r_eci.x() + se * r_eci.y(), ce * r_eci.y() - se * r_eci.x(), r_eci.z());
   PublishedIntermediates& pub = m.published;
-  pub.geodetic = planet_geodetic_without_angles(m.def->planet, r_ecef);
+  // From the last publication's latitude (one fixed-point round and a Newton step), or in full.
+  planet_geodetic_near(m.def->planet, r_ecef, m.have_geodetic, pub.geodetic);
+  m.have_geodetic = true;
   const GeodeticSolution& geo_trig = pub.geodetic;
   const GeodeticPosition& geo = geo_trig.position;
   // NED axes in ECI from the geodetic latitude and the inertial longitude (longitude plus Earth
@@ -672,12 +677,16 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   // Air data.
   const Eigen::Vector3d wind_ned = m.wind.wind_ned_m_s();
   s.wind_ned_m_s = wind_ned;
-  const Eigen::Vector3d v_air = v_body - R_ned_b.transpose() * wind_ned;
+  // In calm air (the wind exactly zero) the air velocity is the body velocity: subtracting the
+  // rotated zero changes no value (only an exactly -0 component could turn +0).
+  const bool calm = wind_ned.x() == 0.0 && wind_ned.y() == 0.0 && wind_ned.z() == 0.0;
+  const Eigen::Vector3d v_air = calm ? v_body : Eigen::Vector3d(v_body - R_ned_b.transpose() * wind_ned);
   const double vt = v_air.norm();
   const double uw2 = v_air.x() * v_air.x() + v_air.z() * v_air.z();
   const double uw = std::sqrt(uw2);
-  const double alpha = uw2 > 1e-12 ? fast_atan2(v_air.z(), v_air.x()) : 0.0;
-  const double beta = vt > 1e-9 ? fast_atan2(v_air.y(), uw) : 0.0;
+  // From the last steps' angles (the atan of the small turn since a reference), or fast_atan2.
+  const double alpha = uw2 > 1e-12 ? tracked_atan2(v_air.z(), v_air.x(), m.alpha_track) : 0.0;
+  const double beta = vt > 1e-9 ? tracked_atan2(v_air.y(), uw, m.beta_track) : 0.0;
   pub.v_air_body_m_s = v_air;
   pub.uw2 = uw2;
   // Their sines and cosines from the velocity components (what the angles are made of), for the
@@ -688,7 +697,8 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   m.trig_beta_rad = beta;
   m.cos_beta = vt > 1e-9 ? uw / vt : 1.0;
   m.sin_beta = vt > 1e-9 ? v_air.y() / vt : 0.0;
-  pub.atmosphere = m.atmosphere.at_geometric(geo.alt_m);
+  // (the viscosities, for aero/Re only, in publish_atmosphere)
+  pub.atmosphere = m.atmosphere.at_geometric(geo.alt_m, m.atmosphere_track, false);
   const AtmosphereState& atm = pub.atmosphere;
   const double qbar = 0.5 * atm.density_kg_m3 * vt * vt;
   const double mach = vt / atm.speed_of_sound_m_s;
@@ -711,35 +721,24 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
 
   auto set = [v](CP p, double x) { v[index(p)] = x; };
   set(CP::SimulationSimTimeSec, t);
-  set(CP::SimulationDtSec, m.options.dt_s);
-  set(CP::SimulationFrame, static_cast<double>(m.frame));
-  set(CP::PositionHSlFt, geo.alt_m * kFtPerM);
-  set(CP::PositionHAglFt, s.altitude_agl_m * kFtPerM);
   set(CP::VelocitiesUAeroFps, v_air.x() * kFtPerM);
   set(CP::VelocitiesVAeroFps, v_air.y() * kFtPerM);
   set(CP::VelocitiesWAeroFps, v_air.z() * kFtPerM);
-  set(CP::VelocitiesPRadSec, w_be.x());
-  set(CP::VelocitiesQRadSec, w_be.y());
-  set(CP::VelocitiesRRadSec, w_be.z());
   set(CP::VelocitiesPAeroRadSec, w_aero.x());
   set(CP::VelocitiesQAeroRadSec, w_aero.y());
   set(CP::VelocitiesRAeroRadSec, w_aero.z());
   set(CP::VelocitiesPiRadSec, w_bi.x());
   set(CP::VelocitiesQiRadSec, w_bi.y());
   set(CP::VelocitiesRiRadSec, w_bi.z());
-  set(CP::VelocitiesMach, mach);
   set(CP::AeroAlphaRad, alpha);
   set(CP::AeroBetaRad, beta);
   const double rho_slug = atm.density_kg_m3 * (1.0 / u::kSlugFt3ToKgM3);
   const double qbar_psf = qbar * (1.0 / u::kPsfToPa);
   set(CP::AeroQbarPsf, qbar_psf);
   const Definition& d = *m.def;
-  set(CP::AeroQbarArea, qbar_psf * d.wing_area_ft2);
   const double vt_fps = vt * kFtPerM;
   set(CP::AeroBi2vel, vt_fps > 1e-6 ? d.wing_span_ft / (2.0 * vt_fps) : 0.0);
   set(CP::AeroCi2vel, vt_fps > 1e-6 ? d.chord_ft / (2.0 * vt_fps) : 0.0);
-  const double cl = qbar_psf * d.wing_area_ft2 > 1e-9 ? -v[index(CP::ForcesFwzAeroLbs)] / (qbar_psf * d.wing_area_ft2) : 0.0;
-  set(CP::AeroClSquared, cl * cl);
   // Atmosphere, JSBSim units.
   const double r_per_k = 1.8;
   set(CP::AtmosphereTR, atm.temperature_k * r_per_k);
@@ -750,6 +749,30 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   set(CP::AtmosphereWindEastFps, wind_ned.y() * kFtPerM);
   set(CP::AtmosphereWindDownFps, wind_ned.z() * kFtPerM);
   set(CP::PropulsionPtLbsSqft, (atm.pressure_pa + qc) * (1.0 / u::kPsfToPa));
+  if (accelerations) publish_accelerations_with(m, v, R_i_b);
+}
+
+// The simple outputs of publish_core()'s quantities that the step itself does not read (the
+// files may: then this group is computed in every step too).
+void publish_core_extras(ModelImpl& m, double* v) {
+  using CP = CoreProperty;
+  auto set = [v](CP p, double x) { v[index(p)] = x; };
+  const ModelState& s = m.state;
+  set(CP::SimulationDtSec, m.options.dt_s);
+  set(CP::SimulationFrame, static_cast<double>(m.frame));
+  set(CP::PositionHSlFt, s.altitude_msl_m * kFtPerM);
+  set(CP::PositionHAglFt, s.altitude_agl_m * kFtPerM);
+  const Eigen::Vector3d& w_be = s.body_rates_rad_s;
+  set(CP::VelocitiesPRadSec, w_be.x());
+  set(CP::VelocitiesQRadSec, w_be.y());
+  set(CP::VelocitiesRRadSec, w_be.z());
+  set(CP::VelocitiesMach, s.mach);
+  const double qbar_psf = s.dynamic_pressure_pa * (1.0 / u::kPsfToPa);
+  const double wing_area_ft2 = m.def->wing_area_ft2;
+  set(CP::AeroQbarArea, qbar_psf * wing_area_ft2);
+  // the aerodynamic lift of the last loads (forces/fwz-aero-lbs) over this qbar S
+  const double cl = qbar_psf * wing_area_ft2 > 1e-9 ? -v[index(CP::ForcesFwzAeroLbs)] / (qbar_psf * wing_area_ft2) : 0.0;
+  set(CP::AeroClSquared, cl * cl);
 }
 
 // Unit conversions and duplicates of what publish_core() computed (altitudes, body and NED
@@ -889,7 +912,9 @@ void publish_flight_path(ModelImpl& m, double* v) {
   set(CP::FlightPathPsiGtDeg, track * u::kRadToDeg);
 }
 
-void publish_accelerations(ModelImpl& m, double* v) {
+// The accelerations group from the state's R_eci_from_body() (publish_core() passes the one it
+// has; publish_accelerations() asks for it).
+inline void publish_accelerations_with(ModelImpl& m, double* v, const Eigen::Matrix3d& R_i_b) {
   using CP = CoreProperty;
   auto set = [v](CP p, double x) { v[index(p)] = x; };
   const PublishedIntermediates& pub = m.published;
@@ -897,7 +922,6 @@ void publish_accelerations(ModelImpl& m, double* v) {
   const Eigen::Vector3d g_eci = m.gravitation_at_state();
   Eigen::Vector3d accel_body = Eigen::Vector3d::Zero();  // d/dt of Earth-relative body velocity
   if (pub.have_derivative) {
-    const Eigen::Matrix3d& R_i_b = m.R_eci_from_body();
     const double w_e = m.earth_rate();
     const Eigen::Vector3d& v_body = m.state.velocity_body_m_s;
     const Eigen::Vector3d& w_bi = m.x.omega_body_rad_s;
@@ -928,6 +952,8 @@ void publish_accelerations(ModelImpl& m, double* v) {
   // JSBSim's accelerations/gravity-ft_sec2 is the gravitation (no centrifugal term).
   set(CP::AccelerationsGravityFtSec2, g_eci.norm() * kFtPerM);
 }
+
+void publish_accelerations(ModelImpl& m, double* v) { publish_accelerations_with(m, v, m.R_eci_from_body()); }
 
 void publish_pilot(ModelImpl& m, double* v) {
   using CP = CoreProperty;
@@ -1002,7 +1028,9 @@ void publish_atmosphere(ModelImpl& m, double* v) {
   set(CP::AeroQbarUWPsf, 0.5 * rho_slug * m.published.uw2 / (ft * ft));
   set(CP::AeroQbarUVPsf, 0.5 * rho_slug * (v_air.x() * v_air.x() + v_air.y() * v_air.y()) / (ft * ft));
   const double vt = m.state.true_airspeed_m_s;
-  set(CP::AeroRe, atm.kinematic_viscosity_m2_s > 0 ? vt * m.def->chord_ft * ft / atm.kinematic_viscosity_m2_s : 0.0);
+  // the viscosities publish_core() left out, as atmosphere_at_geometric() makes them
+  const double nu = sutherland_viscosity_pa_s(atm.temperature_k) / atm.density_kg_m3;
+  set(CP::AeroRe, nu > 0 ? vt * m.def->chord_ft * ft / nu : 0.0);
 }
 
 // The groups of each core property; 0 for those publish_core() and compute_loads() write.
@@ -1050,20 +1078,24 @@ constexpr std::uint32_t core_output_group(CoreProperty p) {
     case CP::AtmospherePsiwRad: case CP::AtmospherePTurbRadSec: case CP::AtmosphereQTurbRadSec:
     case CP::AtmosphereRTurbRadSec:
       return kOutputsAirExtras;
+    case CP::SimulationDtSec: case CP::SimulationFrame: case CP::PositionHSlFt: case CP::PositionHAglFt:
+    case CP::VelocitiesPRadSec: case CP::VelocitiesQRadSec: case CP::VelocitiesRRadSec:
+    case CP::VelocitiesMach: case CP::AeroQbarArea: case CP::AeroClSquared:
+      return kOutputsCoreExtras;
     default: return 0;
   }
 }
 
 struct OutputGroupTable {
-  std::uint8_t group[static_cast<std::size_t>(CoreProperty::Count)];
+  std::uint16_t group[static_cast<std::size_t>(CoreProperty::Count)];
   constexpr OutputGroupTable() : group() {
     for (std::size_t i = 0; i < static_cast<std::size_t>(CoreProperty::Count); ++i) {
-      group[i] = static_cast<std::uint8_t>(core_output_group(static_cast<CoreProperty>(i)));
+      group[i] = static_cast<std::uint16_t>(core_output_group(static_cast<CoreProperty>(i)));
     }
   }
 };
 constexpr OutputGroupTable kOutputGroups;
-static_assert(kOutputsAll <= 0xFF, "output groups fit the table's bytes");
+static_assert(kOutputsAll <= 0xFFFF, "output groups fit the table's 16 bits");
 
 }  // namespace
 
@@ -1082,6 +1114,7 @@ void publish_output_groups(ModelImpl& m, double* v, std::uint32_t groups) {
   if (todo & kOutputsAirspeeds) publish_airspeeds(m, v);
   if (todo & kOutputsAtmosphere) publish_atmosphere(m, v);
   if (todo & kOutputsAirExtras) publish_air_extras(m, v);
+  if (todo & kOutputsCoreExtras) publish_core_extras(m, v);
   m.stale_outputs &= ~todo;
 }
 
@@ -1089,8 +1122,9 @@ namespace {
 
 // The outputs the step always writes, then the output groups `groups`; the others stale.
 void publish(ModelImpl& m, double* v, const RigidDerivative* deriv, std::uint32_t groups) {
-  publish_core(m, v, deriv);
-  m.stale_outputs = kOutputsAll;
+  const std::uint32_t with_core = groups & kOutputsAccelerations;  // computed by publish_core
+  publish_core(m, v, deriv, with_core != 0);
+  m.stale_outputs = kOutputsAll & ~with_core;
   publish_output_groups(m, v, groups);
 }
 

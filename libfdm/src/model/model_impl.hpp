@@ -13,6 +13,7 @@
 #include "fdm/model.hpp"
 #include "fdm/wind.hpp"
 #include "model/definition_impl.hpp"
+#include "model/fast_atan2.hpp"
 #include "model/step_context.hpp"
 
 namespace fdm::internal {
@@ -96,7 +97,8 @@ enum OutputGroup : std::uint32_t {
   kOutputsAirspeeds = 1u << 5,      // calibrated and equivalent airspeed, total temperature
   kOutputsAtmosphere = 1u << 6,     // sea-level values, ratios, density/pressure altitude, Re
   kOutputsAirExtras = 1u << 7,      // unit conversions and duplicates: ft/s, knots, degrees, wind
-  kOutputsAll = (1u << 8) - 1u,
+  kOutputsCoreExtras = 1u << 8,     // dt, frame, altitudes in ft, p/q/r, Mach, qbar * S, CL^2
+  kOutputsAll = (1u << 9) - 1u,
 };
 
 // @return the output group of property `index`, 0 for a property the step always writes (or
@@ -192,6 +194,11 @@ struct ModelImpl {
   AtmosphereState sea_level;
   AtmosphereOptions sea_level_key;
   bool have_sea_level = false;
+
+  // Publication caches (session 5).
+  AtmosphereTrack atmosphere_track;  // reference of the standard pressure's series (at_geometric)
+  bool have_geodetic = false;        // published.geodetic holds a solution the next one starts from
+  Atan2Track alpha_track, beta_track;  // references of the published alpha and beta (tracked_atan2)
 };
 
 // Runs the per-step model pipeline up to the loads (systems, propulsion, mass, aero, ground):
