@@ -1228,7 +1228,16 @@ void publish(ModelImpl& m, double* v, const RigidDerivative* deriv, std::uint32_
 
 }  // namespace
 
-void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) { publish(m, v, deriv, kOutputsAll); }
+void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
+  // A full publication follows a state set from outside (initial conditions, trim, a new wind):
+  // the tracked references start afresh, so that the same state gives the same bits whatever
+  // was flown before (a reset and replay repeats a run exactly).
+  m.atmosphere_track = AtmosphereTrack{};
+  m.have_geodetic = false;
+  m.alpha_track = Atan2Track{};
+  m.beta_track = Atan2Track{};
+  publish(m, v, deriv, kOutputsAll);
+}
 
 void publish_step_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   publish(m, v, deriv, m.every_step_outputs);
