@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -15,44 +16,14 @@
 #include "model/step_context.hpp"
 #include "systems/systems.hpp"
 #include "xml/element.hpp"
+#include "systems_rig.hpp"
 
 using fdm::internal::Systems;
 using fdm::internal::SystemsOptions;
 
 namespace {
 
-struct FlatRig {
-  fdm::PropertyCatalog catalog;
-  Systems systems;
-  std::vector<double> v;
-  fdm::internal::Rng rng;
-
-  FlatRig(const std::string& xml, bool flat) : systems(catalog, options(flat)) {
-    auto doc = fdm::xml::load_string(xml, "flat.xml");
-    systems.set_engine_count(1, catalog);
-    systems.load(doc.root(), catalog);
-    v = catalog.make_values();
-  }
-  static SystemsOptions options(bool flat) {
-    SystemsOptions o;
-    o.flat = flat;
-    return o;
-  }
-  double& at(const std::string& name) {
-    const auto i = catalog.find(name);
-    INFO("property " << name);
-    REQUIRE(i != fdm::kNoProperty);
-    return v[static_cast<std::size_t>(i)];
-  }
-  void step(double dt, bool trimming = false) {
-    fdm::internal::StepContext ctx;
-    ctx.values = v.data();
-    ctx.dt_s = dt;
-    ctx.rng = &rng;
-    ctx.trimming = trimming;
-    systems.run(ctx);
-  }
-};
+using FlatRig = systems_test::SystemsRig;
 
 // Index of the first value whose bits differ, or -1.
 long first_difference(const std::vector<double>& a, const std::vector<double>& b) {
@@ -349,4 +320,210 @@ TEST_CASE("systems flat program: execrate-1 channel headers and the surface sync
   CHECK(r.at("fcs/e") == 0.0);
   r.step(0.01);
   CHECK(r.at("fcs/e") == 1.0);
+}
+
+namespace {
+
+// Flies `xml` flat and not flat for `steps` steps as compare_flat() does, and in addition now
+// and then gives every hidden state slot (frame counters, remembered surface values) a value of
+// `kOdd`, writes a surface property from outside, evaluates without time or trims. Requires
+// bit-identical value arrays after every step; returns the number of steps compared.
+int compare_flat_perturbed(const std::string& xml, const std::vector<std::string>& inputs, int steps) {
+  FlatRig flat(xml, true);
+  FlatRig call(xml, false);
+  REQUIRE(flat.catalog.size() == call.catalog.size());
+  std::vector<std::size_t> hidden;
+  for (std::size_t i = 0; i < flat.v.size(); ++i) {
+    if (flat.catalog.name(static_cast<fdm::PropertyIndex>(i)).rfind("systems/_state/", 0) == 0) hidden.push_back(i);
+  }
+  const std::vector<std::string> surfaces = {"fcs/elevator-pos-deg", "fcs/rudder-pos-rad",
+                                             "fcs/left-aileron-pos-deg", "fcs/flap-pos-rad",
+                                             "fcs/mag-spoiler-pos-rad", "fcs/right-aileron-pos-rad",
+                                             "fcs/mag-elevator-pos-rad"};
+  const std::vector<double> kOdd = {0.5, -2.0, 0.0, -0.0, 1.0, 3.0, 2.999,
+                                    std::numeric_limits<double>::quiet_NaN(), 1e300, -1e-300};
+  int compared = 0;
+  for (int k = 0; k < steps; ++k) {
+    for (std::size_t j = 0; j < inputs.size(); ++j) {
+      const double x = kSamples[(static_cast<std::size_t>(k) * 3 + j * 5) % kSamples.size()];
+      flat.at(inputs[j]) = call.at(inputs[j]) = x;
+    }
+    if (k % 11 == 3) {
+      for (std::size_t j = 0; j < hidden.size(); ++j) {
+        flat.v[hidden[j]] = call.v[hidden[j]] = kOdd[(j + static_cast<std::size_t>(k)) % kOdd.size()];
+      }
+    }
+    if (k % 13 == 5) {
+      const std::string& s = surfaces[static_cast<std::size_t>(k) % surfaces.size()];
+      flat.at(s) = call.at(s) = kOdd[static_cast<std::size_t>(k) % kOdd.size()];
+    }
+    const double dt = k % 7 == 6 ? 0.0 : 1.0 / 120.0;
+    const bool trimming = k % 17 == 9;
+    flat.step(dt, trimming);
+    call.step(dt, trimming);
+    const long d = first_difference(flat.v, call.v);
+    INFO("step " << k << ", property " << (d >= 0 ? flat.catalog.name(static_cast<fdm::PropertyIndex>(d)) : ""));
+    REQUIRE(d == -1);
+    ++compared;
+  }
+  return compared;
+}
+
+}  // namespace
+
+TEST_CASE("systems flat program: switches of one comparison with a number (each operator, "
+          "either side, NaN and signed zeros) equal run() bit for bit",
+          "[fdm][systems][flat]") {
+  std::string body;
+  const char* ops[] = {"==", "!=", "gt", "ge", "lt", "le", "eq", "ne", "&gt;", "&gt;=", "&lt;", "&lt;="};
+  int n = 0;
+  for (const char* op : ops) {
+    for (const char* form : {"in/a %s 0.25", "0.0 %s in/a", "in/b %s -0.0", "-1 %s in/b"}) {
+      char test[64];
+      std::snprintf(test, sizeof test, form, op);
+      const std::string i = std::to_string(n++);
+      const char* value = n % 3 == 0 ? "-in/c" : n % 3 == 1 ? "in/c" : "2.5";
+      const char* fallback = n % 2 == 0 ? "in/b" : "-0.5";
+      body += "<switch name=\"sw" + i + "\"><default value=\"" + fallback + "\"/><test value=\"" +
+              value + "\">" + test + "</test><output>out/sw" + i + "</output></switch>\n";
+    }
+  }
+  const std::string xml = "<flight_control name=\"t\"><channel name=\"c\">\n" + body +
+                          "</channel></flight_control>";
+  CHECK(compare_flat(xml, {"in/a", "in/b", "in/c"}, kSamples, 400) == 400);
+  CHECK(compare_flat_perturbed(xml, {"in/a", "in/b", "in/c"}, 200) == 200);
+  // Real numbers (sw<4 * operator + form>): in/a = 0.5, in/b = 7, in/c = 3.
+  FlatRig r(xml, true);
+  r.at("in/a") = 0.5;
+  r.at("in/b") = 7.0;
+  r.at("in/c") = 3.0;
+  r.step(0.01);
+  CHECK(r.at("out/sw8") == -3.0);   // "in/a gt 0.25" holds: -in/c
+  CHECK(r.at("out/sw9") == 7.0);    // "0.0 gt in/a" fails: the default in/b
+  CHECK(r.at("out/sw16") == -0.5);  // "in/a lt 0.25" fails: the default -0.5
+  CHECK(r.at("out/sw17") == -3.0);  // "0.0 lt in/a" holds: -in/c
+  CHECK(r.at("out/sw2") == -0.5);   // "in/b == -0.0" fails for 7: the default -0.5
+  r.at("in/b") = 0.0;
+  r.step(0.01);
+  CHECK(r.at("out/sw2") == -3.0);   // +0 == -0 holds: -in/c
+}
+
+TEST_CASE("systems flat program: surfaces written by one flat component (synced by it), by two "
+          "components or a post function, grouped execrate-1 channels (more than four, "
+          "channel-dt written, between other rates and execute=) equal run() bit for bit",
+          "[fdm][systems][flat]") {
+  const std::string xml = R"(<flight_control name="t">
+    <function name="fcs/speedbrake-pos-deg" type="post"><product><property>in/c</property>
+      <value>2</value></product></function>
+    <channel name="a">
+      <summer name="sum"><input>in/a</input><input>in/b</input>
+        <clipto><min>-1</min><max>1</max></clipto></summer>
+      <aerosurface_scale name="elev"><input>fcs/sum</input>
+        <range><min>-0.35</min><max>0.3</max></range><output>fcs/elevator-pos-rad</output>
+      </aerosurface_scale>
+      <aerosurface_scale name="norm"><input>fcs/elevator-pos-rad</input>
+        <domain><min>-0.35</min><max>0.3</max></domain><range><min>-1</min><max>1</max></range>
+        <zero_centered>0</zero_centered></aerosurface_scale>
+    </channel>
+    <channel name="b">
+      <pure_gain name="left"><input>in/c</input><gain>0.2</gain>
+        <output>fcs/left-aileron-pos-rad</output></pure_gain>
+      <pure_gain name="right"><input>fcs/left-aileron-pos-rad</input><gain>-1</gain>
+        <output>fcs/right-aileron-pos-rad</output></pure_gain>
+    </channel>
+    <channel name="c">
+      <pure_gain name="rud1"><input>in/a</input><gain>0.1</gain>
+        <clipto><min>-0.3</min><max>0.3</max></clipto><output>fcs/rudder-pos-rad</output></pure_gain>
+    </channel>
+    <channel name="d">
+      <summer name="rud2"><input>in/b</input><output>fcs/rudder-pos-rad</output></summer>
+      <pure_gain name="spoil"><input>in/a</input><gain>0.3</gain>
+        <clipto><min>-0.5</min><max>0.5</max></clipto><output>fcs/spoiler-pos-rad</output></pure_gain>
+    </channel>
+    <channel name="e">
+      <pure_gain name="brake"><input>in/b</input><gain>0.4</gain><output>fcs/speedbrake-pos-rad</output></pure_gain>
+      <summer name="dt"><input>simulation/channel-dt</input><output>out/dt</output></summer>
+    </channel>
+    <channel name="slow" execrate="2">
+      <summer name="slowdt"><input>simulation/channel-dt</input></summer>
+    </channel>
+    <channel name="f">
+      <summer name="fdt"><input>simulation/channel-dt</input></summer>
+      <summer name="writes-dt"><input>in/a</input><output>simulation/channel-dt</output></summer>
+    </channel>
+    <channel name="g">
+      <summer name="gdt"><input>simulation/channel-dt</input></summer>
+    </channel>
+    <channel name="on" execute="in/on">
+      <summer name="ondt"><input>simulation/channel-dt</input></summer>
+    </channel>
+    <channel name="h">
+      <summer name="hdt"><input>simulation/channel-dt</input></summer>
+      <lag_filter name="lag"><input>fcs/hdt</input><c1>10</c1></lag_filter>
+    </channel>
+  </flight_control>)";
+  const std::vector<std::string> inputs = {"in/a", "in/b", "in/c", "in/on"};
+  CHECK(compare_flat(xml, inputs, kSamples, 400) == 400);
+  CHECK(compare_flat_perturbed(xml, inputs, 400) == 400);
+  // Real numbers: channel-dt as each channel starts (a channel writing it cuts the group).
+  FlatRig r(xml, true);
+  r.at("in/a") = 0.5;
+  r.at("in/b") = 0.25;
+  r.at("in/c") = -1.0;
+  r.at("in/on") = 1.0;
+  r.step(0.01);
+  r.step(0.01);  // the execrate-2 channel's frame
+  CHECK(r.at("out/dt") == 0.01);
+  CHECK(r.at("fcs/slowdt") == 0.02);
+  CHECK(r.at("fcs/fdt") == 0.01);
+  CHECK(r.at("fcs/gdt") == 0.01);  // its header stores dt again after "writes-dt" (in/a)
+  CHECK(r.at("fcs/ondt") == 0.01);
+  CHECK(r.at("fcs/hdt") == 0.01);
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  CHECK(r.at("fcs/elevator-pos-rad") == Approx(0.3 * 0.75).epsilon(1e-15));
+  CHECK(r.at("fcs/elevator-pos-deg") == Approx(0.3 * 0.75 * kDeg).epsilon(1e-15));
+  CHECK(r.at("fcs/mag-right-aileron-pos-rad") == Approx(0.2).epsilon(1e-15));
+  CHECK(r.at("fcs/rudder-pos-rad") == 0.25);  // rud2 writes it after rud1
+  CHECK(r.at("fcs/speedbrake-pos-rad") == Approx(-2.0 / kDeg).epsilon(1e-15));  // the post function
+}
+
+TEST_CASE("systems flat program: a surface's only writer syncs it as the sync after the channels "
+          "would, also when -rad equals the remembered -rad and -deg does not (1e-15)",
+          "[fdm][systems][flat]") {
+  const std::string xml = R"(<flight_control name="t">
+    <channel name="pitch">
+      <pure_gain name="elev"><input>in/a</input><gain>0.1</gain><output>fcs/elevator-pos-rad</output></pure_gain>
+      <pure_gain name="after"><input>fcs/elevator-pos-rad</input><gain>1</gain></pure_gain>
+    </channel>
+  </flight_control>)";
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  FlatRig flat(xml, true);
+  FlatRig call(xml, false);
+  std::vector<std::size_t> hidden;
+  for (std::size_t i = 0; i < flat.v.size(); ++i) {
+    if (flat.catalog.name(static_cast<fdm::PropertyIndex>(i)).rfind("systems/_state/", 0) == 0) hidden.push_back(i);
+  }
+  REQUIRE(hidden.size() == 15);  // 7 surfaces x (-rad, -deg), the channel's counter
+  for (FlatRig* r : {&flat, &call}) {
+    r->at("in/a") = 1.0;
+    r->step(0.01);
+    // Every surface's -rad, -deg and remembered pair (x, 1), consistent for the sync before
+    // the channels; for the elevator x is the -rad the gain writes next, its -deg (x in
+    // degrees) is not 1, so -deg wins in the sync after them: -rad = (x * deg) / deg.
+    for (std::size_t j = 0; j + 1 < hidden.size(); j += 2) {
+      r->v[hidden[j]] = 0.1;
+      r->v[hidden[j + 1]] = 1.0;
+    }
+    for (const char* s : {"left-aileron", "right-aileron", "elevator", "rudder", "flap",
+                          "speedbrake", "spoiler"}) {
+      r->at(std::string("fcs/") + s + "-pos-rad") = 0.1;
+      r->at(std::string("fcs/") + s + "-pos-deg") = 1.0;
+    }
+    r->step(0.01);
+    CHECK(r->at("fcs/after") == 0.1);  // the channel read -rad before the sync
+    CHECK(r->at("fcs/elevator-pos-rad") == Approx(0.1).epsilon(1e-15));
+    CHECK(r->at("fcs/elevator-pos-deg") == Approx(0.1 * kDeg).epsilon(1e-15));
+    CHECK(r->at("fcs/mag-elevator-pos-rad") == Approx(0.1).epsilon(1e-15));
+  }
+  CHECK(first_difference(flat.v, call.v) == -1);
 }

@@ -11,6 +11,7 @@
 #include "model/step_context.hpp"
 #include "systems/systems.hpp"
 #include "xml/element.hpp"
+#include "systems_rig.hpp"
 
 using Catch::Matchers::Contains;
 using fdm::internal::Systems;
@@ -19,37 +20,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct Rig {
-  fdm::PropertyCatalog catalog;
-  Systems systems{catalog};
-  std::vector<double> v;
-  fdm::internal::Rng rng;
-
-  void load(const std::string& xml, const std::string& file = "fcs.xml") {
-    auto doc = fdm::xml::load_string(xml, file);
-    systems.load(doc.root(), catalog);
-    v = catalog.make_values();
-  }
-  // One channel of rate `rate` holding `body`.
-  void channel(const std::string& body, int rate = 1) {
-    load("<flight_control name=\"t\">\n<channel name=\"c\" execrate=\"" + std::to_string(rate) +
-         "\">\n" + body + "\n</channel>\n</flight_control>");
-  }
-  double& operator[](const std::string& name) {
-    const auto i = catalog.find(name);
-    INFO("property " << name);
-    REQUIRE(i != fdm::kNoProperty);
-    return v[static_cast<std::size_t>(i)];
-  }
-  void step(double dt, bool trimming = false) {
-    fdm::internal::StepContext ctx;
-    ctx.values = v.data();
-    ctx.dt_s = dt;
-    ctx.rng = &rng;
-    ctx.trimming = trimming;
-    systems.run(ctx);
-  }
-};
+using Rig = systems_test::SystemsRig;
 
 }  // namespace
 

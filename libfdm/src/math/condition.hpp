@@ -95,15 +95,13 @@ class Condition {
     std::uint32_t child_count = 0;
   };
 
- private:
-  friend Condition compile_condition(const xml::Element&, PropertyCatalog&);
-  friend Condition compile_condition_line(std::string_view, PropertyCatalog&, const xml::Element&,
-                                          int);
-  // One comparison leaf.
-  static bool compare(const Node& n, const double* values) {
-    const double a = n.lhs.read(values);
-    const double b = n.rhs.read(values);
-    switch (n.op) {
+  // The one comparison evaluate() makes when the condition is a single comparison (a group of
+  // one, AND or OR), else nullptr. Valid as long as this condition.
+  const Node* single_comparison() const { return single_ ? &leaf_ : nullptr; }
+
+  // a OP b, as evaluate() compares (== and != exact; any comparison but != false with a NaN).
+  static bool holds(Comparison op, double a, double b) {
+    switch (op) {
       case Comparison::Equal: return a == b;
       case Comparison::NotEqual: return a != b;
       case Comparison::Greater: return a > b;
@@ -112,6 +110,15 @@ class Condition {
       case Comparison::LessEqual: return a <= b;
     }
     return false;
+  }
+
+ private:
+  friend Condition compile_condition(const xml::Element&, PropertyCatalog&);
+  friend Condition compile_condition_line(std::string_view, PropertyCatalog&, const xml::Element&,
+                                          int);
+  // One comparison leaf.
+  static bool compare(const Node& n, const double* values) {
+    return holds(n.op, n.lhs.read(values), n.rhs.read(values));
   }
   bool evaluate_tree(const double* values) const;
   bool evaluate_node(std::uint32_t node, const double* values) const;

@@ -88,13 +88,31 @@ struct FlatOp {
     ChannelEvery,       // the header of a channel with execrate 1 and no execute= (in[1]
                         // its frame counter, k = 1, count its ops): Channel's work without
                         // the execute= test and the dt * execrate product (dt * 1 is dt)
+    EveryGroup,         // (Systems' row for timed steps) the header of up to kMaxInputs
+                        // consecutive execrate-1 channels without execute=: in[0..counters)
+                        // their frame counters, count the ops of all of them; when every
+                        // counter is 1 (each channel runs, its counter stays 1) the ops
+                        // follow, else op + jump: the same channels with a header each
+    Jump,               // op + jump (the end of an EveryGroup's channels with headers)
+    SwitchEqual,        // Switch with one test, one comparison of in[0] (a property read
+    SwitchNotEqual,     // as it is) with the number k: `value` when in[0] == k (!=, >, >=,
+    SwitchGreater,      // <, <=: the kind), else `fallback`
+    SwitchGreaterEqual,
+    SwitchLess,
+    SwitchLessEqual,
     End,                // the end of Systems' row (no operands)
   };
   static constexpr int kMaxInputs = 4;
   Kind kind = Kind::Call;
   bool clip = false;         // then clip to [lo, hi] (constants, not cyclic), as Component::finish
-  bool rad_pair = false;     // a surface's -rad output: also deg = x * rad-to-deg and mag = |x|
+  // A surface's -rad output: 1, also deg = x * rad-to-deg and mag = |x|; 2 (set by Systems
+  // when this op is the only writer of the surface), the same stores and the surface sync's
+  // work for it (rad, deg, last: the -rad, -deg and remembered pairs, deg == rad + 1).
+  std::uint8_t rad_pair = 0;
+  std::uint8_t counters = 0;                             // EveryGroup: in[0..counters)
   std::uint32_t count = 0;                               // Switch: tests; Channel: ops
+  std::int32_t jump = 0;                                 // EveryGroup, Jump
+  PropertyIndex rad = kNoProperty, last = kNoProperty;  // rad_pair 2
   PropertyIndex in[kMaxInputs] = {kNoProperty, kNoProperty, kNoProperty, kNoProperty};
   PropertyIndex out[2] = {kNoProperty, kNoProperty};  // plain targets (out[1] == out[0]: one)
   PropertyIndex deg = kNoProperty, mag = kNoProperty;  // rad_pair companions
@@ -102,8 +120,11 @@ struct FlatOp {
   double lo = 0.0, hi = 0.0;
   double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
   Operand fallback;                                      // Switch: the <default>
+  Operand value;                                         // Switch<comparison>: the test's value
   const SwitchTest* tests = nullptr;                     // Switch: owned by the component
   const Component* component = nullptr;                  // Call
+  const void* code = nullptr;  // (Systems) where its row's loop runs this kind
+  const void* tail = nullptr;  // (Systems) and where it clips and stores the value
 };
 
 class Component {

@@ -165,6 +165,7 @@ class Switch final : public Component {
   }
   bool flatten(FlatOp& op) const override {
     if (!flatten_outputs(op)) return false;
+    if (flatten_single_test(op)) return true;
     op.kind = FlatOp::Kind::Switch;
     op.fallback = default_;
     op.tests = tests_.data();
@@ -173,6 +174,43 @@ class Switch final : public Component {
   }
 
  private:
+  // One test of one comparison between a property read as it is and a number (either side):
+  // FlatOp::Kind::Switch<comparison>, the property on the left (a < b is b > a, and so on: the same
+  // IEEE comparisons, NaN included).
+  bool flatten_single_test(FlatOp& op) const {
+    if (tests_.size() != 1) return false;
+    const Condition::Node* n = tests_[0].condition.single_comparison();
+    if (!n) return false;
+    const auto plain = [](const Operand& o) { return !o.is_constant() && !o.negate; };
+    Comparison c = n->op;
+    if (plain(n->lhs) && n->rhs.is_constant()) {
+      op.in[0] = n->lhs.index;
+      op.k = n->rhs.constant;
+    } else if (n->lhs.is_constant() && plain(n->rhs)) {
+      op.in[0] = n->rhs.index;
+      op.k = n->lhs.constant;
+      switch (c) {
+        case Comparison::Greater: c = Comparison::Less; break;
+        case Comparison::GreaterEqual: c = Comparison::LessEqual; break;
+        case Comparison::Less: c = Comparison::Greater; break;
+        case Comparison::LessEqual: c = Comparison::GreaterEqual; break;
+        case Comparison::Equal: case Comparison::NotEqual: break;
+      }
+    } else {
+      return false;
+    }
+    switch (c) {
+      case Comparison::Equal: op.kind = FlatOp::Kind::SwitchEqual; break;
+      case Comparison::NotEqual: op.kind = FlatOp::Kind::SwitchNotEqual; break;
+      case Comparison::Greater: op.kind = FlatOp::Kind::SwitchGreater; break;
+      case Comparison::GreaterEqual: op.kind = FlatOp::Kind::SwitchGreaterEqual; break;
+      case Comparison::Less: op.kind = FlatOp::Kind::SwitchLess; break;
+      case Comparison::LessEqual: op.kind = FlatOp::Kind::SwitchLessEqual; break;
+    }
+    op.fallback = default_;
+    op.value = tests_[0].value;
+    return true;
+  }
   static Operand value_of(const xml::Element& e, PropertyCatalog& catalog) {
     if (!e.has_attribute("value")) e.fail(std::string("<") + e.name() + "> of a <switch> needs a value= attribute");
     return parse_operand(e.attribute("value"), catalog, e);

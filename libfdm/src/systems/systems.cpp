@@ -1,7 +1,9 @@
 #include "systems/systems.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <utility>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -41,125 +43,10 @@ constexpr const char* kCommands[] = {
     "fcs/steer-cmd-norm",      "gear/tailhook-pos-norm",  "fcs/wing-fold-pos-norm",
 };
 
-// Runs the flat program (Systems::program_): channel headers and components. The arithmetic of
-// each FlatOp kind is that of the component's run() (components_basic.cpp) and of
-// Component::finish() and write(), step for step; a channel header does what the channel loop
-// of JSBSim's FGFCS does (execute= test, frame count, the channel step). The row ends with a
-// FlatOp::Kind::End op. kTimed: rc.dt_s != 0 and not rc.trimming (the usual step; the copy
-// without it serves trims and evaluations without time), so the headers need not test them.
-template <bool kTimed>
-void run_program(const FlatOp* op, RunContext& rc, PropertyIndex channel_dt) {
-  double* const v = rc.v;
-  const double dt = rc.dt_s;  // the model step (the channels set rc.dt_s to theirs)
-  const bool trimming = !kTimed && rc.trimming;
-  const bool timed = kTimed || dt != 0.0;
-  for (;;) {
-    double x;
-    switch (op->kind) {
-      case FlatOp::Kind::End:
-        return;
-      case FlatOp::Kind::Channel: {
-        if (op->in[0] != kNoProperty && v[op->in[0]] == 0.0) {
-          op += op->count + 1;  // switched off: skip its components
-          continue;
-        }
-        double& count = v[op->in[1]];
-        if (timed) {
-          if (count >= op->k) count = 0.0;
-          count += 1.0;
-        }
-        if (!trimming && count < op->k) {
-          op += op->count + 1;  // not its frame
-          continue;
-        }
-        rc.dt_s = dt * op->k;
-        v[channel_dt] = rc.dt_s;
-        ++op;
-        continue;
-      }
-      case FlatOp::Kind::ChannelEvery: {
-        // Channel with k = 1 and no execute=: the same tests and stores (dt * 1.0 is dt).
-        double& count = v[op->in[1]];
-        if (timed) {
-          if (count >= 1.0) count = 0.0;
-          count += 1.0;
-        }
-        if (!trimming && count < 1.0) {
-          op += op->count + 1;
-          continue;
-        }
-        rc.dt_s = dt;
-        v[channel_dt] = dt;
-        ++op;
-        continue;
-      }
-      case FlatOp::Kind::Summer1:
-        x = op->k;
-        x += v[op->in[0]];
-        break;
-      case FlatOp::Kind::Summer2:
-        x = op->k;
-        x += v[op->in[0]];
-        x += v[op->in[1]];
-        break;
-      case FlatOp::Kind::Summer3:
-        x = op->k;
-        x += v[op->in[0]];
-        x += v[op->in[1]];
-        x += v[op->in[2]];
-        break;
-      case FlatOp::Kind::Summer4:
-        x = op->k;
-        x += v[op->in[0]];
-        x += v[op->in[1]];
-        x += v[op->in[2]];
-        x += v[op->in[3]];
-        break;
-      case FlatOp::Kind::PureGain:
-        x = op->k * v[op->in[0]];
-        break;
-      case FlatOp::Kind::ScaleZeroCentered: {
-        const double in = v[op->in[0]];
-        if (in == 0.0) x = 0.0;
-        else if (in > 0.0) x = in / op->a * op->b;
-        else x = in / op->c * op->d;
-        x *= op->k;
-        break;
-      }
-      case FlatOp::Kind::ScaleLinear:
-        x = op->a + (v[op->in[0]] - op->b) / op->c * op->d;
-        x *= op->k;
-        break;
-      case FlatOp::Kind::Switch: {
-        x = op->fallback.read(v);
-        for (const SwitchTest* t = op->tests, *e = op->tests + op->count; t != e; ++t) {
-          if (t->condition.evaluate(v)) {
-            x = t->value.read(v);
-            break;
-          }
-        }
-        break;
-      }
-      case FlatOp::Kind::Call:
-        op->component->run(rc);
-        ++op;
-        continue;
-      default:
-        __builtin_unreachable();  // (every kind is a case: no range check in the dispatch)
-    }
-    if (op->clip) {
-      if (x <= op->lo) x = op->lo;
-      else if (x >= op->hi) x = op->hi;
-    }
-    v[op->out[0]] = x;
-    v[op->out[1]] = x;
-    if (op->rad_pair) {
-      v[op->deg] = x * units::kRadToDeg;
-      v[op->mag] = std::fabs(x);
-    }
-    ++op;
-  }
-}
+// Systems::run() hands out the code addresses of its row loop here when called without values
+// (plan_program() sets FlatOp::code from them; the same table every time).
+std::atomic<const void* const*> g_row_labels{nullptr};
+std::atomic<const void* const*> g_row_tails{nullptr};  // [clip * 3 + rad_pair]
 
 #if defined(__SSE2__)
 // The usual case of Systems::sync_surfaces(): when no -rad or -deg of a set of paired surfaces
@@ -203,6 +90,43 @@ template <std::size_t kMag, std::size_t kPlain, class SyncSet>
   for (std::size_t i = 0; i < kPlain; ++i, p += 2) {
     same = _mm_and_pd(same, _mm_cmpeq_pd(_mm_loadu_pd(v + p[0]), _mm_loadu_pd(v + p[1])));
   }
+  return _mm_movemask_pd(same) == 3;
+}
+#endif
+
+// The standard surfaces as publish_standard() lays them out in a catalog that holds none of
+// their names yet: per surface -rad, -deg, -norm, mag- (if any), then its two hidden slots
+// (remembered -rad, -deg). kLayoutRad[i]: surface i's -rad from the first -rad.
+struct SurfaceLayout {
+  PropertyIndex rad[std::size(kSurfaceSpecs)];
+};
+constexpr SurfaceLayout kLayout = [] {
+  SurfaceLayout l{};
+  PropertyIndex at = 0;
+  for (std::size_t i = 0; i < std::size(kSurfaceSpecs); ++i) {
+    l.rad[i] = at;
+    at += kSurfaceSpecs[i].has_mag ? 6 : 5;
+  }
+  return l;
+}();
+constexpr PropertyIndex layout_mag(std::size_t i) { return kLayout.rad[i] + 3; }
+constexpr PropertyIndex layout_last(std::size_t i) {
+  return kLayout.rad[i] + (kSurfaceSpecs[i].has_mag ? 4 : 3);
+}
+
+#if defined(__SSE2__)
+// all_unchanged_fixed() for the standard surfaces in the standard layout from `b` (the first
+// -rad): every offset a constant, no index list read.
+template <std::size_t kI>
+[[gnu::always_inline]] inline void layout_one(double* b, __m128d& same) {
+  const __m128d now = _mm_loadu_pd(b + kLayout.rad[kI]);  // -rad, -deg
+  same = _mm_and_pd(same, _mm_cmpeq_pd(now, _mm_loadu_pd(b + layout_last(kI))));
+  if constexpr (kSurfaceSpecs[kI].has_mag) b[layout_mag(kI)] = std::fabs(_mm_cvtsd_f64(now));
+}
+template <std::size_t... kI>
+[[gnu::always_inline]] inline bool layout_unchanged(double* b, std::index_sequence<kI...>) {
+  __m128d same = _mm_castsi128_pd(_mm_set1_epi32(-1));
+  (layout_one<kI>(b, same), ...);
   return _mm_movemask_pd(same) == 3;
 }
 #endif
@@ -253,6 +177,15 @@ void Systems::publish_standard(PropertyCatalog& catalog) {
     surfaces_.push_back(surface);
   }
   all_sync_ = make_sync_set(surfaces_);
+  layout_base_ = surfaces_.front().rad;
+  standard_layout_ = options_.flat;
+  for (std::size_t i = 0; i < surfaces_.size(); ++i) {
+    const Surface& s = surfaces_[i];
+    const PropertyIndex b = layout_base_;
+    standard_layout_ = standard_layout_ && s.paired && s.rad == b + kLayout.rad[i] &&
+                       s.last_rad == b + layout_last(i) &&
+                       (kSurfaceSpecs[i].has_mag ? s.mag == b + layout_mag(i) : s.mag == kNoProperty);
+  }
 }
 
 void Systems::set_engine_count(int n, PropertyCatalog& catalog) {
@@ -296,12 +229,12 @@ void Systems::load(const xml::Element& element, PropertyCatalog& catalog,
   }
   load_functions(element, catalog);
   load_channels(element, catalog);
-  plan_surface_sync();
   plan_program();
 }
 
 void Systems::plan_program() {
   program_.clear();
+  timed_.clear();
   for (const auto& ch : channels_) {
     FlatOp header;
     header.kind = options_.flat && ch->rate == 1 && ch->on_off == kNoProperty ? FlatOp::Kind::ChannelEvery
@@ -325,25 +258,139 @@ void Systems::plan_program() {
     end.kind = FlatOp::Kind::End;
     program_.push_back(end);
   }
-}
 
-void Systems::plan_surface_sync() {
+  // Every property written, once per writer (component or function).
   std::vector<PropertyIndex> written;
   for (const auto& ch : channels_) {
-    for (const auto& comp : ch->components) comp->add_writes(written);
+    for (const auto& comp : ch->components) {
+      std::vector<PropertyIndex> w;
+      comp->add_writes(w);
+      std::sort(w.begin(), w.end());
+      w.erase(std::unique(w.begin(), w.end()), w.end());
+      written.insert(written.end(), w.begin(), w.end());
+    }
   }
   for (const Function& f : pre_functions_) written.push_back(f.output());
   for (const Function& f : post_functions_) written.push_back(f.output());
   std::sort(written.begin(), written.end());
+
+  const std::vector<bool> owned = plan_owned_surfaces(written);
+  written_surfaces_.clear();
+  std::vector<Surface> owned_surfaces;
   auto is_written = [&](PropertyIndex i) {
     return i != kNoProperty && std::binary_search(written.begin(), written.end(), i);
   };
-  written_surfaces_.clear();
-  for (const Surface& s : surfaces_) {
-    if (is_written(s.rad) || is_written(s.deg) || is_written(s.mag)) written_surfaces_.push_back(s);
+  for (std::size_t i = 0; i < surfaces_.size(); ++i) {
+    const Surface& s = surfaces_[i];
+    if (owned[i]) owned_surfaces.push_back(s);
+    else if (is_written(s.rad) || is_written(s.deg) || is_written(s.mag)) written_surfaces_.push_back(s);
   }
   all_sync_ = make_sync_set(surfaces_);
   written_sync_ = make_sync_set(written_surfaces_);
+  owned_sync_ = make_sync_set(owned_surfaces);
+  if (options_.flat && !program_.empty()) plan_timed();
+  else timed_ = program_;
+  // Each op's code address in run()'s row loop (run() without values hands out the table).
+  StepContext none;
+  none.values = nullptr;
+  run(none);
+  const void* const* labels = g_row_labels.load(std::memory_order_relaxed);
+  const void* const* tails = g_row_tails.load(std::memory_order_relaxed);
+  for (std::vector<FlatOp>* row : {&program_, &timed_}) {
+    for (FlatOp& op : *row) {
+      op.code = labels[static_cast<std::size_t>(op.kind)];
+      op.tail = tails[(op.clip ? 3 : 0) + op.rad_pair];
+    }
+  }
+}
+
+std::vector<bool> Systems::plan_owned_surfaces(const std::vector<PropertyIndex>& written) {
+  std::vector<bool> owned(surfaces_.size(), false);
+  auto writers = [&](PropertyIndex i) {
+    const auto r = std::equal_range(written.begin(), written.end(), i);
+    return r.second - r.first;
+  };
+  for (FlatOp& op : program_) {
+    if (op.rad_pair != 1) continue;
+    for (std::size_t i = 0; i < surfaces_.size(); ++i) {
+      const Surface& s = surfaces_[i];
+      if ((op.out[0] != s.rad && op.out[1] != s.rad) || op.deg != s.deg || op.mag != s.mag) continue;
+      // This op's component writes all three: owned when nothing else writes any of them.
+      if (!s.paired || writers(s.rad) != 1 || writers(s.deg) != 1 || writers(s.mag) != 1) break;
+      op.rad_pair = 2;
+      op.rad = s.rad;
+      op.last = s.last_rad;
+      if (op.out[0] == s.rad) op.out[0] = op.out[1];  // (stored with -deg; a single target
+      if (op.out[1] == s.rad) op.out[1] = op.out[0];  //  that is -rad stays: the same store)
+      owned[i] = true;
+      break;
+    }
+  }
+  return owned;
+}
+
+void Systems::plan_timed() {
+  // A channel joins a group when it is execrate 1 without execute= and none of its components
+  // writes simulation/channel-dt or a frame counter (the group stores channel-dt once and
+  // tests the counters before its first op).
+  std::vector<PropertyIndex> counters;
+  for (const auto& ch : channels_) counters.push_back(ch->counter);
+  auto groupable = [&](const Channel& ch) {
+    if (ch.rate != 1 || ch.on_off != kNoProperty) return false;
+    std::vector<PropertyIndex> w;
+    for (const auto& comp : ch.components) comp->add_writes(w);
+    for (const PropertyIndex i : w) {
+      if (i == channel_dt_ || std::find(counters.begin(), counters.end(), i) != counters.end()) return false;
+    }
+    return true;
+  };
+  struct Group {
+    std::size_t header = 0;                // its EveryGroup op in timed_
+    std::vector<std::size_t> channel_pos;  // its channels' headers in program_
+  };
+  std::vector<Group> groups;
+  bool open = false;
+  std::size_t pos = 0;  // the channel's header in program_
+  for (const auto& ch : channels_) {
+    const std::size_t n = ch->components.size();
+    const auto first = program_.begin() + static_cast<std::ptrdiff_t>(pos);
+    if (groupable(*ch)) {
+      if (!open || groups.back().channel_pos.size() == FlatOp::kMaxInputs) {
+        FlatOp header;
+        header.kind = FlatOp::Kind::EveryGroup;
+        groups.push_back({timed_.size(), {}});
+        timed_.push_back(header);
+        open = true;
+      }
+      Group& g = groups.back();
+      FlatOp& header = timed_[g.header];
+      header.in[header.counters++] = ch->counter;
+      for (unsigned i = header.counters; i < FlatOp::kMaxInputs; ++i) header.in[i] = header.in[0];
+      header.count += static_cast<std::uint32_t>(n);
+      g.channel_pos.push_back(pos);
+      timed_.insert(timed_.end(), first + 1, first + 1 + static_cast<std::ptrdiff_t>(n));
+    } else {
+      open = false;
+      timed_.insert(timed_.end(), first, first + 1 + static_cast<std::ptrdiff_t>(n));
+    }
+    pos += 1 + n;
+  }
+  FlatOp end;
+  end.kind = FlatOp::Kind::End;
+  timed_.push_back(end);
+  // Each group's channels with a header each, then a Jump back to the group's end.
+  for (const Group& g : groups) {
+    timed_[g.header].jump = static_cast<std::int32_t>(timed_.size() - g.header);
+    for (const std::size_t p : g.channel_pos) {
+      const auto first = program_.begin() + static_cast<std::ptrdiff_t>(p);
+      timed_.insert(timed_.end(), first, first + 1 + static_cast<std::ptrdiff_t>(program_[p].count));
+    }
+    FlatOp jump;
+    jump.kind = FlatOp::Kind::Jump;
+    const std::size_t back = g.header + 1 + timed_[g.header].count;
+    jump.jump = static_cast<std::int32_t>(back) - static_cast<std::int32_t>(timed_.size());
+    timed_.push_back(jump);
+  }
 }
 
 Systems::SyncSet Systems::make_sync_set(const std::vector<Surface>& surfaces) {
@@ -474,10 +521,36 @@ void Systems::sync_surfaces(const SyncSet& set, double* v) const {
 }
 
 void Systems::run(StepContext& ctx) const {
+  // The row loop below: each op holds the address of its kind's code here (FlatOp::code, set
+  // at load from this table: kLabels[kind]), so an op's dispatch is one indirect jump. The
+  // arithmetic of each FlatOp kind is that of the component's run() (components_basic.cpp)
+  // and of Component::finish() and write(), step for step; a channel header does what the
+  // channel loop of JSBSim's FGFCS does (execute= test, frame count, the channel step).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpedantic"  // (labels as values: GCC and Clang)
+  static const void* const kLabels[] = {
+      &&op_call,          &&op_summer1,     &&op_summer2,  &&op_summer3,   &&op_summer4,
+      &&op_pure_gain,     &&op_scale_zero,  &&op_scale_lin, &&op_switch,   &&op_channel,
+      &&op_channel_every, &&op_every_group, &&op_jump,     &&op_switch_eq, &&op_switch_ne,
+      &&op_switch_gt,     &&op_switch_ge,   &&op_switch_lt, &&op_switch_le, &&op_end,
+  };
+  static_assert(std::size(kLabels) == static_cast<std::size_t>(FlatOp::Kind::End) + 1,
+                "one label per FlatOp::Kind, in order");
+  // [clip][rad_pair]: the tail a value op jumps to (FlatOp::tail).
+  static const void* const kTails[2][3] = {{&&tail_plain, &&tail_rad, &&tail_owned},
+                                           {&&tail_clip, &&tail_clip_rad, &&tail_clip_owned}};
   double* v = ctx.values;
-  if (!v) return;
+  if (!v) {
+    g_row_labels.store(kLabels, std::memory_order_relaxed);
+    g_row_tails.store(&kTails[0][0], std::memory_order_relaxed);
+    return;
+  }
 #if defined(__SSE2__)
-  if (!all_sync_.standard || !all_unchanged_fixed<kMagSurfaces, kPlainSurfaces>(all_sync_, v)) {
+  if (standard_layout_) {
+    if (!layout_unchanged(v + layout_base_, std::make_index_sequence<std::size(kSurfaceSpecs)>{})) {
+      sync_surfaces(all_sync_, v);
+    }
+  } else if (!all_sync_.standard || !all_unchanged_fixed<kMagSurfaces, kPlainSurfaces>(all_sync_, v)) {
     sync_surfaces(all_sync_, v);
   }
 #else
@@ -497,13 +570,220 @@ void Systems::run(StepContext& ctx) const {
   rc.trimming = ctx.trimming;
   rc.rng = ctx.rng;
   // (a channel was loaded, so channel_dt_ was made with the standard properties)
+  // The row: timed_ when time passes and no trim runs, else program_ (its headers test both).
+  bool resync = false;
   if (!program_.empty()) {
-    if (rc.dt_s != 0.0 && !rc.trimming) run_program<true>(program_.data(), rc, channel_dt_);
-    else run_program<false>(program_.data(), rc, channel_dt_);
+    const double dt = rc.dt_s;  // the model step (the channels set rc.dt_s to theirs)
+    const bool trimming = rc.trimming;
+    const bool timed = dt != 0.0;
+    const PropertyIndex channel_dt = channel_dt_;
+    const FlatOp* op = timed && !trimming ? timed_.data() : program_.data();
+    double x = 0.0;  // (each value op sets it before its tail)
+#define FDM_NEXT_OP goto* op->code
+    FDM_NEXT_OP;
+    // (The usual kinds and the tails first, the rarer ones after: GCC keeps this order, and the
+    // code a step runs stays on fewer cache lines.)
+    op_every_group: {
+      // Each channel's header would find its counter 1 (>= 1: 0, then + 1), leave it 1 and run
+      // the channel with dt; no op of the group writes a counter or channel-dt (Systems checks at
+      // load), so one store of each serves all. (in[counters..] repeat in[0]: always four tests,
+      // two SSE2 compares.)
+      bool every;
+#if defined(__SSE2__)
+      {
+        const __m128d one = _mm_set1_pd(1.0);
+        const __m128d c01 = _mm_loadh_pd(_mm_load_sd(v + op->in[0]), v + op->in[1]);
+        const __m128d c23 = _mm_loadh_pd(_mm_load_sd(v + op->in[2]), v + op->in[3]);
+        every = _mm_movemask_pd(_mm_and_pd(_mm_cmpeq_pd(c01, one), _mm_cmpeq_pd(c23, one))) == 3;
+      }
+#else
+      every = v[op->in[0]] == 1.0 && v[op->in[1]] == 1.0 && v[op->in[2]] == 1.0 && v[op->in[3]] == 1.0;
+#endif
+      if (__builtin_expect(!every, 0)) {
+        op += op->jump;
+        FDM_NEXT_OP;
+      }
+      rc.dt_s = dt;
+      v[channel_dt] = dt;
+      ++op;
+      FDM_NEXT_OP;
+    }
+    op_summer2:
+      x = op->k;
+      x += v[op->in[0]];
+      x += v[op->in[1]];
+      goto* op->tail;
+    op_summer1:
+      x = op->k;
+      x += v[op->in[0]];
+      goto* op->tail;
+    op_pure_gain:
+      x = op->k * v[op->in[0]];
+      goto* op->tail;
+    op_scale_zero: {
+      const double in = v[op->in[0]];
+      if (in == 0.0) x = 0.0;
+      else if (in > 0.0) x = in / op->a * op->b;
+      else x = in / op->c * op->d;
+      x *= op->k;
+      goto* op->tail;
+    }
+    op_scale_lin:
+      x = op->a + (v[op->in[0]] - op->b) / op->c * op->d;
+      x *= op->k;
+      goto* op->tail;
+      // The tails (FlatOp::tail, chosen at load from clip and rad_pair): Component::finish()'s
+      // clip (one range test for the usual value inside the bounds, then its comparisons; NaN
+      // fails the range test and stays), then write(): the plain targets, the -rad companions.
+#define FDM_CLIP                                                     \
+  if (__builtin_expect(!(x > op->lo && x < op->hi), 0)) {            \
+    if (x <= op->lo) x = op->lo;                                     \
+    else if (x >= op->hi) x = op->hi;                                \
+  }
+    tail_clip:
+      FDM_CLIP
+    tail_plain:
+      v[op->out[0]] = x;
+      v[op->out[1]] = x;
+      ++op;
+      FDM_NEXT_OP;
+    tail_clip_rad:
+      FDM_CLIP
+    tail_rad:
+      v[op->out[0]] = x;
+      v[op->out[1]] = x;
+      v[op->deg] = x * units::kRadToDeg;
+      v[op->mag] = std::fabs(x);
+      ++op;
+      FDM_NEXT_OP;
+    tail_clip_owned:
+      FDM_CLIP
+    tail_owned: {
+      // The only writer of this surface: store -rad and -deg, then what Systems::
+      // sync_surfaces() would do for it after the channels. Remembered pair == (x, d): only
+      // mag- (stored); -rad differs: remember (x, d) (it stores those values again); -rad the
+      // same and -deg not: the sync converts -deg back (rare: resync, the sync runs).
+      v[op->out[0]] = x;
+      v[op->out[1]] = x;
+      const double d = x * units::kRadToDeg;
+      v[op->mag] = std::fabs(x);
+      double* const last = v + op->last;
+#if defined(__SSE2__)
+      const __m128d now = _mm_set_pd(d, x);
+      _mm_storeu_pd(v + op->rad, now);
+      const int same = _mm_movemask_pd(_mm_cmpeq_pd(now, _mm_loadu_pd(last)));
+      if (__builtin_expect(same != 3, 0)) {
+        if (!(same & 1)) _mm_storeu_pd(last, now);
+        else resync = true;
+      }
+#else
+      v[op->rad] = x;
+      v[op->rad + 1] = d;
+      if (!(x == last[0])) {
+        last[0] = x;
+        last[1] = d;
+      } else if (!(d == last[1])) {
+        resync = true;
+      }
+#endif
+      ++op;
+      FDM_NEXT_OP;
+    }
+#undef FDM_CLIP
+      // (Condition::holds() of each comparison; the reads have no side effects)
+    op_switch_eq:
+      x = v[op->in[0]] == op->k ? op->value.read(v) : op->fallback.read(v);
+      goto* op->tail;
+    op_switch_ne:
+      x = v[op->in[0]] != op->k ? op->value.read(v) : op->fallback.read(v);
+      goto* op->tail;
+    op_switch_gt:
+      x = v[op->in[0]] > op->k ? op->value.read(v) : op->fallback.read(v);
+      goto* op->tail;
+    op_switch_ge:
+      x = v[op->in[0]] >= op->k ? op->value.read(v) : op->fallback.read(v);
+      goto* op->tail;
+    op_switch_lt:
+      x = v[op->in[0]] < op->k ? op->value.read(v) : op->fallback.read(v);
+      goto* op->tail;
+    op_switch_le:
+      x = v[op->in[0]] <= op->k ? op->value.read(v) : op->fallback.read(v);
+      goto* op->tail;
+    op_summer3:
+      x = op->k;
+      x += v[op->in[0]];
+      x += v[op->in[1]];
+      x += v[op->in[2]];
+      goto* op->tail;
+    op_summer4:
+      x = op->k;
+      x += v[op->in[0]];
+      x += v[op->in[1]];
+      x += v[op->in[2]];
+      x += v[op->in[3]];
+      goto* op->tail;
+    op_switch:
+      x = op->fallback.read(v);
+      for (const SwitchTest *t = op->tests, *e = op->tests + op->count; t != e; ++t) {
+        if (t->condition.evaluate(v)) {
+          x = t->value.read(v);
+          break;
+        }
+      }
+      goto* op->tail;
+    op_call:
+      op->component->run(rc);
+      ++op;
+      FDM_NEXT_OP;
+
+    op_channel: {
+      if (op->in[0] != kNoProperty && v[op->in[0]] == 0.0) {
+        op += op->count + 1;  // switched off: skip its components
+        FDM_NEXT_OP;
+      }
+      double& count = v[op->in[1]];
+      if (timed) {
+        if (count >= op->k) count = 0.0;
+        count += 1.0;
+      }
+      if (!trimming && count < op->k) {
+        op += op->count + 1;  // not its frame
+        FDM_NEXT_OP;
+      }
+      rc.dt_s = dt * op->k;
+      v[channel_dt] = rc.dt_s;
+      ++op;
+      FDM_NEXT_OP;
+    }
+    op_channel_every: {
+      // Channel with k = 1 and no execute=: the same tests and stores (dt * 1.0 is dt).
+      double& count = v[op->in[1]];
+      if (timed) {
+        if (count >= 1.0) count = 0.0;
+        count += 1.0;
+      }
+      if (!trimming && count < 1.0) {
+        op += op->count + 1;
+        FDM_NEXT_OP;
+      }
+      rc.dt_s = dt;
+      v[channel_dt] = dt;
+      ++op;
+      FDM_NEXT_OP;
+    }
+    op_jump:
+      op += op->jump;
+      FDM_NEXT_OP;
+#undef FDM_NEXT_OP
+#pragma GCC diagnostic pop
+    op_end:;
   }
   for (const Function& f : post_functions_) v[f.output()] = f.evaluate(v, ctx.rng);
   // Only the surfaces written since the first sync can have changed: the others' check would
-  // find -rad and -deg as that sync left them and store mag- = |rad| again.
+  // find -rad and -deg as that sync left them and store mag- = |rad| again. The owned ones
+  // (flat mode) were synced by their writer, unless it asked for the sync.
+  if (__builtin_expect(resync, 0)) sync_surfaces(owned_sync_, v);
+  if (written_sync_.surfaces.empty()) return;
 #if defined(__SSE2__)
   if (!written_sync_.paired || !all_unchanged(written_sync_, v)) sync_surfaces(written_sync_, v);
 #else

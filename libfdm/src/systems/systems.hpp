@@ -94,7 +94,8 @@ class Systems {
   // and keeps the surface position triplets consistent (-deg from -rad, mag- from |rad|).
   // While ctx.trimming every channel runs every call and filters, integrators, actuators and
   // delays settle to their steady state for the present input instead of evolving.
-  // Never allocates, never throws.
+  // Never allocates, never throws. With ctx.values null it runs nothing (plan_program() calls
+  // it so to learn the code addresses of its row loop).
   void run(StepContext& ctx) const;
 
   // @return the number of engines set_engine_count() declared.
@@ -128,15 +129,26 @@ class Systems {
   // run()), and a FlatOp::Kind::End op (none when no channel is loaded: then it is empty).
   // Rebuilt by plan_program() after every load().
   std::vector<FlatOp> program_;
+  // The row run() steps when time passes and no trim runs. Flat mode: program_ with each run
+  // of up to FlatOp::kMaxInputs consecutive execrate-1 channels without execute= behind one
+  // EveryGroup header, the End op, then for each group the same channels with a header each,
+  // ended by a Jump back (taken when a frame counter is not 1, which only an outside write of
+  // the hidden counter makes). Otherwise a copy of program_.
+  std::vector<FlatOp> timed_;
   void plan_program();
+  void plan_timed();
+  // Marks the FlatOps that are the only writer of a surface (rad_pair 2: they do the sync's work
+  // for it) and returns those surfaces.
+  std::vector<bool> plan_owned_surfaces(const std::vector<PropertyIndex>& written_by_all);
   struct Surface {
     PropertyIndex rad = kNoProperty, deg = kNoProperty, mag = kNoProperty;
     PropertyIndex last_rad = kNoProperty, last_deg = kNoProperty;  // hidden state
     bool paired = false;  // deg == rad + 1 (last_deg == last_rad + 1 always): compared as pairs
   };
   std::vector<Surface> surfaces_;
-  // The surfaces whose -rad, -deg or mag- a component or function here writes: the only ones the
-  // sync after the channels can find changed (the sync before them made the others consistent).
+  // The surfaces whose -rad, -deg or mag- a component or function here writes, less those owned
+  // by a rad_pair-2 FlatOp (owned_sync_): the only ones the sync after the channels can find
+  // changed (the sync before them made the others consistent, the owners their own).
   std::vector<Surface> written_surfaces_;
   // Surfaces to sync, with plain index lists for the usual case of no -rad or -deg written.
   struct SyncSet {
@@ -148,11 +160,17 @@ class Systems {
   };
   SyncSet all_sync_;      // surfaces_
   SyncSet written_sync_;  // written_surfaces_
+  SyncSet owned_sync_;    // the surfaces whose only writer is a rad_pair-2 FlatOp (flat mode)
+  // The standard surfaces laid out as publish_standard() interns them into an empty stretch of
+  // the catalog (per surface -rad, -deg, -norm, mag- if any, remembered -rad and -deg: constant
+  // offsets from the first -rad, layout_base_), flat mode: the sync before the channels reads
+  // them without index lists.
+  bool standard_layout_ = false;
+  PropertyIndex layout_base_ = kNoProperty;
   static SyncSet make_sync_set(const std::vector<Surface>& surfaces);
   // The whole sync of `set` (any surface changed, or not every surface paired): out of line,
   // run() first tries the usual case of nothing changed.
   [[gnu::noinline]] void sync_surfaces(const SyncSet& set, double* values) const;
-  void plan_surface_sync();
   PropertyIndex channel_dt_ = kNoProperty;
   std::set<std::string> declared_;  // properties declared by <property> (load-time only)
   int next_state_ = 0;              // load-time: next hidden state number to try
