@@ -290,3 +290,57 @@ TEST_CASE("an engine whose feed tanks all have priorities below 1 (or NaN) is st
   CHECK(v[static_cast<std::size_t>(catalog.find("propulsion/tank[4]/contents-lbs"))] == before4);
   CHECK(v[static_cast<std::size_t>(catalog.find("propulsion/engine/running"))] == 1.0);
 }
+
+TEST_CASE("with propulsion/fuel_freeze set an engine with no usable feed keeps running and draws "
+          "nothing; cleared, it is starved and stops",
+          "[fdm][propulsion]") {
+  const test_paths::ScratchDir dir{"avsim_fuel_freeze"};
+  dir.write(fs::path("Engines") / "e80.xml", kEngine);
+  dir.write(fs::path("Engines") / "fixed.xml", kFixedProp);
+  dir.write(fs::path("Engines") / "governed.xml", kGovernedProp);
+  const auto doc = fdm::xml::load_string(aircraft(), (dir.path / "twin.xml").string());
+  fdm::PropertyCatalog catalog;
+  fdm::internal::Propulsion propulsion;
+  propulsion.load(doc.root(), dir.path, dir.path, catalog);
+  std::vector<double> v = catalog.make_values();
+  const auto at = [&](const char* name) {
+    const auto i = catalog.find(name);
+    REQUIRE(i >= 0);
+    return static_cast<std::size_t>(i);
+  };
+  v[index(CoreProperty::AtmosphereTR)] = 518.67;
+  v[index(CoreProperty::AtmospherePPsf)] = 2116.22;
+  v[index(CoreProperty::AtmosphereRhoSlugsFt3)] = 0.0023769;
+  v[index(CoreProperty::AtmosphereAFps)] = 1116.45;
+  v[at("fcs/throttle-pos-norm[1]")] = 1.0;
+  propulsion.set_running(v.data(), -1, true);
+  // engine 1 feeds from tanks 4 and 1, neither of which it may draw from (priorities < 1)
+  v[at("propulsion/tank[4]/priority")] = 0.5;
+  v[at("propulsion/tank[1]/priority")] = 0.0;
+  v[at("propulsion/fuel_freeze")] = 1.0;
+  const double before4 = v[at("propulsion/tank[4]/contents-lbs")];
+  const double before1 = v[at("propulsion/tank[1]/contents-lbs")];
+  Eigen::Vector3d f, m;
+  const auto run = [&](int steps) {
+    for (int k = 0; k < steps; ++k) {
+      fdm::internal::StepContext ctx{v.data(), 1.0 / 120.0};
+      propulsion.run(ctx, f, m);
+    }
+  };
+  run(240);
+  // frozen: fuel is available whatever the tanks, burns (a positive flow is published) but no
+  // tank loses any and fuel-used stays 0
+  CHECK(v[at("propulsion/engine[1]/starved")] == 0.0);
+  CHECK(v[at("propulsion/engine[1]/running")] == 1.0);
+  CHECK(v[at("propulsion/engine[1]/fuel-flow-rate-pps")] > 0.0);
+  CHECK(v[at("propulsion/engine[1]/fuel-used-lbs")] == 0.0);
+  CHECK(v[at("propulsion/tank[4]/contents-lbs")] == before4);
+  CHECK(v[at("propulsion/tank[1]/contents-lbs")] == before1);
+  // thawed: no feed tank has priority >= 1, so the engine is starved and stops
+  v[at("propulsion/fuel_freeze")] = 0.0;
+  run(240);
+  CHECK(v[at("propulsion/engine[1]/starved")] == 1.0);
+  CHECK(v[at("propulsion/engine[1]/running")] == 0.0);
+  CHECK(v[at("propulsion/tank[4]/contents-lbs")] == before4);
+  CHECK(v[at("propulsion/tank[1]/contents-lbs")] == before1);
+}

@@ -1012,7 +1012,7 @@ TEST_CASE("a copy of the property values steps exactly as the original (lagged s
 TEST_CASE("table lookups from a row hint give exactly the lookups without one (bit for bit)", "[fdm][propulsion]") {
   // The default mixture curve (15 uneven rows, copied into the engine at load) and a 2-D table
   // with uneven rows; points inside, outside, on breakpoints and NaN; hints right, wrong,
-  // fractional, out of range and NaN.
+  // fractional, out of range (infinite and beyond 2^63 too) and NaN.
   fdm::internal::PistonSpec s;
   fdm::internal::load_piston(fdm::xml::load_string(kEngine, "e.xml").root(), s);
   REQUIRE(s.mixture_efficiency.rows.size() == 15);
@@ -1033,6 +1033,8 @@ TEST_CASE("table lookups from a row hint give exactly the lookups without one (b
       if (n % 2 == 1) xr = t->rows[static_cast<std::size_t>(std::max(0.0, std::min(hint, r.size() - 2.0)))] + 1e-9;
       if (n % 5 == 0) hint = h(rng);
       if (n % 211 == 0) hint = nan;
+      if (n % 307 == 0) hint = n % 2 == 0 ? std::numeric_limits<double>::infinity() : 1e19;  // beyond 2^63 too
+      if (n % 401 == 0) hint = -std::numeric_limits<double>::infinity();
       const double before = hint;
       const double xc = c(rng);
       const auto b0 = t->bracket(xr, xc);

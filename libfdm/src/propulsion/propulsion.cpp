@@ -308,8 +308,12 @@ double commanded_pitch(const EngineDef& e, const double* v) {
   return commanded_pitch(e, e.p, v, governed(e, v));
 }
 
-bool fuel_available(const PropulsionData& d, const EngineDef& e, const double* v) {
-  if (e.type != EngineType::Piston) return true;
+// Whether a piston engine can draw fuel: the fuel is frozen (propulsion/fuel_freeze), or one of
+// its feed tanks has priority >= 1 and more than its unusable fuel. Only the piston branch of the
+// time step asks (the other kinds burn no fuel), so the kind is not tested; inlined there (the
+// call cost more than the test).
+[[gnu::always_inline]] inline bool piston_fuel_available(const PropulsionData& d, const EngineDef& e,
+                                                         const double* v) {
   if (v[d.fuel_freeze] != 0.0) return true;
   for (const FuelFeed& f : e.fuel_feeds) {
     if (v[f.priority] >= 1.0 && v[f.contents] > f.unusable_lbs) return true;
@@ -907,7 +911,7 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
   // --- engine state machine (piston)
   if (kPiston) {
     const PistonSpec& s = e.piston;
-    const bool fuel = fuel_available(d, e, v) && vb[p.cutoff] == 0.0;
+    const bool fuel = piston_fuel_available(d, e, v) && vb[p.cutoff] == 0.0;
     const bool spark = op.magnetos != 0;
     op.phi = piston_equivalence_ratio(op.mixture, air.p_psf);
     op.me = piston_mixture_efficiency(s, op.phi, vb[p.mixture_row]);
