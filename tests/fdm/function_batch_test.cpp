@@ -269,3 +269,151 @@ TEST_CASE("FunctionBatch: axis sums kept in a register across slots that interle
   CHECK(sum == -2.5);
   CHECK(no_sums.differences(w, true) == 0);
 }
+
+TEST_CASE("FunctionBatch: 1-D tables looked up inline (uneven and crowded breakpoints, one and two "
+          "rows, a -0 value), fused prefix-and-table operations, kept brackets read back in "
+          "every form and paired functions equal evaluating each function in turn, bit for bit",
+          "[fdm][function]") {
+  Set set;
+  auto table = [](const char* input, const std::string& rows) {
+    return "<table><independentVar>" + std::string(input) + "</independentVar><tableData>" + rows +
+           "</tableData></table>";
+  };
+  // uneven: 4 000 fine buckets; crowded: a gap of 1e-9 in a width of 3 (the buckets capped,
+  // longer walks); twin: the breakpoints of uneven, other values (its bracket is reused)
+  const std::string uneven_rows = "-1 0.5\n-0.999 0.25\n-0.5 -1.5\n0 0\n0.001 2\n0.002 2.5\n0.5 -3\n3 4";
+  const std::string uneven = table("t/alpha", uneven_rows);
+  const std::string twin = table("t/alpha", "-1 1\n-0.999 -2\n-0.5 3\n0 -4\n0.001 5\n0.002 -6\n0.5 7\n3 -8");
+  const std::string crowded = table("t/beta", "0 1\n1e-9 2\n1 -3\n2 0.5\n3 1.5");
+  const std::string one_row = table("t/beta", "0.5 7");
+  const std::string two_rows = table("t/alpha", "0 1\n1 -1");
+  // a -0 value: looked up as before (not inline), whatever the neighbours
+  const std::string minus_zero = table("t/alpha", "-1 -0\n0 1\n1 2");
+  // q*s*uneven: values[a] * values[b], saved, times the table (search, kept)
+  set.add("<function name='t/f1'><product><p>t/q</p><p>t/s</p>" + uneven + "</product></function>", 0);
+  // reg * twin (kept bracket)
+  set.add("<function name='t/f2'><product><p>t/q</p><p>t/s</p>" + twin + "</product></function>", 0);
+  // r*s saved, times twin (kept bracket), in one operation; r*s reused by f4
+  set.add("<function name='t/f3'><product><p>t/r</p><p>t/s</p>" + twin + "</product></function>", 0);
+  set.add("<function name='t/f4'><product><p>t/r</p><p>t/s</p><p>t/x</p><v>2</v></product></function>", 0);
+  // q*s*w saved, times uneven (kept bracket); q*s*w reused by f6
+  set.add("<function name='t/f5'><product><p>t/q</p><p>t/s</p><p>t/w</p>" + uneven + "</product></function>", 1);
+  set.add("<function name='t/f6'><product><p>t/q</p><p>t/s</p><p>t/w</p><v>3</v></product></function>", 1);
+  // a table alone (kept bracket), a table in the middle of a product (kept bracket), x * table
+  set.add("<function name='t/f7'>" + twin + "</function>", 1);
+  set.add("<function name='t/f8'><product><p>t/x</p>" + twin + "<p>t/w</p><v>0.5</v></product></function>", 2);
+  set.add("<function name='t/f9'><product><p>t/w</p>" + crowded + "</product></function>", 2);
+  set.add("<function name='t/f10'><product><p>t/q</p>" + one_row + "<p>t/x</p></product></function>", 2);
+  set.add("<function name='t/f11'><product><p>t/q</p>" + two_rows + "</product></function>", 2);
+  set.add("<function name='t/f12'><product><p>t/q</p><p>t/s</p>" + minus_zero + "</product></function>", 2);
+  set.add("<function name='t/f13'>" + crowded + "</function>", -1);
+  // pairs: reg*prop*c twice, reg*|prop|*c twice, reg*c twice (the first switching the sum),
+  // then three in a row, and neighbours in different sums (not paired)
+  set.add("<function name='t/p1'><product><p>t/q</p><p>t/s</p><p>t/x</p><v>0.1</v></product></function>", 0);
+  set.add("<function name='t/p2'><product><p>t/q</p><p>t/s</p><p>t/w</p><v>0.2</v></product></function>", 0);
+  set.add("<function name='t/p3'><product><p>t/q</p><p>t/s</p><abs><p>t/x</p></abs><v>0.3</v></product></function>", 1);
+  set.add("<function name='t/p4'><product><p>t/q</p><p>t/s</p><abs><p>t/p1</p></abs><v>0.4</v></product></function>", 1);
+  set.add("<function name='t/p5'><product><p>t/q</p><p>t/s</p><v>0.5</v></product></function>", 2);
+  set.add("<function name='t/p6'><product><p>t/r</p><p>t/s</p><v>0.6</v></product></function>", 2);
+  set.add("<function name='t/p7'><product><p>t/q</p><p>t/s</p><v>0.7</v></product></function>", 2);
+  set.add("<function name='t/p8'><product><p>t/q</p><p>t/s</p><p>t/p7</p><v>0.8</v></product></function>", 0);
+  set.add("<function name='t/p9'><product><p>t/q</p><p>t/s</p><p>t/x</p><v>0.9</v></product></function>", 1);
+  // rewrites the tables' input: the lookups after it search again
+  set.add("<function name='t/alpha'><sum><p>t/alpha</p><v>0.001</v></sum></function>", -1);
+  set.add("<function name='t/f14'><product><p>t/q</p><p>t/s</p>" + twin + "</product></function>", 1);
+  set.add("<function name='t/f15'><product><p>t/q</p><p>t/s</p>" + uneven + "</product></function>", 1);
+  // q*s saved, then three pairs, then two: 11 functions in 7 operations and the end
+  Set pairs;
+  pairs.add("<function name='t/a'><product><p>t/q</p><p>t/s</p><v>0.5</v></product></function>", 0);
+  pairs.add("<function name='t/b'><product><p>t/q</p><p>t/s</p><p>t/x</p><v>0.1</v></product></function>", 1);
+  pairs.add("<function name='t/c'><product><p>t/q</p><p>t/s</p><p>t/w</p><v>0.2</v></product></function>", 1);
+  pairs.add("<function name='t/d'><product><p>t/q</p><p>t/s</p><abs><p>t/x</p></abs><v>0.3</v></product></function>", 1);
+  pairs.add("<function name='t/e'><product><p>t/q</p><p>t/s</p><abs><p>t/c</p></abs><v>0.4</v></product></function>", 1);
+  pairs.add("<function name='t/f'><product><p>t/q</p><p>t/s</p><v>0.6</v></product></function>", 0);
+  pairs.add("<function name='t/g'><product><p>t/q</p><p>t/s</p><v>0.7</v></product></function>", 0);
+  // and two that save their prefix for the two after them: two more pairs
+  pairs.add("<function name='t/h'><product><p>t/q</p><p>t/s</p><p>t/y</p><v>0.8</v></product></function>", 2);
+  pairs.add("<function name='t/i'><product><p>t/q</p><p>t/s</p><p>t/z</p><v>0.9</v></product></function>", 2);
+  pairs.add("<function name='t/j'><product><p>t/q</p><p>t/s</p><p>t/y</p><p>t/h</p><v>2</v></product></function>", 2);
+  pairs.add("<function name='t/k'><product><p>t/q</p><p>t/s</p><p>t/z</p><p>t/j</p><v>3</v></product></function>", 2);
+  CHECK(pairs.batch.operation_count() == 8);
+  {
+    std::vector<double> w = pairs.catalog.make_values();
+    Inputs in;
+    int bad = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+      for (double& x : w) x = in.next();
+      bad += pairs.differences(w);
+    }
+    CHECK(bad == 0);
+  }
+
+  std::vector<double> v = set.catalog.make_values();
+  auto at = [&](const char* n) -> double& { return v[static_cast<std::size_t>(set.catalog.find(n))]; };
+  // every breakpoint, its neighbouring doubles and points between, in and out of the ranges
+  std::vector<double> probes;
+  for (const double x : {-1.0, -0.999, -0.5, 0.0, 0.001, 0.002, 0.5, 3.0, 1e-9, 1.0, 2.0}) {
+    probes.insert(probes.end(), {x, std::nextafter(x, -HUGE_VAL), std::nextafter(x, HUGE_VAL),
+                                 x + 0.37e-3, x - 0.61e-3, -x});
+  }
+  probes.insert(probes.end(), {-7.0, 9.0, -0.0, 0.9995e-3, 2.9999999, 5e-10});
+  int bad_probes = 0;
+  for (const double alpha : probes) {
+    for (const double beta : probes) {
+      for (double& x : v) x = 1.0;
+      at("t/q") = 61.3;
+      at("t/s") = -21.52;
+      at("t/r") = 0.75;
+      at("t/x") = -0.0371;
+      at("t/w") = 3.5;
+      at("t/alpha") = alpha;
+      at("t/beta") = beta;
+      bad_probes += set.differences(v, true);
+    }
+  }
+  CHECK(bad_probes == 0);
+  // random inputs with 0, -0, NaN and infinities
+  Inputs in;
+  int bad = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    for (double& x : v) x = in.next();
+    bad += set.differences(v);
+  }
+  CHECK(bad == 0);
+  in.nan = false;
+  int strict_bad = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    for (double& x : v) x = in.next();
+    strict_bad += set.differences(v, true, {in.next(), -0.0, 1e300});
+  }
+  CHECK(strict_bad == 0);
+}
+
+TEST_CASE("FunctionBatch: a batch can be moved and keeps its values; adding functions one by one "
+          "gives the same values as the finished batch at every stage", "[fdm][function]") {
+  const auto file = test_paths::source_dir() / "data" / "aircraft" / "tactical_uav" / "tactical_uav.xml";
+  const fdm::xml::Document doc = fdm::xml::load_file(file);
+  Set set;
+  int axis = 0;
+  Inputs in;
+  in.nan = false;
+  for (const auto& ax : doc.root().child("aerodynamics").children("axis")) {
+    for (const auto& f : ax.children("function")) {
+      set.add(f, axis);
+      // the batch so far equals the functions so far (planned incrementally)
+      std::vector<double> v = set.catalog.make_values();
+      for (double& x : v) x = in.next();
+      CHECK(set.differences(v, true) == 0);
+    }
+    ++axis;
+  }
+  std::vector<double> v = set.catalog.make_values();
+  for (double& x : v) x = in.next();
+  std::vector<double> a = v, b = v;
+  std::vector<double> sums_a(6, 0.0), sums_b(6, 0.0);
+  set.batch.evaluate(a.data(), nullptr, sums_a.data());
+  FunctionBatch moved = std::move(set.batch);
+  moved.evaluate(b.data(), nullptr, sums_b.data());
+  CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+  CHECK(std::memcmp(sums_a.data(), sums_b.data(), sums_a.size() * sizeof(double)) == 0);
+}

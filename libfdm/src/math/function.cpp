@@ -137,24 +137,6 @@ struct Bracket {
   return {lo, (v - x[lo]) / (x[lo + 1] - x[lo])};
 }
 
-// bracket() for a 1-D table that has search starts: bk[0] buckets of equal width over
-// [x[0], x[n-1]], bk[1..2] the bits of the buckets per unit of v, bk[3 + k] the interval where
-// bucket k begins. The walks end at the one lo with x[lo] <= v < x[lo+1], as bracket()'s do, so
-// the result is bracket()'s whatever the start.
-[[gnu::always_inline]] inline Bracket bracket_from(const double* x, int n, double v,
-                                                   const std::int32_t* bk) {
-  if (!(v > x[0])) return {0, 0.0};
-  if (v >= x[n - 1]) return {n - 1, 0.0};
-  double scale;
-  std::memcpy(&scale, bk + 1, sizeof scale);
-  int k = static_cast<int>((v - x[0]) * scale);  // >= 0, as v > x[0]
-  if (k >= bk[0]) k = bk[0] - 1;
-  int lo = bk[3 + k];
-  while (v < x[lo]) --lo;  // stops at 0 at the latest, as x[0] < v
-  while (x[lo + 1] <= v) ++lo;
-  return {lo, (v - x[lo]) / (x[lo + 1] - x[lo])};
-}
-
 inline double lerp_at(const double* y, Bracket b) {
   return b.f == 0.0 ? y[b.i] : y[b.i] + b.f * (y[b.i + 1] - y[b.i]);
 }
@@ -1166,8 +1148,11 @@ enum TermKind : std::uint8_t {
 };
 
 // FunctionBatch::Instr::code. x is the running value, reg[] the kept prefix values; operands:
-// r a register read, a and b properties (or a 1-D table's input property a and its size b), d a
-// register written, o the output property, s the sum slot, c a constant, t table data.
+// r a register read, a and b properties, d a register written, o the output property, s the sum
+// slot, c a constant, t table data. T is a 1-D table looked up inline: its record at e, its
+// input property ti, its bracket kept in slot tk (see table1_record and the bracket pass of
+// build()). Each such code is followed by its twin (code + 1) that reuses the bracket kept in
+// slot tk by an earlier lookup of the same breakpoints on the same, unchanged property.
 enum Code : std::uint8_t {
   kEnd = 0,
   kLoadReg,             // x = reg[r]
@@ -1176,13 +1161,15 @@ enum Code : std::uint8_t {
   kLoadNeg,             // x = -values[a]
   kLoadConst,           // x = c
   kLoadTable,           // x = lookup_p(t, a, values)
-  kLoadTable1,          // x = T(values[a]), T the 1-D table of b breakpoints at t (values after)
+  kLoadTable1,          // x = T
+  kLoadTable1R,
   kMulProp,             // x *= values[a]
   kMulAbs,              // x *= |values[a]|
   kMulNeg,              // x *= -values[a]
   kMulConst,            // x *= c
   kMulTable,            // x *= lookup_p(t, a, values)
-  kMulTable1,           // x *= T(values[a])
+  kMulTable1,           // x *= T
+  kMulTable1R,
   kSave,                // reg[d] = x
   kNeg,                 // x = -x
   kOut,                 // values[o] = x
@@ -1202,23 +1189,35 @@ enum Code : std::uint8_t {
   kRegPropConstOutSum,  // x = reg[r] * values[a] * c; then as kOutSum
   kRegAbsConstOutSum,   // x = reg[r] * |values[a]| * c; then as kOutSum
   kRegConstOutSum,      // x = reg[r] * c; then as kOutSum
-  kMulTable1OutSum,     // x *= T(values[a]); then as kOutSum
-  kRegTable1OutSum,     // x = reg[r] * T(values[a]); then as kOutSum
+  kMulTable1OutSum,     // x *= T; then as kOutSum
+  kMulTable1OutSumR,
+  kRegTable1OutSum,     // x = reg[r] * T; then as kOutSum
+  kRegTable1OutSumR,
   kRegPropSavePropConstOutSum,  // x = reg[r] * values[a]; reg[d] = x; x = x * values[b] * c;
                                 // then as kOutSum
   kMulPropSaveConstOutSum,      // x *= values[a]; reg[d] = x; x *= c; then as kOutSum
   kRegPropSaveConstOutSum,      // x = reg[r] * values[a]; reg[d] = x; x *= c; then as kOutSum
   kRegPropSavePropSaveConstOutSum,  // x = reg[r] * values[a]; reg[d] = x; x *= values[b];
                                     // reg[e] = x; x *= c; then as kOutSum
-  kCodeCount                        // number of codes (not an operation)
+  kPropPropSaveTable1OutSum,    // x = values[a] * values[b]; reg[d] = x; x *= T; then as kOutSum
+  kPropPropSaveTable1OutSumR,
+  kRegPropSaveTable1OutSum,     // x = reg[r] * values[a]; reg[d] = x; x *= T; then as kOutSum
+  kRegPropSaveTable1OutSumR,
+  // two neighbouring functions adding to the same sum, the second from (d, b, c2, e) for
+  // (r, a, c, o): kRegPropConstOutSum twice, and so on
+  kRegPropConstOutSum2,
+  kRegAbsConstOutSum2,
+  kRegConstOutSum2,
+  kRegPropSaveConstOutSum2,  // kRegPropSaveConstOutSum twice, the second from (ti, b, tk, c2, e)
+                             // for (r, a, d, c, o)
+  kCodeCount                    // number of codes (not an operation)
 };
 
-// The 1-D table operations. Their d says where the bracket goes: d >= 0, computed and kept in
-// bracket slot d (slot 0 is scratch); d < 0, the one kept in slot ~d by an earlier lookup of the
-// same breakpoints (bit for bit) on the same, unchanged property.
+// The 1-D table operations that search (their twin, code + 1, reuses a kept bracket).
 constexpr bool is_table1(std::uint8_t code) {
   return code == kLoadTable1 || code == kMulTable1 || code == kMulTable1OutSum ||
-         code == kRegTable1OutSum;
+         code == kRegTable1OutSum || code == kPropPropSaveTable1OutSum ||
+         code == kRegPropSaveTable1OutSum;
 }
 constexpr int kMaxBrackets = 16;
 
@@ -1230,7 +1229,7 @@ constexpr bool adds_to_sum(std::uint8_t code) {
 }
 
 // Fuses neighbours x, y by rule `rule` (0 .. kFuseRules-1, in priority order) into `out`.
-constexpr int kFuseRules = 13;
+constexpr int kFuseRules = 15;
 bool fuse(const FunctionBatch::Instr& x, const FunctionBatch::Instr& y, int rule,
           FunctionBatch::Instr& out) {
   out = x;
@@ -1308,6 +1307,19 @@ bool fuse(const FunctionBatch::Instr& x, const FunctionBatch::Instr& y, int rule
       out.e = y.d;
       out.c = y.c;
       break;
+    case 13:
+    case 14:
+      // x = values[a] * values[b] (or reg[r] * values[a]); reg[d] = x; then y's table lookup
+      if (x.code != (rule == 13 ? kPropPropSave : kRegPropSave) || y.code != kMulTable1OutSum) {
+        return false;
+      }
+      out.code = rule == 13 ? kPropPropSaveTable1OutSum : kRegPropSaveTable1OutSum;
+      out.e = y.e;
+      out.ti = y.ti;
+      out.tk = y.tk;
+      out.o = y.o;
+      out.s = y.s;
+      return true;
     default:
       return false;
   }
@@ -1368,34 +1380,6 @@ std::tuple<int, int, std::int64_t> term_key(int parent, const FunctionBatch::Ter
   return {parent, t.kind, k};
 }
 
-// The operation that loads (mul == false) or multiplies by (mul == true) term `t`.
-FunctionBatch::Instr term_op(const FunctionBatch::Term& t, bool mul) {
-  FunctionBatch::Instr o;
-  o.a = t.a;
-  switch (t.kind) {
-    case kTermProp: o.code = mul ? kMulProp : kLoadProp; break;
-    case kTermAbs: o.code = mul ? kMulAbs : kLoadAbs; break;
-    case kTermNeg: o.code = mul ? kMulNeg : kLoadNeg; break;
-    case kTermConst: o.code = mul ? kMulConst : kLoadConst; o.c = t.c; break;
-    default: {
-      const double* h = t.data + t.a;
-      if (h[0] == 1.0 && h[2] == 0.0) {
-        // A 1-D table of a plain property: its breakpoints and values directly.
-        const double* tab = h + kTableHeader;
-        o.code = mul ? kMulTable1 : kLoadTable1;
-        o.a = static_cast<std::int32_t>(h[1]);
-        o.b = static_cast<std::int32_t>(tab[1]);
-        o.t = tab + 2;
-      } else {
-        o.code = mul ? kMulTable : kLoadTable;
-        o.t = t.data;
-      }
-      break;
-    }
-  }
-  return o;
-}
-
 }  // namespace
 
 std::int32_t FunctionBatch::table_id(const double* data, std::int32_t header) {
@@ -1406,6 +1390,100 @@ std::int32_t FunctionBatch::table_id(const double* data, std::int32_t header) {
   table_keys_.push_back(std::move(k));
   return static_cast<std::int32_t>(table_keys_.size() - 1);
 }
+
+// A 1-D table's record in t1data_ (doubles; integers stored as the bits of an int64):
+//   [0] x[n-1]   [1] search buckets per unit of x   [2] n - 1   [3] offset of yd   [4] offset
+//   of the buckets (both from the record's start)   [5 .. 5+n) the breakpoints x
+//   yd: n pairs (y[i], y[i+1] - y[i]), the last (y[n-1], 0)
+//   buckets: nb + 1 interval indices, bucket k holding the last i <= n - 2 with x[i] at or below
+//   x[0] + k * width / nb (any start gives the same bracket: the walks end at the one interval
+//   x[lo] <= v < x[lo+1]; a near start saves steps: nb is chosen so that a bucket holds at most
+//   one breakpoint where that takes at most 4096 buckets).
+// The value at bracket (lo, f) is y[lo] + f * (y[lo+1] - y[lo]), the difference read from yd:
+// the same double lerp_at computes when f != 0. When f == 0 (always +0: v >= x[lo] there, and
+// the ends give +0) lerp_at gives y[lo], and y[lo] + 0 * d is y[lo] exactly when d is finite and
+// y[lo] is not -0; tables where some y or difference is not finite, or some y is -0, are not
+// given a record (-1) and are looked up as before (lookup_p). So are tables whose breakpoint
+// width overflows.
+std::int32_t FunctionBatch::table1_record(const double* table) {
+  const auto found = t1records_.find(table);
+  if (found != t1records_.end()) return found->second;
+  const int n = static_cast<int>(table[1]);
+  const double* x = table + 2;
+  const double* y = x + n;
+  bool ok = n >= 1;
+  for (int i = 0; ok && i < n; ++i) {
+    ok = std::isfinite(y[i]) && !(y[i] == 0.0 && std::signbit(y[i])) &&
+         (i + 1 == n || std::isfinite(y[i + 1] - y[i]));
+  }
+  const double width = n >= 2 ? x[n - 1] - x[0] : 0.0;
+  ok = ok && std::isfinite(width);
+  std::int32_t id = -1;
+  if (ok) {
+    double gap = width;
+    for (int i = 0; i + 1 < n; ++i) gap = std::min(gap, x[i + 1] - x[i]);
+    int nb = 1;
+    if (n >= 2) {
+      const double want = std::ceil(width / gap);
+      nb = std::max(4 * (n - 1), want < 4096.0 ? static_cast<int>(want) : 4096);
+    }
+    const double scale = width > 0.0 ? nb / width : 0.0;
+    auto bits = [](std::int64_t k) {
+      double d;
+      std::memcpy(&d, &k, sizeof d);
+      return d;
+    };
+    const std::size_t start = t1data_.size();
+    const std::int64_t yd = 5 + n, bk = 5 + 3 * static_cast<std::int64_t>(n);
+    t1data_.insert(t1data_.end(), {x[n - 1], std::isfinite(scale) ? scale : 0.0, bits(n - 1),
+                                   bits(yd), bits(bk)});
+    t1data_.insert(t1data_.end(), x, x + n);
+    for (int i = 0; i < n; ++i) {
+      t1data_.push_back(y[i]);
+      t1data_.push_back(i + 1 < n ? y[i + 1] - y[i] : 0.0);
+    }
+    int lo = 0;  // the edges increase with k: each walk goes on from the last
+    for (int k = 0; k <= nb; ++k) {
+      const double edge = x[0] + width * k / nb;
+      while (lo + 2 < n && x[lo + 1] <= edge) ++lo;
+      t1data_.push_back(bits(lo));
+    }
+    id = static_cast<std::int32_t>(start);
+  }
+  t1records_[table] = id;
+  return id;
+}
+
+// The operation that loads (mul == false) or multiplies by (mul == true) term `t`.
+FunctionBatch::Instr FunctionBatch::item_op(const Term& t, bool mul) {
+  Instr o;
+  o.a = t.a;
+  switch (t.kind) {
+    case kTermProp: o.code = mul ? kMulProp : kLoadProp; break;
+    case kTermAbs: o.code = mul ? kMulAbs : kLoadAbs; break;
+    case kTermNeg: o.code = mul ? kMulNeg : kLoadNeg; break;
+    case kTermConst: o.code = mul ? kMulConst : kLoadConst; o.c = t.c; break;
+    default: {
+      const double* h = t.data + t.a;
+      const std::int32_t record =
+          h[0] == 1.0 && h[2] == 0.0 ? table1_record(h + kTableHeader) : -1;
+      if (record >= 0) {
+        // A 1-D table of a plain property: inline, from its record.
+        o.code = mul ? kMulTable1 : kLoadTable1;
+        o.ti = static_cast<std::int32_t>(h[1]);
+        o.e = record;
+        o.a = 0;
+      } else {
+        o.code = mul ? kMulTable : kLoadTable;
+        o.t = t.data;
+      }
+      break;
+    }
+  }
+  return o;
+}
+
+FunctionBatch::FunctionBatch() = default;
 
 void FunctionBatch::add(const Function& f, int slot) {
   functions_.push_back(f);
@@ -1483,6 +1561,7 @@ void FunctionBatch::add(const Function& f, int slot) {
     item.general = static_cast<std::int32_t>(functions_.size() - 1);
   }
   items_.push_back(std::move(item));
+  seqs_.emplace_back();
   plan_last();
   build();
 }
@@ -1507,12 +1586,14 @@ void FunctionBatch::plan_last() {
       TrieNode& n = nodes_[static_cast<std::size_t>(node)];
       if (!n.needed && needed_ < kMaxRegisters) {
         n.needed = true;
-        ++needed_;
+        n.reg = needed_++;
+        seqs_[n.item].clear();  // it saves the node now: emitted again
       }
       if (n.needed) plan.start = node;
     }
     for (; k < item.terms.size(); ++k) {
       TrieNode n;
+      n.item = items_.size() - 1;
       if (node >= 0) n.reads = nodes_[static_cast<std::size_t>(node)].reads;
       term_reads(item.terms[k], n.reads);
       nodes_.push_back(std::move(n));
@@ -1535,19 +1616,19 @@ void FunctionBatch::plan_last() {
 
 void FunctionBatch::build() {
   std::vector<TrieNode>& nodes = nodes_;
-  int reg = 0;
-  for (TrieNode& n : nodes) {
-    if (n.needed) n.reg = reg++;
-  }
-  registers_ = reg;
+  registers_ = needed_;
 
-  // Pass 2: the operations, item by item, with the common neighbours fused.
+  // The operations, item by item, with the common neighbours fused (each item once, or again
+  // when one of its nodes became needed since).
   ops_.clear();
-  std::vector<Instr> seq;
   for (std::size_t i = 0; i < items_.size(); ++i) {
+    std::vector<Instr>& seq = seqs_[i];
+    if (!seq.empty()) {
+      ops_.insert(ops_.end(), seq.begin(), seq.end());
+      continue;
+    }
     const Item& item = items_[i];
     const Plan& plan = plans_[i];
-    seq.clear();
     if (item.general >= 0) {
       Instr o;
       o.code = kGeneral;
@@ -1576,12 +1657,12 @@ void FunctionBatch::build() {
         seq.push_back(o);
         j = plan.matched;
       } else {
-        seq.push_back(term_op(item.terms[0], false));
+        seq.push_back(item_op(item.terms[0], false));
         save(0);
         j = 1;
       }
       for (; j < item.terms.size(); ++j) {
-        seq.push_back(term_op(item.terms[j], true));
+        seq.push_back(item_op(item.terms[j], true));
         save(j);
       }
       if (item.negative) {
@@ -1616,59 +1697,87 @@ void FunctionBatch::build() {
   }
   ops_.push_back(Instr{});  // kEnd
 
-  // Brackets shared between 1-D tables of equal breakpoints on the same unchanged property.
+  // Brackets shared between 1-D tables of equal breakpoints (bit for bit) on the same,
+  // unchanged property: the first lookup keeps its bracket in a slot (slot 0 is scratch), the
+  // later ones become the twin code that reads it.
   struct Kept {
-    const double* x;
-    std::int32_t n, a;
+    std::int32_t record, ti;
     std::size_t producer;
     int slot;
   };
+  auto breakpoints = [&](std::int32_t record, std::int64_t& n) {
+    std::memcpy(&n, &t1data_[static_cast<std::size_t>(record) + 2], sizeof n);
+    ++n;
+    return t1data_.data() + record + 5;
+  };
   std::vector<Kept> kept;
   int slots = 1;
-  buckets_.clear();
   for (std::size_t k = 0; k < ops_.size(); ++k) {
     Instr& o = ops_[k];
     if (is_table1(o.code)) {
-      // Search starts: 4 buckets per interval, each starting at the last breakpoint at or
-      // below its lower edge (any start gives the same bracket; a near one saves steps).
-      const double* x = o.t;
-      const int n = o.b;
-      const int nb = n >= 2 ? 4 * (n - 1) : 1;
-      const double width = n >= 2 ? x[n - 1] - x[0] : 0.0;
-      o.e = static_cast<std::int32_t>(buckets_.size());
-      const double scale = width > 0.0 ? nb / width : 0.0;
-      std::int32_t bits[2];
-      std::memcpy(bits, &scale, sizeof scale);
-      buckets_.push_back(nb);
-      buckets_.push_back(bits[0]);
-      buckets_.push_back(bits[1]);
-      for (int j = 0; j < nb; ++j) {
-        const double edge = x[0] + width * j / nb;
-        int lo = 0;
-        while (lo + 2 < n && x[lo + 1] <= edge) ++lo;
-        buckets_.push_back(lo);
-      }
-      o.d = 0;
+      o.tk = 0;
+      std::int64_t n = 0;
+      const double* x = breakpoints(o.e, n);
       auto it = std::find_if(kept.begin(), kept.end(), [&](const Kept& e) {
-        return e.n == o.b && e.a == o.a &&
-               std::memcmp(e.x, o.t, static_cast<std::size_t>(o.b) * sizeof(double)) == 0;
+        std::int64_t m = 0;
+        const double* y = breakpoints(e.record, m);
+        return e.ti == o.ti && m == n &&
+               std::memcmp(x, y, static_cast<std::size_t>(n) * sizeof(double)) == 0;
       });
       if (it == kept.end()) {
-        kept.push_back(Kept{o.t, o.b, o.a, k, -1});
+        kept.push_back(Kept{o.e, o.ti, k, -1});
       } else {
         if (it->slot < 0 && slots < kMaxBrackets) {
           it->slot = slots++;
-          ops_[it->producer].d = it->slot;
+          ops_[it->producer].tk = it->slot;
         }
-        if (it->slot > 0) o.d = ~it->slot;
+        if (it->slot > 0) {
+          o.tk = it->slot;
+          o.code = static_cast<std::uint8_t>(o.code + 1);  // the twin that reuses the bracket
+        }
       }
     }
     const bool writes = o.code == kOut || o.code == kOutSum || o.code >= kConstOutSum;
     if (writes) {
       kept.erase(std::remove_if(kept.begin(), kept.end(),
-                                [&](const Kept& e) { return e.a == o.o; }),
+                                [&](const Kept& e) { return e.ti == o.o; }),
                  kept.end());
     }
+  }
+
+  // Neighbouring functions of the same simple shape adding to the same sum run as one
+  // operation (the same arithmetic in the same order: the second reads values after the first
+  // wrote its output).
+  {
+    std::size_t w = 0;
+    for (std::size_t k = 0; k < ops_.size(); ++k) {
+      Instr o = ops_[k];
+      if (k + 1 < ops_.size()) {
+        const Instr& y = ops_[k + 1];
+        const bool pairable = o.code == kRegPropConstOutSum || o.code == kRegAbsConstOutSum ||
+                              o.code == kRegConstOutSum || o.code == kRegPropSaveConstOutSum;
+        if (pairable && y.code == o.code && y.s == o.s && o.code == kRegPropSaveConstOutSum) {
+          o.code = kRegPropSaveConstOutSum2;
+          o.ti = y.r;
+          o.b = y.a;
+          o.tk = y.d;
+          o.c2 = y.c;
+          o.e = y.o;
+          ++k;
+        } else if (pairable && y.code == o.code && y.s == o.s) {
+          o.code = o.code == kRegPropConstOutSum   ? kRegPropConstOutSum2
+                   : o.code == kRegAbsConstOutSum ? kRegAbsConstOutSum2
+                                                   : kRegConstOutSum2;
+          o.d = y.r;
+          o.b = y.a;
+          o.c2 = y.c;
+          o.e = y.o;
+          ++k;
+        }
+      }
+      ops_[w++] = o;
+    }
+    ops_.resize(w);
   }
 
   // The axis sums: the running total of the current slot stays in a register while the
@@ -1686,29 +1795,74 @@ void FunctionBatch::build() {
     }
     last_slot_ = o.s;
   }
+
+  // Where each operation runs (the labels of evaluate(), which it hands out to a batch whose
+  // one operation is kEnd + kCodeCount), and the records of the 1-D tables.
+  static const void* const* const labels = [] {
+    FunctionBatch request;  // not built: its one operation is the end
+    request.ops_[0].code = kCodeCount;
+    double out[1];
+    request.evaluate(nullptr, nullptr, out);
+    const void* const* table;
+    std::memcpy(&table, out, sizeof table);
+    return table;
+  }();
+  for (Instr& o : ops_) {
+    o.l = labels[o.code];
+    const std::uint8_t base = o.code >= kCodeCount ? o.code - kCodeCount : o.code;
+    if (is_table1(base) || (base > 0 && is_table1(base - 1))) o.t = t1data_.data() + o.e;
+  }
 }
 
 namespace {
 
-[[gnu::always_inline]] inline double table1(const FunctionBatch::Instr& o, const double* values,
-                                            const std::int32_t* buckets, int* bi, double* bf) {
-  Bracket b;
-  if (o.d >= 0) {
-    b = bracket_from(o.t, o.b, values[o.a], buckets + o.e);
-    bi[o.d] = b.i;
-    bf[o.d] = b.f;
+// A 1-D table lookup from its record R (see table1_record) at v, keeping the bracket in slot k
+// (bi, bf): bracket()'s interval and fraction, then the interpolation.
+[[gnu::always_inline]] inline double table1_search(const double* R, double v, std::int64_t* bi,
+                                                   double* bf, std::int32_t k) {
+  const double* x = R + 5;
+  std::int64_t lo, yd;
+  double f = 0.0;
+  if (!(v > x[0])) {
+    lo = 0;  // below the range (or NaN): held at the first breakpoint
+  } else if (v >= R[0]) {
+    std::memcpy(&lo, R + 2, sizeof lo);  // n - 1: held at the last
   } else {
-    b = Bracket{bi[~o.d], bf[~o.d]};
+    // x[0] < v < x[n-1]: (v - x[0]) * scale is in [0, nb], the buckets' range.
+    std::int64_t bk;
+    std::memcpy(&bk, R + 4, sizeof bk);
+    const auto b = static_cast<std::int64_t>((v - x[0]) * R[1]);
+    std::memcpy(&lo, R + bk + b, sizeof lo);
+    while (v < x[lo]) --lo;  // stops at 0 at the latest, as x[0] < v
+    while (x[lo + 1] <= v) ++lo;  // stops at n - 2 at the latest, as v < x[n-1]
+    f = (v - x[lo]) / (x[lo + 1] - x[lo]);
   }
-  return lerp_at(o.t + o.b, b);
+  bi[k] = lo;
+  bf[k] = f;
+  std::memcpy(&yd, R + 3, sizeof yd);
+  const double* p = R + yd + 2 * lo;
+  return p[0] + f * p[1];
+}
+
+// The same lookup at the bracket kept in slot k by an earlier search of the same breakpoints.
+[[gnu::always_inline]] inline double table1_reuse(const double* R, const std::int64_t* bi,
+                                                  const double* bf, std::int32_t k) {
+  std::int64_t yd;
+  std::memcpy(&yd, R + 3, sizeof yd);
+  const double* p = R + yd + 2 * bi[k];
+  return p[0] + bf[k] * p[1];
 }
 
 }  // namespace
 
 // Threaded dispatch: every operation ends with its own jump to the next one's code (GCC and
-// Clang's labels as values), a load and an indirect jump instead of the switch loop's bounds
-// test, table lookup and jump back; each operation's jump is predicted on its own, so a batch
-// whose neighbours follow the same pattern every step dispatches without mispredictions.
+// Clang's labels as values), whose address build() stored in the operation: a load and an
+// indirect jump instead of the switch loop's bounds test, table lookup and jump back; each
+// operation's jump is predicted on its own, so a batch whose neighbours follow the same pattern
+// every step dispatches without mispredictions. The first operation is reached by its code (so
+// that a batch never built, whose one operation is the end, needs no address); code
+// kEnd + kCodeCount, never built, writes the address of the label table (indexed by code) to
+// the first 8 bytes of sums instead (build() asks for it once).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpedantic"
 void FunctionBatch::evaluate(double* values, Rng* rng, double* sums) const {
@@ -1716,33 +1870,46 @@ void FunctionBatch::evaluate(double* values, Rng* rng, double* sums) const {
   // other entries of that half are never emitted.
   static const void* const kLabels[] = {
       &&end, &&load_reg, &&load_prop, &&load_abs, &&load_neg, &&load_const, &&load_table,
-      &&load_table1, &&mul_prop, &&mul_abs, &&mul_neg, &&mul_const, &&mul_table, &&mul_table1,
-      &&save, &&neg, &&out, &&sum, &&out_sum, &&general, &&reg_prop, &&reg_abs,
-      &&mul_prop_const, &&mul_prop_save, &&reg_prop_save, &&prop_prop_save, &&const_out_sum,
-      &&mul_prop_const_out_sum, &&mul_abs_const_out_sum, &&reg_prop_const_out_sum,
-      &&reg_abs_const_out_sum, &&reg_const_out_sum, &&mul_table1_out_sum,
-      &&reg_table1_out_sum, &&reg_prop_save_prop_const_out_sum, &&mul_prop_save_const_out_sum,
-      &&reg_prop_save_const_out_sum, &&reg_prop_save_prop_save_const_out_sum,
+      &&load_table1, &&load_table1_r, &&mul_prop, &&mul_abs, &&mul_neg, &&mul_const,
+      &&mul_table, &&mul_table1, &&mul_table1_r, &&save, &&neg, &&out, &&sum, &&out_sum,
+      &&general, &&reg_prop, &&reg_abs, &&mul_prop_const, &&mul_prop_save, &&reg_prop_save,
+      &&prop_prop_save, &&const_out_sum, &&mul_prop_const_out_sum, &&mul_abs_const_out_sum,
+      &&reg_prop_const_out_sum, &&reg_abs_const_out_sum, &&reg_const_out_sum,
+      &&mul_table1_out_sum, &&mul_table1_out_sum_r, &&reg_table1_out_sum,
+      &&reg_table1_out_sum_r, &&reg_prop_save_prop_const_out_sum,
+      &&mul_prop_save_const_out_sum, &&reg_prop_save_const_out_sum,
+      &&reg_prop_save_prop_save_const_out_sum, &&prop_prop_save_table1_out_sum,
+      &&prop_prop_save_table1_out_sum_r, &&reg_prop_save_table1_out_sum,
+      &&reg_prop_save_table1_out_sum_r, &&reg_prop_const_out_sum2, &&reg_abs_const_out_sum2,
+      &&reg_const_out_sum2, &&reg_prop_save_const_out_sum2,
       // + kCodeCount
-      &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end,
-      &&end, &&end, &&end, &&end, &&end, &&sum_sw, &&out_sum_sw, &&end, &&end, &&end, &&end,
-      &&end, &&end, &&end, &&const_out_sum_sw, &&mul_prop_const_out_sum_sw,
+      &&label_request, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end,
+      &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&sum_sw, &&out_sum_sw, &&end, &&end,
+      &&end, &&end, &&end, &&end, &&end, &&const_out_sum_sw, &&mul_prop_const_out_sum_sw,
       &&mul_abs_const_out_sum_sw, &&reg_prop_const_out_sum_sw, &&reg_abs_const_out_sum_sw,
-      &&reg_const_out_sum_sw, &&mul_table1_out_sum_sw, &&reg_table1_out_sum_sw,
+      &&reg_const_out_sum_sw, &&mul_table1_out_sum_sw, &&mul_table1_out_sum_r_sw,
+      &&reg_table1_out_sum_sw, &&reg_table1_out_sum_r_sw,
       &&reg_prop_save_prop_const_out_sum_sw, &&mul_prop_save_const_out_sum_sw,
-      &&reg_prop_save_const_out_sum_sw, &&reg_prop_save_prop_save_const_out_sum_sw};
+      &&reg_prop_save_const_out_sum_sw, &&reg_prop_save_prop_save_const_out_sum_sw,
+      &&prop_prop_save_table1_out_sum_sw, &&prop_prop_save_table1_out_sum_r_sw,
+      &&reg_prop_save_table1_out_sum_sw, &&reg_prop_save_table1_out_sum_r_sw,
+      &&reg_prop_const_out_sum2_sw, &&reg_abs_const_out_sum2_sw, &&reg_const_out_sum2_sw,
+      &&reg_prop_save_const_out_sum2_sw};
   static_assert(sizeof kLabels / sizeof kLabels[0] == 2 * kCodeCount, "two labels per code");
-  static_assert(kSum == 17 && kOutSum == 18 && kConstOutSum == 26, "the table above");
+  static_assert(kSum == 19 && kOutSum == 20 && kConstOutSum == 28 && kLoadTable1 == 7 &&
+                    kMulTable1 == 14 && kMulTable1OutSum == 34 &&
+                    kPropPropSaveTable1OutSum == 42 && kCodeCount == 50,
+                "the table above");
+  static_assert(sizeof(const void*) <= sizeof(double), "the label request");
   double reg[kMaxRegisters];
-  int bi[kMaxBrackets];
+  std::int64_t bi[kMaxBrackets];
   double bf[kMaxBrackets];
-  const std::int32_t* buckets = buckets_.data();
   double x = 0.0;
   double acc = first_slot_ >= 0 ? sums[first_slot_] : 0.0;  // the current slot's total
   const Instr* o = ops_.data();
 #define AVSIM_NEXT  \
   ++o;              \
-  goto* kLabels[o->code];
+  goto* o->l;
 // An operation ending in "values[o] = x; sums[s] += x", in its two forms: the second stores
 // the running total to sums[p], starts from sums[s] and continues as the first.
 #define AVSIM_OUT_SUM(name, before, ...) \
@@ -1756,20 +1923,43 @@ void FunctionBatch::evaluate(double* values, Rng* rng, double* sums) const {
   values[o->o] = x;                      \
   acc += x;                              \
   AVSIM_NEXT
-  goto* kLabels[o->code];
+#define AVSIM_T1 table1_search(o->t, values[o->ti], bi, bf, o->tk)
+#define AVSIM_T1R table1_reuse(o->t, bi, bf, o->tk)
+// Two functions adding to the same sum: the first as AVSIM_OUT_SUM's, then the second.
+#define AVSIM_OUT_SUM2(name, first, second) \
+  name##_sw:                                \
+  sums[o->p] = acc;                         \
+  acc = sums[o->s];                         \
+  goto name;                                \
+  name:                                     \
+  x = first;                                \
+  values[o->o] = x;                         \
+  acc += x;                                 \
+  x = second;                               \
+  values[o->e] = x;                         \
+  acc += x;                                 \
+  AVSIM_NEXT
+  goto* kLabels[o->code];  // the first by its code: see build()
+label_request: {
+  const void* const* table = kLabels;
+  std::memcpy(sums, &table, sizeof table);
+  return;
+}
 load_reg: x = reg[o->r]; AVSIM_NEXT
 load_prop: x = values[o->a]; AVSIM_NEXT
 load_abs: x = std::fabs(values[o->a]); AVSIM_NEXT
 load_neg: x = -values[o->a]; AVSIM_NEXT
 load_const: x = o->c; AVSIM_NEXT
 load_table: x = lookup_p(o->t, o->a, values); AVSIM_NEXT
-load_table1: x = table1(*o, values, buckets, bi, bf); AVSIM_NEXT
+load_table1: x = AVSIM_T1; AVSIM_NEXT
+load_table1_r: x = AVSIM_T1R; AVSIM_NEXT
 mul_prop: x *= values[o->a]; AVSIM_NEXT
 mul_abs: x *= std::fabs(values[o->a]); AVSIM_NEXT
 mul_neg: x *= -values[o->a]; AVSIM_NEXT
 mul_const: x *= o->c; AVSIM_NEXT
 mul_table: x *= lookup_p(o->t, o->a, values); AVSIM_NEXT
-mul_table1: x *= table1(*o, values, buckets, bi, bf); AVSIM_NEXT
+mul_table1: x *= AVSIM_T1; AVSIM_NEXT
+mul_table1_r: x *= AVSIM_T1R; AVSIM_NEXT
 save: reg[o->d] = x; AVSIM_NEXT
 neg: x = -x; AVSIM_NEXT
 out: values[o->o] = x; AVSIM_NEXT
@@ -1801,8 +1991,10 @@ AVSIM_OUT_SUM(mul_abs_const_out_sum, (void)0, x * std::fabs(values[o->a]) * o->c
 AVSIM_OUT_SUM(reg_prop_const_out_sum, (void)0, reg[o->r] * values[o->a] * o->c)
 AVSIM_OUT_SUM(reg_abs_const_out_sum, (void)0, reg[o->r] * std::fabs(values[o->a]) * o->c)
 AVSIM_OUT_SUM(reg_const_out_sum, (void)0, reg[o->r] * o->c)
-AVSIM_OUT_SUM(mul_table1_out_sum, (void)0, x * table1(*o, values, buckets, bi, bf))
-AVSIM_OUT_SUM(reg_table1_out_sum, (void)0, reg[o->r] * table1(*o, values, buckets, bi, bf))
+AVSIM_OUT_SUM(mul_table1_out_sum, (void)0, x * AVSIM_T1)
+AVSIM_OUT_SUM(mul_table1_out_sum_r, (void)0, x * AVSIM_T1R)
+AVSIM_OUT_SUM(reg_table1_out_sum, (void)0, reg[o->r] * AVSIM_T1)
+AVSIM_OUT_SUM(reg_table1_out_sum_r, (void)0, reg[o->r] * AVSIM_T1R)
 AVSIM_OUT_SUM(reg_prop_save_prop_const_out_sum,
               x = reg[o->r] * values[o->a]; reg[o->d] = x, x * values[o->b] * o->c)
 AVSIM_OUT_SUM(mul_prop_save_const_out_sum, x *= values[o->a]; reg[o->d] = x, x * o->c)
@@ -1811,6 +2003,38 @@ AVSIM_OUT_SUM(reg_prop_save_const_out_sum,
 AVSIM_OUT_SUM(reg_prop_save_prop_save_const_out_sum,
               x = reg[o->r] * values[o->a]; reg[o->d] = x; x *= values[o->b]; reg[o->e] = x,
               x * o->c)
+AVSIM_OUT_SUM(prop_prop_save_table1_out_sum,
+              x = values[o->a] * values[o->b]; reg[o->d] = x, x * AVSIM_T1)
+AVSIM_OUT_SUM(prop_prop_save_table1_out_sum_r,
+              x = values[o->a] * values[o->b]; reg[o->d] = x, x * AVSIM_T1R)
+AVSIM_OUT_SUM(reg_prop_save_table1_out_sum,
+              x = reg[o->r] * values[o->a]; reg[o->d] = x, x * AVSIM_T1)
+AVSIM_OUT_SUM(reg_prop_save_table1_out_sum_r,
+              x = reg[o->r] * values[o->a]; reg[o->d] = x, x * AVSIM_T1R)
+AVSIM_OUT_SUM2(reg_prop_const_out_sum2, reg[o->r] * values[o->a] * o->c,
+               reg[o->d] * values[o->b] * o->c2)
+AVSIM_OUT_SUM2(reg_abs_const_out_sum2, reg[o->r] * std::fabs(values[o->a]) * o->c,
+               reg[o->d] * std::fabs(values[o->b]) * o->c2)
+AVSIM_OUT_SUM2(reg_const_out_sum2, reg[o->r] * o->c, reg[o->d] * o->c2)
+reg_prop_save_const_out_sum2_sw:
+  sums[o->p] = acc;
+  acc = sums[o->s];
+  goto reg_prop_save_const_out_sum2;
+reg_prop_save_const_out_sum2:
+  x = reg[o->r] * values[o->a];
+  reg[o->d] = x;
+  x *= o->c;
+  values[o->o] = x;
+  acc += x;
+  x = reg[o->ti] * values[o->b];
+  reg[o->tk] = x;
+  x *= o->c2;
+  values[o->e] = x;
+  acc += x;
+  AVSIM_NEXT
+#undef AVSIM_OUT_SUM2
+#undef AVSIM_T1R
+#undef AVSIM_T1
 #undef AVSIM_OUT_SUM
 #undef AVSIM_NEXT
 end:

@@ -108,14 +108,24 @@ class Function {
 // batch already computed (qbar * S, qbar * S * b ...) is reused from a register, as long as no
 // function in between wrote a property the prefix reads. Each function then costs only its own
 // trailing terms; the whole batch runs as one flat array of operations with immediate operands
-// (fused forms for the common "register * property * constant -> output and sum" shape). A 1-D
-// table whose breakpoints equal (bit for bit) those of a table looked up earlier with the same
-// unchanged input reuses that lookup's bracket (index and fraction: the same numbers the search
-// would find again); the search itself starts from a per-table bucket of breakpoints and walks
-// to the one interval that holds the value, so it finds the same interval as before. Any other
-// function runs as Function::evaluate; constant ones are evaluated once when added.
+// (fused forms for the common "register * property * constant -> output and sum" shape, and two
+// such neighbours adding to the same sum as one operation). A 1-D table of a plain property is
+// looked up inline from a record built when added (breakpoints, values and their differences,
+// search buckets); one whose breakpoints equal (bit for bit) those of a table looked up earlier
+// with the same unchanged input reuses that lookup's bracket (index and fraction: the same
+// numbers the search would find again); the search itself starts from a bucket of breakpoints
+// and walks to the one interval that holds the value, so it finds the same interval as before.
+// Any other function runs as Function::evaluate; constant ones are evaluated once when added.
+// Each add() fuses only the new function (and an earlier one that must now save a prefix) and
+// joins the batch again by linear passes.
 class FunctionBatch {
  public:
+  FunctionBatch();  // empty: evaluates nothing
+  // Move-only: the operations point into the batch's own table records.
+  FunctionBatch(const FunctionBatch&) = delete;
+  FunctionBatch& operator=(const FunctionBatch&) = delete;
+  FunctionBatch(FunctionBatch&&) noexcept = default;
+  FunctionBatch& operator=(FunctionBatch&&) noexcept = default;
   // Appends `f`; after it is evaluated its value goes to f.output() (if any, before the next
   // function runs) and is added to sums[slot] (slot < 0: to no sum).
   void add(const Function& f, int slot = -1);
@@ -140,6 +150,7 @@ class FunctionBatch {
   };
   // One flat operation of the compiled batch (see function.cpp).
   struct Instr {
+    const void* l = nullptr;  // where evaluate() runs it (set by build() from code)
     std::uint8_t code = 0;
     std::uint16_t r = 0;  // register read
     std::int32_t a = 0;
@@ -147,12 +158,15 @@ class FunctionBatch {
     std::int32_t d = 0;   // register written
     std::int32_t o = 0;   // output property
     std::int32_t s = 0;   // sum slot
-    std::int32_t e = 0;   // a second register written
+    std::int32_t e = 0;   // a second register written; a 1-D table's record (see function.cpp)
     std::int32_t p = 0;   // the sum slot whose running total is stored first (see function.cpp)
+    std::int32_t ti = 0;  // a 1-D table's input property
+    std::int32_t tk = 0;  // a 1-D table's bracket slot
     union {
       double c;
       const double* t;
     };
+    double c2 = 0.0;      // the second function's constant of a paired operation
     Instr() : c(0.0) {}
   };
 
@@ -171,7 +185,8 @@ class FunctionBatch {
   struct TrieNode {
     std::vector<PropertyIndex> reads;  // properties the prefix reads
     bool needed = false;               // a later product starts from it: kept in a register
-    int reg = -1;
+    int reg = -1;                      // numbered as they become needed
+    std::size_t item = 0;              // the item that computes it
   };
   struct Plan {
     int start = -1;            // node loaded from a register (-1: load the first term)
@@ -179,15 +194,23 @@ class FunctionBatch {
     std::vector<int> created;  // nodes of the terms after those
   };
   void plan_last();  // plans the item just added
-  void build();      // (re)emits ops_ from every item's plan
+  void build();      // emits the items not yet emitted and joins them into ops_
   std::int32_t table_id(const double* data, std::int32_t header);
+  std::int32_t table1_record(const double* table);
+  Instr item_op(const Term& t, bool mul);
   std::vector<Item> items_;
   std::vector<Plan> plans_;
+  // Each item's fused operations, emitted once (again only when a node it computes becomes
+  // needed, which adds a save); empty: to emit.
+  std::vector<std::vector<Instr>> seqs_;
   std::vector<TrieNode> nodes_;
   std::map<std::tuple<int, int, std::int64_t>, int> children_;  // (parent, kind, key) -> node
   int needed_ = 0;
   std::vector<Instr> ops_ = std::vector<Instr>(1);  // an empty batch: just the end
-  std::vector<std::int32_t> buckets_;  // search starts of the 1-D tables (see function.cpp)
+  // Records of the 1-D tables looked up inline (breakpoints, values and differences, search
+  // starts: see function.cpp), by the table's data in its program (-1: not eligible).
+  std::vector<double> t1data_;
+  std::map<const double*, std::int32_t> t1records_;
   std::vector<Function> functions_;  // every function added (keeps the programs alive)
   std::vector<std::vector<double>> table_keys_;  // content of each distinct table (table_id)
   int registers_ = 0;
