@@ -5,6 +5,9 @@
 
 #include <array>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "fdm/model.hpp"
@@ -159,4 +162,47 @@ TEST_CASE("unchanged mass inputs keep the mass properties; a changed input is no
   m.step();
   CHECK(m.property("inertia/weight-lbs") == Approx(w + 0.5).epsilon(1e-13));
   check_against_reference(m, 1e-12);
+}
+
+TEST_CASE("a tank whose contents move towards its drain location: the mass properties follow (relative 1e-12)",
+          "[fdm][mass]") {
+  // the light aircraft with a drain location for tank 0 (12 in lower and 2 in aft of its location)
+  const std::filesystem::path src = test_paths::source_dir() / "data";
+  const test_paths::ScratchDir root("mass_drain");
+  auto read = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  for (const auto& e : std::filesystem::directory_iterator(src / "engine")) {
+    if (e.is_regular_file()) root.write(std::filesystem::path("engine") / e.path().filename(), read(e.path()));
+  }
+  for (const auto& e : std::filesystem::directory_iterator(src / "aircraft" / "light_aircraft")) {
+    if (!e.is_regular_file()) continue;
+    std::string text = read(e.path());
+    if (e.path().filename() == "light_aircraft.xml") {
+      const std::size_t tank = text.find("<tank type=\"FUEL\" number=\"0\">");
+      REQUIRE(tank != std::string::npos);
+      const std::size_t end = text.find("</location>", tank);
+      REQUIRE(end != std::string::npos);
+      text.insert(end + std::string("</location>").size(),
+                  "\n      <drain_location unit=\"IN\"> <x> 50 </x> <y> -60 </y> <z> 60 </z> </drain_location>");
+    }
+    root.write(std::filesystem::path("aircraft") / "light_aircraft" / e.path().filename(), text);
+  }
+  const auto def = fdm::AircraftDefinition::load(root.path, "light_aircraft");
+  fdm::Model m(def);
+  const PropertyIndex tank0 = m.find_property("propulsion/tank[0]/contents-lbs");
+  REQUIRE(tank0 != fdm::kNoProperty);
+  const fdm::internal::Definition& d = def->impl();
+  for (const double contents : {120.0, 60.0, 60.0, 15.5, 0.0}) {
+    INFO("tank 0 holds " << contents << " lbs");
+    m.set_property(tank0, contents);
+    m.step();
+    // the contents' centre is between the drain location (empty) and the location (full)
+    const double z = d.propulsion->tank_location_in(m.property_values().data(), 0).z();
+    CHECK(z == Approx(60.0 + 12.0 * contents / 120.0).epsilon(1e-14));
+    check_against_reference(m, 1e-12);
+  }
 }

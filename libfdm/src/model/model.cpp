@@ -448,47 +448,91 @@ constexpr double kGravityFtS2 = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.17
   mc.have_result = false;
 }
 
-// The mass properties from the weight, moment (lbs in) and inertia (slug ft^2, body axes) of the
-// whole aircraft about the empty CG into m.mass and mc.published: about the CG by the parallel
-// axis theorem, J_cg = J_ref - M (|c|^2 I - c c^T), c the CG's offset from the reference. Out
-// of line: it runs only when an input changed.
-[[gnu::noinline]] void finish_mass(ModelImpl& m, MassCache& mc, double weight, double mx, double my, double mz,
-                                   SymmetricTensor j) {
+// The tanks' last weights sized for n tanks (first update).
+[[gnu::noinline, gnu::cold]] void size_tank_weights(MassCache& mc, int n) {
+  mc.tank_weights_lbs.assign(static_cast<std::size_t>(n), 0.0);
+}
+
+// The mass properties from the static part (mc) and the tanks (each read again, with its
+// location) into m.mass, mc.published and mc.tank_weights_lbs. About the empty CG a tank of
+// weight w at offset o (structural, in) adds w to the weight, w o to the moment and its second
+// moment w o o^T to Q; with the weight W and moment M of the whole aircraft, the CG is at
+// c = M / W and the tanks and the shift to the CG together add to the static inertia
+// (tr(Q') I - Q') / (144 g) with Q' = Q - M c^T (the parallel-axis theorem, in body axes: the
+// x and z axes reversed). When no tank's weight changed (and none is empty: an empty tank's
+// location is that of its contents, which may be clamped, not known from its weight) and the
+// static part is unchanged, the last result is kept. Writes inertia/* into v.
+[[gnu::noinline]] void combine_mass(ModelImpl& m, double* v, MassCache& mc) {
   const Definition& d = *m.def;
+  bool changed = !mc.have_result;
   const Eigen::Vector3d& ref_in = d.empty_cg_in;
+  double weight = mc.static_weight_lbs;
+  double mx = mc.static_moment_lbs_in.x(), my = mc.static_moment_lbs_in.y(), mz = mc.static_moment_lbs_in.z();
+  double qxx = 0.0, qyy = 0.0, qzz = 0.0, qxy = 0.0, qxz = 0.0, qyz = 0.0;  // lbs in^2
+  if (d.has_propulsion) {
+    const Propulsion& prop = *d.propulsion;
+    const int n = prop.tank_count();
+    if (mc.tank_weights_lbs.size() != static_cast<std::size_t>(n)) {
+      size_tank_weights(mc, n);
+      changed = true;
+    }
+    double* last = mc.tank_weights_lbs.data();
+    for (int i = 0; i < n; ++i) {
+      const double w = prop.tank_weight_lbs(v, i);
+      changed |= (w != last[i]) | (w == 0.0);
+      last[i] = w;
+      const Eigen::Vector3d at = prop.tank_location_in(v, i);
+      const double ox = at.x() - ref_in.x(), oy = at.y() - ref_in.y(), oz = at.z() - ref_in.z();
+      const double wx = w * ox, wy = w * oy, wz = w * oz;
+      weight += w;
+      mx += wx;
+      my += wy;
+      mz += wz;
+      qxx += wx * ox;
+      qyy += wy * oy;
+      qzz += wz * oz;
+      qxy += wx * oy;
+      qxz += wx * oz;
+      qyz += wy * oz;
+    }
+  }
+  double* out = v + index(CoreProperty::InertiaMassSlugs);  // inertia/*, MassCache::published's order
+  if (!changed) {
+    std::memcpy(out, mc.published.data(), sizeof mc.published);
+    return;
+  }
+  const SymmetricTensor* js = &mc.static_inertia_slug_ft2;
+  SymmetricTensor empty_j;
   if (!(weight > 0.0)) {
     weight = d.empty_weight_lbs;
     mx = my = mz = 0.0;
-    j = symmetric_of(d.empty_inertia_slug_ft2);
+    qxx = qyy = qzz = qxy = qxz = qyz = 0.0;
+    empty_j = symmetric_of(d.empty_inertia_slug_ft2);
+    js = &empty_j;
   }
-  const double cx = mx / weight, cy = my / weight, cz = mz / weight;  // the CG's offset from the reference
-  const double mass_slug = weight * (1.0 / kGravityFtS2);
-  const SymmetricTensor shift = parallel_axis(mass_slug, -cx * (1.0 / 12.0), cy * (1.0 / 12.0), -cz * (1.0 / 12.0));
-  for (int k = 0; k < 6; ++k) j[k] -= shift[k];
+  const double inv_w = 1.0 / weight;
+  const double cx = mx * inv_w, cy = my * inv_w, cz = mz * inv_w;  // the CG's offset from the reference
+  constexpr double k = 1.0 / (144.0 * kGravityFtS2);               // lbs in^2 to slug ft^2
+  qxx -= mx * cx;
+  qyy -= my * cy;
+  qzz -= mz * cz;
+  const SymmetricTensor& s = *js;
+  const double jxx = s[kXX] + k * (qyy + qzz), jyy = s[kYY] + k * (qxx + qzz), jzz = s[kZZ] + k * (qxx + qyy);
+  const double jxy = s[kXY] + k * (qxy - mx * cy);  // -(-x) y: the body x axis is the structural -x
+  const double jxz = s[kXZ] - k * (qxz - mx * cz);  // -(-x)(-z)
+  const double jyz = s[kYZ] + k * (qyz - my * cz);  // -y (-z)
   MassProperties& mp = m.mass;
   mp.mass_kg = weight * u::kLbmToKg;
-  mp.cg_in = Eigen::Vector3d(ref_in.x() + cx, ref_in.y() + cy, ref_in.z() + cz);
-  for (int k = 0; k < 6; ++k) mp.inertia_sym_kg_m2[k] = j[k] * u::kSlugFt2ToKgM2;
-  mp.inertia_inv_sym = symmetric_inverse(mp.inertia_sym_kg_m2);
+  const double cgx = ref_in.x() + cx, cgy = ref_in.y() + cy, cgz = ref_in.z() + cz;
+  mp.cg_in = Eigen::Vector3d(cgx, cgy, cgz);
+  constexpr double si = u::kSlugFt2ToKgM2;
+  const SymmetricTensor j_si{jxx * si, jxy * si, jxz * si, jyy * si, jyz * si, jzz * si};
+  mp.inertia_sym_kg_m2 = j_si;
+  mp.inertia_inv_sym = symmetric_inverse(j_si);
   // inertia/*, in CoreProperty order from InertiaMassSlugs
-  mc.published = {mass_slug, weight, d.empty_weight_lbs, mp.cg_in.x(), mp.cg_in.y(), mp.cg_in.z(),
-                  j[kXX],    j[kYY], j[kZZ],             -j[kXY],     -j[kXZ],     -j[kYZ]};
+  mc.published = {weight * (1.0 / kGravityFtS2), weight, d.empty_weight_lbs, cgx, cgy, cgz, jxx, jyy, jzz, -jxy, -jxz, -jyz};
+  std::memcpy(out, mc.published.data(), sizeof mc.published);
   mc.have_result = true;
-}
-
-// A tank's location changed (or is read for the first time): its offset and inertia per pound.
-[[gnu::noinline]] void tank_moved(const Definition& d, TankMassInput& t, const Eigen::Vector3d& at_in) {
-  t.location_in = at_in;
-  t.offset_in = at_in - d.empty_cg_in;
-  t.inertia_per_lbs = parallel_axis(1.0 / kGravityFtS2, -t.offset_in.x() * (1.0 / 12.0), t.offset_in.y() * (1.0 / 12.0),
-                                    -t.offset_in.z() * (1.0 / 12.0));
-}
-
-// The tanks read for the first time.
-[[gnu::noinline, gnu::cold]] void first_tank_inputs(const Definition& d, const double* v, MassCache& mc) {
-  const int n = d.propulsion->tank_count();
-  mc.tanks.assign(static_cast<std::size_t>(n), TankMassInput{});
-  for (int i = 0; i < n; ++i) tank_moved(d, mc.tanks[static_cast<std::size_t>(i)], d.propulsion->tank_location_in(v, i));
 }
 
 }  // namespace
@@ -496,53 +540,24 @@ constexpr double kGravityFtS2 = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.17
 void update_mass(ModelImpl& m, double* v) {
   const Definition& d = *m.def;
   // The empty aircraft and the point masses change only when a point mass's weight is written:
-  // their weight, moment and inertia about the empty CG are kept (m.mass_cache). The tanks
-  // (weight and location each) are read every step; the mass properties are made again only
-  // when one of these inputs differs from the last update's.
+  // their weight, moment and inertia about the empty CG are kept (m.mass_cache). The mass
+  // properties are made again (with the tanks' locations) when a point mass's or a tank's weight
+  // differs from the last update's, or a tank is empty (combine_mass()); else they are kept. One
+  // compare a point mass and a tank.
   MassCache& mc = m.mass_cache;
-  const std::size_t n_pm = d.point_masses.size();
-  bool same = mc.valid && mc.point_weights_lbs.size() == n_pm;
+  bool same = mc.valid;  // made by cache_static_mass() with this definition's point masses
   if (same) {
     const double* w = mc.point_weights_lbs.data();
     const PointMass* p = d.point_masses.data();
+    const std::size_t n_pm = mc.point_weights_lbs.size();  // d.point_masses.size()
     for (std::size_t i = 0; i < n_pm; ++i) same &= w[i] == v[p[i].weight_lbs];
   }
-  if (!same) cache_static_mass(d, v, mc);
-  bool changed = !mc.have_result;
-  // the empty aircraft and the point masses plus each tank's weight times its moment arm and
-  // inertia per pound, about the empty CG
-  double weight = mc.static_weight_lbs;
-  double mx = mc.static_moment_lbs_in.x(), my = mc.static_moment_lbs_in.y(), mz = mc.static_moment_lbs_in.z();
-  SymmetricTensor j = mc.static_inertia_slug_ft2;
-  if (d.has_propulsion) {
-    const Propulsion& prop = *d.propulsion;
-    const int n = prop.tank_count();
-    if (mc.tanks.size() != static_cast<std::size_t>(n)) {
-      first_tank_inputs(d, v, mc);
-      changed = true;
-    }
-    TankMassInput* t = mc.tanks.data();
-    for (int i = 0; i < n; ++i, ++t) {
-      const double w = prop.tank_weight_lbs(v, i);
-      // the location follows the contents: read again when the weight changed or is 0 (an empty
-      // tank's location is that of its (clamped) contents, which need not be 0)
-      if (w != t->weight_lbs || w == 0.0) {
-        const Eigen::Vector3d at = prop.tank_location_in(v, i);
-        if ((at.x() != t->location_in.x()) | (at.y() != t->location_in.y()) | (at.z() != t->location_in.z())) {
-          tank_moved(d, *t, at);
-          changed = true;
-        }
-        changed |= w != t->weight_lbs;
-        t->weight_lbs = w;
-      }
-      weight += w;
-      mx += w * t->offset_in.x();
-      my += w * t->offset_in.y();
-      mz += w * t->offset_in.z();
-      for (int k = 0; k < 6; ++k) j[k] += w * t->inertia_per_lbs[k];
-    }
+  if (!same) {
+    cache_static_mass(d, v, mc);
+    return combine_mass(m, v, mc);
   }
-  if (changed) finish_mass(m, mc, weight, mx, my, mz, j);
+  // with tanks (or the first time) the tanks are read and compared there
+  if (!mc.have_result || !mc.tank_weights_lbs.empty()) return combine_mass(m, v, mc);
   static_assert(index(CoreProperty::InertiaIyzSlugsFt2) - index(CoreProperty::InertiaMassSlugs) == 11 &&
                     index(CoreProperty::InertiaCgXIn) - index(CoreProperty::InertiaMassSlugs) == 3 &&
                     index(CoreProperty::InertiaIxxSlugsFt2) - index(CoreProperty::InertiaMassSlugs) == 6 &&

@@ -57,19 +57,10 @@ struct MassProperties {
   Eigen::Matrix3d inverse_inertia_matrix() const { return matrix_of(inertia_inv_sym); }
 };
 
-// What update_mass() last read of one tank, and the inertia about the empty CG it gives per
-// pound of contents at that location.
-struct TankMassInput {
-  double weight_lbs = 0.0;
-  Eigen::Vector3d location_in = Eigen::Vector3d::Zero();  // structural frame
-  Eigen::Vector3d offset_in = Eigen::Vector3d::Zero();    // location_in less the empty CG
-  SymmetricTensor inertia_per_lbs{};                       // slug ft^2 / lbs, body axes
-};
-
 // The part of the mass properties that changes only when a point mass's weight is written
 // (update_mass() adds the tanks to it): weight, moment and inertia of the empty aircraft and the
-// point masses about the empty CG. And what the last update was made of (point-mass weights,
-// tank weights and locations), so that an update with the same inputs keeps its result.
+// point masses about the empty CG. And what the last update was made of (point-mass and tank
+// weights), so that an update with the same inputs keeps its result.
 struct MassCache {
   bool valid = false;
   std::vector<double> point_weights_lbs;  // the weights it was made with
@@ -77,7 +68,7 @@ struct MassCache {
   Eigen::Vector3d static_moment_lbs_in = Eigen::Vector3d::Zero();  // about the empty CG
   SymmetricTensor static_inertia_slug_ft2{};                      // about the empty CG, body axes
   bool have_result = false;
-  std::vector<TankMassInput> tanks;
+  std::vector<double> tank_weights_lbs;  // each tank's weight in the last update
   std::array<double, 12> published{};  // the inertia/* values of the last update, CoreProperty order
 };
 
