@@ -130,7 +130,7 @@ TEST_CASE("tracked_atan2: within 3 ulp + 2.5e-16 (|angle| + |reference|) rad of 
 }
 
 TEST_CASE("tracked_atan2: zeros, infinities and NaN as fast_atan2 (no reference kept); results "
-          "stay in (-pi, pi] near the branch cut",
+          "stay within -pi < angle <= pi near the branch cut",
           "[fdm][math][atan2]") {
   using fdm::internal::Atan2Track;
   using fdm::internal::tracked_atan2;
