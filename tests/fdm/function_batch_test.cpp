@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,7 @@ struct Set {
     functions.push_back(compile_function(e, catalog));
     slots.push_back(slot);
     batch.add(functions.back(), slot);
+    batch.finish();  // planned after every add: the plan of one finish() at the end (checked below)
     slot_count = std::max(slot_count, slot + 1);
   }
   void add(const std::string& xml, int slot) {
@@ -416,4 +418,46 @@ TEST_CASE("FunctionBatch: a batch can be moved and keeps its values; adding func
   moved.evaluate(b.data(), nullptr, sums_b.data());
   CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
   CHECK(std::memcmp(sums_a.data(), sums_b.data(), sums_a.size() * sizeof(double)) == 0);
+
+  // The same functions added all at once and finished once: the same operations, registers and
+  // bits as the batch finished after every add (outputs, sums, NaNs included).
+  FunctionBatch once;
+  for (std::size_t i = 0; i < set.functions.size(); ++i) once.add(set.functions[i], set.slots[i]);
+  // unfinished: refused with a clear error, nothing written
+  {
+    std::vector<double> c = v;
+    std::vector<double> sums_c(6, 0.0);
+    CHECK_THROWS_WITH(once.evaluate(c.data(), nullptr, sums_c.data()),
+                      Catch::Contains("not finished") && Catch::Contains("finish()"));
+    CHECK(std::memcmp(c.data(), v.data(), v.size() * sizeof(double)) == 0);
+    CHECK(sums_c == std::vector<double>(6, 0.0));
+  }
+  once.finish();
+  once.finish();  // nothing added since: unchanged
+  CHECK(once.size() == moved.size());
+  CHECK(once.operation_count() == moved.operation_count());
+  CHECK(once.register_count() == moved.register_count());
+  int bad = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    for (double& x : v) x = in.next();
+    if (trial % 3 == 0) {
+      v[static_cast<std::size_t>(trial) % v.size()] = std::numeric_limits<double>::quiet_NaN();
+    }
+    std::vector<double> c = v, e = v;
+    std::vector<double> sums_c(6, 0.0), sums_e(6, 0.0);
+    moved.evaluate(c.data(), nullptr, sums_c.data());
+    once.evaluate(e.data(), nullptr, sums_e.data());
+    bad += std::memcmp(c.data(), e.data(), c.size() * sizeof(double)) != 0;
+    bad += std::memcmp(sums_c.data(), sums_e.data(), sums_c.size() * sizeof(double)) != 0;
+  }
+  CHECK(bad == 0);
+  // adding after finish(): unfinished again until the next finish(), which plans only the new one
+  once.add(set.functions[0], 1);
+  {
+    std::vector<double> c = v;
+    std::vector<double> sums_c(6, 0.0);
+    CHECK_THROWS_AS(once.evaluate(c.data(), nullptr, sums_c.data()), std::logic_error);
+  }
+  once.finish();
+  CHECK(once.size() == moved.size() + 1);
 }

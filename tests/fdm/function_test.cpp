@@ -782,6 +782,7 @@ TEST_CASE("FunctionBatch gives the values, outputs and sums of evaluating each f
     batch.add(functions.back(), slots.back());
     ++k;
   }
+  batch.finish();
   REQUIRE(batch.size() == functions.size());
   std::vector<double> a = catalog.make_values();
   auto set = [&](const char* name, double v) { a[static_cast<std::size_t>(catalog.find(name))] = v; };
@@ -873,6 +874,7 @@ TEST_CASE("FunctionBatch: every flat product shape (0-5 factors, 0-3 constants, 
             const Function f = compile_function(doc.root(), catalog);
             fdm::internal::FunctionBatch batch;
             batch.add(f, 0);
+            batch.finish();
             std::vector<double> v = catalog.make_values();
             for (int k = 0; k < 6; ++k) {
               const fdm::PropertyIndex i = catalog.find(names[k]);

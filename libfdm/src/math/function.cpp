@@ -16,6 +16,7 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 #include <unordered_map>
 
@@ -1562,15 +1563,25 @@ void FunctionBatch::add(const Function& f, int slot) {
   }
   items_.push_back(std::move(item));
   seqs_.emplace_back();
-  plan_last();
+  // Unfinished until finish(): evaluate() refuses it (the code of its one operation, never
+  // emitted by build(), goes to the refusal).
+  ops_.assign(1, Instr{});
+  ops_[0].code = kCodeCount + kLoadReg;
+}
+
+void FunctionBatch::finish() {
+  if (planned_ == items_.size()) return;  // nothing added since the last finish()
+  // Each item planned in the order added, on the state the items before it left (the same plan
+  // as planning after every add()), then the operations built once.
+  for (; planned_ < items_.size(); ++planned_) plan_item(planned_);
   build();
 }
 
-void FunctionBatch::plan_last() {
+void FunctionBatch::plan_item(std::size_t index) {
   // Which prefix the new product can take from a register. A trie node is the product of a
   // sequence of terms from the start; it is findable (in children_) while no function since its
   // computation wrote a property it reads.
-  const Item& item = items_.back();
+  const Item& item = items_[index];
   Plan plan;
   if (!item.terms.empty()) {
     int node = -1;
@@ -1593,7 +1604,7 @@ void FunctionBatch::plan_last() {
     }
     for (; k < item.terms.size(); ++k) {
       TrieNode n;
-      n.item = items_.size() - 1;
+      n.item = index;
       if (node >= 0) n.reads = nodes_[static_cast<std::size_t>(node)].reads;
       term_reads(item.terms[k], n.reads);
       nodes_.push_back(std::move(n));
@@ -1816,6 +1827,11 @@ void FunctionBatch::build() {
 
 namespace {
 
+[[noreturn, gnu::noinline, gnu::cold]] void refuse_unfinished(std::size_t functions) {
+  throw std::logic_error("FunctionBatch::evaluate: the batch of " + std::to_string(functions) +
+                         " functions was not finished (call finish() after the last add())");
+}
+
 // A 1-D table lookup from its record R (see table1_record) at v, keeping the bracket in slot k
 // (bi, bf): bracket()'s interval and fraction, then the interpolation.
 [[gnu::always_inline]] inline double table1_search(const double* R, double v, std::int64_t* bi,
@@ -1883,9 +1899,10 @@ void FunctionBatch::evaluate(double* values, Rng* rng, double* sums) const {
       &&reg_prop_save_table1_out_sum_r, &&reg_prop_const_out_sum2, &&reg_abs_const_out_sum2,
       &&reg_const_out_sum2, &&reg_prop_save_const_out_sum2,
       // + kCodeCount
-      &&label_request, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end,
-      &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&sum_sw, &&out_sum_sw, &&end, &&end,
-      &&end, &&end, &&end, &&end, &&end, &&const_out_sum_sw, &&mul_prop_const_out_sum_sw,
+      &&label_request, &&unfinished, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end,
+      &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&sum_sw, &&out_sum_sw,
+      &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&const_out_sum_sw,
+      &&mul_prop_const_out_sum_sw,
       &&mul_abs_const_out_sum_sw, &&reg_prop_const_out_sum_sw, &&reg_abs_const_out_sum_sw,
       &&reg_const_out_sum_sw, &&mul_table1_out_sum_sw, &&mul_table1_out_sum_r_sw,
       &&reg_table1_out_sum_sw, &&reg_table1_out_sum_r_sw,
@@ -1940,6 +1957,8 @@ void FunctionBatch::evaluate(double* values, Rng* rng, double* sums) const {
   acc += x;                                 \
   AVSIM_NEXT
   goto* kLabels[o->code];  // the first by its code: see build()
+unfinished:
+  refuse_unfinished(items_.size());
 label_request: {
   const void* const* table = kLabels;
   std::memcpy(sums, &table, sizeof table);

@@ -116,8 +116,8 @@ class Function {
 // numbers the search would find again); the search itself starts from a bucket of breakpoints
 // and walks to the one interval that holds the value, so it finds the same interval as before.
 // Any other function runs as Function::evaluate; constant ones are evaluated once when added.
-// Each add() fuses only the new function (and an earlier one that must now save a prefix) and
-// joins the batch again by linear passes.
+// add() only records a function; finish() plans the functions added since the last finish(),
+// each on the state the ones before it left, and builds the operations once.
 class FunctionBatch {
  public:
   FunctionBatch();  // empty: evaluates nothing
@@ -128,11 +128,17 @@ class FunctionBatch {
   FunctionBatch& operator=(FunctionBatch&&) noexcept = default;
   // Appends `f`; after it is evaluated its value goes to f.output() (if any, before the next
   // function runs) and is added to sums[slot] (slot < 0: to no sum).
+  // Only records it: finish() plans the batch, once all functions are added.
   void add(const Function& f, int slot = -1);
+  // Plans and builds the operations of every function added (the same plan, function by
+  // function in the order added, however the adds and finishes interleave). Call it after the
+  // last add() and before evaluate(); again after adding more.
+  void finish();
   std::size_t size() const { return items_.size(); }
   // Evaluates every function in order on `values` (see Function::evaluate), writing outputs
   // and adding to `sums` (which must hold every slot given to add() and must not overlap
-  // `values`).
+  // `values`). Throws std::logic_error, evaluating nothing, if add() was called since the last
+  // finish().
   void evaluate(double* values, Rng* rng, double* sums) const;
   // Number of operations of the compiled batch (for tests and diagnostics).
   std::size_t operation_count() const { return ops_.size(); }
@@ -193,7 +199,7 @@ class FunctionBatch {
     std::size_t matched = 0;   // leading terms that are existing nodes
     std::vector<int> created;  // nodes of the terms after those
   };
-  void plan_last();  // plans the item just added
+  void plan_item(std::size_t index);  // plans items_[index], the items before it planned
   void build();      // emits the items not yet emitted and joins them into ops_
   std::int32_t table_id(const double* data, std::int32_t header);
   std::int32_t table1_record(const double* table);
@@ -214,6 +220,7 @@ class FunctionBatch {
   std::vector<Function> functions_;  // every function added (keeps the programs alive)
   std::vector<std::vector<double>> table_keys_;  // content of each distinct table (table_id)
   int registers_ = 0;
+  std::size_t planned_ = 0;  // items planned by finish() so far
   // The axis sums run in a register: the slot loaded before the first operation and the one
   // stored at the end (-1: none).
   std::int32_t first_slot_ = -1;

@@ -477,6 +477,7 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   }
   for (const Function& f : d->pre_functions) d->aero_batch.add(f);
   for (const AeroTerm& t : d->aero_terms) d->aero_batch.add(t.function, static_cast<int>(t.axis));
+  d->aero_batch.finish();
   (void)options;
 }
 
