@@ -3,7 +3,7 @@
 # Run it through run_fdm_speed.sh (see docs/avsim-fdm.md).
 find_package(CLI11 REQUIRED)
 add_executable(fdm_speed fdm_speed.cpp)
-target_link_libraries(fdm_speed PRIVATE avsim::fdm CLI11::CLI11 spdlog::spdlog avsim_warnings)
+target_link_libraries(fdm_speed PRIVATE avsim::fdm CLI11::CLI11 avsim_warnings)
 set(_avsim_fdm_path "")
 if(TARGET avsim-fdm)
   set(_avsim_fdm_path "$<TARGET_FILE:avsim-fdm>")

@@ -9,13 +9,12 @@
 //
 // Usage: fdm_speed [--only=a|b|c] [--root=DIR] [--script=FILE] [--jsbsim=PATH] ...  (--help)
 #include <fcntl.h>
+#include <sched.h>
 #include <malloc.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -30,6 +29,7 @@
 #include <vector>
 
 #include "fdm/error.hpp"
+#include "fdm/log.hpp"
 #include "fdm/model.hpp"
 
 extern char** environ;
@@ -95,7 +95,8 @@ struct Options {
   std::string script = std::string(FDM_SPEED_SOURCE_DIR) + "/data/scripts/tactical_uav_hands_off_10min.xml";
   std::string avsim_fdm = FDM_SPEED_AVSIM_FDM;
   std::string jsbsim;
-  int runs = 5;
+  int runs = 11;
+  bool no_pin = false;  // (a): let the scheduler place each run instead of pinning both to one CPU
   int instances = 100;
   long steps = 200000;
   int repeats = 5;
@@ -134,6 +135,20 @@ int bench_process(const Options& o) {
     if (t.status != 0) {
       std::printf("    FAILED: '%s' exited with status %d\n", join(*args).c_str(), t.status);
       return 1;
+    }
+  }
+  // Both programs run on the same CPU (the children inherit this process's affinity): on a
+  // shared machine the two CPUs can differ in speed by a third for seconds at a time, and an
+  // interleaved pair on one CPU then sees the same conditions.
+  if (!o.no_pin) {
+    const int cpu = sched_getcpu();
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+    if (cpu >= 0 && sched_setaffinity(0, sizeof(set), &set) == 0) {
+      std::printf("    both programs pinned to CPU %d (--no-pin: let the scheduler place them)\n", cpu);
+    } else {
+      std::printf("    not pinned (sched_setaffinity failed): runs go where the scheduler puts them\n");
     }
   }
   std::vector<double> wall_ours, wall_theirs, cpu_ours, cpu_theirs;
@@ -312,6 +327,7 @@ int main(int argc, char** argv) {
   app.add_option("--avsim-fdm", o.avsim_fdm, "the avsim-fdm binary");
   app.add_option("--jsbsim", o.jsbsim, "the reference JSBSim binary (default $AVSIM_REFERENCE_JSBSIM, then build/reference)");
   app.add_option("--runs", o.runs, "interleaved runs of each program in (a)")->check(CLI::PositiveNumber);
+  app.add_flag("--no-pin", o.no_pin, "(a): do not pin both programs to the CPU the benchmark starts on");
   app.add_option("--instances", o.instances, "instances stepped in lock-step in (b)")->check(CLI::PositiveNumber);
   app.add_option("--steps", o.steps, "steps per measurement in (b)")->check(CLI::PositiveNumber);
   app.add_option("--repeats", o.repeats, "measurements in (b), the median is printed")->check(CLI::PositiveNumber);
@@ -326,7 +342,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   // The loader's warnings (unknown elements ...) would drown the figures; errors still show.
-  spdlog::set_level(spdlog::level::err);
+  fdm::set_log_level(fdm::LogLevel::Error);
   int status = 0;
   try {
     if (o.only.empty() || o.only == "a") status |= bench_process(o);
