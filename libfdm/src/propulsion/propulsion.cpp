@@ -1115,36 +1115,36 @@ template <bool kPiston, bool kProp>
   engine_step<kPiston, kProp, false, true>(d, ei, v, env, force, moment);
 }
 
+// Every engine through its indices (e.p), each with the body of its kind; kSettle: the
+// settling pass (trim, dt == 0) rather than a time step.
+template <bool kSettle>
+[[gnu::always_inline]] inline void step_each_engine(const PropulsionData& d, double* v, const StepEnv& env,
+                                                    Eigen::Vector3d& force, Eigen::Vector3d& moment) {
+  for (std::size_t ei = 0; ei < d.engines.size(); ++ei) {
+    const EngineDef& e = d.engines[ei];
+    const bool piston = e.type == EngineType::Piston;
+    const bool prop = e.thruster == ThrusterType::Propeller;
+    if (piston && prop) engine_step<true, true, kSettle>(d, ei, v, env, force, moment);
+    else if (piston) engine_step<true, false, kSettle>(d, ei, v, env, force, moment);
+    else if (prop) engine_step<false, true, kSettle>(d, ei, v, env, force, moment);
+    else engine_step<false, false, kSettle>(d, ei, v, env, force, moment);
+  }
+}
+
 // The time step of an aircraft with an engine whose properties are not one block (another part
 // of the aircraft named one of them before the propulsion loaded): the same bodies, indexing
 // through e.p; out of the usual step's code.
 [[gnu::noinline, gnu::cold]] void step_engines_indexed(const PropulsionData& d, double* v,
                                                        const StepEnv& env, Eigen::Vector3d& force,
                                                        Eigen::Vector3d& moment) {
-  for (std::size_t ei = 0; ei < d.engines.size(); ++ei) {
-    const EngineDef& e = d.engines[ei];
-    const bool piston = e.type == EngineType::Piston;
-    const bool prop = e.thruster == ThrusterType::Propeller;
-    if (piston && prop) engine_step<true, true, false>(d, ei, v, env, force, moment);
-    else if (piston) engine_step<true, false, false>(d, ei, v, env, force, moment);
-    else if (prop) engine_step<false, true, false>(d, ei, v, env, force, moment);
-    else engine_step<false, false, false>(d, ei, v, env, force, moment);
-  }
+  step_each_engine<false>(d, v, env, force, moment);
 }
 
 // The settling (trim, dt == 0) pass over every engine: out of the time step's code.
 [[gnu::noinline, gnu::cold]] void settle_engines(const PropulsionData& d, double* v,
                                                  const StepEnv& env, Eigen::Vector3d& force,
                                                  Eigen::Vector3d& moment) {
-  for (std::size_t ei = 0; ei < d.engines.size(); ++ei) {
-    const EngineDef& e = d.engines[ei];
-    const bool piston = e.type == EngineType::Piston;
-    const bool prop = e.thruster == ThrusterType::Propeller;
-    if (piston && prop) engine_step<true, true, true>(d, ei, v, env, force, moment);
-    else if (piston) engine_step<true, false, true>(d, ei, v, env, force, moment);
-    else if (prop) engine_step<false, true, true>(d, ei, v, env, force, moment);
-    else engine_step<false, false, true>(d, ei, v, env, force, moment);
-  }
+  step_each_engine<true>(d, v, env, force, moment);
 }
 
 }  // namespace
