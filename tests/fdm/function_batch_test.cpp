@@ -72,6 +72,17 @@ struct Set {
     for (std::size_t i = 0; i < sums_a.size(); ++i) n += same_bits(sums_a[i], sums_b[i], false) ? 0 : 1;
     return n;
   }
+
+  // differences() over `trials` random fillings of `values` from `in` (any generator with next()).
+  template <class Gen>
+  int random_differences(std::vector<double>& values, Gen& in, int trials) const {
+    int n = 0;
+    for (int trial = 0; trial < trials; ++trial) {
+      for (double& x : values) x = in.next();
+      n += differences(values);
+    }
+    return n;
+  }
 };
 
 // Deterministic pseudo-random inputs, with the awkward values mixed in.
@@ -121,10 +132,7 @@ TEST_CASE("FunctionBatch on the shipped aircraft's aerodynamics equals evaluatin
     std::vector<double> v = set.catalog.make_values();
     Inputs in;
     int bad = 0;
-    for (int trial = 0; trial < 3000; ++trial) {
-      for (double& x : v) x = in.next();
-      bad += set.differences(v);
-    }
+    bad += set.random_differences(v, in, 3000);
     CHECK(bad == 0);
     // At most one NaN among the inputs (either sign), no infinities: every bit the same, NaNs
     // included (the axis sums may add a NaN to its negation, whose order C++ leaves open).
@@ -185,10 +193,7 @@ TEST_CASE("FunctionBatch: a prefix is not reused after a function of the batch w
   }
   Inputs in;
   int bad = 0;
-  for (int trial = 0; trial < 2000; ++trial) {
-    for (double& x : v) x = in.next();
-    bad += set.differences(v);
-  }
+  bad += set.random_differences(v, in, 2000);
   CHECK(bad == 0);
 }
 
@@ -215,10 +220,7 @@ TEST_CASE("FunctionBatch: plain products that are not of the flat shape (a negat
   std::vector<double> v = set.catalog.make_values();
   Inputs in;
   int bad = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
-    for (double& x : v) x = in.next();
-    bad += set.differences(v);
-  }
+  bad += set.random_differences(v, in, 3000);
   CHECK(bad == 0);
   // an empty batch evaluates to nothing
   FunctionBatch empty;
@@ -377,10 +379,7 @@ TEST_CASE("FunctionBatch: 1-D tables looked up inline (uneven and crowded breakp
   // random inputs with 0, -0, NaN and infinities
   Inputs in;
   int bad = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
-    for (double& x : v) x = in.next();
-    bad += set.differences(v);
-  }
+  bad += set.random_differences(v, in, 3000);
   CHECK(bad == 0);
   in.nan = false;
   int strict_bad = 0;
