@@ -25,7 +25,6 @@ namespace fdm::internal {
 namespace {
 
 constexpr double kPslPsf = 2116.2166;
-constexpr double kInHgToPsf = units::kInHgToPa / units::kPsfToPa;
 constexpr double kRpmToRadS = 2.0 * units::kPi / 60.0;
 constexpr double kHpToFtLbfPerS = 550.0;
 constexpr double kDefaultFuelDensityLbsGal = 6.02;  // when an engine has no feed tank
