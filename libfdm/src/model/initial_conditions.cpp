@@ -518,6 +518,7 @@ void Model::set_initial_conditions(const InitialConditions& ic) {
   m.time_s = 0.0;
   m.frame = 0;
   m.diverged = false;
+  m.restart_tracking();  // the Earth angle at t = 0 from scratch, not turned back from the last step's
   m.terrain_elevation_m = ic.terrain_elevation_m;
   // Position: ECEF, else latitude/longitude with a radius, else with an altitude.
   double lat = ic.latitude_geod_rad, lon = ic.longitude_rad, alt = 0.0;

@@ -1245,12 +1245,8 @@ void publish(ModelImpl& m, double* v, const RigidDerivative* deriv, std::uint32_
 
 void publish_outputs(ModelImpl& m, double* v, const RigidDerivative* deriv) {
   // A full publication follows a state set from outside (initial conditions, trim, a new wind):
-  // the tracked references start afresh, so that the same state gives the same bits whatever
-  // was flown before (a reset and replay repeats a run exactly).
-  m.atmosphere_track = AtmosphereTrack{};
-  m.have_geodetic = false;
-  m.alpha_track = Atan2Track{};
-  m.beta_track = Atan2Track{};
+  // the tracked references start afresh.
+  m.restart_tracking();
   publish(m, v, deriv, kOutputsAll);
 }
 

@@ -250,6 +250,17 @@ struct ModelImpl {
   AtmosphereTrack atmosphere_track;  // reference of the standard pressure's series (at_geometric)
   bool have_geodetic = false;        // published.geodetic holds a solution the next one starts from
   Atan2Track alpha_track, beta_track;  // references of the published alpha and beta (tracked_atan2)
+
+  // Forgets what the incremental computations carry from one step to the next (the Earth
+  // angle's sine and cosine, the pressure series, the geodetic start, alpha/beta), so that a
+  // state set from outside gives the same bits whatever was flown before.
+  void restart_tracking() {
+    earth_trig_age = kEarthTrigRefresh;
+    atmosphere_track = AtmosphereTrack{};
+    have_geodetic = false;
+    alpha_track = Atan2Track{};
+    beta_track = Atan2Track{};
+  }
 };
 
 // Runs the per-step model pipeline up to the loads (systems, propulsion, mass, aero, ground):
