@@ -140,30 +140,54 @@ double reference_draw(const std::vector<int>& feeds, const std::vector<bool>& ox
   return drawn;
 }
 
+// The twin's propulsion loaded from a scratch folder, in sea-level standard air, engines not
+// yet running.
+struct TwinRig {
+  test_paths::ScratchDir dir;
+  fdm::xml::Document doc;
+  fdm::PropertyCatalog catalog;
+  fdm::internal::Propulsion propulsion;
+  std::vector<double> v;
+
+  explicit TwinRig(const char* folder) : dir{folder}, doc{load(dir)} {
+    propulsion.load(doc.root(), dir.path, dir.path, catalog);
+    v = catalog.make_values();
+    v[index(CoreProperty::AtmosphereTR)] = 518.67;
+    v[index(CoreProperty::AtmospherePPsf)] = 2116.22;
+    v[index(CoreProperty::AtmosphereRhoSlugsFt3)] = 0.0023769;
+    v[index(CoreProperty::AtmosphereAFps)] = 1116.45;
+  }
+  static fdm::xml::Document load(const test_paths::ScratchDir& d) {
+    d.write(fs::path("Engines") / "e80.xml", kEngine);
+    d.write(fs::path("Engines") / "fixed.xml", kFixedProp);
+    d.write(fs::path("Engines") / "governed.xml", kGovernedProp);
+    return fdm::xml::load_string(aircraft(), (d.path / "twin.xml").string());
+  }
+  // The value slot of a property the propulsion published.
+  std::size_t at(const std::string& name) const {
+    const fdm::PropertyIndex i = catalog.find(name);
+    REQUIRE(i != fdm::kNoProperty);
+    return static_cast<std::size_t>(i);
+  }
+  void run(int steps) {
+    Eigen::Vector3d f, m;
+    for (int k = 0; k < steps; ++k) {
+      fdm::internal::StepContext ctx{v.data(), 1.0 / 120.0};
+      propulsion.run(ctx, f, m);
+    }
+  }
+};
+
 }  // namespace
 
 TEST_CASE(
     "two engines draw from five tanks exactly by JSBSim's priority rules, step by step (bit for "
     "bit)",
     "[fdm][propulsion]") {
-  const test_paths::ScratchDir dir{"avsim_fuel_draw"};
-  dir.write(fs::path("Engines") / "e80.xml", kEngine);
-  dir.write(fs::path("Engines") / "fixed.xml", kFixedProp);
-  dir.write(fs::path("Engines") / "governed.xml", kGovernedProp);
-  const auto doc = fdm::xml::load_string(aircraft(), (dir.path / "twin.xml").string());
-  fdm::PropertyCatalog catalog;
-  fdm::internal::Propulsion propulsion;
-  propulsion.load(doc.root(), dir.path, dir.path, catalog);
-  std::vector<double> v = catalog.make_values();
-  auto at = [&](const std::string& name) {
-    const fdm::PropertyIndex i = catalog.find(name);
-    REQUIRE(i != fdm::kNoProperty);
-    return static_cast<std::size_t>(i);
-  };
-  v[index(CoreProperty::AtmosphereTR)] = 518.67;
-  v[index(CoreProperty::AtmospherePPsf)] = 2116.22;
-  v[index(CoreProperty::AtmosphereRhoSlugsFt3)] = 0.0023769;
-  v[index(CoreProperty::AtmosphereAFps)] = 1116.45;
+  TwinRig rig{"avsim_fuel_draw"};
+  auto& propulsion = rig.propulsion;
+  auto& v = rig.v;
+  const auto at = [&](const std::string& name) { return rig.at(name); };
   v[index(CoreProperty::VelocitiesUAeroFps)] = 120.0;
   v[at("fcs/throttle-pos-norm")] = 1.0;
   v[at("fcs/throttle-pos-norm[1]")] = 0.8;
@@ -259,75 +283,36 @@ TEST_CASE(
 
 TEST_CASE("an engine whose feed tanks all have priorities below 1 (or NaN) is starved and stops",
           "[fdm][propulsion]") {
-  const test_paths::ScratchDir dir{"avsim_fuel_draw"};
-  dir.write(fs::path("Engines") / "e80.xml", kEngine);
-  dir.write(fs::path("Engines") / "fixed.xml", kFixedProp);
-  dir.write(fs::path("Engines") / "governed.xml", kGovernedProp);
-  const auto doc = fdm::xml::load_string(aircraft(), (dir.path / "twin.xml").string());
-  fdm::PropertyCatalog catalog;
-  fdm::internal::Propulsion propulsion;
-  propulsion.load(doc.root(), dir.path, dir.path, catalog);
-  std::vector<double> v = catalog.make_values();
-  v[index(CoreProperty::AtmosphereTR)] = 518.67;
-  v[index(CoreProperty::AtmospherePPsf)] = 2116.22;
-  v[index(CoreProperty::AtmosphereRhoSlugsFt3)] = 0.0023769;
-  v[index(CoreProperty::AtmosphereAFps)] = 1116.45;
-  v[static_cast<std::size_t>(catalog.find("fcs/throttle-pos-norm[1]"))] = 1.0;
-  propulsion.set_running(v.data(), -1, true);
+  TwinRig rig{"avsim_fuel_draw"};
+  auto& v = rig.v;
+  v[rig.at("fcs/throttle-pos-norm[1]")] = 1.0;
+  rig.propulsion.set_running(v.data(), -1, true);
   // engine 1 feeds from tanks 4 and 1
-  v[static_cast<std::size_t>(catalog.find("propulsion/tank[4]/priority"))] = 0.999;
-  v[static_cast<std::size_t>(catalog.find("propulsion/tank[1]/priority"))] =
-      std::numeric_limits<double>::quiet_NaN();
-  const double before4 =
-      v[static_cast<std::size_t>(catalog.find("propulsion/tank[4]/contents-lbs"))];
-  Eigen::Vector3d f, m;
-  for (int k = 0; k < 240; ++k) {
-    fdm::internal::StepContext ctx{v.data(), 1.0 / 120.0};
-    propulsion.run(ctx, f, m);
-  }
-  CHECK(v[static_cast<std::size_t>(catalog.find("propulsion/engine[1]/starved"))] == 1.0);
-  CHECK(v[static_cast<std::size_t>(catalog.find("propulsion/engine[1]/running"))] == 0.0);
-  CHECK(v[static_cast<std::size_t>(catalog.find("propulsion/tank[4]/contents-lbs"))] == before4);
-  CHECK(v[static_cast<std::size_t>(catalog.find("propulsion/engine/running"))] == 1.0);
+  v[rig.at("propulsion/tank[4]/priority")] = 0.999;
+  v[rig.at("propulsion/tank[1]/priority")] = std::numeric_limits<double>::quiet_NaN();
+  const double before4 = v[rig.at("propulsion/tank[4]/contents-lbs")];
+  rig.run(240);
+  CHECK(v[rig.at("propulsion/engine[1]/starved")] == 1.0);
+  CHECK(v[rig.at("propulsion/engine[1]/running")] == 0.0);
+  CHECK(v[rig.at("propulsion/tank[4]/contents-lbs")] == before4);
+  CHECK(v[rig.at("propulsion/engine/running")] == 1.0);
 }
 
 TEST_CASE("with propulsion/fuel_freeze set an engine with no usable feed keeps running and draws "
           "nothing; cleared, it is starved and stops",
           "[fdm][propulsion]") {
-  const test_paths::ScratchDir dir{"avsim_fuel_freeze"};
-  dir.write(fs::path("Engines") / "e80.xml", kEngine);
-  dir.write(fs::path("Engines") / "fixed.xml", kFixedProp);
-  dir.write(fs::path("Engines") / "governed.xml", kGovernedProp);
-  const auto doc = fdm::xml::load_string(aircraft(), (dir.path / "twin.xml").string());
-  fdm::PropertyCatalog catalog;
-  fdm::internal::Propulsion propulsion;
-  propulsion.load(doc.root(), dir.path, dir.path, catalog);
-  std::vector<double> v = catalog.make_values();
-  const auto at = [&](const char* name) {
-    const auto i = catalog.find(name);
-    REQUIRE(i >= 0);
-    return static_cast<std::size_t>(i);
-  };
-  v[index(CoreProperty::AtmosphereTR)] = 518.67;
-  v[index(CoreProperty::AtmospherePPsf)] = 2116.22;
-  v[index(CoreProperty::AtmosphereRhoSlugsFt3)] = 0.0023769;
-  v[index(CoreProperty::AtmosphereAFps)] = 1116.45;
+  TwinRig rig{"avsim_fuel_freeze"};
+  auto& v = rig.v;
+  const auto at = [&](const char* name) { return rig.at(name); };
   v[at("fcs/throttle-pos-norm[1]")] = 1.0;
-  propulsion.set_running(v.data(), -1, true);
+  rig.propulsion.set_running(v.data(), -1, true);
   // engine 1 feeds from tanks 4 and 1, neither of which it may draw from (priorities < 1)
   v[at("propulsion/tank[4]/priority")] = 0.5;
   v[at("propulsion/tank[1]/priority")] = 0.0;
   v[at("propulsion/fuel_freeze")] = 1.0;
   const double before4 = v[at("propulsion/tank[4]/contents-lbs")];
   const double before1 = v[at("propulsion/tank[1]/contents-lbs")];
-  Eigen::Vector3d f, m;
-  const auto run = [&](int steps) {
-    for (int k = 0; k < steps; ++k) {
-      fdm::internal::StepContext ctx{v.data(), 1.0 / 120.0};
-      propulsion.run(ctx, f, m);
-    }
-  };
-  run(240);
+  rig.run(240);
   // frozen: fuel is available whatever the tanks, burns (a positive flow is published) but no
   // tank loses any and fuel-used stays 0
   CHECK(v[at("propulsion/engine[1]/starved")] == 0.0);
@@ -338,7 +323,7 @@ TEST_CASE("with propulsion/fuel_freeze set an engine with no usable feed keeps r
   CHECK(v[at("propulsion/tank[1]/contents-lbs")] == before1);
   // thawed: no feed tank has priority >= 1, so the engine is starved and stops
   v[at("propulsion/fuel_freeze")] = 0.0;
-  run(240);
+  rig.run(240);
   CHECK(v[at("propulsion/engine[1]/starved")] == 1.0);
   CHECK(v[at("propulsion/engine[1]/running")] == 0.0);
   CHECK(v[at("propulsion/tank[4]/contents-lbs")] == before4);
