@@ -116,20 +116,31 @@ std::string throttle_name(int i) {
   return i == 0 ? std::string("fcs/throttle-pos-norm") : "fcs/throttle-pos-norm[" + std::to_string(i) + "]";
 }
 
+// The four engine and thruster files in the scratch folder's aircraft/Engines.
+void write_engine_files(const test_paths::ScratchDir& dir) {
+  dir.write(fs::path("aircraft") / "Engines" / "p.xml", kPiston);
+  dir.write(fs::path("aircraft") / "Engines" / "m.xml", kMotor);
+  dir.write(fs::path("aircraft") / "Engines" / "d.xml", kDirect);
+  dir.write(fs::path("aircraft") / "Engines" / "pr.xml", kProp);
+}
+
+// All four kinds in one propulsion; the piston engines feed from tanks 0 and 1.
+std::string four_kinds_propulsion() {
+  std::string all = "<propulsion>\n";
+  for (int i = 0; i < 4; ++i) all += engine_xml(kKinds[i], i, i == 0 ? 0 : 1);
+  all += tank_xml(30.0) + tank_xml(0.004) + "</propulsion>";
+  return all;
+}
+
 }  // namespace
 
 TEST_CASE("engines of all four kinds in one propulsion fly bit for bit as each alone, settled and stepped",
           "[fdm][propulsion]") {
   const test_paths::ScratchDir dir{"avsim_prop_kinds"};
-  dir.write(fs::path("aircraft") / "Engines" / "p.xml", kPiston);
-  dir.write(fs::path("aircraft") / "Engines" / "m.xml", kMotor);
-  dir.write(fs::path("aircraft") / "Engines" / "d.xml", kDirect);
-  dir.write(fs::path("aircraft") / "Engines" / "pr.xml", kProp);
+  write_engine_files(dir);
 
-  // all four together: the piston engines feed from tanks 0 and 1
-  std::string all = "<propulsion>\n";
-  for (int i = 0; i < 4; ++i) all += engine_xml(kKinds[i], i, i == 0 ? 0 : 1);
-  all += tank_xml(30.0) + tank_xml(0.004) + "</propulsion>";
+  // all four together
+  const std::string all = four_kinds_propulsion();
   Flight together(dir, all);
   // each alone, with a copy of its tank
   std::vector<std::unique_ptr<Flight>> alone;
@@ -213,13 +224,8 @@ TEST_CASE("engines whose properties were named before the propulsion loaded fly 
   // one block (new names, in EngineProps order), else through each index: both must give the
   // same flight. Here a system named three of them first (an input, an output and a state).
   const test_paths::ScratchDir dir{"avsim_prop_blocks"};
-  dir.write(fs::path("aircraft") / "Engines" / "p.xml", kPiston);
-  dir.write(fs::path("aircraft") / "Engines" / "m.xml", kMotor);
-  dir.write(fs::path("aircraft") / "Engines" / "d.xml", kDirect);
-  dir.write(fs::path("aircraft") / "Engines" / "pr.xml", kProp);
-  std::string all = "<propulsion>\n";
-  for (int i = 0; i < 4; ++i) all += engine_xml(kKinds[i], i, i == 0 ? 0 : 1);
-  all += tank_xml(30.0) + tank_xml(0.004) + "</propulsion>";
+  write_engine_files(dir);
+  const std::string all = four_kinds_propulsion();
   Flight block(dir, all);
   Flight named(dir, all, {"fcs/throttle-pos-norm[1]", "propulsion/engine[2]/thrust-lbs",
                           "propulsion/engine[3]/internal/rpm-next"});
