@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -251,84 +252,17 @@ TEST_CASE("systems flat program: surface triplets after outside writes of -rad, 
   }
 }
 
-TEST_CASE("systems flat program: execrate-1 channel headers and the surface sync equal the "
-          "general path with any hidden state (frame counters, remembered surface values) and "
-          "outside surface writes (bit for bit)",
-          "[fdm][systems][flat]") {
-  const std::string xml = R"(<flight_control name="t">
-    <channel name="every">
-      <summer name="s"><input>in/a</input><bias>1</bias></summer>
-      <aerosurface_scale name="elev"><input>in/a</input>
-        <range><min>-0.35</min><max>0.35</max></range><output>fcs/elevator-pos-rad</output>
-      </aerosurface_scale>
-    </channel>
-    <channel name="every too">
-      <pure_gain name="g"><input>in/b</input><gain>2</gain><output>fcs/rudder-pos-rad</output></pure_gain>
-    </channel>
-    <channel name="three" execrate="3">
-      <summer name="t"><input>fcs/t</input><bias>1</bias></summer>
-    </channel>
-  </flight_control>)";
-  FlatRig flat(xml, true);
-  FlatRig call(xml, false);
-  REQUIRE(flat.catalog.size() == call.catalog.size());
-  // Every hidden state slot (channel frame counters, remembered -rad/-deg of each surface) and
-  // the outside-writable surface properties get values of `kOdd` now and then.
-  std::vector<std::size_t> hidden;
-  for (std::size_t i = 0; i < flat.v.size(); ++i) {
-    if (flat.catalog.name(static_cast<fdm::PropertyIndex>(i)).rfind("systems/_state/", 0) == 0) hidden.push_back(i);
-  }
-  REQUIRE(hidden.size() >= 17);  // 7 surfaces x 2 + 3 channel counters
-  const std::vector<std::string> surfaces = {"fcs/elevator-pos-deg", "fcs/rudder-pos-rad",
-                                             "fcs/left-aileron-pos-deg", "fcs/flap-pos-rad",
-                                             "fcs/mag-spoiler-pos-rad"};
-  const std::vector<double> kOdd = {0.5, -2.0, 0.0, -0.0, 1.0, 3.0, 2.999,
-                                    std::numeric_limits<double>::quiet_NaN(), 1e300, -1e-300};
-  int compared = 0;
-  for (int k = 0; k < 400; ++k) {
-    const double a = kSamples[static_cast<std::size_t>(k) % kSamples.size()];
-    flat.at("in/a") = call.at("in/a") = a;
-    flat.at("in/b") = call.at("in/b") = k % 5 == 0 ? a : 0.125;
-    if (k % 11 == 3) {
-      for (std::size_t j = 0; j < hidden.size(); ++j) {
-        flat.v[hidden[j]] = call.v[hidden[j]] = kOdd[(j + static_cast<std::size_t>(k)) % kOdd.size()];
-      }
-    }
-    if (k % 13 == 5) {
-      const std::string& s = surfaces[static_cast<std::size_t>(k) % surfaces.size()];
-      flat.at(s) = call.at(s) = kOdd[static_cast<std::size_t>(k) % kOdd.size()];
-    }
-    const double dt = k % 7 == 6 ? 0.0 : 1.0 / 120.0;
-    const bool trimming = k % 17 == 9;
-    flat.step(dt, trimming);
-    call.step(dt, trimming);
-    const long d = first_difference(flat.v, call.v);
-    INFO("step " << k << ", property " << (d >= 0 ? flat.catalog.name(static_cast<fdm::PropertyIndex>(d)) : ""));
-    REQUIRE(d == -1);
-    ++compared;
-  }
-  CHECK(compared == 400);
-  // A frame counter below 0 (only an outside write makes one) holds an execrate-1 channel back
-  // until it has counted up to 1: -2 -> -1, 0 (skipped), 1 (runs), in the flat path too.
-  FlatRig r(R"(<flight_control name="t"><channel name="every">
-      <summer name="e"><input>fcs/e</input><bias>1</bias></summer></channel></flight_control>)", true);
-  for (std::size_t i = 0; i < r.v.size(); ++i) {
-    if (r.catalog.name(static_cast<fdm::PropertyIndex>(i)).rfind("systems/_state/", 0) == 0) r.v[i] = -2.0;
-  }
-  r.step(0.01);
-  r.step(0.01);
-  CHECK(r.at("fcs/e") == 0.0);
-  r.step(0.01);
-  CHECK(r.at("fcs/e") == 1.0);
-}
-
 namespace {
 
-// Flies `xml` flat and not flat for `steps` steps as compare_flat() does, and in addition now
-// and then gives every hidden state slot (frame counters, remembered surface values) a value of
-// `kOdd`, writes a surface property from outside, evaluates without time or trims. Requires
-// bit-identical value arrays after every step; returns the number of steps compared.
-int compare_flat_perturbed(const std::string& xml, const std::vector<std::string>& inputs, int steps) {
+// Flies `xml` flat and not flat for `steps` steps as compare_flat() does, the inputs of step k
+// written into both by set_inputs(k, flat, call), and in addition now and then gives every
+// hidden state slot (frame counters, remembered surface values) a value of `kOdd`, writes a
+// surface property from outside, evaluates without time or trims. Requires bit-identical value
+// arrays after every step; returns the number of steps compared (and in *hidden_slots the number
+// of hidden state slots perturbed).
+int compare_flat_perturbed(const std::string& xml,
+                           const std::function<void(int, FlatRig&, FlatRig&)>& set_inputs, int steps,
+                           std::size_t* hidden_slots = nullptr) {
   FlatRig flat(xml, true);
   FlatRig call(xml, false);
   REQUIRE(flat.catalog.size() == call.catalog.size());
@@ -336,6 +270,7 @@ int compare_flat_perturbed(const std::string& xml, const std::vector<std::string
   for (std::size_t i = 0; i < flat.v.size(); ++i) {
     if (flat.catalog.name(static_cast<fdm::PropertyIndex>(i)).rfind("systems/_state/", 0) == 0) hidden.push_back(i);
   }
+  if (hidden_slots) *hidden_slots = hidden.size();
   const std::vector<std::string> surfaces = {"fcs/elevator-pos-deg", "fcs/rudder-pos-rad",
                                              "fcs/left-aileron-pos-deg", "fcs/flap-pos-rad",
                                              "fcs/mag-spoiler-pos-rad", "fcs/right-aileron-pos-rad",
@@ -344,10 +279,7 @@ int compare_flat_perturbed(const std::string& xml, const std::vector<std::string
                                     std::numeric_limits<double>::quiet_NaN(), 1e300, -1e-300};
   int compared = 0;
   for (int k = 0; k < steps; ++k) {
-    for (std::size_t j = 0; j < inputs.size(); ++j) {
-      const double x = kSamples[(static_cast<std::size_t>(k) * 3 + j * 5) % kSamples.size()];
-      flat.at(inputs[j]) = call.at(inputs[j]) = x;
-    }
+    set_inputs(k, flat, call);
     if (k % 11 == 3) {
       for (std::size_t j = 0; j < hidden.size(); ++j) {
         flat.v[hidden[j]] = call.v[hidden[j]] = kOdd[(j + static_cast<std::size_t>(k)) % kOdd.size()];
@@ -369,7 +301,66 @@ int compare_flat_perturbed(const std::string& xml, const std::vector<std::string
   return compared;
 }
 
+// The same with `inputs` given samples of kSamples, each its own sequence.
+int compare_flat_perturbed(const std::string& xml, const std::vector<std::string>& inputs, int steps) {
+  return compare_flat_perturbed(
+      xml,
+      [&](int k, FlatRig& flat, FlatRig& call) {
+        for (std::size_t j = 0; j < inputs.size(); ++j) {
+          const double x = kSamples[(static_cast<std::size_t>(k) * 3 + j * 5) % kSamples.size()];
+          flat.at(inputs[j]) = call.at(inputs[j]) = x;
+        }
+      },
+      steps);
+}
+
 }  // namespace
+
+TEST_CASE("systems flat program: execrate-1 channel headers and the surface sync equal the "
+          "general path with any hidden state (frame counters, remembered surface values) and "
+          "outside surface writes (bit for bit)",
+          "[fdm][systems][flat]") {
+  const std::string xml = R"(<flight_control name="t">
+    <channel name="every">
+      <summer name="s"><input>in/a</input><bias>1</bias></summer>
+      <aerosurface_scale name="elev"><input>in/a</input>
+        <range><min>-0.35</min><max>0.35</max></range><output>fcs/elevator-pos-rad</output>
+      </aerosurface_scale>
+    </channel>
+    <channel name="every too">
+      <pure_gain name="g"><input>in/b</input><gain>2</gain><output>fcs/rudder-pos-rad</output></pure_gain>
+    </channel>
+    <channel name="three" execrate="3">
+      <summer name="t"><input>fcs/t</input><bias>1</bias></summer>
+    </channel>
+  </flight_control>)";
+  // Every hidden state slot (channel frame counters, remembered -rad/-deg of each surface) and
+  // the outside-writable surface properties get values of `kOdd` now and then.
+  std::size_t hidden = 0;
+  const int compared = compare_flat_perturbed(
+      xml,
+      [](int k, FlatRig& flat, FlatRig& call) {
+        const double a = kSamples[static_cast<std::size_t>(k) % kSamples.size()];
+        flat.at("in/a") = call.at("in/a") = a;
+        flat.at("in/b") = call.at("in/b") = k % 5 == 0 ? a : 0.125;
+      },
+      400, &hidden);
+  REQUIRE(hidden >= 17);  // 7 surfaces x 2 + 3 channel counters
+  CHECK(compared == 400);
+  // A frame counter below 0 (only an outside write makes one) holds an execrate-1 channel back
+  // until it has counted up to 1: -2 -> -1, 0 (skipped), 1 (runs), in the flat path too.
+  FlatRig r(R"(<flight_control name="t"><channel name="every">
+      <summer name="e"><input>fcs/e</input><bias>1</bias></summer></channel></flight_control>)", true);
+  for (std::size_t i = 0; i < r.v.size(); ++i) {
+    if (r.catalog.name(static_cast<fdm::PropertyIndex>(i)).rfind("systems/_state/", 0) == 0) r.v[i] = -2.0;
+  }
+  r.step(0.01);
+  r.step(0.01);
+  CHECK(r.at("fcs/e") == 0.0);
+  r.step(0.01);
+  CHECK(r.at("fcs/e") == 1.0);
+}
+
 
 TEST_CASE("systems flat program: switches of one comparison with a number (each operator, "
           "either side, NaN and signed zeros) equal run() bit for bit",
