@@ -175,8 +175,7 @@ inline AtmosphereState state_from_standard(double t_std, double p_std, double de
   s.density_kg_m3 = s.pressure_pa / (kR * s.temperature_k);
   s.speed_of_sound_m_s = std::sqrt(kGamma * kR * s.temperature_k);
   if (!viscosity) return s;
-  s.dynamic_viscosity_pa_s = kSutherlandBeta_kg_m_s_k05 * s.temperature_k * std::sqrt(s.temperature_k) /
-                             (s.temperature_k + kSutherlandTemperature_k);  // as sutherland_viscosity_pa_s
+  s.dynamic_viscosity_pa_s = sutherland_viscosity_pa_s(s.temperature_k);
   s.kinematic_viscosity_m2_s = s.dynamic_viscosity_pa_s / s.density_kg_m3;
   return s;
 }
