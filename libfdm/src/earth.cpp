@@ -18,6 +18,15 @@ constexpr double kOmega = kWgs84RotationRate_rad_s;
 
 double prime_vertical(double sin_lat) { return kA / std::sqrt(1.0 - kE2 * sin_lat * sin_lat); }
 
+// The height above the ellipsoid of the point (p, z) (distance from the axis, height above the
+// equator plane) at the latitude whose sine and cosine are s and c: h = p c + z s - a^2 / N, valid
+// at every latitude, evaluated as c (p - N c) + s (z - N (1 - e^2) s) so that the large terms
+// cancel first.
+double ellipsoid_height_m(double p, double z, double s, double c) {
+  const double n = prime_vertical(s);
+  return c * (p - n * c) + s * (z - n * (1.0 - kE2) * s);
+}
+
 }  // namespace
 
 std::string_view to_string(EarthModel model) {
@@ -129,11 +138,7 @@ GeodeticSolution wgs84_geodetic_without_angles(const Eigen::Vector3d& p_ecef_m) 
   }
   const double s = _mm_cvtsd_f64(sc);
   const double c = _mm_cvtsd_f64(_mm_unpackhi_pd(sc, sc));
-  // h = p cos(lat) + z sin(lat) - a^2 / N, valid at every latitude, evaluated as
-  // cos(lat) (p - N cos(lat)) + sin(lat) (z - N (1 - e^2) sin(lat)) so that the large terms cancel
-  // first.
-  const double n = prime_vertical(s);
-  out.alt_m = c * (p - n * c) + s * (z - n * (1.0 - kE2) * s);
+  out.alt_m = ellipsoid_height_m(p, z, s, c);
   solution.sin_lat = s;
   solution.cos_lat = c;
   return solution;
@@ -169,10 +174,9 @@ bool wgs84_geodetic_near(const Eigen::Vector3d& p_ecef_m, GeodeticSolution& solu
   const double eps = d * g1 / (1.0 - g1);
   const double s = s1 + eps * c1;
   const double c = c1 - eps * s1;
-  const double n = prime_vertical(s);
   GeodeticPosition& out = solution.position;
   out = GeodeticPosition{};
-  out.alt_m = c * (p - n * c) + s * (z - n * (1.0 - kE2) * s);  // as wgs84_geodetic_without_angles
+  out.alt_m = ellipsoid_height_m(p, z, s, c);
   solution.sin_lat = s;
   solution.cos_lat = c;
   return true;
