@@ -30,7 +30,7 @@ foreach(dir ${test_dirs})
       endif()
       target_link_libraries(${dir}_tests PRIVATE avsim_test_main ${links} avsim_warnings)
       target_include_directories(${dir}_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib${dir}/src)
-      catch_discover_tests(${dir}_tests TEST_PREFIX "${dir}: " PROPERTIES LABELS ${dir}
+      catch_discover_tests(${dir}_tests TEST_PREFIX "${dir}: " PROPERTIES LABELS ${dir} SKIP_REGULAR_EXPRESSION "SKIPPED:"
                            WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
     endif()
   endif()

@@ -18,6 +18,11 @@ std::optional<std::filesystem::path> shared_dir() {
   return std::nullopt;
 }
 
+bool ci_run() {
+  const char* ci = std::getenv("CI");
+  return ci && (std::string(ci) == "true" || std::string(ci) == "1");
+}
+
 namespace {
 std::filesystem::path scratch_path(const std::string& prefix) {
   static std::atomic<int> counter{0};

@@ -159,7 +159,7 @@ std::size_t line_count(const std::string& text) {
 
 bool have_app() {
   if (fs::is_regular_file(app())) return true;
-  WARN("skipping: " << app().string() << " is not built");
+  FAIL(app().string() << " is not built (ctest builds it first: cmake --build build)");
   return false;
 }
 
@@ -321,10 +321,7 @@ TEST_CASE("avsim-fdm: a malformed aircraft file gives file:line and status 1", "
 
 TEST_CASE("avsim-fdm --summary flies the default aircraft trimmed for 60 s", "[apps][avsim-fdm]") {
   if (!have_app()) return;
-  if (!fs::is_regular_file(test_paths::source_dir() / "data" / "aircraft" / "tactical_uav" / "cruise.xml")) {
-    WARN("skipping: data/aircraft/tactical_uav/cruise.xml is absent");
-    return;
-  }
+  REQUIRE(fs::is_regular_file(test_paths::source_dir() / "data" / "aircraft" / "tactical_uav" / "cruise.xml"));
   Root root;  // only for the output files
   const Run r = run_app(root, "--summary");
   INFO("stdout: " << r.out << "\nstderr: " << r.err);

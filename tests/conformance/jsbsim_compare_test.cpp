@@ -141,8 +141,15 @@ struct Metric {
   double ratio() const { return scale > 0 ? error / scale : INFINITY; }
 };
 
+// A series that does not cover JSBSim's time span (empty, or stopped early) or holds a
+// non-finite value compares as an infinite error: it can never pass.
 Metric compare(const Series& ref, const Series& ours, const Quantity& q) {
   Metric m;
+  if (ref.t.empty() || ours.t.empty() || ours.t.back() < ref.t.back() - 1e-6) {
+    m.error = INFINITY;
+    m.at_s = ours.t.empty() ? 0.0 : ours.t.back();
+    return m;
+  }
   const double ref0 = ref.at(kStartS);
   const double ours0 = ours.at(kStartS);
   // A heading unwrapped in one program may sit a turn away from the other's.
@@ -152,6 +159,11 @@ Metric compare(const Series& ref, const Series& ours, const Quantity& q) {
     if (ref.t[i] < kStartS) continue;
     excursion = std::max(excursion, std::fabs(ref.x[i] - ref0));
     const double e = std::fabs(ours.at(ref.t[i]) - turn - ref.x[i]);
+    if (!std::isfinite(e)) {  // NaN would never compare greater than the error so far
+      m.error = INFINITY;
+      m.at_s = ref.t[i];
+      return m;
+    }
     if (e > m.error) {
       m.error = e;
       m.at_s = ref.t[i];
@@ -236,10 +248,9 @@ TEST_CASE("avsim-fdm and the reference JSBSim fly our aircraft alike (airspeed w
           "[conformance][jsbsim]") {
   const std::optional<fs::path> jsbsim = reference_jsbsim();
   if (!jsbsim) {
-    WARN("SKIPPED: no reference JSBSim binary (set AVSIM_REFERENCE_JSBSIM or run "
-         "scripts/install-deps, which unpacks Debian's flightgear package into "
-         "build/reference/usr/games/JSBSim)");
-    return;
+    AVSIM_SKIP_TEST("no reference JSBSim binary (set AVSIM_REFERENCE_JSBSIM or run "
+                    "scripts/install-deps, which unpacks Debian's flightgear package into "
+                    "build/reference/usr/games/JSBSim)");
   }
   const fs::path avsim_fdm = test_paths::binary_dir() / "apps/avsim-fdm/avsim-fdm";
   if (!fs::is_regular_file(avsim_fdm)) FAIL("avsim-fdm is not built: " << avsim_fdm.string());

@@ -202,7 +202,10 @@ CaseResult check_case(const fs::path& nesc, const std::string& folder, const std
       }
       const double mine = ours.rows[r][static_cast<std::size_t>(oc)] * q.scale;
       const double d = q.angle ? wrap180(mine - median) : mine - median;
-      const double outside = std::max({0.0, lo - d, d - hi});
+      // a non-finite value (ours or a reference's) would slip through every comparison below
+      const double outside = std::isfinite(d) && std::isfinite(lo) && std::isfinite(hi)
+                                 ? std::max({0.0, lo - d, d - hi})
+                                 : INFINITY;
       const double margin = 0.1 * (hi - lo) + q.floor;
       ++rows;
       const double ratio = outside / margin;
@@ -249,8 +252,7 @@ TEST_CASE("NASA NESC atmospheric check cases stay inside the spread of NASA's si
   const auto shared = test_paths::shared_dir();
   std::map<std::string, std::string> folders;  // case id -> reference folder
   if (!shared || !fs::is_directory(*shared / "conformance/nesc")) {
-    WARN("no reference data: ../shared/conformance/nesc is not present; every case we have data "
-         "for is only flown and sanity-checked below");
+    AVSIM_SKIP_TEST("no reference data: ../shared/conformance/nesc is not present (set AVSIM_SHARED_DIR)");
   } else {
     for (const auto& entry : fs::directory_iterator(*shared / "conformance/nesc")) {
       if (!entry.is_directory()) continue;
@@ -294,4 +296,5 @@ TEST_CASE("NASA NESC atmospheric check cases stay inside the spread of NASA's si
     }
   }
   WARN("NASA reference folders compared: " << compared << " of " << folders.size());
+  REQUIRE(compared > 0);
 }

@@ -339,6 +339,8 @@ TEST_CASE("JSBSim's own propeller aircraft load and fly 10 s from their reset00 
     if (fs::is_regular_file(f)) found.push_back({fg, f});
   }
   if (found.empty()) {
+    // Reported to ctest as a skip, also under CI: no machine of this project can have these
+    // files (no Debian package it may install ships them), so CI cannot require them.
     WARN("SKIPPED: no JSBSim aircraft data on this machine (set AVSIM_JSBSIM_ROOT to a JSBSim data "
          "tree holding aircraft/c172x etc.; no Debian package the project may install ships them)");
     return;

@@ -457,10 +457,7 @@ TEST_CASE("script: an event writes an aircraft control that its FCS passes on", 
 
 TEST_CASE("script: simulation/do_simple_trim from an event trims the default aircraft", "[fdm][script]") {
   const fs::path data = test_paths::source_dir() / "data";
-  if (!fs::is_regular_file(data / "aircraft" / "tactical_uav" / "cruise.xml")) {
-    WARN("skipping: data/aircraft/tactical_uav/cruise.xml is absent");
-    return;
-  }
+  REQUIRE(fs::is_regular_file(data / "aircraft" / "tactical_uav" / "cruise.xml"));
   const std::string text = R"(<?xml version="1.0"?>
 <runscript name="trim test">
   <use aircraft="tactical_uav" initialize="cruise"/>

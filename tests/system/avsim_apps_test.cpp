@@ -140,10 +140,7 @@ int count_of(const std::string& text, const std::string& what) {
 }  // namespace
 
 TEST_CASE("avsim-cucs flies a mission through avsim-vsm over loopback UDP", "[system][apps]") {
-  if (!fs::exists(app("avsim-vsm")) || !fs::exists(app("avsim-cucs"))) {
-    WARN("skipping: build the avsim-vsm and avsim-cucs targets first (" << app("avsim-vsm") << ")");
-    return;
-  }
+  if (!fs::exists(app("avsim-vsm")) || !fs::exists(app("avsim-cucs"))) FAIL("build the avsim-vsm and avsim-cucs targets first (ctest builds them first)");
   const fs::path dir = fs::temp_directory_path() / ("avsim_apps_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   write_file(dir / "scenario.json", kScenario);
@@ -278,10 +275,7 @@ TEST_CASE("avsim-cucs flies a mission through avsim-vsm over loopback UDP", "[sy
 }
 
 TEST_CASE("avsim-cucs and avsim-vsm refuse bad arguments with status 2", "[system][apps]") {
-  if (!fs::exists(app("avsim-vsm")) || !fs::exists(app("avsim-cucs"))) {
-    WARN("skipping: build the avsim-vsm and avsim-cucs targets first");
-    return;
-  }
+  if (!fs::exists(app("avsim-vsm")) || !fs::exists(app("avsim-cucs"))) FAIL("build the avsim-vsm and avsim-cucs targets first (ctest builds them first)");
   const fs::path dir = fs::temp_directory_path() / ("avsim_apps_args_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   struct Case {
@@ -316,10 +310,7 @@ TEST_CASE("avsim-cucs and avsim-vsm refuse bad arguments with status 2", "[syste
 
 TEST_CASE("the [U] codec options reach both apps: a non-default LOI bitmap on both ends works",
           "[system][apps]") {
-  if (!fs::exists(app("avsim-vsm")) || !fs::exists(app("avsim-cucs"))) {
-    WARN("skipping: build the avsim-vsm and avsim-cucs targets first");
-    return;
-  }
+  if (!fs::exists(app("avsim-vsm")) || !fs::exists(app("avsim-cucs"))) FAIL("build the avsim-vsm and avsim-cucs targets first (ctest builds them first)");
   const fs::path dir = fs::temp_directory_path() / ("avsim_apps_codec_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::string scenario = kScenario;
@@ -368,10 +359,7 @@ TEST_CASE("the [U] codec options reach both apps: a non-default LOI bitmap on bo
 
 TEST_CASE("avsim-vsm --edition 3 streams Ed 3 Inertial States (#4000) to a static monitor",
           "[system][apps]") {
-  if (!fs::exists(app("avsim-vsm"))) {
-    WARN("skipping: build the avsim-vsm target first");
-    return;
-  }
+  if (!fs::exists(app("avsim-vsm"))) FAIL("build the avsim-vsm target first (ctest builds them first)");
   const fs::path dir = fs::temp_directory_path() / ("avsim_apps_ed3_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   vsm::UdpOptions uo;

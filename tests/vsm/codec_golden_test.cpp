@@ -47,17 +47,13 @@ double unix_seconds(int y, unsigned mo, unsigned d, int hh, int mi, int ss) {
   return static_cast<double>(day.time_since_epoch().count()) * 86400.0 + hh * 3600 + mi * 60 + ss;
 }
 
-std::optional<std::vector<Bytes>> golden_or_warn() {
-  auto g = load_ed3_golden();
-  if (!g) WARN("skipping: ../shared/conformance/stanag4586/ed3_golden.md is absent");
-  return g;
-}
+constexpr const char* kNoGolden = "../shared/conformance/stanag4586/ed3_golden.md is absent";
 
 }  // namespace
 
 TEST_CASE("golden 1: one #4000 decodes to the stated values", "[vsm][codec][ed3][golden]") {
-  const auto golden = golden_or_warn();
-  if (!golden) return;
+  const auto golden = load_ed3_golden();
+  if (!golden) AVSIM_SKIP_TEST(kNoGolden);
   REQUIRE(golden->size() == 2);
   const Bytes& d = (*golden)[0];
   REQUIRE(d.size() == 50);
@@ -103,8 +99,8 @@ TEST_CASE("golden 1: one #4000 decodes to the stated values", "[vsm][codec][ed3]
 }
 
 TEST_CASE("golden 2: four messages in one datagram decode in order", "[vsm][codec][ed3][golden]") {
-  const auto golden = golden_or_warn();
-  if (!golden) return;
+  const auto golden = load_ed3_golden();
+  if (!golden) AVSIM_SKIP_TEST(kNoGolden);
   const Bytes& d = (*golden)[1];
   REQUIRE(d.size() == 158);
   Edition3Codec codec;
@@ -168,8 +164,8 @@ TEST_CASE("golden 2: four messages in one datagram decode in order", "[vsm][code
 }
 
 TEST_CASE("golden frames re-encode to the same bytes", "[vsm][codec][ed3][golden]") {
-  const auto golden = golden_or_warn();
-  if (!golden) return;
+  const auto golden = load_ed3_golden();
+  if (!golden) AVSIM_SKIP_TEST(kNoGolden);
   Edition3Codec codec;
   std::vector<Bytes> frames = split_ed3((*golden)[0]);
   for (const auto& f : split_ed3((*golden)[1])) frames.push_back(f);
@@ -187,8 +183,8 @@ TEST_CASE("golden frames re-encode to the same bytes", "[vsm][codec][ed3][golden
 
 TEST_CASE("golden bad-input variants are dropped with the right reason",
           "[vsm][codec][ed3][golden]") {
-  const auto golden = golden_or_warn();
-  if (!golden) return;
+  const auto golden = load_ed3_golden();
+  if (!golden) AVSIM_SKIP_TEST(kNoGolden);
   const Bytes one = (*golden)[0];
   const std::vector<Bytes> four = split_ed3((*golden)[1]);
   REQUIRE(four.size() == 4);
