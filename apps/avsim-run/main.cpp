@@ -10,6 +10,7 @@
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "avsim/scenario.hpp"
@@ -77,6 +78,9 @@ void write_rows(std::ostream& out, const avsim::World& world) {
 
 }  // namespace
 
+// The longest run --end may ask for (116 days of simulated time): more is a typo, not a run.
+constexpr double kMaxEndS = 1.0e7;
+
 int main(int argc, char** argv) {
   CLI::App app{"avsim-run: fly a scenario file and write truth and sensor state to CSV",
                "avsim-run"};
@@ -103,8 +107,12 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (!std::isnan(end_s) && !(end_s >= 0.0 && std::isfinite(end_s))) {
-      throw UsageError("--end=" + std::to_string(end_s) + " must be a finite time >= 0 s");
+    // (--end=nan must not read as "not given": the option's count says whether it was)
+    const bool end_given = app.count("--end") > 0;
+    if (end_given && !(end_s >= 0.0 && end_s <= kMaxEndS)) {
+      std::ostringstream m;
+      m << "--end=" << end_s << " must be a finite time in [0, " << kMaxEndS << "] s";
+      throw UsageError(m.str());
     }
     if (!(rate_hz > 0.0 && rate_hz <= 1000.0)) {
       throw UsageError("--rate=" + std::to_string(rate_hz) + " must be in (0, 1000] Hz");
@@ -118,7 +126,7 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       throw UsageError(e.what());
     }
-    if (std::isnan(end_s)) end_s = scenario.end_s;
+    if (!end_given) end_s = scenario.end_s;
 
     std::ofstream out;
     if (!csv_file.empty()) {

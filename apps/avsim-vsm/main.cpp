@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "avsim/json_text.hpp"
 #include "avsim/scenario.hpp"
 #include "avsim_vsm_glue.hpp"
 #include "codec_options.hpp"
@@ -103,25 +104,90 @@ struct Settings {
   double demo_seconds{60.0};
 };
 
+// The longest run a time option may ask for (116 days): a larger value is a typo, not a run.
+constexpr double kMaxRunS = 1.0e7;
+
 [[noreturn]] void usage_error(const std::string& what) {
   std::cerr << "avsim-vsm: " << what << " (see --help)\n";
   std::exit(2);
 }
 
+// Typed, range-checked values of the scenario's "vsm" section; every error names the file and
+// the key ("default.json: vsm.port: 70000 is outside [0, 65535]").
 std::uint32_t parse_id(const Json& j, const std::string& where) {
-  if (j.is_number_unsigned()) return j.get<std::uint32_t>();
-  if (j.is_string()) return static_cast<std::uint32_t>(std::stoul(j.get<std::string>(), nullptr, 0));
-  throw std::runtime_error(where + ": not an ID (number or \"0x...\" string)");
+  if (j.is_number_unsigned()) {
+    const std::uint64_t v = j.get<std::uint64_t>();
+    if (v > 0xFFFFFFFFu) throw std::runtime_error(where + ": " + std::to_string(v) + " does not fit 32 bits");
+    return static_cast<std::uint32_t>(v);
+  }
+  if (j.is_string()) {
+    const std::string t = j.get<std::string>();
+    std::size_t used = 0;
+    unsigned long long v = 0;
+    try {
+      v = std::stoull(t, &used, 0);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (t.empty() || used != t.size() || t[0] == '-') {
+      throw std::runtime_error(where + ": '" + t + "' is not an ID (a decimal number or \"0x...\" hexadecimal)");
+    }
+    if (v > 0xFFFFFFFFull) throw std::runtime_error(where + ": '" + t + "' does not fit 32 bits");
+    return static_cast<std::uint32_t>(v);
+  }
+  throw std::runtime_error(where + ": not an ID (a number or a \"0x...\" string)");
+}
+
+long long integer_in(const Json& j, const std::string& where, long long lo, long long hi) {
+  if (!j.is_number_integer()) throw std::runtime_error(where + ": " + j.dump() + " is not an integer");
+  const long long v = j.get<long long>();
+  if (v < lo || v > hi) {
+    throw std::runtime_error(where + ": " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
+                             std::to_string(hi) + "]");
+  }
+  return v;
+}
+
+double number_in(const Json& j, const std::string& where, double lo, double hi) {
+  if (!j.is_number()) throw std::runtime_error(where + ": " + j.dump() + " is not a number");
+  const double v = j.get<double>();
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    std::ostringstream m;
+    m << where << ": " << v << " is outside [" << lo << ", " << hi << "]";
+    throw std::runtime_error(m.str());
+  }
+  return v;
+}
+
+std::string text_of(const Json& j, const std::string& where) {
+  if (!j.is_string()) throw std::runtime_error(where + ": " + j.dump() + " is not a string");
+  return j.get<std::string>();
+}
+
+// "a.b.c.d:port" (an IPv4 address and a port 1..65535), checked as libvsm will read it.
+std::string endpoint_of(const Json& j, const std::string& where) {
+  const std::string t = text_of(j, where);
+  vsm::Endpoint e;
+  try {
+    e = vsm::Endpoint::parse(t);
+  } catch (const std::exception& ex) {
+    throw std::runtime_error(where + ": " + ex.what());
+  }
+  if (t.find(':') == std::string::npos || e.port == 0) {
+    throw std::runtime_error(where + ": '" + t + "' needs a port 1..65535 (a.b.c.d:port)");
+  }
+  return t;
 }
 
 // Take the "vsm" object out of the scenario (libavsim's format knows no such key) and apply it.
 std::string apply_vsm_section(const std::string& file, Settings& s, bool port_given,
                               bool listen_given, bool edition_given) {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(file + ": cannot be read");
   std::stringstream ss;
   ss << in.rdbuf();
   Json root;
+  avsim::check_json_text(ss.str(), file);  // duplicate keys, binary files, numbers out of range
   try {
     root = Json::parse(ss.str(), nullptr, true, true);
   } catch (const std::exception& e) {
@@ -136,39 +202,61 @@ std::string apply_vsm_section(const std::string& file, Settings& s, bool port_gi
       const std::string k = it.key();
       const std::string where = file + ": vsm." + k;
       const Json& x = it.value();
-      try {
-        if (k == "edition") {
-          if (!edition_given) s.edition = x.is_string() ? x.get<std::string>() : x.dump();
-        } else if (k == "listen") {
-          if (!listen_given) s.listen = x.get<std::string>();
-        } else if (k == "port") {
-          if (!port_given) s.port = x.get<int>();
-        } else if (k == "vsm_id") {
-          s.vsm_id = parse_id(x, where);
-        } else if (k == "vehicle_id_base") {
-          s.vehicle_id_base = parse_id(x, where);
-        } else if (k == "cucs_timeout_s") {
-          s.cucs_timeout_s = x.get<double>();
-        } else if (k == "fields") {
-          s.fields_file = (fs::path(file).parent_path() / x.get<std::string>()).string();
-        } else if (k == "status_rates_hz") {
-          for (auto r = x.begin(); r != x.end(); ++r) {
-            s.rates[static_cast<std::uint32_t>(std::stoul(r.key()))] = r.value().get<double>();
+      if (k == "edition") {
+        if (!edition_given) s.edition = x.is_string() ? x.get<std::string>() : x.dump();
+      } else if (k == "listen") {
+        const std::string a = text_of(x, where);
+        if (a.empty()) throw std::runtime_error(where + ": empty address");
+        if (!listen_given) s.listen = a;
+      } else if (k == "port") {
+        const int p = static_cast<int>(integer_in(x, where, 0, 65535));
+        if (!port_given) s.port = p;
+      } else if (k == "vsm_id") {
+        s.vsm_id = parse_id(x, where);
+      } else if (k == "vehicle_id_base") {
+        s.vehicle_id_base = parse_id(x, where);
+      } else if (k == "cucs_timeout_s") {
+        s.cucs_timeout_s = number_in(x, where, 0.1, 3600.0);
+      } else if (k == "fields") {
+        s.fields_file = (fs::path(file).parent_path() / text_of(x, where)).string();
+      } else if (k == "status_rates_hz") {
+        if (!x.is_object()) throw std::runtime_error(where + ": not an object of message type -> rate");
+        for (auto r = x.begin(); r != x.end(); ++r) {
+          const std::string rk = r.key();
+          const std::string rw = where + "." + rk;
+          std::size_t used = 0;
+          unsigned long type = 0;
+          try {
+            type = std::stoul(rk, &used, 10);
+          } catch (const std::exception&) {
+            used = 0;
           }
-        } else if (k == "codec") {
-          s.codec = avsim_vsm::parse_codec_options(x.dump(), where);
-        } else if (k == "multicast_groups") {
-          s.multicast_groups = x.get<std::vector<std::string>>();
-        } else if (k == "static_monitors") {
-          for (const auto& m : x) {
-            s.static_monitors.emplace_back(parse_id(m.at("cucs_id"), where),
-                                           m.at("address").get<std::string>());
+          if (rk.empty() || used != rk.size() || rk[0] == '-' || type > 65535) {
+            throw std::runtime_error(rw + ": '" + rk + "' is not a message type number (0..65535)");
           }
-        } else {
-          throw std::runtime_error("unknown key");
+          s.rates[static_cast<std::uint32_t>(type)] = number_in(r.value(), rw, 0.0, 100.0);
         }
-      } catch (const std::exception& e) {
-        throw std::runtime_error(where + ": " + e.what());
+      } else if (k == "codec") {
+        s.codec = avsim_vsm::parse_codec_options(x.dump(), file + ": vsm.codec");  // its errors name the key
+      } else if (k == "multicast_groups") {
+        if (!x.is_array()) throw std::runtime_error(where + ": not an array of addresses");
+        s.multicast_groups.clear();
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          s.multicast_groups.push_back(text_of(x[i], where + "[" + std::to_string(i) + "]"));
+        }
+      } else if (k == "static_monitors") {
+        if (!x.is_array()) throw std::runtime_error(where + ": not an array of {cucs_id, address}");
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          const std::string mw = where + "[" + std::to_string(i) + "]";
+          const Json& m = x[i];
+          if (!m.is_object() || !m.contains("cucs_id") || !m.contains("address") || m.size() != 2) {
+            throw std::runtime_error(mw + ": must be {\"cucs_id\": ID, \"address\": \"HOST:PORT\"}");
+          }
+          s.static_monitors.emplace_back(parse_id(m.at("cucs_id"), mw + ".cucs_id"),
+                                         endpoint_of(m.at("address"), mw + ".address"));
+        }
+      } else {
+        throw std::runtime_error(where + ": unknown key");
       }
     }
   }
@@ -222,7 +310,11 @@ int main(int argc, char** argv) {
   if (s.port < 0 || s.port > 65535) usage_error("--port must be 0..65535");
   if (s.edition != "2.5" && s.edition != "3") usage_error("--edition must be 2.5 or 3");
   if (!(s.demo_seconds > 0.0)) usage_error("--demo-seconds must be > 0");
-  if (s.end_s < 0.0 || s.wall_limit_s < 0.0) usage_error("--end and --wall-limit must be >= 0");
+  if (!(s.end_s >= 0.0 && s.end_s <= kMaxRunS) || !(s.wall_limit_s >= 0.0 && s.wall_limit_s <= kMaxRunS)) {
+    usage_error("--end and --wall-limit must be finite, 0 .. 1e7 s (0: no limit)");
+  }
+  if (!(s.cucs_timeout_s >= 0.1 && s.cucs_timeout_s <= 3600.0)) usage_error("--cucs-timeout must be 0.1 .. 3600 s");
+  if (!(s.demo_seconds <= kMaxRunS)) usage_error("--demo-seconds must be finite, at most 1e7 s");
   if (s.demo && s.edition == "3") usage_error("the demo needs edition 2.5 (Ed 3 has no public command messages)");
   if (s.scenario.empty()) s.scenario = std::string(AVSIM_DATA_DIR) + "/scenarios/default.json";
 

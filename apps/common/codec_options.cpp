@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "avsim/json_text.hpp"
+
 namespace avsim_vsm {
 namespace {
 
@@ -110,7 +112,10 @@ vsm::CodecConfig parse_codec_options(const std::string& json_text, const std::st
                                      const vsm::CodecConfig& base) {
   Json root;
   try {
+    avsim::check_json_text(json_text, origin);  // duplicate keys, numbers out of range
     root = Json::parse(json_text);
+  } catch (const avsim::Error& e) {
+    throw std::runtime_error(e.what());
   } catch (const std::exception& e) {
     fail(origin, std::string("JSON parse error: ") + e.what());
   }

@@ -299,7 +299,10 @@ struct CucsConsole::Impl {
       if (a.size() != 2) return Outcome::fail("usage: upload FILE");
       const vsm::Mission m = load_mission_file(a[1]);
       const auto e = client.upload_mission(vehicle, m, now_s);
-      if (!e.ok()) return Outcome::fail(std::string("cannot encode: ") + e.field);
+      if (!e.ok()) {
+        return Outcome::fail(a[1] + ": a mission item does not fit its wire format: " + e.field +
+                             " (too long or out of range for the codec options in use)");
+      }
       const std::size_t n = m.items.size();
       return wait(timeout, [this, n](double) {
         const auto* v = view();

@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "avsim/json_text.hpp"
+
 namespace avsim_vsm {
 namespace {
 
@@ -39,6 +41,14 @@ E enum_from(const std::string& name, int max_value, const std::string& where) {
   throw MissionFileError(where + ": unknown value '" + name + "' (one of: " + names + ")");
 }
 
+// What a mission item can mean (and every edition's wire format carries: Ed 3 altitudes are
+// I3 in 0.02 m, +-167 km; Ed 2.5 values are F4).
+constexpr double kMinAltitudeM = -1000.0, kMaxAltitudeM = 100000.0;
+constexpr double kMaxSpeedMS = 1000.0;
+constexpr double kMaxRelativeM = 2.0e7;  // half the Earth's circumference
+constexpr double kMaxLoiterSizeM = 1.0e6;
+constexpr double kMaxArrivalTimeS = 1.0e10;
+
 class Item {
  public:
   Item(const Json& j, std::string where) : j_(j), where_(std::move(where)) {
@@ -55,6 +65,16 @@ class Item {
       throw MissionFileError(where_ + "." + key + ": not a finite number");
     }
     return it->get<double>();
+  }
+  // A finite number in [lo, hi] (the values a mission can mean and its wire formats can carry).
+  double number_in(const char* key, double fallback, double lo, double hi, bool required = false) {
+    const double v = number(key, fallback, required);
+    if (v < lo || v > hi) {
+      std::ostringstream m;
+      m << where_ << "." << key << ": " << v << " is outside [" << lo << ", " << hi << "]";
+      throw MissionFileError(m.str());
+    }
+    return v;
   }
   int integer(const char* key, int fallback, int lo, int hi, bool required = false) {
     const double v = number(key, fallback, required);
@@ -104,7 +124,10 @@ std::uint16_t waypoint(Item& it, const char* key, bool required) {
 vsm::Mission parse_mission_json(std::string_view text, const std::string& origin) {
   Json root;
   try {
+    avsim::check_json_text(text, origin);  // duplicate keys, binary files, numbers out of range
     root = Json::parse(text, nullptr, true, true);
+  } catch (const avsim::Error& e) {
+    throw MissionFileError(e.what());
   } catch (const std::exception& e) {
     throw MissionFileError(origin + ": JSON parse error: " + e.what());
   }
@@ -124,7 +147,11 @@ vsm::Mission parse_mission_json(std::string_view text, const std::string& origin
     if (type == "route") {
       vsm::AvRoute r;
       r.initial_waypoint_number = waypoint(it, "initial_waypoint", true);
-      (void)r.route_id.assign(it.text("route_id", ""));
+      const std::string route_id = it.text("route_id", "");
+      if (!r.route_id.assign(route_id)) {
+        throw MissionFileError(it.where() + ".route_id: " + std::to_string(route_id.size()) + " characters, more than " +
+                               std::to_string(r.route_id.capacity()) + " (and the default #801 wire width C33 holds 32)");
+      }
       r.route_type = it.enumeration("route_type", vsm::RouteType::Flight, 4);
       m.items.push_back(r);
     } else if (type == "position") {
@@ -132,20 +159,20 @@ vsm::Mission parse_mission_json(std::string_view text, const std::string& origin
       p.waypoint_number = waypoint(it, "number", true);
       if (it.has("north_m") || it.has("east_m")) {
         p.location_type = vsm::LocationType::Relative;
-        p.relative_y_m = it.number("north_m", 0.0);
-        p.relative_x_m = it.number("east_m", 0.0);
+        p.relative_y_m = it.number_in("north_m", 0.0, -kMaxRelativeM, kMaxRelativeM);
+        p.relative_x_m = it.number_in("east_m", 0.0, -kMaxRelativeM, kMaxRelativeM);
       } else {
-        p.latitude_rad = it.number("latitude_deg", 0.0, true) * kDeg;
-        p.longitude_rad = it.number("longitude_deg", 0.0, true) * kDeg;
+        p.latitude_rad = it.number_in("latitude_deg", 0.0, -90.0, 90.0, true) * kDeg;
+        p.longitude_rad = it.number_in("longitude_deg", 0.0, -180.0, 180.0, true) * kDeg;
       }
-      p.altitude_m = it.number("altitude_m", 0.0, true);
+      p.altitude_m = it.number_in("altitude_m", 0.0, kMinAltitudeM, kMaxAltitudeM, true);
       p.altitude_type = it.enumeration("altitude_type", vsm::AltitudeType::Wgs84, 3);
-      p.speed_m_s = it.number("speed_m_s", 0.0);
+      p.speed_m_s = it.number_in("speed_m_s", 0.0, 0.0, kMaxSpeedMS);
       p.speed_type = it.enumeration("speed_type", vsm::WaypointSpeedType::True, 3);
       p.next_waypoint = waypoint(it, "next", false);
       p.contingency_waypoint_a = waypoint(it, "contingency_a", false);
       p.contingency_waypoint_b = waypoint(it, "contingency_b", false);
-      p.arrival_time_s = it.number("arrival_time_s", 0.0);
+      p.arrival_time_s = it.number_in("arrival_time_s", 0.0, 0.0, kMaxArrivalTimeS);
       p.turn_type = it.enumeration("turn", vsm::TurnType::ShortTurn, 1);
       m.items.push_back(p);
     } else if (type == "loiter") {
@@ -153,9 +180,9 @@ vsm::Mission parse_mission_json(std::string_view text, const std::string& origin
       l.waypoint_number = waypoint(it, "number", true);
       l.loiter_time_s = it.integer("time_s", 0, 0, 65535);
       l.loiter_type = it.enumeration("loiter_type", vsm::LoiterType::Circular, 4);
-      l.radius_m = it.number("radius_m", 0.0);
-      l.length_m = it.number("length_m", 0.0);
-      l.bearing_rad = it.number("bearing_deg", 0.0) * kDeg;
+      l.radius_m = it.number_in("radius_m", 0.0, 0.0, kMaxLoiterSizeM);
+      l.length_m = it.number_in("length_m", 0.0, 0.0, kMaxLoiterSizeM);
+      l.bearing_rad = it.number_in("bearing_deg", 0.0, -360.0, 360.0) * kDeg;
       l.direction = it.enumeration("direction", vsm::LoiterDirection::VehicleDependent, 3);
       m.items.push_back(l);
     } else if (type == "airframe") {

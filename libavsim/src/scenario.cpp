@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "avsim/json_text.hpp"
 #include "fdm/units.hpp"
 
 namespace avsim {
@@ -403,6 +404,11 @@ struct Loader {
 
     VehicleSetup base;
     const std::string ac = o.str("aircraft", "tactical_uav");
+    // an aircraft is a folder name under <data>/aircraft: no path may leave the data root
+    if (ac.empty() || ac.find_first_of("/\\") != std::string::npos || ac == "." || ac == "..") {
+      o.fail_key("aircraft", "'" + ac + "' is not an aircraft name (a folder of " + (data_dir / "aircraft").string() +
+                                 "; no path separators)");
+    }
     try {
       base.aircraft = load_aircraft(ac);
     } catch (const std::exception& e) {
@@ -556,7 +562,7 @@ Scenario parse_impl(const json& doc, const std::string& source, std::filesystem:
   const std::string dd = top.str("data_dir", "..");
   if (!data_dir_given) data_dir = base_dir / dd;
   s.data_dir = data_dir.lexically_normal();
-  s.end_s = top.num_range("end_s", s.end_s, 0.0, 1e8);
+  s.end_s = top.num_range("end_s", s.end_s, 0.0, 1e7);
   s.world.seed = top.uint64("seed", 1);
   s.world.step_s = top.num_range("step_s", s.world.step_s, 1e-4, 1.0);
   if (top.has("wind")) {
@@ -595,10 +601,11 @@ Scenario parse_impl(const json& doc, const std::string& source, std::filesystem:
 }
 
 json parse_json(std::string_view text, const std::string& source) {
+  check_json_text(text, source);  // duplicate keys, binary files, numbers out of range
   try {
     return json::parse(text.begin(), text.end(), nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    throw Error(source + ": JSON parse error at byte " + std::to_string(e.byte) + ": " + e.what());
+  } catch (const json::exception& e) {
+    throw Error(source + ": JSON parse error: " + e.what());
   }
 }
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "avsim/json_text.hpp"
 #include "avsim/vehicle_config.hpp"
 
 namespace avsim {
@@ -171,14 +172,16 @@ struct Reader {
 }  // namespace
 
 VehicleConfig load_vehicle_config(const std::filesystem::path& file) {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(file.string() + ": cannot open the vehicle data file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  check_json_text(text.str(), file.string());  // duplicate keys, binary files, numbers out of range
   json doc;
   try {
-    doc = json::parse(in, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    throw Error(file.string() + ": JSON parse error at byte " + std::to_string(e.byte) + ": " +
-                e.what());
+    doc = json::parse(text.str(), nullptr, true, /*ignore_comments=*/true);
+  } catch (const json::exception& e) {
+    throw Error(file.string() + ": JSON parse error: " + e.what());
   }
   VehicleConfig c;
   c.name = file.stem().string();

@@ -106,6 +106,36 @@ TEST_CASE("Scenario errors name the file, the JSON path and the problem", "[avsi
                       Catch::Contains("cannot open"));
 }
 
+TEST_CASE("Scenario JSON is read strictly: duplicate keys, binary files, huge numbers and aircraft "
+          "paths out of the data root are refused, naming file and path", "[avsim][scenario]") {
+  const std::string vehicle = R"("initial": { "latitude_deg": 47, "longitude_deg": 8, "altitude_m": 1000, "airspeed_m_s": 41.7 })";
+  // a duplicate key would otherwise silently keep the last value
+  REQUIRE_THROWS_WITH(parse(R"({ "seed": 1, "seed": 2, "vehicles": [ { "id": "a", )" + vehicle + " } ] }"),
+                      Catch::Contains("test.json: key \"seed\" is given twice in the top-level object"));
+  REQUIRE_THROWS_WITH(parse(R"({ "vehicles": [ { "id": "a", )" + vehicle + R"(, "id": "b" } ] })"),
+                      Catch::Contains("key \"id\" is given twice in vehicles[0]"));
+  REQUIRE_THROWS_WITH(
+      parse(R"({ "vehicles": [ { "id": "a", "initial": { "latitude_deg": 47, "latitude_deg": 48, "longitude_deg": 8, "altitude_m": 1000, "airspeed_m_s": 41.7 } } ] })"),
+      Catch::Contains("given twice in vehicles[0].initial"));
+  // a number a double cannot hold: named with its byte and path, not a raw library exception
+  REQUIRE_THROWS_WITH(parse(R"({ "end_s": 1e400, "vehicles": [ { "id": "a", )" + vehicle + " } ] }"),
+                      Catch::Contains("test.json: JSON parse error at byte") && Catch::Contains("(in end_s)"));
+  // a binary file
+  const std::string binary("{\0\x01\x02 \"vehicles\"", 15);
+  REQUIRE_THROWS_WITH(parse(binary), Catch::Contains("test.json: byte 1: control byte 0x00: not a JSON text file"));
+  // an aircraft name is a folder under data/aircraft, never a path out of the data root
+  for (const char* bad : {"../../../etc", "/etc/passwd", "..", "tactical_uav/../../x"}) {
+    INFO(bad);
+    REQUIRE_THROWS_WITH(parse(std::string(R"({ "vehicles": [ { "id": "a", "aircraft": ")") + bad + "\", " + vehicle + " } ] }"),
+                        Catch::Contains("vehicles[0].aircraft") && Catch::Contains("is not an aircraft name"));
+  }
+  // a run length past 1e7 s is a typo, not a run
+  REQUIRE_THROWS_WITH(parse(R"({ "end_s": 1e300, "vehicles": [ { "id": "a", )" + vehicle + " } ] }"),
+                      Catch::Contains("end_s") && Catch::Contains("outside"));
+  // the strict reading accepts what the shipped files hold (comments included)
+  CHECK_NOTHROW(parse("// a comment\n" + std::string(kMinimal)));
+}
+
 TEST_CASE("Scenario init files: a version-2 file by latitude/longitude/altitude is used, one with "
           "an ECEF position is refused naming the key",
           "[avsim][scenario]") {

@@ -308,6 +308,77 @@ TEST_CASE("avsim-cucs and avsim-vsm refuse bad arguments with status 2", "[syste
   fs::remove_all(dir);
 }
 
+TEST_CASE("avsim-vsm refuses bad scenario vsm settings and time limits, naming the file and key",
+          "[system][apps]") {
+  if (!fs::exists(app("avsim-vsm")) || !fs::exists(app("avsim-run"))) FAIL("build avsim-vsm and avsim-run first (ctest builds them first)");
+  const fs::path dir = fs::temp_directory_path() / ("avsim_apps_vsm_keys_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string good_vsm = R"("vsm": { "cucs_timeout_s": 30, "status_rates_hz": { "110": 5, "106": 5 } })";
+  const std::string base = kScenario;
+  REQUIRE(base.find(good_vsm) != std::string::npos);
+  struct Case {
+    std::string vsm;      // replaces the scenario's "vsm" section
+    std::string mention;  // the error must name this
+  };
+  const std::vector<Case> cases = {
+      {R"("vsm": { "port": 70000 })", "vsm.port: 70000 is outside [0, 65535]"},
+      {R"("vsm": { "port": -1 })", "vsm.port: -1 is outside"},
+      {R"("vsm": { "vsm_id": "0xZZ" })", "vsm.vsm_id: '0xZZ' is not an ID"},
+      {R"("vsm": { "vsm_id": "0x1FFFFFFFF" })", "does not fit 32 bits"},
+      {R"("vsm": { "status_rates_hz": { "abc": 5 } })", "vsm.status_rates_hz.abc: 'abc' is not a message type"},
+      {R"("vsm": { "status_rates_hz": { "101": 1e9 } })", "vsm.status_rates_hz.101: 1e+09 is outside"},
+      {R"("vsm": { "cucs_timeout_s": -1 })", "vsm.cucs_timeout_s: -1 is outside"},
+      {R"("vsm": { "static_monitors": [ { "cucs_id": 5, "address": "nowhere" } ] })",
+       "vsm.static_monitors[0].address"},
+      {R"("vsm": { "codec": { "bogus": 1 } })", "vsm.codec.bogus: unknown key"},
+      {R"("vsm": { "port": 1, "port": 2 })", "key \"port\" is given twice in vsm"},
+      {R"("vsm": { "cucs_timeout_s": 1e400 })", "scenario.json: JSON parse error at byte"},
+  };
+  int i = 0;
+  for (const auto& c : cases) {
+    std::string text = base;
+    text.replace(text.find(good_vsm), good_vsm.size(), c.vsm);
+    const fs::path file = dir / "scenario.json";
+    write_file(file, text);
+    Child r = run(app("avsim-vsm"), {file.string(), "--data=" + (test_paths::source_dir() / "data").string(),
+                                     "--port=0", "--wall-limit=5"},
+                  dir, "vsm" + std::to_string(i++), 20);
+    const std::string err = read_file(r.err);
+    INFO(c.vsm << " -> " << err);
+    CHECK(r.status == 1);
+    CHECK(err.find(c.mention) != std::string::npos);
+    CHECK(err.find("scenario.json") != std::string::npos);
+    CHECK(read_file(r.out).find("listening") == std::string::npos);  // nothing started
+  }
+  // The codec's error names its key once ("vsm.codec.bogus", not "vsm.codec: vsm.codec.bogus").
+  {
+    std::string text = base;
+    text.replace(text.find(good_vsm), good_vsm.size(), R"("vsm": { "codec": { "bogus": 1 } })");
+    write_file(dir / "scenario.json", text);
+    Child r = run(app("avsim-vsm"), {(dir / "scenario.json").string(), "--port=0", "--wall-limit=5",
+                                     "--data=" + (test_paths::source_dir() / "data").string()},
+                  dir, "codec-once", 20);
+    CHECK(count_of(read_file(r.err), "vsm.codec") == 1);
+  }
+  // Time limits: nan, inf and absurd values are refused with status 2, not run for ever.
+  for (const std::string bad : {"--end=nan", "--end=inf", "--end=1e300", "--end=-1", "--wall-limit=nan"}) {
+    Child r = run(app("avsim-vsm"), {"--port=0", bad}, dir, "end", 20);
+    INFO("avsim-vsm " << bad << " -> " << read_file(r.err));
+    CHECK(r.status == 2);
+    CHECK(read_file(r.err).find(bad.substr(0, bad.find('='))) != std::string::npos);
+  }
+  write_file(dir / "scenario.json", base);
+  for (const std::string bad : {"--end=nan", "--end=inf", "--end=1e300", "--end=-5"}) {
+    Child r = run(app("avsim-run"), {(dir / "scenario.json").string(), bad,
+                                     "--data=" + (test_paths::source_dir() / "data").string()},
+                  dir, "run-end", 20);
+    INFO("avsim-run " << bad << " -> " << read_file(r.err));
+    CHECK(r.status == 2);
+    CHECK(read_file(r.err).find("--end=") != std::string::npos);
+  }
+  fs::remove_all(dir);
+}
+
 TEST_CASE("the [U] codec options reach both apps: a non-default LOI bitmap on both ends works",
           "[system][apps]") {
   if (!fs::exists(app("avsim-vsm")) || !fs::exists(app("avsim-cucs"))) FAIL("build the avsim-vsm and avsim-cucs targets first (ctest builds them first)");
