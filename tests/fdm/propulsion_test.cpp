@@ -831,11 +831,21 @@ TEST_CASE("a missing engine or thruster file is an XmlError naming the including
     REQUIRE_THROWS_WITH(p.load(doc.root(), ac, dir.path, catalog),
                         Catch::StartsWith(file + ":5: <feed> 7 is not a tank index"));
   }
-  SECTION("an unsupported engine type") {
-    write(ac / "Engines" / "jet.xml", "<turbine_engine name=\"j\">\n</turbine_engine>");
+  SECTION("an unknown engine type") {
+    write(ac / "Engines" / "jet.xml", "<jet_engine name=\"j\">\n</jet_engine>");
     const auto doc = fdm::xml::load_string(propulsion_xml("jet", "flat"), file);
     REQUIRE_THROWS_WITH(p.load(doc.root(), ac, dir.path, catalog),
-                        Catch::Contains("jet.xml:1: <turbine_engine> is not supported"));
+                        Catch::Contains("jet.xml:1: expected <piston_engine>") && Catch::Contains("found <jet_engine>"));
+  }
+  SECTION("a turbine on a propeller") {
+    write(ac / "Engines" / "jet.xml", R"(<turbine_engine name="j">
+  <function name="IdleThrust"> <value> 0.05 </value> </function>
+  <function name="MilThrust"> <value> 0.8 </value> </function>
+</turbine_engine>)");
+    write(ac / "Engines" / "flat.xml", flat_prop(0.1, 0.05));
+    const auto doc = fdm::xml::load_string(propulsion_xml("jet", "flat"), file);
+    REQUIRE_THROWS_WITH(p.load(doc.root(), ac, dir.path, catalog),
+                        Catch::Contains("flat.xml") && Catch::Contains("a <turbine_engine> drives a <direct> thruster"));
   }
 }
 

@@ -599,7 +599,8 @@ PropertyIndex intern_at(const std::string& name, PropertyCatalog& catalog,
 
 PropertyIndex intern_output(const xml::Element& e, PropertyCatalog& catalog,
                             const CompileOptions& options) {
-  const std::string name = substitute_hash(e.attribute("name"), e, options);
+  const std::string name =
+      substitute_hash(options.output_name.empty() ? e.attribute("name") : options.output_name, e, options);
   if (!is_valid_property_name(name)) {
     e.fail("<" + e.name() + " name=\"" + name + "\">: not a valid property name");
   }

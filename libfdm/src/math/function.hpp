@@ -56,6 +56,9 @@ namespace fdm::internal {
 // file being loaded, -1: a '#' is an error).
 struct CompileOptions {
   int hash_index = -1;
+  // Non-empty: the name of the property a <function name=...> writes, instead of its name=
+  // attribute (JSBSim renames a turbine's IdleThrust ... to propulsion/engine[#]/IdleThrust).
+  std::string output_name;
 };
 
 struct Program;  // implementation detail (function.cpp)

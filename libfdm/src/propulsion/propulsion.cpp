@@ -17,6 +17,8 @@
 #include "fdm/error.hpp"
 #include "fdm/units.hpp"
 #include "propulsion/propulsion_impl.hpp"
+#include "propulsion/turbine.hpp"
+#include "propulsion/turboprop.hpp"
 
 namespace fs = std::filesystem;
 
@@ -469,6 +471,10 @@ double commanded_pitch(const EngineDef& e, const double* v) {
 [[gnu::noinline, gnu::cold]] void apply_running(const PropulsionData& d, double* v, int i, bool running,
                                                 bool keep_mixture_command) {
   const EngineDef& e = d.engines[static_cast<std::size_t>(i)];
+  if (e.type == EngineType::Turbine || e.type == EngineType::Turboprop) {
+    turbine_set_running(e, v, running);
+    return;
+  }
   if (e.type == EngineType::Electric) {
     // An electric motor runs from the start; stopping it (a failure) cuts its power.
     v[e.p.running] = running ? 1.0 : 0.0;
@@ -607,10 +613,14 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     } else if (kind == "electric_engine") {
       e.type = EngineType::Electric;
       load_electric(er, e.electric);
-    } else if (kind == "turbine_engine" || kind == "rocket_engine" || kind == "turboprop_engine") {
-      er.fail("<" + kind + "> is not supported (piston_engine and electric_engine are)");
+    } else if (kind == "turbine_engine") {
+      e.type = EngineType::Turbine;
+    } else if (kind == "turboprop_engine") {
+      e.type = EngineType::Turboprop;
+    } else if (kind == "rocket_engine") {
+      er.fail("<" + kind + "> is not supported (piston_engine, electric_engine, turbine_engine and turboprop_engine are)");
     } else {
-      er.fail("expected <piston_engine> or <electric_engine> as the root element, found <" + kind + ">");
+      er.fail("expected <piston_engine>, <electric_engine>, <turbine_engine> or <turboprop_engine> as the root element, found <" + kind + ">");
     }
     if (xml::Element loc = ee.child("location")) e.engine_location_in = loc.triplet("IN");
     Eigen::Vector3d engine_orient = Eigen::Vector3d::Zero();
@@ -628,8 +638,8 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
       }
       if (std::find(e.feeds.begin(), e.feeds.end(), t) == e.feeds.end()) e.feeds.push_back(t);
     }
-    if (e.type == EngineType::Piston && e.feeds.empty()) {
-      ee.warn("piston engine '" + e.name + "' has no <feed>: it gets no fuel and will not run");
+    if (e.type != EngineType::Electric && e.feeds.empty()) {
+      ee.warn("engine '" + e.name + "' has no <feed>: it gets no fuel and will not run");
     }
 
     const xml::Element th = ee.required_child("thruster");
@@ -651,6 +661,12 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
       tr.fail("<" + tr.name() + "> thrusters are not supported (propeller and direct are)");
     } else {
       tr.fail("expected <propeller> or <direct> as the root element, found <" + tr.name() + ">");
+    }
+    if (e.type == EngineType::Turbine && e.thruster != ThrusterType::Direct) {
+      tr.fail("a <turbine_engine> drives a <direct> thruster, not a <" + tr.name() + ">");
+    }
+    if (e.type == EngineType::Turboprop && e.thruster != ThrusterType::Propeller) {
+      tr.fail("a <turboprop_engine> drives a <propeller> thruster, not a <" + tr.name() + ">");
     }
     if (xml::Element s = th.child("sense")) e.sense = s.number();
     if (xml::Element p = th.child("p_factor")) e.p_factor = p.number();
@@ -756,6 +772,17 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
       if (slots[k] != slots[0] + static_cast<PropertyIndex>(k)) block = false;
     }
     e.block_base = block ? slots[0] : kNoProperty;
+    if (e.type == EngineType::Turbine) {
+      auto spec = std::make_shared<TurbineSpec>();
+      load_turbine(er, i, c, *spec);
+      e.turbine = std::move(spec);
+      c.set_default_value(p.cutoff, 1.0);  // JSBSim's turbines start with the fuel cut off
+      d->has_turbines = true;
+    } else if (e.type == EngineType::Turboprop) {
+      e.turboprop = load_turboprop_spec(er, i, c);
+      c.set_default_value(p.cutoff, 1.0);
+      d->has_turbines = true;
+    }
     if (e.type == EngineType::Electric) {
       c.set_default_value(p.running, 1.0);
       c.set_default_value(p.set_running, 1.0);
@@ -1121,6 +1148,7 @@ template <bool kSettle>
                                                     Eigen::Vector3d& force, Eigen::Vector3d& moment) {
   for (std::size_t ei = 0; ei < d.engines.size(); ++ei) {
     const EngineDef& e = d.engines[ei];
+    if (e.type != EngineType::Piston && e.type != EngineType::Electric) continue;  // turbines: run()
     const bool piston = e.type == EngineType::Piston;
     const bool prop = e.thruster == ThrusterType::Propeller;
     if (piston && prop) engine_step<true, true, kSettle>(d, ei, v, env, force, moment);
@@ -1144,6 +1172,29 @@ template <bool kSettle>
                                                  const StepEnv& env, Eigen::Vector3d& force,
                                                  Eigen::Vector3d& moment) {
   step_each_engine<true>(d, v, env, force, moment);
+}
+
+// The turbine-family engines of a step (turbine.cpp, turboprop.cpp): out of the piston and
+// electric step's code.
+[[gnu::noinline]] void step_turbines(const PropulsionData& d, double* v, const StepContext& ctx,
+                                     bool settle, const AirState& air, const Eigen::Vector3d& uvw,
+                                     const Eigen::Vector3d& cg_in, Eigen::Vector3d& force,
+                                     Eigen::Vector3d& moment) {
+  TurbineEnv env;
+  env.dt_s = ctx.dt_s;
+  env.settle = settle;
+  env.trimming = ctx.trimming;
+  env.qbar_psf = v[index(CoreProperty::AeroQbarPsf)];
+  const double mach = v[index(CoreProperty::VelocitiesMach)];
+  // JSBSim's total air temperature, T (1 + 0.2 M^2), in degC
+  env.tat_c = (air.t_r * (1.0 + 0.2 * mach * mach) - 491.67) / 1.8;
+  const double rho_sl = v[index(CoreProperty::AtmosphereRhoSlSlugsFt3)];
+  env.density_ratio = rho_sl > 0.0 ? air.rho_slugft3 / rho_sl : 1.0;
+  env.t_r = air.t_r;
+  env.uvw = uvw;
+  env.cg_in = cg_in;
+  env.rng = ctx.rng;
+  step_turbine_engines(d, v, env, force, moment);
 }
 
 }  // namespace
@@ -1198,12 +1249,14 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
       if (e.type == EngineType::Piston) {
         if (e.thruster == ThrusterType::Propeller) engine_step_timed<true, true>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
         else engine_step_timed<true, false>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
-      } else {
+      } else if (e.type == EngineType::Electric) {
         if (e.thruster == ThrusterType::Propeller) engine_step_timed<false, true>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
         else engine_step_timed<false, false>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
       }
     }
   }
+
+  if (d.has_turbines) step_turbines(d, v, ctx, settle, air, uvw, cg_in, force_body_lbf, moment_body_lbsft);
 
   // --- tanks
   double fuel = 0.0, oxidizer = 0.0;

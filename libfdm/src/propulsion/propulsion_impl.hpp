@@ -7,6 +7,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <memory>
 #include <type_traits>
 #include <string>
 #include <vector>
@@ -220,7 +221,11 @@ struct ElectricSpec {
   double power_hp = 0.0;
 };
 
-enum class EngineType { Piston, Electric };
+// Turbine and Turboprop: turbine.hpp, turboprop.hpp (stepped after the others, out of the
+// piston and electric step's code).
+enum class EngineType { Piston, Electric, Turbine, Turboprop };
+struct TurbineSpec;
+struct TurbopropSpec;
 enum class ThrusterType { Propeller, Direct };
 
 struct PropellerSpec {
@@ -332,6 +337,9 @@ struct EngineDef {
   double spin_momentum_per_rpm = 0.0;
   bool p_factor_applies = false;  // p_factor > 1e-4 on a propeller
   EngineProps p;
+  // the turbine-family specs (set for EngineType::Turbine / Turboprop only)
+  std::shared_ptr<const TurbineSpec> turbine;
+  std::shared_ptr<const TurbopropSpec> turboprop;
   // p.throttle when the engine's properties are one block in kEngineBlockLayout's order
   // (p.x == block_base + kEngineBlockLayout.x for every field: they were new names when load
   // interned them), else kNoProperty
@@ -364,6 +372,7 @@ struct PropulsionData {
   std::vector<TankDef> tanks;
   // globals
   bool engine_blocks = false;  // every engine's block_base is set
+  bool has_turbines = false;   // a Turbine or Turboprop engine (step_turbine_engines)
   PropertyIndex magneto_cmd = kNoProperty, starter_cmd = kNoProperty, cutoff_cmd = kNoProperty,
                 set_running = kNoProperty, fuel_freeze = kNoProperty,
                 total_oxidizer = kNoProperty;

@@ -1,0 +1,561 @@
+<?xml version="1.0"?>
+<!--
+  avsim turboprop_uav: a medium-altitude turboprop UAV of about 700 kg (7 m span), one small
+  turboprop of the 240 shp class (engine/tp240.xml) driving a 72 in constant-speed tractor
+  propeller (engine/prop_72in_cs3.xml). Written for avsim to exercise JSBSim's <turboprop_engine>;
+  figures are class estimates (data/README.md). The aerodynamic build-up is the tactical UAV's
+  (nondimensional), on this wing. Structural frame: metres, x aft from the nose, y right, z up.
+  fcs/advance-cmd-norm sets the governed rpm (0: 1700, 1: 2200).
+-->
+<fdm_config name="turboprop_uav" version="2.0" release="BETA">
+
+  <fileheader>
+    <author>avsim project</author>
+    <filecreationdate>2026-12-25</filecreationdate>
+    <version>1.0</version>
+    <description>Turboprop UAV, 7 m span, about 700 kg, one 240 shp turboprop, constant-speed propeller</description>
+    <reference refID="none" author="see data/README.md" title="sources of every figure" date="2026"/>
+  </fileheader>
+
+  <metrics>
+    <wingarea unit="M2">7.5000</wingarea>
+    <wingspan unit="M">7.0000</wingspan>
+    <chord unit="M">1.0700</chord>
+    <htailarea unit="M2">1.5000</htailarea>
+    <htailarm unit="M">3.0000</htailarm>
+    <vtailarea unit="M2">1.0000</vtailarea>
+    <vtailarm unit="M">3.0000</vtailarm>
+    <location name="AERORP" unit="M">
+      <x>2.200</x>
+      <y>0.000</y>
+      <z>0.000</z>
+    </location>
+    <location name="EYEPOINT" unit="M">
+      <x>0.500</x>
+      <y>0.000</y>
+      <z>0.050</z>
+    </location>
+    <location name="VRP" unit="M">
+      <x>2.200</x>
+      <y>0.000</y>
+      <z>0.000</z>
+    </location>
+  </metrics>
+
+  <mass_balance>
+    <ixx unit="SLUG*FT2">1100.0</ixx>
+    <iyy unit="SLUG*FT2">1300.0</iyy>
+    <izz unit="SLUG*FT2">2200.0</izz>
+    <ixz unit="SLUG*FT2">0.0000</ixz>
+    <emptywt unit="KG">560.000</emptywt>
+    <location name="CG" unit="M">
+      <x>2.200</x>
+      <y>0.000</y>
+      <z>0.000</z>
+    </location>
+    <pointmass name="Payload (sensor turret)">
+      <weight unit="KG">60.000</weight>
+      <location unit="M">
+        <x>2.000</x>
+        <y>0.000</y>
+        <z>-0.200</z>
+      </location>
+    </pointmass>
+  </mass_balance>
+
+  <ground_reactions>
+    <contact type="STRUCTURE" name="NOSE_SKID">
+      <location unit="M">
+        <x>0.800</x>
+        <y>0.000</y>
+        <z>-0.600</z>
+      </location>
+      <static_friction>0.80</static_friction>
+      <dynamic_friction>0.50</dynamic_friction>
+      <spring_coeff unit="LBS/FT">20000.0</spring_coeff>
+      <damping_coeff unit="LBS/FT/SEC">2000.0</damping_coeff>
+    </contact>
+    <contact type="STRUCTURE" name="TAIL_SKID">
+      <location unit="M">
+        <x>4.500</x>
+        <y>0.000</y>
+        <z>-0.600</z>
+      </location>
+      <static_friction>0.80</static_friction>
+      <dynamic_friction>0.50</dynamic_friction>
+      <spring_coeff unit="LBS/FT">20000.0</spring_coeff>
+      <damping_coeff unit="LBS/FT/SEC">2000.0</damping_coeff>
+    </contact>
+  </ground_reactions>
+
+  <propulsion>
+    <engine file="tp240">
+      <location unit="M">
+        <x>0.600</x>
+        <y>0.000</y>
+        <z>0.000</z>
+      </location>
+      <feed>0</feed>
+      <thruster file="prop_72in_cs3">
+        <sense>1</sense>
+        <location unit="M">
+          <x>0.100</x>
+          <y>0.000</y>
+          <z>0.000</z>
+        </location>
+      </thruster>
+    </engine>
+    <tank type="FUEL" number="0">
+      <location unit="M">
+        <x>2.200</x>
+        <y>0.000</y>
+        <z>0.000</z>
+      </location>
+      <capacity unit="KG">150.000</capacity>
+      <contents unit="KG">120.000</contents>
+    </tank>
+  </propulsion>
+
+  <flight_control name="FCS: turboprop_uav">
+
+    <channel name="Pitch">
+      <summer name="Pitch Trim Sum">
+        <input>fcs/elevator-cmd-norm</input>
+        <input>fcs/pitch-trim-cmd-norm</input>
+        <clipto>
+          <min>-1</min>
+          <max>1</max>
+        </clipto>
+        <output>fcs/pitch-trim-sum</output>
+      </summer>
+      <aerosurface_scale name="Elevator Control">
+        <input>fcs/pitch-trim-sum</input>
+        <range>
+          <min>-0.3491</min>
+          <max>0.3491</max>
+        </range>
+        <output>fcs/elevator-pos-rad</output>
+      </aerosurface_scale>
+      <aerosurface_scale name="Elevator Position Normalized">
+        <input>fcs/elevator-pos-rad</input>
+        <domain>
+          <min>-0.3491</min>
+          <max>0.3491</max>
+        </domain>
+        <range>
+          <min>-1</min>
+          <max>1</max>
+        </range>
+        <output>fcs/elevator-pos-norm</output>
+      </aerosurface_scale>
+    </channel>
+
+    <channel name="Roll">
+      <summer name="Roll Trim Sum">
+        <input>fcs/aileron-cmd-norm</input>
+        <input>fcs/roll-trim-cmd-norm</input>
+        <clipto>
+          <min>-1</min>
+          <max>1</max>
+        </clipto>
+        <output>fcs/roll-trim-sum</output>
+      </summer>
+      <aerosurface_scale name="Left Aileron Control">
+        <input>fcs/roll-trim-sum</input>
+        <range>
+          <min>-0.2094</min>
+          <max>0.2094</max>
+        </range>
+        <output>fcs/left-aileron-pos-rad</output>
+      </aerosurface_scale>
+      <pure_gain name="Right Aileron Control">
+        <input>fcs/left-aileron-pos-rad</input>
+        <gain>-1</gain>
+        <output>fcs/right-aileron-pos-rad</output>
+      </pure_gain>
+    </channel>
+
+    <channel name="Yaw">
+      <summer name="Rudder Command Sum">
+        <input>fcs/rudder-cmd-norm</input>
+        <input>fcs/yaw-trim-cmd-norm</input>
+        <clipto>
+          <min>-1</min>
+          <max>1</max>
+        </clipto>
+        <output>fcs/rudder-command-sum</output>
+      </summer>
+      <aerosurface_scale name="Rudder Control">
+        <input>fcs/rudder-command-sum</input>
+        <range>
+          <min>-0.3491</min>
+          <max>0.3491</max>
+        </range>
+        <output>fcs/rudder-pos-rad</output>
+      </aerosurface_scale>
+    </channel>
+
+    <channel name="Engine">
+      <pure_gain name="Throttle Position">
+        <input>fcs/throttle-cmd-norm</input>
+        <gain>1</gain>
+        <clipto>
+          <min>0</min>
+          <max>1</max>
+        </clipto>
+        <output>fcs/throttle-pos-norm</output>
+      </pure_gain>
+      <pure_gain name="Propeller Advance">
+        <input>fcs/advance-cmd-norm</input>
+        <gain>1</gain>
+        <clipto>
+          <min>0</min>
+          <max>1</max>
+        </clipto>
+        <output>fcs/advance-pos-norm</output>
+      </pure_gain>
+    </channel>
+
+  </flight_control>
+
+  <aerodynamics>
+
+    <axis name="LIFT">
+      <function name="aero/force/Lift_alpha">
+        <description>Lift due to alpha (basic wing-body-tail, stalls)</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+            <table>
+              <independentVar lookup="row">aero/alpha-rad</independentVar>
+              <tableData>
+                   -1.5708      0.0000
+                   -1.0472     -0.7500
+                   -0.6981     -0.8500
+                   -0.4363     -0.7500
+                   -0.3700     -0.8011
+                   -0.3002     -0.9425
+                   -0.2478     -0.7174
+                   -0.0698      0.0498
+                    0.0000      0.3500
+                    0.0698      0.6502
+                    0.1396      0.9504
+                    0.2286      1.3300
+                    0.2443      1.4200
+                    0.2618      1.4500
+                    0.2880      1.3700
+                    0.3316      1.1600
+                    0.4014      1.0150
+                    0.5236      0.9642
+                    0.7854      0.8500
+                    1.0472      0.6500
+                    1.3090      0.3500
+                    1.5708      0.0000
+              </tableData>
+            </table>
+        </product>
+      </function>
+      <function name="aero/force/Lift_pitch_rate">
+        <description>Lift due to pitch rate</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>aero/ci2vel</property>
+          <property>velocities/q-aero-rad_sec</property>
+          <value>4</value>
+        </product>
+      </function>
+      <function name="aero/force/Lift_alpha_rate">
+        <description>Lift due to alpha rate</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>aero/ci2vel</property>
+          <property>aero/alphadot-rad_sec</property>
+          <value>1.5</value>
+        </product>
+      </function>
+      <function name="aero/force/Lift_elevator">
+        <description>Lift due to elevator deflection</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>fcs/elevator-pos-rad</property>
+          <value>0.35</value>
+        </product>
+      </function>
+    </axis>
+
+    <axis name="DRAG">
+      <function name="aero/force/Drag_alpha">
+        <description>Drag: parasite plus induced, flat-plate past the stall</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+            <table>
+              <independentVar lookup="row">aero/alpha-rad</independentVar>
+              <tableData>
+                   -1.5708      1.2850
+                   -1.0472      0.9725
+                   -0.6981      0.5515
+                   -0.4363      0.2583
+                   -0.3700      0.2474
+                   -0.3002      0.2474
+                   -0.2478      0.0870
+                   -0.0698      0.0353
+                    0.0000      0.0474
+                    0.0698      0.0777
+                    0.1396      0.1262
+                    0.2286      0.2137
+                    0.2443      0.2387
+                    0.2618      0.2474
+                    0.2880      0.2474
+                    0.3316      0.2474
+                    0.4014      0.2474
+                    0.5236      0.3475
+                    0.7854      0.6600
+                    1.0472      0.9725
+                    1.3090      1.2013
+                    1.5708      1.2850
+              </tableData>
+            </table>
+        </product>
+      </function>
+      <function name="aero/force/Drag_beta">
+        <description>Drag due to sideslip</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <abs><property>aero/beta-rad</property></abs>
+          <value>0.15</value>
+        </product>
+      </function>
+      <function name="aero/force/Drag_elevator">
+        <description>Drag due to elevator deflection</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <abs><property>fcs/elevator-pos-rad</property></abs>
+          <value>0.05</value>
+        </product>
+      </function>
+    </axis>
+
+    <axis name="SIDE">
+      <function name="aero/force/Side_beta">
+        <description>Side force due to sideslip</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>aero/beta-rad</property>
+          <value>-0.35</value>
+        </product>
+      </function>
+      <function name="aero/force/Side_roll_rate">
+        <description>Side force due to roll rate</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>aero/bi2vel</property>
+          <property>velocities/p-aero-rad_sec</property>
+          <value>-0.03</value>
+        </product>
+      </function>
+      <function name="aero/force/Side_yaw_rate">
+        <description>Side force due to yaw rate</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>aero/bi2vel</property>
+          <property>velocities/r-aero-rad_sec</property>
+          <value>0.2</value>
+        </product>
+      </function>
+      <function name="aero/force/Side_rudder">
+        <description>Side force due to rudder</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>fcs/rudder-pos-rad</property>
+          <value>0.15</value>
+        </product>
+      </function>
+    </axis>
+
+    <axis name="ROLL">
+      <function name="aero/moment/Roll_beta">
+        <description>Roll moment due to sideslip (dihedral effect)</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/bw-ft</property>
+          <property>aero/beta-rad</property>
+          <value>-0.18</value>
+        </product>
+      </function>
+      <function name="aero/moment/Roll_damp">
+        <description>Roll moment due to roll rate (damping)</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/bw-ft</property>
+          <property>aero/bi2vel</property>
+          <property>velocities/p-aero-rad_sec</property>
+          <value>-0.45</value>
+        </product>
+      </function>
+      <function name="aero/moment/Roll_yaw_rate">
+        <description>Roll moment due to yaw rate</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/bw-ft</property>
+          <property>aero/bi2vel</property>
+          <property>velocities/r-aero-rad_sec</property>
+          <value>0.1</value>
+        </product>
+      </function>
+      <function name="aero/moment/Roll_aileron">
+        <description>Roll moment due to aileron (positive: right wing down)</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/bw-ft</property>
+          <property>fcs/left-aileron-pos-rad</property>
+          <value>0.15</value>
+        </product>
+      </function>
+      <function name="aero/moment/Roll_rudder">
+        <description>Roll moment due to rudder</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/bw-ft</property>
+          <property>fcs/rudder-pos-rad</property>
+          <value>0.005</value>
+        </product>
+      </function>
+      <function name="aero/moment/Roll_rigging">
+        <description>Roll moment of the wing rigging (left wing washed in) that offsets most of the engine torque at cruise</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/bw-ft</property>
+          <value>0.0045</value>
+        </product>
+      </function>
+    </axis>
+
+    <axis name="PITCH">
+      <function name="aero/moment/Pitch_alpha">
+        <description>Pitch moment due to alpha (includes Cm0)</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/cbarw-ft</property>
+            <table>
+              <independentVar lookup="row">aero/alpha-rad</independentVar>
+              <tableData>
+                   -0.5236      0.3494
+                   -0.3491      0.2494
+                    0.0000      0.0400
+                    0.2618     -0.1171
+                    0.3491     -0.3694
+                    0.7854     -0.5003
+                    1.5708     -0.7360
+              </tableData>
+            </table>
+        </product>
+      </function>
+      <function name="aero/moment/Pitch_elevator">
+        <description>Pitch moment due to elevator</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/cbarw-ft</property>
+          <property>fcs/elevator-pos-rad</property>
+          <value>-1</value>
+        </product>
+      </function>
+      <function name="aero/moment/Pitch_damp">
+        <description>Pitch moment due to pitch rate</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/cbarw-ft</property>
+          <property>aero/ci2vel</property>
+          <property>velocities/q-aero-rad_sec</property>
+          <value>-10</value>
+        </product>
+      </function>
+      <function name="aero/moment/Pitch_alpha_rate">
+        <description>Pitch moment due to alpha rate</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/cbarw-ft</property>
+          <property>aero/ci2vel</property>
+          <property>aero/alphadot-rad_sec</property>
+          <value>-4</value>
+        </product>
+      </function>
+    </axis>
+
+    <axis name="YAW">
+      <function name="aero/moment/Yaw_beta">
+        <description>Yaw moment due to sideslip (weathercock)</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/bw-ft</property>
+          <property>aero/beta-rad</property>
+          <value>0.14</value>
+        </product>
+      </function>
+      <function name="aero/moment/Yaw_roll_rate">
+        <description>Yaw moment due to roll rate</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/bw-ft</property>
+          <property>aero/bi2vel</property>
+          <property>velocities/p-aero-rad_sec</property>
+          <value>-0.04</value>
+        </product>
+      </function>
+      <function name="aero/moment/Yaw_damp">
+        <description>Yaw moment due to yaw rate (damping)</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/bw-ft</property>
+          <property>aero/bi2vel</property>
+          <property>velocities/r-aero-rad_sec</property>
+          <value>-0.60</value>
+        </product>
+      </function>
+      <function name="aero/moment/Yaw_aileron">
+        <description>Adverse yaw due to aileron</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/bw-ft</property>
+          <property>fcs/left-aileron-pos-rad</property>
+          <value>-0.01</value>
+        </product>
+      </function>
+      <function name="aero/moment/Yaw_rudder">
+        <description>Yaw moment due to rudder (positive: trailing edge left, nose left)</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/bw-ft</property>
+          <property>fcs/rudder-pos-rad</property>
+          <value>-0.07</value>
+        </product>
+      </function>
+    </axis>
+
+  </aerodynamics>
+
+</fdm_config>
