@@ -240,3 +240,111 @@ TEST_CASE("turbine: bad engine files are refused naming file and element", "[pro
   bad_n.replace(bad_n.find("<maxn2> 100 </maxn2>"), 20, "<maxn2> 50 </maxn2>");
   CHECK_THROWS_WITH(Rig(bad_n), Catch::Contains("maxn2"));
 }
+
+namespace {
+
+// A turboprop whose power table is linear in N1 (0 hp at N1 0, 200 hp at N1 100, whatever the
+// rpm), EnginePowerVC 0.9, maxpower 150 hp, psfc 0.6 and the default combustion efficiency, on a
+// fixed-pitch propeller with flat coefficients (CT 0.1, CP 0.05).
+const char* kTurboprop = R"(<?xml version="1.0"?>
+<turboprop_engine name="test-tp">
+  <milthrust> 500 </milthrust>
+  <idlen1> 60 </idlen1>
+  <maxn1> 100 </maxn1>
+  <maxpower> 150 </maxpower>
+  <psfc> 0.6 </psfc>
+  <n1idle_max_delay> 2 </n1idle_max_delay>
+  <startern1> 20 </startern1>
+  <function name="EnginePowerVC"> <value> 0.9 </value> </function>
+  <table name="EnginePowerRPM_N1" type="internal">
+    <tableData>
+              0    100
+         0    0    200
+      3000    0    200
+    </tableData>
+  </table>
+  <table name="ITT_N1" type="internal">
+    <tableData>
+              0     1
+        0     0     0
+      100   300   700
+    </tableData>
+  </table>
+</turboprop_engine>
+)";
+
+const char* kFlatProp = R"(<propeller name="flat">
+  <ixx unit="SLUG*FT2"> 2.0 </ixx>
+  <diameter unit="IN"> 72 </diameter>
+  <numblades> 3 </numblades>
+  <gearratio> 1 </gearratio>
+  <table name="C_THRUST" type="internal"><tableData>
+    0.0 0.1
+    3.0 0.1
+  </tableData></table>
+  <table name="C_POWER" type="internal"><tableData>
+    0.0 0.05
+    3.0 0.05
+  </tableData></table>
+</propeller>)";
+
+}  // namespace
+
+TEST_CASE("turboprop: N1 by JSBSim's exponential seek, power from EnginePowerRPM_N1 * "
+          "EnginePowerVC capped at maxpower, fuel psfc / efficiency * power, the propeller's "
+          "explicit shaft step",
+          "[propulsion][turbine]") {
+  const test_paths::ScratchDir dir{"avsim_turboprop"};
+  write(dir.path / "aircraft" / "Engines" / "tp.xml", kTurboprop);
+  write(dir.path / "aircraft" / "Engines" / "flat.xml", kFlatProp);
+  const auto doc = fdm::xml::load_string(propulsion_xml("tp", "flat"), (dir.path / "aircraft" / "a.xml").string());
+  fdm::PropertyCatalog catalog;
+  Propulsion p;
+  p.load(doc.root(), dir.path / "aircraft", dir.path, catalog);
+  std::vector<double> v = catalog.make_values();
+  v[index(CoreProperty::AtmosphereTR)] = 518.67;
+  v[index(CoreProperty::AtmospherePPsf)] = 2116.22;
+  v[index(CoreProperty::AtmosphereRhoSlugsFt3)] = 0.0023768924;
+  v[index(CoreProperty::AtmosphereRhoSlSlugsFt3)] = 0.0023768924;
+  v[index(CoreProperty::AtmosphereAFps)] = 1116.45;
+  const auto at = [&](const char* name) -> double& {
+    const fdm::PropertyIndex i = catalog.find(name);
+    REQUIRE(i != fdm::kNoProperty);
+    return v[static_cast<std::size_t>(i)];
+  };
+  Eigen::Vector3d f, m;
+  at("fcs/throttle-pos-norm") = 0.5;
+  p.set_running(v.data(), 0, true);
+  CHECK(at("propulsion/engine/n1") == 100.0);
+  {
+    StepContext ctx{v.data(), 0.0};
+    p.run(ctx, f, m);  // the initial condition's evaluation: no power yet, still Run
+  }
+  CHECK(at("propulsion/engine/phase") == 1.0);
+  CHECK(at("propulsion/engine/power-hp") == 0.0);
+  StepContext ctx{v.data(), kDt};
+  p.run(ctx, f, m);
+  // N1 seeks 60 + 0.5 * 40 = 80 down with the time constant 2.4 * 2 s
+  const double n1 = (100.0 - 80.0) * std::exp(-kDt / 4.8) + 80.0;
+  CHECK(at("propulsion/engine/n1") == Approx(n1).epsilon(1e-12));
+  // power 200 * N1 / 100 * 0.9 = 179.96 hp, capped at 150
+  CHECK(at("propulsion/engine/power-hp") == Approx(150.0).epsilon(1e-12));
+  // fuel: psfc / efficiency(N1) * power; the default efficiency table is 12/16 at 96 % and 1
+  // at 100 %
+  const double eff = 0.75 + (n1 - 96.0) / 4.0 * 0.25;
+  CHECK(at("propulsion/engine/fuel-flow-rate-pps") == Approx(0.6 / eff * 150.0 / 3600.0).epsilon(1e-12));
+  // the propeller from rest: omega 0, so the excess torque is the power over 1 rad/s; rpm =
+  // 60 * (power / 1) / Ixx / (2 pi) * dt (the absorbed power at rest is the stationary
+  // estimate, 0 in still air)
+  CHECK(at("propulsion/engine/propeller-rpm") == Approx(60.0 * 150.0 * 550.0 / 2.0 / (2.0 * 3.14159265358979323846) * kDt).epsilon(1e-12));
+  // after 60 s: N1 near 80, the shaft at the balance of about 144 hp (200 * 0.8 * 0.9) with
+  // CP rho n^3 D^5
+  for (int k = 0; k < 7200; ++k) p.run(ctx, f, m);
+  const double n1_end = 80.0 + 20.0 * std::exp(-7201 * kDt / 4.8);
+  CHECK(at("propulsion/engine/n1") == Approx(n1_end).epsilon(1e-9));
+  CHECK(at("propulsion/engine/power-hp") == Approx(200.0 * n1_end / 100.0 * 0.9).epsilon(1e-9));
+  const double n_rps = std::cbrt(144.0 * 550.0 / (0.05 * 0.0023768924 * std::pow(6.0, 5)));
+  CHECK(at("propulsion/engine/propeller-rpm") == Approx(n_rps * 60.0).epsilon(1e-5));
+  CHECK(at("propulsion/engine/thrust-lbs") == Approx(0.1 * 0.0023768924 * n_rps * n_rps * std::pow(6.0, 4)).epsilon(1e-5));
+  CHECK(f.x() == Approx(at("propulsion/engine/thrust-lbs")).epsilon(1e-12));
+}
