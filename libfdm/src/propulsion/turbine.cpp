@@ -455,11 +455,16 @@ double turbine_engine_step(const EngineDef& e, double* v, const TurbineEnv& env)
 
 }  // namespace
 
+Eigen::Vector3d thrust_axis(double pitch_rad, double yaw_rad) {
+  // (the usual unturned thruster without the trigonometric calls: the same numbers)
+  if (pitch_rad == 0.0 && yaw_rad == 0.0) return Eigen::Vector3d(1.0, 0.0, -pitch_rad);
+  const double cp = std::cos(pitch_rad), sp = std::sin(pitch_rad);
+  return Eigen::Vector3d(cp * std::cos(yaw_rad), cp * std::sin(yaw_rad), -sp);
+}
+
 void add_thruster_load(const EngineDef& e, const double* v, double thrust_lbs, const Eigen::Vector3d& cg_in,
                        Eigen::Vector3d& force, Eigen::Vector3d& moment) {
-  const double pitch = v[e.p.pitch_angle], yaw = v[e.p.yaw_angle];
-  const double cp = std::cos(pitch), sp = std::sin(pitch), cy = std::cos(yaw), sy = std::sin(yaw);
-  const Eigen::Vector3d f = thrust_lbs * Eigen::Vector3d(cp * cy, cp * sy, -sp);
+  const Eigen::Vector3d f = thrust_lbs * thrust_axis(v[e.p.pitch_angle], v[e.p.yaw_angle]);
   const Eigen::Vector3d& at = e.thruster_location_in;
   const Eigen::Vector3d arm_ft((cg_in.x() - at.x()) / 12.0, (at.y() - cg_in.y()) / 12.0,
                                (cg_in.z() - at.z()) / 12.0);
@@ -488,7 +493,8 @@ void step_turbine_engines(const PropulsionData& d, double* v, const TurbineEnv& 
       run_engine_functions(s.pre, v, env.rng);
       const double raw = turbine_engine_step(e, v, env);
       // JSBSim's direct thruster: the engine's thrust turned by the reverser
-      const double thrust = std::cos(v[p.reverser_angle]) * raw;
+      const double reverser = v[p.reverser_angle];
+      const double thrust = reverser == 0.0 ? raw : std::cos(reverser) * raw;
       v[p.thrust_lbs] = thrust;
       run_engine_functions(s.post, v, env.rng);
       const double fuel_pps = v[s.p.fuel_flow_pph] / 3600.0;

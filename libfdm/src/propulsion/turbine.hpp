@@ -116,6 +116,9 @@ double turbine_trim_thrust(const TurbineSpec& s, const double* v, double throttl
 // Evaluates engine functions in order, each writing its output property.
 void run_engine_functions(const std::vector<EngineFunction>& fs, double* v, Rng* rng);
 
+// The unit thrust axis in body axes for engine[i]/pitch-angle-rad and yaw-angle-rad.
+Eigen::Vector3d thrust_axis(double pitch_rad, double yaw_rad);
+
 // Adds a thruster's force (`thrust_lbs` along its axis, turned by engine[i]/pitch-angle-rad and
 // yaw-angle-rad, body axes, lbf) and its moment about the CG (lbf*ft).
 void add_thruster_load(const EngineDef& e, const double* v, double thrust_lbs,

@@ -386,9 +386,7 @@ void step_turboprop(const PropulsionData& d, const EngineDef& e, double* v, cons
   if (engine_rpm <= 0.1) power_ftlbps = std::max(power_ftlbps, 0.0);
 
   // propeller (JSBSim's FGPropeller::Calculate): blade angle, then loads at the rpm of the step
-  const double pitch_rad = v[p.pitch_angle], yaw_rad = v[p.yaw_angle];
-  const Eigen::Vector3d ax(std::cos(pitch_rad) * std::cos(yaw_rad), std::cos(pitch_rad) * std::sin(yaw_rad),
-                           -std::sin(pitch_rad));
+  const Eigen::Vector3d ax = thrust_axis(v[p.pitch_angle], v[p.yaw_angle]);
   const double v_axial = env.uvw.dot(ax);
   double pitch = v[p.blade_angle];
   if (!ps.variable_pitch) {
