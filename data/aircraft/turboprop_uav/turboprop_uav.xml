@@ -98,6 +98,7 @@
       <feed>0</feed>
       <thruster file="prop_72in_cs3">
         <sense>1</sense>
+        <p_factor>5.0</p_factor>
         <location unit="M">
           <x>0.100</x>
           <y>0.000</y>

@@ -463,9 +463,9 @@ Eigen::Vector3d thrust_axis(double pitch_rad, double yaw_rad) {
 }
 
 void add_thruster_load(const EngineDef& e, const double* v, double thrust_lbs, const Eigen::Vector3d& cg_in,
-                       Eigen::Vector3d& force, Eigen::Vector3d& moment) {
+                       Eigen::Vector3d& force, Eigen::Vector3d& moment, const Eigen::Vector3d* location_in) {
   const Eigen::Vector3d f = thrust_lbs * thrust_axis(v[e.p.pitch_angle], v[e.p.yaw_angle]);
-  const Eigen::Vector3d& at = e.thruster_location_in;
+  const Eigen::Vector3d& at = location_in ? *location_in : e.thruster_location_in;
   const Eigen::Vector3d arm_ft((cg_in.x() - at.x()) / 12.0, (at.y() - cg_in.y()) / 12.0,
                                (cg_in.z() - at.z()) / 12.0);
   force += f;

@@ -120,10 +120,11 @@ void run_engine_functions(const std::vector<EngineFunction>& fs, double* v, Rng*
 Eigen::Vector3d thrust_axis(double pitch_rad, double yaw_rad);
 
 // Adds a thruster's force (`thrust_lbs` along its axis, turned by engine[i]/pitch-angle-rad and
-// yaw-angle-rad, body axes, lbf) and its moment about the CG (lbf*ft).
+// yaw-angle-rad, body axes, lbf) and its moment about the CG (lbf*ft), the force acting at
+// `location_in` (structural frame, in; nullptr: the thruster's location).
 void add_thruster_load(const EngineDef& e, const double* v, double thrust_lbs,
                        const Eigen::Vector3d& cg_in, Eigen::Vector3d& force_lbf,
-                       Eigen::Vector3d& moment_lbsft);
+                       Eigen::Vector3d& moment_lbsft, const Eigen::Vector3d* location_in = nullptr);
 
 // One step of every turbine-family engine of `d` (each EngineDef with a turbine spec): engine,
 // thruster, fuel. Adds their force (body axes, lbf) and moment (about the CG, lbf*ft).

@@ -24,7 +24,7 @@
 // propeller's engine-rpm, propeller-rpm, blade-angle, thrust-lbs, advance-ratio,
 // thrust-coefficient, power-coefficient, helical-tip-Mach, propeller-torque-ftlb,
 // propeller-power-ftlbps, prop-induced-velocity_fps.
-// Not modelled: the reverse pitch (reversepitch) and P-factor of a turboprop's propeller.
+// Not modelled: the reverse pitch (reversepitch) of a turboprop's propeller.
 #include "propulsion/turboprop.hpp"
 
 #include <algorithm>
@@ -429,7 +429,22 @@ void step_turboprop(const PropulsionData& d, const EngineDef& e, double* v, cons
   v[p.fuel_flow_pps] = fuel_pps;
   v[p.fuel_flow_gph] = fuel_pps * e.gph_per_pps;
 
-  add_thruster_load(e, v, o.thrust_lbs, env.cg_in, force, moment);
+  // P-factor as JSBSim models it (and propulsion.cpp for the piston engines): the thrust acts
+  // off the hub, shifted in proportion to the angle between the shaft and the airflow
+  Eigen::Vector3d at = e.thruster_location_in;
+  if (e.p_factor_applies) {
+    const double pr = v[p.pitch_angle], yr = v[p.yaw_angle];
+    const Eigen::Vector3d ay(-std::sin(yr), std::cos(yr), 0.0);
+    const Eigen::Vector3d az(std::sin(pr) * std::cos(yr), std::sin(pr) * std::sin(yr), std::cos(pr));
+    const double vt = env.uvw.dot(ay), wt = env.uvw.dot(az);
+    const double tangential = std::hypot(vt, wt);
+    if (tangential > 1e-4) {
+      const double factor = e.sense * e.p_factor * std::atan2(tangential, v_axial) / tangential;
+      at.y() += factor * wt;
+      at.z() += factor * vt;
+    }
+  }
+  add_thruster_load(e, v, o.thrust_lbs, env.cg_in, force, moment, &at);
   // torque reaction and the gyroscopic moment, as for the piston engines' propellers
   const Eigen::Vector3d pqr_i(v[index(CoreProperty::VelocitiesPiRadSec)], v[index(CoreProperty::VelocitiesQiRadSec)],
                               v[index(CoreProperty::VelocitiesRiRadSec)]);
