@@ -434,10 +434,14 @@ void step_turboprop(const PropulsionData& d, const EngineDef& e, double* v, cons
   Eigen::Vector3d at = e.thruster_location_in;
   if (e.p_factor_applies) {
     const double pr = v[p.pitch_angle], yr = v[p.yaw_angle];
-    const Eigen::Vector3d ay(-std::sin(yr), std::cos(yr), 0.0);
-    const Eigen::Vector3d az(std::sin(pr) * std::cos(yr), std::sin(pr) * std::sin(yr), std::cos(pr));
-    const double vt = env.uvw.dot(ay), wt = env.uvw.dot(az);
-    const double tangential = std::hypot(vt, wt);
+    double vt = env.uvw.y(), wt = env.uvw.z();  // an unturned thruster's y and z axes are the body's
+    if (pr != 0.0 || yr != 0.0) {
+      const Eigen::Vector3d ay(-std::sin(yr), std::cos(yr), 0.0);
+      const Eigen::Vector3d az(std::sin(pr) * std::cos(yr), std::sin(pr) * std::sin(yr), std::cos(pr));
+      vt = env.uvw.dot(ay);
+      wt = env.uvw.dot(az);
+    }
+    const double tangential = std::sqrt(vt * vt + wt * wt);  // (JSBSim's Magnitude(eV, eW))
     if (tangential > 1e-4) {
       const double factor = e.sense * e.p_factor * std::atan2(tangential, v_axial) / tangential;
       at.y() += factor * wt;
