@@ -28,6 +28,7 @@
 #include "propulsion/turboprop.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "propulsion/propulsion_impl.hpp"
@@ -40,6 +41,10 @@ struct TurbopropProps {
                 oil_pressure_psi = kNoProperty, oil_temp_degf = kNoProperty,
                 oil_temp_k = kNoProperty, fuel_flow_pph = kNoProperty, start_time = kNoProperty,
                 old_throttle = kNoProperty, hold_run = kNoProperty;
+  // exp(-dt / tau) of the exponential seeks' time constants (kTau order) for the step length
+  // `exp_dt`, kept so that a step computes none while dt stays the same
+  PropertyIndex exp_dt = kNoProperty;
+  std::array<PropertyIndex, 10> exp_k{};
 };
 
 struct TurbopropSpec {
@@ -70,11 +75,18 @@ double seek(double x, double target, double up, double down, double dt) {
   return x;
 }
 
-// JSBSim's exponential approach (ExpSeek): time constants `up_s` and `down_s`.
-double exp_seek(double x, double target, double up_s, double down_s, double dt) {
-  if (x > target) return (x - target) * std::exp(-dt / down_s) + target;
-  if (x < target) return (target - x) * (1.0 - std::exp(-dt / up_s)) + x;
+// JSBSim's exponential approach (ExpSeek) with the factors exp(-dt / tau) of its time constants
+// up and down: the same numbers as computing them in place.
+double exp_seek(double x, double target, double up_factor, double down_factor) {
+  if (x > target) return (x - target) * down_factor + target;
+  if (x < target) return (target - x) * (1.0 - up_factor) + x;
   return x;
+}
+
+// The seeks' time constants, in TurbopropProps::exp_k's order.
+std::array<double, 10> time_constants(const TurbopropSpec& s) {
+  const double d = s.idle_max_delay_s;
+  return {d, d * 2.4, d * 2.5, d * 5.0, d * 6.0, d * 4.0, 300.0, 400.0, s.itt_delay_s, s.itt_delay_s * 1.2};
 }
 
 double oil_pressure_psi(double n1, double oil_t_k) {
@@ -177,6 +189,11 @@ std::shared_ptr<const TurbopropSpec> load_turboprop_spec(const xml::Element& e, 
   c.set_default_value(p.start_time, -1.0);
   p.old_throttle = c.intern(engine_prop(i, "internal/ielu-throttle"));
   p.hold_run = c.intern(engine_prop(i, "internal/hold-run"));
+  p.exp_dt = c.intern(engine_prop(i, "internal/exp-dt"), -1.0);
+  c.set_default_value(p.exp_dt, -1.0);
+  for (std::size_t k = 0; k < p.exp_k.size(); ++k) {
+    p.exp_k[k] = c.intern(engine_prop(i, ("internal/exp-factor-" + std::to_string(k)).c_str()));
+  }
   return sp;
 }
 
@@ -194,6 +211,12 @@ double turboprop_power_hp(const EngineDef& e, double* v, const TurbineEnv& env, 
     if (env.settle && !env.trimming) return 0.0;
     v[q.hold_run] = 0.0;
   }
+  if (v[q.exp_dt] != dt) {
+    const std::array<double, 10> tau = time_constants(s);
+    for (std::size_t k = 0; k < tau.size(); ++k) v[q.exp_k[k]] = std::exp(-dt / tau[k]);
+    v[q.exp_dt] = dt;
+  }
+  const auto K = [&](int k) { return v[q.exp_k[static_cast<std::size_t>(k)]]; };
   double throttle = v[p.throttle];
   const bool reversed = v[q.reverser] != 0.0;
   if (reversed) {
@@ -263,11 +286,11 @@ double turboprop_power_hp(const EngineDef& e, double* v, const TurbineEnv& env, 
     case TurbinePhase::Off: {
       running = false;
       ff = seek(ff, 0.0, 800.0, 800.0, dt);
-      n1 = exp_seek(n1, env.qbar_psf / 15.0, s.idle_max_delay_s * 2.5, s.idle_max_delay_s * 5.0, dt);
-      oil_t = exp_seek(oil_t, 273.15 + tat, 400.0, 400.0, dt);
-      eng_t = exp_seek(eng_t, tat, 300.0, 400.0, dt);
+      n1 = exp_seek(n1, env.qbar_psf / 15.0, K(2), K(3));
+      oil_t = exp_seek(oil_t, 273.15 + tat, K(7), K(7));
+      eng_t = exp_seek(eng_t, tat, K(6), K(7));
       const double goal = s.itt_n1.lookup(n1, 0.1) + (n1 > 20.0 ? 0.0 : (20.0 - n1) / 20.0 * eng_t);
-      itt = exp_seek(itt, goal, s.itt_delay_s, s.itt_delay_s * 1.2, dt);
+      itt = exp_seek(itt, goal, K(8), K(9));
       oil_p = oil_pressure_psi(n1, oil_t);
       hp = engine_rpm > 5.0 ? -0.012 : 0.0;  // friction while the propeller turns (JSBSim)
       break;
@@ -276,13 +299,13 @@ double turboprop_power_hp(const EngineDef& e, double* v, const TurbineEnv& env, 
       running = true;
       starter = false;
       const double old_n1 = n1;
-      n1 = exp_seek(n1, s.idle_n1 + throttle * n1_factor, s.idle_max_delay_s, s.idle_max_delay_s * 2.4, dt);
+      n1 = exp_seek(n1, s.idle_n1 + throttle * n1_factor, K(0), K(1));
       hp = shaft_hp(n1);
       efficiency = s.combustion_efficiency.lookup(n1);
       ff = s.psfc / efficiency * hp;
-      eng_t = exp_seek(eng_t, itt, 300.0, 400.0, dt);
+      eng_t = exp_seek(eng_t, itt, K(6), K(7));
       const double goal = s.itt_n1.lookup((n1 - old_n1) * 300.0 + n1, 1.0);
-      itt = exp_seek(itt, goal, s.itt_delay_s, s.itt_delay_s * 1.2, dt);
+      itt = exp_seek(itt, goal, K(8), K(9));
       oil_p = oil_pressure_psi(n1, oil_t);
       oil_t = seek(oil_t, 353.15, 0.4 - n1 * 0.001, 0.04, dt);
       if (cutoff || starved) phase = TurbinePhase::Off;
@@ -291,11 +314,11 @@ double turboprop_power_hp(const EngineDef& e, double* v, const TurbineEnv& env, 
     case TurbinePhase::SpinUp: {
       running = false;
       ff = 0.0;
-      n1 = exp_seek(n1, s.starter_n1, s.idle_max_delay_s * 6.0, s.idle_max_delay_s * 2.4, dt);
-      eng_t = exp_seek(eng_t, tat, 300.0, 400.0, dt);
+      n1 = exp_seek(n1, s.starter_n1, K(4), K(1));
+      eng_t = exp_seek(eng_t, tat, K(6), K(7));
       const double goal = s.itt_n1.lookup(n1, 0.1) + (n1 > 20.0 ? 0.0 : (20.0 - n1) / 20.0 * eng_t);
-      itt = exp_seek(itt, goal, s.itt_delay_s, s.itt_delay_s * 1.2, dt);
-      oil_t = exp_seek(oil_t, 273.15 + tat, 400.0, 400.0, dt);
+      itt = exp_seek(itt, goal, K(8), K(9));
+      oil_t = exp_seek(oil_t, 273.15 + tat, K(7), K(7));
       oil_p = oil_pressure_psi(n1, oil_t);
       hp = shaft_hp(n1);
       if (start_time >= 0.0) start_time += dt;
@@ -311,12 +334,12 @@ double turboprop_power_hp(const EngineDef& e, double* v, const TurbineEnv& env, 
         cranking = true;
         if (n1 < s.idle_n1) {
           hp = shaft_hp(n1);
-          n1 = exp_seek(n1, s.idle_n1 * 1.1, s.idle_max_delay_s * 4.0, s.idle_max_delay_s * 2.4, dt);
+          n1 = exp_seek(n1, s.idle_n1 * 1.1, K(5), K(1));
           efficiency = s.combustion_efficiency.lookup(n1);
           ff = s.psfc / efficiency * hp;
-          eng_t = exp_seek(eng_t, itt, 300.0, 400.0, dt);
+          eng_t = exp_seek(eng_t, itt, K(6), K(7));
           const double goal = s.itt_n1.lookup((n1 - old_n1) * 300.0 + n1, 1.0);
-          itt = exp_seek(itt, goal, s.itt_delay_s, s.itt_delay_s * 1.2, dt);
+          itt = exp_seek(itt, goal, K(8), K(9));
           oil_p = oil_pressure_psi(n1, oil_t);
           oil_t = seek(oil_t, 353.15, 0.4 - n1 * 0.001, 0.04, dt);
         } else {
@@ -402,7 +425,7 @@ void step_turboprop(const PropulsionData& d, const EngineDef& e, double* v, cons
   }
   const AirState air{v[index(CoreProperty::AtmosphereRhoSlugsFt3)], v[index(CoreProperty::AtmospherePPsf)], env.t_r,
                      v[index(CoreProperty::AtmosphereAFps)]};
-  const PropOutput o = propeller_loads(ps, air.rho_slugft3, air.a_fps, v_axial, rpm, pitch);
+  const PropOutput o = propeller_loads(ps, air.rho_slugft3, air.a_fps, v_axial, rpm, pitch, false, &v[p.j_row]);
   const double omega = rpm / 60.0 * 2.0 * units::kPi;
   const double excess_lbsft = (power_ftlbps - o.power_ftlbps) / (omega > 0.0 ? omega : 1.0);
   double rpm_new = (rpm / 60.0 + excess_lbsft / ps.ixx_slugft2 / (2.0 * units::kPi) * dt) * 60.0;
