@@ -123,7 +123,12 @@ TEST_CASE("avsim-fdm and the reference JSBSim fly our turbine and turboprop airc
     }
     table << std::left << std::setw(36) << c.script;
     for (const Quantity& q : all) {
-      const conformance::Metric m = conformance::compare(f.series(q, true), f.series(q, false), q, kStartS);
+      const conformance::Series ref = f.series(q, true), ours = f.series(q, false);
+      // ours must cover the reference's time span (a run that stopped early cannot agree)
+      REQUIRE(!ref.t.empty());
+      REQUIRE(!ours.t.empty());
+      CHECK(ours.t.back() >= ref.t.back() - 0.2);
+      const conformance::Metric m = conformance::compare(ref, ours, q, kStartS);
       std::ostringstream cell;
       cell << q.label << " " << std::setprecision(3) << m.error << " (" << std::fixed << std::setprecision(1)
            << 100.0 * m.ratio() << "%)" << (m.ratio() > q.tolerance ? "!" : "");
