@@ -17,6 +17,7 @@
 #include "fdm/error.hpp"
 #include "fdm/units.hpp"
 #include "propulsion/propulsion_impl.hpp"
+#include "propulsion/rotor.hpp"
 
 namespace fs = std::filesystem;
 
@@ -394,6 +395,7 @@ double commanded_pitch(const EngineDef& e, const double* v) {
 // Puts one engine in its steady state at the current controls and flight condition: manifold
 // pressure at its target, governed blade angle, propeller rpm at the torque balance.
 [[gnu::noinline]] void settle_engine(const EngineDef& e, double* v) {
+  if (e.thruster == ThrusterType::Rotor) return;  // Propulsion::set_running settles rotors
   const AirState air = read_air(v);
   const Axes ax = thruster_axes(v[e.p.pitch_angle], v[e.p.yaw_angle]);
   const Eigen::Vector3d uvw(v[index(CoreProperty::VelocitiesUAeroFps)],
@@ -485,6 +487,7 @@ double commanded_pitch(const EngineDef& e, const double* v) {
     v[e.p.running] = 1.0;
     v[e.p.starved] = 0.0;
     settle_engine(e, v);
+    if (e.rotor && e.type == EngineType::Piston) start_rotor_at(e, v, 2.0 * e.piston.idlerpm);
     // JSBSim starts a running piston engine's propeller at no less than twice the idle rpm (at
     // the engine), whatever the controls say: settled at idle throttle, a constant-speed
     // propeller could sit below the 80 % of idle at which the engine stops on the first step.
@@ -506,6 +509,74 @@ double commanded_pitch(const EngineDef& e, const double* v) {
 }
 
 }  // namespace
+
+AirState read_propulsion_air(const double* v) { return read_air(v); }
+
+// The engine half of a rotor engine's step (rotor.cpp steps the rotor and the transmission): the
+// piston engine's rules and model as engine_step applies them to a propeller's engine, at the
+// transmission's engine speed; JSBSim's rules at any step, a zero one included (its RunIC
+// evaluation): the manifold pressure lag holds at dt = 0, the engine stops below 80 % of idle.
+double engine_shaft_power_ftlbps(const PropulsionData& d, std::size_t ei, double* v,
+                                 const AirState& air, double engine_rpm, double dt, bool burn_fuel) {
+  const EngineDef& e = d.engines[ei];
+  const EngineProps& p = e.p;
+  if (v[p.set_running] != v[p.running_seen]) {
+    apply_running(d, v, static_cast<int>(ei), v[p.set_running] != 0.0, true);
+  }
+  const double throttle = std::clamp(v[p.throttle], 0.0, 1.0);
+  double power_hp = 0.0, fuel_pph = 0.0;
+  if (e.type == EngineType::Piston) {
+    const PistonSpec& s = e.piston;
+    const double mixture = std::clamp(v[p.mixture], 0.0, 1.0);
+    const int magnetos = magneto_setting(v[p.magneto]);
+    const bool fuel = piston_fuel_available(d, e, v) && v[p.cutoff] == 0.0;
+    const double phi = piston_equivalence_ratio(mixture, air.p_psf);
+    const double me = piston_mixture_efficiency(s, phi, v[p.mixture_row]);
+    const bool spark = magnetos != 0;
+    const bool cranking = v[p.starter] != 0.0;
+    const bool fuel_flows = fuel && phi > 0.0;
+    bool running = v[p.running] != 0.0;
+    if (running && (!spark || !fuel_flows || engine_rpm < 0.8 * s.idlerpm)) running = false;
+    if (!running && spark && fuel_flows && engine_rpm > 0.8 * s.idlerpm) running = true;
+    const int boost_speed = piston_boost_speed(s, static_cast<int>(v[p.boost_speed]), air.p_psf);
+    const double target = piston_tmap_target_pa(s, throttle, air.p_psf,
+                                                v[index(CoreProperty::PropulsionPtLbsSqft)], engine_rpm);
+    double tmap = v[p.tmap_pa];
+    if (s.man_press_lag_s <= dt) tmap = target;
+    else tmap += (target - tmap) * dt / s.man_press_lag_s;
+    const double map = piston_boosted_map_pa(s, tmap, engine_rpm, boost_speed, throttle);
+    const PistonOutput po = piston_torque_at_mixture(s, air, map, tmap, engine_rpm, phi, me, magnetos,
+                                                     running, cranking);
+    power_hp = po.power_hp;
+    fuel_pph = po.fuel_pph;
+    // JSBSim stops an engine whose indicated power falls below 1/8 hp (after this step's power)
+    if (running && po.indicated_hp < 0.125) running = false;
+    v[p.running] = running ? 1.0 : 0.0;
+    v[p.cranking] = cranking ? 1.0 : 0.0;
+    v[p.starved] = fuel ? 0.0 : 1.0;
+    v[p.tmap_pa] = tmap;
+    v[p.map_pa] = map;
+    v[p.map_inhg] = map / units::kInHgToPa;
+    v[p.boost_speed] = boost_speed;
+  } else {
+    power_hp = v[p.running] != 0.0 ? e.electric.power_hp * throttle : 0.0;
+    v[p.cranking] = 0.0;
+    v[p.starved] = 0.0;
+  }
+  const double fuel_pps = fuel_pph / 3600.0;
+  if (burn_fuel && fuel_pps > 0.0 && v[d.fuel_freeze] == 0.0) {
+    const double need = fuel_pps * dt;
+    const double got = draw_fuel(e, v, need);
+    v[p.fuel_used_lbs] += got;
+    if (got < 0.999 * need) v[p.starved] = 1.0;
+  }
+  v[p.fuel_flow_pps] = fuel_pps;
+  v[p.fuel_flow_gph] = fuel_pps * e.gph_per_pps;
+  v[p.power_hp] = power_hp;
+  v[p.set_running] = v[p.running];
+  v[p.running_seen] = v[p.running];
+  return power_hp * kHpToFtLbfPerS;
+}
 
 // ---------------------------------------------------------------------------------------------
 // File resolution
@@ -639,6 +710,7 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     const xml::Document thruster_doc = xml::load_file(thruster_path);
     const xml::Element tr = thruster_doc.root();
     Eigen::Vector3d thruster_orient = engine_orient;
+    std::shared_ptr<RotorDef> rotor;
     if (tr.name() == "propeller") {
       e.thruster = ThrusterType::Propeller;
       load_propeller(tr, e.prop);
@@ -647,10 +719,19 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     } else if (tr.name() == "direct") {
       e.thruster = ThrusterType::Direct;
       tr.warn_unknown_children({"documentation", "description"});
-    } else if (tr.name() == "nozzle" || tr.name() == "rotor") {
-      tr.fail("<" + tr.name() + "> thrusters are not supported (propeller and direct are)");
+    } else if (tr.name() == "rotor") {
+      e.thruster = ThrusterType::Rotor;
+      rotor = std::make_shared<RotorDef>();
+      std::vector<double> gear_ratios;
+      for (const EngineDef& prev : d->engines) {
+        gear_ratios.push_back(prev.rotor ? prev.rotor->spec.gear_ratio
+                              : prev.thruster == ThrusterType::Propeller ? prev.prop.gear_ratio : 1.0);
+      }
+      load_rotor(tr, i, gear_ratios.data(), static_cast<int>(d->engines.size()), rotor->spec);
+    } else if (tr.name() == "nozzle") {
+      tr.fail("<" + tr.name() + "> thrusters are not supported (propeller, direct and rotor are)");
     } else {
-      tr.fail("expected <propeller> or <direct> as the root element, found <" + tr.name() + ">");
+      tr.fail("expected <propeller>, <direct> or <rotor> as the root element, found <" + tr.name() + ">");
     }
     if (xml::Element s = th.child("sense")) e.sense = s.number();
     if (xml::Element p = th.child("p_factor")) e.p_factor = p.number();
@@ -663,6 +744,18 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     xml::Element thruster_o = th.child("orientation");
     if (!thruster_o) thruster_o = th.child("orient");
     if (thruster_o) thruster_orient = thruster_o.triplet("RAD", true);
+    if (rotor) {
+      // JSBSim's rotor: sense below -0.1 clockwise (-1), below 0.1 coaxial (0), else +1; its
+      // shaft turned by all three <orient> angles
+      const double sense = th.child_number("sense", "", 1.0);
+      rotor->sense = sense < -0.1 ? -1.0 : sense < 0.1 ? 0.0 : 1.0;
+      rotor->location_in = e.thruster_location_in;
+      rotor->roll_rad = thruster_orient.x();
+      rotor->pitch_rad = thruster_orient.y();
+      rotor->yaw_rad = thruster_orient.z();
+      rotor->body_from_thruster = rotor_body_from_thruster(thruster_orient.x(), thruster_orient.y(),
+                                                           thruster_orient.z());
+    }
 
     // Constants of the step, computed here as the step computed them
     e.p_factor_applies = e.p_factor > 1e-4 && e.thruster == ThrusterType::Propeller;
@@ -756,6 +849,12 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
       if (slots[k] != slots[0] + static_cast<PropertyIndex>(k)) block = false;
     }
     e.block_base = block ? slots[0] : kNoProperty;
+    if (rotor) {
+      intern_rotor_properties(i, *rotor, c);
+      e.rotor = std::move(rotor);
+      e.block_base = kNoProperty;  // (its step indexes through e.p)
+      d->has_rotor = true;
+    }
     if (e.type == EngineType::Electric) {
       c.set_default_value(p.running, 1.0);
       c.set_default_value(p.set_running, 1.0);
@@ -811,10 +910,22 @@ int Propulsion::engine_of_set_running(PropertyIndex index) const {
 
 void Propulsion::set_running(double* values, int engine, bool running, bool keep_mixture_command) const {
   const int n = engine_count();
+  // JSBSim searches the steady state of every engine after starting one (GetSteadyState); the
+  // propellers' steady state is found in apply_running, the rotors' by time marching here
+  const auto settle_rotors = [&] {
+    if (!data_->has_rotor || !running) return;
+    for (int k = 0; k < n; ++k) {
+      if (data_->engines[static_cast<std::size_t>(k)].rotor) rotor_engine_settle(*data_, static_cast<std::size_t>(k), values);
+    }
+  };
   if (engine == -1) {
-    for (int i = 0; i < n; ++i) apply_running(*data_, values, i, running, keep_mixture_command);
+    for (int i = 0; i < n; ++i) {
+      apply_running(*data_, values, i, running, keep_mixture_command);
+      settle_rotors();
+    }
   } else if (engine >= 0 && engine < n) {
     apply_running(*data_, values, engine, running, keep_mixture_command);
+    settle_rotors();
   }
 }
 
@@ -1114,6 +1225,21 @@ template <bool kPiston, bool kProp>
   engine_step<kPiston, kProp, false, true>(d, ei, v, env, force, moment);
 }
 
+// An engine with a <rotor> thruster (rotor.cpp), with what the rotor reads of the flight
+// condition. Out of line: only helicopters come here (their engines are never one block).
+[[gnu::noinline]] void step_rotor_engine(const PropulsionData& d, std::size_t ei, double* v,
+                                         const StepEnv& env, bool settle, Eigen::Vector3d& force,
+                                         Eigen::Vector3d& moment) {
+  RotorInputs in;
+  in.rho_slugft3 = env.air.rho_slugft3;
+  in.uvw_aero_fps = env.uvw;
+  in.pqr_aero_rad_s = Eigen::Vector3d(v[index(CoreProperty::VelocitiesPAeroRadSec)],
+                                      v[index(CoreProperty::VelocitiesQAeroRadSec)],
+                                      v[index(CoreProperty::VelocitiesRAeroRadSec)]);
+  in.cg_in = env.cg_in;
+  rotor_engine_step(d, ei, v, env.air, in, env.dt_s, settle, true, force, moment);
+}
+
 // Every engine through its indices (e.p), each with the body of its kind; kSettle: the
 // settling pass (trim, dt == 0) rather than a time step.
 template <bool kSettle>
@@ -1121,6 +1247,10 @@ template <bool kSettle>
                                                     Eigen::Vector3d& force, Eigen::Vector3d& moment) {
   for (std::size_t ei = 0; ei < d.engines.size(); ++ei) {
     const EngineDef& e = d.engines[ei];
+    if (e.thruster == ThrusterType::Rotor) [[unlikely]] {
+      step_rotor_engine(d, ei, v, env, kSettle, force, moment);
+      continue;
+    }
     const bool piston = e.type == EngineType::Piston;
     const bool prop = e.thruster == ThrusterType::Propeller;
     if (piston && prop) engine_step<true, true, kSettle>(d, ei, v, env, force, moment);

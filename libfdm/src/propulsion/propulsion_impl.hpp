@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <memory>
 #include <cmath>
 #include <type_traits>
 #include <string>
@@ -221,7 +222,9 @@ struct ElectricSpec {
 };
 
 enum class EngineType { Piston, Electric };
-enum class ThrusterType { Propeller, Direct };
+enum class ThrusterType { Propeller, Direct, Rotor };
+
+struct RotorDef;  // rotor.hpp
 
 struct PropellerSpec {
   double ixx_slugft2 = 0.0;
@@ -336,6 +339,8 @@ struct EngineDef {
   // (p.x == block_base + kEngineBlockLayout.x for every field: they were new names when load
   // interned them), else kNoProperty
   PropertyIndex block_base = kNoProperty;
+  // the <rotor> thruster (thruster == ThrusterType::Rotor), else null
+  std::shared_ptr<const RotorDef> rotor;
 };
 
 struct TankDef {
@@ -363,7 +368,8 @@ struct PropulsionData {
   std::vector<EngineDef> engines;
   std::vector<TankDef> tanks;
   // globals
-  bool engine_blocks = false;  // every engine's block_base is set
+  bool engine_blocks = false;  // every engine's block_base is set (never with a rotor)
+  bool has_rotor = false;      // an engine drives a <rotor> (its step goes through rotor.cpp)
   PropertyIndex magneto_cmd = kNoProperty, starter_cmd = kNoProperty, cutoff_cmd = kNoProperty,
                 set_running = kNoProperty, fuel_freeze = kNoProperty,
                 total_oxidizer = kNoProperty;
