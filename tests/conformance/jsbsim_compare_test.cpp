@@ -141,15 +141,15 @@ struct Metric {
   double ratio() const { return scale > 0 ? error / scale : INFINITY; }
 };
 
-Metric compare(const Series& ref, const Series& ours, const Quantity& q) {
+Metric compare(const Series& ref, const Series& ours, const Quantity& q, double start_s = kStartS) {
   Metric m;
-  const double ref0 = ref.at(kStartS);
-  const double ours0 = ours.at(kStartS);
+  const double ref0 = ref.at(start_s);
+  const double ours0 = ours.at(start_s);
   // A heading unwrapped in one program may sit a turn away from the other's.
   const double turn = q.is_heading ? 360.0 * std::round((ours0 - ref0) / 360.0) : 0.0;
   double excursion = 0.0;
   for (std::size_t i = 0; i < ref.t.size(); ++i) {
-    if (ref.t[i] < kStartS) continue;
+    if (ref.t[i] < start_s) continue;
     excursion = std::max(excursion, std::fabs(ref.x[i] - ref0));
     const double e = std::fabs(ours.at(ref.t[i]) - turn - ref.x[i]);
     if (e > m.error) {
@@ -355,4 +355,99 @@ TEST_CASE("avsim-fdm and the reference JSBSim fly our aircraft alike (airspeed w
   std::error_code ec;
   if (failures == known) fs::remove_all(base, ec);
   else WARN("outputs kept in " << base.string());
+}
+
+namespace {
+
+// Our helicopter (data/aircraft/helicopter_uav: JSBSim's <rotor> main and tail rotor, a piston
+// engine through the rotor's transmission, a stability augmentation in its FCS) in two scripts:
+// engine start and rotor run-up on the ground, lift-off at 15 s, then a 30 ft hover with a
+// heading change, or forward flight accelerating to about 35 kt. Compared from 20 s (5 s after
+// lift-off) to the script's end: on the ground the skids' STRUCTURE contacts hold the helicopter
+// against the rotor's torque and in-plane forces differently in the two programs (libfdm's ground
+// reactions, not the rotor: the helicopter slides and turns by up to 10 deg on the ground in
+// libfdm, not in JSBSim), and the stability augmentation removes that difference within a few
+// seconds of lift-off. Scales as for the fixed-wing cases, with the airspeed's floored at 10 kt
+// (a hover's airspeed is a few knots), plus the rotor speed within 1 % of its value at 20 s.
+const Quantity kRotorQuantities[] = {
+    {"airspeed", "velocities/vtrue-kts", false, 10.0, 0.03},
+    {"altitude", "position/h-sl-ft", false, 50.0, 0.10},
+    {"pitch", "attitude/theta-deg", false, 5.0, 0.10},
+    {"roll", "attitude/phi-deg", false, 5.0, 0.10},
+    {"heading", "attitude/psi-deg", true, 10.0, 0.10},
+    {"rotor rpm", "propulsion/engine/rotor-rpm", false, 0.0, 0.01},
+};
+constexpr double kRotorStartS = 20.0;
+
+}  // namespace
+
+TEST_CASE("avsim-fdm and the reference JSBSim fly our helicopter alike (rotor thrusters, "
+          "hover and forward flight)",
+          "[conformance][jsbsim][rotor]") {
+  const std::optional<fs::path> jsbsim = reference_jsbsim();
+  if (!jsbsim) {
+    const char* ci = std::getenv("CI");
+    if (ci && std::string(ci) == "true") FAIL("no reference JSBSim binary, and CI=true");
+    WARN("SKIPPED: no reference JSBSim binary (set AVSIM_REFERENCE_JSBSIM or run scripts/install-deps)");
+    return;
+  }
+  const fs::path avsim_fdm = test_paths::binary_dir() / "apps/avsim-fdm/avsim-fdm";
+  if (!fs::is_regular_file(avsim_fdm)) FAIL("avsim-fdm is not built: " << avsim_fdm.string());
+  const fs::path data = test_paths::source_dir() / "data";
+  const fs::path root = fs::temp_directory_path() / ("avsim_jsbsim_rotor_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  for (const char* sub : {"aircraft", "engine", "systems", "scripts"}) {
+    if (fs::exists(data / sub)) fs::create_directory_symlink(data / sub, root / sub);
+  }
+  int failures = 0;
+  for (const char* man : {"hover", "forward"}) {
+    const std::string name = std::string("helicopter_uav_") + man;
+    const fs::path script = data / "scripts" / (name + ".xml");
+    REQUIRE(fs::is_regular_file(script));
+    const fs::path directive = root / ("output_" + name + ".xml");
+    {
+      std::ofstream out(directive);
+      out << "<?xml version=\"1.0\"?>\n<output name=\"jsbsim_" << name << ".csv\" type=\"CSV\" rate=\"10\">\n";
+      for (const Quantity& q : kRotorQuantities) out << "  <property> " << q.property << " </property>\n";
+      out << "</output>\n";
+    }
+    const fs::path jsb_csv = root / ("jsbsim_" + name + ".csv");
+    const fs::path jsb_log = root / ("jsbsim_" + name + ".log");
+    const std::string jsb_cmd = quoted(*jsbsim) + " --root=" + quoted(root) + " --script=" +
+                                quoted(root / "scripts" / (name + ".xml")) + " --logdirectivefile=" +
+                                quoted(directive) + " > " + quoted(jsb_log) + " 2>&1";
+    const int jrc = conformance::run_command(jsb_cmd);
+    if (!(jrc == 0 && fs::is_regular_file(jsb_csv))) FAIL(name << ": JSBSim failed\n" << tail_of(jsb_log, 1500));
+    const fs::path our_csv = root / ("avsim_" + name + ".csv");
+    const fs::path our_log = root / ("avsim_" + name + ".log");
+    std::string our_cmd = quoted(avsim_fdm) + " --root=" + quoted(data) + " --script=" + quoted(script) +
+                          " --rate=10 --csv=" + quoted(our_csv);
+    for (const Quantity& q : kRotorQuantities) our_cmd += std::string(" --property=") + q.property;
+    our_cmd += " > " + quoted(our_log) + " 2>&1";
+    const int orc = conformance::run_command(our_cmd);
+    if (!(orc == 0 && fs::is_regular_file(our_csv))) FAIL(name << ": avsim-fdm failed\n" << tail_of(our_log, 1500));
+    const conformance::CsvTable ref = conformance::read_csv(jsb_csv);
+    const conformance::CsvTable ours = conformance::read_csv(our_csv);
+    REQUIRE(ref.rows.size() > 100);
+    REQUIRE(ours.rows.size() > 100);
+    std::ostringstream lines;
+    lines << name << " (from " << kRotorStartS << " s to the end):";
+    for (const Quantity& q : kRotorQuantities) {
+      const Metric m = compare(series(ref, q, "JSBSim"), series(ours, q, "avsim-fdm"), q, kRotorStartS);
+      lines << "\n  " << std::setw(9) << q.label << " max error " << std::setprecision(3) << m.error << " at t = "
+            << std::fixed << std::setprecision(1) << m.at_s << " s: " << 100.0 * m.ratio() << " % of "
+            << std::setprecision(3) << std::defaultfloat << m.scale << " (tolerance " << 100.0 * q.tolerance << " %)";
+      INFO(name << " " << q.label << ": max error " << m.error << " at t = " << m.at_s << " s is "
+                << 100.0 * m.ratio() << " % of " << m.scale);
+      CHECK(std::isfinite(m.error));
+      CHECK(m.ratio() <= q.tolerance);
+      if (!(m.ratio() <= q.tolerance)) ++failures;
+    }
+    std::cout << lines.str() << std::endl;
+    WARN(lines.str());
+  }
+  std::error_code ec;
+  if (failures == 0) fs::remove_all(root, ec);
+  else WARN("outputs kept in " << root.string());
 }
