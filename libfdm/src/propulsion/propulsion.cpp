@@ -558,7 +558,7 @@ double engine_shaft_power_ftlbps(const PropulsionData& d, std::size_t ei, double
     v[p.map_pa] = map;
     v[p.map_inhg] = map / units::kInHgToPa;
     v[p.boost_speed] = boost_speed;
-  } else {
+  } else if (e.type == EngineType::Electric) {
     power_hp = v[p.running] != 0.0 ? e.electric.power_hp * throttle : 0.0;
     v[p.cranking] = 0.0;
     v[p.starved] = 0.0;
@@ -728,6 +728,11 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
                               : prev.thruster == ThrusterType::Propeller ? prev.prop.gear_ratio : 1.0);
       }
       load_rotor(tr, i, gear_ratios.data(), static_cast<int>(d->engines.size()), rotor->spec);
+      // engine_shaft_power_ftlbps knows these engine kinds; another kind driving a rotor needs
+      // its branch there (its power at the transmission's engine speed) before it is let in
+      if (e.type != EngineType::Piston && e.type != EngineType::Electric) {
+        tr.fail("a <rotor> driven by <" + kind + "> is not supported (piston and electric engines drive rotors)");
+      }
     } else if (tr.name() == "nozzle") {
       tr.fail("<" + tr.name() + "> thrusters are not supported (propeller, direct and rotor are)");
     } else {
