@@ -227,6 +227,7 @@ void intern_rotor_properties(int i, RotorDef& r, PropertyCatalog& c) {
   p.hagl_out = c.intern(engine_prop(i, "internal/rotor-hagl-filter-out"));
   p.fw_in = c.intern(engine_prop(i, "internal/rotor-free-wheel-filter-in"));
   p.fw_out = c.intern(engine_prop(i, "internal/rotor-free-wheel-filter-out"));
+  p.stepped = c.intern(engine_prop(i, "internal/rotor-time-stepped"));
 }
 
 Eigen::Matrix3d rotor_body_from_thruster(double roll, double pitch, double yaw) {
@@ -350,9 +351,12 @@ RotorLoads rotor_loads(const RotorDef& rd, const Eigen::Matrix3d& t, const Rotor
   return o;
 }
 
-void rotor_engine_step(const PropulsionData& d, std::size_t ei, double* v, const AirState& air,
-                       const RotorInputs& in, double dt, bool settle, bool burn_fuel,
-                       Eigen::Vector3d& force, Eigen::Vector3d& moment) {
+namespace {
+
+// One evaluation of the engine, the rotor and the transmission (rotor_engine_step).
+void rotor_engine_evaluate(const PropulsionData& d, std::size_t ei, double* v, const AirState& air,
+                           const RotorInputs& in, double dt, bool settle, bool burn_fuel,
+                           Eigen::Vector3d& force, Eigen::Vector3d& moment) {
   const EngineDef& e = d.engines[ei];
   const RotorDef& rd = *e.rotor;
   const RotorSpec& s = rd.spec;
@@ -455,6 +459,28 @@ void rotor_engine_step(const PropulsionData& d, std::size_t ei, double* v, const
   v[p.phi_downwash] = o.phi_downwash;
   force += o.force_body_lbs;
   moment += o.moment_body_lbsft;
+}
+
+}  // namespace
+
+void rotor_engine_step(const PropulsionData& d, std::size_t ei, double* v, const AirState& air,
+                       const RotorInputs& in, double dt, bool settle, bool burn_fuel,
+                       Eigen::Vector3d& force, Eigen::Vector3d& moment) {
+  const RotorProps& p = d.engines[ei].rotor->p;
+  if (settle && v[p.stepped] == 0.0) {
+    // Not yet time stepped: the zero-step evaluations of the model's initialisation start from
+    // the rotor's initial state, however many there were, and are two, as in JSBSim's
+    // standalone program (its script loading and its main each run RunIC, each evaluating the
+    // rotor once at a zero step: its lagged inflow and filters have advanced twice at t = 0).
+    v[p.inflow_ratio] = -0.001;
+    v[p.induced_inflow_ratio] = 0.001;
+    v[p.a1] = v[p.b1] = 0.0;
+    v[p.hagl_in] = v[p.hagl_out] = v[p.fw_in] = v[p.fw_out] = 0.0;
+    Eigen::Vector3d f0 = Eigen::Vector3d::Zero(), m0 = Eigen::Vector3d::Zero();
+    rotor_engine_evaluate(d, ei, v, air, in, dt, settle, burn_fuel, f0, m0);
+  }
+  if (!settle) v[p.stepped] = 1.0;
+  rotor_engine_evaluate(d, ei, v, air, in, dt, settle, burn_fuel, force, moment);
 }
 
 void rotor_engine_settle(const PropulsionData& d, std::size_t ei, double* v) {

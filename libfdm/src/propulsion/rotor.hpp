@@ -90,6 +90,10 @@ struct RotorProps {
   PropertyIndex engine_side_rpm = kNoProperty, rotor_side_rpm = kNoProperty,
                 hagl_in = kNoProperty, hagl_out = kNoProperty, fw_in = kNoProperty,
                 fw_out = kNoProperty;
+  // 1 once the rotor has been time stepped (or its steady state searched): until then an
+  // evaluation at a zero step starts from the rotor's initial state, however many the model
+  // makes before its first step (JSBSim evaluates once, in RunIC)
+  PropertyIndex stepped = kNoProperty;
 };
 
 struct RotorDef {
