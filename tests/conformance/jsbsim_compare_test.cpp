@@ -360,9 +360,10 @@ TEST_CASE("avsim-fdm and the reference JSBSim fly our aircraft alike (airspeed w
 namespace {
 
 // Our helicopter (data/aircraft/helicopter_uav: JSBSim's <rotor> main and tail rotor, a piston
-// engine through the rotor's transmission, a stability augmentation in its FCS) in two scripts:
+// engine through the rotor's transmission, a stability augmentation in its FCS) in three scripts:
 // engine start and rotor run-up on the ground, lift-off at 15 s, then a 30 ft hover with a
-// heading change, or forward flight accelerating to about 35 kt. Compared from 20 s (5 s after
+// heading change, or forward flight accelerating to about 35 kt, or a climb to 200 ft, the engine
+// declutched at 45 s and an autorotative descent to 20 ft. Compared from 20 s (5 s after
 // lift-off) to the script's end: on the ground the skids' STRUCTURE contacts hold the helicopter
 // against the rotor's torque and in-plane forces differently in the two programs (libfdm's ground
 // reactions, not the rotor: the helicopter slides and turns by up to 10 deg on the ground in
@@ -401,7 +402,7 @@ TEST_CASE("avsim-fdm and the reference JSBSim fly our helicopter alike (rotor th
     if (fs::exists(data / sub)) fs::create_directory_symlink(data / sub, root / sub);
   }
   int failures = 0;
-  for (const char* man : {"hover", "forward"}) {
+  for (const char* man : {"hover", "forward", "autorotation"}) {
     const std::string name = std::string("helicopter_uav_") + man;
     const fs::path script = data / "scripts" / (name + ".xml");
     REQUIRE(fs::is_regular_file(script));

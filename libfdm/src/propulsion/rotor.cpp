@@ -43,6 +43,7 @@
 #include <string>
 
 #include "fdm/units.hpp"
+#include "model/fast_atan2.hpp"
 #include "propulsion/propulsion_impl.hpp"
 
 namespace fdm::internal {
@@ -273,16 +274,22 @@ RotorLoads rotor_loads(const RotorDef& rd, const Eigen::Matrix3d& t, const Rotor
                                (in.cg_in.z() - rd.location_in.z()) / 12.0);
   const Eigen::Vector3d v_hub = in.uvw_aero_fps + in.pqr_aero_rad_s.cross(arm_ft);
   const Eigen::Vector3d v_shaft = to_shaft(v_hub);
-  const double beta = std::atan2(v_shaft.y(), v_shaft.x());
-  const double cb = std::cos(beta), sb = std::sin(beta);
+  // the control axes' orientation beta = atan2(v, u): its cosine and sine from the components
+  // (beta = 0 in still air, as atan2(0, 0))
+  const double r_uv = std::sqrt(v_shaft.x() * v_shaft.x() + v_shaft.y() * v_shaft.y());
+  const double cb = r_uv > 0.0 ? v_shaft.x() / r_uv : 1.0;
+  const double sb = r_uv > 0.0 ? v_shaft.y() / r_uv : 0.0;
   const double u_w = v_shaft.x() * cb + v_shaft.y() * sb;
   const double w_w = v_shaft.z() - b_ic * v_shaft.x() - a_ic * v_shaft.y();
   const Eigen::Vector3d w_shaft = to_shaft(in.pqr_aero_rad_s);
   const double p_w = w_shaft.x() * cb + w_shaft.y() * sb;
   const double q_w = -w_shaft.x() * sb + w_shaft.y() * cb;
 
+  // (reciprocals taken once: the step divides by them several times)
+  const double inv_omega_r = 1.0 / omega_r;
+  const double inv_omega = 1.0 / omega;
   // inflow and thrust
-  double mu = u_w / omega_r;
+  double mu = u_w * inv_omega_r;
   if (mu > 0.7) mu = 0.7;
   const double mu2 = mu * mu;
   const double ct_t0 = (1.0 / 3.0 * s.b3 + 1.0 / 2.0 * s.tip_loss * mu2 - 4.0 / (9.0 * units::kPi) * mu * mu2) * theta_0;
@@ -291,7 +298,7 @@ RotorLoads rotor_loads(const RotorDef& rd, const Eigen::Matrix3d& t, const Rotor
   double c0 = (a / 2.0) * (k_lambda * lambda_prev + ct_t0 + ct_t1) * s.solidity;
   c0 = c0 / (2.0 * std::sqrt(mu2 + lambda_prev * lambda_prev) + 1e-15);
   const double nu = ge_factor * ((nu_prev - c0) * s.inflow_decay + c0);
-  const double lambda = w_w / omega_r - nu;
+  const double lambda = w_w * inv_omega_r - nu;
   const double ct_over_sigma = (a / 2.0) * (k_lambda * lambda + ct_t0 + ct_t1);
   const double dynamic = rho * omega_r * omega_r;
   const double thrust = s.blade_area_r * dynamic * ct_over_sigma;
@@ -303,12 +310,12 @@ RotorLoads rotor_loads(const RotorDef& rd, const Eigen::Matrix3d& t, const Rotor
                             (1.0 / 10.0 + 1.0 / 12.0 * mu2) * twist);
   const double mu2_2 = mu2 / 2.0;
   const double t075 = theta_0 + 0.75 * twist;
-  const double a_1 = 1.0 / (1.0 - mu2_2) *
-                     ((2.0 * lambda + (8.0 / 3.0) * t075) * mu + p_w / omega - 16.0 * q_w / (lock * omega));
-  const double b_1 = 1.0 / (1.0 + mu2_2) * ((4.0 / 3.0) * mu * a0 - q_w / omega - 16.0 * p_w / (lock * omega));
-  const double a_dw = 1.0 / (1.0 - mu2_2) *
-                      ((2.0 * lambda + (8.0 / 3.0) * t075) * mu -
-                       24.0 * q_w / (lock * omega) * (1.0 - (0.29 * t075 / ct_over_sigma)));
+  const double inv_lock_omega = inv_omega / lock;
+  const double inv_1m = 1.0 / (1.0 - mu2_2);
+  const double flap_mu = (2.0 * lambda + (8.0 / 3.0) * t075) * mu;
+  const double a_1 = inv_1m * (flap_mu + p_w * inv_omega - 16.0 * q_w * inv_lock_omega);
+  const double b_1 = ((4.0 / 3.0) * mu * a0 - q_w * inv_omega - 16.0 * p_w * inv_lock_omega) / (1.0 + mu2_2);
+  const double a_dw = inv_1m * (flap_mu - 24.0 * q_w * inv_lock_omega * (1.0 - (0.29 * t075 / ct_over_sigma)));
 
   // drag and side force
   const double h_drag = thrust * a_dw;
@@ -325,8 +332,9 @@ RotorLoads rotor_loads(const RotorDef& rd, const Eigen::Matrix3d& t, const Rotor
   // downwash angles, shaft axes (airspeed only), with the last step's flapping
   const Eigen::Vector3d v_air_shaft = to_shaft(in.uvw_aero_fps);
   const double vi = nu * omega_r;
-  o.theta_downwash = std::atan2(-v_air_shaft.x(), vi - v_air_shaft.z()) + a1s_prev;
-  o.phi_downwash = std::atan2(v_air_shaft.y(), vi - v_air_shaft.z()) + b1s_prev;
+  // (fast_atan2: within 2 ulp of std::atan2, a third of its cost)
+  o.theta_downwash = fast_atan2(-v_air_shaft.x(), vi - v_air_shaft.z()) + a1s_prev;
+  o.phi_downwash = fast_atan2(v_air_shaft.y(), vi - v_air_shaft.z()) + b1s_prev;
 
   // loads
   const Eigen::Vector3d f_shaft(-h_drag * cb - j_side * sb + thrust * b_ic,
