@@ -983,6 +983,7 @@ struct StepEnv {
   AirState air;
   Eigen::Vector3d uvw, pqr_i, cg_in;
   double dt_s;
+  bool trimming = false;  // StepContext::trimming (read by the rotors' settling only)
 };
 
 // One engine and its thruster for one step (the body of Propulsion::run's engine loop), for one
@@ -1242,7 +1243,7 @@ template <bool kPiston, bool kProp>
                                       v[index(CoreProperty::VelocitiesQAeroRadSec)],
                                       v[index(CoreProperty::VelocitiesRAeroRadSec)]);
   in.cg_in = env.cg_in;
-  rotor_engine_step(d, ei, v, env.air, in, env.dt_s, settle, true, force, moment);
+  rotor_engine_step(d, ei, v, env.air, in, env.dt_s, settle, env.trimming, true, force, moment);
 }
 
 // Every engine through its indices (e.p), each with the body of its kind; kSettle: the
@@ -1322,7 +1323,7 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
   const Eigen::Vector3d cg_in(v[index(CoreProperty::InertiaCgXIn)], v[index(CoreProperty::InertiaCgYIn)],
                               v[index(CoreProperty::InertiaCgZIn)]);
 
-  const StepEnv env{air, uvw, pqr_i, cg_in, dt};
+  const StepEnv env{air, uvw, pqr_i, cg_in, dt, ctx.trimming};
   if (settle) {
     settle_engines(d, v, env, force_body_lbf, moment_body_lbsft);
   } else if (!d.engine_blocks) {

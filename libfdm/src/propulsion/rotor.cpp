@@ -472,9 +472,12 @@ void rotor_engine_evaluate(const PropulsionData& d, std::size_t ei, double* v, c
 }  // namespace
 
 void rotor_engine_step(const PropulsionData& d, std::size_t ei, double* v, const AirState& air,
-                       const RotorInputs& in, double dt, bool settle, bool burn_fuel,
+                       const RotorInputs& in, double dt, bool settle, bool trimming, bool burn_fuel,
                        Eigen::Vector3d& force, Eigen::Vector3d& moment) {
   const RotorProps& p = d.engines[ei].rotor->p;
+  // A trim's evaluations advance the lagged states one step each, as JSBSim's trim iterations
+  // do (its inflow settles over the iterations), and count as time stepped.
+  if (trimming) v[p.stepped] = 1.0;
   if (settle && v[p.stepped] == 0.0) {
     // Not yet time stepped: the zero-step evaluations of the model's initialisation start from
     // the rotor's initial state, however many there were, and are two, as in JSBSim's
@@ -510,7 +513,7 @@ void rotor_engine_settle(const PropulsionData& d, std::size_t ei, double* v) {
   int steady_count = 0;
   for (int j = 0; j < 6000; ++j) {
     Eigen::Vector3d f = Eigen::Vector3d::Zero(), m = Eigen::Vector3d::Zero();
-    rotor_engine_step(d, ei, v, air, in, 0.5, false, false, f, m);
+    rotor_engine_step(d, ei, v, air, in, 0.5, false, false, false, f, m);
     last = current;
     current = v[e.p.thrust_lbs];
     if (std::fabs(last - current) < 0.0001) {

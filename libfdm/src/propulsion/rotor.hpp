@@ -165,12 +165,15 @@ double engine_shaft_power_ftlbps(const PropulsionData& d, std::size_t engine_ind
 // The flight condition the engines see (propulsion.cpp's reading of the atmosphere properties).
 AirState read_propulsion_air(const double* values);
 
-// One step of engine `engine_index` with its rotor (dt_s == 0 or settle: the rotor's state
-// advances but its speed does not, as in JSBSim's evaluation at a zero time step); adds the
-// rotor's force and moment (body axes, lbf and lbf*ft about the CG) to force / moment.
+// One step of engine `engine_index` with its rotor (settle: a zero time step, the rotor's lagged
+// states advance but its speed does not, as in JSBSim's evaluation at a zero time step; before
+// the first time step such evaluations restart from the initial state, see rotor.cpp, unless
+// `trimming`); adds the rotor's force and moment (body axes, lbf and lbf*ft about the CG) to
+// force / moment.
 void rotor_engine_step(const PropulsionData& d, std::size_t engine_index, double* values,
                        const AirState& air, const RotorInputs& in, double dt_s, bool settle,
-                       bool burn_fuel, Eigen::Vector3d& force, Eigen::Vector3d& moment);
+                       bool trimming, bool burn_fuel, Eigen::Vector3d& force,
+                       Eigen::Vector3d& moment);
 
 // JSBSim's steady-state search of a rotor engine just started (FGPropulsion::GetSteadyState): up
 // to 6000 engine and rotor evaluations with a 0.5 s transmission step until the thrust changes by
