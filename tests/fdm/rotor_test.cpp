@@ -154,3 +154,138 @@ TEST_CASE("rotor: a tail rotor driven by an earlier engine, and bad input", "[fd
   CHECK_THROWS_WITH(fdm::internal::load_rotor(bad.root(), 0, gear, 0, b),
                     Catch::Contains("bad_rotor.xml") && Catch::Contains("numblades"));
 }
+
+// ---------------------------------------------------------------------------------------------
+// The rotor in a <propulsion>: an electric motor driving a main rotor through the transmission,
+// and a tail rotor linked to it by <ExternalRPM>.
+
+#include <filesystem>
+#include <vector>
+
+#include "propulsion/propulsion.hpp"
+#include "test_paths.hpp"
+
+namespace {
+
+using fdm::CoreProperty;
+using fdm::index;
+
+const char* kMotor20Hp = R"(<electric_engine name="m"> <power unit="HP"> 20 </power> </electric_engine>)";
+const char* kMain = R"(<rotor name="main">
+  <diameter unit="FT"> 12 </diameter> <numblades> 2 </numblades> <gearratio> 6 </gearratio>
+  <nominalrpm> 1000 </nominalrpm> <maxrpm> 1200 </maxrpm> <chord unit="FT"> 0.7 </chord>
+  <twist unit="DEG"> -8 </twist> <flappingmoment unit="SLUG*FT2"> 2.0 </flappingmoment>
+  <massmoment> 0.5 </massmoment> <polarmoment unit="SLUG*FT2"> 5 </polarmoment>
+  <inflowlag> 0.1 </inflowlag> <maxbrakepower unit="HP"> 5 </maxbrakepower>
+  <gearloss unit="HP"> 0 </gearloss>
+</rotor>)";
+const char* kTail = R"(<rotor name="tail">
+  <diameter unit="FT"> 2 </diameter> <numblades> 2 </numblades> <gearratio> 1.2 </gearratio>
+  <nominalrpm> 5000 </nominalrpm> <chord unit="FT"> 0.2 </chord> <inflowlag> 0.05 </inflowlag>
+  <ExternalRPM> 0 </ExternalRPM> <controlmap> TAIL </controlmap>
+</rotor>)";
+const char* kHeliPropulsion = R"(<propulsion>
+  <engine file="m">
+    <thruster file="main">
+      <location unit="IN"> <x> 40 </x> <y> 0 </y> <z> 30 </z> </location>
+      <orient unit="DEG"> <roll> 0 </roll> <pitch> 90 </pitch> <yaw> 0 </yaw> </orient>
+      <sense> 1 </sense>
+    </thruster>
+  </engine>
+  <engine file="m">
+    <thruster file="tail">
+      <location unit="IN"> <x> 120 </x> <y> 0 </y> <z> 20 </z> </location>
+      <orient unit="DEG"> <roll> 0 </roll> <pitch> 0 </pitch> <yaw> 90 </yaw> </orient>
+    </thruster>
+  </engine>
+</propulsion>)";
+
+struct HeliRig {
+  test_paths::ScratchDir dir{"rotor_rig"};
+  fdm::PropertyCatalog catalog;
+  fdm::internal::Propulsion propulsion;
+  std::vector<double> v;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  HeliRig() {
+    dir.write("engine/m.xml", kMotor20Hp);
+    dir.write("engine/main.xml", kMain);
+    dir.write("engine/tail.xml", kTail);
+    const auto doc = fdm::xml::load_string(kHeliPropulsion, (dir.path / "aircraft" / "h.xml").string());
+    propulsion.load(doc.root(), dir.path / "aircraft", dir.path, catalog);
+    v = catalog.make_values();
+    v[index(CoreProperty::AtmosphereTR)] = 518.67;
+    v[index(CoreProperty::AtmospherePPsf)] = 2116.22;
+    v[index(CoreProperty::AtmosphereRhoSlugsFt3)] = 0.0023769;
+    v[index(CoreProperty::AtmosphereAFps)] = 1116.45;
+    v[index(CoreProperty::InertiaCgXIn)] = 40.0;
+    v[index(CoreProperty::PositionHAglFt)] = 500.0;
+  }
+  double& operator[](const std::string& name) {
+    const fdm::PropertyIndex i = catalog.find(name);
+    REQUIRE(i != fdm::kNoProperty);
+    return v[static_cast<std::size_t>(i)];
+  }
+  void run(int steps, double dt = 1.0 / 120.0) {
+    for (int k = 0; k < steps; ++k) {
+      fdm::internal::StepContext ctx{v.data(), dt};
+      propulsion.run(ctx, force, moment);
+    }
+  }
+};
+
+}  // namespace
+
+TEST_CASE("rotor: an electric motor spins a main rotor up through the transmission; the tail rotor "
+          "follows it by ExternalRPM", "[fdm][propulsion][rotor]") {
+  HeliRig h;
+  h["fcs/throttle-pos-norm"] = 1.0;
+  h["propulsion/engine/collective-ctrl-rad"] = 0.22;
+  h["propulsion/engine[1]/antitorque-ctrl-rad"] = 0.1;
+  h.run(1);  // the first step starts from rest: the rotor at <minrpm> (default 1)
+  CHECK(h["propulsion/engine/rotor-rpm"] > 1.0);
+  h.run(120 * 30);
+  const double rpm = h["propulsion/engine/rotor-rpm"];
+  REQUIRE(std::isfinite(rpm));
+  // 20 hp against the rotor's torque: it settles below <maxrpm>, the engine geared 6:1 to it
+  CHECK(rpm > 500.0);
+  CHECK(rpm <= 1200.0);
+  CHECK(h["propulsion/engine/engine-rpm"] == Approx(6.0 * rpm).epsilon(1e-9));
+  CHECK(h["propulsion/engine/free-wheel-transmission"] == 1.0);
+  // steady: the rotor absorbs the motor's power (torque * omega = 20 hp), less nothing (no gear loss)
+  const double omega = rpm / 60.0 * 2.0 * kPi;
+  h.run(120 * 30);
+  CHECK(h["propulsion/engine/torque-lbsft"] * omega == Approx(20.0 * 550.0).epsilon(0.01));
+  // the tail rotor turns at the main rotor's speed times 6 / 1.2, a step behind it
+  const double main_before = h["propulsion/engine/rotor-rpm"];
+  h.run(1);
+  CHECK(h["propulsion/engine[1]/rotor-rpm"] == Approx(h["propulsion/engine/rotor-rpm"] * 6.0 / 1.2).epsilon(1e-12));
+  CHECK(std::fabs(h["propulsion/engine/rotor-rpm"] - main_before) < 0.5);
+  // thrust up (body -z) and the main rotor's torque reaction nose right (sense +1)
+  CHECK(h["propulsion/engine/thrust-lbs"] > 50.0);
+  CHECK(h.force.z() < -50.0);
+  CHECK(std::isfinite(h["propulsion/engine/a0-rad"]));
+  CHECK(h["propulsion/engine/a0-rad"] > 0.0);  // coning up under thrust
+  CHECK(h["propulsion/engine/inflow-ratio"] < 0.0);
+  CHECK(h["propulsion/engine/induced-inflow-ratio"] > 0.0);
+  CHECK(h["propulsion/engine/vi-fps"] == Approx(h["propulsion/engine/induced-inflow-ratio"] * omega * 6.0).epsilon(1e-3));
+}
+
+TEST_CASE("rotor: declutched, the rotor runs down; the brake stops it faster", "[fdm][propulsion][rotor]") {
+  double after_free = 0.0, after_brake = 0.0;
+  for (int braked = 0; braked < 2; ++braked) {
+    HeliRig h;
+    h["fcs/throttle-pos-norm"] = 1.0;
+    h["propulsion/engine/collective-ctrl-rad"] = 0.05;
+    h.run(120 * 30);
+    const double spun = h["propulsion/engine/rotor-rpm"];
+    h["propulsion/engine/clutch-ctrl-norm"] = 0.0;
+    h["propulsion/engine/brake-ctrl-norm"] = braked ? 1.0 : 0.0;
+    h.run(120 * 5);
+    const double rpm = h["propulsion/engine/rotor-rpm"];
+    CHECK(rpm < spun);
+    // the motor, unloaded, runs away from the rotor
+    CHECK(h["propulsion/engine/engine-rpm"] > 6.0 * rpm);
+    (braked ? after_brake : after_free) = rpm;
+  }
+  CHECK(after_brake < after_free - 10.0);
+}
