@@ -289,3 +289,66 @@ TEST_CASE("rotor: declutched, the rotor runs down; the brake stops it faster", "
   }
   CHECK(after_brake < after_free - 10.0);
 }
+
+TEST_CASE("rotor: speed dictated by x-rpm-dict, the ground effect's lagged height, TANDEM controls",
+          "[fdm][propulsion][rotor]") {
+  test_paths::ScratchDir dir("rotor_dict");
+  dir.write("engine/m.xml", kMotor20Hp);
+  dir.write("engine/dict.xml", R"(<rotor name="dict">
+    <diameter unit="FT"> 12 </diameter> <numblades> 2 </numblades> <gearratio> 4 </gearratio>
+    <nominalrpm> 1000 </nominalrpm> <chord unit="FT"> 0.7 </chord> <inflowlag> 0.1 </inflowlag>
+    <groundeffectexp> 0.1 </groundeffectexp> <groundeffectshift unit="FT"> 2 </groundeffectshift>
+    <ExternalRPM> -1 </ExternalRPM> <controlmap> tandem </controlmap>
+  </rotor>)");
+  const auto doc = fdm::xml::load_string(R"(<propulsion>
+    <engine file="m"><thruster file="dict">
+      <location unit="IN"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
+      <orient unit="DEG"> <roll> 0 </roll> <pitch> 90 </pitch> <yaw> 0 </yaw> </orient>
+    </thruster></engine></propulsion>)", (dir.path / "aircraft" / "d.xml").string());
+  fdm::PropertyCatalog c;
+  fdm::internal::Propulsion prop;
+  prop.load(doc.root(), dir.path / "aircraft", dir.path, c);
+  for (const char* n : {"propulsion/engine/tail-collective-ctrl-rad", "propulsion/engine/lateral-ctrl-rad",
+                        "propulsion/engine/longitudinal-ctrl-rad", "propulsion/engine/x-rpm-dict"}) {
+    CHECK(c.find(n) != fdm::kNoProperty);
+  }
+  CHECK(c.find("propulsion/engine/collective-ctrl-rad") == fdm::kNoProperty);
+  CHECK(c.find("propulsion/engine/clutch-ctrl-norm") == fdm::kNoProperty);  // no transmission
+  const auto thrust_after = [&](double h_agl_ft, double seconds) {
+    std::vector<double> v = c.make_values();
+    v[index(CoreProperty::AtmosphereRhoSlugsFt3)] = 0.0023769;
+    v[index(CoreProperty::AtmospherePPsf)] = 2116.22;
+    v[index(CoreProperty::AtmosphereTR)] = 518.67;
+    v[static_cast<std::size_t>(c.find("propulsion/engine/x-rpm-dict"))] = 4000.0;
+    v[static_cast<std::size_t>(c.find("propulsion/engine/tail-collective-ctrl-rad"))] = 0.15;
+    v[index(CoreProperty::PositionHAglFt)] = h_agl_ft;
+    Eigen::Vector3d f, m;
+    for (int k = 0; k < static_cast<int>(seconds * 120.0); ++k) {
+      fdm::internal::StepContext ctx{v.data(), 1.0 / 120.0};
+      prop.run(ctx, f, m);
+    }
+    // the dictated speed over this rotor's gear ratio (the source's ratio is 1)
+    CHECK(v[static_cast<std::size_t>(c.find("propulsion/engine/rotor-rpm"))] == 1000.0);
+    CHECK(v[static_cast<std::size_t>(c.find("propulsion/engine/engine-rpm"))] == 4000.0);
+    return v[static_cast<std::size_t>(c.find("propulsion/engine/thrust-lbs"))];
+  };
+  const double far = thrust_after(500.0, 20.0);
+  const double near = thrust_after(3.0, 20.0);
+  REQUIRE(std::isfinite(far));
+  CHECK(far > 20.0);
+  // in ground effect the inflow is scaled down by 1 - exp(-0.1 (3 + 2)) = 0.39 -> clamped 0.5:
+  // more thrust at the same collective
+  CHECK(near > 1.15 * far);
+  // the height is lagged by JSBSim's 1 Hz Tustin filter from 0: after one step at 500 ft the
+  // filtered height is 500 * (1/120) / (2 + 1/120)
+  std::vector<double> v = c.make_values();
+  v[index(CoreProperty::AtmosphereRhoSlugsFt3)] = 0.0023769;
+  v[static_cast<std::size_t>(c.find("propulsion/engine/x-rpm-dict"))] = 4000.0;
+  v[index(CoreProperty::PositionHAglFt)] = 500.0;
+  Eigen::Vector3d f, m;
+  fdm::internal::StepContext ctx{v.data(), 1.0 / 120.0};
+  prop.run(ctx, f, m);
+  const double ca = (1.0 / 120.0) / (2.0 + 1.0 / 120.0);
+  CHECK(v[static_cast<std::size_t>(c.find("propulsion/engine/internal/rotor-hagl-filter-out"))] ==
+        Approx(500.0 * ca).epsilon(1e-12));
+}
