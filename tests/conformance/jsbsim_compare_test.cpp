@@ -363,13 +363,15 @@ namespace {
 // engine through the rotor's transmission, a stability augmentation in its FCS) in three scripts:
 // engine start and rotor run-up on the ground, lift-off at 15 s, then a 30 ft hover with a
 // heading change, or forward flight accelerating to about 35 kt, or a climb to 200 ft, the engine
-// declutched at 45 s and an autorotative descent to 20 ft. Compared from 20 s (5 s after
+// declutched at 45 s and an autorotative descent to 20 ft. Compared from 30 s (15 s after
 // lift-off) to the script's end: on the ground the skids' STRUCTURE contacts hold the helicopter
 // against the rotor's torque and in-plane forces differently in the two programs (libfdm's ground
-// reactions, not the rotor: the helicopter slides and turns by up to 10 deg on the ground in
-// libfdm, not in JSBSim), and the stability augmentation removes that difference within a few
-// seconds of lift-off. Scales as for the fixed-wing cases, with the airspeed's floored at 10 kt
-// (a hover's airspeed is a few knots), plus the rotor speed within 1 % of its value at 20 s.
+// reactions, not the rotor: the helicopter rocks, slides and turns by up to 13 deg on the ground
+// in libfdm, not in JSBSim), so it lifts off in a slightly different attitude, and the stability
+// augmentation removes that difference within about ten seconds of lift-off (at 20 s the
+// difference is still up to 4.5 deg of roll, by 25 s 0.5 deg). Scales as for the fixed-wing
+// cases, with the airspeed's floored at 10 kt (a hover's airspeed is a few knots), plus the
+// rotor speed within 1 % of its value at 30 s.
 const Quantity kRotorQuantities[] = {
     {"airspeed", "velocities/vtrue-kts", false, 10.0, 0.03},
     {"altitude", "position/h-sl-ft", false, 50.0, 0.10},
@@ -378,7 +380,7 @@ const Quantity kRotorQuantities[] = {
     {"heading", "attitude/psi-deg", true, 10.0, 0.10},
     {"rotor rpm", "propulsion/engine/rotor-rpm", false, 0.0, 0.01},
 };
-constexpr double kRotorStartS = 20.0;
+constexpr double kRotorStartS = 30.0;
 
 }  // namespace
 

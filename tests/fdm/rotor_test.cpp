@@ -241,7 +241,11 @@ TEST_CASE("rotor: an electric motor spins a main rotor up through the transmissi
   h["fcs/throttle-pos-norm"] = 1.0;
   h["propulsion/engine/collective-ctrl-rad"] = 0.22;
   h["propulsion/engine[1]/antitorque-ctrl-rad"] = 0.1;
-  h.run(1);  // the first step starts from rest: the rotor at <minrpm> (default 1)
+  // the first step is made at a zero step (JSBSim's second RunIC evaluation): the rotor stays at
+  // <minrpm> (default 1); the second one spins it up
+  h.run(1);
+  CHECK(h["propulsion/engine/rotor-rpm"] == 1.0);
+  h.run(1);
   CHECK(h["propulsion/engine/rotor-rpm"] > 1.0);
   h.run(120 * 30);
   const double rpm = h["propulsion/engine/rotor-rpm"];

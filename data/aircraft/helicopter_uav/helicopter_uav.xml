@@ -209,7 +209,7 @@
         <output>propulsion/engine[0]/longitudinal-ctrl-rad</output>
       </fcs_function>
       <fcs_function name="fcs/lateral-cmd-rad">
-        <description>lateral cyclic: trim - roll attitude (0.05) - roll rate (0.025 s) feedback -
+        <description>lateral cyclic: trim - roll attitude (0.08) - roll rate (0.04 s) feedback -
           ap/u-gain times the sideways ground speed</description>
         <function>
           <sum>
@@ -220,14 +220,14 @@
               <property>velocities/v-fps</property>
             </product>
             <product>
-              <value>-0.05</value>
+              <value>-0.08</value>
               <difference>
                 <property>attitude/phi-rad</property>
                 <property>ap/phi-ref-rad</property>
               </difference>
             </product>
             <product>
-              <value>-0.025</value>
+              <value>-0.04</value>
               <property>velocities/p-rad_sec</property>
             </product>
           </sum>

@@ -916,12 +916,9 @@ int Propulsion::engine_of_set_running(PropertyIndex index) const {
 void Propulsion::set_running(double* values, int engine, bool running, bool keep_mixture_command) const {
   const int n = engine_count();
   // JSBSim searches the steady state of every engine after starting one (GetSteadyState); the
-  // propellers' steady state is found in apply_running, the rotors' by time marching here
+  // propellers' steady state is found in apply_running, the rotors' by time marching (rotor.cpp)
   const auto settle_rotors = [&] {
-    if (!data_->has_rotor || !running) return;
-    for (int k = 0; k < n; ++k) {
-      if (data_->engines[static_cast<std::size_t>(k)].rotor) rotor_engine_settle(*data_, static_cast<std::size_t>(k), values);
-    }
+    if (data_->has_rotor && running) rotor_request_settle(*data_, values);
   };
   if (engine == -1) {
     for (int i = 0; i < n; ++i) {
@@ -1273,6 +1270,7 @@ template <bool kSettle>
                                                        const StepEnv& env, Eigen::Vector3d& force,
                                                        Eigen::Vector3d& moment) {
   step_each_engine<false>(d, v, env, force, moment);
+  if (d.has_rotor) rotor_settle_pending(d, v);
 }
 
 // The settling (trim, dt == 0) pass over every engine: out of the time step's code.

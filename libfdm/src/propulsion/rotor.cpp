@@ -229,6 +229,7 @@ void intern_rotor_properties(int i, RotorDef& r, PropertyCatalog& c) {
   p.fw_in = c.intern(engine_prop(i, "internal/rotor-free-wheel-filter-in"));
   p.fw_out = c.intern(engine_prop(i, "internal/rotor-free-wheel-filter-out"));
   p.stepped = c.intern(engine_prop(i, "internal/rotor-time-stepped"));
+  p.pending_settles = c.intern(engine_prop(i, "internal/rotor-pending-settles"));
 }
 
 Eigen::Matrix3d rotor_body_from_thruster(double roll, double pitch, double yaw) {
@@ -475,23 +476,51 @@ void rotor_engine_step(const PropulsionData& d, std::size_t ei, double* v, const
                        const RotorInputs& in, double dt, bool settle, bool trimming, bool burn_fuel,
                        Eigen::Vector3d& force, Eigen::Vector3d& moment) {
   const RotorProps& p = d.engines[ei].rotor->p;
-  // A trim's evaluations advance the lagged states one step each, as JSBSim's trim iterations
-  // do (its inflow settles over the iterations), and count as time stepped.
+  // JSBSim's standalone program evaluates the model twice at a zero step before its first time
+  // step (its script loading and its main each run RunIC), and a frame's loads belong to the
+  // state after its integration where libfdm's step evaluates the loads first: so libfdm's
+  // initialisation (however many zero-step evaluations it makes) stands for JSBSim's first
+  // RunIC, one evaluation from the rotor's initial state, and libfdm's first time step for the
+  // second, again at a zero step (the transmission holds); from the second time step on a
+  // libfdm step and a JSBSim frame advance alike. A trim's evaluations advance the lagged
+  // states one step each, as JSBSim's trim iterations do, and count as stepped.
   if (trimming) v[p.stepped] = 1.0;
   if (settle && v[p.stepped] == 0.0) {
-    // Not yet time stepped: the zero-step evaluations of the model's initialisation start from
-    // the rotor's initial state, however many there were, and are two, as in JSBSim's
-    // standalone program (its script loading and its main each run RunIC, each evaluating the
-    // rotor once at a zero step: its lagged inflow and filters have advanced twice at t = 0).
     v[p.inflow_ratio] = -0.001;
     v[p.induced_inflow_ratio] = 0.001;
     v[p.a1] = v[p.b1] = 0.0;
     v[p.hagl_in] = v[p.hagl_out] = v[p.fw_in] = v[p.fw_out] = 0.0;
-    Eigen::Vector3d f0 = Eigen::Vector3d::Zero(), m0 = Eigen::Vector3d::Zero();
-    rotor_engine_evaluate(d, ei, v, air, in, dt, settle, burn_fuel, f0, m0);
   }
-  if (!settle) v[p.stepped] = 1.0;
+  if (!settle && v[p.stepped] == 0.0) {
+    v[p.stepped] = 1.0;
+    rotor_engine_evaluate(d, ei, v, air, in, dt, true, false, force, moment);
+    return;
+  }
   rotor_engine_evaluate(d, ei, v, air, in, dt, settle, burn_fuel, force, moment);
+}
+
+void rotor_request_settle(const PropulsionData& d, double* v) {
+  for (std::size_t k = 0; k < d.engines.size(); ++k) {
+    const EngineDef& e = d.engines[k];
+    if (!e.rotor) continue;
+    if (v[e.rotor->p.stepped] != 0.0) rotor_engine_settle(d, k, v);
+    else v[e.rotor->p.pending_settles] += 1.0;
+  }
+}
+
+void rotor_settle_pending(const PropulsionData& d, double* v) {
+  // as many rounds as engines were started, each over every rotor engine in order
+  for (;;) {
+    bool any = false;
+    for (std::size_t k = 0; k < d.engines.size(); ++k) {
+      const EngineDef& e = d.engines[k];
+      if (!e.rotor || !(v[e.rotor->p.pending_settles] > 0.0)) continue;
+      v[e.rotor->p.pending_settles] -= 1.0;
+      rotor_engine_settle(d, k, v);
+      any = true;
+    }
+    if (!any) return;
+  }
 }
 
 void rotor_engine_settle(const PropulsionData& d, std::size_t ei, double* v) {

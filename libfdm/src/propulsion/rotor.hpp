@@ -92,8 +92,12 @@ struct RotorProps {
                 fw_out = kNoProperty;
   // 1 once the rotor has been time stepped (or its steady state searched): until then an
   // evaluation at a zero step starts from the rotor's initial state, however many the model
-  // makes before its first step (JSBSim evaluates once, in RunIC)
+  // makes before its first step, and the first time step is itself made at a zero step
+  // (rotor.cpp, rotor_engine_step: JSBSim's two RunIC evaluations)
   PropertyIndex stepped = kNoProperty;
+  // steady-state searches asked for (an engine started) before the first time step: made after
+  // it (rotor_settle_pending), as JSBSim evaluates the model before it starts the engines
+  PropertyIndex pending_settles = kNoProperty;
 };
 
 struct RotorDef {
@@ -179,5 +183,14 @@ void rotor_engine_step(const PropulsionData& d, std::size_t engine_index, double
 // to 6000 engine and rotor evaluations with a 0.5 s transmission step until the thrust changes by
 // less than 1e-4 lbs for 120 in a row.
 void rotor_engine_settle(const PropulsionData& d, std::size_t engine_index, double* values);
+
+// After an engine is started: every rotor engine's steady-state search (rotor_engine_settle), now
+// if the rotors have been time stepped, else recorded for rotor_settle_pending.
+void rotor_request_settle(const PropulsionData& d, double* values);
+
+// The searches rotor_request_settle recorded, made after the first time step's engines
+// (Propulsion::run calls it after every rotor aircraft's engine pass; nothing to do but check,
+// once they are made).
+void rotor_settle_pending(const PropulsionData& d, double* values);
 
 }  // namespace fdm::internal
