@@ -153,6 +153,11 @@ TEST_CASE("rotor: a tail rotor driven by an earlier engine, and bad input", "[fd
   fdm::internal::RotorSpec b;
   CHECK_THROWS_WITH(fdm::internal::load_rotor(bad.root(), 0, gear, 0, b),
                     Catch::Contains("bad_rotor.xml") && Catch::Contains("numblades"));
+  const fdm::xml::Document flat = fdm::xml::load_string(
+      "<rotor name=\"flat\">\n<diameter unit=\"FT\">5</diameter>\n<liftcurveslope>0</liftcurveslope></rotor>",
+      "flat_rotor.xml");
+  CHECK_THROWS_WITH(fdm::internal::load_rotor(flat.root(), 0, gear, 0, b),
+                    Catch::Contains("flat_rotor.xml:3") && Catch::Contains("liftcurveslope"));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -108,6 +108,8 @@ void load_rotor(const xml::Element& e, int engine_index, const double* source_ge
   s.chord_ft = value_or(e, "chord", "FT", solidity_guess * units::kPi * r / s.blades, true);
   if (!(s.chord_ft > 0.0)) e.required_child("chord").fail("<chord> must be positive");
   s.lift_curve_slope = value_or(e, "liftcurveslope", nullptr, 6.0, false);
+  // (a zero slope makes the Lock number zero, which the flapping divides by)
+  if (!(s.lift_curve_slope > 0.0)) e.required_child("liftcurveslope").fail("<liftcurveslope> must be positive");
   s.twist_rad = value_or(e, "twist", "RAD", -0.17, false);
   s.hinge_offset_ft = value_or(e, "hingeoffset", "FT", 0.05 * r, false);
   s.flapping_moment_slugft2 = std::clamp(
