@@ -107,14 +107,21 @@ TEST_CASE("fmt_plane: <system file=> and <autopilot file=> resolve and take <pro
   CHECK(d->engine_count() == 1);
 }
 
-TEST_CASE("fmt_plane: a <strut_force> function becomes the equivalent linear strut (exact)",
+TEST_CASE("fmt_plane: a <strut_force> function is kept and evaluated on the contact's compression "
+          "and compression speed (c172x's form: -5400 x - 160 v compressing, -320 v extending)",
           "[format]") {
   const auto d = load_fmt_plane();
   const auto& c = d->impl().contacts.at(2);
   CHECK(c.name == "Right Main Gear");
-  CHECK(c.spring_lbs_ft == Approx(5400.0));
-  CHECK(c.damping_lbs_ft_s == Approx(160.0));
-  CHECK(c.damping_rebound_lbs_ft_s == Approx(320.0));
+  REQUIRE(c.has_strut_function);
+  std::vector<double> v = d->catalog().make_values();
+  const auto x = static_cast<std::size_t>(d->catalog().find("gear/unit[2]/compression-ft"));
+  const auto xdot = static_cast<std::size_t>(d->catalog().find("gear/unit[2]/compression-velocity-fps"));
+  v[x] = 0.25;
+  v[xdot] = 2.0;
+  CHECK(c.strut_force.evaluate(v.data()) == Approx(-5400.0 * 0.25 - 160.0 * 2.0));
+  v[xdot] = -2.0;
+  CHECK(c.strut_force.evaluate(v.data()) == Approx(-5400.0 * 0.25 + 320.0 * 2.0));
 }
 
 TEST_CASE("fmt_plane: c172x-style flight controls move the surfaces (actuator lag, kinematic "

@@ -7,6 +7,7 @@
 #include "fdm/model.hpp"
 #include "fdm/units.hpp"
 #include "model/definition_impl.hpp"
+#include "model/reactions.hpp"
 #include "propulsion/propulsion.hpp"
 #include "systems/systems.hpp"
 #include "xml/element.hpp"
@@ -201,125 +202,6 @@ void load_aerodynamics(Definition& d, const xml::Element& aero) {
       d.aero_terms.push_back(std::move(t));
     }
   }
-}
-
-// A <strut_force><function> (the strut force in lbs, from gear/unit[i]/compression-ft and
-// compression-velocity-fps) becomes the linear spring and the two dampers the contact model
-// has: the function is evaluated at 1 ft of compression and at +-1 ft/s, from rest. Exact for
-// the linear forms JSBSim's own aircraft use (c172x); a warning says the function was linearised.
-void linearise_strut_force(Definition& d, Contact& c, const xml::Element& sf, const std::string& prefix) {
-  const xml::Element fe = sf.child("function");
-  if (!fe) sf.fail("<strut_force> needs a <function>");
-  const PropertyIndex compression = d.catalog.intern(prefix + "compression-ft");
-  const PropertyIndex velocity = d.catalog.intern(prefix + "compression-velocity-fps");
-  const Function f = compile_function(fe, d.catalog);
-  std::vector<double> v = d.catalog.make_values();
-  auto force = [&](double x_ft, double v_fps) {
-    v[static_cast<std::size_t>(compression)] = x_ft;
-    v[static_cast<std::size_t>(velocity)] = v_fps;
-    return f.evaluate(v.data());
-  };
-  const double f0 = force(0.0, 0.0);
-  // The function gives the force on the aircraft along the strut: negative (pushing out) as the
-  // strut compresses, so the coefficients are the negated slopes.
-  c.spring_lbs_ft = -(force(1.0, 0.0) - f0);
-  c.damping_lbs_ft_s = -(force(0.0, 1.0) - f0);
-  c.damping_rebound_lbs_ft_s = force(0.0, -1.0) - f0;
-  if (!std::isfinite(c.spring_lbs_ft) || !std::isfinite(c.damping_lbs_ft_s) ||
-      !std::isfinite(c.damping_rebound_lbs_ft_s) || !(c.spring_lbs_ft > 0.0)) {
-    sf.fail("<strut_force>: the function does not give a finite restoring force growing with " + prefix +
-            "compression-ft (this contact's compression)");
-  }
-  sf.warn("<strut_force> linearised: spring " + std::to_string(c.spring_lbs_ft) + " lbs/ft, damping " +
-          std::to_string(c.damping_lbs_ft_s) + " (compression) and " + std::to_string(c.damping_rebound_lbs_ft_s) +
-          " (rebound) lbs/ft/sec");
-}
-
-void load_ground_reactions(Definition& d, const xml::Element& gr) {
-  gr.warn_unknown_children({"contact", "documentation", "description"});
-  int i = 0;
-  for (const xml::Element& ce : gr.children("contact")) {
-    ce.warn_unknown_children({"location", "static_friction", "dynamic_friction", "rolling_friction",
-                              "spring_coeff", "damping_coeff", "damping_coeff_rebound",
-                              "max_steer", "brake_group", "retractable", "relaxation_velocity",
-                              "force_lag_filter", "wheel_slip_filter", "table", "bleed_rate",
-                              "documentation", "description", "pitch", "yaw", "angle",
-                              "strut_force", "steerability"});
-    Contact c;
-    c.name = ce.attribute("name", "contact " + std::to_string(i));
-    const std::string type = ce.attribute("type", "BOGEY");
-    if (type == "BOGEY") c.bogey = true;
-    else if (type == "STRUCTURE") c.bogey = false;
-    else ce.fail("unknown contact type '" + type + "' (BOGEY, STRUCTURE)");
-    c.location_in = ce.required_child("location").triplet("IN");
-    c.static_friction = ce.child_number("static_friction", "", 0.8);
-    c.dynamic_friction = ce.child_number("dynamic_friction", "", 0.5);
-    c.rolling_friction = ce.child_number("rolling_friction", "", 0.02);
-    const std::string prefix = "gear/unit[" + std::to_string(i) + "]/";
-    if (xml::Element sf = ce.child("strut_force")) {
-      if (ce.child("spring_coeff")) {
-        sf.warn("<strut_force> given with <spring_coeff>: the spring and damping coefficients are used");
-      } else {
-        linearise_strut_force(d, c, sf, prefix);
-      }
-    }
-    if (!ce.child("strut_force") || ce.child("spring_coeff")) {
-      c.spring_lbs_ft = ce.required_child("spring_coeff").number("LBS/FT");
-      c.damping_lbs_ft_s = ce.child_number("damping_coeff", "LBS/FT/SEC", 0.0);
-      c.damping_rebound_lbs_ft_s = ce.child_number("damping_coeff_rebound", "LBS/FT/SEC", c.damping_lbs_ft_s);
-    }
-    if (xml::Element st = ce.child("steerability")) {
-      const std::string v = st.text();
-      if (v != "STEERABLE" && v != "FIXED" && v != "CASTERED") {
-        st.fail("unknown steerability '" + v + "' (STEERABLE, FIXED, CASTERED)");
-      }
-    }
-    c.max_steer_rad = ce.child_number("max_steer", "RAD", 0.0);
-    c.retractable = ce.child_number("retractable", "", 0.0) != 0.0;
-    if (xml::Element bg = ce.child("brake_group")) {
-      const std::string g = bg.text();
-      if (g == "NONE") c.brake_group = 0;
-      else if (g == "LEFT") c.brake_group = 1;
-      else if (g == "RIGHT") c.brake_group = 2;
-      else if (g == "CENTER") c.brake_group = 3;
-      else if (g == "NOSE") c.brake_group = 4;
-      else if (g == "TAIL") c.brake_group = 5;
-      else bg.fail("unknown brake_group '" + g + "' (NONE LEFT RIGHT CENTER NOSE TAIL)");
-    }
-    if (c.spring_lbs_ft < 0.0) ce.fail("spring_coeff must not be negative");
-    c.wow = d.catalog.intern(prefix + "WOW");
-    c.compression_ft = d.catalog.intern(prefix + "compression-ft");
-    d.catalog.intern(prefix + "x-position");
-    d.contacts.push_back(std::move(c));
-    ++i;
-  }
-}
-
-void load_external_reactions(Definition& d, const xml::Element& er) {
-  er.warn_unknown_children({"force", "moment", "property", "documentation", "description"});
-  for (const xml::Element& p : er.children("property")) {
-    d.catalog.set_default_value(d.catalog.intern(p.text()), p.number_attribute("value", 0.0));
-  }
-  for (const xml::Element& fe : er.children("force")) {
-    Definition::ExternalForce f;
-    f.name = fe.required_attribute("name");
-    const std::string frame = fe.attribute("frame", "BODY");
-    if (frame != "BODY") fe.fail("external force frame '" + frame + "' is not supported (BODY only)");
-    f.magnitude_lbs = d.catalog.intern("external_reactions/" + f.name + "/magnitude");
-    if (xml::Element fn = fe.child("function")) {
-      // The force's magnitude from a function: compiled as a pre-function writing the magnitude.
-      Function c = compile_function(fn, d.catalog);
-      d.pre_functions.push_back(c);
-      if (c.output() != kNoProperty) f.magnitude_lbs = c.output();
-    }
-    f.location_in = fe.required_child("location").triplet("IN");
-    if (xml::Element dir = fe.child("direction")) {
-      Eigen::Vector3d v = dir.triplet("");
-      if (v.norm() > 0) f.direction_body = v.normalized();
-    }
-    d.external_forces.push_back(std::move(f));
-  }
-  for (const xml::Element& me : er.children("moment")) me.warn("external <moment> is not supported; ignored");
 }
 
 fs::path resolve_system_file(const Definition& d, const std::string& name, const xml::Element& where) {

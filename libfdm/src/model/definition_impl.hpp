@@ -37,16 +37,52 @@ struct PointMass {
   double radius_ft = 0.0, length_ft = 0.0;
 };
 
+// A <contact> of <ground_reactions> (JSBSim's FGLGear): a wheel on a strut (BOGEY) or a point
+// of the structure (STRUCTURE), JSBSim units. ground_reactions.cpp computes its loads.
+enum class SteerType { Steerable, Fixed, Castered };
+enum class DampingLaw { Linear, Square };  // force = b v or b v^2 (damping_coeff type="SQUARE")
+
 struct Contact {
   std::string name;
   bool bogey = true;  // BOGEY (wheel) or STRUCTURE
-  Eigen::Vector3d location_in = Eigen::Vector3d::Zero();
-  double static_friction = 0.8, dynamic_friction = 0.5, rolling_friction = 0.02;
-  double spring_lbs_ft = 0.0, damping_lbs_ft_s = 0.0, damping_rebound_lbs_ft_s = 0.0;
-  double max_steer_rad = 0.0;
-  int brake_group = 0;  // 0 none, 1 left, 2 right, 3 center, 4 nose, 5 tail
+  Eigen::Vector3d location_in = Eigen::Vector3d::Zero();  // structural frame
+  // <orientation> (BOGEY only): the strut's axes in body axes (identity: the strut along body z).
+  Eigen::Matrix3d R_body_from_gear = Eigen::Matrix3d::Identity();
+  // Coefficients as loaded (JSBSim's defaults: 0 for a BOGEY; 1, 1 and 0 for a STRUCTURE). The
+  // step reads them from gear/unit[i]/*_coeff, which a script may write.
+  double static_friction = 0.0, dynamic_friction = 0.0, rolling_friction = 0.0;
+  double spring_lbs_ft = 0.0;
+  // lbs/ft/sec (Linear) or lbs/ft^2/sec^2 (Square)
+  double damping_lbs_ft_s = 0.0, damping_rebound_lbs_ft_s = 0.0;
+  DampingLaw damping_law = DampingLaw::Linear, rebound_law = DampingLaw::Linear;
+  // <strut_force><function>: the strut force (lbs, negative pushing the aircraft away from the
+  // ground), evaluated every step from this contact's compression-ft and
+  // compression-velocity-fps; replaces the spring and dampers.
+  bool has_strut_function = false;
+  Function strut_force;
+  double max_steer_deg = 0.0;
+  SteerType steer_type = SteerType::Fixed;
+  int brake_group = 0;  // 0 none, 1 left, 2 right, 3 center (NOSE and TAIL brake with center)
   bool retractable = false;
-  PropertyIndex wow = kNoProperty, compression_ft = kNoProperty;
+  // <table name="CORNERING_COEFF">: side friction coefficient against the slip angle (deg),
+  // breakpoints increasing; empty: Pacejka's formula with the static coefficient as its peak.
+  std::vector<double> cornering_slip_deg, cornering_coeff;
+  // Published (gear/unit[i]/... for a BOGEY, contact/unit[i]/... for a STRUCTURE).
+  PropertyIndex wow = kNoProperty, compression_ft = kNoProperty, compression_velocity_fps = kNoProperty;
+  PropertyIndex static_friction_coeff = kNoProperty, dynamic_friction_coeff = kNoProperty;
+  PropertyIndex rolling_friction_coeff = kNoProperty, side_friction_coeff = kNoProperty;
+  PropertyIndex slip_angle_deg = kNoProperty, wheel_speed_fps = kNoProperty;
+  PropertyIndex steering_angle_deg = kNoProperty, castered = kNoProperty;  // CASTERED
+  PropertyIndex pos_norm = kNoProperty;                                    // retractable
+  PropertyIndex steer_pos_deg = kNoProperty;  // fcs/steer-pos-deg[i]: not FIXED
+};
+
+// Inputs of the ground reactions other than the contacts' own properties.
+struct GroundInputs {
+  PropertyIndex steer_cmd_norm = kNoProperty;  // fcs/steer-cmd-norm
+  PropertyIndex brake_cmd_norm[4] = {kNoProperty, kNoProperty, kNoProperty, kNoProperty};  // -, left, right, center
+  PropertyIndex gear_pos_norm = kNoProperty;  // gear/gear-pos-norm
+  bool any_steerable = false;                 // some contact's fcs/steer-pos-deg[i] to set
 };
 
 // A top-level <function> outside any model section (or <aerodynamics><function>): evaluated
@@ -89,12 +125,21 @@ struct Definition {
   // within c of it, no contact can touch the ground while the CG is higher than this plus c.
   double contact_reach_in = 0.0;
 
-  // external forces (<external_reactions><force>): magnitude function, location, direction
+  GroundInputs ground;
+
+  // <external_reactions>: <force>s and <moment>s (JSBSim's FGExternalForce), JSBSim units.
+  enum class ReactionFrame { Body, Local, Wind, Inertial };
   struct ExternalForce {
     std::string name;
-    PropertyIndex magnitude_lbs = kNoProperty;
-    Eigen::Vector3d location_in = Eigen::Vector3d::Zero();
-    Eigen::Vector3d direction_body = Eigen::Vector3d::UnitX();
+    bool is_moment = false;  // <moment>: magnitude-lbsft along (l, m, n), no location
+    ReactionFrame frame = ReactionFrame::Body;
+    bool has_function = false;
+    Function magnitude_function;              // <function>, else the magnitude property
+    PropertyIndex magnitude = kNoProperty;    // external_reactions/NAME/magnitude[-lbsft]
+    PropertyIndex direction[3] = {kNoProperty, kNoProperty, kNoProperty};  // /x /y /z or /l /m /n
+    PropertyIndex location_in[3] = {kNoProperty, kNoProperty, kNoProperty};  // /location-x-in ...
+    Eigen::Vector3d location_default_in = Eigen::Vector3d::Zero();
+    Eigen::Vector3d direction_default = Eigen::Vector3d::Zero();
   };
   std::vector<ExternalForce> external_forces;
 

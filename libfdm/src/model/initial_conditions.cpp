@@ -465,6 +465,7 @@ void settle_outputs(ModelImpl& m, double* v) {
   m.wind.step(0.0, m.state.altitude_agl_m, m.state.true_airspeed_m_s, m.state.q_ned_from_body.toRotationMatrix());
   publish_outputs(m, v, nullptr);
   StepContext ctx{v, 0.0, &m.rng, false};
+  m.ground = GroundState{};  // the contacts start afresh (JSBSim's FGLGear::ResetToIC)
   compute_loads(m, v, ctx);
   m.last_derivative = rigid_derivative(m, m.x, m.time_s, m.loads);
   publish_outputs(m, v, &m.last_derivative);

@@ -255,11 +255,21 @@ bool integrate_rk4(ModelImpl& m, double dt) {
                                     R(2, 0) * F.x() + R(2, 1) * F.y() + R(2, 2) * F.z());
   Eigen::Vector3d a_slope = Eigen::Vector3d::Zero();  // d(F/m)/dt, ECI (m/s^3)
   Eigen::Vector3d dM = Eigen::Vector3d::Zero();       // the moment's change over the last step
-  if (m.have_previous_loads) {
-    a_slope = (force_eci_n - m.previous_force_eci_n) * (inv_mass / dt);
-    dM = M0 - m.previous_loads.moment_nm;
+  // The ground's friction (m.constraint_loads) is held constant over the step, not
+  // extrapolated: it is what stops the contact points within this step, and its change from
+  // one step to the next is no trend (extrapolated, a wheel at rest would rock at half the
+  // step rate).
+  Eigen::Vector3d trend_force_eci_n = force_eci_n;
+  Eigen::Vector3d trend_moment_nm = M0;
+  if (m.have_constraint_loads) {
+    trend_force_eci_n -= R * m.constraint_loads.force_n;
+    trend_moment_nm -= m.constraint_loads.moment_nm;
   }
-  m.previous_force_eci_n = force_eci_n;
+  if (m.have_previous_loads) {
+    a_slope = (trend_force_eci_n - m.previous_force_eci_n) * (inv_mass / dt);
+    dM = trend_moment_nm - m.previous_loads.moment_nm;
+  }
+  m.previous_force_eci_n = trend_force_eci_n;
 
   // Translation.
   const Eigen::Vector3d g0 = m.gravitation_at_state();
@@ -371,6 +381,7 @@ bool integrate(ModelImpl& m) {
   const bool finite = m.options.integrators.translational_rate == Integrator::RungeKutta4 ? integrate_rk4(m, dt)
                                                                                             : integrate_multistep(m, dt);
   m.previous_loads = m.loads;
+  if (m.have_constraint_loads) m.previous_loads.moment_nm -= m.constraint_loads.moment_nm;
   m.have_previous_loads = true;
   return finite;
 }
@@ -568,87 +579,25 @@ void update_mass(ModelImpl& m, double* v) {
 
 namespace {
 
-// Ground contact loads (body axes, lbf and lbf*ft about the CG) on flat terrain.
-// The load of one contact point `compression` ft into the ground (r_b: its offset from the CG,
-// body ft), added to f_lbf and mom_lbsft. Out of line: airborne, no contact is evaluated.
-[[gnu::noinline]] void contact_load(const ModelImpl& m, double* v, const Contact& c, const Eigen::Vector3d& r_b,
-                                    double compression, Eigen::Vector3d& f_lbf, Eigen::Vector3d& mom_lbsft) {
-  const Eigen::Matrix3d& R_ned_b = m.R_ned_from_body;
-  const Eigen::Vector3d v_ned_fps = m.state.velocity_ned_m_s * (1.0 / u::kFtToM);
-  const Eigen::Vector3d& w_b = m.state.body_rates_rad_s;
-  const Eigen::Vector3d vp_ned = v_ned_fps + R_ned_b * w_b.cross(r_b);
-  const double damping = vp_ned.z() > 0.0 ? c.damping_lbs_ft_s : c.damping_rebound_lbs_ft_s;
-  const double normal = std::max(0.0, c.spring_lbs_ft * compression + damping * vp_ned.z());
-  Eigen::Vector3d f_ned(0.0, 0.0, -normal);
-  // Friction on the horizontal contact-point velocity, viscous below a relaxation speed.
-  const Eigen::Vector2d vh(vp_ned.x(), vp_ned.y());
-  constexpr double kRelaxFps = 0.5;
-  if (c.bogey) {
-    const Eigen::Vector3d fwd_ned = R_ned_b.col(0);
-    Eigen::Vector2d fwd(fwd_ned.x(), fwd_ned.y());
-    if (fwd.norm() < 1e-6) fwd = Eigen::Vector2d(1, 0);
-    fwd.normalize();
-    const Eigen::Vector2d side(-fwd.y(), fwd.x());
-    const double v_roll = vh.dot(fwd), v_side = vh.dot(side);
-    const double f_roll = -c.rolling_friction * normal * std::clamp(v_roll / kRelaxFps, -1.0, 1.0);
-    const double f_side = -c.dynamic_friction * normal * std::clamp(v_side / kRelaxFps, -1.0, 1.0);
-    const Eigen::Vector2d fh = f_roll * fwd + f_side * side;
-    f_ned.x() += fh.x();
-    f_ned.y() += fh.y();
-  } else {
-    const double speed = vh.norm();
-    if (speed > 1e-9) {
-      const double mag = c.dynamic_friction * normal * std::min(1.0, speed / kRelaxFps);
-      f_ned.x() -= mag * vh.x() / speed;
-      f_ned.y() -= mag * vh.y() / speed;
-    }
-  }
-  const Eigen::Vector3d f_b = R_ned_b.transpose() * f_ned;
-  f_lbf += f_b;
-  mom_lbsft += r_b.cross(f_b);
-  v[c.wow] = 1.0;
-  v[c.compression_ft] = compression;
-}
-
-// The ground loads when some contact may touch: each contact point's depth, and the loads of
-// those in the ground. Out of line: airborne with room to spare, ground_loads() needs none of it.
-[[gnu::noinline]] void contact_loads(ModelImpl& m, double* v, double h_cg_ft, Eigen::Vector3d& f_lbf,
-                                     Eigen::Vector3d& mom_lbsft) {
-  const Eigen::Matrix3d& R_ned_b = m.R_ned_from_body;
-  bool any = false;
-  for (const Contact& c : m.def->contacts) {
-    const Eigen::Vector3d r_b = structural_to_body_ft(c.location_in - m.mass.cg_in);
-    // the contact point's depth below the CG (the third row of R_ned_b r_b)
-    const double height = h_cg_ft - (R_ned_b(2, 0) * r_b.x() + R_ned_b(2, 1) * r_b.y() + R_ned_b(2, 2) * r_b.z());
-    if (height >= 0.0) {
-      v[c.wow] = 0.0;
-      v[c.compression_ft] = 0.0;
-      continue;
-    }
-    any = true;
-    contact_load(m, v, c, r_b, -height, f_lbf, mom_lbsft);
-  }
-  v[index(CoreProperty::GearWowAny)] = any ? 1.0 : 0.0;
-}
-
 // Ground contact loads (body axes, lbf and lbf*ft about the CG) on flat terrain into f_lbf and
-// mom_lbsft (zero on entry).
-[[gnu::always_inline]] inline void ground_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbf,
+// mom_lbsft (zero on entry); @return true when friction constraints wait for
+// resolve_friction() (ground_reactions.cpp).
+[[gnu::always_inline]] inline bool ground_loads(ModelImpl& m, double* v, const StepContext& ctx, Eigen::Vector3d& f_lbf,
                                                 Eigen::Vector3d& mom_lbsft) {
   const Definition& d = *m.def;
-  const double h_cg_ft = m.state.altitude_agl_m * (1.0 / u::kFtToM);
-  // Airborne with room to spare: every contact point is within contact_reach_in of the empty CG
-  // and the CG is |cg - empty CG| from it, so none is lower than that sum below the CG. (No
-  // contacts: nothing to zero but the gear/wow flag.)
-  if (d.contacts.empty() || h_cg_ft * 12.0 > d.contact_reach_in + (m.mass.cg_in - d.empty_cg_in).norm()) {
-    for (const Contact& c : d.contacts) {
-      v[c.wow] = 0.0;
-      v[c.compression_ft] = 0.0;
-    }
+  if (d.contacts.empty()) {
     v[index(CoreProperty::GearWowAny)] = 0.0;
-    return;
+    return false;
   }
-  contact_loads(m, v, h_cg_ft, f_lbf, mom_lbsft);
+  // Airborne with room to spare: every contact point is within contact_reach_in of the empty CG
+  // and the CG is |cg - empty CG| from it, so none is lower than that sum below the CG. Unless a
+  // contact touched or a wheel spins down since (m.ground.active), nothing is left to update.
+  const double h_cg_ft = m.state.altitude_agl_m * (1.0 / u::kFtToM);
+  if (!m.ground.active && h_cg_ft * 12.0 > d.contact_reach_in + (m.mass.cg_in - d.empty_cg_in).norm()) {
+    v[index(CoreProperty::GearWowAny)] = 0.0;
+    return false;
+  }
+  return contact_loads(m, v, ctx.dt_s, ctx.trimming, f_lbf, mom_lbsft);
 }
 
 }  // namespace
@@ -656,6 +605,7 @@ namespace {
 void compute_loads(ModelImpl& m, double* v, StepContext& ctx) {
   using CP = CoreProperty;
   const Definition& d = *m.def;
+  if (d.ground.any_steerable) default_steering(d, v);
   d.systems->run(ctx);
   Eigen::Vector3d f_prop = Eigen::Vector3d::Zero(), m_prop = Eigen::Vector3d::Zero();
   if (d.has_propulsion) d.propulsion->run(ctx, f_prop, m_prop);
@@ -697,19 +647,27 @@ void compute_loads(ModelImpl& m, double* v, StepContext& ctx) {
   const double max_ = mx + (ry * faz - rz * fay), may = my + (rz * fax - rx * faz), maz = mz + (rx * fay - ry * fax);
 
   Eigen::Vector3d f_gear = Eigen::Vector3d::Zero(), m_gear = Eigen::Vector3d::Zero();
-  ground_loads(m, v, f_gear, m_gear);
+  const bool friction = ground_loads(m, v, ctx, f_gear, m_gear);
 
   Eigen::Vector3d f_total = Eigen::Vector3d(fax, fay, faz) + f_prop + f_gear;
   Eigen::Vector3d m_total = Eigen::Vector3d(max_, may, maz) + m_prop + m_gear;
   if (!d.external_forces.empty()) {
     Eigen::Vector3d f_ext = Eigen::Vector3d::Zero(), m_ext = Eigen::Vector3d::Zero();
-    for (const Definition::ExternalForce& e : d.external_forces) {
-      const Eigen::Vector3d f = e.direction_body * v[e.magnitude_lbs];
-      f_ext += f;
-      m_ext += structural_to_body_ft(e.location_in - cg_in).cross(f);
-    }
+    external_loads(m, v, f_ext, m_ext);
     f_total += f_ext;
     m_total += m_ext;
+  }
+  m.have_constraint_loads = friction;
+  if (friction) {
+    // the friction that stops the contact points' sliding, given every other load
+    Eigen::Vector3d f_friction, m_friction;
+    resolve_friction(m, ctx.dt_s, f_total, m_total, f_friction, m_friction);
+    f_gear += f_friction;
+    m_gear += m_friction;
+    f_total += f_friction;
+    m_total += m_friction;
+    m.constraint_loads.force_n = f_friction * u::kLbfToN;
+    m.constraint_loads.moment_nm = m_friction * u::kFtLbfToNm;
   }
   m.loads.force_n = f_total * u::kLbfToN;
   m.loads.moment_nm = m_total * u::kFtLbfToNm;

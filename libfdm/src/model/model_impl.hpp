@@ -15,6 +15,7 @@
 #include "fdm/wind.hpp"
 #include "model/definition_impl.hpp"
 #include "model/fast_atan2.hpp"
+#include "model/reactions.hpp"
 #include "model/step_context.hpp"
 
 namespace fdm::internal {
@@ -155,7 +156,13 @@ struct ModelImpl {
 
   MassProperties mass;
   MassCache mass_cache;
+  GroundState ground;                // contacts' state between steps (ground_reactions.cpp)
+  std::vector<double> ground_scratch;  // the friction solve's matrix (no allocation once sized)
   Loads loads, previous_loads;
+  // The ground's friction within `loads` (resolve_friction()), when have_constraint_loads:
+  // integrated as constant over the step.
+  Loads constraint_loads;
+  bool have_constraint_loads = false;
   Eigen::Vector3d previous_force_eci_n = Eigen::Vector3d::Zero();  // previous_loads.force_n in ECI
   bool have_previous_loads = false;
   // Derivative history for the multistep integrators, newest first.

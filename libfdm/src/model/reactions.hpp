@@ -1,0 +1,75 @@
+// Private to libfdm: the ground reactions (<ground_reactions>, JSBSim's FGGroundReactions and
+// FGLGear) and the external reactions (<external_reactions>, JSBSim's FGExternalForce): their
+// loading and their per-step loads. JSBSim units (ft, lbs, slugs, degrees where JSBSim's
+// properties are in degrees).
+//
+// The step, as JSBSim computes it:
+//   1. default_steering() before the systems run: fcs/steer-pos-deg[i] = fcs/steer-cmd-norm *
+//      max_steer for each steerable contact (a system may then write it).
+//   2. ground_loads() with the other loads: each contact's compression and strut force (normal
+//      to the ground), its friction coefficients and the friction constraints of the step.
+//   3. external_loads() (forces and moments in BODY, LOCAL, WIND or INERTIAL axes).
+//   4. resolve_friction() once every other load is known: the friction forces that stop each
+//      contact point's sliding within the step, bounded by coefficient * normal force (JSBSim's
+//      Lagrange multipliers solved by projected Gauss-Seidel, FGAccelerations).
+// Airborne with room to spare, ground_loads() returns at once (no contact is evaluated).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "model/definition_impl.hpp"
+
+namespace fdm::internal {
+
+struct ModelImpl;
+
+// What a contact keeps from one step to the next (JSBSim's FGLGear members).
+struct ContactState {
+  double steer_rad = 0.0;       // the wheel's steering angle
+  double wheel_slip_deg = 0.0;  // kept while the wheel is nearly at rest
+  Eigen::Vector3d wheel_velocity_fps = Eigen::Vector3d::Zero();  // gear axes (spins down off the ground)
+  double multiplier_lbs[3] = {0.0, 0.0, 0.0};  // friction along roll, side, sliding (warm start)
+  bool wow = false;
+  bool use_fcs_gear_pos = false;  // gear/gear-pos-norm has been moved off 1: it drives the unit
+};
+
+// One friction constraint of a step: a force along `direction_body` at `arm_body_ft` from the
+// CG, between min_lbs and max_lbs; its value is ContactState::multiplier_lbs[slot] of `contact`.
+struct FrictionConstraint {
+  Eigen::Vector3d direction_body = Eigen::Vector3d::Zero();
+  Eigen::Vector3d arm_body_ft = Eigen::Vector3d::Zero();
+  double min_lbs = 0.0, max_lbs = 0.0;
+  int contact = 0, slot = 0;
+};
+
+// Per-model state of the ground reactions (ModelImpl::ground).
+struct GroundState {
+  std::vector<ContactState> contacts;  // sized on the first evaluation near the ground
+  std::vector<FrictionConstraint> constraints;  // of the current step
+  bool active = false;  // some contact touched, or a wheel still spins: evaluate every contact
+};
+
+// Loading (definition.cpp calls these for the sections).
+void load_ground_reactions(Definition& d, const xml::Element& ground_reactions);
+void load_external_reactions(Definition& d, const xml::Element& external_reactions);
+
+// Step 1: fcs/steer-pos-deg[i] from fcs/steer-cmd-norm (only when d.ground.any_steerable).
+void default_steering(const Definition& d, double* v);
+
+// Step 2, the evaluation near the ground (out of line). dt_s = 0 or trimming: no strut velocity.
+// Adds the strut loads (body axes, lbs and lbs*ft about the CG); @return true when friction
+// constraints are pending for resolve_friction().
+bool contact_loads(ModelImpl& m, double* v, double dt_s, bool trimming, Eigen::Vector3d& f_lbs,
+                   Eigen::Vector3d& m_lbsft);
+
+// Step 4: the friction forces and moments (body axes, lbs and lbs*ft about the CG) given the
+// sum of every other load, f_total_lbs and m_total_lbsft.
+void resolve_friction(ModelImpl& m, double dt_s, const Eigen::Vector3d& f_total_lbs,
+                      const Eigen::Vector3d& m_total_lbsft, Eigen::Vector3d& f_friction_lbs,
+                      Eigen::Vector3d& m_friction_lbsft);
+
+// Step 3: the external forces' and moments' sum (body axes, lbs and lbs*ft about the CG).
+void external_loads(const ModelImpl& m, double* v, Eigen::Vector3d& f_lbs, Eigen::Vector3d& m_lbsft);
+
+}  // namespace fdm::internal
