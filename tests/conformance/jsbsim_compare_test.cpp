@@ -47,9 +47,13 @@
 #include <vector>
 
 #include "csv_table.hpp"
+#include "jsbsim_reference.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
+using conformance::quoted;
+using conformance::reference_jsbsim;
+using conformance::tail_of;
 
 namespace {
 
@@ -71,18 +75,6 @@ const Quantity kQuantities[] = {
     {"heading", "attitude/psi-deg", true, 10.0, 0.10},
 };
 constexpr std::size_t kQuantityCount = sizeof(kQuantities) / sizeof(kQuantities[0]);
-
-std::optional<fs::path> reference_jsbsim() {
-  if (const char* env = std::getenv("AVSIM_REFERENCE_JSBSIM"); env && *env) {
-    if (fs::is_regular_file(env)) return fs::path(env);
-    WARN("AVSIM_REFERENCE_JSBSIM=" << env << " is not a file; looking in build/reference");
-  }
-  for (const fs::path& p : {test_paths::source_dir() / "build/reference/usr/games/JSBSim",
-                            test_paths::binary_dir() / "reference/usr/games/JSBSim"}) {
-    if (fs::is_regular_file(p)) return p;
-  }
-  return std::nullopt;
-}
 
 // A series by time, headings unwrapped.
 struct Series {
@@ -159,22 +151,6 @@ Metric compare(const Series& ref, const Series& ours, const Quantity& q) {
   }
   m.scale = q.floor > 0 ? std::max(excursion, q.floor) : std::fabs(ref0);
   return m;
-}
-
-// (built up with += : GCC 12 gives a false -Wrestrict warning for "'" + std::string&&)
-std::string quoted(const fs::path& p) {
-  std::string s = "'";
-  s += p.string();
-  s += '\'';
-  return s;
-}
-
-std::string tail_of(const fs::path& file, std::size_t chars) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string s = ss.str();
-  return s.size() > chars ? s.substr(s.size() - chars) : s;
 }
 
 }  // namespace
