@@ -1,10 +1,11 @@
 // Ground handling flown by avsim-fdm and by the reference JSBSim 2020.3 from the same files: the
-// light aircraft from a runway at the equator (data/aircraft/light_aircraft/runway.xml; the
+// light aircraft (and the tactical UAV) from a runway at the equator (data/aircraft/light_aircraft/runway.xml; the
 // equator keeps JSBSim's spherical geodesy out, see jsbsim_compare_test.cpp) through three run
 // scripts of ours:
 //   light_aircraft_takeoff_roll      run-up on the brakes, brake release, roll, rotate, climb
 //   light_aircraft_taxi_turn         taxi, full nose-wheel steering (a full circle), one brake
 //   light_aircraft_rejected_takeoff  roll to 45 kt, then full brakes to the stop
+//   tactical_uav_takeoff_roll        the tactical UAV's take-off (its own runway.xml), as the first
 // Asserted over the whole run (JSBSim's 10 Hz rows, ours interpolated at its times):
 //   ground track  |d north|, |d east| <= 10 ft + 2 % of the distance from the start
 //   heading       |d psi| <= 4 deg (unwrapped)
@@ -139,7 +140,8 @@ TEST_CASE("avsim-fdm and the reference JSBSim roll, steer and brake the light ai
     out << "</output>\n";
   }
   bool all_ok = true;
-  for (const char* name : {"light_aircraft_takeoff_roll", "light_aircraft_taxi_turn", "light_aircraft_rejected_takeoff"}) {
+  for (const char* name : {"light_aircraft_takeoff_roll", "light_aircraft_taxi_turn", "light_aircraft_rejected_takeoff",
+                           "tactical_uav_takeoff_roll"}) {
     const fs::path script = data / "scripts" / (std::string(name) + ".xml");
     REQUIRE(fs::is_regular_file(script));
     const fs::path jsb_csv = root / "jsbsim_ground.csv", jsb_keep = root / (std::string("jsbsim_") + name + ".csv");

@@ -1,0 +1,34 @@
+<?xml version="1.0"?>
+<!-- avsim: Tactical UAV: brakes held while the engine is started and run up to
+     full throttle, brakes released at 4 s, take-off roll, rotation at 62 kt; 30 s. -->
+<runscript name="tactical_uav_takeoff_roll">
+  <description>Tactical UAV take-off: run-up on the brakes, brake release, roll, rotate at 62 kt.</description>
+  <use aircraft="tactical_uav" initialize="runway"/>
+  <run start="0.0" end="30.0" dt="0.00833333333">
+    <event name="Run-up on the brakes">
+      <condition>simulation/sim-time-sec ge 0.0</condition>
+      <set name="fcs/mixture-cmd-norm" value="1"/>
+      <set name="fcs/throttle-cmd-norm" value="1"/>
+      <set name="fcs/left-brake-cmd-norm" value="1"/>
+      <set name="fcs/right-brake-cmd-norm" value="1"/>
+      <set name="propulsion/magneto_cmd" value="3"/>
+      <set name="propulsion/starter_cmd" value="1"/>
+    </event>
+    <event name="Starter off">
+      <condition>simulation/sim-time-sec ge 2.0</condition>
+      <set name="propulsion/starter_cmd" value="0"/>
+    </event>
+    <event name="Brake release">
+      <condition>simulation/sim-time-sec ge 4.0</condition>
+      <set name="fcs/left-brake-cmd-norm" value="0"/>
+      <set name="fcs/right-brake-cmd-norm" value="0"/>
+    </event>
+    <event name="Rotate">
+      <condition>velocities/vc-kts ge 62.0</condition>
+      <set name="fcs/elevator-cmd-norm" value="-0.2" action="FG_RAMP" tc="1.0"/>
+      <notify>
+        <property>velocities/vc-kts</property>
+      </notify>
+    </event>
+  </run>
+</runscript>
