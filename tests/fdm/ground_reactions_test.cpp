@@ -342,3 +342,50 @@ TEST_CASE("external reactions: a WIND-frame force acts against the relative wind
   const auto d = load(dir2, "dart", bad);
   CHECK(d->impl().external_forces.at(0).frame == fdm::internal::Definition::ReactionFrame::Body);
 }
+
+TEST_CASE("ground: a retracted unit carries nothing (gear/gear-pos-norm 0: the cart sinks onto its "
+          "other wheels), and a CASTERED wheel turns with its velocity",
+          "[fdm][ground]") {
+  test_paths::ScratchDir dir("avsim_ground_retract");
+  std::string xml = cart_xml();
+  // the nose wheel retractable
+  const std::string steer = "<max_steer unit=\"DEG\">20</max_steer>";
+  xml.replace(xml.find(steer), steer.size(), steer + "<retractable>1</retractable>");
+  fdm::Model m(load(dir, "cart", xml));
+  start(m, 2.05, 0.0);
+  m.run_until(2.0);
+  CHECK(m.property("gear/unit[0]/pos-norm") == 1.0);
+  CHECK(m.property("gear/unit[0]/WOW") == 1.0);
+  m.set_property("gear/gear-pos-norm", 0.0);
+  m.run_until(4.0);
+  // the nose unit no longer pushes (JSBSim leaves its WOW and compression as they were): the
+  // cart tips forward past its nose wheel's place
+  CHECK(m.property("attitude/theta-deg") < -5.0);
+
+  // castered: a wheel that turns freely follows its velocity; with all three castered nothing
+  // resists a sideways drift, and each wheel lines up with it
+  test_paths::ScratchDir dir2("avsim_ground_caster");
+  std::string cx = cart_xml();
+  cx.replace(cx.find("<max_steer unit=\"DEG\">20</max_steer>"), std::string("<max_steer unit=\"DEG\">20</max_steer>").size(),
+             "<max_steer unit=\"DEG\">360</max_steer>");
+  for (const char* group : {"<brake_group>LEFT", "<brake_group>RIGHT"}) {
+    cx.insert(cx.find(group), "<max_steer unit=\"DEG\">360</max_steer>");
+  }
+  const auto d = load(dir2, "cart", cx);
+  CHECK(d->impl().contacts.at(0).steer_type == fdm::internal::SteerType::Castered);
+  fdm::Model c(d);
+  fdm::InitialConditions ic;
+  ic.altitude_agl_m = 2.0 * u::kFtToM;
+  ic.velocity_body_m_s = Eigen::Vector3d(10.0, 1.0, 0.0) * u::kFtToM;  // drifting right at 5.7 deg
+  c.set_initial_conditions(ic);
+  c.step(10);
+  CHECK(c.property("gear/unit[0]/WOW") == 1.0);
+  INFO("steering angle " << c.property("gear/unit[0]/steering-angle-deg") << " deg");
+  CHECK(c.property("gear/unit[0]/steering-angle-deg") == Approx(std::atan2(1.0, 10.0) * u::kRadToDeg).margin(0.1));
+  CHECK(c.property("gear/unit[2]/steering-angle-deg") == Approx(std::atan2(1.0, 10.0) * u::kRadToDeg).margin(0.1));
+  CHECK(c.property("gear/unit[0]/castered") == 1.0);
+  c.run_until(1.0);
+  // the drift keeps its direction (only the rolling friction, along each wheel, slows it)
+  CHECK(c.property("velocities/v-fps") / c.property("velocities/u-fps") == Approx(0.1).epsilon(0.01));
+  CHECK(std::abs(c.property("velocities/r-rad_sec")) < 1e-3);
+}
