@@ -282,15 +282,20 @@ bool contact_loads(ModelImpl& m, double* v, double dt_s, bool trimming, Eigen::V
         } else if (c.steer_type == SteerType::Castered) {
           if (v[c.castered] != 0.0) {
             const Eigen::Vector3d& w = s.wheel_velocity_fps;
-            if (std::hypot(w.x(), w.y()) > 0.1) s.steer_rad = std::atan2(w.y(), std::fabs(w.x()));
+            if (w.x() * w.x() + w.y() * w.y() > 0.1 * 0.1) s.steer_rad = std::atan2(w.y(), std::fabs(w.x()));
           } else {
             s.steer_rad = v[c.steer_pos_deg] * u::kDegToRad;
           }
         } else {
           s.steer_rad = 0.0;
         }
-        // wheel frame on the ground
-        Eigen::Vector3d roll = c.R_body_from_gear * Eigen::Vector3d(std::cos(s.steer_rad), std::sin(s.steer_rad), 0.0);
+        // wheel frame on the ground (the steering angle's cosine and sine kept while it holds)
+        if (s.steer_rad != s.trig_steer_rad) {
+          s.trig_steer_rad = s.steer_rad;
+          s.cos_steer = std::cos(s.steer_rad);
+          s.sin_steer = std::sin(s.steer_rad);
+        }
+        Eigen::Vector3d roll = c.R_body_from_gear * Eigen::Vector3d(s.cos_steer, s.sin_steer, 0.0);
         Eigen::Vector3d side = normal_b.cross(roll);
         roll -= roll.dot(normal_b) * normal_b;
         roll.normalize();
@@ -329,7 +334,7 @@ bool contact_loads(ModelImpl& m, double* v, double dt_s, bool trimming, Eigen::V
         const double mu_static = v[c.static_friction_coeff];
         if (c.bogey) {
           any_bogey_wow = true;
-          if (std::hypot(v_ground.x(), v_ground.y()) > 1e-3) {
+          if (v_ground.x() * v_ground.x() + v_ground.y() * v_ground.y() > 1e-6) {
             s.wheel_slip_deg = -std::atan2(v_ground.y(), std::fabs(v_ground.x())) * u::kRadToDeg;
           }
           const double mu_rolling = v[c.rolling_friction_coeff];
@@ -339,8 +344,13 @@ bool contact_loads(ModelImpl& m, double* v, double dt_s, bool trimming, Eigen::V
           if (!c.cornering_slip_deg.empty()) {
             mu_side = interpolate(c.cornering_slip_deg, c.cornering_coeff, s.wheel_slip_deg);
           } else {
-            const double bs = 0.06 * s.wheel_slip_deg;
-            mu_side = mu_static * std::sin(2.8 * std::atan(bs - 1.03 * (bs - std::atan(bs))));
+            // Pacejka's curve of the slip angle, kept while the slip angle holds
+            if (s.wheel_slip_deg != s.curve_slip_deg) {
+              s.curve_slip_deg = s.wheel_slip_deg;
+              const double bs = 0.06 * s.wheel_slip_deg;
+              s.curve_value = std::sin(2.8 * std::atan(bs - 1.03 * (bs - std::atan(bs))));
+            }
+            mu_side = mu_static * s.curve_value;
           }
           v[c.slip_angle_deg] = s.wheel_slip_deg;
           v[c.side_friction_coeff] = mu_side;
@@ -349,7 +359,7 @@ bool contact_loads(ModelImpl& m, double* v, double dt_s, bool trimming, Eigen::V
           s.multiplier_lbs[1] = std::clamp(s.multiplier_lbs[1], -side_max, side_max);
           g.constraints.push_back({roll, contact, -roll_max, roll_max, static_cast<int>(i), 0});
           g.constraints.push_back({side, contact, -side_max, side_max, static_cast<int>(i), 1});
-        } else if (std::hypot(v_ground.x(), v_ground.y()) > 1e-3) {
+        } else if (v_ground.x() * v_ground.x() + v_ground.y() * v_ground.y() > 1e-6) {
           // sliding: against the velocity, up to the dynamic coefficient
           const Eigen::Vector2d dir = Eigen::Vector2d(v_ground.x(), v_ground.y()).normalized();
           const double bound = std::fabs(v[c.dynamic_friction_coeff] * normal_lbs);
@@ -378,7 +388,12 @@ bool contact_loads(ModelImpl& m, double* v, double dt_s, bool trimming, Eigen::V
     }
     v[c.wow] = s.wow ? 1.0 : 0.0;
     if (c.bogey) {
-      v[c.wheel_speed_fps] = s.wheel_velocity_fps.x() * std::cos(s.steer_rad) + s.wheel_velocity_fps.y() * std::sin(s.steer_rad);
+      if (s.steer_rad != s.trig_steer_rad) {
+        s.trig_steer_rad = s.steer_rad;
+        s.cos_steer = std::cos(s.steer_rad);
+        s.sin_steer = std::sin(s.steer_rad);
+      }
+      v[c.wheel_speed_fps] = s.wheel_velocity_fps.x() * s.cos_steer + s.wheel_velocity_fps.y() * s.sin_steer;
       if (c.steering_angle_deg != kNoProperty) v[c.steering_angle_deg] = s.steer_rad * u::kRadToDeg;
     }
     keep_active = keep_active || s.wow || s.wheel_velocity_fps.x() > 0.0;
@@ -418,7 +433,7 @@ void resolve_friction(ModelImpl& m, double dt_s, const Eigen::Vector3d& f_total_
   }
   // The system J M^-1 J^T lambda = -J (vdot, wdot), each row divided by its diagonal element.
   std::vector<double>& a = m.ground_scratch;
-  a.assign(n * n + n, 0.0);
+  a.assign(n * n + 4 * n, 0.0);  // the matrix, then rhs, values and bounds
   double* rhs = a.data() + n * n;
   for (std::size_t i = 0; i < n; ++i) {
     const FrictionConstraint& ci = g.constraints[i];
@@ -436,27 +451,32 @@ void resolve_friction(ModelImpl& m, double dt_s, const Eigen::Vector3d& f_total_
     rhs[i] = -ci.direction_body.dot(vdot + wdot.cross(ci.arm_body_ft)) / diagonal;
     for (std::size_t j = 0; j < n; ++j) a[i * n + j] /= diagonal;
   }
-  // Projected Gauss-Seidel from the last step's values.
-  auto value = [&g](std::size_t k) -> double& {
-    const FrictionConstraint& c = g.constraints[k];
-    return g.contacts[static_cast<std::size_t>(c.contact)].multiplier_lbs[c.slot];
-  };
+  // Projected Gauss-Seidel from the last step's values (lambda: a copy, bounds beside it).
+  double* lambda = rhs + n;
+  double* lo = lambda + n;
+  double* hi = lo + n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const FrictionConstraint& c = g.constraints[i];
+    lambda[i] = g.contacts[static_cast<std::size_t>(c.contact)].multiplier_lbs[c.slot];
+    lo[i] = c.min_lbs;
+    hi[i] = c.max_lbs;
+  }
   for (int iteration = 0; iteration < 50; ++iteration) {
     double change = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      double& lambda = value(i);
-      const double before = lambda;
+      const double before = lambda[i];
+      const double* row = a.data() + i * n;
       double step = rhs[i];
-      for (std::size_t j = 0; j < n; ++j) step -= a[i * n + j] * value(j);
-      const FrictionConstraint& ci = g.constraints[i];
-      lambda = std::clamp(before + step, ci.min_lbs, ci.max_lbs);
-      change += std::fabs(lambda - before);
+      for (std::size_t j = 0; j < n; ++j) step -= row[j] * lambda[j];
+      lambda[i] = std::clamp(before + step, lo[i], hi[i]);
+      change += std::fabs(lambda[i] - before);
     }
     if (change < 1e-5) break;
   }
   for (std::size_t i = 0; i < n; ++i) {
     const FrictionConstraint& ci = g.constraints[i];
-    const Eigen::Vector3d f = value(i) * ci.direction_body;
+    g.contacts[static_cast<std::size_t>(ci.contact)].multiplier_lbs[ci.slot] = lambda[i];
+    const Eigen::Vector3d f = lambda[i] * ci.direction_body;
     f_friction_lbs += f;
     m_friction_lbsft += ci.arm_body_ft.cross(f);
   }

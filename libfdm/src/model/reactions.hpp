@@ -32,6 +32,9 @@ struct ContactState {
   double multiplier_lbs[3] = {0.0, 0.0, 0.0};  // friction along roll, side, sliding (warm start)
   bool wow = false;
   bool use_fcs_gear_pos = false;  // gear/gear-pos-norm has been moved off 1: it drives the unit
+  // Kept results: cos and sin of trig_steer_rad; Pacejka's curve (without its peak) at curve_slip_deg.
+  double trig_steer_rad = 0.0, cos_steer = 1.0, sin_steer = 0.0;
+  double curve_slip_deg = 0.0, curve_value = 0.0;
 };
 
 // One friction constraint of a step: a force along `direction_body` at `arm_body_ft` from the
