@@ -86,6 +86,9 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 void load_ground_reactions(Definition& d, const xml::Element& gr) {
   gr.warn_unknown_children({"contact", "documentation", "description", "property", "function"});
+  for (const xml::Element& f : gr.children("function")) {
+    f.warn("<function> in <ground_reactions> is not evaluated (JSBSim runs it as the model's pre/post function)");
+  }
   for (const xml::Element& p : gr.children("property")) {
     d.catalog.set_default_value(d.catalog.intern(p.text()), p.number_attribute("value", 0.0));
   }
@@ -100,10 +103,14 @@ void load_ground_reactions(Definition& d, const xml::Element& gr) {
                               "description", "strut_force", "steerability", "castered", "pitch", "yaw", "angle"});
     Contact c;
     c.name = ce.attribute("name", "contact " + std::to_string(i));
-    const std::string type = ce.attribute("type", "BOGEY");
-    if (type == "BOGEY") c.bogey = true;
-    else if (type == "STRUCTURE") c.bogey = false;
-    else ce.fail("unknown contact type '" + type + "' (BOGEY, STRUCTURE)");
+    const std::string type = ce.attribute("type");
+    if (type == "BOGEY") {
+      c.bogey = true;
+    } else {
+      // JSBSim treats a contact of no or an unknown type as STRUCTURE
+      c.bogey = false;
+      if (type != "STRUCTURE") ce.warn("contact type '" + type + "' is neither BOGEY nor STRUCTURE: STRUCTURE, as JSBSim");
+    }
     if (!c.bogey) {
       c.spring_lbs_ft = empty_weight_lbs;
       c.damping_lbs_ft_s = c.spring_lbs_ft;
