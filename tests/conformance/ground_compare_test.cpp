@@ -6,6 +6,8 @@
 //   light_aircraft_taxi_turn         taxi, full nose-wheel steering (a full circle), one brake
 //   light_aircraft_rejected_takeoff  roll to 45 kt, then full brakes to the stop
 //   tactical_uav_takeoff_roll        the tactical UAV's take-off (its own runway.xml), as the first
+//   light_aircraft_landing           dead-stick touchdown from 12 ft on short final (short_final.xml,
+//                                    engine off), braked from 6 s to the stop
 // Asserted over the whole run (JSBSim's 10 Hz rows, ours interpolated at its times):
 //   ground track  |d north|, |d east| <= 10 ft + 2 % of the distance from the start
 //   heading       |d psi| <= 4 deg (unwrapped)
@@ -16,7 +18,7 @@
 //                 propulsion difference, docs/jsbsim-compatibility.md): pitched by the run-up's
 //                 thrust differently on the braked wheels, up to 3 deg for the first 2 s
 //   weight on the nose wheel: the same at every row but within 0.5 s of a change
-//   stop point    (rejected take-off) within 5 ft
+//   stop point    (rejected take-off, landing) within 5 ft
 // Without the reference binary the test is skipped (a warning), and fails where CI=true.
 #include <catch2/catch.hpp>
 
@@ -140,8 +142,14 @@ TEST_CASE("avsim-fdm and the reference JSBSim roll, steer and brake the light ai
     out << "</output>\n";
   }
   bool all_ok = true;
-  for (const char* name : {"light_aircraft_takeoff_roll", "light_aircraft_taxi_turn", "light_aircraft_rejected_takeoff",
-                           "tactical_uav_takeoff_roll"}) {
+  struct Run {
+    const char* name;
+    double attitude_from_s;  // the run-ups on the brakes end at 4 s; the landing has none
+  };
+  for (const Run& run : {Run{"light_aircraft_takeoff_roll", kBrakeReleaseS}, Run{"light_aircraft_taxi_turn", kBrakeReleaseS},
+                         Run{"light_aircraft_rejected_takeoff", kBrakeReleaseS}, Run{"tactical_uav_takeoff_roll", kBrakeReleaseS},
+                         Run{"light_aircraft_landing", 0.0}}) {
+    const char* name = run.name;
     const fs::path script = data / "scripts" / (std::string(name) + ".xml");
     REQUIRE(fs::is_regular_file(script));
     const fs::path jsb_csv = root / "jsbsim_ground.csv", jsb_keep = root / (std::string("jsbsim_") + name + ".csv");
@@ -184,10 +192,12 @@ TEST_CASE("avsim-fdm and the reference JSBSim roll, steer and brake the light ai
       const double allowed = 10.0 + 0.02 * std::hypot(r[kLat], r[kLon]);
       const double track_ratio = std::max(std::fabs(o[kLat] - r[kLat]), std::fabs(o[kLon] - r[kLon])) / allowed;
       if (track_ratio > e_track) e_track = track_ratio, at_track = t;
-      if (std::fabs(o[kPsi] - r[kPsi]) > e_psi) e_psi = std::fabs(o[kPsi] - r[kPsi]), at_psi = t;
+      // (each track unwrapped from its own start: 360 and 0 are the same north)
+      const double d_psi = std::fabs(std::remainder(o[kPsi] - r[kPsi], 360.0));
+      if (d_psi > e_psi) e_psi = d_psi, at_psi = t;
       if (std::fabs(o[kVg] - r[kVg]) > e_vg) e_vg = std::fabs(o[kVg] - r[kVg]), at_vg = t;
       const double att = std::max(std::fabs(o[kTheta] - r[kTheta]), std::fabs(o[kPhi] - r[kPhi]));
-      if (t >= kBrakeReleaseS && att > e_att) e_att = att, at_att = t;
+      if (t >= run.attitude_from_s && att > e_att) e_att = att, at_att = t;
       if (o[kWow] != r[kWow]) {
         // a change of weight on wheels within 0.5 s in the other program is agreement
         const double a = ours.at(t - 0.5)[kWow], b = ours.at(t + 0.5)[kWow];
@@ -212,7 +222,7 @@ TEST_CASE("avsim-fdm and the reference JSBSim roll, steer and brake the light ai
     CHECK(e_vg <= 3.0);
     CHECK(e_att <= 2.0);
     CHECK(wow_mismatch == 0);
-    if (std::string(name) == "light_aircraft_rejected_takeoff") {
+    if (std::string(name) == "light_aircraft_rejected_takeoff" || std::string(name) == "light_aircraft_landing") {
       CHECK(r_end[kVg] < 0.05);  // both at a stop
       CHECK(o_end[kVg] < 0.05);
       CHECK(stop_error_ft <= 5.0);
