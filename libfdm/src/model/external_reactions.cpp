@@ -81,12 +81,12 @@ void load_external_reactions(Definition& d, const xml::Element& er) {
   for (const xml::Element& me : er.children("moment")) load_reaction(d, me, true);
 }
 
-void external_loads(const ModelImpl& m, double* v, Eigen::Vector3d& f_lbs, Eigen::Vector3d& m_lbsft) {
+void external_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbs, Eigen::Vector3d& m_lbsft) {
   const Eigen::Vector3d& cg_in = m.mass.cg_in;
   for (const Reaction& r : m.def->external_forces) {
     double magnitude;
     if (r.has_function) {
-      magnitude = r.magnitude_function.evaluate(v);
+      magnitude = r.magnitude_function.evaluate(v, &m.rng);
       if (r.magnitude_function.output() != kNoProperty) v[r.magnitude_function.output()] = magnitude;
     } else {
       magnitude = v[r.magnitude];

@@ -333,7 +333,7 @@ bool contact_loads(ModelImpl& m, double* v, double dt_s, bool trimming, Eigen::V
           }
           strut = std::min(-compression * c.spring_lbs_ft + damping, 0.0);
         }
-        const double normal_lbs = c.bogey ? strut / strut_axis_z : -strut;
+        const double normal_lbs = strut == 0.0 ? 0.0 : c.bogey ? strut / strut_axis_z : -strut;
         const Eigen::Vector3d f_normal = normal_lbs * normal_b;
         f_lbs += f_normal;
         m_lbsft += contact.cross(f_normal);

@@ -73,6 +73,6 @@ void resolve_friction(ModelImpl& m, double dt_s, const Eigen::Vector3d& f_total_
                       Eigen::Vector3d& m_friction_lbsft);
 
 // Step 3: the external forces' and moments' sum (body axes, lbs and lbs*ft about the CG).
-void external_loads(const ModelImpl& m, double* v, Eigen::Vector3d& f_lbs, Eigen::Vector3d& m_lbsft);
+void external_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbs, Eigen::Vector3d& m_lbsft);
 
 }  // namespace fdm::internal
