@@ -389,3 +389,26 @@ TEST_CASE("ground: a retracted unit carries nothing (gear/gear-pos-norm 0: the c
   CHECK(c.property("velocities/v-fps") / c.property("velocities/u-fps") == Approx(0.1).epsilon(0.01));
   CHECK(std::abs(c.property("velocities/r-rad_sec")) < 1e-3);
 }
+
+TEST_CASE("forces/hold-down keeps the vehicle still relative to the Earth (1e-3 ft over 2 s, in the "
+          "air too) while its forces are published; released, it moves at F/m",
+          "[fdm][ground]") {
+  test_paths::ScratchDir dir("avsim_ground_hold");
+  fdm::Model m(load(dir, "cart", cart_xml()));
+  start(m, 100.0, 0.0);  // in the air
+  m.set_property("forces/hold-down", 1.0);
+  m.set_property("external_reactions/push/magnitude", 200.0);
+  const double h0 = m.property("position/h-sl-ft"), lat0 = m.property("position/lat-geod-rad");
+  m.run_until(2.0);
+  CHECK(std::abs(m.property("position/h-sl-ft") - h0) < 1e-3);
+  CHECK(std::abs(m.property("position/lat-geod-rad") - lat0) * 2.09e7 < 1e-3);
+  CHECK(std::abs(m.property("velocities/u-fps")) < 1e-4);
+  CHECK(std::abs(m.property("velocities/q-rad_sec")) < 1e-6);
+  CHECK(m.property("forces/fbx-total-lbs") == Approx(200.0));  // the aircraft's own forces
+  CHECK(std::abs(m.property("accelerations/udot-ft_sec2")) < 1e-3);
+  // released: falls and accelerates along x at 200 lbs / (1000 lbs / g)
+  m.set_property("forces/hold-down", 0.0);
+  m.run_until(2.5);
+  CHECK(m.property("velocities/u-fps") == Approx(200.0 / 1000.0 * kG * 0.5).epsilon(0.02));
+  CHECK(m.property("velocities/v-down-fps") == Approx(kG * 0.5).epsilon(0.02));
+}

@@ -151,6 +151,7 @@ struct Definition {
   PropertyIndex simulation_do_simple_trim = kNoProperty;
   PropertyIndex simulation_reset = kNoProperty;
   PropertyIndex simulation_terminate = kNoProperty;
+  PropertyIndex forces_hold_down = kNoProperty;  // forces/hold-down: non-zero holds the body to the Earth
   PropertyIndex propulsion_set_running = kNoProperty;
   PropertyIndex alpha_max_rad = kNoProperty, alpha_min_rad = kNoProperty;
   PropertyIndex stall_hyst_norm = kNoProperty;

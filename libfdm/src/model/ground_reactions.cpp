@@ -489,4 +489,22 @@ void resolve_friction(ModelImpl& m, double dt_s, const Eigen::Vector3d& f_total_
   }
 }
 
+void hold_down_loads(ModelImpl& m) {
+  // Velocity and rates relative to the Earth held: the inertial acceleration of a point moving
+  // at v_rel in the Earth's frame without accelerating in it, Omega x (Omega x r) + 2 Omega x v_rel,
+  // and the inertial rates turning with the Earth, d(omega_i)/dt = Omega_b x omega_i (body axes).
+  const RigidState& x = m.x;
+  const Eigen::Vector3d omega(0.0, 0.0, m.earth_rate());
+  const Eigen::Vector3d v_rel = x.v_eci_m_s - omega.cross(x.r_eci_m);
+  const Eigen::Vector3d a_eci = omega.cross(omega.cross(x.r_eci_m)) + 2.0 * omega.cross(v_rel);
+  const Eigen::Matrix3d R_b_i = m.R_eci_from_body().transpose();
+  m.loads.force_n = R_b_i * ((a_eci - m.gravitation_at_state()) * m.mass.mass_kg);
+  const Eigen::Vector3d omega_b = R_b_i * omega;
+  const Eigen::Vector3d& w = x.omega_body_rad_s;
+  const Eigen::Matrix3d J = m.mass.inertia_matrix_kg_m2();
+  m.loads.moment_nm = J * omega_b.cross(w) + w.cross(J * w);
+  m.constraint_loads = m.loads;
+  m.have_constraint_loads = true;
+}
+
 }  // namespace fdm::internal

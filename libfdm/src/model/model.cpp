@@ -657,8 +657,13 @@ void compute_loads(ModelImpl& m, double* v, StepContext& ctx) {
     f_total += f_ext;
     m_total += m_ext;
   }
-  m.have_constraint_loads = friction;
-  if (friction) {
+  const bool held = v[d.forces_hold_down] != 0.0;
+  if (held != m.held_down) {
+    m.held_down = held;
+    m.have_previous_loads = false;  // no trend across the switch (the held loads are no trend)
+  }
+  m.have_constraint_loads = friction && !held;
+  if (friction && !held) {
     // the friction that stops the contact points' sliding, given every other load
     Eigen::Vector3d f_friction, m_friction;
     resolve_friction(m, ctx.dt_s, f_total, m_total, f_friction, m_friction);
@@ -671,6 +676,9 @@ void compute_loads(ModelImpl& m, double* v, StepContext& ctx) {
   }
   m.loads.force_n = f_total * u::kLbfToN;
   m.loads.moment_nm = m_total * u::kFtLbfToNm;
+  // forces/hold-down: the loads that keep the body still relative to the Earth replace them (the
+  // published forces and moments stay the aircraft's own, as JSBSim's)
+  if (held) hold_down_loads(m);
 
   auto set3 = [v](CP p, double x, double y, double z) {
     v[index(p)] = x;

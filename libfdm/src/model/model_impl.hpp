@@ -163,6 +163,7 @@ struct ModelImpl {
   // integrated as constant over the step.
   Loads constraint_loads;
   bool have_constraint_loads = false;
+  bool held_down = false;  // forces/hold-down was set in the last evaluation
   Eigen::Vector3d previous_force_eci_n = Eigen::Vector3d::Zero();  // previous_loads.force_n in ECI
   bool have_previous_loads = false;
   // Derivative history for the multistep integrators, newest first.

@@ -72,6 +72,11 @@ void resolve_friction(ModelImpl& m, double dt_s, const Eigen::Vector3d& f_total_
                       const Eigen::Vector3d& m_total_lbsft, Eigen::Vector3d& f_friction_lbs,
                       Eigen::Vector3d& m_friction_lbsft);
 
+// forces/hold-down (JSBSim's FGAccelerations with its hold-down set): replaces m.loads by the
+// loads that keep the body's velocity and rates relative to the Earth as they are (at rest after
+// an initial condition at rest), and makes them the step's constraint loads (not extrapolated).
+void hold_down_loads(ModelImpl& m);
+
 // Step 3: the external forces' and moments' sum (body axes, lbs and lbs*ft about the CG).
 void external_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbs, Eigen::Vector3d& m_lbsft);
 
