@@ -140,6 +140,11 @@ void load_ground_reactions(Definition& d, const xml::Element& gr) {
       if (!fe) sf.fail("<strut_force> needs a <function> (the strut force in lbs from " + prefix + "compression-ft)");
       c.strut_force = compile_function(fe, d.catalog);
       c.has_strut_function = true;
+      for (const char* ignored : {"spring_coeff", "damping_coeff", "damping_coeff_rebound"}) {
+        if (xml::Element e = ce.child(ignored)) {
+          e.warn(std::string("<") + ignored + "> is ignored: the <strut_force> function gives the strut force (as in JSBSim)");
+        }
+      }
     } else {
       if (xml::Element k = ce.child("spring_coeff")) c.spring_lbs_ft = k.number("LBS/FT");
       if (xml::Element b = ce.child("damping_coeff")) read_damping(b, c.damping_lbs_ft_s, c.damping_law);
