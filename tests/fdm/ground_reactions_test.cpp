@@ -262,6 +262,14 @@ TEST_CASE("ground: airborne, no contact is touched and no gear property moves", 
   CHECK(m.property("gear/unit[0]/WOW") == 0.0);
   CHECK(m.property("forces/fbz-gear-lbs") == 0.0);
   CHECK(m.property("velocities/v-down-fps") == Approx(kG * 1.0).epsilon(0.01));
+  // on the ground, then set in the air again: the contacts read airborne at once
+  start(m, 2.0, 0.0);
+  m.run_until(1.0);
+  REQUIRE(m.property("gear/unit[0]/WOW") == 1.0);
+  start(m, 500.0, 0.0);
+  CHECK(m.property("gear/unit[0]/WOW") == 0.0);
+  CHECK(m.property("gear/unit[1]/compression-ft") == 0.0);
+  CHECK(m.property("gear/wow") == 0.0);
 }
 
 TEST_CASE("external reactions: LOCAL and INERTIAL forces hold a pitched box up where a BODY one "

@@ -50,7 +50,9 @@ struct FrictionConstraint {
 struct GroundState {
   std::vector<ContactState> contacts;  // sized on the first evaluation near the ground
   std::vector<FrictionConstraint> constraints;  // of the current step
-  bool active = false;  // some contact touched, or a wheel still spins: evaluate every contact
+  // Some contact touched, or a wheel still spins: evaluate every contact. True when made, so
+  // that the first evaluation after an initial condition publishes every contact's state.
+  bool active = true;
 };
 
 // Loading (definition.cpp calls these for the sections).
