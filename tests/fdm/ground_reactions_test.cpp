@@ -420,3 +420,34 @@ TEST_CASE("forces/hold-down keeps the vehicle still relative to the Earth (1e-3 
   CHECK(m.property("velocities/u-fps") == Approx(200.0 / 1000.0 * kG * 0.5).epsilon(0.02));
   CHECK(m.property("velocities/v-down-fps") == Approx(kG * 0.5).epsilon(0.02));
 }
+
+TEST_CASE("ground: bad contact input is an error naming file and line (SQUARE damping in a linear "
+          "unit, <strut_force> without a function, an unknown brake group)",
+          "[fdm][ground]") {
+  test_paths::ScratchDir dir("avsim_ground_bad");
+  const std::string base = cart_xml();
+  const std::string lin = "<damping_coeff unit=\"LBS/FT/SEC\">375.000000</damping_coeff>";
+  struct Bad {
+    std::string replacement, message;
+  } cases[] = {
+      {"<damping_coeff type=\"SQUARE\" unit=\"LBS/FT/SEC\">30</damping_coeff>", "force per speed squared"},
+      {"<strut_force/>", "<strut_force> needs a <function>"},
+      {"<damping_coeff unit=\"LBS/FT/SEC\">375</damping_coeff><brake_group>MIDDLE</brake_group>", "unknown brake_group 'MIDDLE'"},
+  };
+  int n = 0;
+  for (const Bad& b : cases) {
+    std::string xml = base;
+    xml.replace(xml.find(lin), lin.size(), b.replacement);
+    const std::string name = "cart" + std::to_string(n++);
+    dir.write("aircraft/" + name + "/" + name + ".xml", xml);
+    try {
+      (void)fdm::AircraftDefinition::load(dir.path, name);
+      FAIL("loaded without an error: " << b.message);
+    } catch (const fdm::Error& e) {
+      const std::string what = e.what();
+      INFO(what);
+      CHECK(what.find(b.message) != std::string::npos);
+      CHECK(what.find(name + ".xml:") != std::string::npos);
+    }
+  }
+}

@@ -46,6 +46,11 @@ Eigen::Vector3d structural_to_body(const Eigen::Vector3d& d_in) {
 void read_damping(const xml::Element& e, double& coefficient, DampingLaw& law) {
   if (e.attribute("type") == "SQUARE") {
     law = DampingLaw::Square;
+    const std::string unit = e.attribute("unit");
+    if (!unit.empty() && unit != "LBS/FT2/SEC2" && unit != "N/M2/SEC2") {
+      e.fail("<" + e.name() + " type=\"SQUARE\"> is a force per speed squared: unit LBS/FT2/SEC2 or N/M2/SEC2, not '" +
+             unit + "'");
+    }
     coefficient = e.number("LBS/FT2/SEC2");
   } else {
     law = DampingLaw::Linear;
