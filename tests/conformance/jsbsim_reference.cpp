@@ -40,9 +40,6 @@ std::string tail_of(const fs::path& file, std::size_t chars) {
   return s.size() > chars ? s.substr(s.size() - chars) : s;
 }
 
-bool in_ci() {
-  const char* ci = std::getenv("CI");
-  return ci && std::string(ci) == "true";
-}
+bool in_ci() { return test_paths::ci_run(); }
 
 }  // namespace conformance

@@ -14,17 +14,6 @@ namespace fs = std::filesystem;
 
 namespace conformance {
 
-std::optional<fs::path> reference_jsbsim() {
-  if (const char* env = std::getenv("AVSIM_REFERENCE_JSBSIM"); env && *env) {
-    if (fs::is_regular_file(env)) return fs::path(env);
-  }
-  for (const fs::path& p : {test_paths::source_dir() / "build/reference/usr/games/JSBSim",
-                            test_paths::binary_dir() / "reference/usr/games/JSBSim"}) {
-    if (fs::is_regular_file(p)) return p;
-  }
-  return std::nullopt;
-}
-
 double Series::at(double time) const {
   if (t.empty()) return NAN;
   if (time <= t.front()) return x.front();
@@ -39,6 +28,12 @@ double Metric::ratio() const { return scale > 0 && std::isfinite(error) ? error 
 
 Metric compare(const Series& ref, const Series& ours, const Quantity& q, double start_s) {
   Metric m;
+  // a series that does not cover JSBSim's time span can never pass
+  if (ref.t.empty() || ours.t.empty() || ours.t.back() < ref.t.back() - 1e-6) {
+    m.error = INFINITY;
+    m.at_s = ours.t.empty() ? 0.0 : ours.t.back();
+    return m;
+  }
   const double ref0 = ref.at(start_s);
   const double ours0 = ours.at(start_s);
   const double turn = q.is_heading ? 360.0 * std::round((ours0 - ref0) / 360.0) : 0.0;
@@ -71,20 +66,7 @@ int find_column(const CsvTable& table, const std::string& property) {
   return -1;
 }
 
-std::string quoted(const fs::path& p) {
-  std::string s = "'";
-  s += p.string();
-  s += '\'';
-  return s;
-}
-
-std::string tail_of(const fs::path& file, std::size_t chars) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string s = ss.str();
-  return s.size() > chars ? s.substr(s.size() - chars) : s;
-}
+// (quoted(), tail_of(): jsbsim_reference.hpp)
 
 }  // namespace
 

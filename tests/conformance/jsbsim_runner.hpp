@@ -14,12 +14,11 @@
 #include <vector>
 
 #include "csv_table.hpp"
+#include "jsbsim_reference.hpp"
 
 namespace conformance {
 
-// The reference JSBSim binary: $AVSIM_REFERENCE_JSBSIM, else build/reference/usr/games/JSBSim
-// under the source or the binary directory; nullopt if none.
-std::optional<std::filesystem::path> reference_jsbsim();
+// (reference_jsbsim(): jsbsim_reference.hpp)
 
 // One compared quantity: a property, whether it is a heading (unwrapped), the floor of its
 // scale (0: the scale is |value at the start|) and the tolerance (max error / scale).
