@@ -63,7 +63,12 @@ Long piston_long_way(const PistonSpec& s, const AirState& air, double map_pa, do
   o.power_hp = indicated + pumping;  // no supercharger in these engines
   const double omega = n * 2.0 * kPi / 60.0;
   const double omega_fade = 30.0 * 2.0 * kPi / 60.0;
-  o.q_brake = (o.power_hp - starter_hp) * 550.0 / std::max(omega, omega_fade) * std::min(1.0, n / 30.0);
+  if (running || cranking) {
+    o.q_brake = (o.power_hp - starter_hp) * 550.0 / std::max(omega, omega_fade) * std::min(1.0, n / 30.0);
+  } else {
+    // stopped: JSBSim 2020.3's power over the shaft speed, 1 rad/s below 0.01 rad/s
+    o.q_brake = (o.power_hp - starter_hp) * 550.0 / (omega > 0.01 ? omega : 1.0);
+  }
   return o;
 }
 

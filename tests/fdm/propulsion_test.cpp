@@ -696,8 +696,8 @@ TEST_CASE("a propeller <ixx> below 0.001 slug*ft2 is raised to 0.001 as JSBSim d
   CHECK(warnings.empty());
 }
 
-TEST_CASE("a stopped propeller in an airflow is turned by JSBSim's stationary-propeller torque (1e-12)", "[fdm][propulsion]") {
-  // C_POWER falls below zero at high advance ratios: the airflow can drive the propeller there
+TEST_CASE("a stopped engine's friction holds its propeller at rest in an airflow, as JSBSim 2020.3's (1e-12)", "[fdm][propulsion]") {
+  // C_POWER falls below zero at high advance ratios: the airflow could drive the propeller there
   std::string prop = flat_prop(-0.05, 0.05);
   prop.replace(prop.find("    3.0 0.050000"), 16, "    3.0 -0.100000");
   Rig rig(prop);
@@ -705,28 +705,31 @@ TEST_CASE("a stopped propeller in an airflow is turned by JSBSim's stationary-pr
   rig["fcs/throttle-pos-norm"] = 0.0;
   REQUIRE(rig["propulsion/engine/running"] == 0.0);
   REQUIRE(rig["propulsion/engine/propeller-rpm"] == 0.0);
-  // at rest: the blades' estimate, -0.2 pi * 0.19 * 1.5 * (36 / 32 * 2) * 6 * 150^2 * rho
-  // ft*lbf/s of absorbed power, drives it
-  const auto still = fdm::internal::propeller_loads(
-      [&] {
-        fdm::internal::PropellerSpec s;
-        s.diameter_ft = 6.0;
-        s.c_thrust.rows = {0.0};
-        s.c_thrust.data = {0.0};
-        s.c_power.rows = {0.0};
-        s.c_power.data = {0.05};
-        fdm::internal::derive_propeller_constants(s);
-        return s;
-      }(),
-      kRhoSl, 1116.0, 150.0, 0.0, 0.0);
-  CHECK(still.power_ftlbps == Approx(-0.2 * kPi * 0.19 * 1.5 * 2.25 * 6.0 * 22500.0 * kRhoSl).epsilon(1e-12));
-  CHECK(still.torque_lbsft == Approx(still.power_ftlbps).epsilon(1e-12));  // over 1 rad/s
-  // From rest the estimate turns it; beyond 0.1 rev/s the coefficients take over, whose driving
-  // torque (CP rho n^2 D^5 / 2 pi, 0.003 lbf*ft there) the engine's 2 hp of static friction
-  // holds: as in JSBSim, it creeps at about 6 rpm.
+  fdm::internal::PropellerSpec s;
+  s.diameter_ft = 6.0;
+  s.c_thrust.rows = {0.0};
+  s.c_thrust.data = {0.0};
+  s.c_power.rows = {0.0};
+  s.c_power.data = {-0.1};
+  fdm::internal::derive_propeller_constants(s);
+  // at rest the loads vanish with n (JSBSim's, at 0.01 rev/s, are below 1e-4 ft*lbf/s) and the
+  // advance ratio is V / D, as JSBSim publishes it
+  const auto still = fdm::internal::propeller_loads(s, kRhoSl, 1116.0, 150.0, 0.0, 0.0);
+  CHECK(still.power_ftlbps == 0.0);
+  CHECK(still.torque_lbsft == 0.0);
+  CHECK(still.j == Approx(150.0 / 6.0).epsilon(1e-12));
+  // the stopped engine's torque at rest: its static friction power (2 hp) over 1 rad/s
+  fdm::internal::PistonSpec ps;
+  fdm::internal::load_piston(fdm::xml::load_string(kEngine, "e.xml").root(), ps);
+  const fdm::internal::AirState air;
+  const auto q0 = fdm::internal::piston_torque(ps, air, 29.92, 0.0, 1.0, 0, false, false);
+  CHECK(q0.q_brake_lbsft == Approx(-ps.static_friction_hp * 550.0).epsilon(1e-12));
+  // at 10 rpm (1.047 rad/s): friction and pumping power over omega, nothing faded
+  const auto q10 = fdm::internal::piston_torque(ps, air, 29.92, 10.0, 1.0, 0, false, false);
+  CHECK(q10.q_brake_lbsft == Approx(q10.power_hp * 550.0 / (10.0 * 2.0 * kPi / 60.0)).epsilon(1e-12));
+  // so it stays at rest in the 150 ft/s airflow
   rig.step(1.0);
-  CHECK(rig["propulsion/engine/propeller-rpm"] > 1.0);
-  CHECK(rig["propulsion/engine/propeller-rpm"] < 30.0);
+  CHECK(rig["propulsion/engine/propeller-rpm"] == 0.0);
   CHECK(rig["propulsion/engine/running"] == 0.0);  // no spark
 }
 

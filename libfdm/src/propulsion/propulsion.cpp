@@ -315,7 +315,7 @@ double commanded_pitch(const EngineDef& e, const double* v) {
                                                          const double* v) {
   if (v[d.fuel_freeze] != 0.0) return true;
   for (const FuelFeed& f : e.fuel_feeds) {
-    if (v[f.priority] >= 1.0 && v[f.contents] > f.unusable_lbs) return true;
+    if (v[f.priority] >= 1.0 && v[f.contents] > f.unusable_lbs(v)) return true;
   }
   return false;
 }
@@ -331,8 +331,8 @@ double commanded_pitch(const EngineDef& e, const double* v) {
     // (drawn = 0 + share + share = need exactly: halving is exact above 1e-12) and stops there.
     const double raw0 = v[begin[0].priority], raw1 = v[begin[1].priority];
     const double share = need_lbs / 2.0;
-    const double usable0 = v[begin[0].contents] - begin[0].unusable_lbs;
-    const double usable1 = v[begin[1].contents] - begin[1].unusable_lbs;
+    const double usable0 = v[begin[0].contents] - begin[0].unusable_lbs(v);
+    const double usable1 = v[begin[1].contents] - begin[1].unusable_lbs(v);
     if (need_lbs > 1e-12 && raw0 >= 1.0 && raw1 >= 1.0) {
       const double pr = priority_floor(raw0);
       if (pr == priority_floor(raw1) && pr <= 1e30 && usable0 >= share && usable1 >= share) {
@@ -348,7 +348,7 @@ double commanded_pitch(const EngineDef& e, const double* v) {
     int count = 0;
     for (const FuelFeed* f = begin; f != end; ++f) {
       const double raw = v[f->priority];
-      if (!(raw >= 1.0) || v[f->contents] <= f->unusable_lbs) continue;
+      if (!(raw >= 1.0) || v[f->contents] <= f->unusable_lbs(v)) continue;
       const double pr = priority_floor(raw);
       if (pr < best) best = pr, count = 0;
       if (pr == best) ++count;
@@ -358,7 +358,7 @@ double commanded_pitch(const EngineDef& e, const double* v) {
     for (const FuelFeed* f = begin; f != end; ++f) {
       const double raw = v[f->priority];
       if (!(raw >= 1.0) || priority_floor(raw) != best) continue;
-      const double usable = v[f->contents] - f->unusable_lbs;
+      const double usable = v[f->contents] - f->unusable_lbs(v);
       if (usable <= 0.0) continue;
       const double take = std::min(share, usable);
       v[f->contents] -= take;
@@ -382,7 +382,7 @@ double commanded_pitch(const EngineDef& e, const double* v) {
     // take exactly the need from it in their first round (count 1, share = need - 0 = need,
     // take = min(need, usable) = need, drawn = 0 + need) and stop there.
     const double raw = v[begin->priority];
-    const double usable = v[begin->contents] - begin->unusable_lbs;
+    const double usable = v[begin->contents] - begin->unusable_lbs(v);
     if (need_lbs > 1e-12 && raw >= 1.0 && priority_floor(raw) <= 1e30 && usable >= need_lbs) {
       v[begin->contents] -= need_lbs;
       return need_lbs;
@@ -438,8 +438,12 @@ double commanded_pitch(const EngineDef& e, const double* v) {
   }
   op.map_follows_rpm = e.type == EngineType::Piston;
   double pitch = commanded_pitch(e, v);
-  double rpm = steady_prop_rpm(e, air, op, pitch);
-  if (governed(e, v)) {
+  // A stopped piston engine whose propeller is at rest stays at rest (JSBSim 2020.3: its static
+  // friction holds the propeller against any airflow, so its steady state is rest)
+  const bool held = e.type == EngineType::Piston && !op.running && !op.cranking &&
+                    !(v[e.p.propeller_rpm] > 0.0);
+  double rpm = held ? 0.0 : steady_prop_rpm(e, air, op, pitch);
+  if (!held && governed(e, v)) {
     const double target = governor_rpm(e, v);
     double lo = e.prop.min_pitch_deg, hi = e.prop.max_pitch_deg;
     if (steady_prop_rpm(e, air, op, lo) <= target) {
@@ -472,6 +476,14 @@ double commanded_pitch(const EngineDef& e, const double* v) {
   if (e.type == EngineType::Electric) {
     // An electric motor runs from the start; stopping it (a failure) cuts its power.
     v[e.p.running] = running ? 1.0 : 0.0;
+  } else if (e.type == EngineType::Rocket) {
+    // JSBSim's InitRunning puts the throttle (command and position) at 1: a solid motor
+    // ignites, a liquid engine burns at full flow
+    v[e.p.running] = running ? 1.0 : 0.0;
+    if (running && !keep_mixture_command) {
+      v[e.p.throttle] = 1.0;
+      v[e.rocket.p.throttle_cmd] = 1.0;
+    }
   } else if (running) {
     // as JSBSim's init `running`: mixture set for the altitude (the rated equivalence ratio,
     // full rich at sea level)
@@ -574,6 +586,8 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     c.set_default_value(t.capacity, t.capacity_lbs);
     t.unusable = c.intern(tank_prop(i, "unusable-lbs"));
     c.set_default_value(t.unusable, t.unusable_lbs);
+    t.unusable_gal = c.intern(tank_prop(i, "unusable-volume-gal"));
+    c.set_default_value(t.unusable_gal, t.unusable_lbs / t.density_lbs_gal);
     t.density = c.intern(tank_prop(i, "density-lbs_per_gal"));
     c.set_default_value(t.density, t.density_lbs_gal);
     const double f = t.initial_contents_lbs / t.capacity_lbs;
@@ -607,10 +621,13 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     } else if (kind == "electric_engine") {
       e.type = EngineType::Electric;
       load_electric(er, e.electric);
-    } else if (kind == "turbine_engine" || kind == "rocket_engine" || kind == "turboprop_engine") {
-      er.fail("<" + kind + "> is not supported (piston_engine and electric_engine are)");
+    } else if (kind == "rocket_engine") {
+      e.type = EngineType::Rocket;
+      load_rocket(er, e.rocket);
+    } else if (kind == "turbine_engine" || kind == "turboprop_engine") {
+      er.fail("<" + kind + "> is not supported (piston_engine, electric_engine and rocket_engine are)");
     } else {
-      er.fail("expected <piston_engine> or <electric_engine> as the root element, found <" + kind + ">");
+      er.fail("expected <piston_engine>, <electric_engine> or <rocket_engine> as the root element, found <" + kind + ">");
     }
     if (xml::Element loc = ee.child("location")) e.engine_location_in = loc.triplet("IN");
     Eigen::Vector3d engine_orient = Eigen::Vector3d::Zero();
@@ -628,8 +645,9 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
       }
       if (std::find(e.feeds.begin(), e.feeds.end(), t) == e.feeds.end()) e.feeds.push_back(t);
     }
-    if (e.type == EngineType::Piston && e.feeds.empty()) {
-      ee.warn("piston engine '" + e.name + "' has no <feed>: it gets no fuel and will not run");
+    if ((e.type == EngineType::Piston || e.type == EngineType::Rocket) && e.feeds.empty()) {
+      ee.warn(std::string(e.type == EngineType::Rocket ? "rocket" : "piston") + " engine '" + e.name +
+              "' has no <feed>: it gets no propellant and will not run");
     }
 
     const xml::Element th = ee.required_child("thruster");
@@ -647,10 +665,19 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     } else if (tr.name() == "direct") {
       e.thruster = ThrusterType::Direct;
       tr.warn_unknown_children({"documentation", "description"});
-    } else if (tr.name() == "nozzle" || tr.name() == "rotor") {
-      tr.fail("<" + tr.name() + "> thrusters are not supported (propeller and direct are)");
+    } else if (tr.name() == "nozzle") {
+      e.thruster = ThrusterType::Nozzle;
+      load_nozzle(tr, e.nozzle);
+    } else if (tr.name() == "rotor") {
+      tr.fail("<rotor> thrusters are not supported (propeller, nozzle and direct are)");
     } else {
-      tr.fail("expected <propeller> or <direct> as the root element, found <" + tr.name() + ">");
+      tr.fail("expected <propeller>, <nozzle> or <direct> as the root element, found <" + tr.name() + ">");
+    }
+    if (e.type == EngineType::Rocket && e.thruster == ThrusterType::Propeller) {
+      tr.fail("a <rocket_engine> drives a <nozzle> (or <direct>) thruster, not a <propeller>");
+    }
+    if (e.type != EngineType::Rocket && e.thruster == ThrusterType::Nozzle) {
+      tr.fail("a <nozzle> thruster needs a <rocket_engine>");
     }
     if (xml::Element s = th.child("sense")) e.sense = s.number();
     if (xml::Element p = th.child("p_factor")) e.p_factor = p.number();
@@ -669,7 +696,9 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     e.disk_area_ft2 = units::kPi * 0.25 * e.prop.diameter_ft * e.prop.diameter_ft;
     for (int t : e.feeds) {
       const TankDef& tank = d->tanks[static_cast<std::size_t>(t)];
-      if (!tank.oxidizer) e.fuel_feeds.push_back({tank.priority, tank.contents, tank.unusable_lbs});
+      if (!tank.oxidizer) {
+        e.fuel_feeds.push_back({tank.priority, tank.contents, tank.unusable_gal, tank.density_lbs_gal});
+      }
     }
     e.feed_density_lbs_gal =
         e.feeds.empty() ? kDefaultFuelDensityLbsGal
@@ -756,6 +785,7 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
       if (slots[k] != slots[0] + static_cast<PropertyIndex>(k)) block = false;
     }
     e.block_base = block ? slots[0] : kNoProperty;
+    if (e.type == EngineType::Rocket) intern_rocket_properties(i, e, c);
     if (e.type == EngineType::Electric) {
       c.set_default_value(p.running, 1.0);
       c.set_default_value(p.set_running, 1.0);
@@ -1121,6 +1151,10 @@ template <bool kSettle>
                                                     Eigen::Vector3d& force, Eigen::Vector3d& moment) {
   for (std::size_t ei = 0; ei < d.engines.size(); ++ei) {
     const EngineDef& e = d.engines[ei];
+    if (e.type == EngineType::Rocket) {  // rocket.cpp
+      rocket_step(d, e, v, env.air.p_psf, env.cg_in, env.dt_s, kSettle, force, moment);
+      continue;
+    }
     const bool piston = e.type == EngineType::Piston;
     const bool prop = e.thruster == ThrusterType::Propeller;
     if (piston && prop) engine_step<true, true, kSettle>(d, ei, v, env, force, moment);
@@ -1198,6 +1232,8 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
       if (e.type == EngineType::Piston) {
         if (e.thruster == ThrusterType::Propeller) engine_step_timed<true, true>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
         else engine_step_timed<true, false>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
+      } else if (e.type == EngineType::Rocket) {  // rocket.cpp
+        rocket_step(d, e, v, air.p_psf, cg_in, dt, false, force_body_lbf, moment_body_lbsft);
       } else {
         if (e.thruster == ThrusterType::Propeller) engine_step_timed<false, true>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
         else engine_step_timed<false, false>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
@@ -1222,6 +1258,7 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
     v[t.z] = xyz.z();
     if (!t.has_temperature) v[t.temperature] = air_temperature_degc;
     (t.oxidizer ? oxidizer : fuel) += contents;
+    v[t.unusable] = v[t.unusable_gal] * t.density_lbs_gal;
   }
   v[index(CoreProperty::PropulsionTotalFuelLbs)] = fuel;
   v[d.total_oxidizer] = oxidizer;

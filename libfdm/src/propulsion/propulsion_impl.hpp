@@ -13,6 +13,7 @@
 
 #include "fdm/properties.hpp"
 #include "fdm/units.hpp"
+#include "propulsion/rocket.hpp"
 #include "xml/element.hpp"
 
 namespace fdm::internal {
@@ -220,8 +221,8 @@ struct ElectricSpec {
   double power_hp = 0.0;
 };
 
-enum class EngineType { Piston, Electric };
-enum class ThrusterType { Propeller, Direct };
+enum class EngineType { Piston, Electric, Rocket };
+enum class ThrusterType { Propeller, Direct, Nozzle };
 
 struct PropellerSpec {
   double ixx_slugft2 = 0.0;
@@ -303,9 +304,12 @@ inline constexpr EngineProps kEngineBlockLayout = [] {
 }();
 
 // A FUEL tank an engine draws from (its <feed>s without the oxidizer tanks), in feed order.
+// Its unusable fuel is propulsion/tank[t]/unusable-volume-gal times the tank's density (JSBSim:
+// the volume is a property a script may set), read through unusable_lbs().
 struct FuelFeed {
-  PropertyIndex priority = kNoProperty, contents = kNoProperty;
-  double unusable_lbs = 0.0;
+  PropertyIndex priority = kNoProperty, contents = kNoProperty, unusable_gal = kNoProperty;
+  double density_lbs_gal = 6.6;
+  double unusable_lbs(const double* v) const { return v[unusable_gal] * density_lbs_gal; }
 };
 
 struct EngineDef {
@@ -315,7 +319,9 @@ struct EngineDef {
   ThrusterType thruster = ThrusterType::Propeller;
   PistonSpec piston;
   ElectricSpec electric;
+  RocketSpec rocket;  // rocket.cpp
   PropellerSpec prop;
+  NozzleSpec nozzle;  // nozzle.cpp
   Eigen::Vector3d engine_location_in = Eigen::Vector3d::Zero();
   Eigen::Vector3d thruster_location_in = Eigen::Vector3d::Zero();
   double sense = 1.0;     // +1: clockwise seen from behind
@@ -344,7 +350,7 @@ struct TankDef {
   Eigen::Vector3d drain_location_in = Eigen::Vector3d::Zero();
   Eigen::Vector3d drain_to_full_in = Eigen::Vector3d::Zero();  // location_in - drain_location_in
   double capacity_lbs = 0.0;
-  double unusable_lbs = 0.0;
+  double unusable_lbs = 0.0;  // initial unusable fuel: <unusable-volume> (GAL) * density, or <unusable> (LBS)
   double standpipe_lbs = 0.0;
   double radius_in = 0.0;
   double density_lbs_gal = 6.6;
@@ -356,7 +362,8 @@ struct TankDef {
   PropertyIndex contents = kNoProperty, pct_full = kNoProperty, priority = kNoProperty,
                 volume_gal = kNoProperty, capacity = kNoProperty, unusable = kNoProperty,
                 density = kNoProperty, x = kNoProperty, y = kNoProperty, z = kNoProperty,
-                temperature = kNoProperty, external_flow = kNoProperty;
+                temperature = kNoProperty, external_flow = kNoProperty,
+                unusable_gal = kNoProperty;  // unusable-volume-gal (read-write, as JSBSim)
 };
 
 struct PropulsionData {
@@ -374,6 +381,17 @@ void load_piston(const xml::Element& e, PistonSpec& spec);
 void load_electric(const xml::Element& e, ElectricSpec& spec);
 void load_propeller(const xml::Element& e, PropellerSpec& spec);
 void load_tank(const xml::Element& e, TankDef& tank);
+void load_rocket(const xml::Element& e, RocketSpec& spec);
+void load_nozzle(const xml::Element& e, NozzleSpec& spec);
+// Interns engine `i`'s rocket properties (RocketSpec::p) and sets their defaults (rocket.cpp).
+void intern_rocket_properties(int i, EngineDef& e, PropertyCatalog& catalog);
+
+// One rocket engine and its thruster (rocket.cpp): burns, publishes its properties and adds its
+// force and moment (about the CG, body axes) to force_lbf / moment_lbsft. settle (trim, dt ==
+// 0): the outputs of the current state, nothing burnt or advanced.
+void rocket_step(const PropulsionData& d, const EngineDef& e, double* v, double p_amb_psf,
+                 const Eigen::Vector3d& cg_in, double dt, bool settle, Eigen::Vector3d& force_lbf,
+                 Eigen::Vector3d& moment_lbsft);
 
 // The flight condition an engine sees.
 struct AirState {
@@ -534,8 +552,15 @@ struct PistonOutput {
   const double omega = n_rpm * kRpmToRadS;
   constexpr double omega_fade = kFadeRpm * kRpmToRadS;
   const double other_hp = o.power_hp - starter_hp;
-  o.q_brake_lbsft =
-      other_hp * kHpToFtLbfPerS / std::max(omega, omega_fade) * std::min(1.0, n_rpm / kFadeRpm);
+  if (running || cranking) {
+    o.q_brake_lbsft =
+        other_hp * kHpToFtLbfPerS / std::max(omega, omega_fade) * std::min(1.0, n_rpm / kFadeRpm);
+  } else {
+    // A stopped engine: as JSBSim 2020.3, its (negative: friction and pumping) power over the
+    // shaft speed, taken as 1 rad/s below 0.01 rad/s, so that its static friction holds a
+    // propeller at rest against the airflow (the same value as above 30 rpm, where nothing fades)
+    o.q_brake_lbsft = other_hp * kHpToFtLbfPerS / (omega > 0.01 ? omega : 1.0);
+  }
   return o;
 }
 // The same, computing phi and me from `mixture`; without boost (map = tmap), MAP in inHg.
@@ -560,11 +585,11 @@ struct PropOutput {
                                                          double rpm, double pitch_deg,
                                                          bool torque_only = false,
                                                          double* j_row = nullptr) {
-  constexpr double kStationaryRps = 0.1;  // below it, JSBSim's stationary-propeller torque
   PropOutput o;
   const double n = std::max(rpm, 0.0) / 60.0;
   const double d = s.diameter_ft;
-  o.j = n > 0.01 ? v_axial_fps / (n * d) : (v_axial_fps > 0.0 ? 1000.0 : 0.0);
+  // (JSBSim 2020.3: V / D when the propeller is at rest, below 0.01 rev/s)
+  o.j = n > 0.01 ? v_axial_fps / (n * d) : v_axial_fps / d;
   if (torque_only) {
     // (any hint gives the bracket lookup() finds; the torque-only caller passes a copy)
     o.cp = (j_row && !s.c_power.empty()
@@ -599,18 +624,9 @@ struct PropOutput {
   if (!torque_only) o.thrust_lbs = o.ct * rho * (n * n) * s.d4_ft4;
   o.power_ftlbps = cp_rho_n2 * n * s.d5_ft5;
   o.torque_lbsft = cp_rho_n2 * s.torque_d5_ft5;
-  if (n <= kStationaryRps) [[unlikely]] {
-    // JSBSim's estimate for a (nearly) stationary propeller, so that the airflow can start it
-    // windmilling: the blades (area D^2 / 32 per blade) at a lift coefficient
-    // min((90 - blade angle) / 20, 1.5) give an absorbed power of -0.2 pi * 0.19 CL A D rho V|V|,
-    // applied over an angular speed of at least 1 rad/s
-    const double cl = std::min((90.0 - pitch_deg) / 20.0, 1.5);
-    const double blade_area_ft2 = d * d / 32.0 * s.blades;
-    const double drive =
-        blade_area_ft2 * d * std::fabs(v_axial_fps) * v_axial_fps * rho * 0.19 * cl;
-    o.power_ftlbps = -0.2 * units::kPi * drive;
-    o.torque_lbsft = o.power_ftlbps / std::max(2.0 * units::kPi * n, 1.0);
-  }
+  // (at rest these loads vanish with n: JSBSim 2020.3's absorbed power at rest, that of
+  // 0.01 rev/s, is below 1e-4 ft*lbf/s for a light aircraft's propeller, and the friction of a
+  // stopped engine holds the propeller, piston_torque_at_mixture)
   return o;
 }
 

@@ -1,14 +1,63 @@
 // Tanks (<tank type="FUEL|OXIDIZER">): loading. Draining is done by Propulsion::run().
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 #include "propulsion/propulsion_impl.hpp"
 
 namespace fdm::internal {
 
+namespace {
+
+// JSBSim's densities of the fuels a tank's <type> element may name, lbs/gal.
+double fuel_density_lbs_gal(const std::string& name, bool& known) {
+  static const std::pair<const char*, double> kFuels[] = {
+      {"AVGAS", 6.02}, {"JET-A", 6.74},    {"JET-A1", 6.74}, {"JET-B", 6.48}, {"JP-1", 6.76},
+      {"JP-2", 6.38},  {"JP-3", 6.34},     {"JP-4", 6.48},   {"JP-5", 6.81},  {"JP-6", 6.55},
+      {"JP-7", 6.61},  {"JP-8", 6.66},     {"JP-8+100", 6.66}, {"RP-1", 6.73}, {"T-1", 6.88},
+      {"ETHANOL", 6.58}, {"HYDRAZINE", 8.61}, {"F-34", 6.66}, {"F-35", 6.74}, {"F-40", 6.48},
+      {"F-44", 6.81},  {"AVTAG", 6.48},    {"AVCAT", 6.81}};
+  for (const auto& f : kFuels) {
+    if (name == f.first) {
+      known = true;
+      return f.second;
+    }
+  }
+  known = false;
+  return 6.6;  // JSBSim's value for a name it does not know
+}
+
+// <grain_config type="CYLINDRICAL|ENDBURNING|FUNCTION"> of a solid propellant "tank": checked as
+// JSBSim checks it (its inertia is not modelled here: the tank is a point mass, as any tank).
+void check_grain(const xml::Element& tank, const xml::Element& g, double radius_in) {
+  g.warn_unknown_children({"length", "bore_diameter", "ixx", "iyy", "izz", "documentation", "description"});
+  const std::string type = g.attribute("type");
+  if (type == "CYLINDRICAL") {
+    const double bore_in = g.child_number("bore_diameter", "IN", 0.0);
+    if (!(radius_in > 0.5 * bore_in)) {
+      g.fail("<grain_config type=\"CYLINDRICAL\">: the bore diameter must be smaller than the grain's "
+             "(twice the tank's <radius>)");
+    }
+    if (!(g.child_number("length", "IN", 0.0) > 0.0)) g.fail("<grain_config>: <length> must be positive");
+  } else if (type == "ENDBURNING") {
+    if (!(g.child_number("length", "IN", 0.0) > 0.0)) g.fail("<grain_config>: <length> must be positive");
+  } else if (type == "FUNCTION") {
+    for (const char* axis : {"ixx", "iyy", "izz"}) {
+      if (!g.child(axis)) g.fail(std::string("<grain_config type=\"FUNCTION\"> needs <") + axis + ">");
+    }
+  } else {
+    g.fail("unknown grain type '" + type + "' (JSBSim knows CYLINDRICAL, ENDBURNING and FUNCTION)");
+  }
+  (void)tank;
+}
+
+}  // namespace
+
 void load_tank(const xml::Element& e, TankDef& t) {
   e.warn_unknown_children({"location", "drain_location", "radius", "capacity", "contents",
-                           "unusable", "standpipe", "priority", "density", "temperature",
-                           "type", "inertia_factor", "documentation", "description"});
+                           "unusable", "unusable-volume", "standpipe", "priority", "density",
+                           "temperature", "type", "inertia_factor", "grain_config",
+                           "documentation", "description"});
   const std::string type = e.attribute("type", "FUEL");
   if (type == "FUEL") {
     t.oxidizer = false;
@@ -34,6 +83,20 @@ void load_tank(const xml::Element& e, TankDef& t) {
     if (!unit.empty() && unit != "LBS/GAL") d.fail("density unit '" + unit + "' is not supported (expected LBS/GAL)");
     t.density_lbs_gal = d.number();
   }
+  // A named fuel (<type>JET-A</type>) sets the density, over <density>, as in JSBSim
+  if (xml::Element ft = e.child("type")) {
+    bool known = false;
+    t.density_lbs_gal = fuel_density_lbs_gal(ft.text(), known);
+    if (!known) ft.warn("unknown fuel type '" + ft.text() + "': JSBSim's default density 6.6 lbs/gal is used");
+  }
+  // JSBSim's unusable fuel is a volume (<unusable-volume>, GAL; property unusable-volume-gal);
+  // <unusable> in LBS (which JSBSim does not read) is kept as the same thing by weight
+  if (xml::Element u = e.child("unusable-volume")) {
+    const double gal = u.number("GAL");
+    if (e.child("unusable")) u.fail("give <unusable-volume> or <unusable>, not both");
+    t.unusable_lbs = gal * t.density_lbs_gal;
+  }
+  if (xml::Element g = e.child("grain_config")) check_grain(e, g, t.radius_in);
   if (xml::Element temp = e.child("temperature")) {
     t.has_temperature = true;
     t.temperature_degc = temp.number(temp.has_attribute("unit") ? "DEGC" : "");
@@ -45,7 +108,11 @@ void load_tank(const xml::Element& e, TankDef& t) {
     e.required_child("contents").warn("<contents> exceeds <capacity>: the tank is filled to its capacity");
     t.initial_contents_lbs = t.capacity_lbs;
   }
-  if (t.unusable_lbs < 0.0 || t.unusable_lbs > t.capacity_lbs) e.required_child("unusable").fail("<unusable> must lie between 0 and <capacity>");
+  if (t.unusable_lbs < 0.0 || t.unusable_lbs >= t.capacity_lbs) {
+    xml::Element u = e.child("unusable-volume");
+    if (!u) u = e.required_child("unusable");
+    u.fail("the unusable fuel must be at least 0 and below <capacity> (JSBSim refuses such a tank)");
+  }
   if (!(t.density_lbs_gal > 0.0)) e.required_child("density").fail("<density> must be positive");
   if (t.initial_priority < 0.0) e.required_child("priority").fail("<priority> must not be negative");
 }
