@@ -1,0 +1,225 @@
+// Rocket engines (<rocket_engine> with a <nozzle>) and tanks' unusable volume, against numbers
+// worked by hand from JSBSim 2020.3's equations (libfdm/src/propulsion/rocket.cpp).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "fdm/error.hpp"
+#include "fdm/properties.hpp"
+#include "propulsion/propulsion.hpp"
+#include "test_paths.hpp"
+#include "xml/element.hpp"
+
+namespace fs = std::filesystem;
+using fdm::CoreProperty;
+using fdm::index;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+const char* kNozzle = R"(<nozzle name="n"> <area unit="FT2"> 0.1 </area> </nozzle>)";
+const char* kSolid = R"(<rocket_engine name="s">
+  <isp> 250 </isp>
+  <thrust_table name="t" type="internal"><tableData>
+      0.0 1000.0
+    100.0 1000.0
+  </tableData></thrust_table>
+</rocket_engine>)";
+const char* kSolidBuildup = R"(<rocket_engine name="sb">
+  <isp> 250 </isp> <builduptime> 0.4 </builduptime>
+  <thrust_table name="t" type="internal"><tableData>
+      0.0 1000.0
+    100.0 1000.0
+  </tableData></thrust_table>
+</rocket_engine>)";
+const char* kLiquid = R"(<rocket_engine name="l">
+  <isp> 300 </isp> <minthrottle> 0.5 </minthrottle>
+  <propflowmax unit="LBS/SEC"> 3.0 </propflowmax> <mixtureratio> 2.0 </mixtureratio>
+</rocket_engine>)";
+
+std::string rocket_propulsion(const char* engine, bool oxidizer, const std::string& fuel_extra = "") {
+  std::string s = "<propulsion>\n  <engine file=\"";
+  s += engine;
+  s += "\">\n    <feed> 0 </feed>\n";
+  if (oxidizer) s += "    <feed> 1 </feed>\n";
+  s += "    <thruster file=\"n\"> <location unit=\"IN\"> <x> 100 </x> <y> 0 </y> <z> 10 </z> </location> </thruster>\n"
+       "  </engine>\n"
+       "  <tank type=\"FUEL\"> <location unit=\"IN\"> <x> 40 </x> <y> 0 </y> <z> 0 </z> </location>"
+       " <capacity unit=\"LBS\"> 30 </capacity> <contents unit=\"LBS\"> 30 </contents>" + fuel_extra + " </tank>\n";
+  if (oxidizer) {
+    s += "  <tank type=\"OXIDIZER\"> <location unit=\"IN\"> <x> 60 </x> <y> 0 </y> <z> 0 </z> </location>"
+         " <capacity unit=\"LBS\"> 40 </capacity> <contents unit=\"LBS\"> 20 </contents> </tank>\n";
+  }
+  return s + "</propulsion>";
+}
+
+struct Rocket {
+  test_paths::ScratchDir dir{"avsim_rocket"};
+  fdm::PropertyCatalog catalog;
+  fdm::internal::Propulsion propulsion;
+  std::vector<double> v;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  explicit Rocket(const std::string& xml) {
+    dir.write(fs::path("aircraft") / "Engines" / "n.xml", kNozzle);
+    dir.write(fs::path("aircraft") / "Engines" / "s.xml", kSolid);
+    dir.write(fs::path("aircraft") / "Engines" / "sb.xml", kSolidBuildup);
+    dir.write(fs::path("aircraft") / "Engines" / "l.xml", kLiquid);
+    const auto doc = fdm::xml::load_string(xml, (dir.path / "aircraft" / "a.xml").string());
+    propulsion.load(doc.root(), dir.path / "aircraft", dir.path, catalog);
+    v = catalog.make_values();
+    v[index(CoreProperty::AtmosphereTR)] = 518.67;
+    v[index(CoreProperty::AtmospherePPsf)] = 2000.0;
+    v[index(CoreProperty::AtmosphereRhoSlugsFt3)] = 0.0023;
+    v[index(CoreProperty::AtmosphereAFps)] = 1116.0;
+    v[index(CoreProperty::InertiaCgXIn)] = 38.0;
+    v[index(CoreProperty::InertiaCgZIn)] = 2.0;
+  }
+  double& operator[](const std::string& name) {
+    const fdm::PropertyIndex i = catalog.find(name);
+    REQUIRE(i != fdm::kNoProperty);
+    return v[static_cast<std::size_t>(i)];
+  }
+  void step(double dt = 0.1) {
+    fdm::internal::StepContext ctx{v.data(), dt};
+    propulsion.run(ctx, force, moment);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a solid motor ignites at throttle 1, burns its thrust table and cannot be stopped (1e-12)",
+          "[fdm][propulsion][rocket]") {
+  Rocket r(rocket_propulsion("s", false));
+  r["fcs/throttle-pos-norm"] = 0.5;  // not ignited below exactly 1
+  r.step();
+  CHECK(r["propulsion/engine/vacuum-thrust_lbs"] == 0.0);
+  CHECK(r["propulsion/tank/contents-lbs"] == 30.0);
+  r["fcs/throttle-pos-norm"] = 1.0;
+  r.step();
+  // table(0 lbs burnt) = 1000 lbs in vacuum; the nozzle loses p * area = 2000 * 0.1 = 200 lbs
+  CHECK(r["propulsion/engine/vacuum-thrust_lbs"] == Approx(1000.0).epsilon(1e-12));
+  CHECK(r["propulsion/engine/thrust-lbs"] == Approx(800.0).epsilon(1e-12));
+  CHECK(r["propulsion/engine/total-impulse"] == Approx(80.0).epsilon(1e-12));
+  CHECK(r["propulsion/engine/total-vac-impulse"] == Approx(100.0).epsilon(1e-12));
+  // fuel flow = vacuum thrust / Isp = 4 lbs/s: 0.4 lbs in 0.1 s
+  CHECK(r["propulsion/engine/fuel-flow-rate-pps"] == Approx(4.0).epsilon(1e-12));
+  CHECK(r["propulsion/tank/contents-lbs"] == Approx(29.6).epsilon(1e-12));
+  // the force along the body x axis at the nozzle (x 100 in, z 10 in) about the CG (38, 0, 2 in):
+  // arm (-62/12, 0, -8/12) ft x (800, 0, 0) lbs = (0, -533.33, 0) lbf*ft
+  CHECK(r.force.x() == Approx(800.0).epsilon(1e-12));
+  CHECK(r.moment.y() == Approx(-8.0 / 12.0 * 800.0).epsilon(1e-12));
+  CHECK(std::fabs(r.moment.x()) + std::fabs(r.moment.z()) < 1e-9);
+  // the throttle no longer matters once it burns
+  r["fcs/throttle-pos-norm"] = 0.0;
+  r.step();
+  CHECK(r["propulsion/engine/thrust-lbs"] == Approx(800.0).epsilon(1e-12));
+  CHECK(r["propulsion/tank/contents-lbs"] == Approx(29.2).epsilon(1e-12));
+  CHECK(r["propulsion/engine/total-impulse"] == Approx(160.0).epsilon(1e-12));
+}
+
+TEST_CASE("a solid motor's thrust builds up as sin(pi/2 t / builduptime) (1e-12)", "[fdm][propulsion][rocket]") {
+  Rocket r(rocket_propulsion("sb", false));
+  r["fcs/throttle-pos-norm"] = 1.0;
+  r.step();  // burn time 0: sin(0)
+  CHECK(r["propulsion/engine/vacuum-thrust_lbs"] == 0.0);
+  r.step();  // burn time 0.1 s of 0.4
+  CHECK(r["propulsion/engine/vacuum-thrust_lbs"] == Approx(1000.0 * std::sin(kPi / 8.0)).epsilon(1e-12));
+  r.step();
+  CHECK(r["propulsion/engine/vacuum-thrust_lbs"] == Approx(1000.0 * std::sin(kPi / 4.0)).epsilon(1e-12));
+}
+
+TEST_CASE("a liquid rocket burns fuel and oxidizer at its mixture ratio, flames out below minthrottle "
+          "and starves without oxidizer (1e-12)",
+          "[fdm][propulsion][rocket]") {
+  Rocket r(rocket_propulsion("l", true));
+  r["fcs/throttle-pos-norm"] = 1.0;
+  r.step();
+  // the first step's thrust comes from the previous step's propellant: none
+  CHECK(r["propulsion/engine/vacuum-thrust_lbs"] == 0.0);
+  // 3 lbs/s at mixture ratio 2: fuel 1 lbs/s, oxidizer 2 lbs/s
+  CHECK(r["propulsion/engine/fuel-flow-rate-pps"] == Approx(1.0).epsilon(1e-12));
+  CHECK(r["propulsion/engine/oxi-flow-rate-pps"] == Approx(2.0).epsilon(1e-12));
+  CHECK(r["propulsion/tank/contents-lbs"] == Approx(29.9).epsilon(1e-12));
+  CHECK(r["propulsion/tank[1]/contents-lbs"] == Approx(19.8).epsilon(1e-12));
+  r.step();
+  // Isp 300 s * 3 lbs/s = 900 lbs in vacuum, 700 out of the nozzle
+  CHECK(r["propulsion/engine/vacuum-thrust_lbs"] == Approx(900.0).epsilon(1e-12));
+  CHECK(r["propulsion/engine/thrust-lbs"] == Approx(700.0).epsilon(1e-12));
+  CHECK(r["propulsion/engine/isp"] == 300.0);
+  CHECK(r["propulsion/engine/mixture-ratio"] == 2.0);
+  // 60 % throttle: 1.8 lbs/s from the next step on, 540 lbs the step after
+  r["fcs/throttle-pos-norm"] = 0.6;
+  r.step();
+  CHECK(r["propulsion/engine/vacuum-thrust_lbs"] == Approx(900.0).epsilon(1e-12));
+  r.step();
+  CHECK(r["propulsion/engine/vacuum-thrust_lbs"] == Approx(540.0).epsilon(1e-12));
+  // below minthrottle (0.5): flame-out, nothing burnt
+  r["fcs/throttle-pos-norm"] = 0.4;
+  const double fuel = r["propulsion/tank/contents-lbs"];
+  r.step();
+  CHECK(r["propulsion/engine/thrust-lbs"] == 0.0);
+  r.step();
+  CHECK(r["propulsion/tank/contents-lbs"] == fuel);  // a flamed-out engine draws nothing
+  CHECK(r["propulsion/engine/fuel-flow-rate-pps"] == 0.0);
+  // no oxidizer: starved, no thrust
+  r["fcs/throttle-pos-norm"] = 1.0;
+  r["propulsion/tank[1]/contents-lbs"] = 0.0;
+  r.step();
+  r.step();
+  CHECK(r["propulsion/engine/starved"] == 1.0);
+  CHECK(r["propulsion/engine/thrust-lbs"] == 0.0);
+}
+
+TEST_CASE("a tank's unusable volume (element and property, gal times density) is left in it and "
+          "starves the engine (1e-9)",
+          "[fdm][propulsion][rocket][tank]") {
+  // 30 lbs at 6 lbs/gal with 1 gal (6 lbs) unusable: 24 lbs for the 1 lbs/s of fuel
+  Rocket r(rocket_propulsion("l", true, " <density unit=\"LBS/GAL\"> 6.0 </density> <unusable-volume unit=\"GAL\"> 1.0 </unusable-volume>"));
+  CHECK(r["propulsion/tank/unusable-volume-gal"] == 1.0);
+  r["propulsion/tank[1]/contents-lbs"] = 40.0;
+  r["fcs/throttle-pos-norm"] = 1.0;
+  for (int k = 0; k < 245; ++k) {
+    r["propulsion/tank[1]/contents-lbs"] = 40.0;  // oxidizer enough
+    r.step();
+  }
+  CHECK(r["propulsion/tank/contents-lbs"] == Approx(6.0).margin(1e-9));
+  CHECK(r["propulsion/engine/starved"] == 1.0);
+  CHECK(r["propulsion/engine/thrust-lbs"] == 0.0);
+  // more fuel, but the script raises the unusable volume to 2 gal (12 lbs): 0.5 lbs usable
+  r["propulsion/tank/contents-lbs"] = 12.5;
+  r["propulsion/tank/unusable-volume-gal"] = 2.0;
+  r.step();
+  CHECK(r["propulsion/engine/starved"] == 0.0);
+  for (int k = 0; k < 10; ++k) {
+    r["propulsion/tank[1]/contents-lbs"] = 40.0;
+    r.step();
+  }
+  CHECK(r["propulsion/tank/contents-lbs"] == Approx(12.0).margin(1e-9));
+  CHECK(r["propulsion/engine/starved"] == 1.0);
+}
+
+TEST_CASE("bad rocket, nozzle and tank files are refused naming the element", "[fdm][propulsion][rocket]") {
+  const auto load = [](const char* engine_text, const char* nozzle_text, const std::string& tank_extra) {
+    Rocket r(rocket_propulsion("s", false));  // a good set first (writes the files)
+    r.dir.write(fs::path("aircraft") / "Engines" / "x.xml", engine_text);
+    r.dir.write(fs::path("aircraft") / "Engines" / "n.xml", nozzle_text);
+    std::string xml = rocket_propulsion("x", false, tank_extra);
+    const auto doc = fdm::xml::load_string(xml, (r.dir.path / "aircraft" / "a.xml").string());
+    fdm::PropertyCatalog c;
+    fdm::internal::Propulsion p;
+    p.load(doc.root(), r.dir.path / "aircraft", r.dir.path, c);
+  };
+  CHECK_THROWS_WITH(load("<rocket_engine name=\"x\"> <propflowmax> 1 </propflowmax> </rocket_engine>", kNozzle, ""),
+                    Catch::Contains("isp"));
+  CHECK_THROWS_WITH(load(kSolid, "<nozzle name=\"n\"> <pe> 1 </pe> </nozzle>", ""), Catch::Contains("area"));
+  CHECK_THROWS_WITH(load(kSolid, kNozzle, " <unusable-volume unit=\"GAL\"> 10 </unusable-volume>"),
+                    Catch::Contains("unusable"));
+  CHECK_THROWS_WITH(load(kSolid, kNozzle, " <radius unit=\"IN\"> 1 </radius> <grain_config type=\"CYLINDRICAL\">"
+                                          " <length unit=\"IN\"> 10 </length> <bore_diameter unit=\"IN\"> 3 </bore_diameter>"
+                                          " </grain_config>"),
+                    Catch::Contains("bore"));
+}
