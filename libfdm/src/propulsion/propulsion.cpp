@@ -136,6 +136,8 @@ struct Operating {
   // the rpm through the engine's intake impedance) instead of map_pa / tmap_pa.
   bool map_follows_rpm = false;
   double p_total_psf = 0.0;
+  // Brushless DC motor: the time step its torque is made for (0: the steady torque, settling)
+  double bldc_dt_s = 0.0;
 };
 
 struct Balance {
@@ -218,6 +220,17 @@ template <int kType = -1>  // -1: e.type at run time; 0 piston, 1 electric
     b.piston = piston_torque_at_mixture(e.piston, air, map, tmap, engine_rpm, phi, me, op.magnetos,
                                         op.running, op.cranking);
     b.engine_q_lbsft = b.piston.q_brake_lbsft + b.piston.q_starter_lbsft;
+  } else if (e.type == EngineType::Bldc) [[unlikely]] {
+    // (bldc.cpp) the motor's torque answers the propeller's: its loads first
+    b.prop = propeller_loads(e.prop, air.rho_slugft3, air.a_fps, op.v_axial_fps, prop_rpm, pitch_deg,
+                             false, j_row);
+    const double thr = std::clamp(op.throttle, 0.0, 1.0);
+    b.engine_q_lbsft = !op.running ? 0.0
+                       : op.bldc_dt_s > 0.0
+                           ? bldc_torque_lbsft(e.bldc, thr, prop_rpm, b.prop.torque_lbsft, e.prop.ixx_slugft2, op.bldc_dt_s)
+                           : bldc_steady_torque_lbsft(e.bldc, thr, prop_rpm);
+    b.net_lbsft = b.engine_q_lbsft * g - b.prop.torque_lbsft;
+    return b;
   } else {
     const double p = op.running ? e.electric.power_hp * std::clamp(op.throttle, 0.0, 1.0) * kHpToFtLbfPerS : 0.0;
     b.engine_q_lbsft = p / std::max(engine_rpm * kRpmToRadS, 5.0);
@@ -240,7 +253,8 @@ template <int kType = -1>  // -1: e.type at run time; 0 piston, 1 electric
 double steady_prop_rpm(const EngineDef& e, const AirState& air, const Operating& op,
                        double pitch_deg) {
   double hi = e.type == EngineType::Piston ? 2.0 * e.piston.maxrpm / e.prop.gear_ratio
-                                           : 60000.0 / e.prop.gear_ratio;
+              : e.type == EngineType::Bldc   ? e.bldc.max_volts * e.bldc.kv_rpm_per_volt / e.prop.gear_ratio
+                                             : 60000.0 / e.prop.gear_ratio;
   if (shaft_balance(e, air, op, hi, pitch_deg, true).net_lbsft > 0.0) return hi;
   // The highest root: a piston engine's power grows with rpm while its static friction does not,
   // so at very low rpm the balance is negative again; scan down from the top for the first
@@ -473,7 +487,7 @@ double commanded_pitch(const EngineDef& e, const double* v) {
 [[gnu::noinline, gnu::cold]] void apply_running(const PropulsionData& d, double* v, int i, bool running,
                                                 bool keep_mixture_command) {
   const EngineDef& e = d.engines[static_cast<std::size_t>(i)];
-  if (e.type == EngineType::Electric) {
+  if (e.type == EngineType::Electric || e.type == EngineType::Bldc) {
     // An electric motor runs from the start; stopping it (a failure) cuts its power.
     v[e.p.running] = running ? 1.0 : 0.0;
   } else if (e.type == EngineType::Rocket) {
@@ -621,6 +635,9 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     } else if (kind == "electric_engine") {
       e.type = EngineType::Electric;
       load_electric(er, e.electric);
+    } else if (kind == "brushless_dc_motor") {
+      e.type = EngineType::Bldc;
+      load_bldc(er, e.bldc);
     } else if (kind == "rocket_engine") {
       e.type = EngineType::Rocket;
       load_rocket(er, e.rocket);
@@ -673,11 +690,15 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     } else {
       tr.fail("expected <propeller>, <nozzle> or <direct> as the root element, found <" + tr.name() + ">");
     }
+    if (e.type == EngineType::Bldc && e.thruster != ThrusterType::Propeller) {
+      tr.fail("a <brushless_dc_motor> drives a <propeller> (JSBSim's motor reads the propeller's torque)");
+    }
     if (e.type == EngineType::Rocket && e.thruster == ThrusterType::Propeller) {
       tr.fail("a <rocket_engine> drives a <nozzle> (or <direct>) thruster, not a <propeller>");
     }
-    if (e.type != EngineType::Rocket && e.thruster == ThrusterType::Nozzle) {
-      tr.fail("a <nozzle> thruster needs a <rocket_engine>");
+    if ((e.type == EngineType::Piston || e.type == EngineType::Electric || e.type == EngineType::Bldc) &&
+        e.thruster == ThrusterType::Nozzle) {
+      tr.fail("a <nozzle> thruster driven by a piston or electric engine is not supported (a <rocket_engine> drives one)");
     }
     if (xml::Element s = th.child("sense")) e.sense = s.number();
     if (xml::Element p = th.child("p_factor")) e.p_factor = p.number();
@@ -786,7 +807,8 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     }
     e.block_base = block ? slots[0] : kNoProperty;
     if (e.type == EngineType::Rocket) intern_rocket_properties(i, e, c);
-    if (e.type == EngineType::Electric) {
+    if (e.type == EngineType::Bldc) e.bldc.current = c.intern(engine_prop(i, "current-a"));
+    if (e.type == EngineType::Electric || e.type == EngineType::Bldc) {
       c.set_default_value(p.running, 1.0);
       c.set_default_value(p.set_running, 1.0);
       c.set_default_value(p.running_seen, 1.0);
@@ -936,6 +958,7 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
   op.mixture = std::clamp(vb[p.mixture], 0.0, 1.0);
   op.magnetos = magneto_setting(vb[p.magneto]);
   op.v_axial_fps = v_axial;
+  op.bldc_dt_s = kSettle ? 0.0 : dt;  // (read by a brushless DC motor only)
 
   // --- engine state machine (piston)
   if (kPiston) {
@@ -1027,9 +1050,11 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
       double evaluations = 1.0;
       double k = vb[p.shaft_k];
       const double state = discrete_state(op);
-      if (!(vb[p.k_age] < kJacobianRefreshSteps) || vb[p.k_state] != state ||
-          jacobian_inputs_moved(vb, p, prop_rpm, b.prop.j, air.rho_slugft3, op.map_pa, op.phi,
-                                op.throttle, pitch)) {
+      if (!kPiston && e.type == EngineType::Bldc) [[unlikely]] {
+        k = 0.0;  // a brushless motor's torque is JSBSim's for one explicit step (bldc.hpp)
+      } else if (!(vb[p.k_age] < kJacobianRefreshSteps) || vb[p.k_state] != state ||
+                 jacobian_inputs_moved(vb, p, prop_rpm, b.prop.j, air.rho_slugft3, op.map_pa, op.phi,
+                                       op.throttle, pitch)) {
         k = refresh_jacobian(e, air, op, prop_rpm, pitch, b.net_lbsft, b.prop.j, state, v);
         evaluations += 1.0;
       }
@@ -1049,6 +1074,10 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
       fuel_pph = b.piston.fuel_pph;
       // JSBSim stops an engine whose indicated power falls below 1/8 hp
       if (!kSettle && op.running && b.piston.indicated_hp < 0.125) vb[p.running] = 0.0;
+    } else if (e.type == EngineType::Bldc) [[unlikely]] {
+      // JSBSim's: the motor's torque at the shaft speed (at least 1e-4 rpm), and its current
+      engine_power_hp = 2.0 * units::kPi * std::max(prop_rpm, 0.0001) * engine_q / 60.0 / kHpToFtLbfPerS;
+      v[e.bldc.current] = bldc_current_a(e.bldc, std::fabs(b.prop.torque_lbsft));
     } else {
       engine_power_hp = op.running ? e.electric.power_hp * op.throttle : 0.0;
     }

@@ -13,6 +13,7 @@
 
 #include "fdm/properties.hpp"
 #include "fdm/units.hpp"
+#include "propulsion/bldc.hpp"
 #include "propulsion/rocket.hpp"
 #include "xml/element.hpp"
 
@@ -221,7 +222,7 @@ struct ElectricSpec {
   double power_hp = 0.0;
 };
 
-enum class EngineType { Piston, Electric, Rocket };
+enum class EngineType { Piston, Electric, Rocket, Bldc };
 enum class ThrusterType { Propeller, Direct, Nozzle };
 
 struct PropellerSpec {
@@ -320,6 +321,7 @@ struct EngineDef {
   PistonSpec piston;
   ElectricSpec electric;
   RocketSpec rocket;  // rocket.cpp
+  BldcSpec bldc;      // bldc.cpp (<brushless_dc_motor>)
   PropellerSpec prop;
   NozzleSpec nozzle;  // nozzle.cpp
   Eigen::Vector3d engine_location_in = Eigen::Vector3d::Zero();
@@ -383,6 +385,7 @@ void load_propeller(const xml::Element& e, PropellerSpec& spec);
 void load_tank(const xml::Element& e, TankDef& tank);
 void load_rocket(const xml::Element& e, RocketSpec& spec);
 void load_nozzle(const xml::Element& e, NozzleSpec& spec);
+void load_bldc(const xml::Element& e, BldcSpec& spec);
 // Interns engine `i`'s rocket properties (RocketSpec::p) and sets their defaults (rocket.cpp).
 void intern_rocket_properties(int i, EngineDef& e, PropertyCatalog& catalog);
 

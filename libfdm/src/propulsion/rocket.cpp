@@ -203,7 +203,7 @@ void rocket_step(const PropulsionData& d, const EngineDef& e, double* v, double 
   }
   // 2. the thruster
   const double thrust =
-      e.thruster == ThrusterType::Nozzle ? std::max(0.0, vac - p_amb_psf * e.nozzle.area_ft2) : vac;
+      e.thruster == ThrusterType::Nozzle ? nozzle_thrust_lbs(e.nozzle, vac, p_amb_psf) : vac;
   if (!settle) {
     v[rp.total_impulse] += thrust * dt;
     v[rp.total_vac_impulse] += vac * dt;

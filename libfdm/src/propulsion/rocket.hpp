@@ -54,6 +54,10 @@ struct NozzleSpec {
   double area_ft2 = 0.0;
 };
 
+// A nozzle's thrust (lbs) from the engine's vacuum thrust (lbs) at ambient pressure p_amb_psf:
+// max(0, vacuum thrust - p_amb * area), JSBSim's (nozzle.cpp).
+double nozzle_thrust_lbs(const NozzleSpec& s, double vacuum_thrust_lbs, double p_amb_psf);
+
 // The solid motor's vacuum thrust (lbs) after `burnt_lbs` of propellant, from its table.
 double rocket_table_thrust_lbs(const RocketSpec& s, double burnt_lbs);
 
