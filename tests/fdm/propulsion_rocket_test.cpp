@@ -223,3 +223,48 @@ TEST_CASE("bad rocket, nozzle and tank files are refused naming the element", "[
                                           " </grain_config>"),
                     Catch::Contains("bore"));
 }
+
+TEST_CASE("refuelling, fuel dumping and an external flow follow JSBSim's tanks (1e-12)", "[fdm][propulsion][tank]") {
+  test_paths::ScratchDir dir{"avsim_tanks"};
+  const std::string xml = R"(<propulsion>
+  <tank type="FUEL"> <location unit="IN"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
+    <capacity unit="LBS"> 30 </capacity> <contents unit="LBS"> 30 </contents>
+    <standpipe unit="LBS"> 5 </standpipe> </tank>
+  <tank type="FUEL"> <location unit="IN"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
+    <capacity unit="LBS"> 40 </capacity> <contents unit="LBS"> 20 </contents>
+    <standpipe unit="LBS"> 19.5 </standpipe> <density unit="LBS/GAL"> 6 </density>
+    <unusable-volume unit="GAL"> 2 </unusable-volume> </tank>
+  <dump-rate unit="LBS/MIN"> 600 </dump-rate>
+</propulsion>)";
+  const auto doc = fdm::xml::load_string(xml, (dir.path / "aircraft" / "a.xml").string());
+  fdm::PropertyCatalog catalog;
+  fdm::internal::Propulsion propulsion;
+  propulsion.load(doc.root(), dir.path / "aircraft", dir.path, catalog);
+  std::vector<double> v = catalog.make_values();
+  const auto at = [&](const char* name) -> double& { return v[static_cast<std::size_t>(catalog.find(name))]; };
+  Eigen::Vector3d f, m;
+  const auto step = [&] {
+    fdm::internal::StepContext ctx{v.data(), 0.1};
+    propulsion.run(ctx, f, m);
+  };
+  // refuel at the default 6000 lbs/min: 10 lbs in 0.1 s, all into the one tank not full
+  at("propulsion/refuel") = 1.0;
+  step();
+  CHECK(at("propulsion/tank/contents-lbs") == 30.0);
+  CHECK(at("propulsion/tank[1]/contents-lbs") == Approx(30.0).epsilon(1e-12));
+  at("propulsion/refuel") = 0.0;
+  // dump at 600 lbs/min: 1 lbs in 0.1 s shared by the two tanks above their standpipes
+  at("propulsion/fuel_dump") = 1.0;
+  step();
+  CHECK(at("propulsion/tank/contents-lbs") == Approx(29.5).epsilon(1e-12));
+  CHECK(at("propulsion/tank[1]/contents-lbs") == Approx(29.5).epsilon(1e-12));
+  at("propulsion/fuel_dump") = 0.0;
+  // an external flow of -200 lbs/s drains tank 1 (20 lbs in a step) but not below its unusable
+  // 2 gal * 6 lbs/gal = 12 lbs
+  at("propulsion/tank[1]/external-flow-rate-pps") = -200.0;
+  step();
+  CHECK(at("propulsion/tank[1]/contents-lbs") == 12.0);
+  at("propulsion/tank[1]/external-flow-rate-pps") = 500.0;  // fills up to the 40 lbs capacity
+  step();
+  CHECK(at("propulsion/tank[1]/contents-lbs") == 40.0);
+}

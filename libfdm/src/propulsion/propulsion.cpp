@@ -825,6 +825,12 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
   c.set_default_value(d->set_running, kSetRunningIdle);
   d->fuel_freeze = c.intern("propulsion/fuel_freeze");
   d->total_oxidizer = c.intern("propulsion/total-oxidizer-lbs");
+  d->refuel = c.intern("propulsion/refuel");
+  d->fuel_dump = c.intern("propulsion/fuel_dump");
+  d->refuel_rate_lbs_min = pe.child_number("refuel-rate", "LBS/MIN", 6000.0);
+  d->dump_rate_lbs_min = pe.child_number("dump-rate", "LBS/MIN", 0.0);
+  if (d->refuel_rate_lbs_min < 0.0) pe.required_child("refuel-rate").fail("<refuel-rate> must not be negative");
+  if (d->dump_rate_lbs_min < 0.0) pe.required_child("dump-rate").fail("<dump-rate> must not be negative");
   for (PropertyIndex g : {d->magneto_cmd, d->starter_cmd, d->cutoff_cmd}) c.set_default_value(g, kNoCommand);
   double fuel = 0.0, oxidizer = 0.0;
   for (const TankDef& t : d->tanks) (t.oxidizer ? oxidizer : fuel) += t.initial_contents_lbs;
@@ -1275,7 +1281,16 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
   const double air_temperature_degc = (air.t_r * 5.0 / 9.0) - units::kCelsiusOffsetK;
   for (const TankDef& t : d.tanks) {
     double contents = v[t.contents];
-    if (!settle && v[t.external_flow] != 0.0) contents += v[t.external_flow] * dt;
+    if (!settle && v[t.external_flow] != 0.0) [[unlikely]] {
+      // JSBSim: a negative flow drains the tank (not below its unusable fuel), a positive one
+      // fills it
+      if (v[t.external_flow] < 0.0) {
+        tank_drain(v, t, -v[t.external_flow] * dt);
+      } else {
+        tank_fill(v, t, v[t.external_flow] * dt);
+      }
+      contents = v[t.contents];
+    }
     contents = std::clamp(contents, 0.0, t.capacity_lbs);
     v[t.contents] = contents;
     const double frac = contents / t.capacity_lbs;
@@ -1291,6 +1306,8 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
   }
   v[index(CoreProperty::PropulsionTotalFuelLbs)] = fuel;
   v[d.total_oxidizer] = oxidizer;
+  // (after the totals, as JSBSim: they show a refuelling or dump from the next step on)
+  if (!settle && (v[d.refuel] != 0.0 || v[d.fuel_dump] != 0.0)) [[unlikely]] refuel_and_dump(d, v, dt);
   v[index(CoreProperty::ForcesFbxPropLbs)] = force_body_lbf.x();
   v[index(CoreProperty::ForcesFbyPropLbs)] = force_body_lbf.y();
   v[index(CoreProperty::ForcesFbzPropLbs)] = force_body_lbf.z();

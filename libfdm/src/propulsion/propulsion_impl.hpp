@@ -376,6 +376,10 @@ struct PropulsionData {
   PropertyIndex magneto_cmd = kNoProperty, starter_cmd = kNoProperty, cutoff_cmd = kNoProperty,
                 set_running = kNoProperty, fuel_freeze = kNoProperty,
                 total_oxidizer = kNoProperty;
+  // JSBSim's refuelling and fuel dumping (tank.cpp): propulsion/refuel and propulsion/fuel_dump,
+  // at <refuel-rate> (default 6000) and <dump-rate> (default 0) lbs/min
+  PropertyIndex refuel = kNoProperty, fuel_dump = kNoProperty;
+  double refuel_rate_lbs_min = 6000.0, dump_rate_lbs_min = 0.0;
 };
 
 // Loaders (one per file of this folder).
@@ -383,6 +387,12 @@ void load_piston(const xml::Element& e, PistonSpec& spec);
 void load_electric(const xml::Element& e, ElectricSpec& spec);
 void load_propeller(const xml::Element& e, PropellerSpec& spec);
 void load_tank(const xml::Element& e, TankDef& tank);
+// JSBSim's tank drain and fill (tank.cpp): the contents fall by used_lbs but not below the
+// tank's unusable fuel; rise by amount_lbs up to the capacity (@return the amount that did not fit).
+void tank_drain(double* v, const TankDef& t, double used_lbs);
+double tank_fill(double* v, const TankDef& t, double amount_lbs);
+// propulsion/refuel and propulsion/fuel_dump for one step of dt_s (JSBSim's DoRefuel, DumpFuel).
+void refuel_and_dump(const PropulsionData& d, double* v, double dt_s);
 void load_rocket(const xml::Element& e, RocketSpec& spec);
 void load_nozzle(const xml::Element& e, NozzleSpec& spec);
 void load_bldc(const xml::Element& e, BldcSpec& spec);

@@ -33,17 +33,6 @@ std::string rocket_prop(int i, const char* leaf) {
   return "propulsion/engine[" + std::to_string(i) + "]/" + leaf;
 }
 
-// JSBSim's tank drain: contents fall by `used` but not below the tank's unusable fuel.
-void drain_tank(double* v, const TankDef& t, double used_lbs) {
-  const double unusable = v[t.unusable_gal] * t.density_lbs_gal;
-  double& contents = v[t.contents];
-  if (contents - used_lbs >= unusable) {
-    contents -= used_lbs;
-  } else if (contents > unusable) {
-    contents = unusable;
-  }
-}
-
 // The feed tanks of one kind (oxidizer or fuel) at the best priority that hold more than their
 // unusable fuel, as JSBSim looks for them (priorities 1 up to the number of tanks). `seen`: a feed
 // tank of that kind with a non-zero priority exists.
@@ -73,7 +62,7 @@ void drain_level(const PropulsionData& d, const EngineDef& e, double* v, bool ox
     const TankDef& t = d.tanks[static_cast<std::size_t>(ti)];
     if (t.oxidizer != oxidizer || !(v[t.priority] >= 1.0) || static_cast<int>(v[t.priority]) != level) continue;
     if (!(v[t.contents] > v[t.unusable_gal] * t.density_lbs_gal)) continue;
-    drain_tank(v, t, share_lbs);
+    tank_drain(v, t, share_lbs);
   }
 }
 

@@ -117,4 +117,50 @@ void load_tank(const xml::Element& e, TankDef& t) {
   if (t.initial_priority < 0.0) e.required_child("priority").fail("<priority> must not be negative");
 }
 
+void tank_drain(double* v, const TankDef& t, double used_lbs) {
+  const double unusable = v[t.unusable_gal] * t.density_lbs_gal;
+  double& contents = v[t.contents];
+  if (contents - used_lbs >= unusable) {
+    contents -= used_lbs;
+  } else if (contents > unusable) {
+    contents = unusable;
+  }
+}
+
+double tank_fill(double* v, const TankDef& t, double amount_lbs) {
+  double& contents = v[t.contents];
+  contents += amount_lbs;
+  if (contents > t.capacity_lbs) {
+    const double overage = contents - t.capacity_lbs;
+    contents = t.capacity_lbs;
+    return overage;
+  }
+  return 0.0;
+}
+
+void refuel_and_dump(const PropulsionData& d, double* v, double dt_s) {
+  if (v[d.refuel] != 0.0) {
+    // equally into every tank (fuel or oxidizer) below 99.99 % full
+    int not_full = 0;
+    for (const TankDef& t : d.tanks) not_full += 100.0 * v[t.contents] / t.capacity_lbs < 99.99 ? 1 : 0;
+    if (not_full > 0) {
+      const double each = d.refuel_rate_lbs_min / 60.0 * dt_s / not_full;
+      for (const TankDef& t : d.tanks) {
+        if (100.0 * v[t.contents] / t.capacity_lbs < 99.99) tank_fill(v, t, each);
+      }
+    }
+  }
+  if (v[d.fuel_dump] != 0.0) {
+    // equally out of every tank above its standpipe
+    int dumping = 0;
+    for (const TankDef& t : d.tanks) dumping += v[t.contents] > t.standpipe_lbs ? 1 : 0;
+    if (dumping > 0) {
+      const double each = d.dump_rate_lbs_min / 60.0 * dt_s / dumping;
+      for (const TankDef& t : d.tanks) {
+        if (v[t.contents] > t.standpipe_lbs) tank_drain(v, t, each);
+      }
+    }
+  }
+}
+
 }  // namespace fdm::internal
