@@ -6,6 +6,7 @@
 //    part throttle, flame-out below <minthrottle>, relight, burn-out on the fuel's unusable volume;
 //  - light_aircraft_engine_off_glide: data/aircraft/light_aircraft released with its engine off,
 //    the propeller at rest (JSBSim's stays at rest: no windmilling, no yaw from it);
+//  - light_aircraft_airstart: the same, then magnetos and starter: the engine fires in flight;
 //  - light_aircraft_fuel_starvation: the same aircraft left with 2 lbs per tank of which 0.25 gal
 //    is unusable (unusable-volume-gal set by the script): the engine starves, then it glides.
 // Asserted over 1 s ... end (ours interpolated at JSBSim's 10 Hz times): altitude within 50 ft,
@@ -151,6 +152,9 @@ TEST_CASE("avsim-fdm and the reference JSBSim agree on rockets, an engine-off gl
         {"propulsion/tank/contents-lbs", 0.02},     // RP-1 down to its 0.02 gal unusable: 0.1346
         {"propulsion/tank[1]/contents-lbs", 0.05}}},
       {"light_aircraft_engine_off_glide", {{"propulsion/engine/propeller-rpm", 1.0}}},
+      // the same, then magnetos and starter at 5 s: the engine fires and runs up (the script's
+      // event fires a step later in avsim-fdm: some 20 rpm apart while it spins up)
+      {"light_aircraft_airstart", {{"propulsion/engine/propeller-rpm", 60.0}}},
       {"light_aircraft_fuel_starvation",
        {{"propulsion/tank/contents-lbs", 0.01},     // stops at 0.25 gal * 6.6 lbs/gal
         {"propulsion/engine/fuel-flow-rate-pps", 0.003}}},
