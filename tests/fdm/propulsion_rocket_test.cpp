@@ -268,3 +268,47 @@ TEST_CASE("refuelling, fuel dumping and an external flow follow JSBSim's tanks (
   step();
   CHECK(at("propulsion/tank[1]/contents-lbs") == 40.0);
 }
+
+TEST_CASE("a tank's contents have JSBSim's moments of inertia: liquid sphere, bored and end-burning grains (1e-12)",
+          "[fdm][propulsion][tank]") {
+  test_paths::ScratchDir dir{"avsim_tank_inertia"};
+  const std::string xml = R"(<propulsion>
+  <tank type="FUEL"> <location unit="IN"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
+    <radius unit="IN"> 12 </radius> <inertia_factor> 0.5 </inertia_factor>
+    <capacity unit="LBS"> 100 </capacity> <contents unit="LBS"> 64.348098 </contents> </tank>
+  <tank type="FUEL"> <location unit="IN"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
+    <radius unit="IN"> 3 </radius>
+    <grain_config type="CYLINDRICAL"> <length unit="IN"> 30 </length> <bore_diameter unit="IN"> 2 </bore_diameter> </grain_config>
+    <capacity unit="LBS"> 20 </capacity> <contents unit="LBS"> 20 </contents> </tank>
+  <tank type="FUEL"> <location unit="IN"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
+    <radius unit="IN"> 3 </radius>
+    <grain_config type="ENDBURNING"> <length unit="IN"> 30 </length> </grain_config>
+    <capacity unit="LBS"> 20 </capacity> <contents unit="LBS"> 10 </contents> </tank>
+  <tank type="FUEL"> <location unit="IN"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
+    <capacity unit="LBS"> 20 </capacity> <contents unit="LBS"> 10 </contents> </tank>
+</propulsion>)";
+  const auto doc = fdm::xml::load_string(xml, (dir.path / "aircraft" / "a.xml").string());
+  fdm::PropertyCatalog catalog;
+  fdm::internal::Propulsion p;
+  p.load(doc.root(), dir.path / "aircraft", dir.path, catalog);
+  const std::vector<double> v = catalog.make_values();
+  REQUIRE(p.has_tank_local_inertia());
+  const double slug = 1.0 / 32.174049;
+  // 2 slugs in a 1 ft sphere, factor 0.5: 2 * 0.5 * 0.4 * 1 = 0.4 slug*ft2 about every axis
+  const Eigen::Vector3d liquid = p.tank_local_inertia_slug_ft2(v.data(), 0);
+  CHECK(liquid.x() == Approx(0.4).epsilon(1e-6));
+  CHECK(liquid.y() == liquid.x());
+  // full bored grain: radii 3 and 1 in, 30 in long: Ixx = m (9 + 1) / 144 / 2, Iyy = m (3 (10 / 144) + 900 / 144) / 12
+  const double m = 20.0 * slug;
+  const Eigen::Vector3d bored = p.tank_local_inertia_slug_ft2(v.data(), 1);
+  CHECK(bored.x() == Approx(0.5 * m * 10.0 / 144.0).epsilon(1e-12));
+  CHECK(bored.y() == Approx(m * (3.0 * 10.0 / 144.0 + 900.0 / 144.0) / 12.0).epsilon(1e-12));
+  CHECK(bored.z() == bored.y());
+  // half-burnt end-burner: 15 in left of 30: Ixx = m r^2 / 2, Iyy = m (3 r^2 + 15^2) / (144 * 12)
+  const double mh = 10.0 * slug;
+  const Eigen::Vector3d end = p.tank_local_inertia_slug_ft2(v.data(), 2);
+  CHECK(end.x() == Approx(0.5 * mh * 9.0 / 144.0).epsilon(1e-12));
+  CHECK(end.y() == Approx(mh * (27.0 + 225.0) / 1728.0).epsilon(1e-12));
+  // no radius, no grain: a point mass
+  CHECK(p.tank_local_inertia_slug_ft2(v.data(), 3).norm() == 0.0);
+}

@@ -517,7 +517,17 @@ constexpr double kGravityFtS2 = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.17
   qyy -= my * cy;
   qzz -= mz * cz;
   const SymmetricTensor& s = *js;
-  const double jxx = s[kXX] + k * (qyy + qzz), jyy = s[kYY] + k * (qxx + qzz), jzz = s[kZZ] + k * (qxx + qyy);
+  double jxx = s[kXX] + k * (qyy + qzz), jyy = s[kYY] + k * (qxx + qzz), jzz = s[kZZ] + k * (qxx + qyy);
+  if (d.has_propulsion && d.propulsion->has_tank_local_inertia()) [[unlikely]] {
+    // the contents' own moments of inertia (JSBSim's tanks: liquid spheres, solid grains)
+    const Propulsion& prop = *d.propulsion;
+    for (int i = 0; i < prop.tank_count(); ++i) {
+      const Eigen::Vector3d local = prop.tank_local_inertia_slug_ft2(v, i);
+      jxx += local.x();
+      jyy += local.y();
+      jzz += local.z();
+    }
+  }
   const double jxy = s[kXY] + k * (qxy - mx * cy);  // -(-x) y: the body x axis is the structural -x
   const double jxz = s[kXZ] - k * (qxz - mx * cz);  // -(-x)(-z)
   const double jyz = s[kYZ] + k * (qyz - my * cz);  // -y (-z)

@@ -600,6 +600,9 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     c.set_default_value(t.capacity, t.capacity_lbs);
     t.unusable = c.intern(tank_prop(i, "unusable-lbs"));
     c.set_default_value(t.unusable, t.unusable_lbs);
+    t.local_ixx = c.intern(tank_prop(i, "local-ixx-slug_ft2"));
+    t.local_iyy = c.intern(tank_prop(i, "local-iyy-slug_ft2"));
+    t.local_izz = c.intern(tank_prop(i, "local-izz-slug_ft2"));
     t.unusable_gal = c.intern(tank_prop(i, "unusable-volume-gal"));
     c.set_default_value(t.unusable_gal, t.unusable_lbs / t.density_lbs_gal);
     t.density = c.intern(tank_prop(i, "density-lbs_per_gal"));
@@ -840,8 +843,14 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
   for (const TankDef& t : d->tanks) {
     tank_mass.push_back({t.contents, t.capacity_lbs, t.location_in, t.drain_location_in});
   }
+  bool local_inertia = false;
+  for (const TankDef& t : d->tanks) {
+    local_inertia |= (t.grain == TankDef::Grain::None && t.radius_in > 0.0) ||
+                     t.grain == TankDef::Grain::Cylindrical || t.grain == TankDef::Grain::EndBurning;
+  }
   data_ = std::move(d);
   tank_mass_ = std::move(tank_mass);
+  has_local_inertia_ = local_inertia;
 }
 
 int Propulsion::engine_count() const { return static_cast<int>(data_->engines.size()); }
@@ -1306,6 +1315,14 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
   }
   v[index(CoreProperty::PropulsionTotalFuelLbs)] = fuel;
   v[d.total_oxidizer] = oxidizer;
+  if (has_local_inertia_) [[unlikely]] {
+    for (std::size_t i = 0; i < d.tanks.size(); ++i) {
+      const Eigen::Vector3d j = tank_local_inertia_slug_ft2(v, static_cast<int>(i));
+      v[d.tanks[i].local_ixx] = j.x();
+      v[d.tanks[i].local_iyy] = j.y();
+      v[d.tanks[i].local_izz] = j.z();
+    }
+  }
   // (after the totals, as JSBSim: they show a refuelling or dump from the next step on)
   if (!settle && (v[d.refuel] != 0.0 || v[d.fuel_dump] != 0.0)) [[unlikely]] refuel_and_dump(d, v, dt);
   v[index(CoreProperty::ForcesFbxPropLbs)] = force_body_lbf.x();

@@ -144,6 +144,14 @@ class Propulsion {
   }
   // Sum of FUEL tank contents, lbs.
   double total_fuel_lbs(const double* values) const;
+  // Whether any tank's contents have moments of inertia of their own (tank_local_inertia_slug_ft2).
+  bool has_tank_local_inertia() const { return has_local_inertia_; }
+  // The principal moments of inertia (xx, yy, zz; body axes = the tank's) of tank i's contents
+  // about their own centre, as JSBSim's tanks compute them, slug*ft2: a liquid in a tank with a
+  // <radius> r, 0.4 m r^2 <inertia_factor> (a sphere); a solid grain (<grain_config>) a hollow
+  // (CYLINDRICAL, the bore growing as it burns) or solid (ENDBURNING, shortening) cylinder along
+  // x. Zero for other tanks and invalid indices. (The parallel-axis part is the caller's.)
+  Eigen::Vector3d tank_local_inertia_slug_ft2(const double* values, int i) const;
 
  private:
   // What the mass properties read of each tank every step (a copy of the TankDef fields, here
@@ -157,6 +165,7 @@ class Propulsion {
   };
   std::unique_ptr<PropulsionData> data_;
   std::vector<TankMass> tank_mass_;
+  bool has_local_inertia_ = false;
 };
 
 }  // namespace fdm::internal

@@ -360,12 +360,18 @@ struct TankDef {
   double temperature_degc = 0.0;
   double initial_contents_lbs = 0.0;
   double initial_priority = 1.0;
+  // the contents' own inertia (Propulsion::tank_local_inertia_slug_ft2): <inertia_factor>, and a
+  // solid grain's shape (<grain_config>) with its <length> and its full volume (in3)
+  double inertia_factor = 1.0;
+  enum class Grain { None, Cylindrical, EndBurning, Function } grain = Grain::None;
+  double grain_length_in = 0.0, grain_volume_in3 = 0.0;
   // properties
   PropertyIndex contents = kNoProperty, pct_full = kNoProperty, priority = kNoProperty,
                 volume_gal = kNoProperty, capacity = kNoProperty, unusable = kNoProperty,
                 density = kNoProperty, x = kNoProperty, y = kNoProperty, z = kNoProperty,
                 temperature = kNoProperty, external_flow = kNoProperty,
-                unusable_gal = kNoProperty;  // unusable-volume-gal (read-write, as JSBSim)
+                unusable_gal = kNoProperty,  // unusable-volume-gal (read-write, as JSBSim)
+                local_ixx = kNoProperty, local_iyy = kNoProperty, local_izz = kNoProperty;
 };
 
 struct PropulsionData {

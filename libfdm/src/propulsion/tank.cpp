@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "propulsion/propulsion.hpp"
 #include "propulsion/propulsion_impl.hpp"
 
 namespace fdm::internal {
@@ -29,7 +30,8 @@ double fuel_density_lbs_gal(const std::string& name, bool& known) {
 
 // <grain_config type="CYLINDRICAL|ENDBURNING|FUNCTION"> of a solid propellant "tank": checked as
 // JSBSim checks it (its inertia is not modelled here: the tank is a point mass, as any tank).
-void check_grain(const xml::Element& tank, const xml::Element& g, double radius_in) {
+void check_grain(const xml::Element& tank, const xml::Element& g, TankDef& t) {
+  const double radius_in = t.radius_in;
   g.warn_unknown_children({"length", "bore_diameter", "ixx", "iyy", "izz", "documentation", "description"});
   const std::string type = g.attribute("type");
   if (type == "CYLINDRICAL") {
@@ -39,16 +41,24 @@ void check_grain(const xml::Element& tank, const xml::Element& g, double radius_
              "(twice the tank's <radius>)");
     }
     if (!(g.child_number("length", "IN", 0.0) > 0.0)) g.fail("<grain_config>: <length> must be positive");
+    t.grain = TankDef::Grain::Cylindrical;
+    t.grain_length_in = g.child_number("length", "IN", 0.0);
+    t.grain_volume_in3 = units::kPi * t.grain_length_in * (radius_in * radius_in - 0.25 * bore_in * bore_in);
   } else if (type == "ENDBURNING") {
     if (!(g.child_number("length", "IN", 0.0) > 0.0)) g.fail("<grain_config>: <length> must be positive");
+    if (!(radius_in > 0.0)) tank.fail("an ENDBURNING grain needs the tank's <radius>");
+    t.grain = TankDef::Grain::EndBurning;
+    t.grain_length_in = g.child_number("length", "IN", 0.0);
+    t.grain_volume_in3 = units::kPi * t.grain_length_in * radius_in * radius_in;
   } else if (type == "FUNCTION") {
     for (const char* axis : {"ixx", "iyy", "izz"}) {
       if (!g.child(axis)) g.fail(std::string("<grain_config type=\"FUNCTION\"> needs <") + axis + ">");
     }
+    g.warn("<grain_config type=\"FUNCTION\">: the grain's inertia functions are not evaluated; the grain is a point mass");
+    t.grain = TankDef::Grain::Function;
   } else {
     g.fail("unknown grain type '" + type + "' (JSBSim knows CYLINDRICAL, ENDBURNING and FUNCTION)");
   }
-  (void)tank;
 }
 
 }  // namespace
@@ -96,7 +106,8 @@ void load_tank(const xml::Element& e, TankDef& t) {
     if (e.child("unusable")) u.fail("give <unusable-volume> or <unusable>, not both");
     t.unusable_lbs = gal * t.density_lbs_gal;
   }
-  if (xml::Element g = e.child("grain_config")) check_grain(e, g, t.radius_in);
+  t.inertia_factor = e.child_number("inertia_factor", "", 1.0);
+  if (xml::Element g = e.child("grain_config")) check_grain(e, g, t);
   if (xml::Element temp = e.child("temperature")) {
     t.has_temperature = true;
     t.temperature_degc = temp.number(temp.has_attribute("unit") ? "DEGC" : "");
@@ -161,6 +172,39 @@ void refuel_and_dump(const PropulsionData& d, double* v, double dt_s) {
       }
     }
   }
+}
+
+Eigen::Vector3d Propulsion::tank_local_inertia_slug_ft2(const double* v, int i) const {
+  if (i < 0 || i >= tank_count()) return Eigen::Vector3d::Zero();
+  const TankDef& t = data_->tanks[static_cast<std::size_t>(i)];
+  constexpr double kSlugPerLb = 1.0 / 32.174049;  // JSBSim's lbtoslug
+  const double contents = std::max(0.0, v[t.contents]);
+  const double mass = contents * kSlugPerLb;
+  const double r2 = t.radius_in * t.radius_in;
+  switch (t.grain) {
+    case TankDef::Grain::None: {
+      if (!(t.radius_in > 0.0)) return Eigen::Vector3d::Zero();
+      const double j = mass * t.inertia_factor * 0.4 * r2 / 144.0;  // a liquid "snowball"
+      return Eigen::Vector3d(j, j, j);
+    }
+    case TankDef::Grain::Cylindrical: {
+      // the propellant left fills the outside of the grain: the bore grows as it burns
+      const double volume = contents / t.capacity_lbs * t.grain_volume_in3;
+      const double inner2 = std::max(0.0, r2 - volume / (units::kPi * t.grain_length_in));
+      const double sum = (r2 + inner2) / 144.0;
+      const double jyy = mass * (3.0 * sum + t.grain_length_in * t.grain_length_in / 144.0) / 12.0;
+      return Eigen::Vector3d(0.5 * mass * sum, jyy, jyy);
+    }
+    case TankDef::Grain::EndBurning: {
+      // a solid cylinder that shortens as it burns
+      const double length = contents / t.capacity_lbs * t.grain_volume_in3 / (units::kPi * r2);
+      const double jyy = mass * (3.0 * r2 + length * length) / (144.0 * 12.0);
+      return Eigen::Vector3d(0.5 * mass * r2 / 144.0, jyy, jyy);
+    }
+    case TankDef::Grain::Function:
+      break;
+  }
+  return Eigen::Vector3d::Zero();
 }
 
 }  // namespace fdm::internal
