@@ -2,6 +2,7 @@
 // sibling of jsbsim_compare_test.cpp (the same way of running both programs: JSBSim on a
 // temporary root of links, logging through --logdirectivefile; avsim-fdm with --csv):
 //  - target_rocket_boost: our solid-motor target (tests/data/propulsion_compare), boost and coast;
+//  - target_rocket_running: the same motor lit by the initial condition's <running>;
 //  - liquid_rocket_throttle: the same airframe with a liquid engine and an OXIDIZER tank: full and
 //    part throttle, flame-out below <minthrottle>, relight, burn-out on the fuel's unusable volume;
 //  - light_aircraft_engine_off_glide: data/aircraft/light_aircraft released with its engine off,
@@ -144,6 +145,11 @@ TEST_CASE("avsim-fdm and the reference JSBSim agree on rockets, an engine-off gl
   const std::vector<Case> cases = {
       {"target_rocket_boost",
        {{"propulsion/engine/total-impulse", 40.0},  // of 3834 lbf*s (one step of boost: 7.5)
+        {"propulsion/engine/vacuum-thrust_lbs", 25.0},
+        {"propulsion/tank/contents-lbs", 0.1}}},
+      // lit by the init file's <running>: JSBSim's steady-state search ignites it
+      {"target_rocket_running",
+       {{"propulsion/engine/total-impulse", 40.0},
         {"propulsion/engine/vacuum-thrust_lbs", 25.0},
         {"propulsion/tank/contents-lbs", 0.1}}},
       {"liquid_rocket_throttle",

@@ -312,3 +312,24 @@ TEST_CASE("a tank's contents have JSBSim's moments of inertia: liquid sphere, bo
   // no radius, no grain: a point mass
   CHECK(p.tank_local_inertia_slug_ft2(v.data(), 3).norm() == 0.0);
 }
+
+TEST_CASE("an init file's running ignites a solid motor as JSBSim 2020.3's steady-state search does (1e-12)",
+          "[fdm][propulsion][rocket]") {
+  Rocket r(rocket_propulsion("sb", false));
+  r["fcs/throttle-pos-norm"] = 0.0;
+  r.propulsion.set_running(r.v.data(), -1, true);
+  // the search at throttle 1 in 0.5 s steps: thrust 0 at burn time 0 (the sine), then 800 lbs
+  // (out of the nozzle) from 0.5 s on, steady after 121 more steps: 123 steps, 61.5 s
+  CHECK(r["propulsion/engine/internal/burn-time-s"] == Approx(61.5).epsilon(1e-12));
+  CHECK(r["fcs/throttle-pos-norm"] == 0.0);  // the throttle is left alone
+  r.step();
+  CHECK(r["propulsion/engine/vacuum-thrust_lbs"] == Approx(1000.0).epsilon(1e-12));  // burning, built up
+  // a liquid engine is not started by it: at throttle 0 nothing burns
+  Rocket l(rocket_propulsion("l", true));
+  l["fcs/throttle-pos-norm"] = 0.0;
+  l.propulsion.set_running(l.v.data(), -1, true);
+  l.step();
+  l.step();
+  CHECK(l["propulsion/engine/thrust-lbs"] == 0.0);
+  CHECK(l["propulsion/tank/contents-lbs"] == 30.0);
+}

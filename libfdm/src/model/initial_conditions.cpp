@@ -592,7 +592,10 @@ void Model::set_initial_conditions(const InitialConditions& ic) {
   internal::set_rigid_state(m, lat, lon, alt, R_ned_b, v_body, w_body);
   m.start_ecef_m = internal::planet_ecef(m.def->planet, GeodeticPosition{lat, lon, alt});
   internal::update_mass(m, values_.data());
-  if (m.def->has_propulsion) {
+  if (m.def->has_propulsion && !ic.running_engines.empty()) {
+    // the engines start in the air of the initial condition (JSBSim's InitRunning: a piston's
+    // mixture for the altitude, a rocket's steady-state thrust at the ambient pressure)
+    internal::settle_outputs(m, values_.data());
     for (int e : ic.running_engines) m.def->propulsion->set_running(values_.data(), e, true);
   }
   m.last_ic = ic;

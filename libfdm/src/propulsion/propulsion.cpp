@@ -491,13 +491,8 @@ double commanded_pitch(const EngineDef& e, const double* v) {
     // An electric motor runs from the start; stopping it (a failure) cuts its power.
     v[e.p.running] = running ? 1.0 : 0.0;
   } else if (e.type == EngineType::Rocket) {
-    // JSBSim's InitRunning puts the throttle (command and position) at 1: a solid motor
-    // ignites, a liquid engine burns at full flow
     v[e.p.running] = running ? 1.0 : 0.0;
-    if (running && !keep_mixture_command) {
-      v[e.p.throttle] = 1.0;
-      v[e.rocket.p.throttle_cmd] = 1.0;
-    }
+    if (running) rocket_init_running(e, v, read_air(v).p_psf);  // rocket.cpp: a solid motor ignites
   } else if (running) {
     // as JSBSim's init `running`: mixture set for the altitude (the rated equivalence ratio,
     // full rich at sea level)

@@ -405,6 +405,10 @@ void load_bldc(const xml::Element& e, BldcSpec& spec);
 // Interns engine `i`'s rocket properties (RocketSpec::p) and sets their defaults (rocket.cpp).
 void intern_rocket_properties(int i, EngineDef& e, PropertyCatalog& catalog);
 
+// JSBSim's InitRunning of a rocket (rocket.cpp): its steady-state search at full throttle
+// ignites a solid motor (burn time as that search leaves it); a liquid engine is left as it is.
+void rocket_init_running(const EngineDef& e, double* v, double p_amb_psf);
+
 // One rocket engine and its thruster (rocket.cpp): burns, publishes its properties and adds its
 // force and moment (about the CG, body axes) to force_lbf / moment_lbsft. settle (trim, dt ==
 // 0): the outputs of the current state, nothing burnt or advanced.

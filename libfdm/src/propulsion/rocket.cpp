@@ -151,6 +151,34 @@ void intern_rocket_properties(int i, EngineDef& e, PropertyCatalog& c) {
   p.pct_power = c.intern(rocket_prop(i, "internal/power-fraction"));
 }
 
+void rocket_init_running(const EngineDef& e, double* v, double p_amb_psf) {
+  const RocketSpec& s = e.rocket;
+  const RocketProps& rp = s.p;
+  if (!s.solid || v[e.p.starved] != 0.0) return;
+  // JSBSim 2020.3 runs the engine at throttle 1 in steps of 0.5 s, burning nothing, until its
+  // thrust has stayed the same (within 1e-4 lbs) for 121 steps (at most 6000): each step
+  // advances the burn time and adds to the total impulses
+  constexpr double kStep = 0.5;
+  const double vac_full = rocket_table_thrust_lbs(s, v[rp.total_expended]) *
+                          (v[rp.thrust_variation] + 1.0) * (v[rp.isp_variation] + 1.0);
+  double burn_time = v[rp.burn_time], last = 0.0;
+  int same = 0;
+  for (int k = 0; k < 6000 && same <= 120; ++k) {
+    double vac = vac_full;
+    if (burn_time <= s.buildup_time_s && s.buildup_time_s > 0.0) {
+      vac *= std::sin(burn_time / s.buildup_time_s * units::kPi / 2.0);
+    }
+    burn_time += kStep;
+    const double thrust = e.thruster == ThrusterType::Nozzle ? nozzle_thrust_lbs(e.nozzle, vac, p_amb_psf) : vac;
+    same = std::fabs(last - thrust) < 0.0001 ? same + 1 : 0;
+    last = thrust;
+    // (JSBSim's impulses count these steps too)
+    v[rp.total_impulse] += thrust * kStep;
+    v[rp.total_vac_impulse] += vac * kStep;
+  }
+  v[rp.burn_time] = burn_time;
+}
+
 void rocket_step(const PropulsionData& d, const EngineDef& e, double* v, double p_amb_psf,
                  const Eigen::Vector3d& cg_in, double dt, bool settle, Eigen::Vector3d& force_lbf,
                  Eigen::Vector3d& moment_lbsft) {
