@@ -8,6 +8,7 @@
 //  - light_aircraft_engine_off_glide: data/aircraft/light_aircraft released with its engine off,
 //    the propeller at rest (JSBSim's stays at rest: no windmilling, no yaw from it);
 //  - light_aircraft_airstart: the same, then magnetos and starter: the engine fires in flight;
+//  - light_aircraft_engine_cut: released with its engine running, magnetos off at 3 s;
 //  - light_aircraft_fuel_starvation: the same aircraft left with 2 lbs per tank of which 0.25 gal
 //    is unusable (unusable-volume-gal set by the script): the engine starves, then it glides.
 // Asserted over 1 s ... end (ours interpolated at JSBSim's 10 Hz times): altitude within 50 ft,
@@ -161,6 +162,9 @@ TEST_CASE("avsim-fdm and the reference JSBSim agree on rockets, an engine-off gl
       // the same, then magnetos and starter at 5 s: the engine fires and runs up (the script's
       // event fires a step later in avsim-fdm: some 20 rpm apart while it spins up)
       {"light_aircraft_airstart", {{"propulsion/engine/propeller-rpm", 60.0}}},
+      // released with its engine running (JSBSim settles it at full throttle), cut at 3 s: the
+      // turning propeller windmills on
+      {"light_aircraft_engine_cut", {{"propulsion/engine/propeller-rpm", 40.0}}},
       {"light_aircraft_fuel_starvation",
        {{"propulsion/tank/contents-lbs", 0.01},     // stops at 0.25 gal * 6.6 lbs/gal
         {"propulsion/engine/fuel-flow-rate-pps", 0.003}}},

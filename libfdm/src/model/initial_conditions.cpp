@@ -596,7 +596,7 @@ void Model::set_initial_conditions(const InitialConditions& ic) {
     // the engines start in the air of the initial condition (JSBSim's InitRunning: a piston's
     // mixture for the altitude, a rocket's steady-state thrust at the ambient pressure)
     internal::settle_outputs(m, values_.data());
-    for (int e : ic.running_engines) m.def->propulsion->set_running(values_.data(), e, true);
+    for (int e : ic.running_engines) m.def->propulsion->set_running(values_.data(), e, true, false, true);
   }
   m.last_ic = ic;
   m.have_ic = true;

@@ -485,7 +485,7 @@ double commanded_pitch(const EngineDef& e, const double* v) {
 }
 
 [[gnu::noinline, gnu::cold]] void apply_running(const PropulsionData& d, double* v, int i, bool running,
-                                                bool keep_mixture_command) {
+                                                bool keep_mixture_command, bool initial_condition = false) {
   const EngineDef& e = d.engines[static_cast<std::size_t>(i)];
   if (e.type == EngineType::Electric || e.type == EngineType::Bldc) {
     // An electric motor runs from the start; stopping it (a failure) cuts its power.
@@ -505,7 +505,19 @@ double commanded_pitch(const EngineDef& e, const double* v) {
     v[e.p.cutoff] = 0.0;
     v[e.p.running] = 1.0;
     v[e.p.starved] = 0.0;
-    settle_engine(e, v);
+    if (initial_condition && e.type == EngineType::Piston && e.thruster == ThrusterType::Propeller) {
+      // An initial condition's start: JSBSim's InitRunning finds the engine's steady state at
+      // full throttle (whatever the throttle then reads), and no settling follows it before the
+      // first time step (measured with the 2020.3 binary: our light aircraft at 80 kt starts at
+      // 2335 rpm with its throttle at 0)
+      const double throttle = v[e.p.throttle];
+      v[e.p.throttle] = 1.0;
+      settle_engine(e, v);
+      v[e.p.throttle] = throttle;
+      v[e.p.init_hold] = 1.0;
+    } else {
+      settle_engine(e, v);
+    }
     // JSBSim starts a running piston engine's propeller at no less than twice the idle rpm (at
     // the engine), whatever the controls say: settled at idle throttle, a constant-speed
     // propeller could sit below the 80 % of idle at which the engine stops on the first step.
@@ -796,6 +808,7 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     p.shaft_evaluations = c.intern(engine_prop(i, "internal/shaft-evaluations"));
     p.mixture_row = c.intern(engine_prop(i, "internal/mixture-row"));
     p.j_row = c.intern(engine_prop(i, "internal/advance-ratio-row"));
+    p.init_hold = c.intern(engine_prop(i, "internal/init-hold"));
     // One block when every index is the first plus the field's position (kEngineBlockLayout):
     // so when load interned them all just now, in declaration order
     const auto slots = std::bit_cast<std::array<PropertyIndex, kEnginePropCount>>(p);
@@ -871,12 +884,13 @@ int Propulsion::engine_of_set_running(PropertyIndex index) const {
   return -1;
 }
 
-void Propulsion::set_running(double* values, int engine, bool running, bool keep_mixture_command) const {
+void Propulsion::set_running(double* values, int engine, bool running, bool keep_mixture_command,
+                             bool initial_condition) const {
   const int n = engine_count();
   if (engine == -1) {
-    for (int i = 0; i < n; ++i) apply_running(*data_, values, i, running, keep_mixture_command);
+    for (int i = 0; i < n; ++i) apply_running(*data_, values, i, running, keep_mixture_command, initial_condition);
   } else if (engine >= 0 && engine < n) {
-    apply_running(*data_, values, engine, running, keep_mixture_command);
+    apply_running(*data_, values, engine, running, keep_mixture_command, initial_condition);
   }
 }
 
@@ -929,6 +943,7 @@ struct StepEnv {
   AirState air;
   Eigen::Vector3d uvw, pqr_i, cg_in;
   double dt_s;
+  bool trimming = false;
 };
 
 // One engine and its thruster for one step (the body of Propulsion::run's engine loop), for one
@@ -954,6 +969,9 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
   if (vb[p.set_running] != vb[p.running_seen]) {
     apply_running(d, v, static_cast<int>(ei), vb[p.set_running] != 0.0, true);
   }
+  // the settling pass right after an initial condition's start keeps the engine's state
+  // (EngineProps::init_hold); a trim or a time step settles or steps it as usual
+  const bool hold = kSettle && kPiston && kProp && vb[p.init_hold] != 0.0 && !env.trimming;
   const Axes ax = thruster_axes(vb[p.pitch_angle], vb[p.yaw_angle]);
   const double v_axial = uvw.dot(ax.x);
   // The propeller rpm of this step: the one the previous step advanced the shaft to, unless
@@ -1004,7 +1022,9 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
     // JSBSim's lag: an Euler step of the first-order lag, the whole way when the lag is
     // shorter than the step
     double tmap = vb[p.tmap_pa];
-    if (kSettle || s.man_press_lag_s <= dt) {
+    if (hold) [[unlikely]] {
+      // (kept)
+    } else if (kSettle || s.man_press_lag_s <= dt) {
       tmap = target;
     } else {
       tmap += (target - tmap) * dt / s.man_press_lag_s;
@@ -1029,7 +1049,7 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
     double pitch;
     if (kSettle) {
       vb[p.running_seen] = vb[p.running];
-      settle_engine(e, v);
+      if (!hold) settle_engine(e, v);
       pitch = vb[p.blade_angle];
       prop_rpm = vb[p.propeller_rpm];
       op.tmap_pa = vb[p.tmap_pa];  // the steady values at that rpm
@@ -1144,6 +1164,7 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
   vb[p.thrust_lbs] = thrust;
   vb[p.set_running] = vb[p.running];
   vb[p.running_seen] = vb[p.running];
+  if (kPiston && kProp && !hold) vb[p.init_hold] = 0.0;
 
   // --- loads
   const Eigen::Vector3d f = thrust * ax.x;
@@ -1260,7 +1281,7 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
   const Eigen::Vector3d cg_in(v[index(CoreProperty::InertiaCgXIn)], v[index(CoreProperty::InertiaCgYIn)],
                               v[index(CoreProperty::InertiaCgZIn)]);
 
-  const StepEnv env{air, uvw, pqr_i, cg_in, dt};
+  const StepEnv env{air, uvw, pqr_i, cg_in, dt, ctx.trimming};
   if (settle) {
     settle_engines(d, v, env, force_body_lbf, moment_body_lbsft);
   } else if (!d.engine_blocks) {

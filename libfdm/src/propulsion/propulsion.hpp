@@ -120,7 +120,11 @@ class Propulsion {
   // the user (JSBSim's propulsion/set-running, engine[i]/set-running) leaves
   // fcs/mixture-cmd-norm as it is, as JSBSim does (its mixture position follows the command from
   // the next FCS pass on); only the initial condition's `running` sets the command too.
-  void set_running(double* values, int engine, bool running, bool keep_mixture_command = false) const;
+  // initial_condition: the start of an initial condition's `running` (JSBSim's InitRunning): a
+  // piston engine is settled at full throttle whatever its throttle reads, and the settling
+  // passes (dt == 0, not trimming) before the first time step or trim keep that state.
+  void set_running(double* values, int engine, bool running, bool keep_mixture_command = false,
+                   bool initial_condition = false) const;
   // @return the engine whose propulsion/engine[i]/set-running is property `index`, or -1.
   int engine_of_set_running(PropertyIndex index) const;
 

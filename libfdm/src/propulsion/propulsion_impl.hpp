@@ -289,6 +289,10 @@ struct EngineProps {
                 shaft_evaluations = kNoProperty;
   PropertyIndex mixture_row = kNoProperty;  // search hint of the mixture efficiency table
   PropertyIndex j_row = kNoProperty;        // search hint of the advance ratio in C_THRUST
+  // 1 from an initial condition's start of a piston engine (settled at full throttle, as
+  // JSBSim's InitRunning) until its first time step or trim: the settling pass in between keeps
+  // that state instead of settling it again at the current throttle
+  PropertyIndex init_hold = kNoProperty;
 };
 
 // EngineProps is nothing but property indices, in this order: kEnginePropCount of them.
