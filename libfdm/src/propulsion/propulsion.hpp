@@ -1,7 +1,7 @@
 // Private to libfdm: JSBSim-format propulsion (<propulsion> of an aircraft file).
 //
-// Loads <engine file="..."> (piston_engine, electric_engine) with their <thruster file="...">
-// (propeller, direct) and <tank> elements, and computes per step the propulsive force and moment
+// Loads <engine file="..."> (piston_engine, electric_engine, rocket_engine, brushless_dc_motor)
+// with their <thruster file="..."> (propeller, nozzle, direct) and <tank> elements, and computes per step the propulsive force and moment
 // in body axes. Everything that changes while flying (rpm, manifold pressure lag, blade angle,
 // tank contents, running/cranking flags, fuel used ...) lives in the instance's property values,
 // so a Model is copied by copying its value array; a Propulsion is immutable after load().
@@ -41,8 +41,14 @@
 //            fuel-used-lbs, bsfc-lbs_hphr, running, cranking, starved, torque-lbsft (engine shaft),
 //            propeller-torque-ftlb, propeller-power-ftlbps, helical-tip-Mach,
 //            prop-induced-velocity_fps, thrust-coefficient, power-coefficient, boost-speed,
+//            rockets (rocket.cpp): vacuum-thrust_lbs, total-impulse, total-vac-impulse,
+//            oxi-flow-rate-pps, isp, mixture-ratio, thrust-variation_pct,
+//            total-isp-variation_pct; brushless motors (bldc.cpp): current-a,
 //            propulsion/tank[t]/ pct-full, contents-volume-gal, capacity-lbs, unusable-lbs,
+//            unusable-volume-gal (read-write: the unusable fuel is this volume times the density),
 //            density-lbs_per_gal, x-position, y-position, z-position (in), temperature-degC,
+//            local-ixx-slug_ft2, local-iyy-slug_ft2, local-izz-slug_ft2,
+//            propulsion/refuel, propulsion/fuel_dump (inputs: JSBSim's refuelling and dumping),
 //            propulsion/total-fuel-lbs, propulsion/total-oxidizer-lbs,
 //            forces/fb[xyz]-prop-lbs, moments/[lmn]-prop-lbsft.
 //   A propeller's outputs of a step are those at the rpm its shaft has at the start of the step
