@@ -41,6 +41,11 @@ const char* kLiquid = R"(<rocket_engine name="l">
   <propflowmax unit="LBS/SEC"> 3.0 </propflowmax> <mixtureratio> 2.0 </mixtureratio>
 </rocket_engine>)";
 
+const char* kLiquidSeaLevelFlows = R"(<rocket_engine name="ls">
+  <isp> 300 </isp>
+  <slfuelflowmax unit="LBS/SEC"> 1.0 </slfuelflowmax> <sloxiflowmax unit="LBS/SEC"> 2.0 </sloxiflowmax>
+</rocket_engine>)";
+
 std::string rocket_propulsion(const char* engine, bool oxidizer, const std::string& fuel_extra = "") {
   std::string s = "<propulsion>\n  <engine file=\"";
   s += engine;
@@ -68,6 +73,7 @@ struct Rocket {
     dir.write(fs::path("aircraft") / "Engines" / "s.xml", kSolid);
     dir.write(fs::path("aircraft") / "Engines" / "sb.xml", kSolidBuildup);
     dir.write(fs::path("aircraft") / "Engines" / "l.xml", kLiquid);
+    dir.write(fs::path("aircraft") / "Engines" / "ls.xml", kLiquidSeaLevelFlows);
     const auto doc = fdm::xml::load_string(xml, (dir.path / "aircraft" / "a.xml").string());
     propulsion.load(doc.root(), dir.path / "aircraft", dir.path, catalog);
     v = catalog.make_values();
@@ -332,4 +338,17 @@ TEST_CASE("an init file's running ignites a solid motor as JSBSim 2020.3's stead
   l.step();
   CHECK(l["propulsion/engine/thrust-lbs"] == 0.0);
   CHECK(l["propulsion/tank/contents-lbs"] == 30.0);
+}
+
+TEST_CASE("a liquid rocket given its sea-level fuel and oxidizer flows burns at their ratio (1e-12)",
+          "[fdm][propulsion][rocket]") {
+  Rocket r(rocket_propulsion("ls", true));
+  // slfuelflowmax 1 and sloxiflowmax 2 lbs/s: propellant 3 lbs/s at mixture ratio 2
+  CHECK(r["propulsion/engine/mixture-ratio"] == Approx(2.0).epsilon(1e-12));
+  r["fcs/throttle-pos-norm"] = 0.5;
+  r.step();
+  r.step();
+  CHECK(r["propulsion/engine/fuel-flow-rate-pps"] == Approx(0.5).epsilon(1e-12));
+  CHECK(r["propulsion/engine/oxi-flow-rate-pps"] == Approx(1.0).epsilon(1e-12));
+  CHECK(r["propulsion/engine/vacuum-thrust_lbs"] == Approx(300.0 * 1.5).epsilon(1e-12));
 }
