@@ -139,6 +139,8 @@ struct Operating {
   // the rpm through the engine's intake impedance) instead of map_pa / tmap_pa.
   bool map_follows_rpm = false;
   double p_total_psf = 0.0;
+  // Brushless DC motor: the time step its torque is made for (0: the steady torque, settling)
+  double bldc_dt_s = 0.0;
 };
 
 struct Balance {
@@ -221,6 +223,17 @@ template <int kType = -1>  // -1: e.type at run time; 0 piston, 1 electric
     b.piston = piston_torque_at_mixture(e.piston, air, map, tmap, engine_rpm, phi, me, op.magnetos,
                                         op.running, op.cranking);
     b.engine_q_lbsft = b.piston.q_brake_lbsft + b.piston.q_starter_lbsft;
+  } else if (e.type == EngineType::Bldc) [[unlikely]] {
+    // (bldc.cpp) the motor's torque answers the propeller's: its loads first
+    b.prop = propeller_loads(e.prop, air.rho_slugft3, air.a_fps, op.v_axial_fps, prop_rpm, pitch_deg,
+                             false, j_row);
+    const double thr = std::clamp(op.throttle, 0.0, 1.0);
+    b.engine_q_lbsft = !op.running ? 0.0
+                       : op.bldc_dt_s > 0.0
+                           ? bldc_torque_lbsft(e.bldc, thr, prop_rpm, b.prop.torque_lbsft, e.prop.ixx_slugft2, op.bldc_dt_s)
+                           : bldc_steady_torque_lbsft(e.bldc, thr, prop_rpm);
+    b.net_lbsft = b.engine_q_lbsft * g - b.prop.torque_lbsft;
+    return b;
   } else {
     const double p = op.running ? e.electric.power_hp * std::clamp(op.throttle, 0.0, 1.0) * kHpToFtLbfPerS : 0.0;
     b.engine_q_lbsft = p / std::max(engine_rpm * kRpmToRadS, 5.0);
@@ -243,7 +256,8 @@ template <int kType = -1>  // -1: e.type at run time; 0 piston, 1 electric
 double steady_prop_rpm(const EngineDef& e, const AirState& air, const Operating& op,
                        double pitch_deg) {
   double hi = e.type == EngineType::Piston ? 2.0 * e.piston.maxrpm / e.prop.gear_ratio
-                                           : 60000.0 / e.prop.gear_ratio;
+              : e.type == EngineType::Bldc   ? e.bldc.max_volts * e.bldc.kv_rpm_per_volt / e.prop.gear_ratio
+                                             : 60000.0 / e.prop.gear_ratio;
   if (shaft_balance(e, air, op, hi, pitch_deg, true).net_lbsft > 0.0) return hi;
   // The highest root: a piston engine's power grows with rpm while its static friction does not,
   // so at very low rpm the balance is negative again; scan down from the top for the first
@@ -318,7 +332,7 @@ double commanded_pitch(const EngineDef& e, const double* v) {
                                                          const double* v) {
   if (v[d.fuel_freeze] != 0.0) return true;
   for (const FuelFeed& f : e.fuel_feeds) {
-    if (v[f.priority] >= 1.0 && v[f.contents] > f.unusable_lbs) return true;
+    if (v[f.priority] >= 1.0 && v[f.contents] > f.unusable_lbs(v)) return true;
   }
   return false;
 }
@@ -334,8 +348,8 @@ double commanded_pitch(const EngineDef& e, const double* v) {
     // (drawn = 0 + share + share = need exactly: halving is exact above 1e-12) and stops there.
     const double raw0 = v[begin[0].priority], raw1 = v[begin[1].priority];
     const double share = need_lbs / 2.0;
-    const double usable0 = v[begin[0].contents] - begin[0].unusable_lbs;
-    const double usable1 = v[begin[1].contents] - begin[1].unusable_lbs;
+    const double usable0 = v[begin[0].contents] - begin[0].unusable_lbs(v);
+    const double usable1 = v[begin[1].contents] - begin[1].unusable_lbs(v);
     if (need_lbs > 1e-12 && raw0 >= 1.0 && raw1 >= 1.0) {
       const double pr = priority_floor(raw0);
       if (pr == priority_floor(raw1) && pr <= 1e30 && usable0 >= share && usable1 >= share) {
@@ -351,7 +365,7 @@ double commanded_pitch(const EngineDef& e, const double* v) {
     int count = 0;
     for (const FuelFeed* f = begin; f != end; ++f) {
       const double raw = v[f->priority];
-      if (!(raw >= 1.0) || v[f->contents] <= f->unusable_lbs) continue;
+      if (!(raw >= 1.0) || v[f->contents] <= f->unusable_lbs(v)) continue;
       const double pr = priority_floor(raw);
       if (pr < best) best = pr, count = 0;
       if (pr == best) ++count;
@@ -361,7 +375,7 @@ double commanded_pitch(const EngineDef& e, const double* v) {
     for (const FuelFeed* f = begin; f != end; ++f) {
       const double raw = v[f->priority];
       if (!(raw >= 1.0) || priority_floor(raw) != best) continue;
-      const double usable = v[f->contents] - f->unusable_lbs;
+      const double usable = v[f->contents] - f->unusable_lbs(v);
       if (usable <= 0.0) continue;
       const double take = std::min(share, usable);
       v[f->contents] -= take;
@@ -385,7 +399,7 @@ double commanded_pitch(const EngineDef& e, const double* v) {
     // take exactly the need from it in their first round (count 1, share = need - 0 = need,
     // take = min(need, usable) = need, drawn = 0 + need) and stop there.
     const double raw = v[begin->priority];
-    const double usable = v[begin->contents] - begin->unusable_lbs;
+    const double usable = v[begin->contents] - begin->unusable_lbs(v);
     if (need_lbs > 1e-12 && raw >= 1.0 && priority_floor(raw) <= 1e30 && usable >= need_lbs) {
       v[begin->contents] -= need_lbs;
       return need_lbs;
@@ -442,8 +456,12 @@ double commanded_pitch(const EngineDef& e, const double* v) {
   }
   op.map_follows_rpm = e.type == EngineType::Piston;
   double pitch = commanded_pitch(e, v);
-  double rpm = steady_prop_rpm(e, air, op, pitch);
-  if (governed(e, v)) {
+  // A stopped piston engine whose propeller is at rest stays at rest (JSBSim 2020.3: its static
+  // friction holds the propeller against any airflow, so its steady state is rest)
+  const bool held = e.type == EngineType::Piston && !op.running && !op.cranking &&
+                    !(v[e.p.propeller_rpm] > 0.0);
+  double rpm = held ? 0.0 : steady_prop_rpm(e, air, op, pitch);
+  if (!held && governed(e, v)) {
     const double target = governor_rpm(e, v);
     double lo = e.prop.min_pitch_deg, hi = e.prop.max_pitch_deg;
     if (steady_prop_rpm(e, air, op, lo) <= target) {
@@ -471,15 +489,18 @@ double commanded_pitch(const EngineDef& e, const double* v) {
 }
 
 [[gnu::noinline, gnu::cold]] void apply_running(const PropulsionData& d, double* v, int i, bool running,
-                                                bool keep_mixture_command) {
+                                                bool keep_mixture_command, bool initial_condition = false) {
   const EngineDef& e = d.engines[static_cast<std::size_t>(i)];
   if (e.type == EngineType::Turbine || e.type == EngineType::Turboprop) {
     turbine_set_running(e, v, running);
     return;
   }
-  if (e.type == EngineType::Electric) {
+  if (e.type == EngineType::Electric || e.type == EngineType::Bldc) {
     // An electric motor runs from the start; stopping it (a failure) cuts its power.
     v[e.p.running] = running ? 1.0 : 0.0;
+  } else if (e.type == EngineType::Rocket) {
+    v[e.p.running] = running ? 1.0 : 0.0;
+    if (running) rocket_init_running(e, v, read_air(v).p_psf);  // rocket.cpp: a solid motor ignites
   } else if (running) {
     // as JSBSim's init `running`: mixture set for the altitude (the rated equivalence ratio,
     // full rich at sea level)
@@ -492,7 +513,19 @@ double commanded_pitch(const EngineDef& e, const double* v) {
     v[e.p.cutoff] = 0.0;
     v[e.p.running] = 1.0;
     v[e.p.starved] = 0.0;
-    settle_engine(e, v);
+    if (initial_condition && e.type == EngineType::Piston && e.thruster == ThrusterType::Propeller) {
+      // An initial condition's start: JSBSim's InitRunning finds the engine's steady state at
+      // full throttle (whatever the throttle then reads), and no settling follows it before the
+      // first time step (measured with the 2020.3 binary: our light aircraft at 80 kt starts at
+      // 2335 rpm with its throttle at 0)
+      const double throttle = v[e.p.throttle];
+      v[e.p.throttle] = 1.0;
+      settle_engine(e, v);
+      v[e.p.throttle] = throttle;
+      v[e.p.init_hold] = 1.0;
+    } else {
+      settle_engine(e, v);
+    }
     if (e.rotor && e.type == EngineType::Piston) start_rotor_at(e, v, 2.0 * e.piston.idlerpm);
     // JSBSim starts a running piston engine's propeller at no less than twice the idle rpm (at
     // the engine), whatever the controls say: settled at idle throttle, a constant-speed
@@ -651,6 +684,11 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     c.set_default_value(t.capacity, t.capacity_lbs);
     t.unusable = c.intern(tank_prop(i, "unusable-lbs"));
     c.set_default_value(t.unusable, t.unusable_lbs);
+    t.local_ixx = c.intern(tank_prop(i, "local-ixx-slug_ft2"));
+    t.local_iyy = c.intern(tank_prop(i, "local-iyy-slug_ft2"));
+    t.local_izz = c.intern(tank_prop(i, "local-izz-slug_ft2"));
+    t.unusable_gal = c.intern(tank_prop(i, "unusable-volume-gal"));
+    c.set_default_value(t.unusable_gal, t.unusable_lbs / t.density_lbs_gal);
     t.density = c.intern(tank_prop(i, "density-lbs_per_gal"));
     c.set_default_value(t.density, t.density_lbs_gal);
     const double f = t.initial_contents_lbs / t.capacity_lbs;
@@ -688,10 +726,15 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
       e.type = EngineType::Turbine;
     } else if (kind == "turboprop_engine") {
       e.type = EngineType::Turboprop;
+    } else if (kind == "brushless_dc_motor") {
+      e.type = EngineType::Bldc;
+      load_bldc(er, e.bldc);
     } else if (kind == "rocket_engine") {
-      er.fail("<" + kind + "> is not supported (piston_engine, electric_engine, turbine_engine and turboprop_engine are)");
+      e.type = EngineType::Rocket;
+      load_rocket(er, e.rocket);
     } else {
-      er.fail("expected <piston_engine>, <electric_engine>, <turbine_engine> or <turboprop_engine> as the root element, found <" + kind + ">");
+      er.fail("expected <piston_engine>, <electric_engine>, <turbine_engine>, <turboprop_engine>, <rocket_engine> or "
+              "<brushless_dc_motor> as the root element, found <" + kind + ">");
     }
     if (xml::Element loc = ee.child("location")) e.engine_location_in = loc.triplet("IN");
     Eigen::Vector3d engine_orient = Eigen::Vector3d::Zero();
@@ -709,8 +752,8 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
       }
       if (std::find(e.feeds.begin(), e.feeds.end(), t) == e.feeds.end()) e.feeds.push_back(t);
     }
-    if (e.type != EngineType::Electric && e.feeds.empty()) {
-      ee.warn("engine '" + e.name + "' has no <feed>: it gets no fuel and will not run");
+    if (e.type != EngineType::Electric && e.type != EngineType::Bldc && e.feeds.empty()) {
+      ee.warn("engine '" + e.name + "' has no <feed>: it gets no fuel or propellant and will not run");
     }
 
     const xml::Element th = ee.required_child("thruster");
@@ -744,15 +787,26 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
         tr.fail("a <rotor> driven by <" + kind + "> is not supported (piston and electric engines drive rotors)");
       }
     } else if (tr.name() == "nozzle") {
-      tr.fail("<" + tr.name() + "> thrusters are not supported (propeller, direct and rotor are)");
+      e.thruster = ThrusterType::Nozzle;
+      load_nozzle(tr, e.nozzle);
     } else {
-      tr.fail("expected <propeller>, <direct> or <rotor> as the root element, found <" + tr.name() + ">");
+      tr.fail("expected <propeller>, <direct>, <nozzle> or <rotor> as the root element, found <" + tr.name() + ">");
     }
     if (e.type == EngineType::Turbine && e.thruster != ThrusterType::Direct) {
       tr.fail("a <turbine_engine> drives a <direct> thruster, not a <" + tr.name() + ">");
     }
     if (e.type == EngineType::Turboprop && e.thruster != ThrusterType::Propeller) {
       tr.fail("a <turboprop_engine> drives a <propeller> thruster, not a <" + tr.name() + ">");
+    }
+    if (e.type == EngineType::Bldc && e.thruster != ThrusterType::Propeller) {
+      tr.fail("a <brushless_dc_motor> drives a <propeller> (JSBSim's motor reads the propeller's torque)");
+    }
+    if (e.type == EngineType::Rocket && e.thruster != ThrusterType::Nozzle && e.thruster != ThrusterType::Direct) {
+      tr.fail("a <rocket_engine> drives a <nozzle> (or <direct>) thruster, not a <" + tr.name() + ">");
+    }
+    if ((e.type == EngineType::Piston || e.type == EngineType::Electric || e.type == EngineType::Bldc) &&
+        e.thruster == ThrusterType::Nozzle) {
+      tr.fail("a <nozzle> thruster driven by a piston or electric engine is not supported (a <rocket_engine> drives one)");
     }
     if (xml::Element s = th.child("sense")) e.sense = s.number();
     if (xml::Element p = th.child("p_factor")) e.p_factor = p.number();
@@ -783,7 +837,9 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     e.disk_area_ft2 = units::kPi * 0.25 * e.prop.diameter_ft * e.prop.diameter_ft;
     for (int t : e.feeds) {
       const TankDef& tank = d->tanks[static_cast<std::size_t>(t)];
-      if (!tank.oxidizer) e.fuel_feeds.push_back({tank.priority, tank.contents, tank.unusable_lbs});
+      if (!tank.oxidizer) {
+        e.fuel_feeds.push_back({tank.priority, tank.contents, tank.unusable_gal, tank.density_lbs_gal});
+      }
     }
     e.feed_density_lbs_gal =
         e.feeds.empty() ? kDefaultFuelDensityLbsGal
@@ -862,6 +918,7 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
     p.shaft_evaluations = c.intern(engine_prop(i, "internal/shaft-evaluations"));
     p.mixture_row = c.intern(engine_prop(i, "internal/mixture-row"));
     p.j_row = c.intern(engine_prop(i, "internal/advance-ratio-row"));
+    p.init_hold = c.intern(engine_prop(i, "internal/init-hold"));
     // One block when every index is the first plus the field's position (kEngineBlockLayout):
     // so when load interned them all just now, in declaration order
     const auto slots = std::bit_cast<std::array<PropertyIndex, kEnginePropCount>>(p);
@@ -887,7 +944,9 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
       e.block_base = kNoProperty;  // (its step indexes through e.p)
       d->has_rotor = true;
     }
-    if (e.type == EngineType::Electric) {
+    if (e.type == EngineType::Rocket) intern_rocket_properties(i, e, c);
+    if (e.type == EngineType::Bldc) e.bldc.current = c.intern(engine_prop(i, "current-a"));
+    if (e.type == EngineType::Electric || e.type == EngineType::Bldc) {
       c.set_default_value(p.running, 1.0);
       c.set_default_value(p.set_running, 1.0);
       c.set_default_value(p.running_seen, 1.0);
@@ -904,6 +963,12 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
   c.set_default_value(d->set_running, kSetRunningIdle);
   d->fuel_freeze = c.intern("propulsion/fuel_freeze");
   d->total_oxidizer = c.intern("propulsion/total-oxidizer-lbs");
+  d->refuel = c.intern("propulsion/refuel");
+  d->fuel_dump = c.intern("propulsion/fuel_dump");
+  d->refuel_rate_lbs_min = pe.child_number("refuel-rate", "LBS/MIN", 6000.0);
+  d->dump_rate_lbs_min = pe.child_number("dump-rate", "LBS/MIN", 0.0);
+  if (d->refuel_rate_lbs_min < 0.0) pe.required_child("refuel-rate").fail("<refuel-rate> must not be negative");
+  if (d->dump_rate_lbs_min < 0.0) pe.required_child("dump-rate").fail("<dump-rate> must not be negative");
   for (PropertyIndex g : {d->magneto_cmd, d->starter_cmd, d->cutoff_cmd}) c.set_default_value(g, kNoCommand);
   double fuel = 0.0, oxidizer = 0.0;
   for (const TankDef& t : d->tanks) (t.oxidizer ? oxidizer : fuel) += t.initial_contents_lbs;
@@ -913,8 +978,14 @@ void Propulsion::load(const xml::Element& pe, PropertyCatalog& c, const EngineFi
   for (const TankDef& t : d->tanks) {
     tank_mass.push_back({t.contents, t.capacity_lbs, t.location_in, t.drain_location_in});
   }
+  bool local_inertia = false;
+  for (const TankDef& t : d->tanks) {
+    local_inertia |= (t.grain == TankDef::Grain::None && t.radius_in > 0.0) ||
+                     t.grain == TankDef::Grain::Cylindrical || t.grain == TankDef::Grain::EndBurning;
+  }
   data_ = std::move(d);
   tank_mass_ = std::move(tank_mass);
+  has_local_inertia_ = local_inertia;
 }
 
 int Propulsion::engine_count() const { return static_cast<int>(data_->engines.size()); }
@@ -940,7 +1011,8 @@ int Propulsion::engine_of_set_running(PropertyIndex index) const {
   return -1;
 }
 
-void Propulsion::set_running(double* values, int engine, bool running, bool keep_mixture_command) const {
+void Propulsion::set_running(double* values, int engine, bool running, bool keep_mixture_command,
+                             bool initial_condition) const {
   const int n = engine_count();
   // JSBSim searches the steady state of every engine after starting one (GetSteadyState); the
   // propellers' steady state is found in apply_running, the rotors' by time marching (rotor.cpp)
@@ -949,11 +1021,11 @@ void Propulsion::set_running(double* values, int engine, bool running, bool keep
   };
   if (engine == -1) {
     for (int i = 0; i < n; ++i) {
-      apply_running(*data_, values, i, running, keep_mixture_command);
+      apply_running(*data_, values, i, running, keep_mixture_command, initial_condition);
       settle_rotors();
     }
   } else if (engine >= 0 && engine < n) {
-    apply_running(*data_, values, engine, running, keep_mixture_command);
+    apply_running(*data_, values, engine, running, keep_mixture_command, initial_condition);
     settle_rotors();
   }
 }
@@ -1033,6 +1105,9 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
   if (vb[p.set_running] != vb[p.running_seen]) {
     apply_running(d, v, static_cast<int>(ei), vb[p.set_running] != 0.0, true);
   }
+  // the settling pass right after an initial condition's start keeps the engine's state
+  // (EngineProps::init_hold); a trim or a time step settles or steps it as usual
+  const bool hold = kSettle && kPiston && kProp && vb[p.init_hold] != 0.0 && !env.trimming;
   const Axes ax = thruster_axes(vb[p.pitch_angle], vb[p.yaw_angle]);
   const double v_axial = uvw.dot(ax.x);
   // The propeller rpm of this step: the one the previous step advanced the shaft to, unless
@@ -1047,6 +1122,7 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
   op.mixture = std::clamp(vb[p.mixture], 0.0, 1.0);
   op.magnetos = magneto_setting(vb[p.magneto]);
   op.v_axial_fps = v_axial;
+  op.bldc_dt_s = kSettle ? 0.0 : dt;  // (read by a brushless DC motor only)
 
   // --- engine state machine (piston)
   if (kPiston) {
@@ -1082,7 +1158,9 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
     // JSBSim's lag: an Euler step of the first-order lag, the whole way when the lag is
     // shorter than the step
     double tmap = vb[p.tmap_pa];
-    if (kSettle || s.man_press_lag_s <= dt) {
+    if (hold) [[unlikely]] {
+      // (kept)
+    } else if (kSettle || s.man_press_lag_s <= dt) {
       tmap = target;
     } else {
       tmap += (target - tmap) * dt / s.man_press_lag_s;
@@ -1107,7 +1185,7 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
     double pitch;
     if (kSettle) {
       vb[p.running_seen] = vb[p.running];
-      settle_engine(e, v);
+      if (!hold) settle_engine(e, v);
       pitch = vb[p.blade_angle];
       prop_rpm = vb[p.propeller_rpm];
       op.tmap_pa = vb[p.tmap_pa];  // the steady values at that rpm
@@ -1138,9 +1216,11 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
       double evaluations = 1.0;
       double k = vb[p.shaft_k];
       const double state = discrete_state(op);
-      if (!(vb[p.k_age] < kJacobianRefreshSteps) || vb[p.k_state] != state ||
-          jacobian_inputs_moved(vb, p, prop_rpm, b.prop.j, air.rho_slugft3, op.map_pa, op.phi,
-                                op.throttle, pitch)) {
+      if (!kPiston && e.type == EngineType::Bldc) [[unlikely]] {
+        k = 0.0;  // a brushless motor's torque is JSBSim's for one explicit step (bldc.hpp)
+      } else if (!(vb[p.k_age] < kJacobianRefreshSteps) || vb[p.k_state] != state ||
+                 jacobian_inputs_moved(vb, p, prop_rpm, b.prop.j, air.rho_slugft3, op.map_pa, op.phi,
+                                       op.throttle, pitch)) {
         k = refresh_jacobian(e, air, op, prop_rpm, pitch, b.net_lbsft, b.prop.j, state, v);
         evaluations += 1.0;
       }
@@ -1160,6 +1240,10 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
       fuel_pph = b.piston.fuel_pph;
       // JSBSim stops an engine whose indicated power falls below 1/8 hp
       if (!kSettle && op.running && b.piston.indicated_hp < 0.125) vb[p.running] = 0.0;
+    } else if (e.type == EngineType::Bldc) [[unlikely]] {
+      // JSBSim's: the motor's torque at the shaft speed (at least 1e-4 rpm), and its current
+      engine_power_hp = 2.0 * units::kPi * std::max(prop_rpm, 0.0001) * engine_q / 60.0 / kHpToFtLbfPerS;
+      v[e.bldc.current] = bldc_current_a(e.bldc, std::fabs(b.prop.torque_lbsft));
     } else {
       engine_power_hp = op.running ? e.electric.power_hp * op.throttle : 0.0;
     }
@@ -1216,6 +1300,7 @@ template <bool kPiston, bool kProp, bool kSettle, bool kBlock = false>
   vb[p.thrust_lbs] = thrust;
   vb[p.set_running] = vb[p.running];
   vb[p.running_seen] = vb[p.running];
+  if (kPiston && kProp && !hold) vb[p.init_hold] = 0.0;
 
   // --- loads
   const Eigen::Vector3d f = thrust * ax.x;
@@ -1281,7 +1366,11 @@ template <bool kSettle>
       step_rotor_engine(d, ei, v, env, kSettle, force, moment);
       continue;
     }
-    if (e.type != EngineType::Piston && e.type != EngineType::Electric) continue;  // turbines: run()
+    if (e.type == EngineType::Rocket) {  // rocket.cpp
+      rocket_step(d, e, v, env.air.p_psf, env.cg_in, env.dt_s, kSettle, force, moment);
+      continue;
+    }
+    if (e.type == EngineType::Turbine || e.type == EngineType::Turboprop) continue;  // turbines: run()
     const bool piston = e.type == EngineType::Piston;
     const bool prop = e.thruster == ThrusterType::Propeller;
     if (piston && prop) engine_step<true, true, kSettle>(d, ei, v, env, force, moment);
@@ -1383,7 +1472,9 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
       if (e.type == EngineType::Piston) {
         if (e.thruster == ThrusterType::Propeller) engine_step_timed<true, true>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
         else engine_step_timed<true, false>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
-      } else if (e.type == EngineType::Electric) {
+      } else if (e.type == EngineType::Rocket) {  // rocket.cpp
+        rocket_step(d, e, v, air.p_psf, cg_in, dt, false, force_body_lbf, moment_body_lbsft);
+      } else if (e.type == EngineType::Electric || e.type == EngineType::Bldc) {
         if (e.thruster == ThrusterType::Propeller) engine_step_timed<false, true>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
         else engine_step_timed<false, false>(d, ei, v, env, force_body_lbf, moment_body_lbsft);
       }
@@ -1397,7 +1488,16 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
   const double air_temperature_degc = (air.t_r * 5.0 / 9.0) - units::kCelsiusOffsetK;
   for (const TankDef& t : d.tanks) {
     double contents = v[t.contents];
-    if (!settle && v[t.external_flow] != 0.0) contents += v[t.external_flow] * dt;
+    if (!settle && v[t.external_flow] != 0.0) [[unlikely]] {
+      // JSBSim: a negative flow drains the tank (not below its unusable fuel), a positive one
+      // fills it
+      if (v[t.external_flow] < 0.0) {
+        tank_drain(v, t, -v[t.external_flow] * dt);
+      } else {
+        tank_fill(v, t, v[t.external_flow] * dt);
+      }
+      contents = v[t.contents];
+    }
     contents = std::clamp(contents, 0.0, t.capacity_lbs);
     v[t.contents] = contents;
     const double frac = contents / t.capacity_lbs;
@@ -1409,9 +1509,20 @@ void Propulsion::run(StepContext& ctx, Eigen::Vector3d& force_body_lbf,
     v[t.z] = xyz.z();
     if (!t.has_temperature) v[t.temperature] = air_temperature_degc;
     (t.oxidizer ? oxidizer : fuel) += contents;
+    v[t.unusable] = v[t.unusable_gal] * t.density_lbs_gal;
   }
   v[index(CoreProperty::PropulsionTotalFuelLbs)] = fuel;
   v[d.total_oxidizer] = oxidizer;
+  if (has_local_inertia_) [[unlikely]] {
+    for (std::size_t i = 0; i < d.tanks.size(); ++i) {
+      const Eigen::Vector3d j = tank_local_inertia_slug_ft2(v, static_cast<int>(i));
+      v[d.tanks[i].local_ixx] = j.x();
+      v[d.tanks[i].local_iyy] = j.y();
+      v[d.tanks[i].local_izz] = j.z();
+    }
+  }
+  // (after the totals, as JSBSim: they show a refuelling or dump from the next step on)
+  if (!settle && (v[d.refuel] != 0.0 || v[d.fuel_dump] != 0.0)) [[unlikely]] refuel_and_dump(d, v, dt);
   v[index(CoreProperty::ForcesFbxPropLbs)] = force_body_lbf.x();
   v[index(CoreProperty::ForcesFbyPropLbs)] = force_body_lbf.y();
   v[index(CoreProperty::ForcesFbzPropLbs)] = force_body_lbf.z();

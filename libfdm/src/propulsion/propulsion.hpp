@@ -1,7 +1,7 @@
 // Private to libfdm: JSBSim-format propulsion (<propulsion> of an aircraft file).
 //
-// Loads <engine file="..."> (piston_engine, electric_engine) with their <thruster file="...">
-// (propeller, direct) and <tank> elements, and computes per step the propulsive force and moment
+// Loads <engine file="..."> (piston_engine, electric_engine, rocket_engine, brushless_dc_motor)
+// with their <thruster file="..."> (propeller, nozzle, direct) and <tank> elements, and computes per step the propulsive force and moment
 // in body axes. Everything that changes while flying (rpm, manifold pressure lag, blade angle,
 // tank contents, running/cranking flags, fuel used ...) lives in the instance's property values,
 // so a Model is copied by copying its value array; a Propulsion is immutable after load().
@@ -41,8 +41,14 @@
 //            fuel-used-lbs, bsfc-lbs_hphr, running, cranking, starved, torque-lbsft (engine shaft),
 //            propeller-torque-ftlb, propeller-power-ftlbps, helical-tip-Mach,
 //            prop-induced-velocity_fps, thrust-coefficient, power-coefficient, boost-speed,
+//            rockets (rocket.cpp): vacuum-thrust_lbs, total-impulse, total-vac-impulse,
+//            oxi-flow-rate-pps, isp, mixture-ratio, thrust-variation_pct,
+//            total-isp-variation_pct; brushless motors (bldc.cpp): current-a,
 //            propulsion/tank[t]/ pct-full, contents-volume-gal, capacity-lbs, unusable-lbs,
+//            unusable-volume-gal (read-write: the unusable fuel is this volume times the density),
 //            density-lbs_per_gal, x-position, y-position, z-position (in), temperature-degC,
+//            local-ixx-slug_ft2, local-iyy-slug_ft2, local-izz-slug_ft2,
+//            propulsion/refuel, propulsion/fuel_dump (inputs: JSBSim's refuelling and dumping),
 //            propulsion/total-fuel-lbs, propulsion/total-oxidizer-lbs,
 //            forces/fb[xyz]-prop-lbs, moments/[lmn]-prop-lbsft.
 //   A propeller's outputs of a step are those at the rpm its shaft has at the start of the step
@@ -120,7 +126,11 @@ class Propulsion {
   // the user (JSBSim's propulsion/set-running, engine[i]/set-running) leaves
   // fcs/mixture-cmd-norm as it is, as JSBSim does (its mixture position follows the command from
   // the next FCS pass on); only the initial condition's `running` sets the command too.
-  void set_running(double* values, int engine, bool running, bool keep_mixture_command = false) const;
+  // initial_condition: the start of an initial condition's `running` (JSBSim's InitRunning): a
+  // piston engine is settled at full throttle whatever its throttle reads, and the settling
+  // passes (dt == 0, not trimming) before the first time step or trim keep that state.
+  void set_running(double* values, int engine, bool running, bool keep_mixture_command = false,
+                   bool initial_condition = false) const;
   // @return the engine whose propulsion/engine[i]/set-running is property `index`, or -1.
   int engine_of_set_running(PropertyIndex index) const;
 
@@ -144,6 +154,14 @@ class Propulsion {
   }
   // Sum of FUEL tank contents, lbs.
   double total_fuel_lbs(const double* values) const;
+  // Whether any tank's contents have moments of inertia of their own (tank_local_inertia_slug_ft2).
+  bool has_tank_local_inertia() const { return has_local_inertia_; }
+  // The principal moments of inertia (xx, yy, zz; body axes = the tank's) of tank i's contents
+  // about their own centre, as JSBSim's tanks compute them, slug*ft2: a liquid in a tank with a
+  // <radius> r, 0.4 m r^2 <inertia_factor> (a sphere); a solid grain (<grain_config>) a hollow
+  // (CYLINDRICAL, the bore growing as it burns) or solid (ENDBURNING, shortening) cylinder along
+  // x. Zero for other tanks and invalid indices. (The parallel-axis part is the caller's.)
+  Eigen::Vector3d tank_local_inertia_slug_ft2(const double* values, int i) const;
 
  private:
   // What the mass properties read of each tank every step (a copy of the TankDef fields, here
@@ -157,6 +175,7 @@ class Propulsion {
   };
   std::unique_ptr<PropulsionData> data_;
   std::vector<TankMass> tank_mass_;
+  bool has_local_inertia_ = false;
 };
 
 }  // namespace fdm::internal

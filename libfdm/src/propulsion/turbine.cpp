@@ -212,17 +212,13 @@ double turbine_trim_thrust(const TurbineSpec& s, const double* v, double throttl
   return thrust;
 }
 
-namespace {
-
-// Draws the fuel of one step as JSBSim's FGPropulsion::ConsumeFuel does: the feed tanks of the
-// best priority (lowest, >= 1) holding usable fuel share it equally. Sets starved when none has.
-void consume_fuel(const PropulsionData& d, const EngineDef& e, double* v, double fuel_pps, double dt) {
+void consume_turbine_fuel(const PropulsionData& d, const EngineDef& e, double* v, double fuel_pps, double dt) {
   if (v[d.fuel_freeze] != 0.0) return;
   double best = 1e300;
   int count = 0;
   for (const FuelFeed& f : e.fuel_feeds) {
     const double pr = std::floor(v[f.priority]);
-    if (!(pr >= 1.0) || !(v[f.contents] > f.unusable_lbs)) continue;
+    if (!(pr >= 1.0) || !(v[f.contents] > f.unusable_lbs(v))) continue;
     if (pr < best) best = pr, count = 0;
     if (pr == best) ++count;
   }
@@ -233,10 +229,12 @@ void consume_fuel(const PropulsionData& d, const EngineDef& e, double* v, double
   v[p.fuel_used_lbs] += need;
   const double share = need / count;
   for (const FuelFeed& f : e.fuel_feeds) {
-    if (std::floor(v[f.priority]) != best || !(v[f.contents] > f.unusable_lbs)) continue;
-    v[f.contents] = std::max(0.0, v[f.contents] - share);
+    if (std::floor(v[f.priority]) != best || !(v[f.contents] > f.unusable_lbs(v))) continue;
+    v[f.contents] = std::max(f.unusable_lbs(v), v[f.contents] - share);  // no lower than the unusable fuel
   }
 }
+
+namespace {
 
 // One turbine step (JSBSim's FGTurbine::Calculate and its phase functions). Returns the thrust
 // before the thruster, lbf.
@@ -498,7 +496,7 @@ void step_turbine_engines(const PropulsionData& d, double* v, const TurbineEnv& 
       v[p.thrust_lbs] = thrust;
       run_engine_functions(s.post, v, env.rng);
       const double fuel_pps = v[s.p.fuel_flow_pph] / 3600.0;
-      if (!env.settle) consume_fuel(d, e, v, fuel_pps, env.dt_s);
+      if (!env.settle) consume_turbine_fuel(d, e, v, fuel_pps, env.dt_s);
       v[p.fuel_flow_pps] = fuel_pps;
       v[p.fuel_flow_gph] = fuel_pps * e.gph_per_pps;
       add_thruster_load(e, v, thrust, env.cg_in, force, moment);

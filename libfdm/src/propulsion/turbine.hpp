@@ -126,6 +126,12 @@ void add_thruster_load(const EngineDef& e, const double* v, double thrust_lbs,
                        const Eigen::Vector3d& cg_in, Eigen::Vector3d& force_lbf,
                        Eigen::Vector3d& moment_lbsft, const Eigen::Vector3d* location_in = nullptr);
 
+// Draws one step's fuel (fuel_pps for dt s) as JSBSim's FGPropulsion::ConsumeFuel does: the feed
+// tanks of the best priority (lowest, >= 1) holding usable fuel share it equally, none drained
+// below its unusable fuel; sets engine[i]/starved when none has usable fuel. Nothing with
+// propulsion/fuel_freeze set.
+void consume_turbine_fuel(const PropulsionData& d, const EngineDef& e, double* v, double fuel_pps, double dt);
+
 // One step of every turbine-family engine of `d` (each EngineDef with a turbine spec): engine,
 // thruster, fuel. Adds their force (body axes, lbf) and moment (about the CG, lbf*ft).
 void step_turbine_engines(const PropulsionData& d, double* v, const TurbineEnv& env,

@@ -32,6 +32,7 @@
 #include <cmath>
 
 #include "propulsion/propulsion_impl.hpp"
+#include "propulsion/turbine.hpp"
 
 namespace fdm::internal {
 
@@ -374,26 +375,6 @@ double turboprop_power_hp(const EngineDef& e, double* v, const TurbineEnv& env, 
   return hp;
 }
 
-void consume_turboprop_fuel(const PropulsionData& d, const EngineDef& e, double* v, double fuel_pps, double dt) {
-  if (v[d.fuel_freeze] != 0.0) return;
-  double best = 1e300;
-  int count = 0;
-  for (const FuelFeed& f : e.fuel_feeds) {
-    const double pr = std::floor(v[f.priority]);
-    if (!(pr >= 1.0) || !(v[f.contents] > f.unusable_lbs)) continue;
-    if (pr < best) best = pr, count = 0;
-    if (pr == best) ++count;
-  }
-  v[e.p.starved] = count == 0 ? 1.0 : 0.0;
-  if (count == 0) return;
-  const double need = fuel_pps * dt;
-  v[e.p.fuel_used_lbs] += need;
-  for (const FuelFeed& f : e.fuel_feeds) {
-    if (std::floor(v[f.priority]) != best || !(v[f.contents] > f.unusable_lbs)) continue;
-    v[f.contents] = std::max(0.0, v[f.contents] - need / count);
-  }
-}
-
 }  // namespace
 
 void step_turboprop(const PropulsionData& d, const EngineDef& e, double* v, const TurbineEnv& env,
@@ -448,7 +429,7 @@ void step_turboprop(const PropulsionData& d, const EngineDef& e, double* v, cons
   run_engine_functions(s.post, v, env.rng);
 
   const double fuel_pps = v[s.p.fuel_flow_pph] / 3600.0;
-  if (!env.settle) consume_turboprop_fuel(d, e, v, fuel_pps, env.dt_s);
+  if (!env.settle) consume_turbine_fuel(d, e, v, fuel_pps, env.dt_s);
   v[p.fuel_flow_pps] = fuel_pps;
   v[p.fuel_flow_gph] = fuel_pps * e.gph_per_pps;
 
