@@ -23,6 +23,7 @@
 
 #include "fdm/error.hpp"
 #include "fdm/model.hpp"
+#include "fdm/output.hpp"
 #include "fdm/script.hpp"
 #include "fdm/units.hpp"
 
@@ -100,6 +101,7 @@ struct Options {
   std::vector<std::string> sets;
   std::vector<std::string> properties;
   bool summary = false;
+  std::vector<std::string> logdirectivefiles;  // (JSBSim output directives, see below)
 };
 
 struct Snapshot {
@@ -172,6 +174,9 @@ int run(int argc, char** argv) {
   app.add_option("--property", o.properties, "property to write to the CSV (repeatable)");
   app.add_option("--rate", o.rate_hz, "CSV rows per simulated second (Hz, default 10)");
   app.add_flag("--summary", o.summary, "print a short summary (default aircraft, cruise, 60 s, trimmed)");
+  // --- JSBSim output directives (fdm/output.hpp) ---
+  app.add_option("--logdirectivefile", o.logdirectivefiles,
+                 "JSBSim output directive file (<output>), relative to --root as in JSBSim (repeatable)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -277,6 +282,20 @@ int run(int argc, char** argv) {
     columns.push_back(i);
   }
 
+  // --- JSBSim output directives: the aircraft's and the script's <output> elements, then each
+  // --logdirectivefile (found as JSBSim finds it: relative to --root, else as given) ---
+  fdm::OutputSet output_set = fdm::OutputSet::from_aircraft(*definition);
+  if (script) output_set.append(fdm::OutputSet::from_script(*script));
+  for (const std::string& f : o.logdirectivefiles) {
+    fs::path p = fs::path(f).is_absolute() ? fs::path(f) : root / f;
+    if (!fs::is_regular_file(p, ec) && fs::is_regular_file(f, ec)) p = f;
+    if (!fs::is_regular_file(p, ec)) throw UsageError{"--logdirectivefile=" + f + ": no such file " + p.string()};
+    output_set.append(fdm::OutputSet::load_directive_file(p));
+  }
+  std::optional<fdm::OutputRun> outputs;
+  if (!output_set.empty()) outputs.emplace(output_set, model, root);
+  // --- end of output directives ---
+
   std::ofstream csv_file;
   std::ostream* csv = nullptr;
   if (o.csv == "-") {
@@ -335,11 +354,13 @@ int run(int argc, char** argv) {
   const auto wall_start = std::chrono::steady_clock::now();
   std::int64_t steps = 0;
   maybe_write();
+  if (outputs) outputs->write_initial();
   if (runner) {
     while (runner->run_events()) {
       model.step();
       ++steps;
       maybe_write();
+      if (outputs) outputs->after_step();
     }
   } else {
     const std::int64_t n = static_cast<std::int64_t>(std::llround(end_s / model_options.dt_s));
@@ -347,8 +368,10 @@ int run(int argc, char** argv) {
     for (; steps < total && !model.diverged(); ++steps) {
       model.step();
       maybe_write();
+      if (outputs) outputs->after_step();
     }
   }
+  if (outputs) outputs->flush();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (csv) {
     csv->flush();

@@ -364,6 +364,8 @@ class Model {
   void set_engine_running(int engine, bool running);
 
   struct Impl;
+  /// Internal; not part of the stable API (fdm::OutputRun reads the state through it).
+  const Impl& impl() const { return *impl_; }
 
  private:
   std::unique_ptr<Impl> impl_;

@@ -7,6 +7,7 @@
 #include "fdm/model.hpp"
 #include "fdm/units.hpp"
 #include "model/definition_impl.hpp"
+#include "output/output_impl.hpp"
 #include "propulsion/propulsion.hpp"
 #include "systems/systems.hpp"
 #include "xml/element.hpp"
@@ -438,7 +439,7 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
                               "output", "buoyant_forces", "documentation", "description", "planet", "function"});
   if (xml::Element e = root.child("buoyant_forces")) e.warn("<buoyant_forces> is not supported; ignored");
   if (xml::Element e = root.child("input")) e.warn("<input> (socket input) is not supported; ignored");
-  for (const xml::Element& e : root.children("output")) e.warn("<output> in the aircraft file is ignored (avsim-fdm --csv writes output)");
+  for (const xml::Element& e : root.children("output")) d->outputs.push_back(parse_output_directive(e, d->aircraft_dir, d->root_dir));
 
   if (!options.planet_file.empty()) {
     const xml::Document planet_doc = xml::load_file(options.planet_file);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fdm/model.hpp"
+#include "fdm/output.hpp"
 #include "fdm/properties.hpp"
 #include "math/function.hpp"
 #include "planet_impl.hpp"
@@ -97,6 +98,9 @@ struct Definition {
     Eigen::Vector3d direction_body = Eigen::Vector3d::UnitX();
   };
   std::vector<ExternalForce> external_forces;
+
+  // <output> directives of the aircraft file (written by an fdm::OutputRun, not by the model)
+  std::vector<OutputDirective> outputs;
 
   std::unique_ptr<Systems> systems;
   std::unique_ptr<Propulsion> propulsion;

@@ -21,6 +21,7 @@
 #include "fdm/error.hpp"
 #include "math/condition.hpp"
 #include "math/function.hpp"
+#include "output/output_impl.hpp"
 #include "xml/element.hpp"
 
 namespace fdm {
@@ -144,6 +145,7 @@ struct Script::Impl {
   bool has_dt = false;
   std::vector<script_detail::PropertyDecl> properties;
   std::vector<script_detail::EventSpec> events;
+  std::vector<OutputDirective> outputs;  // <output> elements (written by an fdm::OutputRun)
 };
 
 namespace {
@@ -244,8 +246,10 @@ std::shared_ptr<Script::Impl> parse_document(xml::Document document) {
   for (xml::Element c = root.first_child(); c; c = c.next_sibling()) {
     const std::string n = c.name();
     if (n == "description" || n == "use" || n == "run" || n == "property") continue;
-    if (n == "output" || n == "input") {
-      c.warn("<" + n + "> in a script is not supported and is ignored (avsim-fdm writes --csv output)");
+    if (n == "output") {
+      impl->outputs.push_back(internal::parse_output_directive(c, std::filesystem::path(impl->file).parent_path(), {}));
+    } else if (n == "input") {
+      c.warn("<input> in a script is not supported and is ignored");
     } else {
       c.warn("unknown element <" + n + "> in <runscript> ignored");
     }
@@ -629,6 +633,11 @@ void ScriptRunner::set_end_time_s(double end_time_s) {
     throw Error("ScriptRunner::set_end_time_s: end time must be positive, got " + std::to_string(end_time_s));
   }
   impl_->end_s = end_time_s;
+}
+
+// The parsed <output> elements, for fdm::OutputSet::from_script().
+const std::vector<OutputDirective>& internal::script_output_directives(const Script& script) {
+  return script.impl().outputs;
 }
 
 }  // namespace fdm

@@ -135,6 +135,8 @@ class Component {
   // (for Systems' loop); false: it must be run with run().
   virtual bool flatten(FlatOp& op) const { return false; }
   const std::string& name() const { return name_; }
+  // The first property the component writes its value to (kNoProperty: none).
+  PropertyIndex first_output() const { return targets_.empty() ? kNoProperty : targets_.front().index; }
   const std::string& type() const { return type_; }
   // Appends every property run() may write, hidden state slots aside: the targets and
   // other_writes_ (Systems skips the surface sync for surfaces no component writes).

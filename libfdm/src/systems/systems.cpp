@@ -477,6 +477,14 @@ std::size_t Systems::component_count() const {
   return n;
 }
 
+std::vector<Systems::ComponentOutput> Systems::component_outputs() const {
+  std::vector<ComponentOutput> out;
+  for (const auto& c : channels_) {
+    for (const auto& k : c->components) out.push_back({k->name(), k->first_output()});
+  }
+  return out;
+}
+
 std::vector<std::string> Systems::channel_names() const {
   std::vector<std::string> names;
   for (const auto& c : channels_) names.push_back(c->name);

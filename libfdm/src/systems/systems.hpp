@@ -106,6 +106,14 @@ class Systems {
   std::size_t component_count() const;
   // @return the names of the channels, in run order.
   std::vector<std::string> channel_names() const;
+  // One component as JSBSim's output group `fcs` lists it: its name= and the property its value
+  // is written to (kNoProperty when it writes none).
+  struct ComponentOutput {
+    std::string name;
+    PropertyIndex output = kNoProperty;
+  };
+  // @return every component of every channel, in load order (for fdm::OutputRun).
+  std::vector<ComponentOutput> component_outputs() const;
 
   struct Channel;       // implementation detail
   struct SurfaceSet;    // implementation detail
