@@ -214,13 +214,22 @@ TEST_CASE("bad output directives are errors naming file and line", "[fdm][output
   REQUIRE_THROWS_WITH(load("<output name=\"h\" type=\"SOCKET\" protocol=\"SCTP\"/>"),
                       "bad.xml:1: <output> protocol=\"SCTP\" is not TCP or UDP");
   REQUIRE_THROWS_WITH(load("<output type=\"CSV\"/>"), "bad.xml:1: <output type=\"CSV\"> needs a name= (the file to write)");
-  REQUIRE_THROWS_WITH(load("<output name=\"x\" type=\"CSV\">\n\n  <rates>yes</rates>\n</output>"),
-                      "bad.xml:3: <rates> in <output> must be ON or OFF, not 'yes'");
-  REQUIRE_THROWS_WITH(load("<output name=\"x\" type=\"CSV\">\n  <property>bad name!</property>\n</output>"),
-                      "bad.xml:2: <property> 'bad name!' is not a valid property name");
   REQUIRE_THROWS_WITH(fdm::OutputSet::load_directive_string("<runscript/>", "d.xml"),
                       Catch::Contains("d.xml:1: expected <output> as the root element"));
   REQUIRE_THROWS_WITH(fdm::OutputSet::load_directive_file("/nonexistent/out.xml"), Catch::Contains("/nonexistent/out.xml"));
+}
+
+TEST_CASE("a misspelt group value or a malformed property name is warned about, naming file and line, and "
+          "left out (JSBSim reads them as OFF / no property)", "[fdm][output]") {
+  LogCapture log;
+  const auto s = fdm::OutputSet::load_directive_string(
+      "<output name=\"x\" type=\"CSV\">\n\n  <rates>yes</rates>\n  <property>bad name!</property>\n"
+      "  <property>velocities/vc-kts</property>\n</output>",
+      "warn.xml");
+  CHECK(s.directives()[0].groups == 0u);
+  REQUIRE(s.directives()[0].properties.size() == 1);
+  CHECK(log.text.find("warn.xml:3: <rates> in <output> is ON or OFF, not 'yes': taken as OFF") != std::string::npos);
+  CHECK(log.text.find("warn.xml:4: <property> 'bad name!' in <output> is not a valid property name") != std::string::npos);
 }
 
 TEST_CASE("an unknown output property is left out with a warning naming file and line", "[fdm][output]") {

@@ -3,8 +3,10 @@
 // binary's files (tests/conformance/output_compare_test.cpp).
 #include "output/output_columns.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <system_error>
 
 #include "fdm/atmosphere.hpp"
 #include "fdm/error.hpp"
@@ -250,9 +252,14 @@ void ground_columns(const Model& model, ColumnLayout& L) {
 }  // namespace
 
 void append_number(std::string& out, double v, int precision, int width) {
+  // std::to_chars in general format with a precision writes what printf's %.*g writes (the C++
+  // standard defines it so), which is what a C++ stream with that precision writes; several
+  // times faster than snprintf.
   char buf[64];
-  const int n = std::snprintf(buf, sizeof buf, "%*.*g", width, precision, v);
-  if (n > 0) out.append(buf, static_cast<std::size_t>(std::min<int>(n, sizeof buf - 1)));
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, precision);
+  const std::size_t n = r.ec == std::errc() ? static_cast<std::size_t>(r.ptr - buf) : 0;
+  if (width > 0 && n < static_cast<std::size_t>(width)) out.append(static_cast<std::size_t>(width) - n, ' ');
+  out.append(buf, n);
 }
 
 ColumnLayout make_layout(const OutputDirective& directive, const Model& model) {
@@ -309,7 +316,7 @@ ColumnLayout make_layout(const OutputDirective& directive, const Model& model) {
   if (L.groups & kOutputPropulsion) {
     try {
       propulsion_columns(model, L);
-    } catch (const Error& e) {
+    } catch (const std::exception& e) {
       log(LogLevel::Warning, directive.file + ":" + std::to_string(directive.line) +
                                  ": <propulsion> output group: cannot read the engine files (" + e.what() +
                                  "); its engine columns are left out");

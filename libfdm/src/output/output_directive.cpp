@@ -122,8 +122,12 @@ OutputDirective parse_content(const xml::Element& e, const xml::Element& includi
       p.name = c.text();
       p.caption = c.attribute("caption");
       p.line = c.line();
-      if (p.name.empty()) c.fail("<property> in <output> is empty");
-      if (!is_valid_property_name(p.name)) c.fail("<property> '" + p.name + "' is not a valid property name");
+      // (JSBSim warns and logs nothing for a property it cannot find; so does an OutputRun, and
+      // a name that cannot be a property is warned about here, naming file and line)
+      if (p.name.empty() || !is_valid_property_name(p.name)) {
+        c.warn("<property> '" + p.name + "' in <output> is not a valid property name: it is not written");
+        continue;
+      }
       if (c.has_attribute("apply")) {
         c.warn("<property apply=\"" + c.attribute("apply") + "\"> in <output>: the template is not applied, the property is written as it is");
       }
@@ -137,7 +141,7 @@ OutputDirective parse_content(const xml::Element& e, const xml::Element& includi
     if (g) {
       const std::string v = upper(c.text());
       if (v == "ON") d.groups |= g->bit;
-      else if (v != "OFF") c.fail("<" + n + "> in <output> must be ON or OFF, not '" + c.text() + "'");
+      else if (v != "OFF") c.warn("<" + n + "> in <output> is ON or OFF, not '" + c.text() + "': taken as OFF, as JSBSim does");
       continue;
     }
     if (n == "function") {
