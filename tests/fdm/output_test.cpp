@@ -584,3 +584,32 @@ TEST_CASE("an empty output set costs nothing: no writer, the model steps the sam
   CHECK(a.state().altitude_msl_m == b.state().altitude_msl_m);
   CHECK(a.state().true_airspeed_m_s == b.state().true_airspeed_m_s);
 }
+
+TEST_CASE("SOCKET records of the per-item groups have one field per label, every one a finite number",
+          "[fdm][output][socket]") {
+  fdm::Model model = cruise_model();
+  UdpReceiver rx;
+  fdm::OutputRun run(fdm::OutputSet::load_directive_string(
+                         "<output name=\"localhost\" type=\"SOCKET\" protocol=\"UDP\" rate=\"60\" port=\"" +
+                             std::to_string(rx.port) +
+                             "\"><aerosurfaces>ON</aerosurfaces><rates>ON</rates><forces>ON</forces><moments>ON</moments>"
+                             "<atmosphere>ON</atmosphere><massprops>ON</massprops><coefficients>ON</coefficients>"
+                             "<fcs>ON</fcs><ground_reactions>ON</ground_reactions><propulsion>ON</propulsion></output>",
+                         "all.xml"),
+                     model, {});
+  run.write_initial();
+  for (int i = 0; i < 4; ++i) {
+    model.step();
+    run.after_step();
+  }
+  const auto d = rx.receive_all(10);
+  REQUIRE(d.size() == 1 + 3);
+  REQUIRE(d[0].rfind("<LABELS> ,Time,Aileron Command,", 0) == 0);
+  const auto labels = split(d[0].substr(10, d[0].size() - 11), ',');
+  CHECK(labels.size() == 138);  // the tactical UAV's: Time and the ten groups
+  for (std::size_t i = 1; i < d.size(); ++i) {
+    const auto f = split(d[i].substr(0, d[i].size() - 1), ',');
+    REQUIRE(f.size() == labels.size());
+    for (const std::string& x : f) CHECK(std::isfinite(std::stod(x)));
+  }
+}

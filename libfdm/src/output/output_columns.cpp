@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <system_error>
+#include <utility>
 
 #include "fdm/atmosphere.hpp"
 #include "fdm/error.hpp"
@@ -96,7 +97,7 @@ Eigen::Vector4d wxyz(const Eigen::Quaterniond& q) {
 
 class Text {
  public:
-  Text(std::string& out, const std::string& delimiter) : out_(out), d_(delimiter) {}
+  Text(std::string& out, std::string delimiter) : out_(out), d_(std::move(delimiter)) {}
   void delim() { out_ += d_; }
   void num(double v, int precision) { append_number(out_, v, precision); }
   // A scalar preceded by the delimiter.
@@ -119,7 +120,7 @@ class Text {
 
  private:
   std::string& out_;
-  const std::string& d_;
+  const std::string d_;
 };
 
 PropertyIndex find(const Model& model, const std::string& name) { return model.find_property(name); }
