@@ -177,17 +177,16 @@ void propulsion_columns(const Model& model, ColumnLayout& L) {
       col(name + " MAP (engine " + std::to_string(n) + " in inHg)", "map-inhg");
     } else if (kind == "electric_engine") {
       col(name + " HP" + sfx, "power-hp");
-    } else if (kind == "turbine_engine") {
-      col(name + " N1" + sfx, "n1");
-      col(name + " N2" + sfx, "n2");
-    } else if (kind == "turboprop_engine") {
-      col(name + " N1" + sfx, "n1");
-      col(name + " N2" + sfx, "n2");
-      col(name + " PSI" + sfx, "power-hp");
-    } else if (kind == "rocket_engine") {
-      col(name + " Chamber Pressure" + sfx, "chamber-pressure-psf");
-      col(name + " Thrust" + sfx, "thrust-lbs");
+    } else if (kind == "turbine_engine" || kind == "turboprop_engine") {
+      // JSBSim's turbine labels: <name>_N1[n], <name>_N2[n] (the turboprop's are taken to be the
+      // same: not checked against the reference, which flies no turboprop of ours)
+      std::string idx = "[";
+      idx += std::to_string(n);
+      idx += ']';
+      col(name + "_N1" + idx, "n1");
+      col(name + "_N2" + idx, "n2");
     }
+    // (rocket and other engines: no engine columns; JSBSim writes some, see the docs)
     if (const xml::Element t = e.child("thruster")) {
       xml::Document thruster_doc;
       const xml::Element thruster = root_of(t, thruster_doc);
