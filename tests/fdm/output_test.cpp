@@ -213,7 +213,6 @@ TEST_CASE("bad output directives are errors naming file and line", "[fdm][output
                       "bad.xml:1: <output> port=\"70000\" is not an integer in [1, 65535]");
   REQUIRE_THROWS_WITH(load("<output name=\"h\" type=\"SOCKET\" protocol=\"SCTP\"/>"),
                       "bad.xml:1: <output> protocol=\"SCTP\" is not TCP or UDP");
-  REQUIRE_THROWS_WITH(load("<output type=\"CSV\"/>"), "bad.xml:1: <output type=\"CSV\"> needs a name= (the file to write)");
   REQUIRE_THROWS_WITH(fdm::OutputSet::load_directive_string("<runscript/>", "d.xml"),
                       Catch::Contains("d.xml:1: expected <output> as the root element"));
   REQUIRE_THROWS_WITH(fdm::OutputSet::load_directive_file("/nonexistent/out.xml"), Catch::Contains("/nonexistent/out.xml"));
@@ -227,6 +226,8 @@ TEST_CASE("a misspelt group value or a malformed property name is warned about, 
       "  <property>velocities/vc-kts</property>\n</output>",
       "warn.xml");
   CHECK(s.directives()[0].groups == 0u);
+  CHECK(fdm::OutputSet::load_directive_string("<output type=\"CSV\"/>", "noname.xml").empty());
+  CHECK(log.text.find("noname.xml:1: <output type=\"CSV\"> has no name= (the file to write): it writes nothing") != std::string::npos);
   REQUIRE(s.directives()[0].properties.size() == 1);
   CHECK(log.text.find("warn.xml:3: <rates> in <output> is ON or OFF, not 'yes': taken as OFF") != std::string::npos);
   CHECK(log.text.find("warn.xml:4: <property> 'bad name!' in <output> is not a valid property name") != std::string::npos);

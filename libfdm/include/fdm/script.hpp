@@ -22,8 +22,9 @@
 /// | `<set name= value= type= action= tc=>`      | type FG_VALUE (default), FG_DELTA, FG_BOOL; action FG_STEP (default), FG_RAMP (linear over tc s), FG_EXP (time constant tc s); value may come from a child `<function>` |
 /// | `<notify>` with `<property caption=>`       | reports time, event name and the values           |
 ///
-/// `<output>` and `<input>` elements are ignored with a warning (avsim-fdm writes CSV itself);
-/// any other unknown element is warned about, naming its file and line. A malformed script
+/// `<output>` elements are JSBSim output directives (fdm::OutputSet::from_script(), fdm/output.hpp);
+/// `<input>` is ignored with a warning; any other unknown element is warned about, naming its
+/// file and line. A malformed script
 /// throws fdm::XmlError naming file and line.
 ///
 /// Setting `simulation/do_simple_trim` from an event goes through Model::set_property, which trims

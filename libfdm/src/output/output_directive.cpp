@@ -109,7 +109,9 @@ OutputDirective parse_content(const xml::Element& e, const xml::Element& includi
     else pe.fail("<output> protocol=\"" + pe.attribute("protocol") + "\" is not TCP or UDP");
   }
   if ((d.type == OutputType::Csv || d.type == OutputType::Tabular) && trimmed(d.name).empty()) {
-    src("name").fail(std::string("<output type=\"") + to_string(d.type) + "\"> needs a name= (the file to write)");
+    // (JSBSim then fails to open the root folder as a file and writes nothing)
+    src("name").warn(std::string("<output type=\"") + to_string(d.type) + "\"> has no name= (the file to write): it writes nothing");
+    d.type = OutputType::None;
   }
   if ((d.type == OutputType::Socket || d.type == OutputType::FlightGear) && trimmed(d.name).empty()) {
     d.name = "localhost";
