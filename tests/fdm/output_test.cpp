@@ -614,3 +614,37 @@ TEST_CASE("SOCKET records of the per-item groups have one field per label, every
     for (const std::string& x : f) CHECK(std::isfinite(std::stod(x)));
   }
 }
+
+TEST_CASE("records are the same whether the model defers its outputs or computes them all every step",
+          "[fdm][output]") {
+  test_paths::ScratchDir dir("fdm_output_on_demand");
+  auto def = fdm::AircraftDefinition::load(data_dir(), "tactical_uav");
+  const auto ic = fdm::load_initial_conditions(def->aircraft_dir() / "cruise.xml");
+  std::string files[2];
+  for (int all = 0; all < 2; ++all) {
+    fdm::ModelOptions options;
+    options.outputs_on_demand = all == 0;
+    fdm::Model model(def, options);
+    model.set_initial_conditions(ic);
+    const std::string name = "d" + std::to_string(all) + ".csv";
+    {
+      fdm::OutputRun run(fdm::OutputSet::load_directive_string(
+                             "<output name=\"" + name + "\" type=\"CSV\" rate=\"30\"><rates>ON</rates><velocities>ON</velocities>"
+                             "<forces>ON</forces><atmosphere>ON</atmosphere><position>ON</position>"
+                             "<property>flight-path/gamma-deg</property><property>accelerations/n-pilot-z-norm</property></output>",
+                             "d.xml"),
+                         model, dir.path);
+      run.write_initial();
+      for (int i = 0; i < 120; ++i) {
+        model.step();
+        run.after_step();
+      }
+    }
+    std::ifstream in(dir.path / name);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    files[all] = ss.str();
+  }
+  CHECK(files[0].size() > 10000);
+  CHECK(files[0] == files[1]);
+}

@@ -507,6 +507,7 @@ void text_record(std::string& out, const ColumnLayout& L, const Model& model, co
     t.put(s.c(CP::PositionHSlFt), 14);
     t.put(s.c(CP::PositionHAglFt), 14);
     t.vec(Eigen::Vector3d(s.c(CP::AttitudePhiDeg), s.c(CP::AttitudeThetaDeg), s.c(CP::AttitudePsiDeg)));
+    (void)s.c(CP::AttitudePhiRad);  // brings the deferred attitude (and its quaternion) up to date
     t.quat(wxyz(s.m.state.q_ned_from_body));
     t.quat(wxyz(s.q_ecef()));
     t.quat(wxyz(s.m.x.q_eci_from_body));
