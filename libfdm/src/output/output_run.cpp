@@ -1,6 +1,8 @@
 // fdm::OutputRun: writes an OutputSet's records for one Model (files, TCP/UDP sockets,
 // FlightGear native-fdm packets), at JSBSim's frame rates.
+#include <fcntl.h>
 #include <netdb.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -139,6 +141,35 @@ class TextWriter final : public Writer {
 
 // A connected TCP or UDP socket to name:port.
 class Connection {
+  // A TCP peer that does not answer at all would otherwise block the run for minutes.
+  static constexpr int kConnectTimeoutMs = 2000;
+
+  // connect() on a non-blocking socket, waiting at most timeout_ms; the socket is left blocking.
+  static bool connect_within(int fd, const addrinfo* a, int timeout_ms, std::string& error) {
+    const int flags = ::fcntl(fd, F_GETFL, 0);
+    ::fcntl(fd, F_SETFL, flags | O_NONBLOCK);
+    int rc = ::connect(fd, a->ai_addr, a->ai_addrlen);
+    if (rc != 0 && errno == EINPROGRESS) {
+      pollfd p{fd, POLLOUT, 0};
+      rc = ::poll(&p, 1, timeout_ms);
+      if (rc == 0) {
+        error = "no answer within " + std::to_string(timeout_ms / 1000) + " s";
+        return false;
+      }
+      int so_error = 0;
+      socklen_t len = sizeof so_error;
+      ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &so_error, &len);
+      errno = so_error;
+      rc = so_error == 0 ? 0 : -1;
+    }
+    if (rc != 0) {
+      error = std::strerror(errno);
+      return false;
+    }
+    ::fcntl(fd, F_SETFL, flags);
+    return true;
+  }
+
  public:
   Connection() = default;
   ~Connection() {
@@ -163,13 +194,12 @@ class Connection {
         error = std::strerror(errno);
         continue;
       }
-      if (::connect(fd, a->ai_addr, a->ai_addrlen) == 0) {
+      if (connect_within(fd, a, kConnectTimeoutMs, error)) {
         fd_ = fd;
         udp_ = protocol == OutputProtocol::Udp;
         error.clear();
         break;
       }
-      error = std::strerror(errno);
       ::close(fd);
     }
     ::freeaddrinfo(found);
