@@ -43,7 +43,7 @@
 ///   fdm::ScriptRunner runner(script, model);
 ///   fdm::OutputSet outputs = fdm::OutputSet::from_aircraft(model.definition());
 ///   outputs.append(fdm::OutputSet::from_script(script));
-///   outputs.append(fdm::OutputSet::load_directive_file("data/output/all.xml"));
+///   outputs.append(fdm::OutputSet::load_directive_file("my_outputs.xml"));  // as --logdirectivefile
 ///   fdm::OutputRun run(outputs, model, "data");   // files relative to the root, as JSBSim
 ///   run.write_initial();
 ///   while (runner.run_events()) { model.step(); run.after_step(); }
