@@ -48,8 +48,16 @@ struct LinkedRoot {
   }
   Result run(const std::string& arguments) const {
     const fs::path err = dir.path / "stderr.txt";
-    const std::string cmd = "'" + (test_paths::binary_dir() / "apps/avsim-fdm/avsim-fdm").string() + "' --root='" +
-                            dir.path.string() + "' " + arguments + " >/dev/null 2>'" + err.string() + "'";
+    // (built with +=: GCC 12 warns falsely for "'" + std::string&&)
+    std::string cmd = "'";
+    cmd += (test_paths::binary_dir() / "apps/avsim-fdm/avsim-fdm").string();
+    cmd += "' --root='";
+    cmd += dir.path.string();
+    cmd += "' ";
+    cmd += arguments;
+    cmd += " >/dev/null 2>'";
+    cmd += err.string();
+    cmd += "'";
     const int rc = std::system(cmd.c_str());
     return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(err)};
   }

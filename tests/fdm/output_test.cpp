@@ -626,7 +626,9 @@ TEST_CASE("records are the same whether the model defers its outputs or computes
     options.outputs_on_demand = all == 0;
     fdm::Model model(def, options);
     model.set_initial_conditions(ic);
-    const std::string name = "d" + std::to_string(all) + ".csv";
+    std::string name = "d";  // (built with +=: GCC 12 warns falsely for "d" + std::string&&)
+    name += std::to_string(all);
+    name += ".csv";
     {
       fdm::OutputRun run(fdm::OutputSet::load_directive_string(
                              "<output name=\"" + name + "\" type=\"CSV\" rate=\"30\"><rates>ON</rates><velocities>ON</velocities>"
