@@ -377,3 +377,70 @@ TEST_CASE("avsim-fdm's FLIGHTGEAR output sends JSBSim's FGNetFDM v24 packets ove
   std::error_code ec;
   fs::remove_all(p->root, ec);
 }
+
+// At the equator the 2020.3 reference's geodesy coincides with libfdm's (jsbsim_compare_test.cpp),
+// so the frame-dependent columns can be compared as well: positions, velocities and inertial
+// accelerations in ECI and ECEF, the three attitude quaternions (up to sign), latitudes.
+TEST_CASE("at the equator the frame columns of the velocities and position groups agree with JSBSim's",
+          "[conformance][jsbsim][output]") {
+  const auto p = programs("equator");
+  if (!p) return;
+  // the tactical UAV's folder as links, its cruise init file rewritten at latitude 0
+  fs::remove(p->root / "aircraft");
+  const fs::path src = test_paths::source_dir() / "data/aircraft/tactical_uav";
+  const fs::path dst = p->root / "aircraft/tactical_uav";
+  fs::create_directories(dst);
+  for (const auto& f : fs::directory_iterator(src)) {
+    if (f.path().filename() != "cruise.xml") fs::create_symlink(f.path(), dst / f.path().filename());
+  }
+  std::string init = slurp(src / "cruise.xml");
+  const std::size_t open = init.find("<latitude"), body = init.find('>', open), close = init.find("</latitude>", body);
+  REQUIRE(close != std::string::npos);
+  init.replace(body + 1, close - body - 1, " 0.0 ");
+  std::ofstream(dst / "cruise.xml") << init;
+  std::ofstream(p->root / "eq.xml") << "<?xml version=\"1.0\"?>\n<output name=\"eq.csv\" type=\"CSV\" rate=\"10\">\n"
+                                    << "  <velocities> ON </velocities>\n  <position> ON </position>\n</output>\n";
+  const std::string script = quoted(p->root / "scripts/tactical_uav_cruise.xml");
+  const std::string end = " --end=" + std::to_string(kEndS) + " --logdirectivefile=eq.xml > " + quoted(p->root / "eq.log") + " 2>&1";
+  REQUIRE(conformance::run_command(quoted(p->jsbsim) + " --root=" + quoted(p->root) + " --script=" + script + end) == 0);
+  fs::rename(p->root / "eq.csv", p->root / "jsbsim_eq.csv");
+  REQUIRE(conformance::run_command(quoted(p->avsim_fdm) + " --root=" + quoted(p->root) + " --script=" + script + end) == 0);
+  const Table ref = read_table(p->root / "jsbsim_eq.csv", ',');
+  const Table ours = read_table(p->root / "eq.csv", ',');
+  REQUIRE(ours.header == ref.header);
+  REQUIRE(ours.rows.size() == ref.rows.size());
+  struct Near {
+    const char* column;
+    double tol;
+  };
+  const Near checks[] = {
+      {"V_{Inertial} (ft/s)", 0.5},     {"UdotBody_i", 0.02},          {"VdotBody_i", 0.02},
+      {"WdotBody_i", 0.02},             {"V_{X_{inertial}} (ft/s)", 1.0}, {"V_{Y_{inertial}} (ft/s)", 1.0},
+      {"V_{Z_{inertial}} (ft/s)", 1.0}, {"V_{X_{ecef}} (ft/s)", 1.0},  {"V_{Y_{ecef}} (ft/s)", 1.0},
+      {"V_{Z_{ecef}} (ft/s)", 1.0},     {"Latitude (deg)", 1e-4},      {"Latitude Geodetic (deg)", 1e-4},
+      {"Longitude (deg)", 1e-4},        {"X_{ECI} (ft)", 50.0},        {"Y_{ECI} (ft)", 50.0},
+      {"Z_{ECI} (ft)", 50.0},           {"X_{ECEF} (ft)", 50.0},       {"Y_{ECEF} (ft)", 50.0},
+      {"Z_{ECEF} (ft)", 50.0},          {"Earth Position Angle (deg)", 1e-6},
+  };
+  for (std::size_t r = 0; r < ref.rows.size(); ++r) {
+    if (ref.rows[r][0] < 1.0) continue;
+    INFO("t = " << ref.rows[r][0]);
+    for (const Near& c : checks) {
+      const auto i = static_cast<std::size_t>(column(ref, c.column));
+      INFO(c.column);
+      CHECK(ours.rows[r][i] == Approx(ref.rows[r][i]).margin(c.tol));
+    }
+    // quaternions: the same rotation (q or -q)
+    for (const char* frame : {"LOCAL", "ECEF", "ECI"}) {
+      double dot = 0.0;
+      for (int k = 1; k <= 4; ++k) {
+        const auto i = static_cast<std::size_t>(column(ref, "Q(" + std::to_string(k) + ")_{" + frame + "}"));
+        dot += ours.rows[r][i] * ref.rows[r][i];
+      }
+      INFO(frame);
+      CHECK(std::fabs(dot) == Approx(1.0).margin(1e-4));
+    }
+  }
+  std::error_code ec;
+  fs::remove_all(p->root, ec);
+}
