@@ -149,9 +149,15 @@ std::string engine_suffix(int i) {
 // <propulsion> (element names and name= attributes, as JSBSim labels them).
 void propulsion_columns(const Model& model, ColumnLayout& L) {
   const Definition& d = model.definition().impl();
-  xml::Document doc = xml::load_file(d.file);
-  const xml::Element prop = doc.root().child("propulsion");
+  xml::Document doc = xml::load_file(d.file), section_doc;
+  xml::Element prop = doc.root().child("propulsion");
   if (!prop) return;
+  if (prop.has_attribute("file")) {  // <propulsion file="..."/>: the section in its own file
+    std::filesystem::path f = d.aircraft_dir / prop.attribute("file");
+    if (f.extension() != ".xml") f += ".xml";
+    section_doc = xml::load_file(f);
+    prop = section_doc.root();
+  }
   const EngineFileResolver resolve = make_engine_file_resolver(d.aircraft_dir, d.root_dir);
   auto root_of = [&](const xml::Element& ref, xml::Document& holder) -> xml::Element {
     if (!ref.has_attribute("file")) return ref;
@@ -198,9 +204,7 @@ void propulsion_columns(const Model& model, ColumnLayout& L) {
         col(tname + " PFactor Pitch" + sfx, "propeller-pfactor-pitch");
         col(tname + " PFactor Yaw" + sfx, "propeller-pfactor-yaw");
         col(tname + " Thrust (engine " + std::to_string(n) + " in lbs)", "thrust-lbs");
-        if (thruster.child("ct_factor") || thruster.child("sense")) {
-          // (fixed labels only; JSBSim adds "Pitch" for variable-pitch propellers)
-        }
+        // JSBSim adds a Pitch column for a variable-pitch propeller (minpitch != maxpitch)
         if (model.find_property(base + "blade-angle") != kNoProperty && thruster.child("minpitch") &&
             thruster.child("maxpitch") && thruster.child_number("minpitch", "", 0.0) != thruster.child_number("maxpitch", "", 0.0)) {
           col(tname + " Pitch" + sfx, "blade-angle");
