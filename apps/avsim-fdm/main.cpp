@@ -357,6 +357,7 @@ int run(int argc, char** argv) {
   if (outputs) outputs->write_initial();
   if (runner) {
     while (runner->run_events()) {
+      if (outputs) outputs->before_step();  // (a reset starts JSBSim's next output file)
       model.step();
       ++steps;
       maybe_write();

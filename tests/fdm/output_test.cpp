@@ -650,3 +650,37 @@ TEST_CASE("records are the same whether the model defers its outputs or computes
   CHECK(files[0].size() > 10000);
   CHECK(files[0] == files[1]);
 }
+
+TEST_CASE("a simulation/reset goes on in the next file of the series with the initial record, as JSBSim's mode 1",
+          "[fdm][output]") {
+  test_paths::ScratchDir dir("fdm_output_reset");
+  fdm::Model model = cruise_model();
+  fdm::OutputRun run(fdm::OutputSet::load_directive_string(
+                         "<output name=\"r.csv\" type=\"CSV\" rate=\"10\"><property>position/h-sl-ft</property></output>", "r.xml"),
+                     model, dir.path);
+  run.write_initial();
+  auto fly = [&](int steps) {
+    for (int i = 0; i < steps; ++i) {
+      run.before_step();
+      model.step();
+      run.after_step();
+    }
+  };
+  fly(24);
+  model.set_property("simulation/reset", 1.0);  // as a script's <set> does: time back to 0
+  REQUIRE(model.time_s() == 0.0);
+  fly(12);
+  model.set_property("simulation/reset", 1.0);
+  fly(6);
+  run.flush();
+  const auto first = lines_of(dir.path / "r.csv");
+  const auto second = lines_of(dir.path / "r_0.csv");
+  const auto third = lines_of(dir.path / "r_1.csv");
+  REQUIRE(first.size() == 1 + 3);   // t = 0, 0.1, 0.2
+  REQUIRE(second.size() == 1 + 2);  // t = 0, 0.1 after the first reset
+  REQUIRE(third.size() == 1 + 1);   // t = 0 after the second
+  CHECK(second[0] == first[0]);
+  CHECK(second[1] == first[1]);     // the same initial state
+  CHECK(third[1] == first[1]);
+  CHECK(std::stod(split(second[2], ',')[0]) == Approx(0.1).margin(1e-9));
+}

@@ -46,7 +46,7 @@
 ///   outputs.append(fdm::OutputSet::load_directive_file("my_outputs.xml"));  // as --logdirectivefile
 ///   fdm::OutputRun run(outputs, model, "data");   // files relative to the root, as JSBSim
 ///   run.write_initial();
-///   while (runner.run_events()) { model.step(); run.after_step(); }
+///   while (runner.run_events()) { run.before_step(); model.step(); run.after_step(); }
 /// @endcode
 #pragma once
 
@@ -170,6 +170,15 @@ class OutputRun {
   void after_step() {
     if (count_ != 0) after_step_slow();
   }
+  /// Notices a reset: call it before each Model::step() (after a script's events). When the
+  /// model's time went back since the last record (`simulation/reset`, new initial conditions),
+  /// it does what JSBSim does on a reset with `simulation/reset` = 1: each file goes on in the
+  /// next file of its numbered series (start_new_output()), the initial record is written and
+  /// the frame count restarts. (JSBSim keeps one file for a reset mode without bit 1; the mode
+  /// is not known after libfdm's reset, so every reset starts new files.)
+  void before_step() {
+    if (count_ != 0) before_step_slow();
+  }
   /// Writes a record from every enabled output now, whatever the rate.
   void write_now();
   /// As JSBSim on a reset: closes each file and opens the next one of its name's numbered
@@ -187,6 +196,7 @@ class OutputRun {
 
  private:
   void after_step_slow();
+  void before_step_slow();
   std::unique_ptr<Impl> impl_;
   std::size_t count_{0};
 };

@@ -269,11 +269,13 @@ class FlightGearWriter final : public Writer {
 struct OutputRun::Impl {
   const Model* model = nullptr;
   std::vector<std::unique_ptr<Writer>> writers;  // one per directive (null for NONE)
+  double last_time_s = 0.0;                      // the model's time at the last record
 };
 
 OutputRun::OutputRun(const OutputSet& outputs, const Model& model, const std::filesystem::path& root_dir)
     : impl_(std::make_unique<Impl>()) {
   impl_->model = &model;
+  impl_->last_time_s = model.time_s();
   for (const OutputDirective& d : outputs.directives()) {
     std::unique_ptr<Writer> w;
     switch (d.type) {
@@ -300,12 +302,24 @@ void OutputRun::write_initial() {
     w->write(*impl_->model);
     w->restart_count();
   }
+  impl_->last_time_s = impl_->model->time_s();
 }
 
 void OutputRun::after_step_slow() {
   for (auto& w : impl_->writers) {
     if (w && w->due()) w->write(*impl_->model);
   }
+  impl_->last_time_s = impl_->model->time_s();
+}
+
+void OutputRun::before_step_slow() {
+  const Model& model = *impl_->model;
+  if (model.time_s() >= impl_->last_time_s) return;
+  // A reset: JSBSim's ResetToInitialConditions(mode) starts new files for mode bit 1 (the
+  // `simulation/reset` value 1 scripts write), then its RunIC writes the initial record. The
+  // model's reset has put the property back to its default, so the mode is taken to be 1.
+  start_new_output();
+  write_initial();
 }
 
 void OutputRun::write_now() {
