@@ -39,11 +39,111 @@ std::string upper(std::string_view s) {
   return out;
 }
 
+int line_at(const std::string& text, std::size_t pos) {
+  return static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(std::min(pos, text.size())), '\n')) + 1;
+}
+
+// Where the DOCTYPE declaration starts, looked for in the prolog only (XML 1.0 production 22:
+// the XML declaration, then comments, processing instructions and white space, in any order,
+// around at most one DOCTYPE, before the root element): a "<!DOCTYPE" written inside a comment
+// or after the root element is not one. npos when there is none.
+std::size_t find_doctype(const std::string& text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t lt = text.find('<', i);
+    if (lt == std::string::npos) return std::string::npos;
+    if (text.compare(lt, 4, "<!--") == 0) {
+      const std::size_t end = text.find("-->", lt + 4);
+      if (end == std::string::npos) return std::string::npos;
+      i = end + 3;
+    } else if (text.compare(lt, 2, "<?") == 0) {
+      const std::size_t end = text.find("?>", lt + 2);
+      if (end == std::string::npos) return std::string::npos;
+      i = end + 2;
+    } else if (text.compare(lt, 9, "<!DOCTYPE") == 0) {
+      return lt;
+    } else {
+      return std::string::npos;  // the root element (or something the parser reports)
+    }
+  }
+  return std::string::npos;
+}
+
+// TinyXML2 reads every "<?...?>" as an XML declaration and refuses one that follows anything but
+// another declaration, so a well-formed file with a processing instruction after a comment (such
+// as JSBSim's <?xml-stylesheet ...?> below a licence block) would be "malformed". Processing
+// instructions carry nothing a flight model reads: remove every one except the XML declaration at
+// the very start, keeping the newlines they held so that line numbers stay those of the file.
+// Comments and CDATA sections are skipped whole, as are quoted attribute values inside tags. A
+// second XML declaration (target "xml" in any case, not at the start) is not well-formed XML and
+// is refused, as JSBSim's parser refuses it.
+std::string remove_processing_instructions(const std::string& text, const std::string& file) {
+  std::size_t start = 0;
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) start = 3;  // UTF-8 byte order mark
+  std::string out;
+  std::size_t copied = 0;  // text[0, copied) is in out (only filled once a PI is removed)
+  bool changed = false;
+  std::size_t i = start;
+  while ((i = text.find('<', i)) != std::string::npos) {
+    if (text.compare(i, 4, "<!--") == 0) {
+      const std::size_t end = text.find("-->", i + 4);
+      if (end == std::string::npos) break;  // the parser reports the unterminated comment
+      i = end + 3;
+    } else if (text.compare(i, 9, "<![CDATA[") == 0) {
+      const std::size_t end = text.find("]]>", i + 9);
+      if (end == std::string::npos) break;
+      i = end + 3;
+    } else if (text.compare(i, 2, "<?") == 0) {
+      const std::size_t end = text.find("?>", i + 2);
+      if (end == std::string::npos) throw XmlError(file, line_at(text, i), "malformed XML: unterminated processing instruction '<?'");
+      std::size_t name_end = i + 2;
+      while (name_end < end && !std::isspace(static_cast<unsigned char>(text[name_end]))) ++name_end;
+      const std::string target = upper(std::string_view(text).substr(i + 2, name_end - i - 2));
+      if (target == "XML") {
+        if (i == start) {  // the XML declaration: TinyXML2 reads it
+          i = end + 2;
+          continue;
+        }
+        throw XmlError(file, line_at(text, i),
+                       "malformed XML: an XML declaration '<?xml ...?>' is only allowed at the very start of the file");
+      }
+      if (target.empty()) throw XmlError(file, line_at(text, i), "malformed XML: processing instruction without a target name");
+      out.append(text, copied, i - copied);
+      out.append(static_cast<std::size_t>(std::count(text.begin() + static_cast<std::ptrdiff_t>(i),
+                                                     text.begin() + static_cast<std::ptrdiff_t>(end), '\n')),
+                 '\n');
+      copied = end + 2;
+      changed = true;
+      i = end + 2;
+    } else if (text.compare(i, 2, "<!") == 0) {
+      i += 2;  // DOCTYPE (removed before this runs) or a declaration the parser judges
+    } else {
+      // A tag: skip to its '>' outside quoted attribute values (which may hold "<?").
+      char quote = 0;
+      std::size_t j = i + 1;
+      for (; j < text.size(); ++j) {
+        const char c = text[j];
+        if (quote) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          break;
+        }
+      }
+      i = j;
+    }
+  }
+  if (!changed) return text;
+  out.append(text, copied, std::string::npos);
+  return out;
+}
+
 // Expands the internal entities that a DOCTYPE declares and removes the DOCTYPE, which TinyXML2
 // would keep as an unknown node. Line structure is kept: the removed declaration is replaced by
 // as many newlines as it held, so the line numbers TinyXML2 reports stay those of the file.
 std::string expand_entities(const std::string& text, const std::string& file) {
-  const std::size_t doctype = text.find("<!DOCTYPE");
+  const std::size_t doctype = find_doctype(text);
   if (doctype == std::string::npos) return text;
   // Find the end of the DOCTYPE: '>' after the closing ']' of an internal subset, if any.
   std::size_t pos = doctype + 9;
@@ -471,7 +571,7 @@ Document load_file(const std::filesystem::path& path) {
 Document load_string(std::string_view text, const std::string& file_name) {
   auto data = std::make_shared<DocumentData>();
   data->file = file_name;
-  const std::string expanded = expand_entities(std::string(text), file_name);
+  const std::string expanded = remove_processing_instructions(expand_entities(std::string(text), file_name), file_name);
   reject_undeclared_entities(expanded, file_name);
   const tinyxml2::XMLError rc = data->doc.Parse(expanded.c_str(), expanded.size());
   if (rc != tinyxml2::XML_SUCCESS) {
