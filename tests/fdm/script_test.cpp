@@ -139,15 +139,9 @@ TEST_CASE("script: malformed scripts throw XmlError naming file and line", "[fdm
     REQUIRE_THROWS_WITH(fdm::Script::load_string(script_text("", R"(end="1" dt="-0.01")"), "d.xml"),
                         Contains("d.xml:5:") && Contains("dt"));
   }
-  SECTION("unknown action") {
+  SECTION("ramp with a zero tc") {
     const std::string body = "    <event name=\"e\">\n      <condition>simulation/sim-time-sec ge 1</condition>\n"
-                             "      <set name=\"fcs/elevator-cmd-norm\" value=\"1\" action=\"FG_JUMP\"/>\n    </event>\n";
-    REQUIRE_THROWS_WITH(fdm::Script::load_string(script_text(body), "e.xml"),
-                        Contains("e.xml:8:") && Contains("FG_JUMP"));
-  }
-  SECTION("ramp without tc") {
-    const std::string body = "    <event name=\"e\">\n      <condition>simulation/sim-time-sec ge 1</condition>\n"
-                             "      <set name=\"fcs/elevator-cmd-norm\" value=\"1\" action=\"FG_RAMP\"/>\n    </event>\n";
+                             "      <set name=\"fcs/elevator-cmd-norm\" value=\"1\" action=\"ramp\" tc=\"0\"/>\n    </event>\n";
     REQUIRE_THROWS_WITH(fdm::Script::load_string(script_text(body), "f.xml"), Contains("f.xml:8:") && Contains("tc"));
   }
   SECTION("unknown comparison, reported at its own line") {
@@ -262,10 +256,11 @@ TEST_CASE("script: persistent FG_DELTA events repeat and notify with values", "[
   const std::string body = R"(
     <property value="0">simulation/notify-time-trigger</property>
     <event name="Repeating Notify" persistent="true">
-      <description>every half second</description>
+      <description>the event's own description, which JSBSim does not echo</description>
       <condition>simulation/sim-time-sec ge simulation/notify-time-trigger</condition>
       <set name="simulation/notify-time-trigger" value="0.5" type="FG_DELTA"/>
       <notify>
+        <description>every half second</description>
         <property caption="altitude">position/h-sl-ft</property>
         <property>simulation/notify-time-trigger</property>
       </notify>
@@ -536,5 +531,157 @@ TEST_CASE("script: a time-condition event fires on its step; once done (step, ra
   CHECK(runner.fire_count(1) == 1);
   CHECK(runner.fire_count(2) == 2);
   CHECK(model.property(c) == 2.0);
+  fs::remove_all(root);
+}
+
+TEST_CASE("script: action= and type= as JSBSim reads them (any case, FG_ prefix optional), tc 1 s by default",
+          "[fdm][script]") {
+  const fs::path root = make_root();
+  const std::string body = R"(
+    <property value="0">test/ramp</property>
+    <property value="0">test/ramp_default_tc</property>
+    <property value="1">test/delta</property>
+    <property value="1">test/delta_upper</property>
+    <property value="0">test/exp</property>
+    <property value="0">test/value</property>
+    <property value="0">test/unknown</property>
+    <event name="lower case">
+      <condition>simulation/sim-time-sec ge 0.5</condition>
+      <set name="test/ramp" value="4" action="ramp" tc="0.5"/>
+      <set name="test/ramp_default_tc" value="2" action="Ramp"/>
+      <set name="test/delta" value="2" type="delta"/>
+      <set name="test/delta_upper" value="2" type="FG_DELTA"/>
+      <set name="test/exp" value="1" action="exp" tc="0.25"/>
+      <set name="test/value" value="3" type="value" action="step"/>
+      <set name="test/unknown" value="5" action="FG_JUMP"/>
+    </event>
+)";
+  const fdm::Script s = fdm::Script::load_string(script_text(body, R"(end="2" dt="0.0078125")"), "lower.xml");
+  fdm::Model model = s.make_model(root);
+  fdm::ScriptRunner runner(s, model);
+  REQUIRE(runner.run_events());
+  auto run_to = [&](double t) {
+    while (model.time_s() < t - 1e-9) {
+      model.step();
+      REQUIRE(runner.run_events());
+    }
+  };
+  run_to(0.75);  // 0.25 s into the actions
+  CHECK(model.property("test/ramp") == Approx(2.0).margin(1e-9));              // half of 4 over 0.5 s
+  CHECK(model.property("test/ramp_default_tc") == Approx(0.5).margin(1e-9));   // a quarter of 2 over 1 s
+  CHECK(model.property("test/delta") == 3.0);                                  // 1 + 2
+  CHECK(model.property("test/delta_upper") == 3.0);
+  CHECK(model.property("test/exp") == Approx(1.0 - std::exp(-1.0)).margin(1e-9));
+  CHECK(model.property("test/value") == 3.0);
+  CHECK(model.property("test/unknown") == 5.0);  // an unknown action is JSBSim's default, a step
+  run_to(1.5);
+  CHECK(model.property("test/ramp") == 4.0);
+  CHECK(model.property("test/ramp_default_tc") == 2.0);
+  fs::remove_all(root);
+}
+
+TEST_CASE("script: simulation/reset goes back to the initial conditions and re-arms the events, as JSBSim",
+          "[fdm][script]") {
+  const fs::path root = make_root();
+  // Checked with the 2020.3 binary on the same layout: after the reset the time is 0, the
+  // non-persistent script property is back at its declared value, the persistent one keeps
+  // counting, the events fire again, and the reset event's notify shows the reset state.
+  const std::string body = R"(
+    <property value="0" persistent="true">test/runs</property>
+    <property value="0">test/fired</property>
+    <event name="fire">
+      <condition>simulation/sim-time-sec ge 0.05</condition>
+      <set name="test/fired" value="1" type="delta"/>
+      <set name="fcs/elevator-cmd-norm" value="-0.2" action="ramp" tc="0.5"/>
+    </event>
+    <event name="reset">
+      <condition logic="AND">
+        simulation/sim-time-sec ge 0.5
+        test/runs lt 2
+      </condition>
+      <set name="simulation/reset" value="1"/>
+      <set name="test/runs" value="1" type="FG_DELTA"/>
+      <notify>
+        <property>test/runs</property>
+        <property>test/fired</property>
+        <property>simulation/sim-time-sec</property>
+        <property>position/h-sl-ft</property>
+      </notify>
+    </event>
+  )";
+  const fdm::Script s = fdm::Script::load_string(script_text(body, R"(end="1" dt="0.0078125")"), "reset.xml");
+  fdm::Model model = s.make_model(root);
+  fdm::ScriptRunner runner(s, model);
+  std::vector<fdm::ScriptNotification> seen;
+  runner.set_notify_handler([&](const fdm::ScriptNotification& n) { seen.push_back(n); });
+  std::int64_t steps = runner.run_to_end();
+  CHECK(runner.reset_count() == 2);
+  CHECK(runner.fire_count(0) == 3);
+  CHECK(runner.fire_count(1) == 2);
+  REQUIRE(seen.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    INFO("reset " << k);
+    CHECK(seen[k].time_s == Approx(0.5).margin(1e-9));
+    CHECK(seen[k].values[0].value == static_cast<double>(k + 1));  // persistent: 1, then 2
+    CHECK(seen[k].values[1].value == 0.0);                         // back at its declared value
+    CHECK(seen[k].values[2].value == 0.0);                         // time 0
+    CHECK(seen[k].values[3].value == Approx(5000.0).margin(1e-6)); // the initial altitude
+  }
+  // Three flights: 0..0.5 s twice, then 0..1 s: 64 + 64 + 129 steps.
+  CHECK(steps == 64 + 64 + 129);
+  CHECK(model.time_s() == Approx(1.0078125));
+  CHECK(model.property("test/fired") == 1.0);
+  CHECK(model.property("test/runs") == 2.0);
+  fs::remove_all(root);
+}
+
+TEST_CASE("script: simulation/terminate ends the run after the step that follows the pass", "[fdm][script]") {
+  const fs::path root = make_root();
+  const std::string body = R"(
+    <event name="stop">
+      <condition>simulation/sim-time-sec ge 0.5</condition>
+      <set name="simulation/terminate" value="1"/>
+    </event>
+  )";
+  const fdm::Script s = fdm::Script::load_string(script_text(body, R"(end="2" dt="0.0078125")"), "term.xml");
+  fdm::Model model = s.make_model(root);
+  fdm::ScriptRunner runner(s, model);
+  CHECK(runner.run_to_end() == 65);  // 64 steps to 0.5 s, the pass there, one step more (as JSBSim)
+  CHECK(runner.finished());
+  CHECK(model.time_s() == Approx(0.5078125));
+  fs::remove_all(root);
+}
+
+TEST_CASE("script: persistent= and continuous= are true only when they read \"true\", as in JSBSim",
+          "[fdm][script]") {
+  const fs::path root = make_root();
+  const std::string body = R"(
+    <property value="0">test/a</property>
+    <property value="0">test/b</property>
+    <event name="persistent" persistent="true">
+      <condition logic="OR">
+        simulation/sim-time-sec lt 0.02
+        simulation/sim-time-sec ge 0.05
+      </condition>
+      <set name="test/a" value="1" type="FG_DELTA"/>
+    </event>
+    <event name="not persistent for JSBSim" persistent="1">
+      <condition logic="OR">
+        simulation/sim-time-sec lt 0.02
+        simulation/sim-time-sec ge 0.05
+      </condition>
+      <set name="test/b" value="1" type="FG_DELTA"/>
+    </event>
+  )";
+  const fdm::Script s = fdm::Script::load_string(script_text(body, R"(end="0.1" dt="0.0078125")"), "flags.xml");
+  fdm::Model model = s.make_model(root);
+  fdm::ScriptRunner runner(s, model);
+  runner.run_to_end();
+  // The condition holds, turns false at 0.0234 s and holds again from 0.0547 s: the persistent
+  // event fires twice, the other once.
+  CHECK(runner.fire_count(0) == 2);
+  CHECK(model.property("test/a") == 2.0);
+  CHECK(runner.fire_count(1) == 1);
+  CHECK(model.property("test/b") == 1.0);
   fs::remove_all(root);
 }

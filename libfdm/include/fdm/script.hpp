@@ -192,6 +192,10 @@ class ScriptRunner {
 
   /// @return true once run_events() has returned false.
   bool finished() const;
+  /// @return how many times an event has written simulation/reset (the model went back to its
+  ///         initial conditions at time 0, the events were re-armed); a caller writing output by
+  ///         time restarts its schedule when this changes.
+  int reset_count() const;
   /// @return how many times event `i` has fired (its actions started), 0 <= i < event count.
   int fire_count(std::size_t i) const;
   /// @return the script's end time (s); avsim-fdm may override it with set_end_time_s().

@@ -278,13 +278,23 @@ void Model::set_property(PropertyIndex index, double value) {
   if (index == d.simulation_do_simple_trim) {
     const int mode = static_cast<int>(value);
     switch (mode) {
+      // JSBSim's trim modes (FGTrim): 0 longitudinal, 1 full, 2 ground, 3 pull-up, 4 custom, 5
+      // turn, 6 none. A pull-up trims the full set of axes for the target load factor, which is
+      // 1 here (init files' <targetNlf> other than 1 are warned about), so it is the full trim.
+      // Custom (axes added through JSBSim's C++ API only, none from a script) and none trim
+      // nothing there: the write does nothing here either (checked with the 2020.3 binary).
+      // Other values stop JSBSim with an exception.
       case 0: trim(TrimMode::Longitudinal); break;
       case 1: trim(TrimMode::Full); break;
       case 2: trim(TrimMode::Ground); break;
+      case 3: trim(TrimMode::Full); break;
+      case 4: break;
       case 5: trim(TrimMode::CoordinatedTurn); break;
+      case 6: break;
       default:
         throw Error("simulation/do_simple_trim = " + std::to_string(mode) +
-                    ": supported trim modes are 0 (longitudinal), 1 (full), 2 (ground), 5 (turn)");
+                    ": JSBSim's trim modes are 0 (longitudinal), 1 (full), 2 (ground), 3 (pull-up), 4 (custom), "
+                    "5 (turn), 6 (none)");
     }
   } else if (index == d.propulsion_set_running) {
     const int e = static_cast<int>(value);
@@ -298,7 +308,9 @@ void Model::set_property(PropertyIndex index, double value) {
       if (d.has_propulsion) d.propulsion->set_running(values_.data(), e, true, true);
     }
   } else if (index == d.simulation_reset) {
-    if (value != 0.0 && impl_->have_ic) set_initial_conditions(impl_->last_ic);
+    // Any write resets, as JSBSim's simulation/reset (its value only picks whether JSBSim starts
+    // a new output file).
+    if (impl_->have_ic) set_initial_conditions(impl_->last_ic);
   } else if (d.has_propulsion) {
     // propulsion/engine[i]/set-running acts when written, as in JSBSim (so that controls a
     // script writes after it, such as the mixture, are kept).

@@ -50,6 +50,25 @@ std::string upper(std::string s) {
   return s;
 }
 
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// An <event>'s persistent= or continuous=: JSBSim takes the event as persistent (continuous) only
+// when the attribute reads exactly "true"; any other value is false there. "false" is quiet; other
+// values (TRUE, 1, yes ...) are read as JSBSim reads them, false, with a warning.
+bool event_flag(const xml::Element& e, const char* name) {
+  if (!e.has_attribute(name)) return false;
+  const std::string v = e.attribute(name);
+  if (v == "true") return true;
+  if (v != "false") {
+    e.warn("attribute " + std::string(name) + "=\"" + v + "\" of <" + e.name() +
+           ">: JSBSim reads only \"true\" as true, so this event is not " + name);
+  }
+  return false;
+}
+
 bool bool_attribute(const xml::Element& e, const char* name, bool fallback) {
   if (!e.has_attribute(name)) return fallback;
   const std::string v = upper(e.attribute(name));
@@ -126,6 +145,7 @@ struct PropertyDecl {
   std::string name;  // canonical
   double value = 0.0;
   bool has_value = false;  // value= given (only then is an existing property overwritten)
+  bool persistent = false; // persistent="true": keeps its value through a simulation/reset
 };
 
 }  // namespace script_detail
@@ -162,20 +182,31 @@ SetSpec parse_set(const xml::Element& e) {
   } else if (e.has_attribute("value")) {
     e.warn("<set name=\"" + s.property + "\"> has both value= and a <function>: the function is used");
   }
-  const std::string type = upper(e.attribute("type", "FG_VALUE"));
-  if (type == "FG_VALUE") s.type = ScriptValueType::Value;
-  else if (type == "FG_DELTA") s.type = ScriptValueType::Delta;
-  else if (type == "FG_BOOL") s.type = ScriptValueType::Bool;
-  else e.fail("<set> type '" + e.attribute("type") + "': expected FG_VALUE, FG_DELTA or FG_BOOL");
-  const std::string action = upper(e.attribute("action", "FG_STEP"));
-  if (action == "FG_STEP") s.action = ScriptAction::Step;
-  else if (action == "FG_RAMP") s.action = ScriptAction::Ramp;
-  else if (action == "FG_EXP") s.action = ScriptAction::Exponential;
-  else e.fail("<set> action '" + e.attribute("action") + "': expected FG_STEP, FG_RAMP or FG_EXP");
-  if (s.action != ScriptAction::Step) {
-    if (!e.has_attribute("tc")) e.fail(std::string("<set action=\"") + to_string(s.action) + "\"> needs a tc= attribute (s)");
-    s.tc_s = e.number_attribute("tc", 0.0);
-    if (!(s.tc_s > 0.0) || !std::isfinite(s.tc_s)) e.fail("<set> tc must be a positive time (s), found '" + e.attribute("tc") + "'");
+  // type= and action= are matched as JSBSim's FGScript matches them: case-insensitively, on the
+  // word they contain ("FG_DELTA", "delta", "Delta" are all the delta type; "ramp", "FG_RAMP" the
+  // ramp), the type tested for delta, bool, value and the action for ramp, step, exp in that order.
+  // Anything else is JSBSim's default (value, step), with a warning here.
+  const std::string type = lower(e.attribute("type"));
+  if (type.find("delta") != std::string::npos) s.type = ScriptValueType::Delta;
+  else if (type.find("bool") != std::string::npos) s.type = ScriptValueType::Bool;
+  else s.type = ScriptValueType::Value;
+  if (!type.empty() && type.find("delta") == std::string::npos && type.find("bool") == std::string::npos &&
+      type.find("value") == std::string::npos) {
+    e.warn("<set> type '" + e.attribute("type") + "' is none of FG_VALUE, FG_DELTA, FG_BOOL: FG_VALUE, as JSBSim takes it");
+  }
+  const std::string action = lower(e.attribute("action"));
+  if (action.find("ramp") != std::string::npos) s.action = ScriptAction::Ramp;
+  else if (action.find("step") != std::string::npos) s.action = ScriptAction::Step;
+  else if (action.find("exp") != std::string::npos) s.action = ScriptAction::Exponential;
+  else s.action = ScriptAction::Step;
+  if (!action.empty() && action.find("ramp") == std::string::npos && action.find("step") == std::string::npos &&
+      action.find("exp") == std::string::npos) {
+    e.warn("<set> action '" + e.attribute("action") + "' is none of FG_STEP, FG_RAMP, FG_EXP: FG_STEP, as JSBSim takes it");
+  }
+  // tc= defaults to 1 s, as in JSBSim (a ramp or exponential without it takes 1 s).
+  s.tc_s = e.number_attribute("tc", 1.0);
+  if (s.action != ScriptAction::Step && (!(s.tc_s > 0.0) || !std::isfinite(s.tc_s))) {
+    e.fail("<set> tc must be a positive time (s), found '" + e.attribute("tc") + "'");
   }
   if (s.type == ScriptValueType::Bool && !s.function && s.value != 0.0 && s.value != 1.0) {
     e.fail("<set type=\"FG_BOOL\"> value must be 0 or 1, found '" + e.attribute("value") + "'");
@@ -188,8 +219,8 @@ EventSpec parse_event(const xml::Element& e) {
   EventSpec ev;
   ev.element = e;
   ev.name = e.attribute("name");
-  ev.persistent = bool_attribute(e, "persistent", false);
-  ev.continuous = bool_attribute(e, "continuous", false);
+  ev.persistent = event_flag(e, "persistent");
+  ev.continuous = event_flag(e, "continuous");
   if (xml::Element d = e.first_child("description")) ev.description = d.text();
   const auto conditions = e.children("condition");
   if (conditions.empty()) e.fail("<event name=\"" + ev.name + "\"> needs a <condition>");
@@ -230,7 +261,7 @@ PropertyDecl parse_property_decl(const xml::Element& e) {
   d.name = checked_property_name(e.text(), e);
   d.value = e.number_attribute("value", 0.0);
   d.has_value = e.has_attribute("value");
-  if (e.has_attribute("persistent")) (void)bool_attribute(e, "persistent", false);
+  d.persistent = bool_attribute(e, "persistent", false);
   return d;
 }
 
@@ -386,6 +417,31 @@ struct ScriptRunner::Impl {
   double end_s = 0.0;
   bool finished = false;
   NotifyHandler handler;
+  PropertyIndex reset_index = kNoProperty;      // simulation/reset
+  PropertyIndex terminate_index = kNoProperty;  // simulation/terminate
+  int reset_count = 0;
+
+  // JSBSim's FGFDMExec::ResetToInitialConditions as a script sees it (checked with the 2020.3
+  // binary): the model is back at its initial conditions at time 0 (Model::set_property did
+  // that), every event is re-armed and the script's own properties, except those declared
+  // persistent="true", are back at their declared values. Called at the write, so that the
+  // event's later sets and its notify see the state after the reset, as in JSBSim.
+  void reset_script_state() {
+    for (BoundEvent& e : events) {
+      e.triggered = false;
+      e.notified = false;
+      e.spent = false;
+    }
+    live_events = events.size();
+    for (const auto& d : script->properties) {
+      if (d.persistent) continue;
+      const PropertyIndex i = model->find_property(d.name);
+      if (i != kNoProperty && i >= static_cast<PropertyIndex>(model->definition().catalog().size())) {
+        model->set_property(i, d.value);
+      }
+    }
+    ++reset_count;
+  }
 
   void compute_target(BoundSet& s, const double* values) {
     if (s.has_function) s.value = s.function.evaluate(values, nullptr);
@@ -397,6 +453,7 @@ struct ScriptRunner::Impl {
   void write(const BoundEvent& ev, const BoundSet& s, double value) {
     try {
       model->set_property(s.target, value);
+      if (s.target == reset_index) reset_script_state();
     } catch (const TrimError& e) {
       throw TrimError(s.spec->element.file() + ":" + std::to_string(s.spec->element.line()) + ": event \"" +
                       ev.spec->name + "\": setting " + s.spec->property + ": " + e.what());
@@ -416,7 +473,9 @@ struct ScriptRunner::Impl {
     n.time_s = time_s;
     n.event_index = static_cast<int>(index);
     n.event_name = ev.spec->name;
-    n.description = ev.spec->notify_description.empty() ? ev.spec->description : ev.spec->notify_description;
+    // JSBSim echoes the notify's own <description> only (checked with the 2020.3 binary: an
+    // event's <description> is not printed).
+    n.description = ev.spec->notify_description;
     const auto& values = model->property_values();
     for (std::size_t i = 0; i < ev.notify_indices.size(); ++i) {
       const auto& p = ev.spec->notify_properties[i];
@@ -492,6 +551,8 @@ ScriptRunner::ScriptRunner(const Script& script, Model& model) : impl_(std::make
     impl_->events.push_back(std::move(b));
   }
   impl_->live_events = impl_->events.size();
+  impl_->reset_index = model.find_property("simulation/reset");
+  impl_->terminate_index = model.find_property("simulation/terminate");
   // The outputs the script reads are computed in every step, so that the raw values the
   // events read (Model::property_data()) are current.
   for (PropertyIndex i = 0; i < index(CoreProperty::Count); ++i) {
@@ -540,7 +601,10 @@ bool ScriptRunner::run_events() {
   // The model's clock accumulates dt; allow for rounding so that a script ending at a multiple
   // of dt runs its last step.
   const double eps = 1e-9 * std::max(1.0, std::abs(r.end_s));
-  if (t > r.end_s + eps || r.model->diverged()) {
+  // simulation/terminate written non-zero (by an event or from outside) ends the run after the
+  // step that follows the pass that wrote it, as JSBSim's executive stops after that frame.
+  if (t > r.end_s + eps || r.model->diverged() ||
+      (r.terminate_index != kNoProperty && r.model->property_data()[static_cast<std::size_t>(r.terminate_index)] != 0.0)) {
     r.finished = true;
     return false;
   }
@@ -597,7 +661,7 @@ void ScriptRunner::Impl::run_event_list(double t, double eps) {
       r.write(ev, s, v);
     }
     if (ev.spec->notify && !ev.notified) r.notify(i, ev, t);
-    if (!ev.spec->persistent && !ev.spec->continuous &&
+    if (ev.triggered && !ev.spec->persistent && !ev.spec->continuous &&
         std::none_of(ev.sets.begin(), ev.sets.end(), [](const BoundSet& s) { return s.transiting; })) {
       ev.spent = true;
       --r.live_events;
@@ -616,6 +680,8 @@ std::int64_t ScriptRunner::run_to_end(const std::function<void()>& after_step) {
 }
 
 bool ScriptRunner::finished() const { return impl_->finished; }
+
+int ScriptRunner::reset_count() const { return impl_->reset_count; }
 
 int ScriptRunner::fire_count(std::size_t i) const {
   if (i >= impl_->events.size()) throw Error("ScriptRunner::fire_count: event " + std::to_string(i) + " out of range");
