@@ -210,6 +210,15 @@ struct InitialConditions {
   double wind_from_rad{0.0};  ///< direction the wind blows from (true)
   double wind_speed_m_s{0.0};
   std::optional<Eigen::Vector3d> wind_ned_m_s;  ///< overrides direction/speed when set
+  /// (v1 <hwind>) Head wind (m/s, blowing from ahead along the heading psi_rad); with
+  /// cross_wind_m_s it replaces that component of the wind after the velocity is set, keeping the
+  /// velocity relative to the ground (so the airspeed changes), as JSBSim does.
+  std::optional<double> head_wind_m_s;
+  /// (v1 <xwind>) Cross wind (m/s, blowing from the left of the heading to its right).
+  std::optional<double> cross_wind_m_s;
+  /// (v1 <trim>1</trim>) JSBSim's standalone program trims on the ground after loading such a
+  /// file; set_initial_conditions() does not trim, avsim-fdm does (TrimMode::Ground).
+  bool ground_trim_requested{false};
 
   /// Engines to start running: -1 all, or an index; empty: none.
   std::vector<int> running_engines;

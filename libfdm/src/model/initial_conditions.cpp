@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <fstream>
 
 #include "fdm/earth.hpp"
 #include "fdm/error.hpp"
@@ -65,8 +66,17 @@ void load_v1(const xml::Element& root, InitialConditions& ic) {
                               "psi", "theta", "phi", "alpha", "beta", "gamma", "roc", "p", "q", "r", "winddir",
                               "vwind", "hwind", "xwind", "running", "targetNlf", "trim", "documentation",
                               "description"});
-  for (const char* unsupported : {"ve", "hwind", "xwind", "trim"}) {
-    if (xml::Element e = root.child(unsupported)) e.warn(e.name() + " (init file element) is not supported; ignored");
+  // <ve> is not read by JSBSim 2020.3 (a file giving only <ve> starts at rest there): ignored
+  // the same way, with a warning.
+  if (xml::Element e = root.child("ve")) {
+    e.warn("<ve> (equivalent airspeed) is not read by JSBSim 2020.3 either; ignored (give <vt>, <vc> or <mach>)");
+  }
+  // <trim>1</trim>: JSBSim 2020.3's standalone program trims on the ground (its "Ground Trim")
+  // after loading such a file; other values do nothing there (checked with the binary).
+  if (xml::Element e = root.child("trim")) {
+    const double t = e.number();
+    if (t == 1.0) ic.ground_trim_requested = true;
+    else if (t != 0.0) e.warn("<trim> " + e.text() + ": JSBSim 2020.3 trims only for 1 (on the ground); ignored");
   }
   read_target_nlf(root);
   std::optional<double> lat_gc;
@@ -121,6 +131,15 @@ void load_v1(const xml::Element& root, InitialConditions& ic) {
   ic.alpha_rad = angle("alpha", "DEG");
   ic.beta_rad = angle("beta", "DEG");
   ic.gamma_rad = angle("gamma", "DEG");
+  // JSBSim reads a version-1 file in a fixed order, each value set keeping the others: <theta>
+  // turns the body with the air velocity along it (the flight path then climbs at theta), and a
+  // later <alpha> or <beta> turns the body off that path. So without <gamma> (or <roc>, or a
+  // velocity vector) the flight path angle is the <theta> given (0 without one) and the pitch
+  // follows from alpha (checked with the 2020.3 binary: theta 5, alpha 2, beta 1, phi 10 flies at
+  // gamma 5, theta 7.14 deg; alpha 2 alone at theta 2).
+  if (!ic.gamma_rad && !root.child("roc") && !has_body && !has_ned && (ic.alpha_rad || ic.beta_rad)) {
+    ic.gamma_rad = ic.theta_rad;
+  }
   if (xml::Element e = root.child("roc")) {
     const double roc_m_s = value_in(e, "M/S", "FT/SEC");
     if (ic.true_airspeed_m_s && *ic.true_airspeed_m_s > 0) ic.gamma_rad = std::asin(std::clamp(roc_m_s / *ic.true_airspeed_m_s, -1.0, 1.0));
@@ -137,7 +156,21 @@ void load_v1(const xml::Element& root, InitialConditions& ic) {
     ic.wind_from_rad = std::remainder(toward + u::kPi, 2.0 * u::kPi);
   }
   if (xml::Element e = root.child("vwind")) ic.wind_speed_m_s = value_in(e, "M/S", "KTS");
+  if (xml::Element e = root.child("hwind")) ic.head_wind_m_s = value_in(e, "M/S", "KTS");
+  if (xml::Element e = root.child("xwind")) ic.cross_wind_m_s = value_in(e, "M/S", "KTS");
   read_running(root, ic);
+}
+
+// JSBSim's very old init files (before its XML format) wrote "UBODY 100.0"-style keyword lines;
+// inside an <initialize> element JSBSim 2020.3 reads none of them (the aircraft starts at rest at
+// latitude 0, longitude 0, sea level) and says nothing. Warned about here, naming the file.
+void warn_text_format(const xml::Element& root) {
+  const std::string text = root.text();
+  if (text.empty()) return;
+  const std::string first = text.substr(0, std::min<std::size_t>(text.find('\n'), 40));
+  root.warn("<initialize> holds text ('" + first +
+            "' ...): the old text init format, which neither JSBSim 2020.3 nor avsim reads; every value "
+            "not given as an element is its default (latitude 0, longitude 0, altitude 0, at rest)");
 }
 
 // ---- Version 2 ------------------------------------------------------------------------------
@@ -380,10 +413,27 @@ void load_v2(const xml::Element& root, InitialConditions& ic) {
 }  // namespace
 
 InitialConditions load_initial_conditions(const std::filesystem::path& file) {
-  xml::Document doc = xml::load_file(file);
+  xml::Document doc = [&file] {
+    try {
+      return xml::load_file(file);
+    } catch (const XmlError& e) {
+      // A file that is not XML at all: likely the old text format (keyword lines), which JSBSim
+      // 2020.3 cannot read either (it stops with an exception).
+      std::ifstream in(file);
+      char c = 0;
+      while (in.get(c) && std::isspace(static_cast<unsigned char>(c))) {}
+      if (in && c != '<') {
+        throw XmlError(e.file(), 1, "not an XML init file: JSBSim's old text format (keyword lines such as "
+                                    "'UBODY 100') is read neither by JSBSim 2020.3 nor by avsim; write an "
+                                    "<initialize> file (version 1 or 2)");
+      }
+      throw;
+    }
+  }();
   const xml::Element root = doc.root();
   if (root.name() != "initialize") root.fail("expected <initialize> as the root element, found <" + root.name() + ">");
   InitialConditions ic;
+  warn_text_format(root);
   // JSBSim: no version= is version 1; 1.x version 1; 2.x version 2; 3 and later are refused.
   double version = 1.0;
   if (root.has_attribute("version")) {
@@ -578,6 +628,19 @@ void Model::set_initial_conditions(const InitialConditions& ic) {
     const Eigen::Vector3d v_air(*vt * std::cos(alpha) * std::cos(beta), *vt * std::sin(beta),
                                 *vt * std::sin(alpha) * std::cos(beta));
     v_body = v_air + R_ned_b.transpose() * wind_ned;
+  }
+  // <hwind>/<xwind> (version 1): as JSBSim's SetHeadWindKtsIC / SetCrossWindKtsIC, the velocity
+  // relative to the ground stays what the file gave and the wind's component along the heading
+  // (head wind, blowing from ahead: toward -heading) or across it (cross wind, blowing from left to
+  // right: toward heading + 90 deg) is replaced; the airspeed, alpha and beta follow (checked with
+  // the 2020.3 binary: vt 80 kt, psi 30 deg, hwind 10, xwind 5 kt flies at 90.14 kt, beta -3.18).
+  if (ic.head_wind_m_s || ic.cross_wind_m_s) {
+    Eigen::Vector3d wind = wind_ned;
+    const Eigen::Vector3d toward_tail(-std::cos(ic.psi_rad), -std::sin(ic.psi_rad), 0.0);
+    const Eigen::Vector3d toward_right(-std::sin(ic.psi_rad), std::cos(ic.psi_rad), 0.0);
+    if (ic.head_wind_m_s) wind += (*ic.head_wind_m_s - wind.dot(toward_tail)) * toward_tail;
+    if (ic.cross_wind_m_s) wind += (*ic.cross_wind_m_s - wind.dot(toward_right)) * toward_right;
+    m.wind.set_steady_wind_ned(wind);
   }
   // Body rates relative to ECEF, body components.
   Eigen::Vector3d w_body = ic.body_rates_rad_s;
