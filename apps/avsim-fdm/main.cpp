@@ -1,14 +1,18 @@
 // avsim-fdm: flies a JSBSim-format aircraft with libfdm from the command line, in the spirit of
-// JSBSim's standalone program. See docs/avsim-fdm.md.
+// JSBSim's standalone program, whose options it takes as JSBSim users type them (--script,
+// --root, --aircraft, --initfile, --end, --property=NAME=VALUE, --realtime, --nice, --suspend,
+// --catalog, --version, --simulation-rate, --nohighlight). See docs/avsim-fdm.md.
 //
 //   avsim-fdm --root=data --aircraft=tactical_uav --initfile=cruise --end=60
-//             --set=simulation/do_simple_trim=0 --csv=out.csv --property=position/h-sl-ft --rate=10
-//   avsim-fdm --script=data/scripts/tactical_uav_cruise.xml      (aircraft, init, end, dt from it)
+//             --property=simulation/do_simple_trim=0 --csv=out.csv --column=position/h-sl-ft --rate=10
+//   avsim-fdm --root=data --script=scripts/tactical_uav_cruise.xml  (aircraft, init, end, dt from it)
 //   avsim-fdm --summary                                           (default aircraft, 60 s, summary)
 //
 // Exit status: 0 success; 1 load or run error (XmlError lines read file:line: message; a failed
 // trim in --summary also gives 1 after the run); 2 bad arguments.
 #include <CLI/CLI.hpp>
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,9 +23,11 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "fdm/error.hpp"
+#include "fdm/library.hpp"
 #include "fdm/model.hpp"
 #include "fdm/script.hpp"
 #include "fdm/units.hpp"
@@ -94,6 +100,18 @@ struct Options {
   std::string script;
   std::string csv;
   std::string planet;
+  // JSBSim's command line (see docs/avsim-fdm.md): --property=NAME=VALUE writes a value, as in
+  // JSBSim; the CSV columns are --column=NAME (JSBSim has no such option).
+  std::vector<std::string> columns;
+  std::string positional_script;  // JSBSim's "JSBSim [script file name]" form
+  std::string simulation_rate;    // --simulation-rate: < 1 a step length (s), else a rate (Hz)
+  bool realtime = false;
+  bool nice = false;
+  bool suspend = false;
+  bool catalog = false;
+  bool version = false;
+  bool nohighlight = false;
+
   double end_s = std::numeric_limits<double>::quiet_NaN();
   double dt_s = std::numeric_limits<double>::quiet_NaN();
   double rate_hz = 10.0;
@@ -160,6 +178,16 @@ void print_summary(const std::string& aircraft, const fs::path& init_file, const
 int run(int argc, char** argv) {
   Options o;
   CLI::App app{"avsim-fdm: fly a JSBSim-format aircraft with libfdm", "avsim-fdm"};
+  app.add_option("--column", o.columns, "property to write as a CSV column, in its JSBSim unit (repeatable)");
+  app.add_option("--simulation-rate", o.simulation_rate,
+                 "as JSBSim: below 1 the step length (s), else the step rate (Hz)");
+  app.add_flag("--realtime", o.realtime, "as JSBSim: fly no faster than the wall clock");
+  app.add_flag("--nice", o.nice, "as JSBSim: run at a lower CPU priority (nice 19)");
+  app.add_flag("--suspend", o.suspend, "JSBSim's start-suspended flag: accepted; there is no input to resume from, so the run starts at once");
+  app.add_flag("--catalog", o.catalog, "as JSBSim: print every property of the loaded aircraft (and script), then stop");
+  app.add_flag("--version", o.version, "print the version and stop");
+  app.add_flag("--nohighlight", o.nohighlight, "as JSBSim: plain console text (avsim-fdm never colours it)");
+  app.add_option("script_file", o.positional_script, "a run script, as JSBSim's 'JSBSim [script file name]'");
   app.add_option("--root", o.root, "JSBSim-style root folder holding aircraft/, engine/, systems/");
   app.add_option("--aircraft", o.aircraft, "aircraft name: <root>/aircraft/NAME/NAME.xml");
   app.add_option("--initfile", o.initfile, "init file name, looked for in the aircraft folder (NAME.xml)");
@@ -169,7 +197,7 @@ int run(int argc, char** argv) {
   app.add_option("--planet", o.planet, "planet file (root <planet>) overriding the aircraft's Earth model");
   app.add_option("--set", o.sets, "PROPERTY=VALUE written before the run (repeatable)");
   app.add_option("--csv", o.csv, "CSV output file ('-': standard output); none: no output");
-  app.add_option("--property", o.properties, "property to write to the CSV (repeatable)");
+  app.add_option("--property", o.properties, "NAME=VALUE written before the run, as JSBSim's --property (repeatable)");
   app.add_option("--rate", o.rate_hz, "CSV rows per simulated second (Hz, default 10)");
   app.add_flag("--summary", o.summary, "print a short summary (default aircraft, cruise, 60 s, trimmed)");
   try {
@@ -177,12 +205,48 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForHelp&) {
     std::cout << app.help();
     return kExitOk;
+  } catch (const CLI::ExtrasError& e) {
+    return report(kExitBadArguments, std::string("unknown option or extra argument: ") + e.what() +
+                                         " (avsim-fdm --help lists the options)");
   } catch (const CLI::ParseError& e) {
     return report(kExitBadArguments, e.what());
   }
+  if (o.version) {
+    std::cout << "avsim-fdm " << fdm::version_string()
+              << " (libfdm; JSBSim-format aircraft and scripts, JSBSim's command line)\n";
+    return kExitOk;
+  }
+  if (o.nice) (void)::setpriority(PRIO_PROCESS, 0, 19);
+  if (o.suspend) {
+    std::cerr << "avsim-fdm: warning: --suspend: avsim-fdm has no input to resume a suspended run from; "
+                 "the run starts at once\n";
+  }
+  // --property=NAME=VALUE writes a value, as JSBSim's does; a bare --property=NAME used to select a
+  // CSV column here, which is --column=NAME now.
+  for (const std::string& p : o.properties) {
+    if (p.find('=') == std::string::npos) {
+      throw UsageError{"--property=" + p + ": expected NAME=VALUE (as in JSBSim, --property sets a value); " +
+                       "to write " + p + " as a CSV column use --column=" + p};
+    }
+  }
+  if (!o.positional_script.empty()) {
+    if (!o.script.empty()) {
+      throw UsageError{"two scripts: '" + o.positional_script + "' and --script=" + o.script + "; give one"};
+    }
+    o.script = o.positional_script;
+  }
+  if (!o.simulation_rate.empty()) {
+    const auto r = parse_double(o.simulation_rate);
+    if (!r || !(*r > 0.0)) {
+      throw UsageError{"--simulation-rate=" + o.simulation_rate + ": expected a positive step length (s, below 1) "
+                       "or rate (Hz)"};
+    }
+    if (app.count("--dt") > 0) throw UsageError{"--simulation-rate and --dt both set the step length; give one"};
+    o.dt_s = *r < 1.0 ? *r : 1.0 / *r;
+  }
 
   const bool end_given = app.count("--end") > 0;
-  const bool dt_given = app.count("--dt") > 0;
+  const bool dt_given = app.count("--dt") > 0 || !o.simulation_rate.empty();
   if (end_given && !(o.end_s > 0.0 && std::isfinite(o.end_s))) {
     throw UsageError{"--end=" + std::to_string(o.end_s) + ": the end time must be positive"};
   }
@@ -192,19 +256,26 @@ int run(int argc, char** argv) {
   if (!(o.rate_hz > 0.0 && std::isfinite(o.rate_hz))) {
     throw UsageError{"--rate=" + std::to_string(o.rate_hz) + ": the output rate must be positive"};
   }
-  if (!o.properties.empty() && o.csv.empty()) {
-    std::cerr << "avsim-fdm: warning: --property given without --csv: nothing is written\n";
+  if (!o.columns.empty() && o.csv.empty()) {
+    std::cerr << "avsim-fdm: warning: --column given without --csv: nothing is written\n";
   }
 
   std::error_code ec;
   const fs::path root = o.root.empty() ? default_root(argv[0]) : fs::path(o.root);
   if (!fs::is_directory(root, ec)) throw UsageError{"--root=" + root.string() + ": not a folder"};
 
+  // The script as JSBSim finds it: a relative path is taken relative to --root (JSBSim's
+  // GetFullPath); a relative path that exists only from the current folder is taken from there.
   std::optional<fdm::Script> script;
   if (!o.script.empty()) {
-    if (!fs::is_regular_file(o.script, ec)) throw UsageError{"--script=" + o.script + ": no such file"};
-    if (!std::ifstream(o.script)) throw UsageError{"--script=" + o.script + ": cannot read the file"};
-    script = fdm::Script::load_file(o.script);
+    fs::path script_path = o.script;
+    if (script_path.is_relative() && fs::is_regular_file(root / script_path, ec)) script_path = root / script_path;
+    if (!fs::is_regular_file(script_path, ec)) {
+      throw UsageError{"--script=" + o.script + ": no such file (looked for " + (root / o.script).string() + " and " +
+                       fs::absolute(o.script, ec).string() + ")"};
+    }
+    if (!std::ifstream(script_path)) throw UsageError{"--script=" + o.script + ": cannot read the file"};
+    script = fdm::Script::load_file(script_path);
   }
 
   std::string aircraft = o.aircraft;
@@ -225,6 +296,7 @@ int run(int argc, char** argv) {
   double end_s = o.end_s;
   if (!end_given && script) end_s = script->end_time_s();
   if (!end_given && !script && o.summary) end_s = kDefaultSummaryEndS;
+  if (!(end_s > 0.0) && o.catalog) end_s = 1.0;  // --catalog stops before flying
   if (!(end_s > 0.0)) throw UsageError{"no end time: give --end=SECONDS"};
 
   fdm::ModelOptions model_options;
@@ -235,15 +307,19 @@ int run(int argc, char** argv) {
                      std::to_string(1.0 / model_options.dt_s) + " Hz)"};
   }
 
-  // Parse --set before loading, so a malformed one fails fast.
+  // Parse --set and --property=NAME=VALUE before loading, so a malformed one fails fast.
   std::vector<std::pair<std::string, double>> sets;
-  for (const std::string& s : o.sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) throw UsageError{"--set=" + s + ": expected PROPERTY=VALUE"};
-    const auto value = parse_double(s.substr(eq + 1));
-    if (!value) throw UsageError{"--set=" + s + ": '" + s.substr(eq + 1) + "' is not a number"};
-    sets.emplace_back(s.substr(0, eq), *value);
-  }
+  auto parse_sets = [&sets](const std::vector<std::string>& list, const char* option) {
+    for (const std::string& s : list) {
+      const auto eq = s.find('=');
+      if (eq == std::string::npos || eq == 0) throw UsageError{std::string(option) + "=" + s + ": expected PROPERTY=VALUE"};
+      const auto value = parse_double(s.substr(eq + 1));
+      if (!value) throw UsageError{std::string(option) + "=" + s + ": '" + s.substr(eq + 1) + "' is not a number"};
+      sets.emplace_back(s.substr(0, eq), *value);
+    }
+  };
+  parse_sets(o.sets, "--set");
+  parse_sets(o.properties, "--property");
 
   // Load and initialise (errors here: exit 1).
   fdm::LoadOptions load_options;
@@ -255,7 +331,12 @@ int run(int argc, char** argv) {
   }
   auto definition = fdm::AircraftDefinition::load(root, aircraft, load_options);
   fdm::Model model(definition, model_options);
-  if (init_file) model.set_initial_conditions(fdm::load_initial_conditions(*init_file));
+  bool ground_trim_requested = false;
+  if (init_file) {
+    const fdm::InitialConditions ic = fdm::load_initial_conditions(*init_file);
+    model.set_initial_conditions(ic);
+    ground_trim_requested = ic.ground_trim_requested;
+  }
 
   std::optional<fdm::ScriptRunner> runner;
   if (script) {
@@ -264,16 +345,35 @@ int run(int argc, char** argv) {
     runner->set_notify_stream(o.csv == "-" ? &std::cerr : &std::cout);
   }
 
+  // JSBSim's standalone program trims on the ground after loading an init file with <trim>1
+  // (its 2020.3 "Ground Trim"); a failure is reported and the run goes on, as there.
+  if (ground_trim_requested) {
+    try {
+      model.trim(fdm::TrimMode::Ground);
+    } catch (const fdm::TrimError& e) {
+      std::cerr << "avsim-fdm: warning: the init file's <trim> (ground trim) failed: " << one_line(e.what()) << "\n";
+    }
+  }
+
+  if (o.catalog) {
+    // JSBSim's --catalog layout: a title, then one property a line (JSBSim also marks each R, W or
+    // RW; libfdm's properties are all readable and writable, so no mark is printed).
+    std::cout << "\n  Property Catalog for " << aircraft << "\n\n";
+    for (const std::string& name : model.property_names()) std::cout << "    " << name << "\n";
+    std::cout << std::flush;
+    return kExitOk;
+  }
+
   for (const auto& [name, value] : sets) {
     const fdm::PropertyIndex i = model.find_property(name);
-    if (i == fdm::kNoProperty) throw UsageError{"--set=" + name + "=...: unknown property '" + name + "'"};
+    if (i == fdm::kNoProperty) throw UsageError{"--property=" + name + "=...: unknown property '" + name + "'"};
     model.set_property(i, value);
   }
 
   std::vector<fdm::PropertyIndex> columns;
-  for (const std::string& name : o.properties) {
+  for (const std::string& name : o.columns) {
     const fdm::PropertyIndex i = model.find_property(name);
-    if (i == fdm::kNoProperty) throw UsageError{"--property=" + name + ": unknown property"};
+    if (i == fdm::kNoProperty) throw UsageError{"--column=" + name + ": unknown property"};
     columns.push_back(i);
   }
 
@@ -309,7 +409,7 @@ int run(int argc, char** argv) {
   char buffer[64];
   auto write_header = [&] {
     *csv << "time";
-    for (const std::string& n : o.properties) *csv << ',' << n;
+    for (const std::string& n : o.columns) *csv << ',' << n;
     *csv << '\n';
   };
   auto write_row = [&] {
@@ -335,11 +435,28 @@ int run(int argc, char** argv) {
   const auto wall_start = std::chrono::steady_clock::now();
   std::int64_t steps = 0;
   maybe_write();
+  // --realtime: after each step, wait until the wall clock has caught up with the model's time.
+  double realtime_offset_s = 0.0;  // model time flown before the last simulation/reset
+  auto pace = [&] {
+    if (!o.realtime) return;
+    std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                   std::chrono::duration<double>(realtime_offset_s + model.time_s())));
+  };
+  int resets_seen = 0;
   if (runner) {
     while (runner->run_events()) {
+      if (runner->reset_count() != resets_seen) {
+        // simulation/reset: the model is back at time 0; JSBSim starts a new output file there, the
+        // CSV goes on with rows from time 0 again.
+        resets_seen = runner->reset_count();
+        next_row = 0;
+        maybe_write();  // the row at time 0 of the new flight
+        realtime_offset_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      }
       model.step();
       ++steps;
       maybe_write();
+      pace();
     }
   } else {
     const std::int64_t n = static_cast<std::int64_t>(std::llround(end_s / model_options.dt_s));
@@ -347,6 +464,7 @@ int run(int argc, char** argv) {
     for (; steps < total && !model.diverged(); ++steps) {
       model.step();
       maybe_write();
+      pace();
     }
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

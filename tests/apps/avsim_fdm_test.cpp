@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -172,8 +173,8 @@ TEST_CASE("avsim-fdm: CSV rows at the output rate with the named properties", "[
   const Run r = run_app(root, "--root='" + root.dir.string() +
                                   "' --aircraft=app_test_body --initfile=start --end=2 --rate=10 --csv='" +
                                   csv.string() +
-                                  "' --property=position/h-sl-ft --property=velocities/v-down-fps"
-                                  " --property=simulation/sim-time-sec --property=fcs/elevator-pos-norm"
+                                  "' --column=position/h-sl-ft --column=velocities/v-down-fps"
+                                  " --column=simulation/sim-time-sec --column=fcs/elevator-pos-norm"
                                   " --set=fcs/elevator-cmd-norm=0.25");
   INFO(r.err);
   REQUIRE(r.status == 0);
@@ -206,7 +207,7 @@ TEST_CASE("avsim-fdm: row count is end * rate + 1 for other rates and steps", "[
   const fs::path csv = root.dir / "out.csv";
   const Run r = run_app(root, "--root='" + root.dir.string() +
                                   "' --aircraft=app_test_body --initfile=start.xml --end=1.5 --rate=4 --dt=0.01"
-                                  " --csv='" + csv.string() + "' --property=attitude/psi-deg");
+                                  " --csv='" + csv.string() + "' --column=attitude/psi-deg");
   INFO(r.err);
   REQUIRE(r.status == 0);
   const auto rows = parse_csv(read_file(csv));
@@ -229,14 +230,14 @@ TEST_CASE("avsim-fdm: without --csv nothing is written", "[apps][avsim-fdm]") {
   CHECK(files == 2);  // only stdout.txt and stderr.txt
 }
 
-TEST_CASE("avsim-fdm: --property without --csv warns on standard error and still flies", "[apps][avsim-fdm]") {
+TEST_CASE("avsim-fdm: --column without --csv warns on standard error and still flies", "[apps][avsim-fdm]") {
   if (!have_app()) return;
   Root root;
   const Run r = run_app(root, "--root='" + root.dir.string() +
-                                  "' --aircraft=app_test_body --initfile=start --end=1 --property=position/h-sl-ft");
+                                  "' --aircraft=app_test_body --initfile=start --end=1 --column=position/h-sl-ft");
   CHECK(r.status == 0);
   CHECK(r.out.empty());
-  CHECK(r.err == "avsim-fdm: warning: --property given without --csv: nothing is written\n");
+  CHECK(r.err == "avsim-fdm: warning: --column given without --csv: nothing is written\n");
 }
 
 TEST_CASE("avsim-fdm: --script runs the events, notifies and sets the end and dt", "[apps][avsim-fdm]") {
@@ -244,7 +245,7 @@ TEST_CASE("avsim-fdm: --script runs the events, notifies and sets the end and dt
   Root root;
   const fs::path csv = root.dir / "script.csv";
   const Run r = run_app(root, "--root='" + root.dir.string() + "' --script='" + (root.dir / "scripts" / "test.xml").string() +
-                                  "' --csv='" + csv.string() + "' --rate=8 --property=test/marker --property=simulation/dt");
+                                  "' --csv='" + csv.string() + "' --rate=8 --column=test/marker --column=simulation/dt");
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK(r.out.find("mark (Event 0) executed at time: 1.000000\n") != std::string::npos);
@@ -277,7 +278,7 @@ TEST_CASE("avsim-fdm: bad arguments give one line naming the problem and status 
       {base + "--end=1 --dt=0", "--dt"},
       {base + "--end=1 --dt=-0.01", "--dt"},
       {base + "--end=1 --rate=0", "--rate"},
-      {base + "--end=1 --csv=x.csv --property=no/such-property", "no/such-property"},
+      {base + "--end=1 --csv=x.csv --column=no/such-property", "no/such-property"},
       {base + "--end=1 --set=no/such-property=1", "no/such-property"},
       {base + "--end=1 --set=fcs/elevator-cmd-norm", "PROPERTY=VALUE"},
       {base + "--end=1 --set=fcs/elevator-cmd-norm=abc", "abc"},
@@ -381,7 +382,7 @@ TEST_CASE("avsim-fdm --planet=FILE: a non-rotating sphere with GM = 1.0e16 ft3/s
                              "' --aircraft=app_test_body --initfile=start --end=2 --rate=10";
   const Run r = run_app(root, common + " --planet='" + (root.dir / "planet_small_gm.xml").string() +
                                   "' --csv='" + csv.string() +
-                                  "' --property=velocities/v-down-fps --property=position/h-sl-ft");
+                                  "' --column=velocities/v-down-fps --column=position/h-sl-ft");
   INFO(r.err);
   REQUIRE(r.status == 0);
   const auto rows = parse_csv(read_file(csv));
@@ -398,4 +399,151 @@ TEST_CASE("avsim-fdm --planet=FILE: a non-rotating sphere with GM = 1.0e16 ft3/s
   CHECK(wrong.status == 1);
   CHECK(wrong.err.find("not_a_planet.xml") != std::string::npos);
   CHECK(wrong.err.find("<planet>") != std::string::npos);
+}
+
+TEST_CASE("avsim-fdm takes JSBSim's command line: --script relative to --root, positional script, "
+          "--property=NAME=VALUE, --simulation-rate, --catalog, --version and the flags",
+          "[apps][avsim-fdm]") {
+  if (!have_app()) return;
+  Root root;
+  const std::string r = "--root='" + root.dir.string() + "' ";
+  const fs::path csv = root.dir / "out.csv";
+
+  SECTION("--script=scripts/test.xml is found under --root, as JSBSim finds it") {
+    const Run run = run_app(root, r + "--script=scripts/test.xml --csv='" + csv.string() + "' --rate=8 --column=test/marker");
+    INFO(run.err);
+    REQUIRE(run.status == 0);
+    const auto rows = parse_csv(read_file(csv));
+    REQUIRE(rows.size() == 14);  // header + 0 .. 1.5 s at 8 Hz
+    CHECK(std::stod(rows.back()[1]) == 5.0);
+    CHECK(run.out.find("mark (Event 0) executed at time") != std::string::npos);
+  }
+  SECTION("the script as JSBSim's positional argument") {
+    const Run run = run_app(root, r + "'" + (root.dir / "scripts" / "test.xml").string() + "' --end=0.5");
+    INFO(run.err);
+    CHECK(run.status == 0);
+    const Run two = run_app(root, r + "scripts/test.xml --script=scripts/test.xml");
+    CHECK(two.status == 2);
+    CHECK(two.err.find("two scripts") != std::string::npos);
+  }
+  SECTION("--property=NAME=VALUE writes the value; a bare --property=NAME points to --column") {
+    const Run run = run_app(root, r + "--aircraft=app_test_body --initfile=start --end=0.5 --rate=2 --property=fcs/elevator-cmd-norm=0.25 "
+                                      "--csv='" + csv.string() + "' --column=fcs/elevator-pos-norm");
+    INFO(run.err);
+    REQUIRE(run.status == 0);
+    const auto rows = parse_csv(read_file(csv));
+    REQUIRE(rows.size() == 3);
+    CHECK(std::stod(rows[2][1]) == 0.25);
+    const Run bare = run_app(root, r + "--aircraft=app_test_body --initfile=start --end=0.5 --property=fcs/elevator-pos-norm");
+    CHECK(bare.status == 2);
+    CHECK(line_count(bare.err) == 1);
+    CHECK(bare.err.find("--column=fcs/elevator-pos-norm") != std::string::npos);
+    const Run unknown = run_app(root, r + "--aircraft=app_test_body --initfile=start --end=0.5 --property=no/such=1");
+    CHECK(unknown.status == 2);
+    CHECK(unknown.err.find("no/such") != std::string::npos);
+  }
+  SECTION("--simulation-rate: below 1 a step length, else a rate") {
+    for (const auto& [arg, dt] : {std::pair<std::string, double>{"64", 0.015625}, {"0.01", 0.01}}) {
+      const Run run = run_app(root, r + "--aircraft=app_test_body --initfile=start --end=0.5 --rate=2 --simulation-rate=" + arg +
+                                        " --csv='" + csv.string() + "' --column=simulation/dt");
+      INFO(arg << ": " << run.err);
+      REQUIRE(run.status == 0);
+      CHECK(std::stod(parse_csv(read_file(csv))[1][1]) == Approx(dt).epsilon(1e-12));
+    }
+    for (const char* bad : {"0", "-5", "fast"}) {
+      const Run run = run_app(root, r + "--aircraft=app_test_body --initfile=start --end=0.5 --simulation-rate=" + std::string(bad));
+      INFO(bad);
+      CHECK(run.status == 2);
+      CHECK(run.err.find("--simulation-rate") != std::string::npos);
+    }
+  }
+  SECTION("--catalog prints every property, the script's too, and flies nothing") {
+    const Run run = run_app(root, r + "--script=scripts/test.xml --catalog --csv='" + csv.string() + "'");
+    INFO(run.err);
+    REQUIRE(run.status == 0);
+    CHECK(run.out.find("  Property Catalog for app_test_body\n") != std::string::npos);
+    CHECK(run.out.find("\n    fcs/elevator-pos-norm\n") != std::string::npos);
+    CHECK(run.out.find("\n    test/marker\n") != std::string::npos);
+    CHECK(run.out.find("\n    position/h-sl-ft\n") != std::string::npos);
+    CHECK_FALSE(fs::exists(csv));
+  }
+  SECTION("--version, --nice, --nohighlight, --suspend (warned) and --realtime") {
+    const Run v = run_app(root, "--version");
+    CHECK(v.status == 0);
+    CHECK(v.out.rfind("avsim-fdm ", 0) == 0);
+    const Run flags = run_app(root, r + "--aircraft=app_test_body --initfile=start --end=0.25 --nice --nohighlight --suspend");
+    CHECK(flags.status == 0);
+    CHECK(flags.err.find("--suspend") != std::string::npos);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Run rt = run_app(root, r + "--aircraft=app_test_body --initfile=start --end=0.5 --realtime");
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    CHECK(rt.status == 0);
+    CHECK(wall_s >= 0.49);  // paced to the wall clock (the run alone takes a few ms)
+  }
+  SECTION("unknown options are refused, status 2") {
+    const Run run = run_app(root, r + "--aircraft=app_test_body --initfile=start --end=0.5 --frobnicate=3");
+    CHECK(run.status == 2);
+    CHECK(line_count(run.err) == 1);
+    CHECK(run.err.find("unknown option") != std::string::npos);
+    CHECK(run.err.find("--frobnicate") != std::string::npos);
+  }
+}
+
+TEST_CASE("avsim-fdm: a script's simulation/reset restarts the CSV rows from time 0", "[apps][avsim-fdm]") {
+  if (!have_app()) return;
+  Root root;
+  write_file(root.dir / "scripts" / "reset.xml", R"(<?xml version="1.0"?>
+<runscript name="reset once">
+  <use aircraft="app_test_body" initialize="start"/>
+  <run start="0" end="1" dt="0.0078125">
+    <property value="0" persistent="true">test/resets</property>
+    <event name="reset">
+      <condition logic="AND">
+        simulation/sim-time-sec ge 0.5
+        test/resets lt 1
+      </condition>
+      <set name="simulation/reset" value="1"/>
+      <set name="test/resets" value="1" type="delta"/>
+    </event>
+  </run>
+</runscript>
+)");
+  const fs::path csv = root.dir / "reset.csv";
+  const Run run = run_app(root, "--root='" + root.dir.string() + "' --script=scripts/reset.xml --rate=4 --csv='" + csv.string() +
+                                    "' --column=position/h-sl-ft --column=test/resets");
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const auto rows = parse_csv(read_file(csv));
+  // 0, 0.25, 0.5 s, then (reset at the 0.5 s pass, its row written there) 0, 0.25, 0.5, 0.75, 1.0 s:
+  // the second flight starts at the initial altitude again.
+  REQUIRE(rows.size() == 1 + 3 + 5);
+  const std::vector<double> times = {0, 0.25, 0.5, 0, 0.25, 0.5, 0.75, 1.0};
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    INFO("row " << k + 1);
+    CHECK(std::stod(rows[k + 1][0]) == Approx(times[k]).margin(1e-9));
+  }
+  CHECK(std::stod(rows[1][1]) == 5000.0);
+  CHECK(std::stod(rows[4][1]) == 5000.0);  // the row at the reset: the initial altitude
+  CHECK(std::stod(rows[3][1]) < 4996.5);  // 0.5 s of free fall: about 4 ft lower
+  CHECK(std::stod(rows.back()[2]) == 1.0);
+}
+
+TEST_CASE("avsim-fdm: the README's examples run from the source folder", "[apps][avsim-fdm]") {
+  if (!have_app()) return;
+  const fs::path data = test_paths::source_dir() / "data";
+  if (!fs::is_regular_file(data / "scripts" / "tactical_uav_elevator_doublet.xml")) {
+    WARN("skipping: data/scripts is absent");
+    return;
+  }
+  Root root;  // for the output files
+  const fs::path csv = root.dir / "readme.csv";
+  const std::string cd = "cd '" + test_paths::source_dir().string() + "' && '" + app().string() + "' ";
+  const std::string first = cd + "--root=data --aircraft=tactical_uav --initfile=cruise --end=2 --csv='" + csv.string() +
+                            "' --column=position/h-sl-ft --column=velocities/vc-kts --rate=10 >/dev/null 2>&1";
+  CHECK(std::system(first.c_str()) == 0);
+  CHECK(parse_csv(read_file(csv)).size() == 22);
+  const std::string second = cd + "--root=data --script=scripts/tactical_uav_elevator_doublet.xml --end=2 --csv='" +
+                             csv.string() + "' --column=attitude/theta-deg >/dev/null 2>&1";
+  CHECK(std::system(second.c_str()) == 0);
+  CHECK(parse_csv(read_file(csv)).size() == 22);
 }

@@ -308,7 +308,7 @@ TEST_CASE("avsim-fdm and the reference JSBSim fly our aircraft alike (airspeed w
         const fs::path our_log = root / ("avsim_" + name + ".log");
         std::string our_cmd = quoted(avsim_fdm) + " --root=" + quoted(our_root) + " --script=" + quoted(script) +
                               " --rate=10 --csv=" + quoted(our_csv);
-        for (const Quantity& q : kQuantities) our_cmd += std::string(" --property=") + q.property;
+        for (const Quantity& q : kQuantities) our_cmd += std::string(" --column=") + q.property;
         our_cmd += " > " + quoted(our_log) + " 2>&1";
         const int orc = conformance::run_command(our_cmd);
         if (orc != 0 || !fs::is_regular_file(our_csv)) {

@@ -95,7 +95,7 @@ int fly_case(const std::string& aircraft, const std::string& init, double dt, co
   cmd << (test_paths::binary_dir() / "apps/avsim-fdm/avsim-fdm").string()
       << " --root=" << (test_paths::source_dir() / "data").string() << " --aircraft=" << aircraft
       << " --initfile=" << init << " --end=30 --dt=" << dt << " --rate=10 --csv=" << out.string();
-  for (const Quantity& q : kQuantities) cmd << " --property=" << q.property;
+  for (const Quantity& q : kQuantities) cmd << " --column=" << q.property;
   command = cmd.str();
   const int rc = conformance::run_command(command);
   if (rc == 0) ours = conformance::read_csv(out);
