@@ -477,7 +477,7 @@ int run(int argc, char** argv) {
                   snapshot(model), wall_s, steps);
   }
   if (model.diverged()) {
-    return report(kExitRunError, "the model diverged (non-finite state) at t = " + std::to_string(model.time_s()) + " s");
+    return report(kExitRunError, model.divergence_report());
   }
   return trim_failed ? kExitRunError : kExitOk;
 }

@@ -314,6 +314,13 @@ class Model {
   double time_s() const;
   /// @return true if the state became non-finite and stepping stopped.
   bool diverged() const;
+  /// Explains a divergence (nothing is computed for it while stepping; this call reads what the
+  /// failing step left and the aircraft's files again): the time, the first non-finite quantity
+  /// (the property whose producer, a `<function>`, an FCS component or an engine, turned finite
+  /// inputs into a non-finite value, with its file and line), the loads and state parts that are
+  /// not finite, and the non-finite properties.
+  /// @return one line, empty when diverged() is false.
+  std::string divergence_report() const;
   /// @return the current state snapshot.
   const ModelState& state() const;
   /// @return the options.
