@@ -15,19 +15,22 @@
 /// | `<description>`                             | free text (root, event, notify)                   |
 /// | `<use aircraft= initialize=>`               | aircraft name; init file `aircraft/<a>/<i>.xml`   |
 /// | `<run start= end= dt=>`                     | times in s; dt overrides the model's step length  |
-/// | `<property value=>name</property>`          | declares a script property (Model::add_property)  |
-/// | `<event name= persistent= continuous=>`     | persistent: re-arms when the condition turns false; continuous: applies its sets every pass while the condition holds |
+/// | `<property value= persistent=>name</property>` | declares a script property (Model::add_property); persistent="true" keeps its value through a simulation/reset |
+/// | `<event name= persistent= continuous=>`     | persistent: re-arms when the condition turns false; continuous: applies its sets every pass while the condition holds (each true only for "true", as in JSBSim) |
 /// | `<condition logic="AND|OR">`                | lines `prop op value-or-prop`; op is one of `== != > >= < <= eq ne gt ge lt le`; nested `<condition>` |
 /// | `<delay>`                                   | s between the trigger and the actions             |
-/// | `<set name= value= type= action= tc=>`      | type FG_VALUE (default), FG_DELTA, FG_BOOL; action FG_STEP (default), FG_RAMP (linear over tc s), FG_EXP (time constant tc s); value may come from a child `<function>` |
-/// | `<notify>` with `<property caption=>`       | reports time, event name and the values           |
+/// | `<set name= value= type= action= tc=>`      | type value (default), delta, bool; action step (default), ramp (linear over tc s), exp (time constant tc s); matched as JSBSim does, in any case, with or without FG_; tc defaults to 1 s; value may come from a child `<function>` |
+/// | `<notify>` with `<property caption=>`       | reports time, event name, the notify's own `<description>` and the values |
 ///
 /// `<output>` and `<input>` elements are ignored with a warning (avsim-fdm writes CSV itself);
 /// any other unknown element is warned about, naming its file and line. A malformed script
 /// throws fdm::XmlError naming file and line.
 ///
 /// Setting `simulation/do_simple_trim` from an event goes through Model::set_property, which trims
-/// as JSBSim does.
+/// as JSBSim does. Writing `simulation/reset` puts the model back at its initial conditions
+/// (Model::set_property) and the runner re-arms every event and resets the script's non-persistent
+/// properties, at the write (reset_count() counts them). `simulation/terminate` written non-zero
+/// ends the run after the next step.
 ///
 /// Example:
 /// @code
