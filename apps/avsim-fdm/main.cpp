@@ -444,6 +444,11 @@ int run(int argc, char** argv) {
   };
   int resets_seen = 0;
   if (runner) {
+    // The row at time 0 is the initial state (written above, as JSBSim's first row); each later
+    // row is written after the event pass at its time, as JSBSim's executive writes its output
+    // after the script in each frame: a row at the time of a trim shows the trimmed state (it
+    // showed the state before the trim, the next row the trimmed one), a row at the time of a
+    // control input the new command (the state answers from the next step on, in both).
     while (runner->run_events()) {
       if (runner->reset_count() != resets_seen) {
         // simulation/reset: the model is back at time 0; JSBSim starts a new output file there, the
@@ -452,12 +457,14 @@ int run(int argc, char** argv) {
         next_row = 0;
         maybe_write();  // the row at time 0 of the new flight
         realtime_offset_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      } else if (steps > 0) {
+        maybe_write();
       }
       model.step();
       ++steps;
-      maybe_write();
       pace();
     }
+    maybe_write();  // the last step's row (no pass follows it)
   } else {
     const std::int64_t n = static_cast<std::int64_t>(std::llround(end_s / model_options.dt_s));
     const std::int64_t total = (static_cast<double>(n) * model_options.dt_s + tol >= end_s) ? n : n + 1;

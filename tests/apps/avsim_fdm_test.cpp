@@ -257,7 +257,9 @@ TEST_CASE("avsim-fdm: --script runs the events, notifies and sets the end and dt
     INFO("t = " << t);
     CHECK(t == Approx(0.125 * static_cast<double>(k - 1)).margin(1e-9));
     CHECK(std::stod(rows[k][2]) == 0.0078125);  // the script's dt
-    CHECK(std::stod(rows[k][1]) == (t > 1.0 ? 5.0 : 0.0));
+    // Set by the event pass at 1.0 s, which runs before the row at 1.0 s is written (as JSBSim
+    // writes its output after the script in each frame).
+    CHECK(std::stod(rows[k][1]) == (t > 1.0 - 1e-9 ? 5.0 : 0.0));
   }
 }
 
@@ -514,17 +516,18 @@ TEST_CASE("avsim-fdm: a script's simulation/reset restarts the CSV rows from tim
   INFO(run.err);
   REQUIRE(run.status == 0);
   const auto rows = parse_csv(read_file(csv));
-  // 0, 0.25, 0.5 s, then (reset at the 0.5 s pass, its row written there) 0, 0.25, 0.5, 0.75, 1.0 s:
-  // the second flight starts at the initial altitude again.
-  REQUIRE(rows.size() == 1 + 3 + 5);
-  const std::vector<double> times = {0, 0.25, 0.5, 0, 0.25, 0.5, 0.75, 1.0};
+  // 0, 0.25 s, then the reset in the pass at 0.5 s (before that row, as JSBSim's old file ends
+  // with the frame before the reset), then 0, 0.25, 0.5, 0.75, 1.0 s: the second flight starts at
+  // the initial altitude again.
+  REQUIRE(rows.size() == 1 + 2 + 5);
+  const std::vector<double> times = {0, 0.25, 0, 0.25, 0.5, 0.75, 1.0};
   for (std::size_t k = 0; k < times.size(); ++k) {
     INFO("row " << k + 1);
     CHECK(std::stod(rows[k + 1][0]) == Approx(times[k]).margin(1e-9));
   }
   CHECK(std::stod(rows[1][1]) == 5000.0);
-  CHECK(std::stod(rows[4][1]) == 5000.0);  // the row at the reset: the initial altitude
-  CHECK(std::stod(rows[3][1]) < 4996.5);  // 0.5 s of free fall: about 4 ft lower
+  CHECK(std::stod(rows[3][1]) == 5000.0);  // the row at the reset: the initial altitude
+  CHECK(std::stod(rows[2][1]) < 4999.2);  // 0.25 s of free fall: about 1 ft lower
   CHECK(std::stod(rows.back()[2]) == 1.0);
 }
 
@@ -546,4 +549,46 @@ TEST_CASE("avsim-fdm: the README's examples run from the source folder", "[apps]
                              csv.string() + "' --column=attitude/theta-deg >/dev/null 2>&1";
   CHECK(std::system(second.c_str()) == 0);
   CHECK(parse_csv(read_file(csv)).size() == 22);
+}
+
+TEST_CASE("avsim-fdm: the CSV row at the time of a trim shows the trimmed state, as JSBSim's", "[apps][avsim-fdm]") {
+  if (!have_app()) return;
+  const fs::path data = test_paths::source_dir() / "data";
+  if (!fs::is_regular_file(data / "aircraft" / "tactical_uav" / "cruise.xml")) {
+    WARN("skipping: data/aircraft/tactical_uav is absent");
+    return;
+  }
+  Root root;
+  // Untrimmed from the init file for 0.25 s, then a full trim: the reference JSBSim 2020.3 writes
+  // its row at 0.2583 s trimmed (vtrue 80.990 kt, theta 5.525 deg; the row before 0.492 deg).
+  write_file(root.dir / "scripts" / "late_trim.xml", R"(<?xml version="1.0"?>
+<runscript name="late trim">
+  <use aircraft="tactical_uav" initialize="cruise"/>
+  <run start="0.0" end="0.4" dt="0.00833333333">
+    <event name="Trim">
+      <condition>simulation/sim-time-sec ge 0.25</condition>
+      <set name="fcs/mixture-cmd-norm" value="1"/>
+      <set name="simulation/do_simple_trim" value="1"/>
+    </event>
+  </run>
+</runscript>
+)");
+  const fs::path csv = root.dir / "trim.csv";
+  const Run run = run_app(root, "--root='" + data.string() + "' --script='" + (root.dir / "scripts" / "late_trim.xml").string() +
+                                    "' --rate=120 --csv='" + csv.string() + "' --column=velocities/vtrue-kts --column=attitude/theta-deg");
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const auto rows = parse_csv(read_file(csv));
+  std::size_t at = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    if (std::abs(std::stod(rows[k][0]) - 0.2583333332) < 1e-6) at = k;
+  }
+  REQUIRE(at > 1);
+  REQUIRE(at + 1 < rows.size());
+  const double theta_before = std::stod(rows[at - 1][2]), theta_at = std::stod(rows[at][2]);
+  const double theta_next = std::stod(rows[at + 1][2]);
+  CHECK(std::stod(rows[at][1]) == Approx(80.99).margin(1e-6));  // the trim holds the init file's airspeed
+  CHECK(std::abs(theta_at - theta_next) < 1e-3);                // trimmed: steady from this row on
+  CHECK(theta_at - theta_before > 4.0);                         // the row before is the untrimmed flight
+  CHECK(theta_at == Approx(5.525).margin(0.05));                // JSBSim's 5.525 (trims differ by 0.04 deg)
 }
