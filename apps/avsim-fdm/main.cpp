@@ -72,8 +72,10 @@ std::optional<double> parse_double(const std::string& text) {
 }
 
 fs::path default_root(const char* argv0) {
-  const fs::path source = AVSIM_FDM_SOURCE_DATA_DIR;
   std::error_code ec;
+  // JSBSim's default root is the current folder: a JSBSim tree (aircraft/ here) is used as it is.
+  if (fs::is_directory("aircraft", ec)) return ".";
+  const fs::path source = AVSIM_FDM_SOURCE_DATA_DIR;
   if (fs::is_directory(source / "aircraft", ec)) return source;
   const fs::path installed = AVSIM_FDM_INSTALL_DATA_DIR;
   if (fs::is_directory(installed / "aircraft", ec)) return installed;

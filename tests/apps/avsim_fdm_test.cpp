@@ -420,6 +420,11 @@ TEST_CASE("avsim-fdm takes JSBSim's command line: --script relative to --root, p
     CHECK(std::stod(rows.back()[1]) == 5.0);
     CHECK(run.out.find("mark (Event 0) executed at time") != std::string::npos);
   }
+  SECTION("without --root, a current folder holding aircraft/ is the root, as JSBSim's default") {
+    const std::string command = "cd '" + root.dir.string() + "' && '" + app().string() +
+                                "' --script=scripts/test.xml --end=0.5 >/dev/null 2>&1";
+    CHECK(std::system(command.c_str()) == 0);
+  }
   SECTION("the script as JSBSim's positional argument") {
     const Run run = run_app(root, r + "'" + (root.dir / "scripts" / "test.xml").string() + "' --end=0.5");
     INFO(run.err);
