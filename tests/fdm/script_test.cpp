@@ -545,6 +545,7 @@ TEST_CASE("script: action= and type= as JSBSim reads them (any case, FG_ prefix 
     <property value="0">test/exp</property>
     <property value="0">test/value</property>
     <property value="0">test/unknown</property>
+    <property value="0">test/bool</property>
     <event name="lower case">
       <condition>simulation/sim-time-sec ge 0.5</condition>
       <set name="test/ramp" value="4" action="ramp" tc="0.5"/>
@@ -554,6 +555,7 @@ TEST_CASE("script: action= and type= as JSBSim reads them (any case, FG_ prefix 
       <set name="test/exp" value="1" action="exp" tc="0.25"/>
       <set name="test/value" value="3" type="value" action="step"/>
       <set name="test/unknown" value="5" action="FG_JUMP"/>
+      <set name="test/bool" value="2" type="FG_BOOL"/>
     </event>
 )";
   const fdm::Script s = fdm::Script::load_string(script_text(body, R"(end="2" dt="0.0078125")"), "lower.xml");
@@ -574,6 +576,7 @@ TEST_CASE("script: action= and type= as JSBSim reads them (any case, FG_ prefix 
   CHECK(model.property("test/exp") == Approx(1.0 - std::exp(-1.0)).margin(1e-9));
   CHECK(model.property("test/value") == 3.0);
   CHECK(model.property("test/unknown") == 5.0);  // an unknown action is JSBSim's default, a step
+  CHECK(model.property("test/bool") == 2.0);     // FG_BOOL writes the value as FG_VALUE, as JSBSim
   run_to(1.5);
   CHECK(model.property("test/ramp") == 4.0);
   CHECK(model.property("test/ramp_default_tc") == 2.0);

@@ -68,7 +68,7 @@ const char* to_string(ScriptAction a);
 enum class ScriptValueType {
   Value,  ///< FG_VALUE: the new value
   Delta,  ///< FG_DELTA: added to the value the property had when the event fired
-  Bool,   ///< FG_BOOL: the new value (0 or 1)
+  Bool,   ///< FG_BOOL: the new value, written as FG_VALUE writes it (as JSBSim does)
 };
 /// @return the JSBSim name of a value type, e.g. "FG_DELTA".
 const char* to_string(ScriptValueType t);

@@ -208,9 +208,7 @@ SetSpec parse_set(const xml::Element& e) {
   if (s.action != ScriptAction::Step && (!(s.tc_s > 0.0) || !std::isfinite(s.tc_s))) {
     e.fail("<set> tc must be a positive time (s), found '" + e.attribute("tc") + "'");
   }
-  if (s.type == ScriptValueType::Bool && !s.function && s.value != 0.0 && s.value != 1.0) {
-    e.fail("<set type=\"FG_BOOL\"> value must be 0 or 1, found '" + e.attribute("value") + "'");
-  }
+  // FG_BOOL writes the value as FG_VALUE does, as in JSBSim (FGScript treats both alike).
   return s;
 }
 
@@ -446,7 +444,6 @@ struct ScriptRunner::Impl {
   void compute_target(BoundSet& s, const double* values) {
     if (s.has_function) s.value = s.function.evaluate(values, nullptr);
     s.target_value = s.spec->type == ScriptValueType::Delta ? s.original + s.value : s.value;
-    if (s.spec->type == ScriptValueType::Bool) s.target_value = s.target_value != 0.0 ? 1.0 : 0.0;
     s.span = s.target_value - s.original;
   }
 
