@@ -169,7 +169,7 @@ TEST_CASE("avsim-fdm and the reference JSBSim roll, steer and brake the light ai
     const fs::path our_log = root / (std::string("avsim_") + name + ".log");
     std::string our_cmd = conformance::quoted(avsim_fdm) + " --root=" + conformance::quoted(data) +
                           " --script=" + conformance::quoted(script) + " --rate=10 --csv=" + conformance::quoted(our_csv);
-    for (const char* p : kProperties) our_cmd += std::string(" --property=") + p;
+    for (const char* p : kProperties) our_cmd += std::string(" --column=") + p;
     our_cmd += " > " + conformance::quoted(our_log) + " 2>&1";
     const int orc = conformance::run_command(our_cmd);
     if (orc != 0 || !fs::is_regular_file(our_csv)) {

@@ -195,7 +195,7 @@ TEST_CASE("avsim-fdm and the reference JSBSim agree on rockets, an engine-off gl
     const fs::path our_csv = root / ("avsim_" + name + ".csv");
     std::string our_cmd = quoted(avsim_fdm) + " --root=" + quoted(root) + " --script=" +
                           quoted(root / "scripts" / (name + ".xml")) + " --rate=10 --csv=" + quoted(our_csv);
-    for (const Check& k : checks) our_cmd += std::string(" --property=") + k.property;
+    for (const Check& k : checks) our_cmd += std::string(" --column=") + k.property;
     our_cmd += " > " + quoted(root / ("avsim_" + name + ".log")) + " 2>&1";
     const int orc = conformance::run_command(our_cmd);
     if (orc != 0 || !fs::is_regular_file(our_csv)) {

@@ -127,7 +127,7 @@ Flight fly_both(const fs::path& jsbsim, const fs::path& avsim_fdm, const fs::pat
   const fs::path our_log = work_dir / ("avsim_" + script + ".log");
   std::string our_cmd = quoted(avsim_fdm) + " --root=" + quoted(data_root) + " --script=" +
                         quoted(data_root / "scripts" / (script + ".xml")) + " --rate=10 --csv=" + quoted(our_csv);
-  for (const std::string& p : properties) our_cmd += " --property=" + p;
+  for (const std::string& p : properties) our_cmd += " --column=" + p;
   our_cmd += " > " + quoted(our_log) + " 2>&1";
   const int orc = run_command(our_cmd);
   if (orc != 0 || !fs::is_regular_file(our_csv)) {

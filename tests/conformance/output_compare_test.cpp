@@ -28,7 +28,7 @@
 #include <tuple>
 #include <vector>
 
-#include "reference_jsbsim.hpp"
+#include "jsbsim_reference.hpp"
 #include "csv_table.hpp"
 #include "test_paths.hpp"
 
@@ -174,7 +174,7 @@ struct Programs {
 std::optional<Programs> programs(const std::string& name) {
   const auto jsbsim = conformance::reference_jsbsim();
   if (!jsbsim) {
-    if (conformance::running_in_ci()) FAIL("no reference JSBSim binary, and CI=true");
+    if (conformance::in_ci()) FAIL("no reference JSBSim binary, and CI=true");
     WARN("SKIPPED: no reference JSBSim binary (set AVSIM_REFERENCE_JSBSIM or run scripts/install-deps)");
     return std::nullopt;
   }

@@ -77,7 +77,7 @@ NetFdmSources make_net_fdm_sources(const Model& model) {
     w.wow = c.wow;
     w.compression_ft = c.compression_ft;
     w.steer_deg = f(indexed("gear/unit", i, "steering-angle-deg"));
-    w.max_steer_deg = c.max_steer_rad * units::kRadToDeg;
+    w.max_steer_deg = c.max_steer_deg;
     w.retractable = c.retractable;
     s.wheels.push_back(w);
   }
