@@ -129,12 +129,64 @@ bool AtmosphereOptions::is_valid(std::string* error) const {
       sea_level_pressure_pa > 150000.0) {
     return fail("sea_level_pressure_pa", sea_level_pressure_pa, "[50000, 150000] Pa");
   }
+  if (!std::isfinite(sea_level_graded_delta_temperature_k) || sea_level_graded_delta_temperature_k < -150.0 ||
+      sea_level_graded_delta_temperature_k > 150.0) {
+    return fail("sea_level_graded_delta_temperature_k", sea_level_graded_delta_temperature_k, "[-150, 150] K");
+  }
   return true;
 }
+
+namespace {
+// Top of JSBSim's graded temperature delta (its temperature table ends at 91 km') [m'].
+constexpr double kGradedDeltaTop_m = 91000.0;
+}  // namespace
 
 Atmosphere::Atmosphere(const AtmosphereOptions& options) : options_(options) {
   std::string error;
   if (!options_.is_valid(&error)) throw std::invalid_argument(error);
+  offset_profile_ = options_.uses_offset_profile();
+  if (!offset_profile_) return;
+  // The offset day's layers: base temperatures and gradients, then the base pressures upwards
+  // from the sea-level pressure (JSBSim's CalculatePressureBreakpoints).
+  const LayerTable& t = table();
+  const double bias = options_.delta_temperature_k;
+  const double grade = options_.sea_level_graded_delta_temperature_k / kGradedDeltaTop_m;  // K/m'
+  for (int i = 0; i < kLayerCount; ++i) {
+    base_temperature_k_[i] = t.temperature_k[i] + bias + grade * (kGradedDeltaTop_m - kBaseAltitude_m[i]);
+    lapse_k_m_[i] = kLapseRate_k_m[i] - grade;
+  }
+  base_pressure_pa_[0] = options_.sea_level_pressure_pa;
+  for (int i = 1; i < kLayerCount; ++i) {
+    const double lapse = lapse_k_m_[i - 1];
+    const double dh = kBaseAltitude_m[i] - kBaseAltitude_m[i - 1];
+    base_pressure_pa_[i] = layer_pressure(base_pressure_pa_[i - 1], base_temperature_k_[i - 1], lapse,
+                                          lapse == 0.0 ? 0.0 : kG0 / (kR * lapse), dh);
+  }
+}
+
+AtmosphereState Atmosphere::offset_day_at(double geometric_alt_m, bool viscosity) const {
+  const double h = geopotential(clamp_geometric(geometric_alt_m));
+  const int i = layer_of(h);
+  const double dh = h - kBaseAltitude_m[i];
+  const double lapse = lapse_k_m_[i];
+  const double base_t = base_temperature_k_[i];
+  AtmosphereState s;
+  // the temperature: the layer's line below 91 km', the offset standard temperature above
+  double t_std = 0.0, p_std = 0.0;
+  if (h <= kGradedDeltaTop_m) {
+    s.temperature_k = base_t + lapse * dh;
+  } else {
+    standard_tp(h, &t_std, &p_std);
+    s.temperature_k = t_std + options_.delta_temperature_k;
+  }
+  s.pressure_pa = layer_pressure(base_pressure_pa_[i], base_t, lapse, lapse == 0.0 ? 0.0 : kG0 / (kR * lapse), dh);
+  s.density_kg_m3 = s.pressure_pa / (kR * s.temperature_k);
+  s.speed_of_sound_m_s = std::sqrt(kGamma * kR * s.temperature_k);
+  if (viscosity) {
+    s.dynamic_viscosity_pa_s = sutherland_viscosity_pa_s(s.temperature_k);
+    s.kinematic_viscosity_m2_s = s.dynamic_viscosity_pa_s / s.density_kg_m3;
+  }
+  return s;
 }
 
 double geopotential_from_geometric_m(double geometric_alt_m) {

@@ -77,15 +77,38 @@ struct AtmosphereState {
 };
 
 /// Options of a non-standard atmosphere. Slots:
-/// | name                    | type   | unit | default  | valid range                     |
-/// |-------------------------|--------|------|----------|---------------------------------|
-/// | delta_temperature_k     | double | K    | 0        | finite, [-150, +150]            |
-/// | sea_level_pressure_pa   | double | Pa   | 101325   | finite, [50 000, 150 000]       |
+/// | name                                 | type   | unit | default  | valid range               |
+/// |--------------------------------------|--------|------|----------|---------------------------|
+/// | delta_temperature_k                  | double | K    | 0        | finite, [-150, +150]      |
+/// | sea_level_pressure_pa                | double | Pa   | 101325   | finite, [50 000, 150 000] |
+/// | sea_level_graded_delta_temperature_k | double | K    | 0        | finite, [-150, +150]      |
+/// | pressure_follows_temperature         | bool   | -    | false    | any                       |
+///
+/// With pressure_follows_temperature (JSBSim's FGStandardAtmosphere, set by the properties
+/// `atmosphere/delta-T`, `atmosphere/SL-graded-delta-T` and `atmosphere/P-sl-psf`), a day with a
+/// temperature offset or graded delta is hydrostatic: the temperature at geopotential H is
+/// T_std(H) + delta_temperature + G (H_f - H) below H_f = 91 km' (G = graded delta / H_f, each
+/// layer's gradient less G; the offset alone above H_f), and the pressure follows from it layer
+/// by layer up from the sea-level pressure, p = p_b (T_b / (T_b + L (H - H_b)))^(g0 / (R L))
+/// (exp(-g0 (H - H_b) / (R T_b)) where L = 0), T_b the layer base's offset temperature. Without
+/// it the offset only shifts the temperature and the graded delta is ignored.
 struct AtmosphereOptions {
   /// Temperature offset added at every altitude (JSBSim "temperature bias") [K].
   double delta_temperature_k{0.0};
   /// Pressure at 0 m geopotential altitude; the pressure profile is scaled by this / 101325 [Pa].
   double sea_level_pressure_pa{kStdSeaLevelPressure_pa};
+  /// Sea-level temperature delta faded out linearly to 0 at 91 km geopotential (JSBSim's
+  /// `atmosphere/SL-graded-delta-T`); used only with pressure_follows_temperature [K].
+  double sea_level_graded_delta_temperature_k{0.0};
+  /// The pressure profile of the offset day (JSBSim's), instead of the standard one.
+  bool pressure_follows_temperature{false};
+
+  /// @return true when the hydrostatic profile of an offset day applies (the option is set and
+  ///         an offset or graded delta is not zero).
+  [[nodiscard]] bool uses_offset_profile() const {
+    return pressure_follows_temperature &&
+           (delta_temperature_k != 0.0 || sea_level_graded_delta_temperature_k != 0.0);
+  }
 
   /// Checks the slots against the table above.
   /// @param error if not null and the options are invalid, receives a message naming the slot,
@@ -265,6 +288,7 @@ class Atmosphere {
   /// @param geometric_alt_m geometric altitude above mean sea level [m] (clamped to the model).
   /// @return the air state.
   [[nodiscard]] AtmosphereState at_geometric(double geometric_alt_m) const {
+    if (offset_profile_) return offset_day_at(geometric_alt_m, true);
     return atmosphere_at_geometric(geometric_alt_m, options_.delta_temperature_k,
                                    options_.sea_level_pressure_pa);
   }
@@ -276,6 +300,7 @@ class Atmosphere {
   /// @return the air state (pressure within a few ulp of at_geometric()'s).
   [[nodiscard]] AtmosphereState at_geometric(double geometric_alt_m, AtmosphereTrack& track,
                                              bool viscosity = true) const {
+    if (offset_profile_) return offset_day_at(geometric_alt_m, viscosity);
     return atmosphere_at_geometric(geometric_alt_m, options_.delta_temperature_k,
                                    options_.sea_level_pressure_pa, track, viscosity);
   }
@@ -283,7 +308,14 @@ class Atmosphere {
   [[nodiscard]] const AtmosphereOptions& options() const { return options_; }
 
  private:
+  // The hydrostatic offset day (options_.uses_offset_profile()), see AtmosphereOptions.
+  AtmosphereState offset_day_at(double geometric_alt_m, bool viscosity) const;
   AtmosphereOptions options_{};
+  bool offset_profile_{false};
+  // Per layer of the offset day: base temperature [K], base pressure [Pa], gradient [K/m'].
+  double base_temperature_k_[8]{};
+  double base_pressure_pa_[8]{};
+  double lapse_k_m_[8]{};
 };
 
 }  // namespace fdm

@@ -162,6 +162,9 @@ inline constexpr PropertyIndex kNoProperty = -1;
   X(AtmospherePTurbRadSec, "atmosphere/p-turb-rad_sec") \
   X(AtmosphereQTurbRadSec, "atmosphere/q-turb-rad_sec") \
   X(AtmosphereRTurbRadSec, "atmosphere/r-turb-rad_sec") \
+  X(AtmosphereTotalWindNorthFps, "atmosphere/total-wind-north-fps") \
+  X(AtmosphereTotalWindEastFps, "atmosphere/total-wind-east-fps") \
+  X(AtmosphereTotalWindDownFps, "atmosphere/total-wind-down-fps") \
   X(InertiaMassSlugs, "inertia/mass-slugs") \
   X(InertiaWeightLbs, "inertia/weight-lbs") \
   X(InertiaEmptyWeightLbs, "inertia/empty-weight-lbs") \

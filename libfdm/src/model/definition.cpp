@@ -6,6 +6,7 @@
 #include "fdm/error.hpp"
 #include "fdm/model.hpp"
 #include "fdm/units.hpp"
+#include "model/atmosphere_inputs.hpp"
 #include "model/definition_impl.hpp"
 #include "propulsion/propulsion.hpp"
 #include "systems/systems.hpp"
@@ -420,6 +421,7 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   d->alpha_max_rad = c.intern("aero/alpha-max-rad");
   d->alpha_min_rad = c.intern("aero/alpha-min-rad");
   d->stall_hyst_norm = c.intern("aero/stall-hyst-norm");
+  intern_atmosphere_inputs(c);  // JSBSim's atmosphere/ gust, turbulence and temperature inputs
 
   // LoadOptions and the template functions (math/templates.hpp) hold for everything loaded below.
   LoadSettingsScope load_settings_scope(options);

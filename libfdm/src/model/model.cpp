@@ -107,7 +107,9 @@ void ModelImpl::update_R_eci_from_body() const {
 const AtmosphereState& ModelImpl::sea_level_atmosphere() {
   const AtmosphereOptions& o = atmosphere.options();
   if (!have_sea_level || o.delta_temperature_k != sea_level_key.delta_temperature_k ||
-      o.sea_level_pressure_pa != sea_level_key.sea_level_pressure_pa) {
+      o.sea_level_pressure_pa != sea_level_key.sea_level_pressure_pa ||
+      o.sea_level_graded_delta_temperature_k != sea_level_key.sea_level_graded_delta_temperature_k ||
+      o.pressure_follows_temperature != sea_level_key.pressure_follows_temperature) {
     sea_level = atmosphere.at_geometric(0.0);
     sea_level_key = o;
     have_sea_level = true;
@@ -787,8 +789,12 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv, bool ac
   s.body_rates_inertial_rad_s = w_bi;
   s.mass_kg = m.mass.mass_kg;
 
-  // Air data.
-  const Eigen::Vector3d wind_ned = m.wind.wind_ned_m_s();
+  // Air data. The wind: libfdm's steady wind (shear, own turbulence) and JSBSim's gusts and
+  // turbulence while they are on.
+  const Eigen::Vector3d& steady_wind_ned = m.wind.wind_ned_m_s();
+  pub.steady_wind_ned_m_s = steady_wind_ned;
+  Eigen::Vector3d wind_ned = steady_wind_ned;
+  if (m.disturbances_on) wind_ned += m.disturbances.wind_ned_fps() * u::kFtToM;
   s.wind_ned_m_s = wind_ned;
   // In calm air (the wind exactly zero) the air velocity is the body velocity: subtracting the
   // rotated zero changes no value (only an exactly -0 component could turn +0).
@@ -824,7 +830,8 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv, bool ac
   s.alpha_rad = alpha;
   s.beta_rad = beta;
   s.dynamic_pressure_pa = qbar;
-  const Eigen::Vector3d w_turb = m.wind.turbulence_rates_body_rad_s();
+  Eigen::Vector3d w_turb = m.wind.turbulence_rates_body_rad_s();
+  if (m.disturbances_on) w_turb += m.disturbances.turbulence_rates_body_rad_s();
   pub.turbulence_rates_body_rad_s = w_turb;
   const Eigen::Vector3d w_aero = w_be - w_turb;
   pub.have_derivative = deriv != nullptr;
@@ -858,9 +865,9 @@ void publish_core(ModelImpl& m, double* v, const RigidDerivative* deriv, bool ac
   set(CP::AtmosphereRhoSlugsFt3, rho_slug);
   set(CP::AtmospherePPsf, atm.pressure_pa * (1.0 / u::kPsfToPa));
   set(CP::AtmosphereAFps, atm.speed_of_sound_m_s * kFtPerM);
-  set(CP::AtmosphereWindNorthFps, wind_ned.x() * kFtPerM);
-  set(CP::AtmosphereWindEastFps, wind_ned.y() * kFtPerM);
-  set(CP::AtmosphereWindDownFps, wind_ned.z() * kFtPerM);
+  set(CP::AtmosphereWindNorthFps, steady_wind_ned.x() * kFtPerM);
+  set(CP::AtmosphereWindEastFps, steady_wind_ned.y() * kFtPerM);
+  set(CP::AtmosphereWindDownFps, steady_wind_ned.z() * kFtPerM);
   set(CP::PropulsionPtLbsSqft, (atm.pressure_pa + qc) * (1.0 / u::kPsfToPa));
   if (accelerations) publish_accelerations_with(m, v, R_i_b);
 }
@@ -922,16 +929,24 @@ void publish_air_extras(ModelImpl& m, double* v) {
   const double agl_ft = s.altitude_agl_m * kFtPerM;
   set(CP::AeroHBCgFt, d.wing_span_ft > 0 ? agl_ft / d.wing_span_ft : 0.0);
   set(CP::AeroHBMacFt, d.wing_span_ft > 0 ? agl_ft / d.wing_span_ft : 0.0);
-  const Eigen::Vector3d& wind_ned = s.wind_ned_m_s;
-  set(CP::AtmosphereWindMagFps, wind_ned.norm() * kFtPerM);
-  // The wind's direction changes only with the wind (steady in most runs).
-  if (std::memcmp(wind_ned.data(), m.psiw_wind_ned_m_s.data(), 3 * sizeof(double)) != 0) {  // bits: -0 differs
-    double psiw = std::atan2(wind_ned.y(), wind_ned.x());
-    if (psiw < 0) psiw += 2.0 * u::kPi;
-    m.psiw_rad = psiw;
-    m.psiw_wind_ned_m_s = wind_ned;
+  // JSBSim's wind-mag-fps and psiw-rad are of the steady wind; total-wind-* of all of it.
+  const Eigen::Vector3d& steady_ned = m.published.steady_wind_ned_m_s;
+  set(CP::AtmosphereWindMagFps, steady_ned.norm() * kFtPerM);
+  // The wind's heading changes only with the wind (steady in most runs); JSBSim keeps it while
+  // the north component is 0.
+  if (std::memcmp(steady_ned.data(), m.psiw_wind_ned_m_s.data(), 3 * sizeof(double)) != 0) {  // bits: -0 differs
+    if (steady_ned.x() != 0.0) {
+      double psiw = std::atan2(steady_ned.y(), steady_ned.x());
+      if (psiw < 0) psiw += 2.0 * u::kPi;
+      m.psiw_rad = psiw;
+    }
+    m.psiw_wind_ned_m_s = steady_ned;
   }
   set(CP::AtmospherePsiwRad, m.psiw_rad);
+  const Eigen::Vector3d& total_ned = s.wind_ned_m_s;
+  set(CP::AtmosphereTotalWindNorthFps, total_ned.x() * kFtPerM);
+  set(CP::AtmosphereTotalWindEastFps, total_ned.y() * kFtPerM);
+  set(CP::AtmosphereTotalWindDownFps, total_ned.z() * kFtPerM);
   const Eigen::Vector3d& w_turb = m.published.turbulence_rates_body_rad_s;
   set(CP::AtmospherePTurbRadSec, w_turb.x());
   set(CP::AtmosphereQTurbRadSec, w_turb.y());
@@ -1189,7 +1204,8 @@ constexpr std::uint32_t core_output_group(CoreProperty p) {
     case CP::AeroAlphaDeg: case CP::AeroBetaDeg: case CP::AeroMagBetaRad: case CP::AeroMagBetaDeg:
     case CP::AeroAlphaWingRad: case CP::AeroHBCgFt: case CP::AeroHBMacFt: case CP::AtmosphereWindMagFps:
     case CP::AtmospherePsiwRad: case CP::AtmospherePTurbRadSec: case CP::AtmosphereQTurbRadSec:
-    case CP::AtmosphereRTurbRadSec:
+    case CP::AtmosphereRTurbRadSec: case CP::AtmosphereTotalWindNorthFps: case CP::AtmosphereTotalWindEastFps:
+    case CP::AtmosphereTotalWindDownFps:
       return kOutputsAirExtras;
     case CP::SimulationDtSec: case CP::SimulationFrame: case CP::PositionHSlFt: case CP::PositionHAglFt:
     case CP::VelocitiesPRadSec: case CP::VelocitiesQRadSec: case CP::VelocitiesRRadSec:
@@ -1268,8 +1284,10 @@ Model::Model(std::shared_ptr<const AircraftDefinition> definition, const ModelOp
   impl_->options = options;
   impl_->rng.state = options.seed * 0x2545F4914F6CDD1Dull + 1;
   impl_->wind.reset(options.seed ^ 0x5DEECE66Dull);
+  impl_->disturbances.reseed(options.seed ^ 0x2B992DDFA23249D6ull);
   const PropertyCatalog& c = impl_->def->catalog;
   values_ = c.make_values();
+  impl_->atmosphere_inputs.find_in(c);
   impl_->pitch_trim_cmd = c.find("fcs/pitch-trim-cmd-norm");
   impl_->roll_trim_cmd = c.find("fcs/roll-trim-cmd-norm");
   impl_->yaw_trim_cmd = c.find("fcs/yaw-trim-cmd-norm");
@@ -1323,7 +1341,7 @@ void Model::step() {
     // set_property) since the last publication becomes the steady wind, as JSBSim ties these
     // properties to its wind vector. Unwritten, they hold exactly what was published.
     using CP = CoreProperty;
-    const Eigen::Vector3d published_fps = m.state.wind_ned_m_s * (1.0 / u::kFtToM);
+    const Eigen::Vector3d published_fps = m.published.steady_wind_ned_m_s * (1.0 / u::kFtToM);
     const Eigen::Vector3d written_fps(v[index(CP::AtmosphereWindNorthFps)],
                                       v[index(CP::AtmosphereWindEastFps)],
                                       v[index(CP::AtmosphereWindDownFps)]);
@@ -1332,6 +1350,7 @@ void Model::step() {
     }
   }
   m.wind.step(m.options.dt_s, m.state.altitude_agl_m, m.state.true_airspeed_m_s, m.R_ned_from_body);
+  if (m.disturbances_on) internal::step_disturbances(m, v);
   internal::publish_step_outputs(m, v, &m.last_derivative);
   if (!finite) m.diverged = true;
 }

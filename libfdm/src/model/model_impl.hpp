@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "fdm/atmosphere.hpp"
+#include "fdm/disturbances.hpp"
 #include "fdm/earth.hpp"
 #include "fdm/model.hpp"
 #include "fdm/wind.hpp"
+#include "model/atmosphere_inputs.hpp"
 #include "model/definition_impl.hpp"
 #include "model/fast_atan2.hpp"
 #include "model/step_context.hpp"
@@ -135,6 +137,7 @@ struct PublishedIntermediates {
   bool have_derivative = false;
   Eigen::Vector3d omega_dot_rad_s2 = Eigen::Vector3d::Zero();
   Eigen::Vector3d turbulence_rates_body_rad_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d steady_wind_ned_m_s = Eigen::Vector3d::Zero();  // atmosphere/wind-*-fps (the total less the disturbances)
 };
 
 // The mutable state of one Model. Copyable member-wise (Model's copy constructor copies it);
@@ -145,6 +148,11 @@ struct ModelImpl {
   ModelOptions options;
   Atmosphere atmosphere;
   WindModel wind;
+  // JSBSim's gusts and turbulence (atmosphere/cosine-gust/*, atmosphere/turb-*), stepped and
+  // added to the wind only while disturbances_on.
+  AtmosphericDisturbances disturbances;
+  bool disturbances_on = false;
+  AtmosphereInputIndices atmosphere_inputs;
   Rng rng;
 
   RigidState x;

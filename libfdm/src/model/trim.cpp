@@ -299,6 +299,8 @@ void Model::set_property(PropertyIndex index, double value) {
     }
   } else if (index == d.simulation_reset) {
     if (value != 0.0 && impl_->have_ic) set_initial_conditions(impl_->last_ic);
+  } else if (internal::write_atmosphere_input(*impl_, values_.data(), index, value)) {
+    // atmosphere/ gusts, turbulence, wind heading and speed, temperature and pressure
   } else if (d.has_propulsion) {
     // propulsion/engine[i]/set-running acts when written, as in JSBSim (so that controls a
     // script writes after it, such as the mixture, are kept).
