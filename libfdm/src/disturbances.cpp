@@ -154,7 +154,7 @@ void AtmosphericDisturbances::step(const DisturbanceInputs& in) {
     case JsbsimTurbulenceType::Standard:
       break;  // JSBSim 2020.3 leaves the turbulence as it is
   }
-  if (gust_running_) step_cosine_gust(in);
+  step_cosine_gust(in);
 }
 
 void AtmosphericDisturbances::step_culp(const DisturbanceInputs& in) {
@@ -254,6 +254,7 @@ void AtmosphericDisturbances::step_dryden(const DisturbanceInputs& in) {
 }
 
 void AtmosphericDisturbances::step_cosine_gust(const DisturbanceInputs& in) {
+  if (!gust_running_) return;
   CosineGustSettings& g = gust_;
   const double factor = cosine_gust_factor(g.startup_duration_s, g.steady_duration_s, g.end_duration_s, gust_elapsed_s_);
   // JSBSim normalises the direction in place, and freezes it into NED on the first step.

@@ -248,15 +248,20 @@ class AtmosphericDisturbances {
   [[nodiscard]] const Eigen::Vector3d& turbulence_ned_fps() const { return turbulence_ned_fps_; }
   /// @return the turbulence rotation rates [rad/s], body axes (`atmosphere/p-turb-rad_sec` ...).
   [[nodiscard]] const Eigen::Vector3d& turbulence_rates_body_rad_s() const { return turbulence_rates_body_rad_s_; }
-  /// @return the time since the cosine gust started [s] (0 when none runs).
+  /// @return the time since the cosine gust started [s] (0 when none runs, or before its first
+  ///         step).
   [[nodiscard]] double cosine_gust_elapsed_s() const { return gust_elapsed_s_; }
+
+  /// Only the cosine gust's part of step() (nothing if it does not run): for a caller that must
+  /// give a gust started within a step its first step (factor 0, the direction frozen) apart.
+  /// @param in the aircraft's state and the step.
+  void step_cosine_gust(const DisturbanceInputs& in);
 
  private:
   double next_normal();
   double next_uniform_symmetric();
   void step_culp(const DisturbanceInputs& in);
   void step_dryden(const DisturbanceInputs& in);
-  void step_cosine_gust(const DisturbanceInputs& in);
 
   CosineGustSettings gust_{};
   bool gust_running_{false};

@@ -231,6 +231,10 @@ void step_disturbances(ModelImpl& m, double* v) {
     in.R_body_from_ned = m.R_ned_from_body.transpose();
     in.R_body_from_wind << m.cos_alpha * m.cos_beta, -m.cos_alpha * m.sin_beta, -m.sin_alpha, m.sin_beta, m.cos_beta, 0.0,
         m.sin_alpha * m.cos_beta, -m.sin_alpha * m.sin_beta, m.cos_alpha;
+    // A gust started since the last step: JSBSim gives it its first step (factor 0, direction
+    // frozen with this attitude) in the frame of the write, before the loads that follow, so
+    // it flies the next value from the next frame on; this step does both.
+    if (d.cosine_gust_running() && d.cosine_gust_elapsed_s() == 0.0) d.step_cosine_gust(in);
     d.step(in);
     const AtmosphereInputIndices& ix = m.atmosphere_inputs;
     const Eigen::Vector3d& turb = d.turbulence_ned_fps();
