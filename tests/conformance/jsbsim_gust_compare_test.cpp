@@ -3,9 +3,8 @@
 // equator (where JSBSim's geodesy coincides with WGS-84, see jsbsim_compare_test.cpp), meets a
 // gust at t = 5 s, given in each of JSBSim's three frames; 30 s in all.
 //
-// The scripts are written by the test into a scratch JSBSim root whose engine/ and systems/ are
-// links to data/, and whose aircraft/light_aircraft/ holds links to data/'s files plus an init
-// file at the equator. Each case is flown twice by each program, with and without the gust; the
+// The scripts are written by the test into a scratch JSBSim root (compare_run.hpp) whose
+// aircraft/light_aircraft/ holds links to data/'s files plus an init file at the equator. Each case is flown twice by each program, with and without the gust; the
 // response (with minus without) is compared, so that the small trim differences of the two
 // programs cancel.
 //
@@ -25,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "csv_table.hpp"
+#include "compare_run.hpp"
 #include "reference_jsbsim.hpp"
 #include "test_paths.hpp"
 
@@ -61,12 +60,19 @@ const Response kResponses[] = {
 };
 
 
-double wrapped(double deg) { return deg - 360.0 * std::floor((deg + 180.0) / 360.0); }
-
 const char* const kGustColumns[] = {"atmosphere/total-wind-north-fps", "atmosphere/total-wind-east-fps",
                                     "atmosphere/total-wind-down-fps"};
 
 constexpr double kStartS = 4.0;
+
+// The light aircraft's cruise (105 kt, 4000 ft, heading north) at the equator.
+const char* const kEquatorInit =
+    "<?xml version=\"1.0\"?>\n<initialize name=\"gust_equator\" version=\"1.0\">\n"
+    "  <latitude unit=\"DEG\" type=\"geodetic\">0.0</latitude>\n  <longitude unit=\"DEG\">8.0</longitude>\n"
+    "  <altitude unit=\"FT\">4000.0</altitude>\n  <vt unit=\"KTS\">105.0</vt>\n"
+    "  <psi unit=\"DEG\">0.0</psi>\n  <theta unit=\"DEG\">0.0</theta>\n  <phi unit=\"DEG\">0.0</phi>\n"
+    "  <beta unit=\"DEG\">0.0</beta>\n  <gamma unit=\"DEG\">0.0</gamma>\n  <running>-1</running>\n"
+    "</initialize>\n";
 
 std::string script_text(const GustCase& c, bool with_gust) {
   std::ostringstream s;
@@ -96,51 +102,6 @@ std::string script_text(const GustCase& c, bool with_gust) {
   return s.str();
 }
 
-// Column whose name is `property` or ends in "/property" (JSBSim writes /fdm/jsbsim/<name>).
-int find_column(const conformance::CsvTable& t, const std::string& property) {
-  for (std::size_t i = 0; i < t.names.size(); ++i) {
-    const std::string& n = t.names[i];
-    if (n == property || (n.size() > property.size() + 1 &&
-                          n.compare(n.size() - property.size(), property.size(), property) == 0 &&
-                          n[n.size() - property.size() - 1] == '/')) {
-      return static_cast<int>(i);
-    }
-  }
-  return -1;
-}
-
-// A column by time (a repeated time keeps its later row), linear between rows.
-struct Series {
-  std::vector<double> t, x;
-  double at(double time) const {
-    if (t.empty()) return NAN;
-    if (time <= t.front()) return x.front();
-    if (time >= t.back()) return x.back();
-    const std::size_t i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin());
-    const double f = (time - t[i - 1]) / (t[i] - t[i - 1]);
-    return x[i - 1] + f * (x[i] - x[i - 1]);
-  }
-};
-
-// (a heading unwrapped: no jump of more than 180 deg between rows)
-Series series(const conformance::CsvTable& table, const std::string& property, const std::string& who,
-              bool is_heading = false) {
-  const int c = find_column(table, property);
-  if (c < 0) throw std::runtime_error(who + " output has no column " + property);
-  Series s;
-  for (const auto& row : table.rows) {
-    double v = row[static_cast<std::size_t>(c)];
-    if (is_heading && !s.x.empty()) v = s.x.back() + wrapped(v - s.x.back());
-    if (!s.t.empty() && row[0] <= s.t.back()) {
-      s.x.back() = v;
-      continue;
-    }
-    s.t.push_back(row[0]);
-    s.x.push_back(v);
-  }
-  return s;
-}
-
 }  // namespace
 
 TEST_CASE("a one-minus-cosine gust in the body, wind and local frames: avsim-fdm and the reference "
@@ -154,65 +115,12 @@ TEST_CASE("a one-minus-cosine gust in the body, wind and local frames: avsim-fdm
   }
   const fs::path avsim_fdm = test_paths::binary_dir() / "apps/avsim-fdm/avsim-fdm";
   if (!fs::is_regular_file(avsim_fdm)) FAIL("avsim-fdm is not built: " << avsim_fdm.string());
-  const fs::path data = test_paths::source_dir() / "data";
-
-  test_paths::ScratchDir root("avsim_gust_compare");
-  for (const char* sub : {"engine", "systems"}) {
-    if (fs::exists(data / sub)) fs::create_directory_symlink(data / sub, root.path / sub);
-  }
-  const fs::path aircraft = root.path / "aircraft" / "light_aircraft";
-  fs::create_directories(aircraft);
-  for (const auto& f : fs::directory_iterator(data / "aircraft" / "light_aircraft")) {
-    if (f.is_directory()) fs::create_directory_symlink(f.path(), aircraft / f.path().filename());
-    else fs::create_symlink(f.path(), aircraft / f.path().filename());
-  }
-  root.write("aircraft/light_aircraft/gust_equator.xml",
-             "<?xml version=\"1.0\"?>\n<initialize name=\"gust_equator\" version=\"1.0\">\n"
-             "  <latitude unit=\"DEG\" type=\"geodetic\">0.0</latitude>\n  <longitude unit=\"DEG\">8.0</longitude>\n"
-             "  <altitude unit=\"FT\">4000.0</altitude>\n  <vt unit=\"KTS\">105.0</vt>\n"
-             "  <psi unit=\"DEG\">0.0</psi>\n  <theta unit=\"DEG\">0.0</theta>\n  <phi unit=\"DEG\">0.0</phi>\n"
-             "  <beta unit=\"DEG\">0.0</beta>\n  <gamma unit=\"DEG\">0.0</gamma>\n  <running>-1</running>\n"
-             "</initialize>\n");
+  const conformance::CompareRoot root("avsim_gust_compare", "light_aircraft");
+  root.write("aircraft/light_aircraft/gust_equator.xml", kEquatorInit);
   std::vector<std::string> properties(std::begin(kGustColumns), std::end(kGustColumns));
   for (const Response& r : kResponses) properties.emplace_back(r.property);
-  {
-    std::ostringstream out;
-    out << "<?xml version=\"1.0\"?>\n<output name=\"OUTPUT_NAME\" type=\"CSV\" rate=\"20\">\n";
-    for (const std::string& p : properties) out << "  <property> " << p << " </property>\n";
-    out << "</output>\n";
-    root.write("directive.xml.in", out.str());
-  }
-
-  // Runs one script in both programs: {JSBSim's table, ours}.
   auto fly = [&](const std::string& name, const std::string& text) {
-    const fs::path script = root.write("scripts/" + name + ".xml", text);
-    std::string directive;
-    {
-      std::ifstream in(root.path / "directive.xml.in");
-      std::stringstream ss;
-      ss << in.rdbuf();
-      directive = ss.str();
-      directive.replace(directive.find("OUTPUT_NAME"), 11, "jsbsim_" + name + ".csv");
-    }
-    const fs::path directive_file = root.write("directive_" + name + ".xml", directive);
-    const fs::path jsb_log = root.path / ("jsbsim_" + name + ".log");
-    const std::string jsb_cmd = conformance::quoted(*jsbsim) + " --root=" + conformance::quoted(root.path) +
-                                " --script=" + conformance::quoted(script) +
-                                " --logdirectivefile=" + conformance::quoted(directive_file) + " > " +
-                                conformance::quoted(jsb_log) + " 2>&1";
-    const int jrc = conformance::run_command(jsb_cmd);
-    const fs::path jsb_csv = root.path / ("jsbsim_" + name + ".csv");
-    INFO(jsb_cmd);
-    REQUIRE(jrc == 0);
-    REQUIRE(fs::is_regular_file(jsb_csv));
-    const fs::path our_csv = root.path / ("avsim_" + name + ".csv");
-    std::string our_cmd = conformance::quoted(avsim_fdm) + " --root=" + conformance::quoted(root.path) +
-                          " --script=" + conformance::quoted(script) + " --rate=20 --csv=" + conformance::quoted(our_csv);
-    for (const std::string& p : properties) our_cmd += " --property=" + p;
-    our_cmd += " > " + conformance::quoted(root.path / ("avsim_" + name + ".log")) + " 2>&1";
-    INFO(our_cmd);
-    REQUIRE(conformance::run_command(our_cmd) == 0);
-    return std::make_pair(conformance::read_csv(jsb_csv), conformance::read_csv(our_csv));
+    return root.fly(*jsbsim, avsim_fdm, name, text, properties, 20.0);
   };
 
   std::ostringstream table;
@@ -223,11 +131,11 @@ TEST_CASE("a one-minus-cosine gust in the body, wind and local frames: avsim-fdm
     const auto [jsb_calm, our_calm] = fly(std::string(c.name) + "_calm", script_text(c, false));
     table << c.name << ":\n";
     // The gust.
-    const Series jsb_axes[3] = {series(jsb_gust, kGustColumns[0], "JSBSim"), series(jsb_gust, kGustColumns[1], "JSBSim"),
-                                series(jsb_gust, kGustColumns[2], "JSBSim")};
-    const Series our_axes[3] = {series(our_gust, kGustColumns[0], "avsim-fdm"),
-                                series(our_gust, kGustColumns[1], "avsim-fdm"),
-                                series(our_gust, kGustColumns[2], "avsim-fdm")};
+    const conformance::Series jsb_axes[3] = {conformance::series(jsb_gust, kGustColumns[0], "JSBSim"), conformance::series(jsb_gust, kGustColumns[1], "JSBSim"),
+                                conformance::series(jsb_gust, kGustColumns[2], "JSBSim")};
+    const conformance::Series our_axes[3] = {conformance::series(our_gust, kGustColumns[0], "avsim-fdm"),
+                                conformance::series(our_gust, kGustColumns[1], "avsim-fdm"),
+                                conformance::series(our_gust, kGustColumns[2], "avsim-fdm")};
     double gust_error = 0.0, gust_peak = 0.0;
     for (double t : jsb_axes[0].t) {
       if (t < kStartS) continue;
@@ -248,17 +156,17 @@ TEST_CASE("a one-minus-cosine gust in the body, wind and local frames: avsim-fdm
     }
     // The response.
     for (const Response& r : kResponses) {
-      const Series jg = series(jsb_gust, r.property, "JSBSim", r.is_heading);
-      const Series jc = series(jsb_calm, r.property, "JSBSim", r.is_heading);
-      const Series og = series(our_gust, r.property, "avsim-fdm", r.is_heading);
-      const Series oc = series(our_calm, r.property, "avsim-fdm", r.is_heading);
+      const conformance::Series jg = conformance::series(jsb_gust, r.property, "JSBSim", r.is_heading);
+      const conformance::Series jc = conformance::series(jsb_calm, r.property, "JSBSim", r.is_heading);
+      const conformance::Series og = conformance::series(our_gust, r.property, "avsim-fdm", r.is_heading);
+      const conformance::Series oc = conformance::series(our_calm, r.property, "avsim-fdm", r.is_heading);
       double largest = 0.0, error = 0.0, at = 0.0;
       for (double t : jg.t) {
         if (t < kStartS) continue;
         double jr = jg.at(t) - jc.at(t), our = og.at(t) - oc.at(t);
         REQUIRE(std::isfinite(our));
-        if (r.is_heading) jr = wrapped(jr), our = wrapped(our);
-        const double e = r.is_heading ? std::fabs(wrapped(our - jr)) : std::fabs(our - jr);
+        if (r.is_heading) jr = conformance::wrapped_deg(jr), our = conformance::wrapped_deg(our);
+        const double e = r.is_heading ? std::fabs(conformance::wrapped_deg(our - jr)) : std::fabs(our - jr);
         largest = std::max(largest, std::fabs(jr));
         if (e > error) error = e, at = t;
       }

@@ -89,22 +89,18 @@ void set_wind_speed(ModelImpl& m, double speed_fps) {
   m.wind.set_steady_wind_ned(out);
 }
 
-// The atmosphere from atmosphere/delta-T, atmosphere/SL-graded-delta-T (R) and
-// atmosphere/P-sl-psf.
-void apply_atmosphere(ModelImpl& m, const double* v, double sea_level_pressure_psf) {
-  AtmosphereOptions o = m.atmosphere.options();
-  const AtmosphereInputIndices& ix = m.atmosphere_inputs;
-  if (ix[AtmosphereInput::DeltaT] != kNoProperty) o.delta_temperature_k = v[ix[AtmosphereInput::DeltaT]] / 1.8;
-  if (ix[AtmosphereInput::SlGradedDeltaT] != kNoProperty) {
-    o.sea_level_graded_delta_temperature_k = v[ix[AtmosphereInput::SlGradedDeltaT]] / 1.8;
-  }
-  o.sea_level_pressure_pa = sea_level_pressure_psf * u::kPsfToPa;
+// Rebuilds the atmosphere with new options, the rest as they were (JSBSim's units: R, psf).
+void apply_atmosphere(ModelImpl& m, AtmosphereOptions o) {
   o.pressure_follows_temperature = true;  // JSBSim's hydrostatic profile of the offset day
   std::string error;
   if (!o.is_valid(&error)) throw Error("atmosphere: " + error);
   m.atmosphere = Atmosphere(o);
   m.atmosphere_track = AtmosphereTrack{};
 }
+
+// JSBSim's GradientFadeoutAltitude (the top of its temperature table, 91 km') [ft]:
+// atmosphere/SL-graded-delta-T reads the delta over it (R/ft).
+constexpr double kGradedDeltaTop_ft = 298556.4304;
 
 }  // namespace
 
@@ -143,7 +139,10 @@ bool write_atmosphere_input(ModelImpl& m, double* v, PropertyIndex i, double val
     return true;
   }
   if (i == index(CP::AtmospherePSlPsf)) {
-    apply_atmosphere(m, v, value);
+    require_finite(value, "atmosphere/P-sl-psf");
+    AtmosphereOptions o = m.atmosphere.options();
+    o.sea_level_pressure_pa = value * u::kPsfToPa;
+    apply_atmosphere(m, o);
     return true;
   }
   const AtmosphereInputIndices& ix = m.atmosphere_inputs;
@@ -195,10 +194,19 @@ bool write_atmosphere_input(ModelImpl& m, double* v, PropertyIndex i, double val
     case AtmosphereInput::MilspecW20: t.w20_fps = value; break;
     case AtmosphereInput::MilspecSeverity: t.severity = as_int(value); break;
     case AtmosphereInput::RandomSeed: d.reseed(static_cast<std::uint64_t>(static_cast<std::int64_t>(as_int(value)))); break;
-    case AtmosphereInput::DeltaT:
-    case AtmosphereInput::SlGradedDeltaT:
-      apply_atmosphere(m, v, m.atmosphere.options().sea_level_pressure_pa / u::kPsfToPa);
+    case AtmosphereInput::DeltaT: {
+      AtmosphereOptions o = m.atmosphere.options();
+      o.delta_temperature_k = value / 1.8;
+      apply_atmosphere(m, o);
       break;
+    }
+    case AtmosphereInput::SlGradedDeltaT: {
+      AtmosphereOptions o = m.atmosphere.options();
+      o.sea_level_graded_delta_temperature_k = value / 1.8;
+      apply_atmosphere(m, o);
+      v[i] = value / kGradedDeltaTop_ft;  // JSBSim's getter gives the gradient, R/ft
+      break;
+    }
     case AtmosphereInput::Count: break;
   }
   if (kInputs[k].write_only) v[i] = 0.0;

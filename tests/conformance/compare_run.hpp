@@ -1,0 +1,52 @@
+// Flying one of our aircraft from a script the test writes, in avsim-fdm and in the reference
+// JSBSim, from the same files: a scratch JSBSim root (engine/ and systems/ links to data/,
+// aircraft/<name>/ a folder of links to data/'s files, plus what the test adds), and the two
+// programs' CSV outputs as time series.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "csv_table.hpp"
+#include "test_paths.hpp"
+
+namespace conformance {
+
+// `deg` wrapped into [-180, 180).
+double wrapped_deg(double deg);
+
+// A column by time (a repeated time keeps its later row), linear between rows.
+struct Series {
+  std::vector<double> t, x;
+  double at(double time) const;
+};
+
+// Column `property` of `table` (JSBSim names its columns /fdm/jsbsim/<property>); a heading is
+// unwrapped (no jump over 180 deg between rows). Throws std::runtime_error naming `who` if the
+// column is missing.
+Series series(const CsvTable& table, const std::string& property, const std::string& who, bool is_heading = false);
+
+// A scratch JSBSim root for data/'s aircraft `aircraft`.
+class CompareRoot {
+ public:
+  CompareRoot(const std::string& prefix, const std::string& aircraft);
+  // Writes `text` to <root>/`relative` (e.g. "aircraft/light_aircraft/my_init.xml").
+  std::filesystem::path write(const std::filesystem::path& relative, const std::string& text) const {
+    return dir_.write(relative, text);
+  }
+  const std::filesystem::path& path() const { return dir_.path; }
+
+  // Runs scripts/<name>.xml (written from `script_text`) in JSBSim (`jsbsim`) and avsim-fdm
+  // (`avsim_fdm`), both writing `properties` at `rate_hz`. Returns {JSBSim's table, ours};
+  // throws std::runtime_error with the command and the end of its log if a program fails.
+  std::pair<CsvTable, CsvTable> fly(const std::filesystem::path& jsbsim, const std::filesystem::path& avsim_fdm,
+                                    const std::string& name, const std::string& script_text,
+                                    const std::vector<std::string>& properties, double rate_hz) const;
+
+ private:
+  test_paths::ScratchDir dir_;
+};
+
+}  // namespace conformance
