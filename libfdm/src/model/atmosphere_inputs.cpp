@@ -94,8 +94,8 @@ void apply_atmosphere(ModelImpl& m, AtmosphereOptions o) {
   o.pressure_follows_temperature = true;  // JSBSim's hydrostatic profile of the offset day
   std::string error;
   if (!o.is_valid(&error)) throw Error("atmosphere: " + error);
+  // (the track follows the standard pressure, the same for every option: kept)
   m.atmosphere = Atmosphere(o);
-  m.atmosphere_track = AtmosphereTrack{};
 }
 
 // JSBSim's GradientFadeoutAltitude (the top of its temperature table, 91 km') [ft]:
