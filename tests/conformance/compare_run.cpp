@@ -77,6 +77,19 @@ CompareRoot::CompareRoot(const std::string& prefix, const std::string& aircraft)
   }
 }
 
+void CompareRoot::add_aircraft_variant(const std::string& from, const std::string& name,
+                                       const std::string& aircraft_text) const {
+  const fs::path source = test_paths::source_dir() / "data" / "aircraft" / from;
+  const fs::path out = dir_.path / "aircraft" / name;
+  fs::create_directories(out);
+  for (const auto& f : fs::directory_iterator(source)) {
+    if (f.path().filename() == from + ".xml") continue;
+    if (f.is_directory()) fs::create_directory_symlink(f.path(), out / f.path().filename());
+    else fs::create_symlink(f.path(), out / f.path().filename());
+  }
+  write("aircraft/" + name + "/" + name + ".xml", aircraft_text);
+}
+
 std::pair<CsvTable, CsvTable> CompareRoot::fly(const fs::path& jsbsim, const fs::path& avsim_fdm, const std::string& name,
                                                const std::string& script_text,
                                                const std::vector<std::string>& properties, double rate_hz) const {

@@ -37,6 +37,9 @@ class CompareRoot {
     return dir_.write(relative, text);
   }
   const std::filesystem::path& path() const { return dir_.path; }
+  // Adds aircraft/`name`/: links to data/aircraft/`from`/'s files, but for `from`.xml, written as
+  // `name`.xml with the text `aircraft_text`.
+  void add_aircraft_variant(const std::string& from, const std::string& name, const std::string& aircraft_text) const;
 
   // Runs scripts/<name>.xml (written from `script_text`) in JSBSim (`jsbsim`) and avsim-fdm
   // (`avsim_fdm`), both writing `properties` at `rate_hz`. Returns {JSBSim's table, ours};

@@ -102,6 +102,61 @@ std::string script_text(const GustCase& c, bool with_gust) {
   return s.str();
 }
 
+// Compares one case's gust (total-wind-*-fps) and response (with the gust less without), both
+// programs, and reports into `table`.
+void compare_case(const GustCase& c, const conformance::CsvTable& jsb_gust, const conformance::CsvTable& our_gust,
+                  const conformance::CsvTable& jsb_calm, const conformance::CsvTable& our_calm,
+                  std::ostringstream& table) {
+  table << c.name << ":\n";
+  // The gust.
+  const conformance::Series jsb_axes[3] = {conformance::series(jsb_gust, kGustColumns[0], "JSBSim"), conformance::series(jsb_gust, kGustColumns[1], "JSBSim"),
+                              conformance::series(jsb_gust, kGustColumns[2], "JSBSim")};
+  const conformance::Series our_axes[3] = {conformance::series(our_gust, kGustColumns[0], "avsim-fdm"),
+                              conformance::series(our_gust, kGustColumns[1], "avsim-fdm"),
+                              conformance::series(our_gust, kGustColumns[2], "avsim-fdm")};
+  double gust_error = 0.0, gust_peak = 0.0;
+  for (double t : jsb_axes[0].t) {
+    if (t < kStartS) continue;
+    double peak2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double e = std::fabs(our_axes[a].at(t) - jsb_axes[a].at(t));
+      REQUIRE(std::isfinite(e));
+      gust_error = std::max(gust_error, e);
+      peak2 += jsb_axes[a].at(t) * jsb_axes[a].at(t);
+    }
+    gust_peak = std::max(gust_peak, std::sqrt(peak2));
+  }
+  table << "  gust: JSBSim's peak " << gust_peak << " ft/s, max axis error " << gust_error << " ft/s\n";
+  {
+    INFO(c.name << ": JSBSim's gust peaks at " << gust_peak << " ft/s, the largest difference is " << gust_error);
+    CHECK(gust_peak == Approx(c.magnitude_fps).epsilon(0.01));
+    CHECK(gust_error <= 0.01 * c.magnitude_fps);
+  }
+  // The response.
+  for (const Response& r : kResponses) {
+    const conformance::Series jg = conformance::series(jsb_gust, r.property, "JSBSim", r.is_heading);
+    const conformance::Series jc = conformance::series(jsb_calm, r.property, "JSBSim", r.is_heading);
+    const conformance::Series og = conformance::series(our_gust, r.property, "avsim-fdm", r.is_heading);
+    const conformance::Series oc = conformance::series(our_calm, r.property, "avsim-fdm", r.is_heading);
+    double largest = 0.0, error = 0.0, at = 0.0;
+    for (double t : jg.t) {
+      if (t < kStartS) continue;
+      double jr = jg.at(t) - jc.at(t), our = og.at(t) - oc.at(t);
+      REQUIRE(std::isfinite(our));
+      if (r.is_heading) jr = conformance::wrapped_deg(jr), our = conformance::wrapped_deg(our);
+      const double e = r.is_heading ? std::fabs(conformance::wrapped_deg(our - jr)) : std::fabs(our - jr);
+      largest = std::max(largest, std::fabs(jr));
+      if (e > error) error = e, at = t;
+    }
+    const double allowed = 0.10 * largest + r.floor;
+    table << "  " << std::setw(14) << std::left << r.label << " JSBSim's largest response " << std::setprecision(4)
+          << largest << ", max error " << error << " at " << at << " s (allowed " << allowed << ")\n";
+    INFO(c.name << " " << r.label << ": JSBSim's largest response " << largest << ", max error " << error << " at t = "
+                << at << " s, allowed " << allowed);
+    CHECK(error <= allowed);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("a one-minus-cosine gust in the body, wind and local frames: avsim-fdm and the reference "
@@ -129,54 +184,64 @@ TEST_CASE("a one-minus-cosine gust in the body, wind and local frames: avsim-fdm
   for (const GustCase& c : kCases) {
     const auto [jsb_gust, our_gust] = fly(std::string(c.name) + "_gust", script_text(c, true));
     const auto [jsb_calm, our_calm] = fly(std::string(c.name) + "_calm", script_text(c, false));
-    table << c.name << ":\n";
-    // The gust.
-    const conformance::Series jsb_axes[3] = {conformance::series(jsb_gust, kGustColumns[0], "JSBSim"), conformance::series(jsb_gust, kGustColumns[1], "JSBSim"),
-                                conformance::series(jsb_gust, kGustColumns[2], "JSBSim")};
-    const conformance::Series our_axes[3] = {conformance::series(our_gust, kGustColumns[0], "avsim-fdm"),
-                                conformance::series(our_gust, kGustColumns[1], "avsim-fdm"),
-                                conformance::series(our_gust, kGustColumns[2], "avsim-fdm")};
-    double gust_error = 0.0, gust_peak = 0.0;
-    for (double t : jsb_axes[0].t) {
-      if (t < kStartS) continue;
-      double peak2 = 0.0;
-      for (int a = 0; a < 3; ++a) {
-        const double e = std::fabs(our_axes[a].at(t) - jsb_axes[a].at(t));
-        REQUIRE(std::isfinite(e));
-        gust_error = std::max(gust_error, e);
-        peak2 += jsb_axes[a].at(t) * jsb_axes[a].at(t);
-      }
-      gust_peak = std::max(gust_peak, std::sqrt(peak2));
-    }
-    table << "  gust: JSBSim's peak " << gust_peak << " ft/s, max axis error " << gust_error << " ft/s\n";
-    {
-      INFO(c.name << ": JSBSim's gust peaks at " << gust_peak << " ft/s, the largest difference is " << gust_error);
-      CHECK(gust_peak == Approx(c.magnitude_fps).epsilon(0.01));
-      CHECK(gust_error <= 0.01 * c.magnitude_fps);
-    }
-    // The response.
-    for (const Response& r : kResponses) {
-      const conformance::Series jg = conformance::series(jsb_gust, r.property, "JSBSim", r.is_heading);
-      const conformance::Series jc = conformance::series(jsb_calm, r.property, "JSBSim", r.is_heading);
-      const conformance::Series og = conformance::series(our_gust, r.property, "avsim-fdm", r.is_heading);
-      const conformance::Series oc = conformance::series(our_calm, r.property, "avsim-fdm", r.is_heading);
-      double largest = 0.0, error = 0.0, at = 0.0;
-      for (double t : jg.t) {
-        if (t < kStartS) continue;
-        double jr = jg.at(t) - jc.at(t), our = og.at(t) - oc.at(t);
-        REQUIRE(std::isfinite(our));
-        if (r.is_heading) jr = conformance::wrapped_deg(jr), our = conformance::wrapped_deg(our);
-        const double e = r.is_heading ? std::fabs(conformance::wrapped_deg(our - jr)) : std::fabs(our - jr);
-        largest = std::max(largest, std::fabs(jr));
-        if (e > error) error = e, at = t;
-      }
-      const double allowed = 0.10 * largest + r.floor;
-      table << "  " << std::setw(14) << std::left << r.label << " JSBSim's largest response " << std::setprecision(4)
-            << largest << ", max error " << error << " at " << at << " s (allowed " << allowed << ")\n";
-      INFO(c.name << " " << r.label << ": JSBSim's largest response " << largest << ", max error " << error << " at t = "
-                  << at << " s, allowed " << allowed);
-      CHECK(error <= allowed);
-    }
+    compare_case(c, jsb_gust, our_gust, jsb_calm, our_calm, table);
   }
+  WARN(table.str());
+}
+
+TEST_CASE("a one-minus-cosine gust that a <system> sets up and starts: avsim-fdm and the reference "
+          "JSBSim fly the same gusts (started again each time one ends) and the same response",
+          "[conformance][jsbsim][gust]") {
+  const auto jsbsim = conformance::reference_jsbsim();
+  if (!jsbsim) {
+    if (conformance::running_in_ci()) FAIL("CI=true and no reference JSBSim binary (AVSIM_REFERENCE_JSBSIM)");
+    WARN("SKIPPED: no reference JSBSim binary (set AVSIM_REFERENCE_JSBSIM or run scripts/install-deps)");
+    return;
+  }
+  const fs::path avsim_fdm = test_paths::binary_dir() / "apps/avsim-fdm/avsim-fdm";
+  if (!fs::is_regular_file(avsim_fdm)) FAIL("avsim-fdm is not built: " << avsim_fdm.string());
+  const conformance::CompareRoot root("avsim_system_gust_compare", "light_aircraft");
+  root.write("aircraft/light_aircraft/gust_equator.xml", kEquatorInit);
+  // The light aircraft with a system that writes the gust's settings every frame and its start
+  // from 5 s on (a gust of 1 + 2 + 1.5 s, restarted as soon as it ends).
+  std::string text;
+  {
+    std::ifstream in(test_paths::source_dir() / "data/aircraft/light_aircraft/light_aircraft.xml");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  std::ostringstream system;
+  system << "  <system name=\"gust from a system\">\n    <channel name=\"gust\">\n";
+  auto output = [&system](const char* name, const char* function, const char* property) {
+    system << "      <fcs_function name=\"test/" << name << "\"><function>" << function << "</function><output>"
+           << property << "</output></fcs_function>\n";
+  };
+  output("gust-startup", "<value>1</value>", "atmosphere/cosine-gust/startup-duration-sec");
+  output("gust-steady", "<value>2</value>", "atmosphere/cosine-gust/steady-duration-sec");
+  output("gust-end", "<value>1.5</value>", "atmosphere/cosine-gust/end-duration-sec");
+  output("gust-magnitude", "<value>20</value>", "atmosphere/cosine-gust/magnitude-ft_sec");
+  output("gust-frame", "<value>2</value>", "atmosphere/cosine-gust/frame");
+  output("gust-z", "<value>-1</value>", "atmosphere/cosine-gust/Z-velocity-ft_sec");
+  output("gust-start", "<ge><property>simulation/sim-time-sec</property><value>5</value></ge>",
+         "atmosphere/cosine-gust/start");
+  system << "    </channel>\n  </system>\n";
+  const std::size_t end = text.rfind("</fdm_config>");
+  REQUIRE(end != std::string::npos);
+  text.insert(end, system.str());
+  root.add_aircraft_variant("light_aircraft", "light_aircraft_gusty", text);
+  root.write("aircraft/light_aircraft_gusty/gust_equator.xml", kEquatorInit);
+
+  std::vector<std::string> properties(std::begin(kGustColumns), std::end(kGustColumns));
+  for (const Response& r : kResponses) properties.emplace_back(r.property);
+  const GustCase c{"updraft_from_a_system", 2, 0.0, 0.0, -1.0, 20.0, 1.0, 2.0, 1.5};
+  const GustCase calm{"calm", 2, 0.0, 0.0, -1.0, 20.0, 1.0, 2.0, 1.5};
+  std::string gusty_script = script_text(calm, false);
+  gusty_script.replace(gusty_script.find("aircraft=\"light_aircraft\""), 25, "aircraft=\"light_aircraft_gusty\"");
+  const auto [jsb_gust, our_gust] = root.fly(*jsbsim, avsim_fdm, "system_gust", gusty_script, properties, 20.0);
+  const auto [jsb_calm, our_calm] = root.fly(*jsbsim, avsim_fdm, "system_calm", script_text(calm, false), properties, 20.0);
+  std::ostringstream table;
+  table << "cosine gust started by a system, avsim-fdm against JSBSim:\n";
+  compare_case(c, jsb_gust, our_gust, jsb_calm, our_calm, table);
   WARN(table.str());
 }

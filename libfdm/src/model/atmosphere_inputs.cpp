@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 #include "fdm/disturbances.hpp"
@@ -48,6 +49,7 @@ constexpr InputSpec kInputs[] = {
     {"atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps", 0.0, false},
     {"atmosphere/turbulence/milspec/severity", 0.0, false},
     {"atmosphere/randomseed", 0.0, false},
+    {"simulation/randomseed", 0.0, false},
     {"atmosphere/delta-T", 0.0, false},
     {"atmosphere/SL-graded-delta-T", 0.0, false},
 };
@@ -104,8 +106,33 @@ constexpr double kGradedDeltaTop_ft = 298556.4304;
 
 }  // namespace
 
-void intern_atmosphere_inputs(PropertyCatalog& catalog) {
-  for (const InputSpec& s : kInputs) catalog.intern(s.name, s.default_value);
+bool intern_atmosphere_inputs(PropertyCatalog& catalog) {
+  bool named = false;
+  for (const InputSpec& s : kInputs) {
+    named = named || catalog.find(s.name) != kNoProperty;
+    catalog.intern(s.name, s.default_value);
+  }
+  return named;
+}
+
+void poll_atmosphere_inputs(ModelImpl& m, double* v) {
+  const AtmosphereInputIndices& ix = m.atmosphere_inputs;
+  if (m.polled_inputs.size() != ix.index.size()) {
+    m.polled_inputs.assign(ix.index.size(), 0.0);
+    // JSBSim's defaults: a value a <system> declares for an input acts at the first step
+    for (std::size_t k = 0; k < ix.index.size(); ++k) m.polled_inputs[k] = kInputs[k].default_value;
+  }
+  for (std::size_t k = 0; k < ix.index.size(); ++k) {
+    const PropertyIndex i = ix.index[k];
+    if (i == kNoProperty || std::memcmp(&v[i], &m.polled_inputs[k], sizeof(double)) == 0) continue;
+    const double value = v[i];
+    const bool was_running = m.disturbances.cosine_gust_running();
+    write_atmosphere_input(m, v, i, value);
+    // a gust a system starts takes its first (zero) step in the next step, as in JSBSim, whose
+    // winds run before its systems
+    if (!was_running && m.disturbances.cosine_gust_running()) m.gust_started_by_system = true;
+    m.polled_inputs[k] = v[i];  // (a write-only input reads 0 again)
+  }
 }
 
 void AtmosphereInputIndices::find_in(const PropertyCatalog& catalog) {
@@ -151,7 +178,7 @@ bool write_atmosphere_input(ModelImpl& m, double* v, PropertyIndex i, double val
   while (k < static_cast<int>(AtmosphereInput::Count) && ix.index[static_cast<std::size_t>(k)] != i) ++k;
   if (k == static_cast<int>(AtmosphereInput::Count)) return false;
   const auto input = static_cast<AtmosphereInput>(k);
-  if (input != AtmosphereInput::RandomSeed) require_finite(value, kInputs[k].name);
+  require_finite(value, kInputs[k].name);
   CosineGustSettings& g = d.cosine_gust();
   JsbsimTurbulenceSettings& t = d.turbulence();
   switch (input) {
@@ -193,7 +220,12 @@ bool write_atmosphere_input(ModelImpl& m, double* v, PropertyIndex i, double val
     case AtmosphereInput::TurbRhythmicity: t.rhythmicity = value; break;
     case AtmosphereInput::MilspecW20: t.w20_fps = value; break;
     case AtmosphereInput::MilspecSeverity: t.severity = as_int(value); break;
-    case AtmosphereInput::RandomSeed: d.reseed(static_cast<std::uint64_t>(static_cast<std::int64_t>(as_int(value)))); break;
+    case AtmosphereInput::RandomSeed:
+    case AtmosphereInput::SimulationRandomSeed:
+      // (JSBSim 2020.3's turbulence draws from the generator simulation/randomseed seeds; newer
+      // versions let atmosphere/randomseed give the winds their own)
+      d.reseed(static_cast<std::uint64_t>(static_cast<std::int64_t>(as_int(value))));
+      break;
     case AtmosphereInput::DeltaT: {
       AtmosphereOptions o = m.atmosphere.options();
       o.delta_temperature_k = value / 1.8;
@@ -242,7 +274,10 @@ void step_disturbances(ModelImpl& m, double* v) {
     // A gust started since the last step: JSBSim gives it its first step (factor 0, direction
     // frozen with this attitude) in the frame of the write, before the loads that follow, so
     // it flies the next value from the next frame on; this step does both.
-    if (d.cosine_gust_running() && d.cosine_gust_elapsed_s() == 0.0) d.step_cosine_gust(in);
+    if (d.cosine_gust_running() && d.cosine_gust_elapsed_s() == 0.0 && !m.gust_started_by_system) {
+      d.step_cosine_gust(in);
+    }
+    m.gust_started_by_system = false;
     d.step(in);
     const AtmosphereInputIndices& ix = m.atmosphere_inputs;
     const Eigen::Vector3d& turb = d.turbulence_ned_fps();

@@ -3,7 +3,8 @@
 //
 // Every aircraft's catalog holds them (interned when its definition loads). A write through
 // Model::set_property (a script's <set>, --property, the API) acts at once, as JSBSim's tied
-// setters do; the model then steps the disturbances (fdm/disturbances.hpp) only while they can
+// setters do; one by a <system> of an aircraft whose files name the input acts in the step that
+// follows (the model compares the inputs' values every step only for such an aircraft); the model then steps the disturbances (fdm/disturbances.hpp) only while they can
 // change something, so a run without gust or turbulence does nothing more per step.
 #pragma once
 
@@ -24,14 +25,15 @@ enum class AtmosphereInput : int {
   TurbNorth, TurbEast, TurbDown,
   TurbType, TurbRate, TurbGain, TurbRhythmicity,
   MilspecW20, MilspecSeverity,
-  RandomSeed,
+  RandomSeed, SimulationRandomSeed,
   DeltaT, SlGradedDeltaT,
   Count
 };
 
 // Interns every input into `catalog` with JSBSim's default value (turb-type 3, turb-rate 10,
 // turb-gain 1, turb-rhythmicity 0.1, the others 0).
-void intern_atmosphere_inputs(PropertyCatalog& catalog);
+// @return true if the catalog held one of them already (the aircraft's files name it).
+bool intern_atmosphere_inputs(PropertyCatalog& catalog);
 
 // Where the inputs are in one catalog.
 struct AtmosphereInputIndices {
@@ -47,6 +49,10 @@ struct AtmosphereInputIndices {
 // inputs or atmosphere/psiw-rad, atmosphere/wind-mag-fps, atmosphere/P-sl-psf.
 // @return true if it was one of them.
 bool write_atmosphere_input(ModelImpl& m, double* values, PropertyIndex i, double value);
+
+// For an aircraft whose files name an input (a <system> may write it): applies each input whose
+// value changed since the last call, as write_atmosphere_input() would.
+void poll_atmosphere_inputs(ModelImpl& m, double* values);
 
 // One step of the disturbances (call while m.disturbances_on), after the steady wind's step:
 // inputs from the last publication, outputs written to atmosphere/turb-*-fps.

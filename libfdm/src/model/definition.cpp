@@ -421,7 +421,6 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   d->alpha_max_rad = c.intern("aero/alpha-max-rad");
   d->alpha_min_rad = c.intern("aero/alpha-min-rad");
   d->stall_hyst_norm = c.intern("aero/stall-hyst-norm");
-  intern_atmosphere_inputs(c);  // JSBSim's atmosphere/ gust, turbulence and temperature inputs
 
   // LoadOptions and the template functions (math/templates.hpp) hold for everything loaded below.
   LoadSettingsScope load_settings_scope(options);
@@ -478,6 +477,8 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   for (const Function& f : d->pre_functions) d->aero_batch.add(f);
   for (const AeroTerm& t : d->aero_terms) d->aero_batch.add(t.function, static_cast<int>(t.axis));
   d->aero_batch.finish();
+  // JSBSim's atmosphere/ gust, turbulence and temperature inputs (last: whether the files name one)
+  d->files_name_atmosphere_inputs = intern_atmosphere_inputs(d->catalog);
   (void)options;
 }
 

@@ -109,6 +109,9 @@ struct Definition {
   PropertyIndex propulsion_set_running = kNoProperty;
   PropertyIndex alpha_max_rad = kNoProperty, alpha_min_rad = kNoProperty;
   PropertyIndex stall_hyst_norm = kNoProperty;
+  // The aircraft's files name one of JSBSim's atmosphere/ inputs (model/atmosphere_inputs.hpp):
+  // a system may write it, so the model looks at them every step.
+  bool files_name_atmosphere_inputs = false;
 
   Definition();
   ~Definition();

@@ -1349,6 +1349,7 @@ void Model::step() {
       m.wind.set_steady_wind_ned(written_fps * u::kFtToM);
     }
   }
+  if (m.def->files_name_atmosphere_inputs) internal::poll_atmosphere_inputs(m, v);
   m.wind.step(m.options.dt_s, m.state.altitude_agl_m, m.state.true_airspeed_m_s, m.R_ned_from_body);
   if (m.disturbances_on) internal::step_disturbances(m, v);
   internal::publish_step_outputs(m, v, &m.last_derivative);

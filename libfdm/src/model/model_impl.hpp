@@ -153,6 +153,8 @@ struct ModelImpl {
   AtmosphericDisturbances disturbances;
   bool disturbances_on = false;
   AtmosphereInputIndices atmosphere_inputs;
+  std::vector<double> polled_inputs;  // the inputs' values poll_atmosphere_inputs() last saw
+  bool gust_started_by_system = false;  // in this step, by poll_atmosphere_inputs()
   Rng rng;
 
   RigidState x;
