@@ -1,6 +1,9 @@
 /// @file
 /// Wind model: steady wind, wind shear with height, and Dryden turbulence (MIL-F-8785C /
-/// MIL-HDBK-1797), SI throughout.
+/// MIL-HDBK-1797), SI throughout. This is libfdm's own model, set through the API; the gusts and
+/// turbulence that JSBSim-format files and scripts set through JSBSim's properties
+/// (`atmosphere/cosine-gust/*`, `atmosphere/turb-type` ...) are fdm::AtmosphericDisturbances
+/// (fdm/disturbances.hpp), computed as JSBSim computes them and added to this wind.
 ///
 /// Conventions:
 ///  - Wind vectors are the velocity of the air mass relative to the Earth, in NED [m/s]. The
