@@ -155,6 +155,12 @@ TEST_CASE("Milspec turbulence through the properties: rates and velocities publi
   CHECK(a.property("atmosphere/total-wind-down-fps") == Approx(turb));
   CHECK(b.property("atmosphere/turb-down-fps") == turb);
   CHECK(c.property("atmosphere/turb-down-fps") != turb);
+  // int properties in JSBSim: a fraction is cut off
+  fdm::Model m = trimmed();
+  m.set_property("atmosphere/turbulence/milspec/severity", 4.9);
+  CHECK(m.property("atmosphere/turbulence/milspec/severity") == 4.0);
+  m.set_property("atmosphere/turb-type", 2.5);
+  CHECK(m.property("atmosphere/turb-type") == 2.0);
   // 4000 ft: sigma is the moderate curve's 10.3 ft/s, the samples of the order of it
   CHECK(std::fabs(turb) < 60.0);
   // type 0 keeps the last values (JSBSim 2020.3), so the wind stays

@@ -241,7 +241,12 @@ bool write_atmosphere_input(ModelImpl& m, double* v, PropertyIndex i, double val
     }
     case AtmosphereInput::Count: break;
   }
-  if (kInputs[k].write_only) v[i] = 0.0;
+  if (kInputs[k].write_only) {
+    v[i] = 0.0;
+  } else if (input == AtmosphereInput::TurbType || input == AtmosphereInput::MilspecSeverity ||
+             input == AtmosphereInput::RandomSeed || input == AtmosphereInput::SimulationRandomSeed) {
+    v[i] = as_int(value);  // JSBSim's int properties read the truncated value
+  }
   update_disturbances_on(m);
   return true;
 }
