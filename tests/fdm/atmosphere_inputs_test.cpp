@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -13,6 +16,7 @@
 #include "fdm/atmosphere.hpp"
 #include "fdm/disturbances.hpp"
 #include "fdm/error.hpp"
+#include "fdm/log.hpp"
 #include "fdm/model.hpp"
 #include "fdm/units.hpp"
 #include "test_paths.hpp"
@@ -242,4 +246,46 @@ TEST_CASE("the offset day: JSBSim's hydrostatic profile of a temperature offset 
   std::string error;
   CHECK_FALSE(bad.is_valid(&error));
   CHECK(error.find("sea_level_graded_delta_temperature_k") != std::string::npos);
+}
+
+TEST_CASE("a <system> writing the inputs: applied in the step after; a bad value is reported, not thrown",
+          "[fdm][atmosphere][gust]") {
+  namespace fs = std::filesystem;
+  const fs::path data = test_paths::source_dir() / "data";
+  test_paths::ScratchDir root("avsim_system_inputs");
+  fs::create_directory_symlink(data / "engine", root.path / "engine");
+  std::string text;
+  {
+    std::ifstream in(data / "aircraft/light_aircraft/light_aircraft.xml");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  text.insert(text.rfind("</fdm_config>"),
+              "  <system name=\"inputs\">\n    <channel name=\"inputs\">\n"
+              "      <fcs_function name=\"test/gust-north\"><function><value>6</value></function>"
+              "<output>atmosphere/gust-north-fps</output></fcs_function>\n"
+              "      <fcs_function name=\"test/delta-T\"><function><product><value>1000</value>"
+              "<property>test/too-hot</property></product></function>"
+              "<output>atmosphere/delta-T</output></fcs_function>\n"
+              "    </channel>\n  </system>\n");
+  root.write("aircraft/gusty/gusty.xml", text);
+  fs::copy_file(data / "aircraft/light_aircraft/cruise.xml", root.path / "aircraft/gusty/cruise.xml");
+  const auto def = fdm::AircraftDefinition::load(root.path, "gusty");
+  fdm::Model m(def);
+  m.set_initial_conditions(fdm::load_initial_conditions(def->aircraft_dir() / "cruise.xml"));
+  m.step();
+  m.step();
+  CHECK(m.property("atmosphere/total-wind-north-fps") == Approx(6.0));
+  CHECK(m.property("atmosphere/wind-north-fps") == 0.0);
+  std::vector<std::string> warnings;
+  fdm::set_log_sink([&warnings](fdm::LogLevel, const std::string& message) { warnings.push_back(message); });
+  const double t_r = m.property("atmosphere/T-R");
+  m.set_property("test/too-hot", 1.0);  // the system now writes delta-T = 1000 R: out of range
+  REQUIRE_NOTHROW(m.step(3));
+  fdm::set_log_sink(nullptr);
+  CHECK(m.property("atmosphere/T-R") == Approx(t_r).margin(0.05));  // not applied
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0].find("a <system> of aircraft") != std::string::npos);
+  CHECK(warnings[0].find("delta_temperature_k") != std::string::npos);
 }

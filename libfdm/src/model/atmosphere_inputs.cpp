@@ -10,6 +10,7 @@
 #include "fdm/disturbances.hpp"
 #include "fdm/error.hpp"
 #include "fdm/units.hpp"
+#include "log_impl.hpp"
 #include "model/model_impl.hpp"
 
 namespace fdm::internal {
@@ -127,7 +128,17 @@ void poll_atmosphere_inputs(ModelImpl& m, double* v) {
     if (i == kNoProperty || std::memcmp(&v[i], &m.polled_inputs[k], sizeof(double)) == 0) continue;
     const double value = v[i];
     const bool was_running = m.disturbances.cosine_gust_running();
-    write_atmosphere_input(m, v, i, value);
+    try {
+      write_atmosphere_input(m, v, i, value);
+    } catch (const Error& e) {
+      // (a step never throws: a system's bad value is reported and left without effect)
+      std::string message = "a <system> of aircraft '";
+      message += m.def->name;
+      message += "' wrote ";
+      message += e.what();
+      message += ": ignored, the previous setting is kept";
+      log(LogLevel::Warning, message);
+    }
     // a gust a system starts takes its first (zero) step in the next step, as in JSBSim, whose
     // winds run before its systems
     if (!was_running && m.disturbances.cosine_gust_running()) m.gust_started_by_system = true;
