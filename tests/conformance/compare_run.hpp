@@ -1,10 +1,12 @@
 // Flying one of our aircraft from a script the test writes, in avsim-fdm and in the reference
 // JSBSim, from the same files: a scratch JSBSim root (engine/ and systems/ links to data/,
 // aircraft/<name>/ a folder of links to data/'s files, plus what the test adds), and the two
-// programs' CSV outputs as time series.
+// programs' CSV outputs as time series. Used by the gust, turbulence and atmosphere-input
+// comparisons (namespace conformance::scripted).
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,7 +14,19 @@
 #include "csv_table.hpp"
 #include "test_paths.hpp"
 
-namespace conformance {
+namespace conformance::scripted {
+
+// $AVSIM_REFERENCE_JSBSIM, else <source>/build/reference/usr/games/JSBSim (as
+// scripts/install-deps fetches it), else <build>/reference/usr/games/JSBSim; nullopt if none is a
+// file.
+std::optional<std::filesystem::path> reference_jsbsim();
+
+// True when the environment says the tests run in CI (CI=true): a test that needs the reference
+// binary then FAILs without it instead of reporting SKIPPED.
+bool running_in_ci();
+
+// '<path>' for a shell command line.
+std::string quoted(const std::filesystem::path& p);
 
 // `deg` wrapped into [-180, 180).
 double wrapped_deg(double deg);
@@ -52,4 +66,4 @@ class CompareRoot {
   test_paths::ScratchDir dir_;
 };
 
-}  // namespace conformance
+}  // namespace conformance::scripted

@@ -23,10 +23,10 @@
 #include <vector>
 
 #include "compare_run.hpp"
-#include "reference_jsbsim.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
+namespace scripted = conformance::scripted;
 
 namespace {
 
@@ -93,15 +93,15 @@ bool just_changed(double t) {
 TEST_CASE("atmosphere/delta-T, SL-graded-delta-T and P-sl-psf written by a script: avsim-fdm's air "
           "and flight agree with the reference JSBSim's",
           "[conformance][jsbsim][atmosphere]") {
-  const auto jsbsim = conformance::reference_jsbsim();
+  const auto jsbsim = scripted::reference_jsbsim();
   if (!jsbsim) {
-    if (conformance::running_in_ci()) FAIL("CI=true and no reference JSBSim binary (AVSIM_REFERENCE_JSBSIM)");
+    if (scripted::running_in_ci()) FAIL("CI=true and no reference JSBSim binary (AVSIM_REFERENCE_JSBSIM)");
     WARN("SKIPPED: no reference JSBSim binary (set AVSIM_REFERENCE_JSBSIM or run scripts/install-deps)");
     return;
   }
   const fs::path avsim_fdm = test_paths::binary_dir() / "apps/avsim-fdm/avsim-fdm";
   if (!fs::is_regular_file(avsim_fdm)) FAIL("avsim-fdm is not built: " << avsim_fdm.string());
-  const conformance::CompareRoot root("avsim_atmosphere_compare", "light_aircraft");
+  const scripted::CompareRoot root("avsim_atmosphere_compare", "light_aircraft");
   root.write("aircraft/light_aircraft/atmosphere_equator.xml", kEquatorInit);
   std::vector<std::string> properties = {"velocities/vtrue-kts", "position/h-sl-ft", "atmosphere/P-sl-psf"};
   for (const Check& c : kChecks) properties.emplace_back(c.property);
@@ -111,8 +111,8 @@ TEST_CASE("atmosphere/delta-T, SL-graded-delta-T and P-sl-psf written by a scrip
   std::ostringstream report;
   report << std::setprecision(6) << "atmosphere inputs, avsim-fdm against JSBSim (max |ours - JSBSim| from 1 s):\n";
   for (const Check& c : kChecks) {
-    const conformance::Series j = conformance::series(jsb, c.property, "JSBSim");
-    const conformance::Series o = conformance::series(ours, c.property, "avsim-fdm");
+    const scripted::Series j = scripted::series(jsb, c.property, "JSBSim");
+    const scripted::Series o = scripted::series(ours, c.property, "avsim-fdm");
     double worst = 0.0, at = 0.0;
     for (std::size_t i = 0; i < j.t.size(); ++i) {
       if (j.t[i] < 1.0 || just_changed(j.t[i])) continue;
@@ -127,17 +127,17 @@ TEST_CASE("atmosphere/delta-T, SL-graded-delta-T and P-sl-psf written by a scrip
     CHECK(worst <= c.tolerance);
   }
   // What the inputs read back, at the end.
-  const conformance::Series psl = conformance::series(ours, "atmosphere/P-sl-psf", "avsim-fdm");
+  const scripted::Series psl = scripted::series(ours, "atmosphere/P-sl-psf", "avsim-fdm");
   CHECK(psl.x.back() == Approx(2050.0).epsilon(1e-12));
-  CHECK(conformance::series(ours, "atmosphere/delta-T", "avsim-fdm").x.back() == Approx(27.0).epsilon(1e-12));
-  CHECK(conformance::series(ours, "atmosphere/SL-graded-delta-T", "avsim-fdm").x.back() ==
+  CHECK(scripted::series(ours, "atmosphere/delta-T", "avsim-fdm").x.back() == Approx(27.0).epsilon(1e-12));
+  CHECK(scripted::series(ours, "atmosphere/SL-graded-delta-T", "avsim-fdm").x.back() ==
         Approx(-18.0 / 298556.4304).epsilon(1e-12));
   // The flight's response to the inputs.
   for (const auto& [property, tolerance] : {std::pair<const char*, double>{"velocities/vtrue-kts", 0.05},
                                             std::pair<const char*, double>{"position/h-sl-ft", 1.0}}) {
-    const conformance::Series jg = conformance::series(jsb, property, "JSBSim"), jc = conformance::series(jsb_calm, property, "JSBSim");
-    const conformance::Series og = conformance::series(ours, property, "avsim-fdm"),
-                              oc = conformance::series(ours_calm, property, "avsim-fdm");
+    const scripted::Series jg = scripted::series(jsb, property, "JSBSim"), jc = scripted::series(jsb_calm, property, "JSBSim");
+    const scripted::Series og = scripted::series(ours, property, "avsim-fdm"),
+                              oc = scripted::series(ours_calm, property, "avsim-fdm");
     double worst = 0.0, largest = 0.0, at = 0.0;
     for (double t : jg.t) {
       if (t < 1.0) continue;

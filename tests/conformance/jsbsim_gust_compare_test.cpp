@@ -25,10 +25,10 @@
 #include <vector>
 
 #include "compare_run.hpp"
-#include "reference_jsbsim.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
+namespace scripted = conformance::scripted;
 
 namespace {
 
@@ -109,11 +109,11 @@ void compare_case(const GustCase& c, const conformance::CsvTable& jsb_gust, cons
                   std::ostringstream& table) {
   table << c.name << ":\n";
   // The gust.
-  const conformance::Series jsb_axes[3] = {conformance::series(jsb_gust, kGustColumns[0], "JSBSim"), conformance::series(jsb_gust, kGustColumns[1], "JSBSim"),
-                              conformance::series(jsb_gust, kGustColumns[2], "JSBSim")};
-  const conformance::Series our_axes[3] = {conformance::series(our_gust, kGustColumns[0], "avsim-fdm"),
-                              conformance::series(our_gust, kGustColumns[1], "avsim-fdm"),
-                              conformance::series(our_gust, kGustColumns[2], "avsim-fdm")};
+  const scripted::Series jsb_axes[3] = {scripted::series(jsb_gust, kGustColumns[0], "JSBSim"), scripted::series(jsb_gust, kGustColumns[1], "JSBSim"),
+                              scripted::series(jsb_gust, kGustColumns[2], "JSBSim")};
+  const scripted::Series our_axes[3] = {scripted::series(our_gust, kGustColumns[0], "avsim-fdm"),
+                              scripted::series(our_gust, kGustColumns[1], "avsim-fdm"),
+                              scripted::series(our_gust, kGustColumns[2], "avsim-fdm")};
   double gust_error = 0.0, gust_peak = 0.0;
   for (double t : jsb_axes[0].t) {
     if (t < kStartS) continue;
@@ -134,17 +134,17 @@ void compare_case(const GustCase& c, const conformance::CsvTable& jsb_gust, cons
   }
   // The response.
   for (const Response& r : kResponses) {
-    const conformance::Series jg = conformance::series(jsb_gust, r.property, "JSBSim", r.is_heading);
-    const conformance::Series jc = conformance::series(jsb_calm, r.property, "JSBSim", r.is_heading);
-    const conformance::Series og = conformance::series(our_gust, r.property, "avsim-fdm", r.is_heading);
-    const conformance::Series oc = conformance::series(our_calm, r.property, "avsim-fdm", r.is_heading);
+    const scripted::Series jg = scripted::series(jsb_gust, r.property, "JSBSim", r.is_heading);
+    const scripted::Series jc = scripted::series(jsb_calm, r.property, "JSBSim", r.is_heading);
+    const scripted::Series og = scripted::series(our_gust, r.property, "avsim-fdm", r.is_heading);
+    const scripted::Series oc = scripted::series(our_calm, r.property, "avsim-fdm", r.is_heading);
     double largest = 0.0, error = 0.0, at = 0.0;
     for (double t : jg.t) {
       if (t < kStartS) continue;
       double jr = jg.at(t) - jc.at(t), our = og.at(t) - oc.at(t);
       REQUIRE(std::isfinite(our));
-      if (r.is_heading) jr = conformance::wrapped_deg(jr), our = conformance::wrapped_deg(our);
-      const double e = r.is_heading ? std::fabs(conformance::wrapped_deg(our - jr)) : std::fabs(our - jr);
+      if (r.is_heading) jr = scripted::wrapped_deg(jr), our = scripted::wrapped_deg(our);
+      const double e = r.is_heading ? std::fabs(scripted::wrapped_deg(our - jr)) : std::fabs(our - jr);
       largest = std::max(largest, std::fabs(jr));
       if (e > error) error = e, at = t;
     }
@@ -162,15 +162,15 @@ void compare_case(const GustCase& c, const conformance::CsvTable& jsb_gust, cons
 TEST_CASE("a one-minus-cosine gust in the body, wind and local frames: avsim-fdm and the reference "
           "JSBSim fly the same gust and the same response",
           "[conformance][jsbsim][gust]") {
-  const auto jsbsim = conformance::reference_jsbsim();
+  const auto jsbsim = scripted::reference_jsbsim();
   if (!jsbsim) {
-    if (conformance::running_in_ci()) FAIL("CI=true and no reference JSBSim binary (AVSIM_REFERENCE_JSBSIM)");
+    if (scripted::running_in_ci()) FAIL("CI=true and no reference JSBSim binary (AVSIM_REFERENCE_JSBSIM)");
     WARN("SKIPPED: no reference JSBSim binary (set AVSIM_REFERENCE_JSBSIM or run scripts/install-deps)");
     return;
   }
   const fs::path avsim_fdm = test_paths::binary_dir() / "apps/avsim-fdm/avsim-fdm";
   if (!fs::is_regular_file(avsim_fdm)) FAIL("avsim-fdm is not built: " << avsim_fdm.string());
-  const conformance::CompareRoot root("avsim_gust_compare", "light_aircraft");
+  const scripted::CompareRoot root("avsim_gust_compare", "light_aircraft");
   root.write("aircraft/light_aircraft/gust_equator.xml", kEquatorInit);
   std::vector<std::string> properties(std::begin(kGustColumns), std::end(kGustColumns));
   for (const Response& r : kResponses) properties.emplace_back(r.property);
@@ -192,15 +192,15 @@ TEST_CASE("a one-minus-cosine gust in the body, wind and local frames: avsim-fdm
 TEST_CASE("a one-minus-cosine gust that a <system> sets up and starts: avsim-fdm and the reference "
           "JSBSim fly the same gusts (started again each time one ends) and the same response",
           "[conformance][jsbsim][gust]") {
-  const auto jsbsim = conformance::reference_jsbsim();
+  const auto jsbsim = scripted::reference_jsbsim();
   if (!jsbsim) {
-    if (conformance::running_in_ci()) FAIL("CI=true and no reference JSBSim binary (AVSIM_REFERENCE_JSBSIM)");
+    if (scripted::running_in_ci()) FAIL("CI=true and no reference JSBSim binary (AVSIM_REFERENCE_JSBSIM)");
     WARN("SKIPPED: no reference JSBSim binary (set AVSIM_REFERENCE_JSBSIM or run scripts/install-deps)");
     return;
   }
   const fs::path avsim_fdm = test_paths::binary_dir() / "apps/avsim-fdm/avsim-fdm";
   if (!fs::is_regular_file(avsim_fdm)) FAIL("avsim-fdm is not built: " << avsim_fdm.string());
-  const conformance::CompareRoot root("avsim_system_gust_compare", "light_aircraft");
+  const scripted::CompareRoot root("avsim_system_gust_compare", "light_aircraft");
   root.write("aircraft/light_aircraft/gust_equator.xml", kEquatorInit);
   // The light aircraft with a system that writes the gust's settings every frame and its start
   // from 5 s on (a gust of 1 + 2 + 1.5 s, restarted as soon as it ends).

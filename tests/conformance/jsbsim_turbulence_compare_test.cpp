@@ -21,10 +21,10 @@
 #include <vector>
 
 #include "compare_run.hpp"
-#include "reference_jsbsim.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
+namespace scripted = conformance::scripted;
 
 namespace {
 
@@ -55,7 +55,7 @@ struct Stats {
   double mean = 0.0, sigma = 0.0, correlation_1s = 0.0;
 };
 
-Stats stats(const conformance::Series& s, double from_s) {
+Stats stats(const scripted::Series& s, double from_s) {
   std::vector<double> x;
   double dt = 0.0;
   for (std::size_t i = 0; i < s.t.size(); ++i) {
@@ -83,15 +83,15 @@ Stats stats(const conformance::Series& s, double from_s) {
 TEST_CASE("Milspec turbulence switched on by a script: avsim-fdm's statistics agree with the reference "
           "JSBSim's and with MIL-F-8785C",
           "[conformance][jsbsim][turbulence]") {
-  const auto jsbsim = conformance::reference_jsbsim();
+  const auto jsbsim = scripted::reference_jsbsim();
   if (!jsbsim) {
-    if (conformance::running_in_ci()) FAIL("CI=true and no reference JSBSim binary (AVSIM_REFERENCE_JSBSIM)");
+    if (scripted::running_in_ci()) FAIL("CI=true and no reference JSBSim binary (AVSIM_REFERENCE_JSBSIM)");
     WARN("SKIPPED: no reference JSBSim binary (set AVSIM_REFERENCE_JSBSIM or run scripts/install-deps)");
     return;
   }
   const fs::path avsim_fdm = test_paths::binary_dir() / "apps/avsim-fdm/avsim-fdm";
   if (!fs::is_regular_file(avsim_fdm)) FAIL("avsim-fdm is not built: " << avsim_fdm.string());
-  const conformance::CompareRoot root("avsim_turbulence_compare", "light_aircraft");
+  const scripted::CompareRoot root("avsim_turbulence_compare", "light_aircraft");
   root.write("aircraft/light_aircraft/turbulence_equator.xml", kEquatorInit);
   const std::vector<std::string> properties = {"atmosphere/turb-north-fps", "atmosphere/turb-east-fps",
                                                "atmosphere/turb-down-fps", "atmosphere/p-turb-rad_sec",
@@ -100,8 +100,8 @@ TEST_CASE("Milspec turbulence switched on by a script: avsim-fdm's statistics ag
   std::ostringstream report;
   report << std::setprecision(4) << "Milspec turbulence statistics over 20..300 s (JSBSim / avsim-fdm):\n";
   for (std::size_t i = 0; i < 4; ++i) {
-    const Stats j = stats(conformance::series(jsb, properties[i], "JSBSim"), 20.0);
-    const Stats o = stats(conformance::series(ours, properties[i], "avsim-fdm"), 20.0);
+    const Stats j = stats(scripted::series(jsb, properties[i], "JSBSim"), 20.0);
+    const Stats o = stats(scripted::series(ours, properties[i], "avsim-fdm"), 20.0);
     report << "  " << properties[i] << ": mean " << j.mean << " / " << o.mean << ", sigma " << j.sigma << " / "
            << o.sigma << ", correlation after 1 s " << j.correlation_1s << " / " << o.correlation_1s << "\n";
     INFO(properties[i] << ": JSBSim mean " << j.mean << " sigma " << j.sigma << " rho(1 s) " << j.correlation_1s
@@ -116,9 +116,9 @@ TEST_CASE("Milspec turbulence switched on by a script: avsim-fdm's statistics ag
       CHECK(o.correlation_1s == Approx(j.correlation_1s).margin(0.1));
     }
   }
-  CHECK(conformance::series(ours, "atmosphere/psiw-rad", "avsim-fdm").x.back() ==
+  CHECK(scripted::series(ours, "atmosphere/psiw-rad", "avsim-fdm").x.back() ==
         Approx(std::numbers::pi / 4).epsilon(1e-9));
-  CHECK(conformance::series(jsb, "atmosphere/psiw-rad", "JSBSim").x.back() ==
+  CHECK(scripted::series(jsb, "atmosphere/psiw-rad", "JSBSim").x.back() ==
         Approx(std::numbers::pi / 4).epsilon(1e-9));
   WARN(report.str());
 }
