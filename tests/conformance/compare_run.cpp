@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <cstring>
 
@@ -58,6 +60,21 @@ int find_column(const CsvTable& t, const std::string& property) {
     }
   }
   return -1;
+}
+
+// avsim-fdm's option naming a CSV column: --column where the program has it (JSBSim's
+// --property sets a value there), else --property. Asked of the program once.
+std::string column_option(const fs::path& avsim_fdm) {
+  static std::string cached_for, option;
+  if (cached_for != avsim_fdm.string()) {
+    cached_for = avsim_fdm.string();
+    const fs::path help = fs::temp_directory_path() / ("avsim_fdm_help_" + std::to_string(::getpid()) + ".txt");
+    run_command(quoted(avsim_fdm) + " --help > " + quoted(help) + " 2>&1");
+    option = tail_of(help, 100000).find("--column") != std::string::npos ? "--column=" : "--property=";
+    std::error_code ec;
+    fs::remove(help, ec);
+  }
+  return option;
 }
 
 }  // namespace
@@ -139,7 +156,8 @@ std::pair<CsvTable, CsvTable> CompareRoot::fly(const fs::path& jsbsim, const fs:
   rate << rate_hz;
   std::string our_cmd = quoted(avsim_fdm) + " --root=" + quoted(path()) + " --script=" + quoted(script) +
                         " --rate=" + rate.str() + " --csv=" + quoted(our_csv);
-  for (const std::string& p : properties) our_cmd += " --property=" + p;
+  const std::string column = column_option(avsim_fdm);
+  for (const std::string& p : properties) our_cmd += " " + column + p;
   our_cmd += " > " + quoted(our_log) + " 2>&1";
   if (run_command(our_cmd) != 0 || !fs::is_regular_file(our_csv)) {
     throw std::runtime_error("avsim-fdm failed: " + our_cmd + "\n" + tail_of(our_log, 1500));
