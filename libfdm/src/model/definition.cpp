@@ -6,6 +6,7 @@
 #include "fdm/error.hpp"
 #include "fdm/model.hpp"
 #include "fdm/units.hpp"
+#include "model/atmosphere_inputs.hpp"
 #include "model/definition_impl.hpp"
 #include "model/reactions.hpp"
 #include "output/output_impl.hpp"
@@ -360,6 +361,8 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   for (const Function& f : d->pre_functions) d->aero_batch.add(f);
   for (const AeroTerm& t : d->aero_terms) d->aero_batch.add(t.function, static_cast<int>(t.axis));
   d->aero_batch.finish();
+  // JSBSim's atmosphere/ gust, turbulence and temperature inputs (last: whether the files name one)
+  d->files_name_atmosphere_inputs = intern_atmosphere_inputs(d->catalog);
   (void)options;
 }
 
