@@ -2,6 +2,9 @@
 // Trajectory Tracking", AIAA 2004-4900: a_cmd = 2 V^2 / L1 sin(eta)) and loiter-loop geometry.
 #include "guidance.hpp"
 
+#include <algorithm>
+#include <limits>
+
 #include "fdm/earth.hpp"
 
 namespace avsim::internal {
@@ -125,6 +128,169 @@ std::vector<Segment> build_loop(const Vec2& c0, double d0, const Vec2& c1, doubl
     }
   }
   return loop;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Turns between route legs
+
+namespace {
+
+// Angle swept from `from` to `to` around centre c in direction d (+1 clockwise), in [0, 2 pi);
+// a sweep within rounding of a full turn is none.
+double sweep_between(const Vec2& c, double d, const Vec2& from, const Vec2& to) {
+  const double a = wrap_2pi(d * (bearing_of(to - c) - bearing_of(from - c)));
+  return a > kTwoPi - 1e-7 ? 0.0 : a;
+}
+
+// One CSC candidate: arc of direction d1 from (p0, t0), tangent line, arc of direction d2 to
+// (pj, tj).
+struct Csc {
+  bool ok{false};
+  double length_m{0.0};
+  Vec2 c1{Vec2::Zero()}, c2{Vec2::Zero()}, dep{Vec2::Zero()}, arr{Vec2::Zero()};
+  double a1{0.0}, a2{0.0};
+};
+
+Csc csc_path(const Vec2& p0, const Vec2& t0, double d1, const Vec2& pj, const Vec2& tj, double d2,
+             double radius_m) {
+  Csc r;
+  r.c1 = p0 + radius_m * d1 * right_of(t0);
+  r.c2 = pj + radius_m * d2 * right_of(tj);
+  const double dist = (r.c2 - r.c1).norm();
+  if (d1 != d2 && dist < 2.0 * radius_m) return r;  // circles overlap: no inner tangent
+  if (dist < 1e-9) {
+    r.dep = r.arr = pj;  // the same circle: one arc
+  } else {
+    const Vec2 t = tangent_direction(r.c1, d1, r.c2, d2, radius_m);
+    r.dep = r.c1 + radius_m * radial_for_tangent(t, d1);
+    r.arr = r.c2 + radius_m * radial_for_tangent(t, d2);
+  }
+  r.a1 = sweep_between(r.c1, d1, p0, r.dep);
+  r.a2 = sweep_between(r.c2, d2, r.arr, pj);
+  r.length_m = radius_m * (r.a1 + r.a2) + (r.arr - r.dep).norm();
+  r.ok = true;
+  return r;
+}
+
+Segment arc_segment(const Vec2& centre, double radius_m, double dir, const Vec2& from,
+                    const Vec2& to, double sweep_rad) {
+  Segment s;
+  s.arc = true;
+  s.centre = centre;
+  s.radius_m = radius_m;
+  s.dir = dir;
+  s.a = from;
+  s.b = to;
+  s.end_bearing_rad = bearing_of(to - centre);
+  s.sweep_rad = sweep_rad;
+  return s;
+}
+
+}  // namespace
+
+TurnPath fly_by_arc(const Vec2& b, const Vec2& t1, const Vec2& t2, double radius_m) {
+  const double turn = wrap_pi(bearing_of(t2) - bearing_of(t1));
+  const double dir = turn >= 0.0 ? 1.0 : -1.0;
+  const double angle = std::abs(turn);
+  const double d = radius_m * std::tan(0.5 * angle);
+  const Vec2 start = b - d * t1;
+  TurnPath p;
+  p.join = b + d * t2;
+  p.join_along_m = d;
+  p.length_m = radius_m * angle;
+  p.single_arc = true;
+  if (angle > 1e-6) {
+    p.segments.push_back(arc_segment(start + radius_m * dir * right_of(t1), radius_m, dir, start,
+                                     p.join, angle));
+  }
+  return p;
+}
+
+TurnPath join_line(const Vec2& p0, const Vec2& t0, const Vec2& b, const Vec2& t2,
+                   double radius_m, double preferred_dir) {
+  const double R = std::max(1.0, radius_m);
+  // Cost of joining at s (along the line from b): the path length less cos(45 deg) times s.
+  // Less s itself would be the distance flown to a far point of the line, which an ever
+  // shallower approach keeps shortening; with the factor, a straight part of the path meets the
+  // line at 45 degrees (the angle at which d(length)/ds equals the factor), and the join comes
+  // as early as a flyable path allows. A tie goes to the preferred first turn.
+  const double factor = std::sqrt(0.5);
+  auto cost = [&](double s, double d1, double d2, Csc* out) {
+    const Csc c = csc_path(p0, t0, d1, b + s * t2, t2, d2, R);
+    if (out) *out = c;
+    if (!c.ok) return std::numeric_limits<double>::infinity();
+    return c.length_m - factor * s + (d1 == preferred_dir ? 0.0 : 1e-4 * R);
+  };
+  const double s0 = (p0 - b).dot(t2);
+  const double lo = std::min(0.0, s0) - 2.0 * R;
+  const double hi = std::max(0.0, s0) + 12.0 * R;
+  const double step = R / 16.0;
+  double best = std::numeric_limits<double>::infinity();
+  double best_s = 0.0, best_d1 = preferred_dir, best_d2 = preferred_dir;
+  for (double d1 : {preferred_dir, -preferred_dir}) {
+    for (double d2 : {1.0, -1.0}) {
+      for (double s = lo; s <= hi + 1e-9; s += step) {
+        const double c = cost(s, d1, d2, nullptr);
+        if (c < best - 1e-9) {
+          best = c;
+          best_s = s;
+          best_d1 = d1;
+          best_d2 = d2;
+        }
+      }
+    }
+  }
+  TurnPath p;
+  if (!std::isfinite(best)) return p;  // cannot happen: same-direction CSC always exists
+  // Golden-section refinement of the join point around the best grid point.
+  double a = best_s - step, c = best_s + step;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int k = 0; k < 40; ++k) {
+    const double x1 = c - g * (c - a), x2 = a + g * (c - a);
+    if (cost(x1, best_d1, best_d2, nullptr) <= cost(x2, best_d1, best_d2, nullptr)) {
+      c = x2;
+    } else {
+      a = x1;
+    }
+  }
+  double s = 0.5 * (a + c);
+  if (!(cost(s, best_d1, best_d2, nullptr) <= best)) s = best_s;
+  Csc k;
+  (void)cost(s, best_d1, best_d2, &k);
+  const Vec2 pj = b + s * t2;
+  if (k.a1 > 1e-4) p.segments.push_back(arc_segment(k.c1, R, best_d1, p0, k.dep, k.a1));
+  if ((k.arr - k.dep).norm() >= 0.5) {
+    Segment line;
+    line.a = k.dep;
+    line.b = k.arr;
+    p.segments.push_back(line);
+  }
+  if (k.a2 > 1e-4) p.segments.push_back(arc_segment(k.c2, R, best_d2, k.arr, pj, k.a2));
+  p.join = pj;
+  p.join_along_m = s;
+  p.length_m = k.length_m;
+  return p;
+}
+
+double distance_to_path(const TurnPath& path, const Vec2& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Segment& s : path.segments) {
+    if (s.arc) {
+      const double start = s.end_bearing_rad - s.dir * s.sweep_rad;
+      const double into = wrap_2pi(s.dir * (bearing_of(p - s.centre) - start));
+      if (into <= s.sweep_rad) {
+        best = std::min(best, std::abs((p - s.centre).norm() - s.radius_m));
+      } else {
+        best = std::min({best, (p - s.a).norm(), (p - s.b).norm()});
+      }
+    } else {
+      const Vec2 d = s.b - s.a;
+      const double len2 = d.squaredNorm();
+      const double u = len2 > 1e-12 ? clampd((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
+      best = std::min(best, (p - (s.a + u * d)).norm());
+    }
+  }
+  return best;
 }
 
 }  // namespace avsim::internal

@@ -84,4 +84,31 @@ struct Segment {
 std::vector<Segment> build_loop(const Vec2& c0, double d0, const Vec2& c1, double d1,
                                 double radius_m);
 
+/// A turn from one route leg onto the next, as a ground-track reference path: at most an arc, a
+/// line and an arc (a Dubins CSC path), all of the same radius.
+struct TurnPath {
+  std::vector<Segment> segments;  ///< in flying order (arcs: sweep > 0; lines: length >= 0.5 m)
+  Vec2 join{Vec2::Zero()};        ///< where the path joins the next leg
+  double join_along_m{0.0};       ///< join point, along the next leg from its waypoint [m]
+  double length_m{0.0};           ///< path length [m]
+  bool single_arc{false};         ///< the fly-by tangent arc (no line, no second arc)
+};
+
+/// The fly-by tangent arc: the arc of `radius_m` tangent to the inbound leg (direction t1, unit)
+/// and the outbound leg (direction t2) that both pass through the waypoint `b`. It begins
+/// radius tan(turn / 2) before b and ends as far after it.
+TurnPath fly_by_arc(const Vec2& b, const Vec2& t1, const Vec2& t2, double radius_m);
+
+/// Shortest path of turn radius `radius_m` from the pose (p0, direction t0) onto the line through
+/// `b` of direction t2, ending along it: the CSC path (right/left arc, line, right/left arc) to
+/// the join point that minimises the path length minus cos(45 deg) times the join point's
+/// distance along the line (so that a straight part meets the line at 45 degrees and the join
+/// comes as early as a flyable path allows). Ties go to a first turn in the direction
+/// `preferred_dir` (+1 right, -1 left).
+TurnPath join_line(const Vec2& p0, const Vec2& t0, const Vec2& b, const Vec2& t2,
+                   double radius_m, double preferred_dir);
+
+/// @return the shortest horizontal distance from `p` to the path.
+double distance_to_path(const TurnPath& path, const Vec2& p);
+
 }  // namespace avsim::internal

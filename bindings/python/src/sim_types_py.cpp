@@ -420,6 +420,18 @@ time] (end_s = inf: permanent); engine -1 = all; subsystem/state/text for Subsys
       .def_readonly("speed_limited", &AS::speed_limited, "Speed demand clipped.")
       .def_readonly("underspeed", &AS::underspeed, "Below the minimum speed.");
 
+  using TR = avsim::TurnReport;
+  py::class_<TR>(m, "TurnReport", "A turn at a waypoint onto the next leg, as planned (SI).")
+      .def_readonly("waypoint", &TR::waypoint, "Waypoint turned at (0: none yet).")
+      .def_readonly("type", &TR::type, "The waypoint's TurnType.")
+      .def_readonly("tangent_arc", &TR::tangent_arc, "Flown as the fly-by tangent arc.")
+      .def_readonly("turn_angle_rad", &TR::turn_angle_rad, "Change of ground track [rad].")
+      .def_readonly("radius_m", &TR::radius_m, "Turn radius [m].")
+      .def_readonly("anticipation_m", &TR::anticipation_m, "Turn began this far before [m].")
+      .def_readonly("passage_distance_m", &TR::passage_distance_m, "Predicted passage [m].")
+      .def_readonly("join_distance_m", &TR::join_distance_m, "Joins the next leg this far on [m].")
+      .def_readonly("path_length_m", &TR::path_length_m, "Length of the turn path [m].");
+
   using NST = avsim::NavigationStatus;
   py::class_<NST>(m, "NavigationStatus", "Waypoint and loiter progress (SI).")
       .def_readonly("route_index", &NST::route_index, "Route flown, -1 if none.")
@@ -433,6 +445,8 @@ time] (end_s = inf: permanent); engine -1 = all; subsystem/state/text for Subsys
       .def_readonly("cross_track_m", &NST::cross_track_m, "Right of the leg positive [m].")
       .def_readonly("route_finished", &NST::route_finished, "End of route reached.")
       .def_readonly("in_waypoint_action", &NST::in_waypoint_action, "A loiter action runs.")
+      .def_readonly("in_turn", &NST::in_turn, "Flying the turn path onto the leg.")
+      .def_readonly("turn", &NST::turn, "TurnReport of the last turn begun.")
       .def_readonly("loiter", &NST::loiter, "LoiterPattern in use (after envelope limits).")
       .def_readonly("loiter_captured", &NST::loiter_captured, "Flying the pattern itself.")
       .def_readonly("loiter_turns_flown", &NST::loiter_turns_flown, "Turns since capture.")

@@ -21,9 +21,29 @@
 /// origin, in metres). Altitudes carry their reference; speeds their type. A speed of 0 keeps the
 /// speed the vehicle is flying.
 ///
-/// Turn types: ShortTurn starts the turn to the next leg before the waypoint (turn anticipation,
-/// the waypoint counts as passed when the turn begins, or within acceptance_radius_m); FlyOver
-/// passes over the waypoint (within acceptance_radius_m or abeam it), then turns.
+/// Turns (STANAG 4586 #802 Turn Type 0 short turn, 1 flyover). A turn onto the next leg is
+/// flown as a ground-track reference path of radius R = (V + W)^2 / (g tan(0.8 phi_max)) (V the
+/// faster of the present and the next leg's true airspeed, W the wind speed, phi_max the bank
+/// limit: the path is flyable with the wind from any side), followed with the L1 law plus the
+/// arc's curvature as feed-forward (lateral acceleration Vg^2 / R at the ground speed Vg):
+///  - ShortTurn (fly-by): the arc tangent to both legs. It begins R tan(A / 2) before the
+///    waypoint (A the change of track) and passes R (1 / cos(A / 2) - 1) inside it; the
+///    waypoint counts as reached when the turn begins. Fly-by holds for A up to 120 degrees;
+///    a sharper turn is flown as a flyover (the arc would begin more than 1.7 R before the
+///    waypoint and pass more than R inside it).
+///  - FlyOver: the vehicle passes over the waypoint (reached when abeam), then flies the
+///    shortest path (arc, line, arc) back onto the next leg, meeting it at 45 degrees at most
+///    and from the side away from the turn: no overshoot of the next leg. A reversal (180
+///    degrees) is a teardrop.
+///  - Legs shorter than the turn needs: a fly-by turn begins at most half the next leg before
+///    the waypoint (and not before the present leg's straight part). When the tangent arc does
+///    not fit, the turn flies the shortest path from there; when even that would join the next
+///    leg only in its second half, the turn has no reference path and the L1 law captures the
+///    next leg from where the turn began (a rounded corner of about the turn radius). Every
+///    waypoint is still reached in order.
+/// A waypoint with a loiter action, and the last waypoint of a route, are flown to (reached
+/// within acceptance_radius_m or abeam), with no turn anticipation. NavigationStatus::turn
+/// reports each turn as planned (radius, anticipation, predicted passage distance).
 ///
 /// Example:
 /// @code
@@ -62,8 +82,8 @@ const char* to_string(PositionType t);
 
 /// How the vehicle turns at a waypoint.
 enum class TurnType {
-  ShortTurn,  ///< turn anticipation: cut the corner onto the next leg
-  FlyOver,    ///< pass over the waypoint, then turn
+  ShortTurn,  ///< fly-by: the tangent arc cuts the corner onto the next leg (up to 120 deg)
+  FlyOver,    ///< pass over the waypoint, then turn back onto the next leg
 };
 /// @return the enumerator name.
 const char* to_string(TurnType t);

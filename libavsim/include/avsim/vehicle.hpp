@@ -120,6 +120,20 @@ struct AutopilotStatus {
   double throttle_limit_norm{1.0};  ///< throttle limit in force (set_throttle_limit) [0, 1]
 };
 
+/// A turn at a waypoint onto the next leg, as planned when it began (see "Turns" in
+/// avsim/mission.hpp). SI.
+struct TurnReport {
+  int waypoint{0};                   ///< waypoint turned at (0: no turn flown yet)
+  TurnType type{TurnType::ShortTurn};  ///< the waypoint's turn type
+  bool tangent_arc{false};           ///< flown as the fly-by tangent arc (else the join path)
+  double turn_angle_rad{0.0};        ///< change of ground track between the legs, [0, pi]
+  double radius_m{0.0};              ///< turn radius of the reference path [m]
+  double anticipation_m{0.0};        ///< distance before the waypoint where the turn began [m]
+  double passage_distance_m{0.0};    ///< predicted closest distance of the path to the waypoint [m]
+  double join_distance_m{0.0};       ///< the path joins the next leg this far past the waypoint [m]
+  double path_length_m{0.0};         ///< length of the turn path [m]
+};
+
 /// Waypoint and loiter progress. SI.
 struct NavigationStatus {
   int route_index{-1};          ///< route being flown, -1 if none
@@ -133,6 +147,8 @@ struct NavigationStatus {
   double cross_track_m{0.0};    ///< right of the leg/pattern positive
   bool route_finished{false};   ///< end of route reached: loitering at the last waypoint
   bool in_waypoint_action{false};  ///< a waypoint's loiter action is running
+  bool in_turn{false};          ///< flying the turn path onto the leg to to_waypoint
+  TurnReport turn{};            ///< the last turn begun (kept after it ends)
   // Loiter
   LoiterPattern loiter{};          ///< pattern in use (radius/length after envelope limits)
   bool loiter_captured{false};     ///< entry finished, the pattern itself is being flown
