@@ -96,6 +96,43 @@ vsm::CommandResult to_vsm(avsim::CommandResult r) {
   return vsm::CommandResult::Rejected;
 }
 
+vsm::AltitudeCommandType to_vsm(avsim::AltitudeCommandType t) {
+  switch (t) {
+    case avsim::AltitudeCommandType::None: return vsm::AltitudeCommandType::None;
+    case avsim::AltitudeCommandType::Altitude: return vsm::AltitudeCommandType::Altitude;
+    case avsim::AltitudeCommandType::VerticalSpeed: return vsm::AltitudeCommandType::VerticalSpeed;
+    case avsim::AltitudeCommandType::RateLimitedAltitude:
+      return vsm::AltitudeCommandType::RateLimitedAltitude;
+  }
+  return vsm::AltitudeCommandType::None;
+}
+
+vsm::HeadingCommandType to_vsm(avsim::HeadingCommandType t) {
+  switch (t) {
+    case avsim::HeadingCommandType::None: return vsm::HeadingCommandType::None;
+    case avsim::HeadingCommandType::Heading: return vsm::HeadingCommandType::Heading;
+    case avsim::HeadingCommandType::Course: return vsm::HeadingCommandType::Course;
+    case avsim::HeadingCommandType::HeadingAndCourse: return vsm::HeadingCommandType::HeadingAndCourse;
+    case avsim::HeadingCommandType::Roll: return vsm::HeadingCommandType::Roll;
+    case avsim::HeadingCommandType::TurnRate: return vsm::HeadingCommandType::HeadingRate;
+  }
+  return vsm::HeadingCommandType::None;
+}
+
+vsm::VehicleState to_vsm(avsim::VehiclePhase p) {
+  switch (p) {
+    case avsim::VehiclePhase::PowerUp: return vsm::VehicleState::PowerUp;
+    case avsim::VehiclePhase::PreStart: return vsm::VehicleState::PreStart;
+    case avsim::VehiclePhase::PreLaunch: return vsm::VehicleState::PreLaunch;
+    case avsim::VehiclePhase::LaunchAbort: return vsm::VehicleState::LaunchAbort;
+    case avsim::VehiclePhase::Flight: return kAvStateFlight;
+    case avsim::VehiclePhase::Contingency: return kAvStateContingency;
+    case avsim::VehiclePhase::Terminated: return kAvStateTerminated;
+    case avsim::VehiclePhase::Landed: return kAvStateLanded;
+  }
+  return vsm::VehicleState::Unknown;
+}
+
 vsm::SubsystemState to_vsm(avsim::HealthState h) {
   switch (h) {
     case avsim::HealthState::Nominal: return vsm::SubsystemState::Nominal;
@@ -461,22 +498,34 @@ vsm::VehicleOperatingStates SimulatedVehicleAdapter::operating_states() const {
   const auto& v = vehicle_.vehicle();
   const auto& ap = v.autopilot_status();
   const auto& sys = vehicle_.systems();
+  const bool manual = v.mode() == avsim::FlightMode::Manual;
   vsm::VehicleOperatingStates s;
   s.commanded_altitude_m = ap.altitude_final_msl_m;
   s.altitude_type = vsm::AltitudeType::Wgs84;
-  s.altitude_command_type = vsm::AltitudeCommandType::Altitude;
+  s.altitude_command_type = manual ? vsm::AltitudeCommandType::None : to_vsm(ap.altitude_command_type);
+  // What the lateral guidance holds (a waypoint leg or loiter pattern is a course: the ground
+  // track steered to; the heading is the one that makes it good in the wind).
   const double hdg = std::isfinite(ap.heading_target_rad) ? ap.heading_target_rad : 0.0;
   s.commanded_heading_rad = hdg;
-  s.commanded_course_rad = hdg;
+  s.commanded_course_rad = std::isfinite(ap.course_target_rad) ? ap.course_target_rad : hdg;
   s.commanded_turn_rate_rad_s = ap.turn_rate_demand_rad_s;
   s.commanded_roll_rad = ap.roll_demand_rad;
-  s.heading_command_type = std::isfinite(ap.heading_target_rad) ? vsm::HeadingCommandType::Heading
-                                                                : vsm::HeadingCommandType::Roll;
+  s.heading_command_type = manual ? vsm::HeadingCommandType::None : to_vsm(ap.heading_command_type);
   s.commanded_speed_m_s = ap.airspeed_target_tas_m_s;
   s.speed_type = vsm::SpeedType::True;
-  s.power_level_percent = 100.0 * ap.throttle_cmd_norm;
+  // The throttle the engines get (also in Manual mode, where the autopilot commands nothing).
+  const fdm::Model& model = v.model();
+  const fdm::PropertyIndex thr = model.find_property(v.effective_config().controls.throttle);
+  const double throttle = thr != fdm::kNoProperty ? model.property(thr) : ap.throttle_cmd_norm;
+  s.power_level_percent = 100.0 * throttle;
   s.current_propulsion_energy_percent = 100.0 * sys.energy_fraction;
-  s.thrust_percent = 100.0 * ap.throttle_cmd_norm;
+  s.energy_usage_rate_percent_s = 100.0 * sys.energy_usage_rate_per_s;
+  s.vehicle_state = to_vsm(sys.phase);
+  // Thrust: the engines' present thrust as a share of their full-throttle thrust.
+  s.thrust_percent = sys.available_thrust_n > 0.0
+                         ? std::clamp(100.0 * sys.thrust_n / sys.available_thrust_n, 0.0, 100.0)
+                         : 0.0;
+  s.thrust_direction_rad = 0.0;  // along the body x axis
   return s;
 }
 

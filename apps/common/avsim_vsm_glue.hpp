@@ -39,6 +39,14 @@ inline constexpr std::uint8_t kRecoverFailureMode = 200;
 /// Number of avsim::FailureKind values.
 inline constexpr int kFailureKindCount = 8;
 
+/// AV State (Ed 3 #3002) values of this VSM for the in-flight phases, in the VSM-specific range
+/// 10-255 (the public list names only 0 unknown, 1 power up, 2 pre-start, 3 pre-launch and
+/// 4 launch abort). See avsim::VehiclePhase.
+inline constexpr auto kAvStateFlight = static_cast<vsm::VehicleState>(10);       ///< airborne
+inline constexpr auto kAvStateContingency = static_cast<vsm::VehicleState>(11);  ///< engine-out glide / link-loss return
+inline constexpr auto kAvStateTerminated = static_cast<vsm::VehicleState>(12);   ///< termination executed
+inline constexpr auto kAvStateLanded = static_cast<vsm::VehicleState>(13);       ///< on the ground after flight
+
 /// Convert a vsm mission to an avsim one.
 /// Routes: each AV Route (#801) becomes a route that starts at its initial waypoint and follows
 /// next_waypoint until 0 or a waypoint already placed; position waypoints no route reaches form

@@ -26,14 +26,16 @@ void LocalFrame::to_geodetic(const Vec2& ne, double& lat_rad, double& lon_rad) c
   lon_rad = wrap_pi(lon0_ + ne.y() / m_per_rad_lon_);
 }
 
-double l1_lateral_accel(const Vec2& t, double e, const Vec2& vel, double l1_m, double a_ff) {
+double l1_lateral_accel(const Vec2& t, double e, const Vec2& vel, double l1_m, double a_ff,
+                        double* course) {
   const Vec2 n = right_of(t);
   const double v2 = vel.squaredNorm();
-  if (v2 < 1.0) return 0.0;
   // Angle of the ground velocity from the path direction (right positive) and the angle the
   // velocity should have to reach the path L1 ahead.
-  const double chi_rel = std::atan2(vel.dot(n), vel.dot(t));
   const double want = -std::asin(clampd(e / l1_m, -1.0, 1.0));
+  if (course) *course = wrap_2pi(bearing_of(t) + want);
+  if (v2 < 1.0) return 0.0;
+  const double chi_rel = std::atan2(vel.dot(n), vel.dot(t));
   double eta = wrap_pi(want - chi_rel);
   // Beyond 90 degrees the command saturates towards the shorter way round.
   eta = clampd(eta, -kPi / 2, kPi / 2);
@@ -41,7 +43,8 @@ double l1_lateral_accel(const Vec2& t, double e, const Vec2& vel, double l1_m, d
 }
 
 double circle_accel(const Vec2& centre, double radius_m, double dir, const Vec2& ne,
-                    const Vec2& vel, double l1_m, double* cross_track, double* chi_rel_out) {
+                    const Vec2& vel, double l1_m, double* cross_track, double* chi_rel_out,
+                    double* course) {
   Vec2 r = ne - centre;
   double dist = r.norm();
   Vec2 u;
@@ -65,16 +68,16 @@ double circle_accel(const Vec2& centre, double radius_m, double dir, const Vec2&
   const double v2 = vel.squaredNorm();
   const double fade = clampd(1.5 - std::abs(e) / l1_m, 0.0, 1.0) * std::max(0.0, std::cos(chi_rel));
   const double a_ff = dir * v2 / std::max(dist, 0.5 * radius_m) * fade;
-  return l1_lateral_accel(t, e, vel, l1_m, a_ff);
+  return l1_lateral_accel(t, e, vel, l1_m, a_ff, course);
 }
 
 double line_accel(const Vec2& a, const Vec2& b, const Vec2& ne, const Vec2& vel, double l1_m,
-                  double* cross_track) {
+                  double* cross_track, double* course) {
   Vec2 d = b - a;
   Vec2 t = d.norm() > 1e-3 ? Vec2(d / d.norm()) : Vec2(1.0, 0.0);
   const double e = (ne - a).dot(right_of(t));
   if (cross_track) *cross_track = e;
-  return l1_lateral_accel(t, e, vel, l1_m, 0.0);
+  return l1_lateral_accel(t, e, vel, l1_m, 0.0, course);
 }
 
 namespace {

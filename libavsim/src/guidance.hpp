@@ -50,18 +50,22 @@ class LocalFrame {
 
 /// Lateral acceleration (right positive, m/s^2) that steers a vehicle at `ne` with ground
 /// velocity `vel` onto a path of direction `t` (unit) whose cross-track error is `e` (right of
-/// the path positive), with look-ahead `l1_m` and a curvature feed-forward `a_ff`.
-double l1_lateral_accel(const Vec2& t, double e, const Vec2& vel, double l1_m, double a_ff);
+/// the path positive), with look-ahead `l1_m` and a curvature feed-forward `a_ff`. `course`
+/// (if not null) receives the ground track the law steers to: the path's bearing plus the angle
+/// that reaches the path L1 ahead.
+double l1_lateral_accel(const Vec2& t, double e, const Vec2& vel, double l1_m, double a_ff,
+                        double* course = nullptr);
 
 /// Circle-following: lateral acceleration onto a circle (centre, radius, dir = +1 clockwise).
 /// `cross_track` receives the signed error (right of the circle's direction of travel
 /// positive), `chi_rel` the angle of the ground velocity from the circle's tangent.
 double circle_accel(const Vec2& centre, double radius_m, double dir, const Vec2& ne,
-                    const Vec2& vel, double l1_m, double* cross_track, double* chi_rel);
+                    const Vec2& vel, double l1_m, double* cross_track, double* chi_rel,
+                    double* course = nullptr);
 
 /// Straight line from a through b: lateral acceleration and signed cross-track error.
 double line_accel(const Vec2& a, const Vec2& b, const Vec2& ne, const Vec2& vel, double l1_m,
-                  double* cross_track);
+                  double* cross_track, double* course = nullptr);
 
 /// One piece of a closed loiter loop.
 struct Segment {

@@ -59,6 +59,20 @@ std::optional<HealthState> health_state_from_string(std::string_view name) {
   return std::nullopt;
 }
 
+const char* to_string(VehiclePhase p) {
+  switch (p) {
+    case VehiclePhase::PowerUp: return "PowerUp";
+    case VehiclePhase::PreStart: return "PreStart";
+    case VehiclePhase::PreLaunch: return "PreLaunch";
+    case VehiclePhase::LaunchAbort: return "LaunchAbort";
+    case VehiclePhase::Flight: return "Flight";
+    case VehiclePhase::Contingency: return "Contingency";
+    case VehiclePhase::Terminated: return "Terminated";
+    case VehiclePhase::Landed: return "Landed";
+  }
+  return "unknown";
+}
+
 const char* to_string(TerminationState t) {
   switch (t) {
     case TerminationState::Safe: return "Safe";

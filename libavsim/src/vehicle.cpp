@@ -39,6 +39,7 @@ struct LateralDemand {
   enum class Kind { Roll, Heading, Course, TurnRate, Accel } kind{Kind::Heading};
   double value{0.0};           // rad, rad, rad, rad/s, m/s^2
   double roll_rate_limit{0.0}; // rad/s, 0 = default
+  double course{std::numeric_limits<double>::quiet_NaN()};  // Accel: ground track steered to
 };
 
 // Altitude channel state (demand values in the command's reference).
@@ -173,6 +174,8 @@ struct Vehicle::Impl {
   Probe probe() const;
   void update_navigation();
   void autopilot_tick(double dt);
+  void report_lateral(const LateralDemand& eff);
+  void refresh_status();
   void hold_present();
   double reference_offset_m(AltitudeReference ref, double qnh_pa) const;
   double tas_from(SpeedType type, double value_m_s) const;
@@ -188,7 +191,7 @@ struct Vehicle::Impl {
   double turn_radius_m(const Waypoint& next) const;
   double turn_lead_m(double radius_m) const;
   void enter_turn_segment();
-  double turn_tick(double dt, double* cross_track);
+  double turn_tick(double dt, double* cross_track, double* course);
   void begin_leg(int route_index, int index, const Vec2& from, int from_number);
   void arrive(const Waypoint& w);
   void advance_after(const Waypoint& w);
@@ -249,6 +252,7 @@ Vehicle::Impl::Impl(std::shared_ptr<const fdm::AircraftDefinition> aircraft,
   derive();
   update_navigation();
   hold_present();
+  refresh_status();
 }
 
 Probe Vehicle::Impl::probe() const {
@@ -497,7 +501,7 @@ void Vehicle::Impl::autopilot_tick(double dt) {
     const Vec2 t = internal::unit_from_bearing(fd.course_rad);
     const double e = (ne - course_line_origin).dot(internal::right_of(t));
     lat.kind = LateralDemand::Kind::Accel;
-    lat.value = internal::l1_lateral_accel(t, e, vel_ne, guidance_l1_m(), 0.0);
+    lat.value = internal::l1_lateral_accel(t, e, vel_ne, guidance_l1_m(), 0.0, &lat.course);
     nstat.cross_track_m = e;
   }
 
@@ -507,7 +511,6 @@ void Vehicle::Impl::autopilot_tick(double dt) {
                          std::max(0.2, std::cos(nav.theta_rad));
   const double turn_rate_max = kG * std::tan(bank_limit) / V;
   double phi_dem = 0.0;
-  double heading_target = std::numeric_limits<double>::quiet_NaN();
   double roll_rate_limit = l.max_roll_rate_rad_s;
   double r_dem = 0.0;
   // The engine-out glide may steer (to its target point); otherwise the mode's demand.
@@ -519,14 +522,12 @@ void Vehicle::Impl::autopilot_tick(double dt) {
       r_dem = kG * std::tan(phi_dem) / V;
       break;
     case LateralDemand::Kind::Heading: {
-      heading_target = wrap_2pi(eff.value);
       r_dem = clampd(g.heading_gain_1_s * wrap_pi(eff.value - nav.psi_rad), -turn_rate_max,
                      turn_rate_max);
       phi_dem = std::atan(V * r_dem / kG);
       break;
     }
     case LateralDemand::Kind::Course: {
-      heading_target = wrap_2pi(eff.value);
       const double chi = std::atan2(vel_ne.y(), vel_ne.x());
       const double rmax = kG * std::tan(bank_limit) / Vg;
       r_dem = clampd(g.heading_gain_1_s * wrap_pi(eff.value - chi), -rmax, rmax);
@@ -545,6 +546,7 @@ void Vehicle::Impl::autopilot_tick(double dt) {
       break;
   }
   if (eff.kind != LateralDemand::Kind::TurnRate) i_turn *= std::max(0.0, 1.0 - dt / 2.0);
+  report_lateral(eff);
   status.bank_limited = std::abs(phi_dem) > bank_limit;
   phi_dem = clampd(phi_dem, -bank_limit, bank_limit);
   last_phi_dem = phi_dem;
@@ -721,7 +723,7 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   status.altitude_final_msl_m = h_final;
   status.climb_rate_demand_m_s = hdot_dem;
   status.airspeed_target_tas_m_s = v_dem;
-  status.heading_target_rad = heading_target;
+  status.altitude_command_type = glide.active ? AltitudeCommandType::None : alt.type;
   status.roll_demand_rad = phi_dem;
   status.pitch_demand_rad = theta_dem;
   status.turn_rate_demand_rad_s = r_dem;
@@ -735,6 +737,84 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   status.engine_out_derated = glide.active && glide.derated;
   status.glide_speed_eas_m_s = glide.active ? best_glide_eas : 0.0;
   status.throttle_limit_norm = throttle_limit;
+}
+
+void Vehicle::Impl::report_lateral(const LateralDemand& eff) {
+  // What guidance holds, in the terms of STANAG 4586's Heading Command Type: a path (waypoint
+  // leg, turn, loiter pattern, glide circle) is a course, the ground track the L1 law steers to;
+  // the heading reported with a course is the one that makes it good in the present wind.
+  double course = std::numeric_limits<double>::quiet_NaN();
+  double heading = std::numeric_limits<double>::quiet_NaN();
+  HeadingCommandType type = HeadingCommandType::Heading;
+  switch (eff.kind) {
+    case LateralDemand::Kind::Roll: type = HeadingCommandType::Roll; break;
+    case LateralDemand::Kind::TurnRate: type = HeadingCommandType::TurnRate; break;
+    case LateralDemand::Kind::Heading:
+      type = HeadingCommandType::Heading;
+      heading = wrap_2pi(eff.value);
+      break;
+    case LateralDemand::Kind::Course:
+      type = HeadingCommandType::Course;
+      course = wrap_2pi(eff.value);
+      break;
+    case LateralDemand::Kind::Accel:
+      type = (mode == FlightMode::FlightDirector && !(glide.active && glide.steer) &&
+              fd.heading_type == HeadingCommandType::HeadingAndCourse)
+                 ? HeadingCommandType::HeadingAndCourse
+                 : HeadingCommandType::Course;
+      course = eff.course;
+      break;
+  }
+  if (std::isfinite(course)) {
+    const Vec2 u = internal::unit_from_bearing(course);
+    const double cross_wind = nav.wind_ned_m_s.head<2>().dot(internal::right_of(u));
+    const double tas = std::max(nav.true_airspeed_m_s, 1.0);
+    heading = wrap_2pi(course - std::asin(clampd(cross_wind / tas, -1.0, 1.0)));
+  }
+  status.heading_command_type = type;
+  status.course_target_rad = course;
+  status.heading_target_rad = heading;
+}
+
+void Vehicle::Impl::refresh_status() {
+  // The demands of the mode just commanded (or of the start), before the first autopilot step
+  // runs: what the autopilot will hold. The next step overwrites them with its own.
+  const bool glide_steers = glide.active && glide.steer;
+  if (mode == FlightMode::Waypoint && !glide_steers) waypoint_tick(0.0);
+  if (mode == FlightMode::Loiter && !glide_steers) loiter_tick(0.0);
+  const EnvelopeLimits& l = cfg.envelope;
+  const double tas_per_eas = nav.equivalent_airspeed_m_s > 1.0
+                                 ? nav.true_airspeed_m_s / nav.equivalent_airspeed_m_s
+                                 : 1.0;
+  const double v_min = l.stall_margin * stall_eas * tas_per_eas;
+  const double v_max = std::max(v_min, max_eas * tas_per_eas);
+  const double off = reference_offset_m(alt.reference, alt.qnh_pa);
+  double h_target = nav.altitude_msl_m, h_final = nav.altitude_msl_m;
+  switch (alt.type) {
+    case AltitudeCommandType::None:
+    case AltitudeCommandType::Altitude: h_target = h_final = alt.value_m - off; break;
+    case AltitudeCommandType::VerticalSpeed: h_target = h_final = alt.moving_demand_m - off; break;
+    case AltitudeCommandType::RateLimitedAltitude:
+      h_target = alt.moving_demand_m - off;
+      h_final = alt.value_m - off;
+      break;
+  }
+  status.altitude_target_msl_m = h_target;
+  status.altitude_final_msl_m = h_final;
+  status.altitude_command_type = glide.active ? AltitudeCommandType::None : alt.type;
+  const double v_dem = glide.active ? best_glide_eas * tas_per_eas : tas_from(spd.type, spd.value_m_s);
+  status.airspeed_target_tas_m_s = clampd(v_dem, v_min, v_max);
+  status.min_speed_tas_m_s = v_min;
+  status.max_speed_tas_m_s = v_max;
+  report_lateral((glide.active && glide.steer) ? glide_lateral() : lat);
+  status.roll_demand_rad = nav.phi_rad;
+  status.pitch_demand_rad = nav.theta_rad;
+  status.elevator_cmd_norm = model.property(p_elev);
+  status.aileron_cmd_norm = model.property(p_ail);
+  status.rudder_cmd_norm = model.property(p_rud);
+  status.throttle_cmd_norm = model.property(p_thr[0]);
+  status.throttle_limit_norm = throttle_limit;
+  status.engine_out = glide.active;
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -820,10 +900,11 @@ LateralDemand Vehicle::Impl::glide_lateral() {
   if (!glide.circling) {
     out.kind = LateralDemand::Kind::Course;
     out.value = internal::bearing_of(d);
+    out.course = out.value;
   } else {
     out.kind = LateralDemand::Kind::Accel;
     out.value = internal::circle_accel(glide.target, R, 1.0, ne, vel_ne, std::min(l1, 0.6 * R),
-                                       nullptr, nullptr);
+                                       nullptr, nullptr, &out.course);
   }
   return out;
 }
@@ -899,10 +980,12 @@ void Vehicle::Impl::loiter_tick(double dt) {
   const double l1 = std::min(guidance_l1_m(), 0.6 * R);
   double e = 0.0, chi_rel = 0.0;
   double a = 0.0;
+  double course = std::numeric_limits<double>::quiet_NaN();
   if (L.segment < 0) {
     // Entry: converge on the entry circle.
     const int c = L.entry_circle;
-    a = internal::circle_accel(L.circle_centre[c], R, L.circle_dir[c], ne, vel_ne, l1, &e, &chi_rel);
+    a = internal::circle_accel(L.circle_centre[c], R, L.circle_dir[c], ne, vel_ne, l1, &e, &chi_rel,
+                               &course);
     const bool on = std::abs(e) < std::max(0.05 * R, 15.0) && std::abs(chi_rel) < 0.35;
     L.capture_timer_s = on ? L.capture_timer_s + dt : 0.0;
     if (L.capture_timer_s >= 3.0) {
@@ -923,7 +1006,8 @@ void Vehicle::Impl::loiter_tick(double dt) {
       }
     }
   } else if (L.loop.empty()) {
-    a = internal::circle_accel(L.circle_centre[0], R, L.circle_dir[0], ne, vel_ne, l1, &e, &chi_rel);
+    a = internal::circle_accel(L.circle_centre[0], R, L.circle_dir[0], ne, vel_ne, l1, &e, &chi_rel,
+                               &course);
   } else {
     const internal::Segment* s = &L.loop[static_cast<std::size_t>(L.segment)];
     // Advance through finished segments.
@@ -953,13 +1037,15 @@ void Vehicle::Impl::loiter_tick(double dt) {
       }
     }
     if (s->arc) {
-      a = internal::circle_accel(s->centre, s->radius_m, s->dir, ne, vel_ne, l1, &e, &chi_rel);
+      a = internal::circle_accel(s->centre, s->radius_m, s->dir, ne, vel_ne, l1, &e, &chi_rel,
+                                 &course);
     } else {
-      a = internal::line_accel(s->a, s->b, ne, vel_ne, l1, &e);
+      a = internal::line_accel(s->a, s->b, ne, vel_ne, l1, &e, &course);
     }
   }
   lat.kind = LateralDemand::Kind::Accel;
   lat.value = a;
+  lat.course = course;
   if (L.captured) {
     L.time_since_capture_s += dt;
     L.turns_abs_rad += std::abs(wrap_pi(nav.psi_rad - L.last_psi_rad));
@@ -1124,7 +1210,7 @@ void Vehicle::Impl::enter_turn_segment() {
   turn.last_bearing_rad = b;
 }
 
-double Vehicle::Impl::turn_tick(double dt, double* cross_track) {
+double Vehicle::Impl::turn_tick(double dt, double* cross_track, double* course) {
   turn.elapsed_s += dt;
   const double l1 = guidance_l1_m();
   for (int guard = 0; guard < 4 && turn.active; ++guard) {
@@ -1162,9 +1248,9 @@ double Vehicle::Impl::turn_tick(double dt, double* cross_track) {
   const internal::Segment& s = turn.path.segments[turn.index];
   if (s.arc) {
     return internal::circle_accel(s.centre, s.radius_m, s.dir, ne, vel_ne,
-                                  std::min(l1, 0.6 * s.radius_m), cross_track, nullptr);
+                                  std::min(l1, 0.6 * s.radius_m), cross_track, nullptr, course);
   }
-  return internal::line_accel(s.a, s.b, ne, vel_ne, l1, cross_track);
+  return internal::line_accel(s.a, s.b, ne, vel_ne, l1, cross_track, course);
 }
 
 void Vehicle::Impl::waypoint_tick(double dt) {
@@ -1196,10 +1282,12 @@ void Vehicle::Impl::waypoint_tick(double dt) {
   const double e = (ne - leg_from).dot(internal::right_of(t));
   double e_turn = 0.0;
   double a = 0.0;
-  if (turn.active) a = turn_tick(dt, &e_turn);
-  if (!turn.active) a = internal::l1_lateral_accel(t, e, vel_ne, l1, 0.0);
+  double course = std::numeric_limits<double>::quiet_NaN();
+  if (turn.active) a = turn_tick(dt, &e_turn, &course);
+  if (!turn.active) a = internal::l1_lateral_accel(t, e, vel_ne, l1, 0.0, &course);
   lat.kind = LateralDemand::Kind::Accel;
   lat.value = a;
+  lat.course = course;
   const double dist = (b - ne).norm();
   const double to_go = (b - ne).dot(t);
   nstat.distance_to_go_m = dist;
@@ -1247,12 +1335,12 @@ void Vehicle::Impl::waypoint_tick(double dt) {
   rep.turn_angle_rad = angle;
   rep.radius_m = R;
   rep.anticipation_m = start_before;
-  const Vec2 course = vel_ne.norm() > 1.0 ? Vec2(vel_ne / vel_ne.norm()) : t;
+  const Vec2 track = vel_ne.norm() > 1.0 ? Vec2(vel_ne / vel_ne.norm()) : t;
   // On the leg: near it, along it, and not past where the turn should have begun (after a turn
   // path that joined this leg late, e.g. a short leg).
   const bool on_leg = std::abs(e) < std::max(20.0, 0.1 * R) &&
                       to_go > start_before - std::max(30.0, vel_ne.norm()) &&
-                      std::abs(wrap_pi(internal::bearing_of(course) - internal::bearing_of(t))) <
+                      std::abs(wrap_pi(internal::bearing_of(track) - internal::bearing_of(t))) <
                           20.0 * fdm::units::kDegToRad;
   const double preferred = turn_signed >= 0.0 ? 1.0 : -1.0;
   internal::TurnPath path;
@@ -1261,7 +1349,7 @@ void Vehicle::Impl::waypoint_tick(double dt) {
   } else if (on_leg) {
     path = internal::join_line(b - start_before * t, t, b, t2, R, preferred);
   } else {
-    path = internal::join_line(ne, course, b, t2, R, preferred);
+    path = internal::join_line(ne, track, b, t2, R, preferred);
     rep.anticipation_m = std::max(0.0, to_go);
   }
   // A join path that would meet the next leg only in its second half leaves no room for the
@@ -1294,6 +1382,14 @@ void Vehicle::Impl::waypoint_tick(double dt) {
 
 // ----------------------------------------------------------------------------------------------
 // Vehicle
+
+namespace {
+// Refreshes the reported demands when a command returns (see Impl::refresh_status).
+struct StatusRefresh {
+  Vehicle::Impl& m;
+  ~StatusRefresh() { m.refresh_status(); }
+};
+}  // namespace
 
 Vehicle::Vehicle(std::shared_ptr<const fdm::AircraftDefinition> aircraft,
                  const VehicleConfig& config, const fdm::InitialConditions& initial)
@@ -1343,6 +1439,7 @@ FlightMode Vehicle::mode() const { return impl_->mode; }
 
 CommandResult Vehicle::command_mode(FlightMode mode) {
   Impl& m = *impl_;
+  const StatusRefresh refresh{m};
   if (mode == m.mode) return CommandResult::Accepted;
   switch (mode) {
     case FlightMode::Manual:
@@ -1380,6 +1477,7 @@ CommandResult Vehicle::command_mode(FlightMode mode) {
 
 CommandResult Vehicle::command_flight_director(const FlightDirectorCommand& c) {
   Impl& m = *impl_;
+  const StatusRefresh refresh{m};
   std::string err = c.validate();
   if (!err.empty()) {
     m.last_error = "flight director command: " + err;
@@ -1456,6 +1554,7 @@ const FlightDirectorCommand& Vehicle::flight_director_command() const { return i
 
 CommandResult Vehicle::set_mission(const Mission& mission) {
   Impl& m = *impl_;
+  const StatusRefresh refresh{m};
   std::string err = mission.validate();
   if (!err.empty()) {
     m.last_error = "mission: " + err;
@@ -1480,6 +1579,7 @@ const std::string& Vehicle::last_command_error() const { return impl_->last_erro
 
 CommandResult Vehicle::command_waypoint(int number) {
   Impl& m = *impl_;
+  const StatusRefresh refresh{m};
   if (!m.has_mission) return CommandResult::NoMission;
   auto loc = m.mission.find(number);
   if (!loc) {
@@ -1495,6 +1595,7 @@ CommandResult Vehicle::command_waypoint(int number) {
 
 CommandResult Vehicle::command_loiter(const LoiterPattern& pattern) {
   Impl& m = *impl_;
+  const StatusRefresh refresh{m};
   std::string err = pattern.validate();
   if (!err.empty()) {
     m.last_error = "loiter pattern: " + err;

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "fdm/properties.hpp"
+#include "fdm/units.hpp"
 
 namespace avsim {
 namespace {
@@ -48,7 +49,27 @@ VehicleConfig seeded_config(const VehicleSetup& s, std::uint64_t world_seed) {
     c.engine_out.target_longitude_rad = s.home_longitude_rad;
   }
   if (c.name.empty() || c.name == "vehicle") c.name = s.id;
+  if (s.parked) c.trim_on_start = false;  // on the ground: nothing to trim
   return c;
+}
+
+// Thrust of every engine at full throttle, 2 s after opening it, on a copy of the vehicle's
+// flight model with the engines running: the reference of the thrust percentage reported.
+double full_throttle_thrust_n(const Vehicle& v) {
+  const int engines = v.model().definition().engine_count();
+  if (engines <= 0) return 0.0;
+  fdm::Model m = v.model();
+  try {
+    m.set_engine_running(-1, true);
+  } catch (const std::exception&) {
+  }
+  const std::string& thr = v.effective_config().controls.throttle;
+  for (int i = 0; i < engines; ++i) {
+    const fdm::PropertyIndex p = m.find_property(i == 0 ? thr : thr + "[" + std::to_string(i) + "]");
+    if (p != fdm::kNoProperty) m.set_property(p, 1.0);
+  }
+  m.step(static_cast<int>(std::lround(2.0 / v.effective_config().fdm.dt_s)));
+  return std::max(0.0, m.property(fdm::CoreProperty::ForcesFbxPropLbs) * fdm::units::kLbfToN);
 }
 
 }  // namespace
@@ -104,6 +125,19 @@ std::string VehicleSetup::validate() const {
   }
   if (!(battery_efficiency > 0.0 && battery_efficiency <= 1.0)) {
     s << who << "battery_efficiency = " << battery_efficiency << " must be in (0, 1]";
+    return s.str();
+  }
+  if (!(power_up_s >= 0.0 && power_up_s <= 600.0)) {
+    s << who << "power_up_s = " << power_up_s << " must be in [0, 600] s";
+    return s.str();
+  }
+  if (!(idle_throttle >= 0.0 && idle_throttle <= 1.0)) {
+    s << who << "idle_throttle = " << idle_throttle << " must be in [0, 1]";
+    return s.str();
+  }
+  if (parked && (mission || loiter || flight_director)) {
+    s << who << "parked: a parked vehicle cannot start on a mission, loiter or flight director "
+      << "command (take-off is not modelled yet)";
     return s.str();
   }
   for (std::size_t i = 0; i < failures.size(); ++i) {
@@ -256,8 +290,36 @@ SimulatedVehicle::SimulatedVehicle(const VehicleSetup& setup, std::uint64_t worl
   systems_.fuel_kg = systems_.fuel_initial_kg;
   systems_.battery_capacity_j = setup_.battery_capacity_wh * 3600.0;
   systems_.battery_energy_j = systems_.battery_capacity_j;
+  for (int i = 0; i < engines; ++i) {
+    p_fuel_flow_pps_.push_back(m.find_property(engine_prop("propulsion/engine", i, "fuel-flow-rate-pps")));
+  }
+  systems_.available_thrust_n = full_throttle_thrust_n(vehicle_);
+  if (setup_.parked) park();
   events_.reserve(16);
   failure_log_.reserve(16);
+  update_systems(0.0);  // the first report carries the real state
+}
+
+void SimulatedVehicle::park() {
+  airborne_ = false;
+  fdm::Model& m = vehicle_.model();
+  try {
+    m.set_engine_running(-1, false);
+  } catch (const std::exception&) {
+  }
+  const ControlProperties& cp = vehicle_.effective_config().controls;
+  const auto set = [&m](const std::string& name, double v) {
+    const fdm::PropertyIndex i = m.find_property(name);
+    if (i != fdm::kNoProperty) m.set_property(i, v);
+  };
+  for (int i = 0; i < systems_.engine_count; ++i) {
+    set(i == 0 ? cp.throttle : cp.throttle + "[" + std::to_string(i) + "]", setup_.idle_throttle);
+  }
+  for (const char* b : {"fcs/left-brake-cmd-norm", "fcs/right-brake-cmd-norm",
+                        "fcs/center-brake-cmd-norm"}) {
+    set(b, 1.0);
+  }
+  (void)vehicle_.command_mode(FlightMode::Manual);  // the autopilot leaves the controls alone
 }
 
 SimulatedVehicle::~SimulatedVehicle() = default;
@@ -525,15 +587,43 @@ void SimulatedVehicle::update_systems(double dt_s) {
     }
   }
   systems_.energy_fraction = std::clamp(fraction, 0.0, 1.0);
+  // Energy usage: what the engines draw now, as a fraction of the start's energy per second.
+  double usage = 0.0;
+  if (systems_.battery_capacity_j > 0.0) {
+    usage = power_w / setup_.battery_efficiency / systems_.battery_capacity_j;
+  } else if (systems_.fuel_initial_kg > 0.0) {
+    double pps = 0.0;
+    for (auto p : p_fuel_flow_pps_) {
+      if (p != fdm::kNoProperty) pps += std::max(0.0, m.property(p));
+    }
+    usage = pps * kLbToKg / systems_.fuel_initial_kg;
+  }
+  systems_.energy_usage_rate_per_s = usage;
+  systems_.thrust_n = m.property(fdm::CoreProperty::ForcesFbxPropLbs) * fdm::units::kLbfToN;
 
   const fdm::ModelState& t = vehicle_.truth();
+  if (!airborne_ && t.altitude_agl_m > 3.0) airborne_ = true;
   // 1 m: the gear of a vehicle at rest on the ground keeps its CG above the terrain.
-  if (t.altitude_agl_m <= 1.0 || m.diverged()) {
+  if ((airborne_ && t.altitude_agl_m <= 1.0) || m.diverged()) {
     systems_.on_ground = true;
     char text[120];
     std::snprintf(text, sizeof text, "ground contact at %.1f m/s, t = %.1f s", t.ground_speed_m_s,
                   t.time_s);
     health_.set(Subsystem::Mechanical, HealthState::Failed, m.diverged() ? "flight model diverged" : text);
+  }
+  // Phase.
+  if (systems_.on_ground) {
+    systems_.phase = VehiclePhase::Landed;
+  } else if (!airborne_) {
+    systems_.phase = vehicle_.time_s() < setup_.power_up_s ? VehiclePhase::PowerUp
+                     : systems_.engine_running            ? VehiclePhase::PreLaunch
+                                                          : VehiclePhase::PreStart;
+  } else if (systems_.termination == TerminationState::Executed) {
+    systems_.phase = VehiclePhase::Terminated;
+  } else if (systems_.gliding || systems_.returning_home) {
+    systems_.phase = VehiclePhase::Contingency;
+  } else {
+    systems_.phase = VehiclePhase::Flight;
   }
 
   if (vehicle_.time_s() < next_health_update_s_) return;

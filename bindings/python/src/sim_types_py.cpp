@@ -155,6 +155,17 @@ void init_sim_types(py::module_& m) {
       .value("Executed", avsim::TerminationState::Executed, "Flight terminated.");
   add_str(ts);
 
+  py::enum_<avsim::VehiclePhase> vp(m, "VehiclePhase", "Phase of a vehicle's life (AV State).");
+  vp.value("PowerUp", avsim::VehiclePhase::PowerUp, "Parked, systems starting.")
+      .value("PreStart", avsim::VehiclePhase::PreStart, "Parked, engines not running.")
+      .value("PreLaunch", avsim::VehiclePhase::PreLaunch, "Parked, engines running.")
+      .value("LaunchAbort", avsim::VehiclePhase::LaunchAbort, "A launch was aborted.")
+      .value("Flight", avsim::VehiclePhase::Flight, "Airborne, flying its mode.")
+      .value("Contingency", avsim::VehiclePhase::Contingency, "Engine-out glide or link-loss return.")
+      .value("Terminated", avsim::VehiclePhase::Terminated, "Flight termination executed.")
+      .value("Landed", avsim::VehiclePhase::Landed, "On the ground after a flight.");
+  add_str(vp);
+
   py::enum_<avsim::LinkLossAction> lla(m, "LinkLossAction", "Reaction to a lost command link.");
   lla.value("Continue", avsim::LinkLossAction::Continue, "Carry on.")
       .value("ReturnHome", avsim::LinkLossAction::ReturnHome, "Fly home and circle there.");
@@ -391,7 +402,13 @@ time] (end_s = inf: permanent); engine -1 = all; subsystem/state/text for Subsys
       .def_readonly("link_lost", &SYS::link_lost, "Command link down.")
       .def_readonly("gliding", &SYS::gliding, "Flying the engine-out glide.")
       .def_readonly("returning_home", &SYS::returning_home, "Flying home after a link loss.")
-      .def_readonly("on_ground", &SYS::on_ground, "Reached the terrain (no longer stepped).");
+      .def_readonly("on_ground", &SYS::on_ground, "Reached the terrain (no longer stepped).")
+      .def_readonly("energy_usage_rate_per_s", &SYS::energy_usage_rate_per_s,
+                    "Rate the energy fraction falls [1/s].")
+      .def_readonly("thrust_n", &SYS::thrust_n, "Propulsive force along body x [N].")
+      .def_readonly("available_thrust_n", &SYS::available_thrust_n,
+                    "Full-throttle thrust at the start condition [N].")
+      .def_readonly("phase", &SYS::phase, "VehiclePhase.");
 
   using SH = avsim::SubsystemHealth;
   py::class_<SH>(m, "SubsystemHealth", "Health of one subsystem.")
@@ -405,7 +422,13 @@ time] (end_s = inf: permanent); engine -1 = all; subsystem/state/text for Subsys
       .def_readonly("altitude_final_msl_m", &AS::altitude_final_msl_m, "Final altitude [m].")
       .def_readonly("climb_rate_demand_m_s", &AS::climb_rate_demand_m_s, "Climb demand [m/s].")
       .def_readonly("airspeed_target_tas_m_s", &AS::airspeed_target_tas_m_s, "TAS demand [m/s].")
-      .def_readonly("heading_target_rad", &AS::heading_target_rad, "Heading/course held [rad].")
+      .def_readonly("heading_target_rad", &AS::heading_target_rad,
+                    "Heading held, or the one making good the course held [rad].")
+      .def_readonly("course_target_rad", &AS::course_target_rad, "Ground track held [rad].")
+      .def_readonly("heading_command_type", &AS::heading_command_type,
+                    "HeadingCommandType guidance holds.")
+      .def_readonly("altitude_command_type", &AS::altitude_command_type,
+                    "AltitudeCommandType held (None in the glide).")
       .def_readonly("roll_demand_rad", &AS::roll_demand_rad, "Roll demand [rad].")
       .def_readonly("pitch_demand_rad", &AS::pitch_demand_rad, "Pitch demand [rad].")
       .def_readonly("turn_rate_demand_rad_s", &AS::turn_rate_demand_rad_s, "[rad/s].")

@@ -100,6 +100,21 @@ enum class TerminationState {
 /// @return the enumerator name, e.g. "Armed".
 const char* to_string(TerminationState t);
 
+/// Phase of a vehicle's life, as a ground station sees it (reported in STANAG 4586 Ed 3 #3002
+/// AV State, see docs/avsim-vsm.md).
+enum class VehiclePhase {
+  PowerUp,      ///< parked, the systems starting (the first VehicleSetup::power_up_s)
+  PreStart,     ///< parked and ready, the engines not running
+  PreLaunch,    ///< parked, the engines running, not launched
+  LaunchAbort,  ///< a launch was aborted (no launch is modelled yet: not reached)
+  Flight,       ///< airborne, flying its mode
+  Contingency,  ///< airborne, flying a contingency: the engine-out glide or the link-loss return
+  Terminated,   ///< flight termination executed, not yet on the ground
+  Landed,       ///< on the ground after a flight (ground contact: no longer stepped)
+};
+/// @return the enumerator name, e.g. "PreLaunch".
+const char* to_string(VehiclePhase p);
+
 /// Exterior lights.
 struct LightsState {
   bool navigation{true};
@@ -120,6 +135,14 @@ struct VehicleSystemsState {
   double battery_energy_j{0.0};   ///< battery energy left (0 if no battery modelled) [J]
   double battery_capacity_j{0.0}; ///< battery capacity (0: no battery modelled) [J]
   double energy_fraction{1.0};    ///< fuel or battery left as a fraction of the start, [0, 1]
+  /// Rate at which energy_fraction falls [1/s]: the engines' fuel flow over the initial fuel,
+  /// or the battery power over its capacity (0 with neither).
+  double energy_usage_rate_per_s{0.0};
+  double thrust_n{0.0};           ///< propulsive force along the body x axis (forces/fbx-prop-lbs) [N]
+  /// Thrust of every engine at full throttle at the start condition (measured on a copy of the
+  /// flight model, engines running, 2 s after full throttle) [N]; 0 for a glider.
+  double available_thrust_n{0.0};
+  VehiclePhase phase{VehiclePhase::Flight};  ///< see VehiclePhase
   LightsState lights{};
   TerminationState termination{TerminationState::Safe};
   bool link_lost{false};          ///< the command link is down

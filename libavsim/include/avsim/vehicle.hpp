@@ -102,7 +102,17 @@ struct AutopilotStatus {
   double altitude_final_msl_m{0.0};        ///< where the altitude demand is heading
   double climb_rate_demand_m_s{0.0};
   double airspeed_target_tas_m_s{0.0};     ///< TAS demand after envelope limits
-  double heading_target_rad{0.0};          ///< heading or course held (NaN in roll/turn-rate)
+  /// Heading held, or the heading that makes good the course held in the present wind (NaN in
+  /// roll/turn-rate holds).
+  double heading_target_rad{0.0};
+  /// Ground track held: a Course hold's course, or on a path (waypoint leg, turn, loiter
+  /// pattern, glide circle) the course the L1 law steers to (NaN otherwise).
+  double course_target_rad{0.0};
+  /// What the lateral guidance holds: Heading, Course (also every path: waypoint, loiter,
+  /// engine-out glide), HeadingAndCourse (a course line), Roll or TurnRate.
+  HeadingCommandType heading_command_type{HeadingCommandType::Heading};
+  /// What the vertical guidance holds (None in the engine-out glide).
+  AltitudeCommandType altitude_command_type{AltitudeCommandType::Altitude};
   double roll_demand_rad{0.0};
   double pitch_demand_rad{0.0};
   double turn_rate_demand_rad_s{0.0};

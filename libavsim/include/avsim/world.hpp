@@ -80,6 +80,16 @@ const char* to_string(LinkLossAction a);
 /// | home_latitude_rad, home_longitude_rad | double   | rad  | NaN        | NaN: the initial position |
 /// | battery_capacity_wh       | double               | Wh   | 0          | > 0: model a battery feeding the engine power (electric aircraft) |
 /// | battery_efficiency        | double               | -    | 0.8        | (0, 1]: shaft power / battery power |
+/// | parked                    | bool                 | -    | false      | start on the ground (see below) |
+/// | power_up_s                | double               | s    | 5          | [0, 600]: parked, the systems start this long (VehiclePhase::PowerUp) |
+/// | idle_throttle             | double               | -    | 0.2        | [0, 1]: parked, the throttle setting (ground idle: the default UAV's piston engine stalls below ~0.2) |
+///
+/// Parked start: the vehicle sits where `initial` puts it (on the ground: altitude_agl_m about
+/// the gear height, no speed; config.trim_on_start is switched off), engines stopped, throttle
+/// at idle_throttle, the brakes set (fcs/left-, right- and center-brake-cmd-norm where the aircraft has
+/// them) and the autopilot disengaged (Manual mode): it reports PowerUp, then PreStart, and
+/// PreLaunch once an engine runs (e.g. started through the VSM, #45). Ground contact is a crash
+/// only after the vehicle has been airborne (above 3 m). Take-off is not modelled yet.
 ///
 /// Engine-out glide: flown by the Vehicle itself (VehicleConfig::engine_out, EngineOutOptions):
 /// pitch holds the best-glide speed, no throttle, any sink rate (the envelope's max_sink_rate_m_s
@@ -112,6 +122,9 @@ struct VehicleSetup {
   double home_longitude_rad{std::numeric_limits<double>::quiet_NaN()};
   double battery_capacity_wh{0.0};
   double battery_efficiency{0.8};
+  bool parked{false};
+  double power_up_s{5.0};
+  double idle_throttle{0.2};
 
   /// @return empty when valid, else a message naming the vehicle and slot.
   [[nodiscard]] std::string validate() const;
@@ -182,6 +195,7 @@ class SimulatedVehicle {
   void start_return_home();
   void end_return_home();
   void update_systems(double dt_s);
+  void park();
 
   VehicleSetup setup_;
   Vehicle vehicle_;
@@ -205,6 +219,8 @@ class SimulatedVehicle {
   std::vector<fdm::PropertyIndex> p_power_hp_;
   std::vector<fdm::PropertyIndex> p_running_;
   std::vector<fdm::PropertyIndex> p_magneto_cmd_;
+  std::vector<fdm::PropertyIndex> p_fuel_flow_pps_;
+  bool airborne_{true};  // has been airborne (a parked start: not until it climbs above 3 m)
 };
 
 /// Options of a World. Slots:
