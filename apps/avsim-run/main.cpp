@@ -69,7 +69,8 @@ void write_rows(std::ostream& out, const avsim::World& world) {
                   n.altitude_msl_m, n.indicated_airspeed_m_s, n.psi_rad * kRadToDeg,
                   sv.sensors().horizontal_error_m(), avsim::to_string(sv.vehicle().mode()),
                   s.engine_running ? 1 : 0, s.energy_fraction, s.link_lost ? 1 : 0,
-                  s.gliding ? 1 : 0, s.returning_home ? 1 : 0, s.on_ground ? 1 : 0,
+                  s.gliding ? 1 : 0, s.returning_home ? 1 : 0,
+                  (s.on_ground || avsim::on_ground(s.phase)) ? 1 : 0,
                   avsim::to_string(sv.health().worst()));
     out << buf << csv_text(text) << '\n';
   }
@@ -146,7 +147,10 @@ int main(int argc, char** argv) {
       if (!out) throw std::runtime_error("--csv=" + csv_file + ": write failed");
     }
     std::size_t on_ground = 0;
-    for (std::size_t i = 0; i < world.size(); ++i) on_ground += world.vehicle(i).systems().on_ground;
+    for (std::size_t i = 0; i < world.size(); ++i) {
+      const avsim::VehicleSystemsState& s = world.vehicle(i).systems();
+      on_ground += s.on_ground || avsim::on_ground(s.phase);  // parked ones too
+    }
     std::cerr << "avsim-run: " << scenario.name << ": " << world.size() << " vehicle(s), "
               << world.time_s() << " s flown, " << on_ground << " on the ground\n";
   } catch (const UsageError& e) {

@@ -1,5 +1,6 @@
 // Scenario files (JSON, documented in data/scenarios/README.md).
 #include "avsim/scenario.hpp"
+#include "avsim/terrain.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -368,6 +369,7 @@ struct Loader {
   std::filesystem::path data_dir;
   std::map<std::string, std::shared_ptr<const fdm::AircraftDefinition>> aircraft;
   std::map<std::string, VehicleConfig> configs;
+  std::shared_ptr<Terrain> terrain;  // the scenario's "terrain" (null: none given)
 
   std::shared_ptr<const fdm::AircraftDefinition> load_aircraft(const std::string& name) {
     auto it = aircraft.find(name);
@@ -438,19 +440,58 @@ struct Loader {
                                 "latitude, longitude and an altitude");
       }
       if (o.has("initial")) o.fail("give init_file or initial, not both");
-    } else {
-      if (!o.has("initial")) o.fail_key("initial", "is required (or init_file)");
+    } else if (o.has("initial") || !o.has("parked")) {
+      if (!o.has("initial")) o.fail_key("initial", "is required (or init_file, or parked on a runway)");
       Obj in = o.obj("initial");
       base.initial.latitude_geod_rad = in.required_num("latitude_deg", -90.0, 90.0) * kDeg;
       base.initial.longitude_rad = in.required_num("longitude_deg", -180.0, 180.0) * kDeg;
       base.initial.altitude_msl_m = in.required_num("altitude_m", -500.0, 30000.0);
-      base.initial.true_airspeed_m_s = in.required_num("airspeed_m_s", 1.0, 500.0);
+      base.initial.true_airspeed_m_s = o.has("parked") ? in.num_range("airspeed_m_s", 0.0, 0.0, 0.0)
+                                                       : in.required_num("airspeed_m_s", 1.0, 500.0);
       base.initial.psi_rad = in.num_range("heading_deg", 0.0, -360.0, 360.0) * kDeg;
       base.initial.terrain_elevation_m = in.num_range("terrain_elevation_m", 0.0, -500.0, 9000.0);
       base.initial.gamma_rad = 0.0;
       base.initial.running_engines = {-1};
       in.finish();
     }
+    if (o.has("parked")) {
+      // On the ground: at a runway's threshold (heading along it, on its elevation), or where
+      // "initial" puts it (its altitude is then the ground elevation).
+      Obj pk = o.obj("parked");
+      const double agl = pk.num_range("agl_m", 0.5, 0.0, 10.0);
+      base.parked = true;
+      base.power_up_s = pk.num_range("power_up_s", base.power_up_s, 0.0, 600.0);
+      base.idle_throttle = pk.num_range("idle_throttle", base.idle_throttle, 0.0, 1.0);
+      double ground = base.initial.altitude_msl_m.value_or(base.initial.terrain_elevation_m);
+      if (!pk.has("runway") && !o.has("initial") && !o.has("init_file")) {
+        pk.fail_key("runway", "is required when the vehicle has no initial position");
+      }
+      if (pk.has("runway")) {
+        const std::string name = pk.str("runway", "");
+        const Runway* r = terrain ? terrain->find_runway(name) : nullptr;
+        if (r == nullptr) {
+          pk.fail_key("runway", "'" + name + "' is not a runway of the scenario's terrain.runways");
+        }
+        base.initial.latitude_geod_rad = r->threshold_latitude_rad;
+        base.initial.longitude_rad = r->threshold_longitude_rad;
+        base.initial.psi_rad = r->heading_rad;
+        ground = r->elevation_m;
+      }
+      pk.finish();
+      base.initial.terrain_elevation_m = ground;
+      base.initial.altitude_msl_m.reset();
+      base.initial.altitude_agl_m = agl;
+      base.initial.true_airspeed_m_s.reset();
+      base.initial.calibrated_airspeed_m_s.reset();
+      base.initial.mach.reset();
+      base.initial.velocity_body_m_s.reset();
+      base.initial.velocity_ned_m_s = Eigen::Vector3d::Zero();
+      base.initial.gamma_rad.reset();
+      base.initial.alpha_rad.reset();
+      base.initial.theta_rad = base.initial.phi_rad = 0.0;
+      base.initial.running_engines.clear();
+    }
+    base.terrain = terrain;
     start.lat_rad = base.initial.latitude_geod_rad;
     start.lon_rad = base.initial.longitude_rad;
 
@@ -580,7 +621,29 @@ Scenario parse_impl(const json& doc, const std::string& source, std::filesystem:
   if (!top.has("vehicles")) top.fail_key("vehicles", "is required");
   const json& vs = top.arr("vehicles");
   if (vs.empty()) top.fail_key("vehicles", "must hold at least one vehicle");
-  Loader loader{source, s.data_dir, {}, {}};
+  Loader loader{source, s.data_dir, {}, {}, {}};
+  if (top.has("terrain")) {
+    Obj t = top.obj("terrain");
+    TerrainOptions to;
+    to.elevation_m = t.num_range("elevation_m", 0.0, -500.0, 9000.0);
+    to.offset_m = t.num_range("offset_m", 0.0, -200.0, 200.0);
+    if (t.has("file")) to.elevation_file = s.data_dir / t.str("file", "");
+    try {
+      loader.terrain = std::make_shared<Terrain>(Terrain::load(to));
+    } catch (const std::exception& e) {
+      t.fail_key(t.has("file") ? "file" : "elevation_m", e.what());
+    }
+    if (t.has("runways")) {
+      try {
+        for (const Runway& r : load_runways(s.data_dir / t.str("runways", ""))) {
+          loader.terrain->add_runway(r);
+        }
+      } catch (const std::exception& e) {
+        t.fail_key("runways", e.what());
+      }
+    }
+    t.finish();
+  }
   for (std::size_t i = 0; i < vs.size(); ++i) {
     const std::string path = "vehicles[" + std::to_string(i) + "]";
     if (!vs[i].is_object()) throw Error(source + ": " + path + ": must be an object");

@@ -237,8 +237,14 @@ SimulatedVehicle::SimulatedVehicle(const VehicleSetup& setup, std::uint64_t worl
       sensors_(setup.sensors, derive_seed(world_seed, setup.id, 1)),
       injector_(setup.failures, setup.random_failures, derive_seed(world_seed, setup.id, 2)) {
   const std::string who = "vehicle '" + setup_.id + "': ";
-  vehicle_.set_navigation_filter(
-      [this](const fdm::ModelState& truth, NavigationSolution& nav) { sensors_.apply(truth, nav); });
+  vehicle_.set_navigation_filter([this](const fdm::ModelState& truth, NavigationSolution& nav) {
+    sensors_.apply(truth, nav);
+    // Height above the terrain under the sensed position (the flight model knows only its flat
+    // ground).
+    if (setup_.terrain) {
+      nav.altitude_agl_m = nav.altitude_msl_m - setup_.terrain->elevation_m(nav.latitude_rad, nav.longitude_rad);
+    }
+  });
   const fdm::ModelState& t = vehicle_.truth();
   home_lat_rad_ = std::isnan(setup_.home_latitude_rad) ? t.latitude_geod_rad : setup_.home_latitude_rad;
   home_lon_rad_ = std::isnan(setup_.home_longitude_rad) ? t.longitude_rad : setup_.home_longitude_rad;
@@ -602,13 +608,19 @@ void SimulatedVehicle::update_systems(double dt_s) {
   systems_.thrust_n = m.property(fdm::CoreProperty::ForcesFbxPropLbs) * fdm::units::kLbfToN;
 
   const fdm::ModelState& t = vehicle_.truth();
-  if (!airborne_ && t.altitude_agl_m > 3.0) airborne_ = true;
+  const double ground_m = setup_.terrain
+                              ? setup_.terrain->elevation_m(t.latitude_geod_rad, t.longitude_rad)
+                              : t.altitude_msl_m - t.altitude_agl_m;
+  // Above the higher of the terrain and the flight model's own ground.
+  const double agl_m = std::min(t.altitude_agl_m, t.altitude_msl_m - ground_m);
+  if (!airborne_ && agl_m > 3.0) airborne_ = true;
   // 1 m: the gear of a vehicle at rest on the ground keeps its CG above the terrain.
-  if ((airborne_ && t.altitude_agl_m <= 1.0) || m.diverged()) {
+  if ((airborne_ && agl_m <= 1.0) || m.diverged()) {
     systems_.on_ground = true;
-    char text[120];
-    std::snprintf(text, sizeof text, "ground contact at %.1f m/s, t = %.1f s", t.ground_speed_m_s,
-                  t.time_s);
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "ground contact (terrain %.0f m) at %.1f m/s, sinking %.1f m/s, t = %.1f s",
+                  ground_m, t.ground_speed_m_s, t.velocity_ned_m_s.z(), t.time_s);
     health_.set(Subsystem::Mechanical, HealthState::Failed, m.diverged() ? "flight model diverged" : text);
   }
   // Phase.

@@ -285,3 +285,36 @@ TEST_CASE("a parked vehicle reports power up, pre-start and, once its engine run
   // (The present gear model's brakes do not hold the idle thrust: it creeps at a few m/s. The
   // landing-gear/brake model is being rebuilt in libfdm.)
 }
+
+TEST_CASE("#102 AGL altitude is the height above the terrain, and flying into it raises a #1100 "
+          "alert", "[glue][telemetry][terrain]") {
+  avsim::World world;
+  avsim::VehicleSetup s = uav_setup();
+  s.terrain = std::make_shared<avsim::Terrain>(960.0);  // 40 m below the cruise altitude
+  world.add_vehicle(s);
+  avsim_vsm::SimulatedVehicleAdapter a{world.vehicle(0), kId, 0.0};
+  world.step();
+  const vsm::AirAndGroundRelativeStates air = a.air_and_ground_relative_states();
+  CHECK(air.agl_altitude_m == Approx(air.wgs84_altitude_m - 960.0).margin(1e-6));
+  CHECK(air.agl_altitude_m == Approx(40.0).margin(1.0));
+  avsim::FlightDirectorCommand fd;
+  fd.altitude_type = avsim::AltitudeCommandType::VerticalSpeed;
+  fd.vertical_speed_m_s = -3.0;
+  REQUIRE(world.vehicle(0).vehicle().command_flight_director(fd) == avsim::CommandResult::Accepted);
+  std::vector<vsm::SubsystemStatusAlert> alerts;
+  while (world.time_s() < 60.0 && !world.vehicle(0).systems().on_ground) {
+    world.step();
+    a.update();
+    a.take_subsystem_alerts(alerts);
+  }
+  REQUIRE(world.vehicle(0).systems().on_ground);
+  const auto it = std::find_if(alerts.begin(), alerts.end(), [](const vsm::SubsystemStatusAlert& x) {
+    return x.subsystem_id == vsm::SubsystemId::Mechanical;
+  });
+  REQUIRE(it != alerts.end());
+  std::printf("[telemetry] terrain impact at t = %.1f s: alert '%s'\n", world.time_s(),
+              std::string(it->text.view()).c_str());
+  CHECK(it->priority == vsm::SubsystemState::Failed);
+  CHECK_THAT(std::string(it->text.view()), Catch::Contains("ground contact (terrain 960 m)"));
+  CHECK(a.operating_states().vehicle_state == avsim_vsm::kAvStateLanded);
+}

@@ -114,6 +114,11 @@ enum class VehiclePhase {
 };
 /// @return the enumerator name, e.g. "PreLaunch".
 const char* to_string(VehiclePhase p);
+/// @return whether the phase is one on the ground (parked, launch abort, landed).
+constexpr bool on_ground(VehiclePhase p) {
+  return p == VehiclePhase::PowerUp || p == VehiclePhase::PreStart || p == VehiclePhase::PreLaunch ||
+         p == VehiclePhase::LaunchAbort || p == VehiclePhase::Landed;
+}
 
 /// Exterior lights.
 struct LightsState {

@@ -46,6 +46,7 @@
 #include "avsim/mission.hpp"
 #include "avsim/sensors.hpp"
 #include "avsim/subsystems.hpp"
+#include "avsim/terrain.hpp"
 #include "avsim/vehicle.hpp"
 #include "avsim/vehicle_config.hpp"
 #include "fdm/model.hpp"
@@ -82,6 +83,7 @@ const char* to_string(LinkLossAction a);
 /// | battery_efficiency        | double               | -    | 0.8        | (0, 1]: shaft power / battery power |
 /// | parked                    | bool                 | -    | false      | start on the ground (see below) |
 /// | power_up_s                | double               | s    | 5          | [0, 600]: parked, the systems start this long (VehiclePhase::PowerUp) |
+/// | terrain                   | shared_ptr<const Terrain> | - | null      | ground elevation (avsim/terrain.hpp): the AGL altitude of the navigation solution and the ground-contact check; null: the flight model's flat ground at the initial conditions' terrain elevation |
 /// | idle_throttle             | double               | -    | 0.2        | [0, 1]: parked, the throttle setting (ground idle: the default UAV's piston engine stalls below ~0.2) |
 ///
 /// Parked start: the vehicle sits where `initial` puts it (on the ground: altitude_agl_m about
@@ -122,6 +124,7 @@ struct VehicleSetup {
   double home_longitude_rad{std::numeric_limits<double>::quiet_NaN()};
   double battery_capacity_wh{0.0};
   double battery_efficiency{0.8};
+  std::shared_ptr<const Terrain> terrain;
   bool parked{false};
   double power_up_s{5.0};
   double idle_throttle{0.2};
