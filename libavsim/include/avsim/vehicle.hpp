@@ -12,7 +12,9 @@
 ///  - a total-energy controller (TECS-style): throttle controls the total energy rate, pitch the
 ///    balance between height and speed, for altitude and airspeed together;
 ///  - lateral guidance: heading/course/turn-rate/roll holds, and L1 guidance onto straight paths
-///    and circles (waypoint legs, loiter patterns);
+///    and circles (waypoint legs, loiter patterns) with the circles' curvature as feed-forward;
+///    turns between waypoint legs are planned reference paths (the fly-by tangent arc, or the
+///    shortest arc-line-arc path back onto the next leg: see "Turns" in avsim/mission.hpp);
 ///  - envelope protection: bank (and load factor), pitch, stall margin (minimum speed grows with
 ///    the load factor of the turn) and maximum speed.
 ///
