@@ -25,6 +25,11 @@ using internal::wrap_pi;
 namespace {
 
 constexpr double kRho0 = fdm::kStdSeaLevelDensity_kg_m3;
+// Sharpest turn flown as a fly-by (the limit RNAV procedure design uses for fly-by waypoints):
+// its tangent arc begins tan(60 deg) = 1.73 turn radii before the waypoint and passes one radius
+// inside it. A sharper turn at a short-turn waypoint is flown as at a flyover waypoint. (One
+// degree more is allowed so that rounded waypoint positions of a 120 degree turn stay fly-by.)
+constexpr double kMaxFlyByTurnRad = 121.0 * fdm::units::kDegToRad;
 
 bool is_nan(double v) { return std::isnan(v); }
 double pick(double configured, double derived) { return is_nan(configured) ? derived : configured; }
@@ -34,6 +39,7 @@ struct LateralDemand {
   enum class Kind { Roll, Heading, Course, TurnRate, Accel } kind{Kind::Heading};
   double value{0.0};           // rad, rad, rad, rad/s, m/s^2
   double roll_rate_limit{0.0}; // rad/s, 0 = default
+  double course{std::numeric_limits<double>::quiet_NaN()};  // Accel: ground track steered to
 };
 
 // Altitude channel state (demand values in the command's reference).
@@ -132,6 +138,16 @@ struct Vehicle::Impl {
   bool in_action{false};
   const WaypointAction* action{nullptr};
   LoiterRun loiter;
+  // Turn onto the present leg (from the waypoint before it), flown before the leg's line.
+  struct TurnRun {
+    bool active{false};
+    internal::TurnPath path;
+    std::size_t index{0};
+    double needed_rad{0.0}, progress_rad{0.0}, last_bearing_rad{0.0};
+    double elapsed_s{0.0}, budget_s{0.0};
+    double radius_m{0.0};
+  } turn;
+  double leg_join_along_m{0.0};  // the present leg is joined this far along it (after a turn)
   std::vector<ActionEvent> events;
   std::string last_error;
 
@@ -158,6 +174,8 @@ struct Vehicle::Impl {
   Probe probe() const;
   void update_navigation();
   void autopilot_tick(double dt);
+  void report_lateral(const LateralDemand& eff);
+  void refresh_status();
   void hold_present();
   double reference_offset_m(AltitudeReference ref, double qnh_pa) const;
   double tas_from(SpeedType type, double value_m_s) const;
@@ -170,6 +188,10 @@ struct Vehicle::Impl {
   CommandResult start_loiter(const LoiterPattern& p, bool report_limit);
   void loiter_tick(double dt);
   void waypoint_tick(double dt);
+  double turn_radius_m(const Waypoint& next) const;
+  double turn_lead_m(double radius_m) const;
+  void enter_turn_segment();
+  double turn_tick(double dt, double* cross_track, double* course);
   void begin_leg(int route_index, int index, const Vec2& from, int from_number);
   void arrive(const Waypoint& w);
   void advance_after(const Waypoint& w);
@@ -230,6 +252,7 @@ Vehicle::Impl::Impl(std::shared_ptr<const fdm::AircraftDefinition> aircraft,
   derive();
   update_navigation();
   hold_present();
+  refresh_status();
 }
 
 Probe Vehicle::Impl::probe() const {
@@ -478,7 +501,7 @@ void Vehicle::Impl::autopilot_tick(double dt) {
     const Vec2 t = internal::unit_from_bearing(fd.course_rad);
     const double e = (ne - course_line_origin).dot(internal::right_of(t));
     lat.kind = LateralDemand::Kind::Accel;
-    lat.value = internal::l1_lateral_accel(t, e, vel_ne, guidance_l1_m(), 0.0);
+    lat.value = internal::l1_lateral_accel(t, e, vel_ne, guidance_l1_m(), 0.0, &lat.course);
     nstat.cross_track_m = e;
   }
 
@@ -488,7 +511,6 @@ void Vehicle::Impl::autopilot_tick(double dt) {
                          std::max(0.2, std::cos(nav.theta_rad));
   const double turn_rate_max = kG * std::tan(bank_limit) / V;
   double phi_dem = 0.0;
-  double heading_target = std::numeric_limits<double>::quiet_NaN();
   double roll_rate_limit = l.max_roll_rate_rad_s;
   double r_dem = 0.0;
   // The engine-out glide may steer (to its target point); otherwise the mode's demand.
@@ -500,14 +522,12 @@ void Vehicle::Impl::autopilot_tick(double dt) {
       r_dem = kG * std::tan(phi_dem) / V;
       break;
     case LateralDemand::Kind::Heading: {
-      heading_target = wrap_2pi(eff.value);
       r_dem = clampd(g.heading_gain_1_s * wrap_pi(eff.value - nav.psi_rad), -turn_rate_max,
                      turn_rate_max);
       phi_dem = std::atan(V * r_dem / kG);
       break;
     }
     case LateralDemand::Kind::Course: {
-      heading_target = wrap_2pi(eff.value);
       const double chi = std::atan2(vel_ne.y(), vel_ne.x());
       const double rmax = kG * std::tan(bank_limit) / Vg;
       r_dem = clampd(g.heading_gain_1_s * wrap_pi(eff.value - chi), -rmax, rmax);
@@ -526,6 +546,7 @@ void Vehicle::Impl::autopilot_tick(double dt) {
       break;
   }
   if (eff.kind != LateralDemand::Kind::TurnRate) i_turn *= std::max(0.0, 1.0 - dt / 2.0);
+  report_lateral(eff);
   status.bank_limited = std::abs(phi_dem) > bank_limit;
   phi_dem = clampd(phi_dem, -bank_limit, bank_limit);
   last_phi_dem = phi_dem;
@@ -702,7 +723,7 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   status.altitude_final_msl_m = h_final;
   status.climb_rate_demand_m_s = hdot_dem;
   status.airspeed_target_tas_m_s = v_dem;
-  status.heading_target_rad = heading_target;
+  status.altitude_command_type = glide.active ? AltitudeCommandType::None : alt.type;
   status.roll_demand_rad = phi_dem;
   status.pitch_demand_rad = theta_dem;
   status.turn_rate_demand_rad_s = r_dem;
@@ -716,6 +737,84 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   status.engine_out_derated = glide.active && glide.derated;
   status.glide_speed_eas_m_s = glide.active ? best_glide_eas : 0.0;
   status.throttle_limit_norm = throttle_limit;
+}
+
+void Vehicle::Impl::report_lateral(const LateralDemand& eff) {
+  // What guidance holds, in the terms of STANAG 4586's Heading Command Type: a path (waypoint
+  // leg, turn, loiter pattern, glide circle) is a course, the ground track the L1 law steers to;
+  // the heading reported with a course is the one that makes it good in the present wind.
+  double course = std::numeric_limits<double>::quiet_NaN();
+  double heading = std::numeric_limits<double>::quiet_NaN();
+  HeadingCommandType type = HeadingCommandType::Heading;
+  switch (eff.kind) {
+    case LateralDemand::Kind::Roll: type = HeadingCommandType::Roll; break;
+    case LateralDemand::Kind::TurnRate: type = HeadingCommandType::TurnRate; break;
+    case LateralDemand::Kind::Heading:
+      type = HeadingCommandType::Heading;
+      heading = wrap_2pi(eff.value);
+      break;
+    case LateralDemand::Kind::Course:
+      type = HeadingCommandType::Course;
+      course = wrap_2pi(eff.value);
+      break;
+    case LateralDemand::Kind::Accel:
+      type = (mode == FlightMode::FlightDirector && !(glide.active && glide.steer) &&
+              fd.heading_type == HeadingCommandType::HeadingAndCourse)
+                 ? HeadingCommandType::HeadingAndCourse
+                 : HeadingCommandType::Course;
+      course = eff.course;
+      break;
+  }
+  if (std::isfinite(course)) {
+    const Vec2 u = internal::unit_from_bearing(course);
+    const double cross_wind = nav.wind_ned_m_s.head<2>().dot(internal::right_of(u));
+    const double tas = std::max(nav.true_airspeed_m_s, 1.0);
+    heading = wrap_2pi(course - std::asin(clampd(cross_wind / tas, -1.0, 1.0)));
+  }
+  status.heading_command_type = type;
+  status.course_target_rad = course;
+  status.heading_target_rad = heading;
+}
+
+void Vehicle::Impl::refresh_status() {
+  // The demands of the mode just commanded (or of the start), before the first autopilot step
+  // runs: what the autopilot will hold. The next step overwrites them with its own.
+  const bool glide_steers = glide.active && glide.steer;
+  if (mode == FlightMode::Waypoint && !glide_steers) waypoint_tick(0.0);
+  if (mode == FlightMode::Loiter && !glide_steers) loiter_tick(0.0);
+  const EnvelopeLimits& l = cfg.envelope;
+  const double tas_per_eas = nav.equivalent_airspeed_m_s > 1.0
+                                 ? nav.true_airspeed_m_s / nav.equivalent_airspeed_m_s
+                                 : 1.0;
+  const double v_min = l.stall_margin * stall_eas * tas_per_eas;
+  const double v_max = std::max(v_min, max_eas * tas_per_eas);
+  const double off = reference_offset_m(alt.reference, alt.qnh_pa);
+  double h_target = nav.altitude_msl_m, h_final = nav.altitude_msl_m;
+  switch (alt.type) {
+    case AltitudeCommandType::None:
+    case AltitudeCommandType::Altitude: h_target = h_final = alt.value_m - off; break;
+    case AltitudeCommandType::VerticalSpeed: h_target = h_final = alt.moving_demand_m - off; break;
+    case AltitudeCommandType::RateLimitedAltitude:
+      h_target = alt.moving_demand_m - off;
+      h_final = alt.value_m - off;
+      break;
+  }
+  status.altitude_target_msl_m = h_target;
+  status.altitude_final_msl_m = h_final;
+  status.altitude_command_type = glide.active ? AltitudeCommandType::None : alt.type;
+  const double v_dem = glide.active ? best_glide_eas * tas_per_eas : tas_from(spd.type, spd.value_m_s);
+  status.airspeed_target_tas_m_s = clampd(v_dem, v_min, v_max);
+  status.min_speed_tas_m_s = v_min;
+  status.max_speed_tas_m_s = v_max;
+  report_lateral((glide.active && glide.steer) ? glide_lateral() : lat);
+  status.roll_demand_rad = nav.phi_rad;
+  status.pitch_demand_rad = nav.theta_rad;
+  status.elevator_cmd_norm = model.property(p_elev);
+  status.aileron_cmd_norm = model.property(p_ail);
+  status.rudder_cmd_norm = model.property(p_rud);
+  status.throttle_cmd_norm = model.property(p_thr[0]);
+  status.throttle_limit_norm = throttle_limit;
+  status.engine_out = glide.active;
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -801,10 +900,11 @@ LateralDemand Vehicle::Impl::glide_lateral() {
   if (!glide.circling) {
     out.kind = LateralDemand::Kind::Course;
     out.value = internal::bearing_of(d);
+    out.course = out.value;
   } else {
     out.kind = LateralDemand::Kind::Accel;
     out.value = internal::circle_accel(glide.target, R, 1.0, ne, vel_ne, std::min(l1, 0.6 * R),
-                                       nullptr, nullptr);
+                                       nullptr, nullptr, &out.course);
   }
   return out;
 }
@@ -880,10 +980,12 @@ void Vehicle::Impl::loiter_tick(double dt) {
   const double l1 = std::min(guidance_l1_m(), 0.6 * R);
   double e = 0.0, chi_rel = 0.0;
   double a = 0.0;
+  double course = std::numeric_limits<double>::quiet_NaN();
   if (L.segment < 0) {
     // Entry: converge on the entry circle.
     const int c = L.entry_circle;
-    a = internal::circle_accel(L.circle_centre[c], R, L.circle_dir[c], ne, vel_ne, l1, &e, &chi_rel);
+    a = internal::circle_accel(L.circle_centre[c], R, L.circle_dir[c], ne, vel_ne, l1, &e, &chi_rel,
+                               &course);
     const bool on = std::abs(e) < std::max(0.05 * R, 15.0) && std::abs(chi_rel) < 0.35;
     L.capture_timer_s = on ? L.capture_timer_s + dt : 0.0;
     if (L.capture_timer_s >= 3.0) {
@@ -904,7 +1006,8 @@ void Vehicle::Impl::loiter_tick(double dt) {
       }
     }
   } else if (L.loop.empty()) {
-    a = internal::circle_accel(L.circle_centre[0], R, L.circle_dir[0], ne, vel_ne, l1, &e, &chi_rel);
+    a = internal::circle_accel(L.circle_centre[0], R, L.circle_dir[0], ne, vel_ne, l1, &e, &chi_rel,
+                               &course);
   } else {
     const internal::Segment* s = &L.loop[static_cast<std::size_t>(L.segment)];
     // Advance through finished segments.
@@ -934,13 +1037,15 @@ void Vehicle::Impl::loiter_tick(double dt) {
       }
     }
     if (s->arc) {
-      a = internal::circle_accel(s->centre, s->radius_m, s->dir, ne, vel_ne, l1, &e, &chi_rel);
+      a = internal::circle_accel(s->centre, s->radius_m, s->dir, ne, vel_ne, l1, &e, &chi_rel,
+                                 &course);
     } else {
-      a = internal::line_accel(s->a, s->b, ne, vel_ne, l1, &e);
+      a = internal::line_accel(s->a, s->b, ne, vel_ne, l1, &e, &course);
     }
   }
   lat.kind = LateralDemand::Kind::Accel;
   lat.value = a;
+  lat.course = course;
   if (L.captured) {
     L.time_since_capture_s += dt;
     L.turns_abs_rad += std::abs(wrap_pi(nav.psi_rad - L.last_psi_rad));
@@ -974,6 +1079,9 @@ void Vehicle::Impl::begin_leg(int route_index, int index, const Vec2& from, int 
   leg_from_number = from_number;
   in_action = false;
   action = nullptr;
+  turn.active = false;
+  leg_join_along_m = 0.0;
+  nstat.in_turn = false;
   const Route& r = mission.routes[static_cast<std::size_t>(route)];
   const Waypoint& w = r.waypoints[static_cast<std::size_t>(index)];
   set_altitude_from(w.altitude_reference, w.altitude_m, w.altimeter_setting_pa);
@@ -1067,6 +1175,84 @@ void Vehicle::Impl::advance_after(const Waypoint& w) {
   begin_leg(route, nx, waypoint_ne(w), w.number);
 }
 
+double Vehicle::Impl::turn_radius_m(const Waypoint& next) const {
+  // The ground track's radius at the bank the guidance may use (min_radius: 80 % of the bank
+  // limit) and the largest ground speed of the turn (airspeed plus the wind): the turn is flyable
+  // with the wind from any side. The airspeed is the faster of the present one and the next
+  // leg's demand.
+  double tas = nav.true_airspeed_m_s;
+  if (next.speed_type != SpeedType::None && next.speed_m_s > 0.0) {
+    tas = std::max(tas, tas_from(next.speed_type, next.speed_m_s));
+  }
+  return min_radius(tas);
+}
+
+double Vehicle::Impl::turn_lead_m(double radius_m) const {
+  // Rolling into (or out of) the bank of an arc takes time: half the roll at the roll-rate limit
+  // plus the roll loop's lag. Switching segments this far early centres the roll on the
+  // geometric junction.
+  const double vg = std::max(5.0, vel_ne.norm());
+  const double bank = std::atan(vg * vg / (kG * std::max(1.0, radius_m)));
+  return vg * (0.5 * bank / cfg.envelope.max_roll_rate_rad_s + 1.0);
+}
+
+void Vehicle::Impl::enter_turn_segment() {
+  const internal::Segment& s = turn.path.segments[turn.index];
+  if (!s.arc) return;
+  const double b = internal::bearing_of(ne - s.centre);
+  double rem = wrap_2pi(s.dir * (s.end_bearing_rad - b));
+  // Near the arc's start the angle to go is about the sweep (the vehicle may be a little before
+  // or after the start).
+  if (std::abs(rem + kTwoPi - s.sweep_rad) < std::abs(rem - s.sweep_rad)) rem += kTwoPi;
+  if (std::abs(rem - kTwoPi - s.sweep_rad) < std::abs(rem - s.sweep_rad)) rem -= kTwoPi;
+  turn.needed_rad = rem;
+  turn.progress_rad = 0.0;
+  turn.last_bearing_rad = b;
+}
+
+double Vehicle::Impl::turn_tick(double dt, double* cross_track, double* course) {
+  turn.elapsed_s += dt;
+  const double l1 = guidance_l1_m();
+  for (int guard = 0; guard < 4 && turn.active; ++guard) {
+    const internal::Segment& s = turn.path.segments[turn.index];
+    // The next segment begins its roll a lead ahead of the junction (and the roll-out of a last
+    // arc onto the leg too; a last line ends where it joins the leg, in line with it).
+    const double lead = turn_lead_m(turn.radius_m);
+    bool done = false;
+    if (s.arc) {
+      const double b = internal::bearing_of(ne - s.centre);
+      turn.progress_rad += s.dir * wrap_pi(b - turn.last_bearing_rad);
+      turn.last_bearing_rad = b;
+      // Rolling out onto the leg line: a shorter lead (the line's L1 law takes over smoothly).
+      const bool last = turn.index + 1 == turn.path.segments.size();
+      done = turn.progress_rad >= turn.needed_rad - (last ? 0.5 : 1.0) * lead / s.radius_m;
+    } else {
+      const Vec2 d = s.b - s.a;
+      const bool next_is_arc = turn.index + 1 < turn.path.segments.size();
+      done = (ne - s.b).dot(d.normalized()) >= (next_is_arc ? -lead : 0.0);
+    }
+    if (turn.elapsed_s > turn.budget_s) {
+      // Far behind the plan (e.g. a gust or a failure on the way): give up the turn path and
+      // fly the leg line.
+      turn.active = false;
+      break;
+    }
+    if (!done) break;
+    if (++turn.index >= turn.path.segments.size()) {
+      turn.active = false;
+      break;
+    }
+    enter_turn_segment();
+  }
+  if (!turn.active) return 0.0;
+  const internal::Segment& s = turn.path.segments[turn.index];
+  if (s.arc) {
+    return internal::circle_accel(s.centre, s.radius_m, s.dir, ne, vel_ne,
+                                  std::min(l1, 0.6 * s.radius_m), cross_track, nullptr, course);
+  }
+  return internal::line_accel(s.a, s.b, ne, vel_ne, l1, cross_track, course);
+}
+
 void Vehicle::Impl::waypoint_tick(double dt) {
   if (route < 0) return;
   const Route& r = mission.routes[static_cast<std::size_t>(route)];
@@ -1093,42 +1279,117 @@ void Vehicle::Impl::waypoint_tick(double dt) {
   if (leg.norm() < 1.0) leg = b - ne;
   const Vec2 t = leg.norm() > 1e-6 ? Vec2(leg / leg.norm()) : Vec2(1.0, 0.0);
   const double l1 = guidance_l1_m();
-  double e = 0.0;
-  const double a = internal::l1_lateral_accel(t, (ne - leg_from).dot(internal::right_of(t)),
-                                              vel_ne, l1, 0.0);
-  e = (ne - leg_from).dot(internal::right_of(t));
+  const double e = (ne - leg_from).dot(internal::right_of(t));
+  double e_turn = 0.0;
+  double a = 0.0;
+  double course = std::numeric_limits<double>::quiet_NaN();
+  if (turn.active) a = turn_tick(dt, &e_turn, &course);
+  if (!turn.active) a = internal::l1_lateral_accel(t, e, vel_ne, l1, 0.0, &course);
   lat.kind = LateralDemand::Kind::Accel;
   lat.value = a;
+  lat.course = course;
   const double dist = (b - ne).norm();
   const double to_go = (b - ne).dot(t);
   nstat.distance_to_go_m = dist;
-  nstat.cross_track_m = e;
+  nstat.cross_track_m = turn.active ? e_turn : e;
+  nstat.in_turn = turn.active;
+  if (turn.active) return;  // the leg itself is joined where the turn path ends
+
   const double acc = w.acceptance_radius_m > 0 ? w.acceptance_radius_m : cfg.acceptance_radius_m;
-  bool arrived = dist < acc;
-  if (!arrived && w.turn_type == TurnType::FlyOver) {
-    arrived = to_go <= 0.0;  // abeam or past
+  const int nx = successor_index(route, wp_index);
+  const bool loiters = std::any_of(w.actions.begin(), w.actions.end(), [](const WaypointAction& x) {
+    return x.type == WaypointActionType::Loiter;
+  });
+  const Waypoint* next = nx >= 0 ? &r.waypoints[static_cast<std::size_t>(nx)] : nullptr;
+  const Vec2 next_leg = next ? Vec2(waypoint_ne(*next) - b) : Vec2(Vec2::Zero());
+  if (next == nullptr || loiters || next_leg.norm() < 1.0) {
+    // No turn onto a next leg (end of route, a loiter at the waypoint): fly to the waypoint.
+    if (dist < acc || to_go <= 0.0) arrive(w);
+    return;
   }
-  if (!arrived && w.turn_type == TurnType::ShortTurn) {
-    const int nx = successor_index(route, wp_index);
-    double anticipation = 0.0;
-    if (nx >= 0) {
-      const Vec2 c = waypoint_ne(r.waypoints[static_cast<std::size_t>(nx)]);
-      const Vec2 next_leg = c - b;
-      if (next_leg.norm() > 1.0) {
-        const double turn = std::abs(wrap_pi(internal::bearing_of(next_leg) - internal::bearing_of(t)));
-        const double radius = min_radius(nav.true_airspeed_m_s) / 0.8 * 0.9;
-        anticipation = std::min(radius * std::tan(std::min(turn, 2.4) / 2.0),
-                                0.5 * next_leg.norm());
-      }
-    }
-    arrived = to_go <= anticipation && std::abs(e) < anticipation + acc + l1;
-    if (to_go <= 0.0) arrived = true;
+  const Vec2 t2 = next_leg / next_leg.norm();
+  const double turn_signed = wrap_pi(internal::bearing_of(t2) - internal::bearing_of(t));
+  const double angle = std::abs(turn_signed);
+  const double R = turn_radius_m(*next);
+  // Fly-by: the turn begins where the tangent arc meets the inbound leg, but not before the
+  // start of this leg's straight part nor later than half-way along the next leg (the next turn
+  // needs its own room). Flyover (and a fly-by sharper than kMaxFlyByTurnRad): at the waypoint.
+  const bool fly_by = w.turn_type == TurnType::ShortTurn && angle <= kMaxFlyByTurnRad;
+  double start_before = 0.0;
+  double nominal = 0.0;
+  if (fly_by) {
+    nominal = R * std::tan(0.5 * angle);
+    const double room_in = std::max(0.0, leg.norm() - leg_join_along_m);
+    start_before = std::min({nominal, 0.5 * next_leg.norm(), room_in});
   }
-  if (arrived) arrive(w);
+  const double lead = fly_by ? turn_lead_m(R) : 0.0;
+  const bool begin = to_go <= 0.0 ||
+                     (fly_by && to_go <= start_before + lead && std::abs(e) < start_before + acc + l1);
+  if (!begin) return;
+
+  // Plan the turn from where it begins on the inbound leg (or from the vehicle, when it is not
+  // on the leg), then pass the waypoint.
+  TurnReport rep;
+  rep.waypoint = w.number;
+  rep.type = w.turn_type;
+  rep.turn_angle_rad = angle;
+  rep.radius_m = R;
+  rep.anticipation_m = start_before;
+  const Vec2 track = vel_ne.norm() > 1.0 ? Vec2(vel_ne / vel_ne.norm()) : t;
+  // On the leg: near it, along it, and not past where the turn should have begun (after a turn
+  // path that joined this leg late, e.g. a short leg).
+  const bool on_leg = std::abs(e) < std::max(20.0, 0.1 * R) &&
+                      to_go > start_before - std::max(30.0, vel_ne.norm()) &&
+                      std::abs(wrap_pi(internal::bearing_of(track) - internal::bearing_of(t))) <
+                          20.0 * fdm::units::kDegToRad;
+  const double preferred = turn_signed >= 0.0 ? 1.0 : -1.0;
+  internal::TurnPath path;
+  if (fly_by && on_leg && start_before >= nominal - 1e-6) {
+    path = internal::fly_by_arc(b, t, t2, R);
+  } else if (on_leg) {
+    path = internal::join_line(b - start_before * t, t, b, t2, R, preferred);
+  } else {
+    path = internal::join_line(ne, track, b, t2, R, preferred);
+    rep.anticipation_m = std::max(0.0, to_go);
+  }
+  // A join path that would meet the next leg only in its second half leaves no room for the
+  // next turn (a leg shorter than the turns need): no reference path then, the leg's L1 law
+  // captures it from where the turn begins (a rounded corner, as a loiter-sized circle allows).
+  if (!path.single_arc && path.join_along_m > 0.5 * next_leg.norm()) path = internal::TurnPath{};
+  rep.tangent_arc = path.single_arc;
+  rep.passage_distance_m = !fly_by && on_leg
+                               ? 0.0
+                               : std::min(internal::distance_to_path(path, b),
+                                          start_before > 0.0 ? start_before : dist);
+  rep.join_distance_m = path.segments.empty() ? 0.0 : path.join_along_m;
+  rep.path_length_m = path.length_m;
+  const int from_route = route;
+  arrive(w);
+  nstat.turn = rep;
+  if (route == from_route && !in_action && !nstat.route_finished && !path.segments.empty()) {
+    turn.active = true;
+    turn.path = std::move(path);
+    turn.index = 0;
+    turn.elapsed_s = 0.0;
+    turn.radius_m = R;
+    const double vg = std::max(5.0, vel_ne.norm());
+    turn.budget_s = 2.0 * turn.path.length_m / vg + 30.0;
+    leg_join_along_m = std::max(0.0, turn.path.join_along_m);
+    enter_turn_segment();
+    nstat.in_turn = true;
+  }
 }
 
 // ----------------------------------------------------------------------------------------------
 // Vehicle
+
+namespace {
+// Refreshes the reported demands when a command returns (see Impl::refresh_status).
+struct StatusRefresh {
+  Vehicle::Impl& m;
+  ~StatusRefresh() { m.refresh_status(); }
+};
+}  // namespace
 
 Vehicle::Vehicle(std::shared_ptr<const fdm::AircraftDefinition> aircraft,
                  const VehicleConfig& config, const fdm::InitialConditions& initial)
@@ -1178,6 +1439,7 @@ FlightMode Vehicle::mode() const { return impl_->mode; }
 
 CommandResult Vehicle::command_mode(FlightMode mode) {
   Impl& m = *impl_;
+  const StatusRefresh refresh{m};
   if (mode == m.mode) return CommandResult::Accepted;
   switch (mode) {
     case FlightMode::Manual:
@@ -1215,6 +1477,7 @@ CommandResult Vehicle::command_mode(FlightMode mode) {
 
 CommandResult Vehicle::command_flight_director(const FlightDirectorCommand& c) {
   Impl& m = *impl_;
+  const StatusRefresh refresh{m};
   std::string err = c.validate();
   if (!err.empty()) {
     m.last_error = "flight director command: " + err;
@@ -1291,6 +1554,7 @@ const FlightDirectorCommand& Vehicle::flight_director_command() const { return i
 
 CommandResult Vehicle::set_mission(const Mission& mission) {
   Impl& m = *impl_;
+  const StatusRefresh refresh{m};
   std::string err = mission.validate();
   if (!err.empty()) {
     m.last_error = "mission: " + err;
@@ -1315,6 +1579,7 @@ const std::string& Vehicle::last_command_error() const { return impl_->last_erro
 
 CommandResult Vehicle::command_waypoint(int number) {
   Impl& m = *impl_;
+  const StatusRefresh refresh{m};
   if (!m.has_mission) return CommandResult::NoMission;
   auto loc = m.mission.find(number);
   if (!loc) {
@@ -1330,6 +1595,7 @@ CommandResult Vehicle::command_waypoint(int number) {
 
 CommandResult Vehicle::command_loiter(const LoiterPattern& pattern) {
   Impl& m = *impl_;
+  const StatusRefresh refresh{m};
   std::string err = pattern.validate();
   if (!err.empty()) {
     m.last_error = "loiter pattern: " + err;

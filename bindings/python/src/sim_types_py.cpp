@@ -155,6 +155,17 @@ void init_sim_types(py::module_& m) {
       .value("Executed", avsim::TerminationState::Executed, "Flight terminated.");
   add_str(ts);
 
+  py::enum_<avsim::VehiclePhase> vp(m, "VehiclePhase", "Phase of a vehicle's life (AV State).");
+  vp.value("PowerUp", avsim::VehiclePhase::PowerUp, "Parked, systems starting.")
+      .value("PreStart", avsim::VehiclePhase::PreStart, "Parked, engines not running.")
+      .value("PreLaunch", avsim::VehiclePhase::PreLaunch, "Parked, engines running.")
+      .value("LaunchAbort", avsim::VehiclePhase::LaunchAbort, "A launch was aborted.")
+      .value("Flight", avsim::VehiclePhase::Flight, "Airborne, flying its mode.")
+      .value("Contingency", avsim::VehiclePhase::Contingency, "Engine-out glide or link-loss return.")
+      .value("Terminated", avsim::VehiclePhase::Terminated, "Flight termination executed.")
+      .value("Landed", avsim::VehiclePhase::Landed, "On the ground after a flight.");
+  add_str(vp);
+
   py::enum_<avsim::LinkLossAction> lla(m, "LinkLossAction", "Reaction to a lost command link.");
   lla.value("Continue", avsim::LinkLossAction::Continue, "Carry on.")
       .value("ReturnHome", avsim::LinkLossAction::ReturnHome, "Fly home and circle there.");
@@ -391,7 +402,13 @@ time] (end_s = inf: permanent); engine -1 = all; subsystem/state/text for Subsys
       .def_readonly("link_lost", &SYS::link_lost, "Command link down.")
       .def_readonly("gliding", &SYS::gliding, "Flying the engine-out glide.")
       .def_readonly("returning_home", &SYS::returning_home, "Flying home after a link loss.")
-      .def_readonly("on_ground", &SYS::on_ground, "Reached the terrain (no longer stepped).");
+      .def_readonly("on_ground", &SYS::on_ground, "Reached the terrain (no longer stepped).")
+      .def_readonly("energy_usage_rate_per_s", &SYS::energy_usage_rate_per_s,
+                    "Rate the energy fraction falls [1/s].")
+      .def_readonly("thrust_n", &SYS::thrust_n, "Propulsive force along body x [N].")
+      .def_readonly("available_thrust_n", &SYS::available_thrust_n,
+                    "Full-throttle thrust at the start condition [N].")
+      .def_readonly("phase", &SYS::phase, "VehiclePhase.");
 
   using SH = avsim::SubsystemHealth;
   py::class_<SH>(m, "SubsystemHealth", "Health of one subsystem.")
@@ -405,7 +422,13 @@ time] (end_s = inf: permanent); engine -1 = all; subsystem/state/text for Subsys
       .def_readonly("altitude_final_msl_m", &AS::altitude_final_msl_m, "Final altitude [m].")
       .def_readonly("climb_rate_demand_m_s", &AS::climb_rate_demand_m_s, "Climb demand [m/s].")
       .def_readonly("airspeed_target_tas_m_s", &AS::airspeed_target_tas_m_s, "TAS demand [m/s].")
-      .def_readonly("heading_target_rad", &AS::heading_target_rad, "Heading/course held [rad].")
+      .def_readonly("heading_target_rad", &AS::heading_target_rad,
+                    "Heading held, or the one making good the course held [rad].")
+      .def_readonly("course_target_rad", &AS::course_target_rad, "Ground track held [rad].")
+      .def_readonly("heading_command_type", &AS::heading_command_type,
+                    "HeadingCommandType guidance holds.")
+      .def_readonly("altitude_command_type", &AS::altitude_command_type,
+                    "AltitudeCommandType held (None in the glide).")
       .def_readonly("roll_demand_rad", &AS::roll_demand_rad, "Roll demand [rad].")
       .def_readonly("pitch_demand_rad", &AS::pitch_demand_rad, "Pitch demand [rad].")
       .def_readonly("turn_rate_demand_rad_s", &AS::turn_rate_demand_rad_s, "[rad/s].")
@@ -420,6 +443,18 @@ time] (end_s = inf: permanent); engine -1 = all; subsystem/state/text for Subsys
       .def_readonly("speed_limited", &AS::speed_limited, "Speed demand clipped.")
       .def_readonly("underspeed", &AS::underspeed, "Below the minimum speed.");
 
+  using TR = avsim::TurnReport;
+  py::class_<TR>(m, "TurnReport", "A turn at a waypoint onto the next leg, as planned (SI).")
+      .def_readonly("waypoint", &TR::waypoint, "Waypoint turned at (0: none yet).")
+      .def_readonly("type", &TR::type, "The waypoint's TurnType.")
+      .def_readonly("tangent_arc", &TR::tangent_arc, "Flown as the fly-by tangent arc.")
+      .def_readonly("turn_angle_rad", &TR::turn_angle_rad, "Change of ground track [rad].")
+      .def_readonly("radius_m", &TR::radius_m, "Turn radius [m].")
+      .def_readonly("anticipation_m", &TR::anticipation_m, "Turn began this far before [m].")
+      .def_readonly("passage_distance_m", &TR::passage_distance_m, "Predicted passage [m].")
+      .def_readonly("join_distance_m", &TR::join_distance_m, "Joins the next leg this far on [m].")
+      .def_readonly("path_length_m", &TR::path_length_m, "Length of the turn path [m].");
+
   using NST = avsim::NavigationStatus;
   py::class_<NST>(m, "NavigationStatus", "Waypoint and loiter progress (SI).")
       .def_readonly("route_index", &NST::route_index, "Route flown, -1 if none.")
@@ -433,6 +468,8 @@ time] (end_s = inf: permanent); engine -1 = all; subsystem/state/text for Subsys
       .def_readonly("cross_track_m", &NST::cross_track_m, "Right of the leg positive [m].")
       .def_readonly("route_finished", &NST::route_finished, "End of route reached.")
       .def_readonly("in_waypoint_action", &NST::in_waypoint_action, "A loiter action runs.")
+      .def_readonly("in_turn", &NST::in_turn, "Flying the turn path onto the leg.")
+      .def_readonly("turn", &NST::turn, "TurnReport of the last turn begun.")
       .def_readonly("loiter", &NST::loiter, "LoiterPattern in use (after envelope limits).")
       .def_readonly("loiter_captured", &NST::loiter_captured, "Flying the pattern itself.")
       .def_readonly("loiter_turns_flown", &NST::loiter_turns_flown, "Turns since capture.")

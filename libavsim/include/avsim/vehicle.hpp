@@ -12,7 +12,9 @@
 ///  - a total-energy controller (TECS-style): throttle controls the total energy rate, pitch the
 ///    balance between height and speed, for altitude and airspeed together;
 ///  - lateral guidance: heading/course/turn-rate/roll holds, and L1 guidance onto straight paths
-///    and circles (waypoint legs, loiter patterns);
+///    and circles (waypoint legs, loiter patterns) with the circles' curvature as feed-forward;
+///    turns between waypoint legs are planned reference paths (the fly-by tangent arc, or the
+///    shortest arc-line-arc path back onto the next leg: see "Turns" in avsim/mission.hpp);
 ///  - envelope protection: bank (and load factor), pitch, stall margin (minimum speed grows with
 ///    the load factor of the turn) and maximum speed.
 ///
@@ -102,7 +104,17 @@ struct AutopilotStatus {
   double altitude_final_msl_m{0.0};        ///< where the altitude demand is heading
   double climb_rate_demand_m_s{0.0};
   double airspeed_target_tas_m_s{0.0};     ///< TAS demand after envelope limits
-  double heading_target_rad{0.0};          ///< heading or course held (NaN in roll/turn-rate)
+  /// Heading held, or the heading that makes good the course held in the present wind (NaN in
+  /// roll/turn-rate holds).
+  double heading_target_rad{0.0};
+  /// Ground track held: a Course hold's course, or on a path (waypoint leg, turn, loiter
+  /// pattern, glide circle) the course the L1 law steers to (NaN otherwise).
+  double course_target_rad{0.0};
+  /// What the lateral guidance holds: Heading, Course (also every path: waypoint, loiter,
+  /// engine-out glide), HeadingAndCourse (a course line), Roll or TurnRate.
+  HeadingCommandType heading_command_type{HeadingCommandType::Heading};
+  /// What the vertical guidance holds (None in the engine-out glide).
+  AltitudeCommandType altitude_command_type{AltitudeCommandType::Altitude};
   double roll_demand_rad{0.0};
   double pitch_demand_rad{0.0};
   double turn_rate_demand_rad_s{0.0};
@@ -120,6 +132,20 @@ struct AutopilotStatus {
   double throttle_limit_norm{1.0};  ///< throttle limit in force (set_throttle_limit) [0, 1]
 };
 
+/// A turn at a waypoint onto the next leg, as planned when it began (see "Turns" in
+/// avsim/mission.hpp). SI.
+struct TurnReport {
+  int waypoint{0};                   ///< waypoint turned at (0: no turn flown yet)
+  TurnType type{TurnType::ShortTurn};  ///< the waypoint's turn type
+  bool tangent_arc{false};           ///< flown as the fly-by tangent arc (else the join path)
+  double turn_angle_rad{0.0};        ///< change of ground track between the legs, [0, pi]
+  double radius_m{0.0};              ///< turn radius of the reference path [m]
+  double anticipation_m{0.0};        ///< distance before the waypoint where the turn began [m]
+  double passage_distance_m{0.0};    ///< predicted closest distance of the path to the waypoint [m]
+  double join_distance_m{0.0};       ///< the path joins the next leg this far past the waypoint [m]
+  double path_length_m{0.0};         ///< length of the turn path [m]
+};
+
 /// Waypoint and loiter progress. SI.
 struct NavigationStatus {
   int route_index{-1};          ///< route being flown, -1 if none
@@ -133,6 +159,8 @@ struct NavigationStatus {
   double cross_track_m{0.0};    ///< right of the leg/pattern positive
   bool route_finished{false};   ///< end of route reached: loitering at the last waypoint
   bool in_waypoint_action{false};  ///< a waypoint's loiter action is running
+  bool in_turn{false};          ///< flying the turn path onto the leg to to_waypoint
+  TurnReport turn{};            ///< the last turn begun (kept after it ends)
   // Loiter
   LoiterPattern loiter{};          ///< pattern in use (radius/length after envelope limits)
   bool loiter_captured{false};     ///< entry finished, the pattern itself is being flown
