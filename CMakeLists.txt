@@ -63,3 +63,16 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/AvsimConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/AvsimConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Avsim)
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/avsim)
+
+# pkg-config files (relocatable: the prefix is found from the .pc file's own folder).
+# avsim.pc: the C ABI; avsim-fdm.pc, avsim-sim.pc (libavsim), avsim-vsm.pc: the C++ libraries.
+file(RELATIVE_PATH AVSIM_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+set(_avsim_pc avsim-fdm avsim-sim avsim-vsm)
+if(AVSIM_BUILD_C_API)
+  list(APPEND _avsim_pc avsim)
+endif()
+foreach(_pc ${_avsim_pc})
+  configure_file(cmake/pkgconfig/${_pc}.pc.in ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/${_pc}.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/${_pc}.pc
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()

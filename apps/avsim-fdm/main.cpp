@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "data_dir.hpp"
 #include "fdm/error.hpp"
 #include "fdm/model.hpp"
 #include "fdm/script.hpp"
@@ -65,16 +66,7 @@ std::optional<double> parse_double(const std::string& text) {
   return v;
 }
 
-fs::path default_root(const char* argv0) {
-  const fs::path source = AVSIM_FDM_SOURCE_DATA_DIR;
-  std::error_code ec;
-  if (fs::is_directory(source / "aircraft", ec)) return source;
-  const fs::path installed = AVSIM_FDM_INSTALL_DATA_DIR;
-  if (fs::is_directory(installed / "aircraft", ec)) return installed;
-  const fs::path beside = fs::path(argv0).parent_path() / ".." / "share" / "avsim";
-  if (fs::is_directory(beside / "aircraft", ec)) return beside;
-  return "data";
-}
+fs::path default_root(const char* /*argv0*/) { return avsim_apps::data_dir(); }
 
 // The init file as JSBSim finds it: <aircraft folder>/<name>.xml (".xml" optional); a path that
 // names an existing file is taken as it is.

@@ -28,15 +28,13 @@
 #include "avsim_vsm_glue.hpp"
 #include "codec_options.hpp"
 #include "cucs_console.hpp"
+#include "data_dir.hpp"
 #include "mission_file.hpp"
 #include "vsm/error.hpp"
 #include "vsm/field_table.hpp"
+#include "vsm/pcap.hpp"
 #include "vsm/udp_transport.hpp"
 #include "vsm/vsm.hpp"
-
-#ifndef AVSIM_DATA_DIR
-#define AVSIM_DATA_DIR "data"
-#endif
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
@@ -296,6 +294,9 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", s.quiet, "no status line");
   app.add_flag("--demo", s.demo, "run the console CUCS demo against the simulator");
   app.add_option("--demo-seconds", s.demo_seconds, "simulated length of the demo [s]");
+  std::string record_file;
+  app.add_option("--record", record_file,
+                 "write every datagram in and out to this pcap file (docs/avsim-vsm.md)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -316,7 +317,7 @@ int main(int argc, char** argv) {
   if (!(s.cucs_timeout_s >= 0.1 && s.cucs_timeout_s <= 3600.0)) usage_error("--cucs-timeout must be 0.1 .. 3600 s");
   if (!(s.demo_seconds <= kMaxRunS)) usage_error("--demo-seconds must be finite, at most 1e7 s");
   if (s.demo && s.edition == "3") usage_error("the demo needs edition 2.5 (Ed 3 has no public command messages)");
-  if (s.scenario.empty()) s.scenario = std::string(AVSIM_DATA_DIR) + "/scenarios/default.json";
+  if (s.scenario.empty()) s.scenario = (avsim_apps::data_dir() / "scenarios" / "default.json").string();
 
   try {
     const std::string text = apply_vsm_section(s.scenario, s, listen_opt->count() > 0,
@@ -332,13 +333,17 @@ int main(int argc, char** argv) {
     uo.port = static_cast<std::uint16_t>(s.port);
     uo.multicast_groups = s.multicast_groups;
     vsm::UdpTransport udp{uo};
+    // --record: the VSM talks through a recording transport (every datagram in and out).
+    std::unique_ptr<vsm::PcapWriter> pcap;
+    if (!record_file.empty()) pcap = std::make_unique<vsm::PcapWriter>(record_file);
+    vsm::RecordingTransport recorder{udp, pcap.get()};
 
     vsm::VsmConfig vc;
     vc.vsm_id = s.vsm_id;
     vc.edition = s.edition == "3" ? vsm::Edition::Edition3 : vsm::Edition::Edition25;
     vc.cucs_timeout_s = s.cucs_timeout_s;
     vc.codec = s.codec;
-    vsm::Vsm core{vc, udp};
+    vsm::Vsm core{vc, recorder};
 
     const double epoch_unix_s = unix_now_s();
     const vsm::FieldTable fields = s.fields_file.empty()
@@ -467,6 +472,12 @@ int main(int argc, char** argv) {
       }
     }
     std::cout << " dropped=" << st.total_dropped() << "\n" << std::flush;
+    if (pcap) {
+      pcap->flush();
+      std::cout << "avsim-vsm: recorded " << pcap->packets() << " datagrams (in="
+                << recorder.recorded_in() << " out=" << recorder.recorded_out() << ") to "
+                << pcap->path() << "\n" << std::flush;
+    }
     if (demo && demo->failures() > 0) {
       std::cerr << "avsim-vsm: demo: " << demo->failures() << " command(s) failed\n";
       return 1;
