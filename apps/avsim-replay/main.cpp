@@ -117,8 +117,8 @@ int main(int argc, char** argv) {
   app.add_option("--to", to_text, "where to send: HOST:PORT (default: the recorded peer, e.g. "
                                   "the VSM's address for --side=cucs)");
   app.add_option("--recorded-vsm", recorded_vsm_text,
-                 "the VSM's address in the recording (default: the endpoint on port 4586, else "
-                 "the destination of the first datagram)");
+                 "the VSM's address in the recording (default: the endpoint in every datagram "
+                 "that sent the most; else the one on port 4586)");
   app.add_option("--speed", speed, "pacing: recorded intervals divided by this factor (> 0)");
   app.add_flag("--as-fast-as-possible", as_fast, "no pacing");
   app.add_option("--bind", bind_address, "local IPv4 address of the replay's sockets");
@@ -164,10 +164,37 @@ int main(int argc, char** argv) {
   if (!recorded_vsm_text.empty()) {
     recorded_vsm = resolve(recorded_vsm_text, "--recorded-vsm");
   } else {
-    recorded_vsm = packets.front().destination;
+    // A recording by avsim-vsm --record: the VSM's endpoint is in every datagram; of two such
+    // endpoints (one peer) the VSM is the one that sent more. Otherwise (a capture of more
+    // traffic): the endpoint on port 4586, else the one in the most datagrams.
+    std::map<vsm::Endpoint, std::pair<std::size_t, std::size_t>> seen;  // involved, sent
     for (const auto& p : packets) {
-      if (p.destination.port == 4586) { recorded_vsm = p.destination; break; }
-      if (p.source.port == 4586) { recorded_vsm = p.source; break; }
+      ++seen[p.source].first;
+      ++seen[p.source].second;
+      if (p.destination != p.source) ++seen[p.destination].first;
+    }
+    bool found = false;
+    std::size_t best_sent = 0, best_involved = 0;
+    for (const auto& [e, n] : seen) {
+      if (n.first == packets.size() && (!found || n.second > best_sent)) {
+        recorded_vsm = e;
+        best_sent = n.second;
+        found = true;
+      }
+    }
+    for (const auto& [e, n] : seen) {
+      if (found) break;
+      if (e.port == 4586) {
+        recorded_vsm = e;
+        found = true;
+      }
+    }
+    for (const auto& [e, n] : seen) {
+      if (found) break;
+      if (n.first > best_involved) {
+        recorded_vsm = e;
+        best_involved = n.first;
+      }
     }
   }
   const bool play_cucs = side == "cucs";
