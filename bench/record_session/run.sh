@@ -12,7 +12,7 @@ dur="${1:-600}"
 vehicles="${2:-10}"
 speed="${REPLAY_SPEED:-20}"
 tmp="$(mktemp -d /tmp/avsim_record_bench.XXXXXX)"
-trap 'rm -rf "$tmp"' EXIT
+[ -n "${KEEP:-}" ] || trap 'rm -rf "$tmp"' EXIT
 
 # A UDP sink: counts datagrams and hashes them in order until idle for 3 s after the deadline.
 cat > "$tmp/sink.py" <<'PY'

@@ -210,7 +210,7 @@ TEST_CASE("avsim-vsm --record: 10 vehicles at 10 Hz recorded without loss, repla
   const Counters c = counters_of(vsm_out);
   const std::vector<vsm::PcapPacket> packets = vsm::read_pcap(pcap.string());
   // Without loss: the file holds every datagram the VSM counted, and the monitor got them all.
-  CHECK(c.out >= 600);  // >= 10 vehicles x 10 Hz x 6 s, minus start-up
+  CHECK(c.out >= 200);  // datagrams: the VSM packs several frames in one
   CHECK(c.recorded_out == c.out);
   CHECK(c.recorded_in == c.in);
   CHECK(static_cast<long>(packets.size()) == c.in + c.out);
@@ -221,6 +221,25 @@ TEST_CASE("avsim-vsm --record: 10 vehicles at 10 Hz recorded without loss, repla
     CHECK(std::isfinite(p.time_s));
   }
   CHECK(static_cast<long>(recorded_out.size()) == c.out);
+  // 10 vehicles x 10 Hz of Inertial States (#101) over ~6 s, minus the start-up.
+  {
+    vsm::Edition25Codec codec;
+    vsm::Header h;
+    vsm::Message m;
+    std::map<std::uint32_t, int> per_vehicle;
+    for (const auto& d : recorded_out) {
+      codec.decode_datagram(std::span<const std::uint8_t>(d), h, m,
+                            [&](const vsm::FrameResult& r, const vsm::Header& fh, const vsm::Message& msg) {
+        if (r.ok() && std::holds_alternative<vsm::InertialStates>(msg)) ++per_vehicle[fh.vehicle_id];
+      });
+    }
+    CHECK(per_vehicle.size() == 10);
+    for (const auto& [id, n] : per_vehicle) {
+      INFO("vehicle " << id);
+      CHECK(n >= 45);  // 10 Hz for >= 4.5 s of the 6 s
+      CHECK(n <= 75);
+    }
+  }
   CHECK(received == recorded_out);
   // Real time stamps, in order, spanning the run.
   REQUIRE(packets.size() > 2);
@@ -251,37 +270,48 @@ TEST_CASE("avsim-vsm --record: 10 vehicles at 10 Hz recorded without loss, repla
   CHECK(lines_of(tshark(pcap, "-Y stanag4586 -T fields -e frame.number")).size() == packets.size());
   CHECK(lines_of(tshark(pcap, kFlagged + std::string(" -T fields -e frame.number"))).empty());
   const auto rows = lines_of(tshark(pcap, "-Y \"stanag4586.type == 101\" -T fields -E separator=, "
-                                          "-E occurrence=f -e frame.number -e stanag4586.vehicle_id "
+                                          "-E \"aggregator=;\" -e frame.number -e stanag4586.vehicle_id "
                                           "-e stanag4586.inertial_states.latitude_rad "
                                           "-e stanag4586.inertial_states.altitude_m"));
   REQUIRE(rows.size() >= 100);
+  auto split = [](const std::string& text, char sep) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string x; std::getline(in, x, sep);) out.push_back(x);
+    return out;
+  };
   vsm::Edition25Codec codec;
   int compared = 0;
   for (std::size_t i = 0; i < rows.size(); i += rows.size() / 10) {
-    std::istringstream row(rows[i]);
-    std::string frame, id, lat, alt;
-    std::getline(row, frame, ',');
-    std::getline(row, id, ',');
-    std::getline(row, lat, ',');
-    std::getline(row, alt, ',');
     INFO("tshark row: " << rows[i]);
-    const auto& payload = packets.at(std::stoul(frame) - 1).payload;
+    const auto cols = split(rows[i], ',');
+    REQUIRE(cols.size() == 4);
+    const auto ids = split(cols[1], ';');
+    const auto lats = split(cols[2], ';');
+    const auto alts = split(cols[3], ';');
+    // The same datagram through libvsm's decoder: every frame's vehicle ID, every #101's values.
+    const auto& payload = packets.at(std::stoul(cols[0]) - 1).payload;
     vsm::Header h;
     vsm::Message m;
-    bool found = false;
+    std::vector<std::uint32_t> want_ids;
+    std::vector<vsm::InertialStates> want;
     codec.decode_datagram(std::span<const std::uint8_t>(payload), h, m,
                           [&](const vsm::FrameResult& r, const vsm::Header& fh, const vsm::Message& msg) {
-      const auto* s = std::get_if<vsm::InertialStates>(&msg);
-      if (!r.ok() || !s || found) return;
-      found = true;
-      CHECK(std::stoul(id, nullptr, 16) == fh.vehicle_id);
-      CHECK(std::stod(lat) == Approx(s->latitude_rad).epsilon(1e-12));
-      CHECK(std::stod(alt) == Approx(s->altitude_m).margin(1e-3));
-      CHECK(std::stod(alt) == Approx(1000.0).margin(300.0));
-      CHECK(std::stod(lat) * 180.0 / 3.141592653589793 == Approx(47.05).margin(0.1));
+      if (!r.ok()) return;
+      want_ids.push_back(fh.vehicle_id);
+      if (const auto* s = std::get_if<vsm::InertialStates>(&msg)) want.push_back(*s);
     });
-    CHECK(found);
-    compared += found;
+    REQUIRE(ids.size() == want_ids.size());
+    REQUIRE(lats.size() == want.size());
+    REQUIRE(alts.size() == want.size());
+    for (std::size_t k = 0; k < ids.size(); ++k) CHECK(std::stoul(ids[k], nullptr, 16) == want_ids[k]);
+    for (std::size_t k = 0; k < want.size(); ++k) {
+      CHECK(std::stod(lats[k]) == Approx(want[k].latitude_rad).epsilon(1e-12));
+      CHECK(std::stod(alts[k]) == Approx(want[k].altitude_m).margin(1e-3));
+      CHECK(std::stod(alts[k]) == Approx(1000.0).margin(300.0));
+      CHECK(std::stod(lats[k]) * 180.0 / 3.141592653589793 == Approx(47.05).margin(0.1));
+      ++compared;
+    }
   }
   CHECK(compared >= 10);
 }
@@ -393,7 +423,7 @@ TEST_CASE("avsim-replay plays a recorded CUCS session to a fresh VSM with the sa
   INFO("avsim-replay: " << replay_out);
   CHECK((replay.status == 0 || replay.status == 1));  // 1: some periodic counts differ
   // The authorisation was answered as in the recording, and the report names message types.
-  CHECK(std::regex_search(replay_out, std::regex("#21 +recorded=1 +received=1 .* ok")));
+  CHECK(std::regex_search(replay_out, std::regex("#21 +recorded=([1-9]) +received=\\1 .* ok")));
   CHECK(std::regex_search(replay_out, std::regex("#101 +recorded=[1-9][0-9]* +received=[1-9]")));
 
   auto inbound = [](const fs::path& f, int vsm_port) {

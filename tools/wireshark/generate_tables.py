@@ -87,6 +87,8 @@ def ed3_layouts():
             nbytes = int(f.group(3)) if f.group(3) else 1
             lsb = float(f.group(4)) if f.group(4) else 1.0
             fields.append((kind, name, nbytes, lsb))
+        if len(fields) != int(m.group(3)):
+            raise SystemExit(f"{m.group(1)}: read {len(fields)} Ed 3 fields, the table has {m.group(3)}")
         out[m.group(1)] = (int(m.group(2)), fields)
     return out
 
