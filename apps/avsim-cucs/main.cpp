@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "app_cli.hpp"
 #include "codec_options.hpp"
 #include "cucs_console.hpp"
 #include "vsm/error.hpp"
@@ -58,9 +59,17 @@ int main(int argc, char** argv) {
                  "'{\"loi_bits\": \"LevelMinusTwo\"}' (docs/avsim-vsm.md)");
   app.add_flag("-i,--interactive", interactive,
                "read commands from stdin after the script (default when no script/command)");
+  std::string log_level;  // --version, --log-level: apps/common/app_cli.hpp
+  app.set_version_flag("--version", avsim_apps::version_line("avsim-cucs"));
+  app.add_option("--log-level", log_level,
+                 "trace, debug, info, warn, error, off (default: SPDLOG_LEVEL, else warn); logs go to stderr");
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
+    avsim_apps::setup_logging(log_level);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "avsim-cucs: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "avsim-cucs: " << e.what() << " (see --help)\n";

@@ -26,6 +26,7 @@
 #include <thread>
 #include <vector>
 
+#include "app_cli.hpp"
 #include "vsm/codec.hpp"
 #include "vsm/error.hpp"
 #include "vsm/pcap.hpp"
@@ -131,13 +132,22 @@ int main(int argc, char** argv) {
   app.add_option("--linger", linger_s, "seconds to wait for answers after the last datagram");
   app.add_option("--record", output, "write the replayed session (sent and received) to this pcap");
   app.add_flag("--quiet", quiet, "no progress line");
+  std::string log_level;
+  app.set_version_flag("--version", avsim_apps::version_line("avsim-replay"));
+  app.add_option("--log-level", log_level,
+                 "trace, debug, info, warn, error, off (default: SPDLOG_LEVEL, else warn); logs go to stderr");
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "avsim-replay: " << e.what() << " (see --help)\n";
     return 2;
+  }
+  try {
+    avsim_apps::setup_logging(log_level);
+  } catch (const std::exception& e) {
+    usage_error(e.what());
   }
   if (side != "cucs" && side != "vsm") usage_error("--side must be cucs or vsm");
   if (!(speed > 0.0) || !std::isfinite(speed)) usage_error("--speed must be a finite number > 0");

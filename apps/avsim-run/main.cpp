@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "app_cli.hpp"
 #include "avsim/scenario.hpp"
 #include "avsim/world.hpp"
 #include "fdm/error.hpp"
@@ -96,11 +97,21 @@ int main(int argc, char** argv) {
                                      "scenario's data_dir)");
   app.add_option("--paced", paced,
                  "run paced to the wall clock at this speed factor (1 = real time; default: batch)");
+  std::string log_level;  // --version, --log-level: apps/common/app_cli.hpp
+  app.set_version_flag("--version", avsim_apps::version_line("avsim-run"));
+  app.add_option("--log-level", log_level,
+                 "trace, debug, info, warn, error, off (default: SPDLOG_LEVEL, else warn); logs go to stderr");
   try {
     app.parse(argc, argv);
+    avsim_apps::setup_logging(log_level);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "avsim-run: " << e.what() << "\n";
+    return 2;
   } catch (const CLI::CallForHelp&) {
     std::cout << app.help();
     return 0;
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "avsim-run: " << one_line(e.what()) << "\n";
     return 2;

@@ -27,6 +27,7 @@
 #include "avsim/scenario.hpp"
 #include "avsim_vsm_glue.hpp"
 #include "codec_options.hpp"
+#include "app_cli.hpp"
 #include "cucs_console.hpp"
 #include "data_dir.hpp"
 #include "mission_file.hpp"
@@ -294,16 +295,25 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", s.quiet, "no status line");
   app.add_flag("--demo", s.demo, "run the console CUCS demo against the simulator");
   app.add_option("--demo-seconds", s.demo_seconds, "simulated length of the demo [s]");
+  std::string log_level;
+  app.set_version_flag("--version", avsim_apps::version_line("avsim-vsm"));
+  app.add_option("--log-level", log_level,
+                 "trace, debug, info, warn, error, off (default: SPDLOG_LEVEL, else warn); logs go to stderr");
   std::string record_file;
   app.add_option("--record", record_file,
                  "write every datagram in and out to this pcap file (docs/avsim-vsm.md)");
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "avsim-vsm: " << e.what() << " (see --help)\n";
     return 2;
+  }
+  try {
+    avsim_apps::setup_logging(log_level);
+  } catch (const std::exception& e) {
+    usage_error(e.what());
   }
   if (no_arguments) s.demo = true;
   if (s.demo && app.count("--speed") == 0) s.speed = 10.0;

@@ -12,8 +12,9 @@ namespace avsim_apps {
 /// The data folder of an application, in this order:
 /// 1. the environment variable AVSIM_DATA_DIR when set and not empty (taken as it is);
 /// 2. `<folder of the executable>/../share/avsim` (an installed copy: `cmake --install`);
-/// 3. the source tree's data/, only for an executable that lives in the build tree it was built
-///    in (a developer's build; an installed executable never reads the source tree);
+/// 3. the source tree's data/, only for an executable that lives in the apps/ folder of the build
+///    tree it was built in (a developer's build; an installed executable never reads the source
+///    tree, even when installed into a prefix inside the build tree);
 /// 4. `data` (relative to the working directory).
 /// @return the folder (which the caller checks for what it needs).
 inline std::filesystem::path data_dir() {
