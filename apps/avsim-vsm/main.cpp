@@ -310,6 +310,7 @@ int main(int argc, char** argv) {
     std::cerr << "avsim-vsm: " << e.what() << " (see --help)\n";
     return 2;
   }
+  if (record_file == "-") usage_error("--record=-: standard output carries the status lines; name a file");
   try {
     avsim_apps::setup_logging(log_level);
   } catch (const std::exception& e) {
