@@ -212,7 +212,8 @@ end
 
 local function byte_sum(tvb, offset, n)
   local s = 0
-  for i = 0, n - 1 do s = s + tvb(offset + i, 1):uint() end
+  local bytes = tvb:bytes(offset, n) -- one ByteArray: much faster than a TvbRange per byte
+  for i = 0, n - 1 do s = s + bytes:get_index(i) end
   return s
 end
 
