@@ -1,7 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 avsim_add_library(NAME avsim)
-target_link_libraries(avsim PUBLIC avsim::fdm Eigen3::Eigen PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
-
+target_link_libraries(avsim PUBLIC avsim::fdm Eigen3::Eigen PRIVATE spdlog::spdlog
+                      $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # header-only, private
 # Terrain elevation files (GeoTIFF, DTED, ...) through GDAL when it is installed (Debian
 # libgdal-dev, scripts/install-deps); without it avsim::Terrain is flat only.
 find_package(GDAL QUIET)

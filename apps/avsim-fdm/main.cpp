@@ -26,6 +26,7 @@
 #include <thread>
 #include <vector>
 
+#include "data_dir.hpp"
 #include "fdm/error.hpp"
 #include "fdm/library.hpp"
 #include "fdm/model.hpp"
@@ -72,17 +73,12 @@ std::optional<double> parse_double(const std::string& text) {
   return v;
 }
 
-fs::path default_root(const char* argv0) {
+fs::path default_root(const char* /*argv0*/) {
   std::error_code ec;
-  // JSBSim's default root is the current folder: a JSBSim tree (aircraft/ here) is used as it is.
+  // JSBSim's default root is the current folder: a JSBSim tree (aircraft/ here) is used as it is;
+  // else avsim's data (AVSIM_DATA_DIR, the installed share/avsim, or the build's source tree).
   if (fs::is_directory("aircraft", ec)) return ".";
-  const fs::path source = AVSIM_FDM_SOURCE_DATA_DIR;
-  if (fs::is_directory(source / "aircraft", ec)) return source;
-  const fs::path installed = AVSIM_FDM_INSTALL_DATA_DIR;
-  if (fs::is_directory(installed / "aircraft", ec)) return installed;
-  const fs::path beside = fs::path(argv0).parent_path() / ".." / "share" / "avsim";
-  if (fs::is_directory(beside / "aircraft", ec)) return beside;
-  return "data";
+  return avsim_apps::data_dir();
 }
 
 // The init file as JSBSim finds it: <aircraft folder>/<name>.xml (".xml" optional); a path that
