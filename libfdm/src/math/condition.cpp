@@ -1,12 +1,12 @@
 #include "math/condition.hpp"
 
-#include <tinyxml2.h>
 
 #include <algorithm>
 #include <cctype>
 #include <sstream>
 
 #include "fdm/error.hpp"
+#include "xml/document_impl.hpp"
 
 namespace fdm::internal {
 
@@ -167,17 +167,12 @@ struct ConditionBuilder {
 
     std::vector<std::uint32_t> mine;
     const std::string name = element.name();
-    for (const tinyxml2::XMLNode* child = element.raw()->FirstChild(); child;
-         child = child->NextSibling()) {
-      if (const tinyxml2::XMLText* text = child->ToText()) {
-        const std::string_view all = text->Value() ? text->Value() : "";
-        // TinyXML2 numbers a text node by its first non-blank character, while Value() keeps the
-        // leading blank lines: count them back.
-        int line = text->GetLineNum();
-        for (char ch : all) {
-          if (ch == '\n') --line;
-          else if (!std::isspace(static_cast<unsigned char>(ch))) break;
-        }
+    const xml::Node* all_nodes = element.document()->nodes.data();
+    for (std::int32_t i = element.raw()->first_child; i != xml::Node::kNone; i = all_nodes[i].next_sibling) {
+      const xml::Node& child = all_nodes[i];
+      if (child.kind == xml::Node::Kind::Text) {
+        const std::string_view all = child.value;
+        int line = child.line;  // the line of the text's first character
         std::size_t begin = 0;
         while (begin <= all.size()) {
           std::size_t end = all.find('\n', begin);
@@ -192,8 +187,8 @@ struct ConditionBuilder {
           begin = end + 1;
           ++line;
         }
-      } else if (const tinyxml2::XMLElement* e = child->ToElement()) {
-        xml::Element sub(element.document(), e);
+      } else if (child.kind == xml::Node::Kind::Element) {
+        xml::Element sub(element.document(), &child);
         if (sub.name() != name) {
           sub.fail("<" + sub.name() + "> inside <" + name + ">: a condition may only nest <" +
                    name + "> elements");

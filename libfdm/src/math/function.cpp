@@ -8,7 +8,7 @@
 #include "math/function.hpp"
 #include "math/templates.hpp"
 
-#include <tinyxml2.h>
+#include "xml/document_impl.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -397,17 +397,19 @@ struct DataLine {
 
 // Splits a <tableData> into non-empty lines of numbers, each with its line in the file.
 std::vector<DataLine> data_lines(const xml::Element& td) {
-  // Raw text (comments replaced by their newlines) so that line numbers stay exact.
+  // The text pieces put back on their own lines (comments between them dropped) so that line
+  // numbers stay exact.
   std::string text;
-  for (const tinyxml2::XMLNode* n = td.raw()->FirstChild(); n; n = n->NextSibling()) {
-    if (const tinyxml2::XMLText* t = n->ToText()) {
-      text += t->Value();
-    } else if (n->ToComment()) {
-      const char* v = n->Value();
-      text.append(static_cast<std::size_t>(std::count(v, v + std::strlen(v), '\n')), '\n');
-    } else if (n->ToElement()) {
-      throw XmlError(td.file(), n->GetLineNum(),
-                     "unexpected element <" + std::string(n->Value()) + "> inside <tableData>");
+  int text_line = td.line();  // the line that text's end is on
+  const xml::Node* all_nodes = td.document()->nodes.data();
+  for (std::int32_t i = td.raw()->first_child; i != xml::Node::kNone; i = all_nodes[i].next_sibling) {
+    const xml::Node& n = all_nodes[i];
+    if (n.kind == xml::Node::Kind::Text) {
+      if (n.line > text_line) text.append(static_cast<std::size_t>(n.line - text_line), '\n');
+      text_line = std::max(text_line, n.line) + static_cast<int>(std::count(n.value.begin(), n.value.end(), '\n'));
+      text += n.value;
+    } else if (n.kind == xml::Node::Kind::Element) {
+      throw XmlError(td.file(), n.line, "unexpected element <" + std::string(n.value) + "> inside <tableData>");
     }
   }
   std::vector<DataLine> out;
@@ -1054,7 +1056,7 @@ class Compiler {
              "' has been declared before this point (declare it with <function name=\"" + tname +
              "\" type=\"template\">)");
     }
-    for (const tinyxml2::XMLElement* active : active_templates_) {
+    for (const xml::Node* active : active_templates_) {
       if (active == t.raw()) {
         e.fail("<" + e.name() + " apply=\"" + tname + "\">: template '" + tname +
                "' is applied inside itself (declared at " + t.file() + ":" + std::to_string(t.line()) + ")");
@@ -1080,10 +1082,10 @@ class Compiler {
   PropertyCatalog& catalog_;
   const CompileOptions& options_;
   std::shared_ptr<Program> program_;
-  const tinyxml2::XMLElement* root_;
+  const xml::Node* root_;
   int depth_ = 0;
   std::vector<PropertyRef> template_args_;                   // innermost last
-  std::vector<const tinyxml2::XMLElement*> active_templates_;
+  std::vector<const xml::Node*> active_templates_;
 };
 
 }  // namespace

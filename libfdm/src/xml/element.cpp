@@ -1,14 +1,15 @@
 #include "xml/element.hpp"
 
 #include "log_impl.hpp"
-#include <tinyxml2.h>
+#include "xml/document_impl.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <cstring>
 #include <map>
 #include <set>
 #include <sstream>
@@ -18,19 +19,20 @@
 
 namespace fdm::xml {
 
-struct DocumentData {
-  std::string file;
-  tinyxml2::XMLDocument doc;
-  mutable std::set<std::pair<int, std::string>> warned;  // (line, text) already logged
-};
-
 namespace {
 
-std::string trim(std::string_view s) {
+std::string_view trim_view(std::string_view s) {
   std::size_t b = 0, e = s.size();
   while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
   while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return std::string(s.substr(b, e - b));
+  return s.substr(b, e - b);
+}
+
+std::string trim(std::string_view s) { return std::string(trim_view(s)); }
+
+bool same_name(std::string_view a, const char* b) {
+  const std::size_t n = std::strlen(b);
+  return a.size() == n && std::memcmp(a.data(), b, n) == 0;
 }
 
 std::string upper(std::string_view s) {
@@ -38,103 +40,6 @@ std::string upper(std::string_view s) {
   for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return out;
 }
-
-// Expands the internal entities that a DOCTYPE declares and removes the DOCTYPE, which TinyXML2
-// would keep as an unknown node. Line structure is kept: the removed declaration is replaced by
-// as many newlines as it held, so the line numbers TinyXML2 reports stay those of the file.
-std::string expand_entities(const std::string& text, const std::string& file) {
-  const std::size_t doctype = text.find("<!DOCTYPE");
-  if (doctype == std::string::npos) return text;
-  // Find the end of the DOCTYPE: '>' after the closing ']' of an internal subset, if any.
-  std::size_t pos = doctype + 9;
-  std::size_t subset_begin = std::string::npos, subset_end = std::string::npos;
-  char quote = 0;
-  for (; pos < text.size(); ++pos) {
-    const char c = text[pos];
-    // Comments in the internal subset may hold quotes or brackets: skip them whole.
-    if (!quote && subset_begin != std::string::npos && text.compare(pos, 4, "<!--") == 0) {
-      const std::size_t end = text.find("-->", pos + 4);
-      if (end == std::string::npos) break;
-      pos = end + 2;
-      continue;
-    }
-    if (quote) {
-      if (c == quote) quote = 0;
-      continue;
-    }
-    if (c == '"' || c == '\'') quote = c;
-    else if (c == '[' && subset_begin == std::string::npos) subset_begin = pos + 1;
-    else if (c == ']' && subset_begin != std::string::npos) subset_end = pos;
-    else if (c == '>' && (subset_begin == std::string::npos || subset_end != std::string::npos)) break;
-  }
-  if (pos >= text.size()) {
-    const int line = static_cast<int>(std::count(text.begin(), text.begin() + doctype, '\n')) + 1;
-    throw XmlError(file, line, "unterminated <!DOCTYPE declaration");
-  }
-  std::map<std::string, std::string> entities;
-  if (subset_begin != std::string::npos) {
-    std::string subset = text.substr(subset_begin, subset_end - subset_begin);
-    // Blank out comments (keeping their newlines) so that an <!ENTITY inside one is not read.
-    for (std::size_t c = subset.find("<!--"); c != std::string::npos; c = subset.find("<!--", c)) {
-      std::size_t end = subset.find("-->", c + 4);
-      end = end == std::string::npos ? subset.size() : end + 3;
-      for (std::size_t k = c; k < end; ++k) {
-        if (subset[k] != '\n') subset[k] = ' ';
-      }
-      c = end;
-    }
-    std::size_t p = 0;
-    while ((p = subset.find("<!ENTITY", p)) != std::string::npos) {
-      p += 8;
-      while (p < subset.size() && std::isspace(static_cast<unsigned char>(subset[p]))) ++p;
-      std::size_t name_begin = p;
-      while (p < subset.size() && !std::isspace(static_cast<unsigned char>(subset[p]))) ++p;
-      std::string name = subset.substr(name_begin, p - name_begin);
-      while (p < subset.size() && std::isspace(static_cast<unsigned char>(subset[p]))) ++p;
-      if (p >= subset.size() || (subset[p] != '"' && subset[p] != '\'')) {
-        const int line = static_cast<int>(std::count(text.begin(), text.begin() + subset_begin + p, '\n')) + 1;
-        throw XmlError(file, line, "entity '" + name + "': expected a quoted value (external entities are not supported)");
-      }
-      const char q = subset[p++];
-      const std::size_t value_end = subset.find(q, p);
-      if (value_end == std::string::npos) {
-        throw XmlError(file, 0, "entity '" + name + "': unterminated value");
-      }
-      entities[name] = subset.substr(p, value_end - p);
-      p = value_end + 1;
-    }
-  }
-  const std::string decl = text.substr(doctype, pos + 1 - doctype);
-  std::string out = text.substr(0, doctype);
-  out.append(static_cast<std::size_t>(std::count(decl.begin(), decl.end(), '\n')), '\n');
-  std::string rest = text.substr(pos + 1);
-  if (entities.empty()) return out + rest;
-  // Substitute &name; for declared entities (values may refer to earlier entities: repeat a few times).
-  for (int round = 0; round < 4; ++round) {
-    bool changed = false;
-    std::string next;
-    next.reserve(rest.size());
-    for (std::size_t i = 0; i < rest.size(); ++i) {
-      if (rest[i] == '&') {
-        const std::size_t semi = rest.find(';', i);
-        if (semi != std::string::npos && semi - i < 64) {
-          auto it = entities.find(rest.substr(i + 1, semi - i - 1));
-          if (it != entities.end()) {
-            next += it->second;
-            i = semi;
-            changed = true;
-            continue;
-          }
-        }
-      }
-      next.push_back(rest[i]);
-    }
-    rest.swap(next);
-    if (!changed) break;
-  }
-  return out + rest;
-}
-
 
 struct UnitInfo {
   const char* kind;
@@ -205,40 +110,6 @@ double temperature_from_k(double k, const std::string& u) {
   return k * 9.0 / 5.0 - 459.67;  // DEGF
 }
 
-// TinyXML2 keeps an undeclared entity reference as literal text; an XML parser must reject it
-// (JSBSim's does). Throws XmlError at the first "&name;" that is neither one of XML's five
-// predefined entities nor a character reference, outside comments and CDATA sections.
-void reject_undeclared_entities(const std::string& text, const std::string& file) {
-  std::size_t i = 0;
-  while ((i = text.find_first_of("<&", i)) != std::string::npos) {
-    if (text[i] == '<') {
-      const char* close = nullptr;
-      if (text.compare(i, 4, "<!--") == 0) close = "-->";
-      else if (text.compare(i, 9, "<![CDATA[") == 0) close = "]]>";
-      if (!close) {
-        ++i;
-        continue;
-      }
-      const std::size_t end = text.find(close, i);
-      if (end == std::string::npos) return;  // the parser reports the unterminated section
-      i = end + 3;
-      continue;
-    }
-    std::size_t j = i + 1;
-    while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_' ||
-                               text[j] == '-' || text[j] == '.' || text[j] == ':')) {
-      ++j;
-    }
-    const std::string name = text.substr(i + 1, j - i - 1);
-    const bool reference = j < text.size() && text[j] == ';' && !name.empty();
-    if (reference && name != "lt" && name != "gt" && name != "amp" && name != "apos" && name != "quot") {
-      const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(i), '\n')) + 1;
-      throw XmlError(file, line, "undeclared entity '&" + name + ";' (declare it in the DOCTYPE's internal subset)");
-    }
-    i = j;
-  }
-}
-
 }  // namespace
 
 std::optional<double> parse_number(std::string_view text) {
@@ -286,22 +157,35 @@ double convert(double value, std::string_view from_in, std::string_view to_in, c
   where.fail("unit '" + from + "' given where a unit convertible to '" + to + "' was expected");
 }
 
-std::string Element::name() const { return element_ ? element_->Name() : std::string(); }
+std::string Element::name() const { return element_ ? std::string(element_->value) : std::string(); }
 
 const std::string& Element::file() const {
   static const std::string none = "(no file)";
   return doc_ ? doc_->file : none;
 }
 
-int Element::line() const { return element_ ? element_->GetLineNum() : 0; }
+int Element::line() const { return element_ ? element_->line : 0; }
+
+namespace {
+
+const Attribute* find_attribute(const DocumentData& doc, const Node* node, const char* name) {
+  if (!node) return nullptr;
+  const Attribute* a = doc.attributes.data() + node->attribute_begin;
+  for (const Attribute* e = a + node->attribute_count; a != e; ++a) {
+    if (same_name(a->name, name)) return a;
+  }
+  return nullptr;
+}
+
+}  // namespace
 
 bool Element::has_attribute(const char* name) const {
-  return element_ && element_->Attribute(name) != nullptr;
+  return element_ && find_attribute(*doc_, element_, name) != nullptr;
 }
 
 std::string Element::attribute(const char* name, std::string_view fallback) const {
-  const char* v = element_ ? element_->Attribute(name) : nullptr;
-  return v ? trim(v) : std::string(fallback);
+  const Attribute* a = element_ ? find_attribute(*doc_, element_, name) : nullptr;
+  return a ? trim(a->value) : std::string(fallback);
 }
 
 std::string Element::required_attribute(const char* name) const {
@@ -318,11 +202,13 @@ double Element::number_attribute(const char* name, double fallback) const {
 }
 
 std::string Element::text() const {
-  if (!element_) return {};
+  if (!element_ || element_->text_count == 0) return {};
+  const Node* nodes = doc_->nodes.data();
+  if (element_->text_count == 1) return trim(nodes[element_->first_text].value);
   // Concatenate all text children (comments between text pieces are skipped).
   std::string out;
-  for (const tinyxml2::XMLNode* n = element_->FirstChild(); n; n = n->NextSibling()) {
-    if (const tinyxml2::XMLText* t = n->ToText()) out += t->Value();
+  for (std::int32_t i = element_->first_child; i != Node::kNone; i = nodes[i].next_sibling) {
+    if (nodes[i].kind == Node::Kind::Text) out += nodes[i].value;
   }
   return trim(out);
 }
@@ -351,21 +237,26 @@ std::vector<double> Element::numbers() const {
 }
 
 Element Element::parent() const {
-  if (!element_ || !element_->Parent()) return {};
-  const tinyxml2::XMLElement* p = element_->Parent()->ToElement();
-  return p ? Element(doc_, p) : Element();
+  if (!element_ || element_->parent == Node::kNone) return {};
+  return Element(doc_, doc_->nodes.data() + element_->parent);
 }
 
 Element Element::first_child(const char* name) const {
   if (!element_) return {};
-  const tinyxml2::XMLElement* c = element_->FirstChildElement(name);
-  return c ? Element(doc_, c) : Element();
+  const Node* nodes = doc_->nodes.data();
+  for (std::int32_t i = element_->first_element; i != Node::kNone; i = nodes[i].next_element) {
+    if (!name || same_name(nodes[i].value, name)) return Element(doc_, nodes + i);
+  }
+  return {};
 }
 
 Element Element::next_sibling(const char* name) const {
   if (!element_) return {};
-  const tinyxml2::XMLElement* c = element_->NextSiblingElement(name);
-  return c ? Element(doc_, c) : Element();
+  const Node* nodes = doc_->nodes.data();
+  for (std::int32_t i = element_->next_element; i != Node::kNone; i = nodes[i].next_element) {
+    if (!name || same_name(nodes[i].value, name)) return Element(doc_, nodes + i);
+  }
+  return {};
 }
 
 std::vector<Element> Element::children(const char* name) const {
@@ -455,31 +346,35 @@ void Element::warn_unknown_children(std::initializer_list<std::string_view> know
 }
 
 Element Document::root() const {
-  return Element(data_, data_->doc.RootElement());
+  return Element(data_, data_->nodes.data() + data_->root);
 }
 
 const std::string& Document::file() const { return data_->file; }
 
 Document load_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw XmlError(path.string(), 0, "cannot open the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return load_string(ss.str(), path.string());
+  auto data = std::make_shared<DocumentData>();
+  data->file = path.string();
+  std::FILE* f = std::fopen(data->file.c_str(), "rb");
+  if (!f) throw XmlError(data->file, 0, "cannot open the file");
+  char buffer[16384];
+  std::size_t got;
+  while ((got = std::fread(buffer, 1, sizeof buffer, f)) > 0) data->source.append(buffer, got);
+  const bool bad = std::ferror(f) != 0;
+  std::fclose(f);
+  if (bad) throw XmlError(data->file, 0, "cannot read the file");
+  expand_doctype(data->source, data->file);
+  parse_document(*data);
+  Document d;
+  d.data_ = std::move(data);
+  return d;
 }
 
 Document load_string(std::string_view text, const std::string& file_name) {
   auto data = std::make_shared<DocumentData>();
   data->file = file_name;
-  const std::string expanded = expand_entities(std::string(text), file_name);
-  reject_undeclared_entities(expanded, file_name);
-  const tinyxml2::XMLError rc = data->doc.Parse(expanded.c_str(), expanded.size());
-  if (rc != tinyxml2::XML_SUCCESS) {
-    const char* detail = data->doc.ErrorStr();
-    throw XmlError(file_name, data->doc.ErrorLineNum(),
-                   std::string("malformed XML: ") + (detail ? detail : tinyxml2::XMLDocument::ErrorIDToName(rc)));
-  }
-  if (!data->doc.RootElement()) throw XmlError(file_name, 1, "no root element");
+  data->source.assign(text);
+  expand_doctype(data->source, file_name);
+  parse_document(*data);
   Document d;
   d.data_ = std::move(data);
   return d;

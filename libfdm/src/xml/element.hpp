@@ -1,4 +1,4 @@
-// Private to libfdm: a thin, error-reporting wrapper over TinyXML2 for JSBSim-format files.
+// Private to libfdm: an error-reporting reader of JSBSim-format XML files (parsed by xml/parser.cpp).
 //
 // Every failure throws fdm::XmlError naming the file and line. Values with a `unit=` attribute
 // are converted to the unit the caller asks for (JSBSim's unit names: "FT", "FT2", "LBS", "RAD",
@@ -18,19 +18,15 @@
 #include <string_view>
 #include <vector>
 
-namespace tinyxml2 {
-class XMLDocument;
-class XMLElement;
-}  // namespace tinyxml2
-
 namespace fdm::xml {
 
 struct DocumentData;
+struct Node;
 
 class Element {
  public:
   Element() = default;
-  Element(std::shared_ptr<const DocumentData> doc, const tinyxml2::XMLElement* element)
+  Element(std::shared_ptr<const DocumentData> doc, const Node* element)
       : doc_(std::move(doc)), element_(element) {}
 
   explicit operator bool() const { return element_ != nullptr; }
@@ -77,12 +73,14 @@ class Element {
   // Warns once per child element whose name is not in `known`.
   void warn_unknown_children(std::initializer_list<std::string_view> known) const;
 
-  const tinyxml2::XMLElement* raw() const { return element_; }
+  // The element's node (xml/document_impl.hpp): its child nodes of every kind (text pieces with
+  // their lines, comments) for readers that need more than the accessors above.
+  const Node* raw() const { return element_; }
   const std::shared_ptr<const DocumentData>& document() const { return doc_; }
 
  private:
   std::shared_ptr<const DocumentData> doc_;
-  const tinyxml2::XMLElement* element_ = nullptr;
+  const Node* element_ = nullptr;
 };
 
 class Document {
@@ -97,7 +95,7 @@ class Document {
 };
 
 // Loads and parses a file; expands DOCTYPE internal entities. Throws XmlError (file missing,
-// malformed XML with the line TinyXML2 reports).
+// malformed XML with its line).
 Document load_file(const std::filesystem::path& path);
 // Parses text as if it were a file named `file_name` (used by tests and inline definitions).
 Document load_string(std::string_view text, const std::string& file_name);
