@@ -2,6 +2,13 @@
 find_package(CLI11 REQUIRED)
 add_executable(avsim-fdm main.cpp)
 target_link_libraries(avsim-fdm PRIVATE avsim::fdm CLI11::CLI11 avsim_warnings)
+# Start-up: a short run is dominated by the dynamic loader resolving libstdc++'s symbols (1.7 M
+# of 7.5 M instructions for a light aircraft and 0.01 s); linked statically there is nothing to
+# resolve. libfdm needs no shared library of its own, so the whole program links statically.
+option(AVSIM_FDM_STATIC "link avsim-fdm statically (faster start-up)" ON)
+if(AVSIM_FDM_STATIC AND CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_link_options(avsim-fdm PRIVATE -static)
+endif()
 # Default --root when none is given: the source tree's data/ (an installed copy is found next).
 target_compile_definitions(avsim-fdm PRIVATE
   AVSIM_FDM_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -279,10 +279,16 @@ class PropertyCatalog {
   bool referenced(CoreProperty p) const { return referenced_[static_cast<std::size_t>(p)] != 0; }
 
  private:
+  // Index of `name` (canonical) whose hash is `hash`, or kNoProperty.
+  PropertyIndex lookup(std::string_view name, std::uint32_t hash) const;
+  // Appends a canonical, valid name not yet in the catalog.
+  PropertyIndex insert(std::string_view name, std::uint32_t hash, double default_value);
+
   std::vector<std::uint8_t> referenced_;  // per core property
   std::vector<std::string> names_;
   std::vector<double> defaults_;
-  std::unordered_map<std::string, PropertyIndex> index_;
+  std::vector<std::uint32_t> hashes_;  // per name
+  std::vector<PropertyIndex> slots_;   // open-addressing table of name indices (kNoProperty: empty)
 };
 
 }  // namespace fdm
