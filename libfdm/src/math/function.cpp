@@ -418,13 +418,18 @@ std::vector<DataLine> data_lines(const xml::Element& td) {
   while (pos <= text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
-    std::istringstream in(text.substr(pos, end - pos));
-    std::string word;
+    const std::string_view one_line = std::string_view(text).substr(pos, end - pos);
     DataLine dl{line, {}};
-    while (in >> word) {
+    for (std::size_t w = 0; w < one_line.size();) {
+      while (w < one_line.size() && std::isspace(static_cast<unsigned char>(one_line[w]))) ++w;
+      if (w == one_line.size()) break;
+      std::size_t w_end = w;
+      while (w_end < one_line.size() && !std::isspace(static_cast<unsigned char>(one_line[w_end]))) ++w_end;
+      const std::string_view word = one_line.substr(w, w_end - w);
+      w = w_end;
       auto v = xml::parse_number(word);
       if (!v) {
-        throw XmlError(td.file(), line, "<tableData>: expected a number, found '" + word + "'");
+        throw XmlError(td.file(), line, "<tableData>: expected a number, found '" + std::string(word) + "'");
       }
       dl.numbers.push_back(*v);
     }

@@ -4,6 +4,8 @@
 #include "xml/document_impl.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <limits>
 #include <cctype>
 #include <cmath>
 #include <cerrno>
@@ -113,16 +115,23 @@ double temperature_from_k(double k, const std::string& u) {
 }  // namespace
 
 std::optional<double> parse_number(std::string_view text) {
-  const std::string t = trim(text);
+  std::string_view t = trim_view(text);
   if (t.empty()) return std::nullopt;
   // JSBSim takes a text as a number only if it is made of the characters of a decimal literal
   // (its is_number: "+-.0123456789Ee"); strtod alone would also take "nan", "inf" and hex
   // literals, which JSBSim reads as property names or rejects.
-  if (t.find_first_not_of("+-.0123456789Ee") != std::string::npos) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
+  if (t.find_first_not_of("+-.0123456789Ee") != std::string_view::npos) return std::nullopt;
+  // from_chars reads what strtod reads (correctly rounded, the same double) without a copy and
+  // without the locale; it takes no leading '+', so one is skipped (not a second sign).
+  if (t[0] == '+') {
+    t.remove_prefix(1);
+    if (t.empty() || t[0] == '+' || t[0] == '-') return std::nullopt;
+  }
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v)) return std::nullopt;
+  // strtod reports a subnormal result as a range error, which the loader has always refused.
+  if (v != 0.0 && std::fabs(v) < std::numeric_limits<double>::min()) return std::nullopt;
   return v;
 }
 
