@@ -6,8 +6,13 @@
 //       instance alone; steps per second of both and the ratio.
 //   (c) memory per Model instance (heap, from mallinfo2, and resident set, from /proc/self/statm,
 //       around creating M instances) and the load time of every aircraft under <root>/aircraft.
+//   (d) (only with --only=d) every <root>/scripts/*.xml against JSBSim: a table of the speed
+//       ratios, with the comparison's verdict per script when --verdicts=FILE gives them.
+//   (a) flies, unless --script names one script, the 10 min tactical UAV, a turbine aircraft (jet
+//       target drone), a ground roll (light aircraft take-off roll) and a short run (light
+//       aircraft, load + 0.01 s).
 //
-// Usage: fdm_speed [--only=a|b|c] [--root=DIR] [--script=FILE] [--jsbsim=PATH] ...  (--help)
+// Usage: fdm_speed [--only=a|b|c|d] [--root=DIR] [--script=FILE] [--jsbsim=PATH] ...  (--help)
 #include <fcntl.h>
 #include <sched.h>
 #include <malloc.h>
@@ -94,8 +99,11 @@ struct Options {
   std::string init = "cruise";
   std::string script = std::string(FDM_SPEED_SOURCE_DIR) + "/data/scripts/tactical_uav_hands_off_10min.xml";
   std::string avsim_fdm = FDM_SPEED_AVSIM_FDM;
+  std::string script_given;  // --script as given: only that script in (a)
   std::string jsbsim;
+  std::string verdicts;  // (d): file of "<script stem> agree|differ" lines
   int runs = 11;
+  int corpus_runs = 3;
   bool no_pin = false;  // (a): let the scheduler place each run instead of pinning both to one CPU
   int instances = 100;
   long steps = 200000;
@@ -113,69 +121,185 @@ std::string find_jsbsim(const Options& o) {
 }
 
 // ---- (a) whole process against the reference JSBSim ----------------------------------------
-int bench_process(const Options& o) {
-  std::printf("[a] one aircraft, whole process: %s\n", o.script.c_str());
-  const std::string jsbsim = find_jsbsim(o);
-  if (o.avsim_fdm.empty() || access(o.avsim_fdm.c_str(), X_OK) != 0) {
-    std::printf("    skipped: avsim-fdm not found (give --avsim-fdm=PATH)\n");
-    return 1;
-  }
-  if (jsbsim.empty() || access(jsbsim.c_str(), X_OK) != 0) {
-    std::printf("    skipped: no reference JSBSim (give --jsbsim=PATH or set AVSIM_REFERENCE_JSBSIM; "
-                "scripts/install-deps unpacks it into build/reference)\n");
-    return 0;
-  }
-  const std::string root = fs::absolute(o.root).string();
-  const std::string script = fs::absolute(o.script).string();
-  const std::vector<std::string> ours = {o.avsim_fdm, "--root=" + root, "--script=" + script};
+struct ProcessComparison {
+  bool ok = false;
+  std::string failure;
+  double wall_ours = 0.0, wall_theirs = 0.0, cpu_ours = 0.0, cpu_theirs = 0.0;
+  double min_ours = 0.0, max_ours = 0.0, min_theirs = 0.0, max_theirs = 0.0;
+};
+
+// Whole-process times of avsim-fdm and JSBSim flying `script` from `root` (absolute paths):
+// one warm-up run each, then `runs` interleaved pairs (alternating which goes first); medians.
+ProcessComparison compare_process(const std::string& avsim_fdm, const std::string& jsbsim, const std::string& root,
+                                  const std::string& script, int runs) {
+  ProcessComparison c;
+  const std::vector<std::string> ours = {avsim_fdm, "--root=" + root, "--script=" + script};
   const std::vector<std::string> theirs = {jsbsim, "--root=" + root, "--script=" + script};
-  // One warm-up run each (file cache), checked for success.
   for (const auto* args : {&ours, &theirs}) {
     const ProcessTime t = time_process(*args);
     if (t.status != 0) {
-      std::printf("    FAILED: '%s' exited with status %d\n", join(*args).c_str(), t.status);
-      return 1;
-    }
-  }
-  // Both programs run on the same CPU (the children inherit this process's affinity): on a
-  // shared machine the two CPUs can differ in speed by a third for seconds at a time, and an
-  // interleaved pair on one CPU then sees the same conditions.
-  if (!o.no_pin) {
-    const int cpu = sched_getcpu();
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(cpu, &set);
-    if (cpu >= 0 && sched_setaffinity(0, sizeof(set), &set) == 0) {
-      std::printf("    both programs pinned to CPU %d (--no-pin: let the scheduler place them)\n", cpu);
-    } else {
-      std::printf("    not pinned (sched_setaffinity failed): runs go where the scheduler puts them\n");
+      c.failure = "'" + join(*args) + "' exited with status " + std::to_string(t.status);
+      return c;
     }
   }
   std::vector<double> wall_ours, wall_theirs, cpu_ours, cpu_theirs;
-  for (int i = 0; i < o.runs; ++i) {
-    // Interleaved, alternating which goes first.
+  for (int i = 0; i < runs; ++i) {
     for (int k = 0; k < 2; ++k) {
       const bool ours_now = (k == 0) == (i % 2 == 0);
       const ProcessTime t = time_process(ours_now ? ours : theirs);
       if (t.status != 0) {
-        std::printf("    FAILED: run %d of %s exited with status %d\n", i, ours_now ? "avsim-fdm" : "JSBSim", t.status);
-        return 1;
+        c.failure = "run " + std::to_string(i) + " of " + (ours_now ? "avsim-fdm" : "JSBSim") + " exited with status " +
+                    std::to_string(t.status);
+        return c;
       }
       (ours_now ? wall_ours : wall_theirs).push_back(t.wall_s);
       (ours_now ? cpu_ours : cpu_theirs).push_back(t.cpu_s);
     }
   }
-  const double a = median(wall_ours), j = median(wall_theirs);
-  const double ca = median(cpu_ours), cj = median(cpu_theirs);
-  std::printf("    avsim-fdm   wall median %8.4f s (min %.4f, max %.4f), CPU median %.4f s\n", a,
-              *std::min_element(wall_ours.begin(), wall_ours.end()),
-              *std::max_element(wall_ours.begin(), wall_ours.end()), ca);
-  std::printf("    JSBSim      wall median %8.4f s (min %.4f, max %.4f), CPU median %.4f s   %s\n", j,
-              *std::min_element(wall_theirs.begin(), wall_theirs.end()),
-              *std::max_element(wall_theirs.begin(), wall_theirs.end()), cj, jsbsim.c_str());
-  std::printf("    ratio JSBSim / avsim-fdm = %.1f wall, %.1f CPU  over %d interleaved runs (goal: at least 10)\n",
-              a > 0.0 ? j / a : 0.0, ca > 0.0 ? cj / ca : 0.0, o.runs);
-  return 0;
+  c.ok = true;
+  c.wall_ours = median(wall_ours);
+  c.wall_theirs = median(wall_theirs);
+  c.cpu_ours = median(cpu_ours);
+  c.cpu_theirs = median(cpu_theirs);
+  c.min_ours = *std::min_element(wall_ours.begin(), wall_ours.end());
+  c.max_ours = *std::max_element(wall_ours.begin(), wall_ours.end());
+  c.min_theirs = *std::min_element(wall_theirs.begin(), wall_theirs.end());
+  c.max_theirs = *std::max_element(wall_theirs.begin(), wall_theirs.end());
+  return c;
+}
+
+double ratio(double theirs, double ours) { return ours > 0.0 ? theirs / ours : 0.0; }
+
+// Both programs run on the same CPU (the children inherit this process's affinity): on a shared
+// machine the two CPUs can differ in speed by a third for seconds at a time, and an interleaved
+// pair on one CPU then sees the same conditions.
+void pin_once(const Options& o) {
+  static bool done = false;
+  if (done || o.no_pin) return;
+  done = true;
+  const int cpu = sched_getcpu();
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  if (cpu >= 0 && sched_setaffinity(0, sizeof(set), &set) == 0) {
+    std::printf("    both programs pinned to CPU %d (--no-pin: let the scheduler place them)\n", cpu);
+  } else {
+    std::printf("    not pinned (sched_setaffinity failed): runs go where the scheduler puts them\n");
+  }
+}
+
+// A run script flying `aircraft` from `init` for `end_s` seconds, written under the system's
+// temporary folder (the short-run case: load + 0.01 s).
+std::string write_short_script(const std::string& aircraft, const std::string& init, double end_s) {
+  const fs::path file = fs::temp_directory_path() / ("fdm_speed_short_" + aircraft + ".xml");
+  std::ofstream out(file);
+  out << "<?xml version=\"1.0\"?>\n<runscript name=\"fdm_speed short run\">\n  <use aircraft=\"" << aircraft
+      << "\" initialize=\"" << init << "\"/>\n  <run start=\"0\" end=\"" << end_s
+      << "\" dt=\"0.008333333333333333\"/>\n</runscript>\n";
+  return file.string();
+}
+
+bool tools_present(const Options& o, const std::string& jsbsim) {
+  if (o.avsim_fdm.empty() || access(o.avsim_fdm.c_str(), X_OK) != 0) {
+    std::printf("    skipped: avsim-fdm not found (give --avsim-fdm=PATH)\n");
+    return false;
+  }
+  if (jsbsim.empty() || access(jsbsim.c_str(), X_OK) != 0) {
+    std::printf("    skipped: no reference JSBSim (give --jsbsim=PATH or set AVSIM_REFERENCE_JSBSIM; "
+                "scripts/install-deps unpacks it into build/reference)\n");
+    return false;
+  }
+  return true;
+}
+
+int bench_process(const Options& o) {
+  std::printf("[a] whole process against the reference JSBSim (same files, no output)\n");
+  const std::string jsbsim = find_jsbsim(o);
+  if (!tools_present(o, jsbsim)) return o.avsim_fdm.empty() || access(o.avsim_fdm.c_str(), X_OK) != 0 ? 1 : 0;
+  pin_once(o);
+  const std::string root = fs::absolute(o.root).string();
+  struct Case {
+    const char* label;
+    std::string script;
+  };
+  std::vector<Case> cases = {
+      {o.script_given.empty() ? "tactical UAV, 10 min hands off" : "given script", fs::absolute(o.script).string()}};
+  if (o.script_given.empty()) {
+    const fs::path scripts = fs::path(root) / "scripts";
+    cases.push_back({"turbine (jet target drone)", (scripts / "jet_target_drone_power_climb.xml").string()});
+    cases.push_back({"ground roll (light aircraft)", (scripts / "light_aircraft_takeoff_roll.xml").string()});
+    cases.push_back({"short run: load + 0.01 s", write_short_script("light_aircraft", "cruise", 0.01)});
+  }
+  int status = 0;
+  for (const Case& k : cases) {
+    std::printf("  %s: %s\n", k.label, k.script.c_str());
+    const ProcessComparison c = compare_process(o.avsim_fdm, jsbsim, root, k.script, o.runs);
+    if (!c.ok) {
+      std::printf("    FAILED: %s\n", c.failure.c_str());
+      status = 1;
+      continue;
+    }
+    std::printf("    avsim-fdm   wall median %8.4f s (min %.4f, max %.4f), CPU median %.4f s\n", c.wall_ours, c.min_ours,
+                c.max_ours, c.cpu_ours);
+    std::printf("    JSBSim      wall median %8.4f s (min %.4f, max %.4f), CPU median %.4f s   %s\n", c.wall_theirs,
+                c.min_theirs, c.max_theirs, c.cpu_theirs, jsbsim.c_str());
+    std::printf("    ratio JSBSim / avsim-fdm = %.1f wall, %.1f CPU  over %d interleaved runs (goal: at least 10)\n",
+                ratio(c.wall_theirs, c.wall_ours), ratio(c.cpu_theirs, c.cpu_ours), o.runs);
+  }
+  return status;
+}
+
+// ---- (d) the corpus of our own comparison scripts ----------------------------------------------
+// Every <root>/scripts/*.xml flown by both programs: the speed ratio per script, and the
+// comparison verdict (agree / differ) if a verdict file is given: lines "<script stem> agree" or
+// "<script stem> differ", as the conformance comparison writes them (--verdicts=FILE).
+int bench_corpus(const Options& o) {
+  std::printf("[d] corpus: every script under %s/scripts, %d interleaved runs each\n", o.root.c_str(), o.corpus_runs);
+  const std::string jsbsim = find_jsbsim(o);
+  if (!tools_present(o, jsbsim)) return o.avsim_fdm.empty() || access(o.avsim_fdm.c_str(), X_OK) != 0 ? 1 : 0;
+  pin_once(o);
+  const std::string root = fs::absolute(o.root).string();
+  std::vector<std::pair<std::string, std::string>> verdicts;
+  if (!o.verdicts.empty()) {
+    std::ifstream in(o.verdicts);
+    if (!in) {
+      std::printf("    cannot read the verdict file %s\n", o.verdicts.c_str());
+      return 1;
+    }
+    std::string name, verdict;
+    while (in >> name >> verdict) verdicts.emplace_back(name, verdict);
+  }
+  std::vector<fs::path> scripts;
+  for (const auto& e : fs::directory_iterator(fs::path(root) / "scripts")) {
+    if (e.path().extension() == ".xml") scripts.push_back(e.path());
+  }
+  std::sort(scripts.begin(), scripts.end());
+  std::printf("    | script | verdict | avsim-fdm CPU (s) | JSBSim CPU (s) | ratio CPU | ratio wall |\n");
+  std::printf("    |---|---|---:|---:|---:|---:|\n");
+  std::vector<double> ratios;
+  int status = 0;
+  for (const fs::path& script : scripts) {
+    const std::string stem = script.stem().string();
+    std::string verdict = "n/a";
+    for (const auto& v : verdicts) {
+      if (v.first == stem) verdict = v.second;
+    }
+    const ProcessComparison c = compare_process(o.avsim_fdm, jsbsim, root, script.string(), o.corpus_runs);
+    if (!c.ok) {
+      std::printf("    | %s | %s | FAILED: %s | | | |\n", stem.c_str(), verdict.c_str(), c.failure.c_str());
+      status = 1;
+      continue;
+    }
+    ratios.push_back(ratio(c.cpu_theirs, c.cpu_ours));
+    std::printf("    | %s | %s | %.4f | %.4f | %.1f | %.1f |\n", stem.c_str(), verdict.c_str(), c.cpu_ours, c.cpu_theirs,
+                ratios.back(), ratio(c.wall_theirs, c.wall_ours));
+    std::fflush(stdout);
+  }
+  if (!ratios.empty()) {
+    std::printf("    %zu scripts: CPU ratio median %.1f, min %.1f, max %.1f\n", ratios.size(), median(ratios),
+                *std::min_element(ratios.begin(), ratios.end()), *std::max_element(ratios.begin(), ratios.end()));
+  }
+  return status;
 }
 
 // ---- (b) lock-step ---------------------------------------------------------------------------
@@ -318,12 +442,15 @@ int bench_memory(const Options& o) {
 int main(int argc, char** argv) {
   Options o;
   CLI::App app{"fdm_speed: libfdm speed figures (see docs/avsim-fdm.md)", "fdm_speed"};
-  app.add_option("--only", o.only, "run one part: a (process vs JSBSim), b (lock-step), c (memory, load)")
-      ->check(CLI::IsMember({"a", "b", "c"}));
+  app.add_option("--only", o.only, "run one part: a (process vs JSBSim), b (lock-step), c (memory, load), d (script corpus vs JSBSim)")
+      ->check(CLI::IsMember({"a", "b", "c", "d"}));
   app.add_option("--root", o.root, "JSBSim-style root with aircraft/, engine/, systems/");
   app.add_option("--aircraft", o.aircraft, "aircraft for (b) and (c)");
   app.add_option("--init", o.init, "init file (in the aircraft folder) for (b) and (c)");
-  app.add_option("--script", o.script, "run script for (a), flown by both programs");
+  app.add_option("--script", o.script_given, "run script for (a), flown by both programs (default: the 10 min "
+                 "tactical UAV, then a turbine, a ground roll and a 0.01 s short run)");
+  app.add_option("--verdicts", o.verdicts, "(d): file of '<script stem> agree|differ' lines from the comparison");
+  app.add_option("--corpus-runs", o.corpus_runs, "interleaved runs per script in (d)")->check(CLI::PositiveNumber);
   app.add_option("--avsim-fdm", o.avsim_fdm, "the avsim-fdm binary");
   app.add_option("--jsbsim", o.jsbsim, "the reference JSBSim binary (default $AVSIM_REFERENCE_JSBSIM, then build/reference)");
   app.add_option("--runs", o.runs, "interleaved runs of each program in (a)")->check(CLI::PositiveNumber);
@@ -334,6 +461,7 @@ int main(int argc, char** argv) {
   app.add_option("--memory-instances", o.memory_instances, "instances created in (c)")->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);
+    if (!o.script_given.empty()) o.script = o.script_given;
   } catch (const CLI::CallForHelp&) {
     std::printf("%s", app.help().c_str());
     return 0;
@@ -348,6 +476,7 @@ int main(int argc, char** argv) {
     if (o.only.empty() || o.only == "a") status |= bench_process(o);
     if (o.only.empty() || o.only == "b") status |= bench_lockstep(o);
     if (o.only.empty() || o.only == "c") status |= bench_memory(o);
+    if (o.only == "d") status |= bench_corpus(o);
   } catch (const fdm::Error& e) {
     std::fprintf(stderr, "fdm_speed: %s\n", e.what());
     return 1;
