@@ -118,3 +118,25 @@ TEST_CASE("xml parser: text pieces and comments keep their lines", "[fdm][xml]")
   CHECK(seen[2] == std::make_pair(fdm::xml::Node::Kind::Text, 4));
   CHECK(t.numbers() == std::vector<double>{1, 2, 3, 4});
 }
+
+TEST_CASE("xml parser: a JSBSim-style prolog (stylesheet PI, external DOCTYPE, namespaced attributes)", "[fdm][xml]") {
+  const auto doc = fdm::xml::load_string(
+      "<?xml version=\"1.0\"?>\n"
+      "<?xml-stylesheet type=\"text/xsl\" href=\"http://jsbsim.sourceforge.net/JSBSim.xsl\"?>\n"
+      "<!DOCTYPE fdm_config SYSTEM \"http://jsbsim.sf.net/JSBSim.dtd\">\n"
+      "<!-- a licence block -->\n"
+      "<fdm_config name=\"x\" xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\"\n"
+      "    xsi:noNamespaceSchemaLocation=\"http://jsbsim.sourceforge.net/JSBSim.xsd\">\n"
+      "  <metrics><wingarea unit=\"FT2\"> 174.0 </wingarea></metrics>\n"
+      "</fdm_config>\n",
+      "jsbsim_style.xml");
+  CHECK(doc.root().name() == "fdm_config");
+  CHECK(doc.root().line() == 5);
+  CHECK(doc.root().attribute("xsi:noNamespaceSchemaLocation") == "http://jsbsim.sourceforge.net/JSBSim.xsd");
+  const fdm::xml::Element area = doc.root().required_child("metrics").required_child("wingarea");
+  CHECK(area.line() == 7);
+  CHECK(area.number("FT2") == 174.0);
+  // A <!DOCTYPE inside a comment is not one; a second one after the root is refused.
+  CHECK(fdm::xml::load_string("<!-- <!DOCTYPE no [ -->\n<r/>", "c.xml").root().name() == "r");
+  CHECK(error_line("<r/>\n<!DOCTYPE r>\n", "late.xml") == 2);
+}
