@@ -24,7 +24,6 @@ include(warnings)
 include(avsim_add_library)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(tinyxml2 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -66,6 +65,10 @@ install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/avsim)
 
 # pkg-config files (relocatable: the prefix is found from the .pc file's own folder).
 # avsim.pc: the C ABI; avsim-fdm.pc, avsim-sim.pc (libavsim), avsim-vsm.pc: the C++ libraries.
+set(AVSIM_PC_GDAL_REQUIRES "")
+if(AVSIM_HAVE_GDAL)
+  set(AVSIM_PC_GDAL_REQUIRES ", gdal")  # the static libavsim links GDAL (terrain files)
+endif()
 file(RELATIVE_PATH AVSIM_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
 set(_avsim_pc avsim-fdm avsim-sim avsim-vsm)
 if(AVSIM_BUILD_C_API)
