@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <fstream>
 #include <iostream>
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> commands;
   double timeout_s{20.0};
   double wall_limit_s{0.0};
+  double session_timeout_s{5.0};
   bool keep_going{false};
   bool interactive{false};
   std::string codec_json;
@@ -53,6 +55,9 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", timeout_s, "default timeout of waiting commands [s]");
   app.add_option("--wall-limit", wall_limit_s, "give up after this many seconds (0: none)");
   app.add_flag("--keep-going", keep_going, "go on after a failed script command");
+  app.add_option("--session-timeout", session_timeout_s,
+                 "the VSM's session timeout [s] (default 5): silence after which the link shows "
+                 "as lost and control as ended");
   app.add_option("--codec", codec_json,
                  "codec options ([U] wire values) as a JSON object, e.g. "
                  "'{\"loi_bits\": \"LevelMinusTwo\"}' (docs/avsim-vsm.md)");
@@ -96,6 +101,11 @@ int main(int argc, char** argv) {
     std::cerr << "avsim-cucs: --port " << port << " is not 0..65535\n";
     return 2;
   }
+  if (!std::isfinite(session_timeout_s) || session_timeout_s < 0.1 || session_timeout_s > 3600.0) {
+    std::cerr << "avsim-cucs: --session-timeout must be 0.1..3600 s\n";
+    return 2;
+  }
+  options.client.session_timeout_s = session_timeout_s;
   if (!(timeout_s > 0.0) || wall_limit_s < 0.0) {
     std::cerr << "avsim-cucs: --timeout must be > 0 and --wall-limit >= 0\n";
     return 2;

@@ -466,7 +466,14 @@ int main(int argc, char** argv) {
         std::cout << " " << vsm::to_string(static_cast<vsm::RefusalReason>(r)) << "=" << st.refused[r];
       }
     }
-    std::cout << " dropped=" << st.total_dropped() << "\n" << std::flush;
+    std::cout << " dropped=" << st.total_dropped();
+    for (std::size_t r = 0; r < vsm::kDropReasonCount; ++r) {
+      if (st.dropped[r]) {
+        std::cout << " " << vsm::to_string(static_cast<vsm::DropReason>(r)) << "=" << st.dropped[r];
+      }
+    }
+    std::cout << " withheld=" << st.frames_withheld << " bytes in=" << st.bytes_in
+              << " out=" << st.bytes_out << "\n" << std::flush;
     if (demo && demo->failures() > 0) {
       std::cerr << "avsim-vsm: demo: " << demo->failures() << " command(s) failed\n";
       return 1;

@@ -105,6 +105,7 @@ struct CucsConsole::Impl {
   std::uint32_t vehicle{0};
   std::size_t alerts_seen{0};
   double watch_next_s{0.0};
+  double last_now_s{0.0};
 
   const vsm::VehicleView* view() const { return vehicle ? client.vehicle(vehicle) : nullptr; }
 
@@ -178,7 +179,7 @@ struct CucsConsole::Impl {
              " steer k=v..., loiter k=v..., fail KIND, recover KIND, engine start|stop [N],"
              " lights BITS, terminate arm|execute|reset, status, watch S, sleep S, wait-mode M,"
              " wait-to N, wait-passed N, wait-alert [TEXT], wait-alt M TOL, wait-heading DEG TOL,"
-             " expect-mode M, expect-control yes|no, wait-control yes|no, quit\n";
+             " expect-mode M, expect-control yes|no, wait-control yes|no, wait-link up|lost, quit\n";
       return Outcome::ok();
     }
     if (cmd == "quit" || cmd == "exit") {
@@ -261,6 +262,21 @@ struct CucsConsole::Impl {
         return c == want ? Outcome::ok() : Outcome{};
       });
     }
+    if (cmd == "wait-link") {
+      const double timeout = timeout_arg(a, 2);
+      if (a.size() != 2 || (a[1] != "up" && a[1] != "lost")) {
+        return Outcome::fail("usage: wait-link up|lost [TIMEOUT]");
+      }
+      const auto want = a[1] == "up" ? vsm::LinkState::Up : vsm::LinkState::Lost;
+      return wait(timeout, [this, want](double n) {
+        const auto* v = view();
+        if (!v || v->link != want) return Outcome{};
+        char b[64];
+        std::snprintf(b, sizeof b, "age=%.1fs losses=%llu", v->data_age_s(n),
+                      static_cast<unsigned long long>(v->link_losses));
+        return Outcome::ok(b);
+      });
+    }
     if (cmd == "fields") {
       if (!vehicle) return Outcome::fail("no vehicle selected (run discover first)");
       const double timeout = timeout_arg(a, 2);
@@ -307,11 +323,13 @@ struct CucsConsole::Impl {
       return wait(timeout, [this, n](double) {
         const auto* v = view();
         if (!v) return Outcome{};
-        if (v->upload_complete) return Outcome::ok("items=" + std::to_string(n));
-        if (v->mission_status && v->mission_status->status == vsm::MissionTransferStatus::Aborted &&
-            v->transfer == vsm::MissionTransfer::None) {
-          return Outcome::fail("aborted by the VSM");
+        const auto& o = v->upload_outcome;
+        const std::string tries = " attempts=" + std::to_string(o.attempts);
+        if (o.state == vsm::TransferState::Complete) {
+          return Outcome::ok("items=" + std::to_string(n) + tries +
+                             (o.verified ? " verified by download" : " NOT verified"));
         }
+        if (o.state == vsm::TransferState::Failed) return Outcome::fail(o.reason + ";" + tries);
         return Outcome{};
       });
     }
@@ -323,10 +341,16 @@ struct CucsConsole::Impl {
       if (!e.ok()) return Outcome::fail("cannot encode request");
       return wait(timeout, [this, file](double) {
         const auto* v = view();
-        if (!v || !v->download_complete) return Outcome{};
+        if (!v) return Outcome{};
+        const auto& o = v->download_outcome;
+        const std::string tries = " attempts=" + std::to_string(o.attempts);
+        // Only a whole download is written: a failed one leaves the file alone.
+        if (o.state == vsm::TransferState::Failed) return Outcome::fail(o.reason + ";" + tries);
+        if (o.state != vsm::TransferState::Complete) return Outcome{};
         if (!file.empty()) save_mission_file(v->downloaded, file);
         return Outcome::ok("mission_id=" + std::string(v->downloaded.mission_id.view()) +
-                           " items=" + std::to_string(v->downloaded.items.size()));
+                           " items=" + std::to_string(v->downloaded.items.size()) + tries +
+                           (o.verified ? "" : " NOT verified"));
       });
     }
     if (cmd == "compare") {
@@ -581,10 +605,17 @@ struct CucsConsole::Impl {
       s << " from=" << w->from.waypoint_number << " to=" << w->to.waypoint_number;
     }
     s << " alerts=" << v->alerts.size() << " control=" << (client.in_control(vehicle) ? "yes" : "no");
+    // The link as the VSM sees it: after its session timeout the data are stale and the session
+    // (and control) is over until the next authorise.
+    const double age = v->data_age_s(last_now_s);
+    s << " link=" << (v->link == vsm::LinkState::Lost ? "lost" : v->link == vsm::LinkState::Up ? "up" : "unknown");
+    if (std::isfinite(age)) s << " age=" << age << "s";
+    if (v->link == vsm::LinkState::Lost) s << " STALE";
     return s.str();
   }
 
   void poll(double now_s) {
+    last_now_s = now_s;
     client.poll(now_s);
     for (int guard = 0; guard < 64; ++guard) {
       if (running) {

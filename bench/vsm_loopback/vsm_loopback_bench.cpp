@@ -104,7 +104,8 @@ int main(int argc, char** argv) {
                               vsm::ControlledStationMode::RequestControl, {}, wall_s());
     }
   }
-  for (int i = 0; i < 200; ++i) {
+  // Until every CUCS is established (VsmConfig::establish_s of keep-alives), and at least 0.2 s.
+  for (int i = 0; i < 200 || (core.pending_cucs_count() > 0 && i < 5000); ++i) {
     core.service(wall_s());
     for (auto& c : clients) c->poll(wall_s());
     std::this_thread::sleep_for(std::chrono::milliseconds(1));

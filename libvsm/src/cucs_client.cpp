@@ -2,6 +2,10 @@
 #include "vsm/cucs_client.hpp"
 
 #include <array>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
 #include <utility>
 
 #include "log_impl.hpp"
@@ -10,6 +14,59 @@
 namespace vsm {
 namespace {
 constexpr std::size_t kFrameBytes = 640;
+
+std::optional<MissionItem> as_item(const Message& m) {
+  std::optional<MissionItem> out;
+  std::visit(
+      [&](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_constructible_v<MissionItem, T>) out = MissionItem{x};
+      },
+      m);
+  return out;
+}
+
+// One download datagram's part for a vehicle: its items and its #900.
+struct DatagramPart {
+  std::vector<MissionItem> items;
+  std::optional<MissionUploadDownloadStatus> status;
+  std::uint32_t status_instance{0};
+};
+
+struct DownloadState {
+  bool active{false};
+  bool for_upload{false};  // the check of an upload
+  MissionPlanMode mode{MissionPlanMode::DownloadMission};
+  std::uint16_t waypoint{0};
+  int attempts{0};
+  double last_progress_s{0.0};
+  std::uint32_t baseline900{0};  // highest #900 instance ID heard before the request
+  std::uint32_t baseline20{0};
+  bool got_id{false};
+  FixedString<19> mission_id;
+  bool complete_seen{false};
+  std::uint32_t complete_instance{0};
+  std::map<std::uint32_t, std::vector<MissionItem>> groups;  // by the #900 closing the datagram
+  std::vector<MissionItem> loose;                             // items in datagrams without #900
+  std::uint64_t stale{0}, duplicates{0};
+  std::string last_reason;
+};
+
+struct UploadState {
+  bool active{false};
+  Mission mission;
+  int attempts{0};
+  double last_progress_s{0.0};
+  std::uint32_t baseline900{0};
+  std::size_t alerts_at_start{0};
+};
+
+struct Tracker {
+  std::uint32_t highest900{0};
+  std::uint32_t highest20{0};
+  DownloadState dl;
+  UploadState ul;
+};
 }  // namespace
 
 struct CucsClient::Impl {
@@ -21,12 +78,349 @@ struct CucsClient::Impl {
   std::array<std::uint32_t, kMessageKindCount> instance{};
   std::uint64_t for_others{0};
   double next_keepalive_s{0.0};
+  // Discovery is repeated until a Vehicle ID arrives (UDP may lose it, and a bounded VSM pays
+  // its answers to a new CUCS from the bytes that CUCS sent).
+  double discovery_until_s{-1.0};
+  double next_discovery_s{0.0};
+  std::uint64_t vehicle_ids_at_discovery{0};
+  std::uint64_t vehicle_ids_seen{0};
+  std::map<std::uint32_t, Tracker> trackers;
+  std::map<std::uint32_t, DatagramPart> rx_parts;  // of the datagram being decoded, by vehicle
   Header rx_header;
   Message rx_message;
+
+  void send_discovery(double now_s);
+  double rx_now_s{0.0};
+
+  // ---- mission transfers ------------------------------------------------------------------
+  void sync_view(VehicleView& v, const Tracker& t) {
+    v.transfer = t.ul.active ? MissionTransfer::Uploading
+                 : t.dl.active ? MissionTransfer::Downloading
+                               : MissionTransfer::None;
+  }
+
+  void send_download_request(std::uint32_t id, Tracker& t, double now_s) {
+    DownloadState& d = t.dl;
+    ++d.attempts;
+    d.last_progress_s = now_s;
+    d.baseline900 = t.highest900;
+    d.baseline20 = t.highest20;
+    d.got_id = false;
+    d.mission_id = FixedString<19>{};
+    d.complete_seen = false;
+    d.groups.clear();
+    d.loose.clear();
+    MissionUploadCommand c;
+    c.mission_plan_mode = d.mode;
+    c.waypoint_number = d.waypoint;
+    (void)send_all(id, {c}, now_s, false);
+  }
+
+  void start_download(std::uint32_t id, MissionPlanMode mode, std::uint16_t wp, bool for_upload,
+                      double now_s) {
+    VehicleView& v = views[id];
+    v.vehicle_id = id;
+    Tracker& t = trackers[id];
+    t.dl = DownloadState{};
+    t.dl.active = true;
+    t.dl.for_upload = for_upload;
+    t.dl.mode = mode;
+    t.dl.waypoint = wp;
+    if (!for_upload) {
+      v.download_complete = false;
+      v.downloaded = Mission{};
+      v.download_outcome = TransferOutcome{TransferState::InProgress, 0, false, {}};
+    }
+    send_download_request(id, t, now_s);
+    if (!for_upload) v.download_outcome.attempts = t.dl.attempts;
+    sync_view(v, t);
+  }
+
+  void download_done(std::uint32_t id, VehicleView& v, Tracker& t, bool ok, bool verified,
+                     const std::string& reason, double now_s) {
+    DownloadState d = std::move(t.dl);
+    t.dl = DownloadState{};
+    if (d.for_upload) {
+      sync_view(v, t);
+      upload_checked(id, v, t, ok, d, reason, now_s);
+      return;
+    }
+    v.download_outcome.state = ok ? TransferState::Complete : TransferState::Failed;
+    v.download_outcome.attempts = d.attempts;
+    v.download_outcome.verified = ok && verified;
+    v.download_outcome.reason = reason;
+    v.download_complete = ok;
+    if (ok) v.downloaded = assemble(d);
+    sync_view(v, t);
+  }
+
+  static Mission assemble(const DownloadState& d) {
+    Mission m;
+    m.mission_id = d.mission_id;
+    for (const auto& [k, items] : d.groups) m.items.insert(m.items.end(), items.begin(), items.end());
+    m.items.insert(m.items.end(), d.loose.begin(), d.loose.end());
+    return m;
+  }
+
+  void retry_download(std::uint32_t id, VehicleView& v, Tracker& t, const std::string& why,
+                      double now_s) {
+    if (t.dl.attempts >= cfg.transfer_attempts) {
+      download_done(id, v, t, false, false,
+                    why + " (after " + std::to_string(t.dl.attempts) + " attempts)", now_s);
+      return;
+    }
+    t.dl.last_reason = why;
+    if (!t.dl.for_upload) v.download_outcome.reason = why;
+    send_download_request(id, t, now_s);
+    if (!t.dl.for_upload) v.download_outcome.attempts = t.dl.attempts;
+  }
+
+  // Whole when the #900s from the first after the request to Complete are all there.
+  void evaluate_download(std::uint32_t id, VehicleView& v, Tracker& t, double now_s) {
+    DownloadState& d = t.dl;
+    if (!d.complete_seen) return;
+    if (!cfg.vsm_numbers_frames) {
+      download_done(id, v, t, true, false, "not verified (vsm_numbers_frames is false)", now_s);
+      return;
+    }
+    const std::uint32_t expected = d.complete_instance - d.baseline900;
+    const bool all = d.groups.size() == expected && d.groups.begin()->first == d.baseline900 + 1;
+    if (!all || !d.got_id) return;  // wait for the rest (or the retry timeout)
+    if (!d.loose.empty()) {
+      retry_download(id, v, t, "items outside the VSM's numbered datagrams", now_s);
+      return;
+    }
+    download_done(id, v, t, true, true, {}, now_s);
+  }
+
+  void handle_download_part(std::uint32_t id, VehicleView& v, Tracker& t, DatagramPart& part,
+                            double now_s) {
+    DownloadState& d = t.dl;
+    if (!part.status) {
+      if (!part.items.empty()) {
+        d.loose.insert(d.loose.end(), part.items.begin(), part.items.end());
+        d.last_progress_s = now_s;
+      }
+      return;
+    }
+    const std::uint32_t k = part.status_instance;
+    if (cfg.vsm_numbers_frames) {
+      if (k <= d.baseline900) {  // a late copy from an earlier transfer
+        ++d.stale;
+        return;
+      }
+      if (d.groups.count(k) != 0) {  // a duplicate datagram
+        ++d.duplicates;
+        return;
+      }
+      d.groups[k] = std::move(part.items);
+    } else {
+      d.loose.insert(d.loose.end(), part.items.begin(), part.items.end());
+    }
+    d.last_progress_s = now_s;
+    // The VSM refuses a download in its first answer; a later Aborted is another exchange's
+    // (a late answer to an upload datagram) and only fills its place in the numbering.
+    if (part.status->status == MissionTransferStatus::Aborted &&
+        (!cfg.vsm_numbers_frames || k == d.baseline900 + 1)) {
+      download_done(id, v, t, false, false, "aborted by the VSM" + alert_reason(v, 0), now_s);
+      return;
+    }
+    if (part.status->status == MissionTransferStatus::Complete) {
+      d.complete_seen = true;
+      d.complete_instance = k;
+    }
+    evaluate_download(id, v, t, now_s);
+  }
+
+  // ": <text>" of the newest VSM-status alert since index `from`, or "".
+  static std::string alert_reason(const VehicleView& v, std::size_t from) {
+    for (std::size_t i = v.alerts.size(); i > from; --i) {
+      const auto& a = v.alerts[i - 1];
+      if (a.subsystem_id == SubsystemId::VsmStatus) return ": " + std::string(a.text.view());
+    }
+    return {};
+  }
+
+  void send_upload_attempt(std::uint32_t id, VehicleView& v, Tracker& t, double now_s) {
+    UploadState& u = t.ul;
+    ++u.attempts;
+    u.last_progress_s = now_s;
+    u.baseline900 = t.highest900;
+    u.alerts_at_start = v.alerts.size();
+    v.upload_outcome.attempts = u.attempts;
+    std::vector<Message> ms;
+    MissionUploadCommand cancel;  // empties the VSM's incoming buffer (a lost Load leaves items)
+    cancel.mission_plan_mode = MissionPlanMode::CancelUploadDownload;
+    ms.emplace_back(cancel);
+    for (const auto& item : u.mission.items) {
+      std::visit([&](const auto& x) { ms.emplace_back(x); }, item);
+    }
+    MissionUploadCommand load;
+    load.mission_id = u.mission.mission_id;
+    load.mission_plan_mode = MissionPlanMode::LoadMission;
+    ms.emplace_back(load);
+    (void)send_all(id, ms, now_s, false);
+  }
+
+  void upload_done(VehicleView& v, Tracker& t, bool ok, bool verified, const std::string& reason) {
+    v.upload_outcome.state = ok ? TransferState::Complete : TransferState::Failed;
+    v.upload_outcome.attempts = t.ul.attempts;
+    v.upload_outcome.verified = verified;
+    v.upload_outcome.reason = reason;
+    v.upload_complete = ok;
+    t.ul = UploadState{};
+    sync_view(v, t);
+  }
+
+  void retry_upload(std::uint32_t id, VehicleView& v, Tracker& t, const std::string& why,
+                    double now_s) {
+    if (t.ul.attempts >= cfg.transfer_attempts) {
+      upload_done(v, t, false, false,
+                  why + " (after " + std::to_string(t.ul.attempts) + " attempts)");
+      return;
+    }
+    v.upload_outcome.reason = why;
+    send_upload_attempt(id, v, t, now_s);
+  }
+
+  void upload_checked(std::uint32_t id, VehicleView& v, Tracker& t, bool ok,
+                      const DownloadState& d, const std::string& reason, double now_s) {
+    if (!t.ul.active) return;
+    if (!ok) {
+      upload_done(v, t, false, false, "the VSM answered Complete but the mission could not be "
+                                      "downloaded back to check it: " + reason);
+      return;
+    }
+    const Mission back = assemble(d);
+    const Mission& sent = t.ul.mission;
+    std::string diff;
+    if (back.items.size() != sent.items.size()) {
+      diff = "the VSM holds " + std::to_string(back.items.size()) + " items, " +
+             std::to_string(sent.items.size()) + " were sent";
+    } else if (back.mission_id.view() != sent.mission_id.view()) {
+      diff = "the VSM holds mission ID '" + std::string(back.mission_id.view()) + "'";
+    } else {
+      for (std::size_t i = 0; i < back.items.size() && diff.empty(); ++i) {
+        if (!(back.items[i] == sent.items[i])) diff = "item " + std::to_string(i) + " differs";
+      }
+    }
+    if (diff.empty()) {
+      upload_done(v, t, true, true, {});
+    } else {
+      retry_upload(id, v, t, "checked by download: " + diff, now_s);
+    }
+  }
+
+  void handle_upload_part(std::uint32_t id, VehicleView& v, Tracker& t, const DatagramPart& part,
+                          double now_s) {
+    UploadState& u = t.ul;
+    if (!part.status) return;
+    const std::uint32_t k = part.status_instance;
+    if (cfg.vsm_numbers_frames && k <= u.baseline900) return;  // from an earlier exchange
+    const auto st = part.status->status;
+    if (st == MissionTransferStatus::InProgress) return;
+    u.last_progress_s = now_s;
+    if (st == MissionTransferStatus::Complete) {
+      if (cfg.verify_upload) {
+        start_download(id, MissionPlanMode::DownloadMission, 0, true, now_s);
+      } else {
+        upload_done(v, t, true, false, {});
+      }
+      return;
+    }
+    // Aborted: the first #900 after the request answers our Cancel.
+    if (cfg.vsm_numbers_frames && k == u.baseline900 + 1) return;
+    const std::string why = "aborted by the VSM" + alert_reason(v, u.alerts_at_start);
+    // Final when the reason cannot come from a lost frame: a loiter type or mode the vehicle
+    // lacks, an item refused for itself, a full buffer. A refused plan may be one with a
+    // lost item (the client validated the whole plan): tried again.
+    if (why.find("NOT SUPPORTED") != std::string::npos ||
+        why.find("ITEM REFUSED") != std::string::npos ||
+        why.find("BUFFER FULL") != std::string::npos) {
+      upload_done(v, t, false, false, why);
+      return;
+    }
+    retry_upload(id, v, t, why, now_s);
+  }
+
+  // After each datagram: its download parts, then upload answers.
+  void end_datagram(double now_s) {
+    for (auto& [id, part] : rx_parts) {
+      auto vit = views.find(id);
+      if (vit == views.end()) continue;
+      Tracker& t = trackers[id];
+      // A datagram belongs to the download when one runs (also the check of an upload), else
+      // to the upload; the highest #900 ID is the baseline of a request sent from here on.
+      const bool downloading = t.dl.active;
+      if (part.status) t.highest900 = std::max(t.highest900, part.status_instance);
+      if (downloading) {
+        handle_download_part(id, vit->second, t, part, now_s);
+      } else if (t.ul.active) {
+        handle_upload_part(id, vit->second, t, part, now_s);
+      }
+    }
+    rx_parts.clear();
+  }
+
+  void transfer_timeouts(double now_s) {
+    for (auto& [id, t] : trackers) {
+      auto vit = views.find(id);
+      if (vit == views.end()) continue;
+      VehicleView& v = vit->second;
+      char why[96];
+      if (t.dl.active && now_s - t.dl.last_progress_s > cfg.transfer_retry_s) {
+        std::snprintf(why, sizeof why, "no complete answer within %.1f s%s", cfg.transfer_retry_s,
+                      t.dl.complete_seen ? " (a datagram before #900 Complete is missing)" : "");
+        if (t.dl.complete_seen && !t.dl.got_id) {
+          std::snprintf(why, sizeof why, "no Vehicle ID (#20) with the Mission ID");
+        }
+        retry_download(id, v, t, why, now_s);
+      } else if (t.ul.active && !t.dl.active && now_s - t.ul.last_progress_s > cfg.transfer_retry_s) {
+        std::snprintf(why, sizeof why, "no answer to Load within %.1f s", cfg.transfer_retry_s);
+        const bool control = v.authorisation && v.link != LinkState::Lost &&
+                             (v.authorisation->loi_granted.has(4) || v.authorisation->loi_granted.has(5));
+        if (!control) {  // the VSM refuses an upload without control without a #900: no retry
+          upload_done(v, t, false, false,
+                      std::string(why) + "; this CUCS does not control the vehicle");
+        } else {
+          retry_upload(id, v, t, why, now_s);
+        }
+      }
+    }
+  }  // poll()'s time, for what is received in it
+
+  // The VSM ends a session after its timeout of silence; when the vehicle has been silent that
+  // long, so has the VSM (or the link): the session is over as far as this client can know.
+  void update_links(double now_s) {
+    for (auto& [id, v] : views) {
+      if (v.link != LinkState::Up || now_s - v.last_heard_s <= cfg.session_timeout_s) continue;
+      v.link = LinkState::Lost;
+      ++v.link_losses;
+      if (v.authorisation) {
+        v.authorisation->loi_granted = LoiSet{};
+        v.authorisation->controlled_station = StationSet{};
+        v.authorisation->controlled_station_mode = ControlStatus::NotInControl;
+      }
+      Tracker& t = trackers[id];
+      if (t.dl.active) download_done(id, v, t, false, false, "link lost", now_s);
+      if (t.ul.active) upload_done(v, t, false, false, "link lost");
+      internal::logger().warn("cucs: vehicle 0x{:08X} silent for {:.1f} s: link lost, session "
+                              "ended", id, now_s - v.last_heard_s);
+    }
+  }
 
   Impl(const CucsClientConfig& c, Transport& t) : cfg(c), transport(&t) {
     if (cfg.cucs_id == 0 || cfg.cucs_id == kBroadcastId) {
       throw Error("CucsClientConfig: cucs_id must not be 0 or 0xFFFFFFFF");
+    }
+    if (!std::isfinite(cfg.session_timeout_s) || cfg.session_timeout_s <= 0.0) {
+      throw Error("CucsClientConfig: session_timeout_s must be finite and > 0");
+    }
+    if (!std::isfinite(cfg.keepalive_interval_s) || cfg.keepalive_interval_s < 0.0 ||
+        !std::isfinite(cfg.discovery_retry_interval_s) || cfg.discovery_retry_interval_s <= 0.0 ||
+        !std::isfinite(cfg.discovery_retry_for_s) || cfg.discovery_retry_for_s < 0.0) {
+      throw Error("CucsClientConfig: keepalive_interval_s and discovery_retry_for_s must be "
+                  "finite and >= 0, discovery_retry_interval_s > 0");
     }
     codec = make_codec(Edition::Edition25, cfg.codec);
   }
@@ -73,15 +467,25 @@ struct CucsClient::Impl {
     VehicleView& v = views[h.vehicle_id];
     v.vehicle_id = h.vehicle_id;
     v.vsm = from;
+    v.last_heard_s = rx_now_s;
+    v.link = LinkState::Up;
     const MessageKind k = kind_of(m);
     v.last[k] = m;
     ++v.counts[k];
     switch (k) {
-      case MessageKind::VehicleId:
+      case MessageKind::VehicleId: {
+        ++vehicle_ids_seen;
         v.identity = std::get<VehicleId>(m);
         // A download starts with the vehicle's #20: its Mission ID names the mission sent.
-        if (v.transfer == MissionTransfer::Downloading) v.downloaded.mission_id = v.identity->mission_id;
+        Tracker& t = trackers[h.vehicle_id];
+        if (t.dl.active && (!cfg.vsm_numbers_frames || h.instance_id > t.dl.baseline20)) {
+          t.dl.got_id = true;
+          t.dl.mission_id = v.identity->mission_id;
+          t.dl.last_progress_s = rx_now_s;
+        }
+        t.highest20 = std::max(t.highest20, h.instance_id);
         break;
+      }
       case MessageKind::VsmAuthorisationResponse:
         v.authorisation = std::get<VsmAuthorisationResponse>(m);
         break;
@@ -101,26 +505,14 @@ struct CucsClient::Impl {
       case MessageKind::PayloadActionWaypoint:
       case MessageKind::AirframeActionWaypoint:
       case MessageKind::VehicleSpecificWaypoint:
-        if (v.transfer == MissionTransfer::Downloading) {
-          std::visit(
-              [&](const auto& x) {
-                using T = std::decay_t<decltype(x)>;
-                if constexpr (std::is_constructible_v<MissionItem, T>) {
-                  v.downloaded.items.emplace_back(x);
-                }
-              },
-              m);
-        }
+        if (auto item = as_item(m)) rx_parts[h.vehicle_id].items.push_back(*item);
         break;
       case MessageKind::MissionUploadDownloadStatus: {
         const auto& s = std::get<MissionUploadDownloadStatus>(m);
         v.mission_status = s;
-        if (s.status != MissionTransferStatus::InProgress) {
-          const bool ok = s.status == MissionTransferStatus::Complete;
-          if (v.transfer == MissionTransfer::Downloading) v.download_complete = ok;
-          if (v.transfer == MissionTransfer::Uploading) v.upload_complete = ok;
-          v.transfer = MissionTransfer::None;
-        }
+        DatagramPart& part = rx_parts[h.vehicle_id];
+        part.status = s;
+        part.status_instance = h.instance_id;
         break;
       }
       default: break;
@@ -136,6 +528,13 @@ CucsClient::CucsClient(CucsClient&&) noexcept = default;
 CucsClient& CucsClient::operator=(CucsClient&&) noexcept = default;
 
 void CucsClient::discover(double now_s) {
+  impl_->discovery_until_s = now_s + impl_->cfg.discovery_retry_for_s;
+  impl_->next_discovery_s = now_s + impl_->cfg.discovery_retry_interval_s;
+  impl_->vehicle_ids_at_discovery = impl_->vehicle_ids_seen;
+  impl_->send_discovery(now_s);
+}
+
+void CucsClient::Impl::send_discovery(double now_s) {
   CucsAuthorisationRequest r;
   r.vsm_id = kBroadcastId;
   r.controlled_station = StationSet::from_bits(kBroadcastId);
@@ -143,11 +542,11 @@ void CucsClient::discover(double now_s) {
   Header h;
   h.time_s = now_s;
   h.vehicle_id = kBroadcastId;
-  h.cucs_id = impl_->cfg.cucs_id;
-  h.instance_id = ++impl_->instance[0];
+  h.cucs_id = cfg.cucs_id;
+  h.instance_id = ++instance[0];
   std::array<std::uint8_t, kFrameBytes> frame;
-  const EncodeResult e = impl_->codec->encode(h, r, frame);
-  if (e.ok()) (void)impl_->transport->send(std::span(frame.data(), e.size), impl_->cfg.vsm);
+  const EncodeResult e = codec->encode(h, r, frame);
+  if (e.ok()) (void)transport->send(std::span(frame.data(), e.size), cfg.vsm);
 }
 
 void CucsClient::request_loi(std::uint32_t vehicle_id, LoiSet levels, ControlledStationMode mode,
@@ -178,48 +577,39 @@ EncodeResult CucsClient::send_all(std::uint32_t vehicle_id, const std::vector<Me
 
 EncodeResult CucsClient::upload_mission(std::uint32_t vehicle_id, const Mission& mission,
                                         double now_s) {
-  std::vector<Message> ms;
+  // Encode everything first: a mission that does not fit the wire is not sent at all.
+  std::array<std::uint8_t, kFrameBytes> frame;
   for (const auto& item : mission.items) {
-    std::visit([&](const auto& x) { ms.emplace_back(x); }, item);
+    EncodeResult r;
+    std::visit([&](const auto& x) { r = impl_->codec->encode(Header{}, Message{x}, frame); }, item);
+    if (!r.ok()) return r;
   }
-  MissionUploadCommand load;
-  load.mission_id = mission.mission_id;
-  load.mission_plan_mode = MissionPlanMode::LoadMission;
-  ms.emplace_back(load);
   VehicleView& v = impl_->views[vehicle_id];
   v.vehicle_id = vehicle_id;
-  v.transfer = MissionTransfer::Uploading;
+  Tracker& t = impl_->trackers[vehicle_id];
+  t.dl = DownloadState{};
+  t.ul = UploadState{};
+  t.ul.active = true;
+  t.ul.mission = mission;
   v.upload_complete = false;
-  return impl_->send_all(vehicle_id, ms, now_s, false);
+  v.upload_outcome = TransferOutcome{TransferState::InProgress, 0, false, {}};
+  impl_->send_upload_attempt(vehicle_id, v, t, now_s);
+  impl_->sync_view(v, t);
+  return {};
 }
-
-namespace {
-
-// Resets the vehicle's download state and gives the Mission Upload Command that asks for `mode`.
-MissionUploadCommand begin_download(VehicleView& v, std::uint32_t vehicle_id, MissionPlanMode mode) {
-  v.vehicle_id = vehicle_id;
-  v.transfer = MissionTransfer::Downloading;
-  v.download_complete = false;
-  v.downloaded = Mission{};
-  MissionUploadCommand c;
-  c.mission_plan_mode = mode;
-  return c;
-}
-
-}  // namespace
 
 EncodeResult CucsClient::download_mission(std::uint32_t vehicle_id, double now_s) {
-  return send(vehicle_id,
-              begin_download(impl_->views[vehicle_id], vehicle_id, MissionPlanMode::DownloadMission),
-              now_s);
+  impl_->trackers[vehicle_id].ul = UploadState{};
+  impl_->start_download(vehicle_id, MissionPlanMode::DownloadMission, 0, false, now_s);
+  return {};
 }
 
 EncodeResult CucsClient::download_waypoint(std::uint32_t vehicle_id, std::uint16_t waypoint_number,
                                            double now_s) {
-  MissionUploadCommand c = begin_download(impl_->views[vehicle_id], vehicle_id,
-                                          MissionPlanMode::DownloadSingleWaypoint);
-  c.waypoint_number = waypoint_number;
-  return send(vehicle_id, c, now_s);
+  impl_->trackers[vehicle_id].ul = UploadState{};
+  impl_->start_download(vehicle_id, MissionPlanMode::DownloadSingleWaypoint, waypoint_number,
+                        false, now_s);
+  return {};
 }
 
 EncodeResult CucsClient::request_field_configuration(std::uint32_t vehicle_id,
@@ -236,14 +626,26 @@ EncodeResult CucsClient::request_field_configuration(std::uint32_t vehicle_id,
 
 std::size_t CucsClient::poll(double now_s) {
   Impl& d = *impl_;
+  d.rx_now_s = now_s;
   const std::size_t n = d.transport->receive(
       [&](std::span<const std::uint8_t> bytes, const Endpoint& from) {
         d.codec->decode_datagram(bytes, d.rx_header, d.rx_message,
                                  [&](const FrameResult& r, const Header& h, const Message& m) {
                                    if (r.ok()) d.track(h, m, from);
                                  });
+        d.end_datagram(now_s);
       },
       4096);
+  d.transfer_timeouts(now_s);
+  d.update_links(now_s);
+  if (d.discovery_until_s >= now_s && now_s >= d.next_discovery_s) {
+    if (d.vehicle_ids_seen > d.vehicle_ids_at_discovery) {
+      d.discovery_until_s = -1.0;  // answered
+    } else {
+      d.next_discovery_s = now_s + d.cfg.discovery_retry_interval_s;
+      d.send_discovery(now_s);
+    }
+  }
   if (d.cfg.keepalive_interval_s > 0.0 && now_s >= d.next_keepalive_s) {
     d.next_keepalive_s = now_s + d.cfg.keepalive_interval_s;
     for (const auto& [id, v] : d.views) {
@@ -278,9 +680,28 @@ void CucsClient::clear_received(std::uint32_t vehicle_id) {
   v.acknowledgements.clear();
 }
 
+const char* to_string(TransferState s) {
+  switch (s) {
+    case TransferState::None: return "None";
+    case TransferState::InProgress: return "InProgress";
+    case TransferState::Complete: return "Complete";
+    case TransferState::Failed: return "Failed";
+  }
+  return "unnamed";
+}
+
+const char* to_string(LinkState s) {
+  switch (s) {
+    case LinkState::Unknown: return "Unknown";
+    case LinkState::Up: return "Up";
+    case LinkState::Lost: return "Lost";
+  }
+  return "unnamed";
+}
+
 bool CucsClient::in_control(std::uint32_t vehicle_id) const {
   const VehicleView* v = vehicle(vehicle_id);
-  return v && v->authorisation &&
+  return v && v->authorisation && v->link != LinkState::Lost &&
          (v->authorisation->loi_granted.has(4) || v->authorisation->loi_granted.has(5));
 }
 

@@ -84,7 +84,67 @@ struct Binding {
   Endpoint at;
   double last_heard_s{0.0};
   bool permanent{false};  // add_static_monitor(): never times out
+  double first_heard_s{0.0};
+  std::uint64_t datagrams{0};     // datagrams heard from it
+  bool established{false};        // see VsmConfig: until then, replies are paid from credit
+  std::int64_t credit_bytes{0};   // bytes heard minus bytes sent, while pending
+  std::size_t discovery_next{0};  // next vehicle (index) a budgeted discovery announces
+  std::array<std::uint64_t, kRefusalReasonCount> refused{};
+  // Message Instance IDs of the frames sent to this CUCS, per message kind: consecutive for one
+  // CUCS, so it can tell a lost, duplicated or reordered transfer frame (see mission transfer).
+  std::array<std::uint32_t, kMessageKindCount> instance{};
+  // The Message Instance IDs this CUCS sent, per mission message kind (#800-#806): once it has
+  // been seen counting up, a frame whose ID is not above the last is a duplicate or a late copy.
+  std::array<std::uint32_t, kMessageKindCount> rx_instance{};
+  std::array<std::uint8_t, kMessageKindCount> rx_state{};  // 0 none seen, 1 seen, 2 counting
 };
+
+bool mission_kind(MessageKind k) {
+  switch (k) {
+    case MessageKind::MissionUploadCommand:
+    case MessageKind::AvRoute:
+    case MessageKind::PositionWaypoint:
+    case MessageKind::LoiterWaypoint:
+    case MessageKind::PayloadActionWaypoint:
+    case MessageKind::AirframeActionWaypoint:
+    case MessageKind::VehicleSpecificWaypoint: return true;
+    default: return false;
+  }
+}
+
+// A token bucket: `tokens` refill at rate_hz up to burst.
+struct Bucket {
+  double tokens{0.0};
+  double last_s{0.0};
+  bool take(double now_s, double rate_hz, double burst) {
+    tokens = std::min(burst, tokens + std::max(0.0, now_s - last_s) * rate_hz);
+    last_s = now_s;
+    if (tokens < 1.0) return false;
+    tokens -= 1.0;
+    return true;
+  }
+};
+
+// A log line kind limited to one line per interval; the next line says how many were held back.
+struct LogLimiter {
+  double logged_s{-1e300};
+  std::uint64_t held{0};
+  // @return true when a line may go out now; *more receives the lines held back since the last.
+  bool allow(double now_s, double interval_s, std::uint64_t* more) {
+    if (now_s - logged_s < interval_s) {
+      ++held;
+      return false;
+    }
+    *more = held;
+    held = 0;
+    logged_s = now_s;
+    return true;
+  }
+};
+
+std::string and_more(std::uint64_t n) {
+  return n == 0 ? std::string() : " (and " + std::to_string(n) + " more since the last report)";
+}
 
 }  // namespace
 
@@ -95,7 +155,12 @@ struct Vsm::Impl {
   std::map<std::uint32_t, VehicleEntry> vehicles;
   std::map<std::uint32_t, Binding> bindings;
   VsmStats stats;
-  std::map<std::uint32_t, std::array<std::uint64_t, kRefusalReasonCount>> refusals_by_cucs;
+  std::map<Endpoint, std::uint32_t> established_at;  // bound address -> established CUCS
+  std::map<Endpoint, Bucket> sources;                  // rate of the other sources
+  Bucket global_bucket;
+  std::size_t pending{0};  // bindings not established (and not permanent)
+  std::size_t sessions_open{0};
+  LogLimiter session_end_log, mission_log, withheld_log, limit_log;
   std::array<double, kDropReasonCount> drop_logged_s{};
   std::array<std::uint64_t, kDropReasonCount> drop_unlogged{};
   std::array<double, kRefusalReasonCount> refusal_logged_s{};
@@ -104,6 +169,8 @@ struct Vsm::Impl {
   std::map<Endpoint, std::vector<std::uint8_t>> outbox;
   Header rx_header;
   Message rx_message;
+  std::size_t rx_bytes{0};                 // size of the datagram being handled
+  std::vector<std::uint32_t> rx_credited;  // CUCS credited for it already
   double now_s{0.0};
   // Scheduling cache: poll() scans sessions only when schedule_dirty or now >= next_work_s.
   bool schedule_dirty{true};
@@ -115,6 +182,66 @@ struct Vsm::Impl {
     codec = make_codec(cfg.edition, cfg.codec);
     drop_logged_s.fill(-1e300);
     refusal_logged_s.fill(-1e300);
+    global_bucket.tokens = cfg.global_burst;
+  }
+
+  // ---- bindings and budgets ---------------------------------------------------------------
+  void erase_binding(std::map<std::uint32_t, Binding>::iterator b) {
+    if (b->second.established) {
+      auto e = established_at.find(b->second.at);
+      if (e != established_at.end() && e->second == b->first) established_at.erase(e);
+    } else if (!b->second.permanent) {
+      --pending;
+    }
+    bindings.erase(b);
+  }
+
+  void maybe_establish(std::uint32_t cucs, Binding& b) {
+    if (b.established || b.permanent) return;
+    if (b.datagrams < cfg.establish_datagrams || now_s - b.first_heard_s < cfg.establish_s) return;
+    b.established = true;
+    b.credit_bytes = 0;
+    --pending;
+    established_at[b.at] = cucs;
+    schedule_dirty = true;  // transfers held for it may go now
+  }
+
+  // @return true when a frame of `bytes` may go to b now (and pays for it when b is pending).
+  bool pay(Binding* b, std::size_t bytes) {
+    if (!b || b->established || b->permanent) return true;
+    if (b->credit_bytes < static_cast<std::int64_t>(bytes)) {
+      ++stats.frames_withheld;
+      std::uint64_t more = 0;
+      if (withheld_log.allow(now_s, cfg.log_interval_s, &more)) {
+        internal::logger().info("vsm: reply of {} bytes withheld from pending CUCS at {}: its "
+                                "byte budget is {}{}",
+                                bytes, b->at.to_string(), b->credit_bytes, and_more(more));
+      } else {
+        ++stats.log_lines_suppressed;
+      }
+      return false;
+    }
+    b->credit_bytes -= static_cast<std::int64_t>(bytes);
+    return true;
+  }
+
+  // The rate limits for a datagram from a source that is not an established CUCS.
+  bool admit_source(const Endpoint& from) {
+    if (established_at.count(from) != 0) return true;
+    auto it = sources.find(from);
+    if (it == sources.end()) {
+      if (sources.size() >= cfg.max_sources) {
+        // Forget the sources whose bucket has refilled (idle ones); they start full again.
+        const double refill_s = cfg.source_burst / cfg.source_rate_hz;
+        for (auto s = sources.begin(); s != sources.end();) {
+          s = now_s - s->second.last_s >= refill_s ? sources.erase(s) : std::next(s);
+        }
+        if (sources.size() >= cfg.max_sources) return false;
+      }
+      it = sources.emplace(from, Bucket{cfg.source_burst, now_s}).first;
+    }
+    if (!global_bucket.take(now_s, cfg.global_rate_hz, cfg.global_burst)) return false;
+    return it->second.take(now_s, cfg.source_rate_hz, cfg.source_burst);
   }
 
   // ---- output ---------------------------------------------------------------------------
@@ -128,10 +255,19 @@ struct Vsm::Impl {
     if (buf.empty()) return;
     if (transport->send(buf, to) == SendResult::Sent) {
       ++stats.datagrams_out;
+      stats.bytes_out += buf.size();
     } else {
       ++stats.send_failures;
     }
     buf.clear();
+  }
+
+  // @return the bytes of m's frame (0 when it cannot be encoded).
+  std::size_t encoded_size(const Message& m) {
+    std::array<std::uint8_t, kFrameBytes> frame;
+    Header h;
+    const EncodeResult r = codec->encode(h, m, frame);
+    return r.ok() ? r.size : 0;
   }
 
   void flush_all() {
@@ -139,13 +275,14 @@ struct Vsm::Impl {
   }
 
   void emit(const Endpoint& to, std::uint32_t vehicle_id, std::uint32_t cucs_id,
-            const Message& m) {
+            const Message& m, Binding* budget = nullptr) {
     std::array<std::uint8_t, kFrameBytes> frame;
     Header h;
     h.time_s = now_s;
     h.vehicle_id = vehicle_id;
     h.cucs_id = cucs_id;
-    h.instance_id = ++instance[m.index()];
+    std::uint32_t& counter = budget ? budget->instance[m.index()] : instance[m.index()];
+    h.instance_id = counter + 1;
     const EncodeResult r = codec->encode(h, m, frame);
     if (r.status == EncodeStatus::NotInEdition) return;  // e.g. Ed 2-only status on an Ed 3 link
     if (!r.ok()) {
@@ -154,6 +291,8 @@ struct Vsm::Impl {
                                to_string(r.status), r.field);
       return;
     }
+    if (!pay(budget, r.size)) return;
+    ++counter;  // only frames that go out take an instance ID
     auto& buf = outbox[to];
     if (buf.size() + r.size > kMaxDatagramBytes) flush(to, buf);
     buf.insert(buf.end(), frame.begin(), frame.begin() + static_cast<std::ptrdiff_t>(r.size));
@@ -163,7 +302,19 @@ struct Vsm::Impl {
   void emit_to_cucs(std::uint32_t cucs, std::uint32_t vehicle_id, const Message& m) {
     auto it = bindings.find(cucs);
     if (it == bindings.end()) return;
-    emit(reply_endpoint(it->second.at), vehicle_id, cucs, m);
+    emit(reply_endpoint(it->second.at), vehicle_id, cucs, m, &it->second);
+  }
+
+  // @return true when cucs is pending and has no budget left for a frame of `bytes`.
+  bool starved(std::uint32_t cucs, std::size_t bytes) const {
+    auto it = bindings.find(cucs);
+    if (it == bindings.end()) return true;
+    const Binding& b = it->second;
+    return !b.established && !b.permanent && b.credit_bytes < static_cast<std::int64_t>(bytes);
+  }
+  bool is_established(std::uint32_t cucs) const {
+    auto it = bindings.find(cucs);
+    return it != bindings.end() && (it->second.established || it->second.permanent);
   }
 
   // ---- accounting -----------------------------------------------------------------------
@@ -177,13 +328,15 @@ struct Vsm::Impl {
                               to_string(r), detail, from.to_string(), cucs, drop_unlogged[i]);
       drop_logged_s[i] = now_s;
       drop_unlogged[i] = 0;
+    } else {
+      ++stats.log_lines_suppressed;
     }
   }
 
   void refuse(VehicleEntry& ve, std::uint32_t cucs, RefusalReason r, MessageKind k) {
     const auto i = static_cast<std::size_t>(r);
     ++stats.refused[i];
-    ++refusals_by_cucs[cucs][i];
+    if (auto b = bindings.find(cucs); b != bindings.end()) ++b->second.refused[i];
     auto s = ve.sessions.find(cucs);
     if (s != ve.sessions.end()) ++s->second.refused[i];
     ++refusal_unlogged[i];
@@ -194,6 +347,8 @@ struct Vsm::Impl {
                               refusal_unlogged[i]);
       refusal_logged_s[i] = now_s;
       refusal_unlogged[i] = 0;
+    } else {
+      ++stats.log_lines_suppressed;
     }
   }
 
@@ -215,6 +370,7 @@ struct Vsm::Impl {
     auto [it, fresh] = ve.sessions.try_emplace(cucs);
     schedule_dirty = true;
     if (fresh) {
+      ++sessions_open;
       for (const auto& [type, hz] : ve.config.status_rates_hz) {
         it->second.rates_hz[type] = hz;
         it->second.next_due_s[type] = now_s;
@@ -338,7 +494,7 @@ struct Vsm::Impl {
       if (no_level) {
         it->second.granted = LoiSet{};
         emit_to_cucs(cucs, ve.identity.vehicle_id, auth_response(ve, cucs, false));
-        ve.sessions.erase(it);
+        close_session(ve, it);
         return true;
       }
       recompute_grant(ve, cucs, it->second, true);
@@ -347,6 +503,11 @@ struct Vsm::Impl {
     }
 
     const bool override_mode = req.controlled_station_mode == ControlledStationMode::OverrideControl;
+    if (ve.sessions.count(cucs) == 0 && sessions_open >= cfg.max_sessions) {
+      refuse(ve, cucs, RefusalReason::SessionLimit, kind);
+      emit_to_cucs(cucs, ve.identity.vehicle_id, auth_response(ve, cucs, false));
+      return false;
+    }
     Session& s = open_session(ve, cucs);
     bool denied = false;
     if (wants_vehicle) {
@@ -386,11 +547,18 @@ struct Vsm::Impl {
     recompute_grant(ve, cucs, s, want.mask() != 0);
     if (s.granted.mask() == 0) {
       emit_to_cucs(cucs, ve.identity.vehicle_id, auth_response(ve, cucs, false));
-      ve.sessions.erase(cucs);
+      close_session(ve, ve.sessions.find(cucs));
       return !denied;
     }
     emit_to_cucs(cucs, ve.identity.vehicle_id, auth_response(ve, cucs, in_control));
     return !denied;
+  }
+
+  void close_session(VehicleEntry& ve, std::map<std::uint32_t, Session>::iterator it) {
+    if (it == ve.sessions.end()) return;
+    ve.sessions.erase(it);
+    --sessions_open;
+    schedule_dirty = true;
   }
 
   void end_cucs(std::uint32_t cucs, double last_heard_s) {
@@ -407,12 +575,18 @@ struct Vsm::Impl {
       for (auto s = ve.stations.begin(); s != ve.stations.end();) {
         s = s->second.cucs == cucs ? ve.stations.erase(s) : std::next(s);
       }
-      ve.sessions.erase(it);
+      close_session(ve, it);
       ++stats.link_losses;
-      internal::logger().warn("vsm: CUCS 0x{:08X} silent for {:.1f} s: session with vehicle "
-                              "0x{:08X} ended{}",
-                              cucs, now_s - last_heard_s, id,
-                              ev.had_vehicle_control ? " (it had control)" : "");
+      std::uint64_t more = 0;
+      // A line for every session that had control; the others share the rate limit.
+      if (ev.had_vehicle_control || session_end_log.allow(now_s, cfg.log_interval_s, &more)) {
+        internal::logger().warn("vsm: CUCS 0x{:08X} silent for {:.1f} s: session with vehicle "
+                                "0x{:08X} ended{}{}",
+                                cucs, now_s - last_heard_s, id,
+                                ev.had_vehicle_control ? " (it had control)" : "", and_more(more));
+      } else {
+        ++stats.log_lines_suppressed;
+      }
       ve.vehicle->on_link_loss(ev);
     }
   }
@@ -484,8 +658,14 @@ struct Vsm::Impl {
     std::string why;
     if (!validate_mission_item(item, &why)) {
       refuse(ve, cucs, RefusalReason::MissionInvalid, k);
-      internal::logger().warn("vsm: upload to vehicle 0x{:08X} aborted: {} {}",
-                              ve.identity.vehicle_id, to_string(k), why);
+      refusal_alert(ve, cucs, 4400, std::string("MISSION ITEM REFUSED: ") + why);
+      std::uint64_t more = 0;
+      if (mission_log.allow(now_s, cfg.log_interval_s, &more)) {
+        internal::logger().warn("vsm: upload to vehicle 0x{:08X} aborted: {} {}{}",
+                                ve.identity.vehicle_id, to_string(k), why, and_more(more));
+      } else {
+        ++stats.log_lines_suppressed;
+      }
       abort_upload(ve, cucs);
       return false;
     }
@@ -498,6 +678,8 @@ struct Vsm::Impl {
     }
     if (ve.incoming.items.size() >= cfg.max_mission_items) {
       refuse(ve, cucs, RefusalReason::MissionBufferFull, k);
+      refusal_alert(ve, cucs, 4403, "MISSION BUFFER FULL: " + std::to_string(cfg.max_mission_items) +
+                                        " ITEMS");
       abort_upload(ve, cucs);
       return false;
     }
@@ -542,6 +724,7 @@ struct Vsm::Impl {
         }
         if (ve.incoming.items.empty()) {
           refuse(ve, cucs, RefusalReason::NothingToLoad, k);
+          refusal_alert(ve, cucs, 4402, "MISSION REFUSED: NO ITEMS TO LOAD");
           abort_upload(ve, cucs);
           return false;
         }
@@ -551,12 +734,19 @@ struct Vsm::Impl {
         std::string why;
         if (!plan.validate(&why)) {
           refuse(ve, cucs, RefusalReason::MissionInvalid, k);
-          internal::logger().warn("vsm: mission for vehicle 0x{:08X} refused: {}",
-                                  ve.identity.vehicle_id, why);
+          std::uint64_t more = 0;
+          if (mission_log.allow(now_s, cfg.log_interval_s, &more)) {
+            internal::logger().warn("vsm: mission for vehicle 0x{:08X} refused: {}{}",
+                                    ve.identity.vehicle_id, why, and_more(more));
+          } else {
+            ++stats.log_lines_suppressed;
+          }
+          refusal_alert(ve, cucs, 4400, "MISSION REFUSED: " + why);
           mission_status(ve, cucs, MissionTransferStatus::Aborted, 0);
           return false;
         }
         const bool ok = vehicle_result(ve, cucs, ve.vehicle->load_mission(plan), k);
+        if (!ok) refusal_alert(ve, cucs, 4401, "MISSION REFUSED BY THE VEHICLE");
         mission_status(ve, cucs, ok ? MissionTransferStatus::Complete : MissionTransferStatus::Aborted,
                        ok ? 100 : 0);
         return ok;
@@ -815,12 +1005,21 @@ struct Vsm::Impl {
   void refuse_unsupported(VehicleEntry& ve, std::uint32_t cucs, MessageKind k, int warning_id,
                           const std::string& what) {
     refuse(ve, cucs, RefusalReason::ModeNotSupported, k);
+    refusal_alert(ve, cucs, warning_id, what + " NOT SUPPORTED");
+  }
+
+  // The reason of a refusal, as a Caution alert from the VSM to that CUCS (the text is cut to
+  // the #1100 text width).
+  void refusal_alert(VehicleEntry& ve, std::uint32_t cucs, int warning_id, const std::string& text) {
     SubsystemStatusAlert a;
     a.priority = SubsystemState::Caution;
     a.subsystem_id = SubsystemId::VsmStatus;
     a.type = AlertType::ClearableByOperator;
     a.warning_id = warning_id;
-    (void)a.text.assign(what + " NOT SUPPORTED");
+    // Cut to the #1100 text width in use (it holds the terminating NUL).
+    const std::size_t width = std::min<std::size_t>(a.text.capacity(),
+                                                    cfg.codec.edition25.alert_text_bytes - 1);
+    (void)a.text.assign(std::string_view(text).substr(0, width));
     a.persistence_s = 10;
     emit_to_cucs(cucs, ve.identity.vehicle_id, a);
   }
@@ -1030,19 +1229,68 @@ struct Vsm::Impl {
         return;
       }
       end_cucs(cucs, b->second.last_heard_s);  // the old binding had expired: start afresh
-      bindings.erase(b);
+      erase_binding(b);
       b = bindings.end();
     }
-    if (b == bindings.end()) b = bindings.emplace(cucs, Binding{from, now_s}).first;
-    b->second.last_heard_s = now_s;
+    if (b == bindings.end()) {
+      if (bindings.size() >= cfg.max_cucs) {
+        drop(DropReason::TooManyCucs, cucs, from, to_string(k));
+        return;
+      }
+      if (pending >= cfg.max_pending_cucs) {
+        drop(DropReason::TooManyPending, cucs, from, to_string(k));
+        return;
+      }
+      Binding nb;
+      nb.at = from;
+      nb.first_heard_s = now_s;
+      b = bindings.emplace(cucs, nb).first;
+      ++pending;
+    }
+    Binding& bound = b->second;
+    bound.last_heard_s = now_s;
+    // The datagram counts (and earns its bytes) once, whatever the number of its frames.
+    if (std::find(rx_credited.begin(), rx_credited.end(), cucs) == rx_credited.end()) {
+      rx_credited.push_back(cucs);
+      ++bound.datagrams;
+      if (!bound.established && !bound.permanent) {
+        bound.credit_bytes += static_cast<std::int64_t>(rx_bytes);
+      }
+      maybe_establish(cucs, bound);
+    }
 
     if (discovery) {
       ++stats.frames_accepted;
-      for (auto& [id, v] : vehicles) {
-        if (offered_levels(v, cucs).mask() == 0) continue;
-        emit(reply_endpoint(from), id, cucs, vehicle_id_message(v));
+      // A pending CUCS gets the #20s its budget pays for, the next ones at its next request.
+      const bool budgeted = !bound.established && !bound.permanent;
+      const std::size_t n = vehicles.size();
+      std::size_t start = budgeted ? bound.discovery_next % std::max<std::size_t>(n, 1) : 0;
+      std::size_t i = 0;
+      auto v = vehicles.begin();
+      std::advance(v, static_cast<std::ptrdiff_t>(start));
+      for (; i < n; ++i, ++v) {
+        if (v == vehicles.end()) v = vehicles.begin();
+        if (offered_levels(v->second, cucs).mask() == 0) continue;
+        const std::uint64_t withheld = stats.frames_withheld;
+        emit(reply_endpoint(from), v->first, cucs, vehicle_id_message(v->second), &bound);
+        if (stats.frames_withheld != withheld) break;
       }
+      if (budgeted) bound.discovery_next = (start + i) % std::max<std::size_t>(n, 1);
       return;
+    }
+    if (mission_kind(k)) {
+      // A duplicated or late mission datagram would re-run an exchange the CUCS has moved past
+      // (a second Load of half a plan): dropped, for a CUCS whose instance IDs count up.
+      const std::size_t i = m.index();
+      std::uint8_t& st = bound.rx_state[i];
+      std::uint32_t& last = bound.rx_instance[i];
+      if (st == 2 && h.instance_id <= last) {
+        drop(DropReason::Replayed, cucs, from, to_string(k));
+        return;
+      }
+      if (st == 1 && h.instance_id > last) st = 2;
+      if (st == 0) st = 1;
+      if (st == 1 || h.instance_id > last) last = h.instance_id;
     }
     if (!dispatch(*ve, cucs, h, m, from)) return;
     ++stats.frames_accepted;
@@ -1063,6 +1311,13 @@ struct Vsm::Impl {
   void handle_datagram(std::span<const std::uint8_t> d, const Endpoint& from, double now) {
     now_s = now;
     ++stats.datagrams_in;
+    stats.bytes_in += d.size();
+    if (!admit_source(from)) {
+      drop(DropReason::RateLimited, 0, from, "datagram rate of a source that is not established");
+      return;
+    }
+    rx_bytes = d.size();
+    rx_credited.clear();
     codec->decode_datagram(d, rx_header, rx_message,
                            [&](const FrameResult& r, const Header& h, const Message& m) {
                              if (!r.ok()) {
@@ -1083,7 +1338,19 @@ struct Vsm::Impl {
       --budget;
     }
     if (!s.download_active) return;
+    // Each datagram of a download ends with its #900 (In Progress or Complete), whose Message
+    // Instance IDs count up by one for this CUCS: a client that sees them all, in order, has
+    // every item, in order (items of a lost datagram leave a gap in the #900 IDs).
+    auto bit = bindings.find(cucs);
+    if (bit == bindings.end()) return;
+    const Endpoint to = reply_endpoint(bit->second.at);
+    if (auto ob = outbox.find(to); ob != outbox.end()) flush(to, ob->second);
+    std::size_t bytes = 0;
+    constexpr std::size_t kStatusFrameBytes = 30 + 18 + 4;  // #900
     while (budget > 0 && !s.download_queue.empty()) {
+      const std::size_t n = encoded_size(s.download_queue.front());
+      if (bytes != 0 && bytes + n + kStatusFrameBytes > kMaxDatagramBytes) break;
+      bytes += n;
       emit_to_cucs(cucs, ve.identity.vehicle_id, s.download_queue.front());
       s.download_queue.pop_front();
       ++s.download_sent;
@@ -1096,6 +1363,7 @@ struct Vsm::Impl {
       mission_status(ve, cucs, MissionTransferStatus::InProgress,
                      static_cast<std::uint8_t>(100 * s.download_sent / s.download_total));
     }
+    if (auto ob = outbox.find(to); ob != outbox.end()) flush(to, ob->second);
   }
 
   void poll(double now) {
@@ -1109,7 +1377,11 @@ struct Vsm::Impl {
     }
     for (const auto& [cucs, heard] : expired) {
       end_cucs(cucs, heard);
-      bindings.erase(cucs);
+      if (auto b = bindings.find(cucs); b != bindings.end()) erase_binding(b);
+    }
+    // Pending CUCS become established with time as well as with datagrams.
+    if (pending != 0) {
+      for (auto& [cucs, b] : bindings) maybe_establish(cucs, b);
     }
     // Alerts go out as soon as the vehicle raises them.
     for (auto& [id, ve] : vehicles) {
@@ -1134,8 +1406,19 @@ struct Vsm::Impl {
       for (auto& [id, ve] : vehicles) {
         for (auto& [cucs, s] : ve.sessions) {
           if (!s.granted.has(2)) continue;
-          pump_transfers(ve, cucs, s);
-          if (!s.field_queue.empty() || s.download_active) next = now_s;  // more to pump
+          auto bit = bindings.find(cucs);
+          if (bit == bindings.end()) continue;
+          const Binding& bd = bit->second;
+          const bool trusted = bd.established || bd.permanent;
+          // Transfers wait until the CUCS is established (they are many frames).
+          if (trusted) {
+            pump_transfers(ve, cucs, s);
+            if (!s.field_queue.empty() || s.download_active) next = now_s;  // more to pump
+          }
+          // Status only to a CUCS that keeps its session alive.
+          const bool quiet = !bd.permanent &&
+                             now_s - bd.last_heard_s > std::min(cfg.status_silence_s,
+                                                                cfg.cucs_timeout_s);
           for (auto& [type, hz] : s.rates_hz) {
             if (hz <= 0.0) continue;
             double& due = s.next_due_s[type];
@@ -1145,7 +1428,14 @@ struct Vsm::Impl {
                 continue;
               }
               --budget;
-              send_status(ve, cucs, type);
+              // A pending CUCS without budget or a quiet one: skip this report (not queued).
+              if (quiet) {
+                // not sent: the CUCS stopped keeping its session alive
+              } else if (starved(cucs, 48)) {
+                ++stats.frames_withheld;
+              } else {
+                send_status(ve, cucs, type);
+              }
               due += 1.0 / hz;
               if (due <= now_s) due = now_s + 1.0 / hz;
             }
@@ -1179,6 +1469,10 @@ const char* to_string(DropReason r) {
     case DropReason::WrongVsmId: return "WrongVsmId";
     case DropReason::SpoofedSource: return "SpoofedSource";
     case DropReason::NotHandled: return "NotHandled";
+    case DropReason::RateLimited: return "RateLimited";
+    case DropReason::TooManyCucs: return "TooManyCucs";
+    case DropReason::TooManyPending: return "TooManyPending";
+    case DropReason::Replayed: return "Replayed";
   }
   return "unnamed";
 }
@@ -1198,6 +1492,7 @@ const char* to_string(RefusalReason r) {
     case RefusalReason::MissionBufferFull: return "MissionBufferFull";
     case RefusalReason::NothingToLoad: return "NothingToLoad";
     case RefusalReason::ControlDenied: return "ControlDenied";
+    case RefusalReason::SessionLimit: return "SessionLimit";
   }
   return "unnamed";
 }
@@ -1230,6 +1525,23 @@ bool VsmConfig::is_valid(std::string* error) const {
   if (max_mission_items == 0) return bad("max_mission_items must be >= 1");
   if (!std::isfinite(max_rate_hz) || max_rate_hz <= 0.0) {
     return bad("max_rate_hz must be finite and > 0");
+  }
+  if (max_cucs == 0) return bad("max_cucs must be >= 1");
+  if (max_sessions == 0) return bad("max_sessions must be >= 1");
+  if (max_sources == 0) return bad("max_sources must be >= 1");
+  if (!std::isfinite(establish_s) || establish_s < 0.0 || establish_s > 3600.0) {
+    return bad("establish_s must be 0..3600");
+  }
+  for (auto [v, name] : {std::pair{source_rate_hz, "source_rate_hz"},
+                         std::pair{global_rate_hz, "global_rate_hz"}}) {
+    if (!std::isfinite(v) || v <= 0.0) return bad((std::string(name) + " must be finite and > 0").c_str());
+  }
+  for (auto [v, name] : {std::pair{source_burst, "source_burst"},
+                         std::pair{global_burst, "global_burst"}}) {
+    if (!std::isfinite(v) || v < 1.0) return bad((std::string(name) + " must be finite and >= 1").c_str());
+  }
+  if (!std::isfinite(status_silence_s) || status_silence_s <= 0.0) {
+    return bad("status_silence_s must be finite and > 0");
   }
   std::string why;
   if (!codec.is_valid(&why)) {
@@ -1309,7 +1621,13 @@ void Vsm::add_static_monitor(std::uint32_t vehicle_id, std::uint32_t cucs_id, co
     throw Error("add_static_monitor: CUCS ID must not be 0 or broadcast");
   }
   impl_->now_s = now_s;
-  impl_->bindings[cucs_id] = Binding{at, now_s, true};
+  if (auto b = impl_->bindings.find(cucs_id); b != impl_->bindings.end()) impl_->erase_binding(b);
+  Binding nb;
+  nb.at = at;
+  nb.last_heard_s = now_s;
+  nb.first_heard_s = now_s;
+  nb.permanent = true;
+  impl_->bindings.emplace(cucs_id, nb);
   Session& s = impl_->open_session(it->second, cucs_id);
   s.granted.add(2);
 }
@@ -1344,10 +1662,14 @@ const Mission* Vsm::incoming_mission(std::uint32_t vehicle_id) const {
 }
 
 std::array<std::uint64_t, kRefusalReasonCount> Vsm::refusals_for(std::uint32_t cucs_id) const {
-  auto it = impl_->refusals_by_cucs.find(cucs_id);
-  return it == impl_->refusals_by_cucs.end() ? std::array<std::uint64_t, kRefusalReasonCount>{}
-                                             : it->second;
+  auto it = impl_->bindings.find(cucs_id);
+  return it == impl_->bindings.end() ? std::array<std::uint64_t, kRefusalReasonCount>{}
+                                     : it->second.refused;
 }
+
+std::size_t Vsm::cucs_count() const { return impl_->bindings.size(); }
+std::size_t Vsm::pending_cucs_count() const { return impl_->pending; }
+std::size_t Vsm::tracked_source_count() const { return impl_->sources.size(); }
 
 std::size_t Vsm::session_count() const {
   std::size_t n = 0;

@@ -255,7 +255,7 @@ TEST_CASE("several CUCS and several vehicles at once: each controls its own", "[
 }
 
 TEST_CASE("a CUCS silent past the timeout loses control and the vehicle hears of it", "[vsm]") {
-  vsm::VsmConfig cfg;
+  vsm::VsmConfig cfg = immediate_config();
   cfg.cucs_timeout_s = 2.0;
   Rig rig(cfg);
   auto& a = rig.add_cucs(kA);
@@ -297,7 +297,7 @@ TEST_CASE("a CUCS silent past the timeout loses control and the vehicle hears of
 TEST_CASE("authorised CUCS list limits who may be granted what", "[vsm]") {
   vsm::VehicleConfig vc;
   vc.authorised_cucs[kA] = levels({2});
-  Rig rig(vsm::VsmConfig{}, vc);
+  Rig rig(immediate_config(), vc);
   auto& a = rig.add_cucs(kA);
   auto& b = rig.add_cucs(kB);
   rig.authorise(a, kV1, levels({2, 4}));
@@ -315,7 +315,7 @@ TEST_CASE("authorised CUCS list limits who may be granted what", "[vsm]") {
 }
 
 TEST_CASE("reply_port sends answers to a fixed port of the sender's address", "[vsm]") {
-  vsm::VsmConfig cfg;
+  vsm::VsmConfig cfg = immediate_config();
   cfg.reply_port = 4587;
   Rig rig(cfg);
   auto listener = rig.net.attach(vsm::Endpoint::parse("10.0.1.1:4587"));

@@ -179,7 +179,7 @@ TEST_CASE("a loiter type the vehicle lacks (Hover on a fixed wing) is refused cl
   REQUIRE_FALSE(caps.supports(vsm::LoiterType::Hover));
   REQUIRE(vsm::SimpleVehicle::default_capabilities().supports(vsm::LoiterType::Hover));  // empty = all
   vsm::SimpleVehicle v{vsm::SimpleVehicle::default_identity(kV1), caps};
-  vsm::VsmConfig cfg;
+  vsm::VsmConfig cfg = immediate_config();
   cfg.vsm_id = kVsmId;
   vsm::Vsm core{cfg, *vsm_t};
   core.add_vehicle(v, {});

@@ -62,7 +62,7 @@ TEST_CASE("next_deadline_s: infinite with no session, now after input, then the 
   vc1.status_rates_hz = {{101, 10.0}, {104, 2.0}};
   vsm::VehicleConfig vc2;
   vc2.status_rates_hz = {};
-  Rig rig({}, vc1, vc2);
+  Rig rig(immediate_config(), vc1, vc2);
   const double t0 = rig.t;
   rig.vsm->poll(t0);
   CHECK(std::isinf(rig.vsm->next_deadline_s()));
@@ -141,7 +141,7 @@ TEST_CASE("status_messages_per_poll spreads a burst over polls and every due rep
   vsm::VehicleConfig vc2;
   vc2.status_rates_hz = {};
   SECTION("budget 1: one report per poll, the deadline stays 'now' until all three are out") {
-    vsm::VsmConfig c;
+    vsm::VsmConfig c = immediate_config();
     c.status_messages_per_poll = 1;
     Rig rig(c, vc1, vc2);
     const double t0 = rig.t;
@@ -157,7 +157,7 @@ TEST_CASE("status_messages_per_poll spreads a burst over polls and every due rep
     CHECK(rig.vsm->next_deadline_s() == Approx(t0 + 0.1).margin(1e-9));
   }
   SECTION("default (0 = no limit): one poll sends all three") {
-    Rig rig({}, vc1, vc2);
+    Rig rig(immediate_config(), vc1, vc2);
     const double t0 = rig.t;
     rig.vsm->handle_datagram(monitor_request(kV1), kCucsAt, t0);
     rig.vsm_transport->clear_sent_log();
@@ -210,7 +210,7 @@ TEST_CASE("service_wait over UDP: a command from a CUCS reaches the vehicle in t
   vsm::UdpTransport vsm_udp{o};
   vsm::UdpTransport cucs_udp{o};
   vsm::set_log_level(vsm::LogLevel::Off);
-  vsm::VsmConfig cfg;
+  vsm::VsmConfig cfg = immediate_config();
   vsm::Vsm core{cfg, vsm_udp};
   vsm::SimpleVehicle v{vsm::SimpleVehicle::default_identity(kV1)};
   core.add_vehicle(v, {});

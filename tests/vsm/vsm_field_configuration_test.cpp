@@ -33,7 +33,7 @@ vsm::VehicleConfig with_table() {
 
 struct FieldRig : Rig {
   vsm::CucsClient& a;
-  explicit FieldRig(vsm::VsmConfig c = {}) : Rig(c, with_table()), a(add_cucs(kA)) {
+  explicit FieldRig(vsm::VsmConfig c = immediate_config()) : Rig(c, with_table()), a(add_cucs(kA)) {
     authorise(a, kV1, levels({2}));
   }
   const std::vector<vsm::Message>& got() const { return a.vehicle(kV1)->field_configuration; }
@@ -161,7 +161,7 @@ TEST_CASE("LOI requests answer every field of that level, data link answers noth
 }
 
 TEST_CASE("abort stops a field configuration transfer in progress", "[vsm]") {
-  vsm::VsmConfig cfg;
+  vsm::VsmConfig cfg = immediate_config();
   cfg.transfer_messages_per_poll = 1;
   FieldRig rig(cfg);
   (void)rig.a.request_field_configuration(kV1, vsm::FieldConfigurationRequestType::Loi4, rig.t);

@@ -125,11 +125,14 @@ TEST_CASE("a million random bytes in 10000 datagrams change no state", "[vsm]") 
   }
   rig.check_unchanged();
   CHECK(rig.vsm->stats().datagrams_in >= n);
-  CHECK(rig.dropped(DropReason::Malformed) >= n);  // every datagram had at least one bad frame
+  // Every datagram had at least one bad frame, or was over the attacker's rate limit (all
+  // 5000 of its datagrams arrive at the same instant: its burst of 400 is decoded).
+  CHECK(rig.dropped(DropReason::RateLimited) == 5000 - 400);
+  CHECK(rig.dropped(DropReason::Malformed) + rig.dropped(DropReason::RateLimited) >= n);
 }
 
 TEST_CASE("drops are logged once per reason per interval", "[vsm]") {
-  vsm::VsmConfig cfg;
+  vsm::VsmConfig cfg = immediate_config();
   cfg.log_interval_s = 10.0;
   Rig rig(cfg);
   std::vector<std::string> lines;
@@ -155,7 +158,7 @@ TEST_CASE("VSM settings are validated with a message naming the option", "[vsm]"
   using Catch::Matchers::Contains;
   vsm::InMemoryNetwork net;
   auto t = net.attach(vsm::Endpoint::parse("10.0.0.1:1"));
-  vsm::VsmConfig c;
+  vsm::VsmConfig c = immediate_config();
   c.cucs_timeout_s = 0.0;
   REQUIRE_THROWS_WITH(vsm::Vsm(c, *t), Contains("cucs_timeout_s"));
   c = {};

@@ -66,7 +66,7 @@ struct MissionRig : Rig {
   vsm::CucsClient& a;
   vsm::CucsClient& b;
   std::vector<vsm::MissionUploadDownloadStatus> statuses_a;
-  explicit MissionRig(vsm::VsmConfig c = {}) : Rig(c), a(add_cucs(kA)), b(add_cucs(kB)) {
+  explicit MissionRig(vsm::VsmConfig c = immediate_config()) : Rig(c), a(add_cucs(kA)), b(add_cucs(kB)) {
     authorise(a, kV1, levels({2, 4}));
     authorise(b, kV1, levels({2}));
     a.set_message_handler([this](const vsm::Header&, const vsm::Message& m) {
@@ -112,7 +112,7 @@ TEST_CASE("a mission upload with every item type loads, becomes current and down
     CHECK(c.vehicle(kV1)->identity->mission_id.view() == "DEMO-1");
   }
   SECTION("the download is paced and reports percent complete") {
-    vsm::VsmConfig cfg;
+    vsm::VsmConfig cfg = immediate_config();
     cfg.transfer_messages_per_poll = 2;
     MissionRig paced(cfg);
     paced.upload(m);
@@ -127,7 +127,7 @@ TEST_CASE("a mission upload with every item type loads, becomes current and down
     CHECK(paced.a.vehicle(kV1)->downloaded == m);
   }
   SECTION("cancel stops a paced download") {
-    vsm::VsmConfig cfg;
+    vsm::VsmConfig cfg = immediate_config();
     cfg.transfer_messages_per_poll = 2;
     MissionRig paced(cfg);
     paced.upload(m);
@@ -140,7 +140,14 @@ TEST_CASE("a mission upload with every item type loads, becomes current and down
     const auto* view = paced.b.vehicle(kV1);
     CHECK_FALSE(view->download_complete);
     CHECK(view->mission_status->status == MissionTransferStatus::Aborted);
-    CHECK(view->downloaded.items.size() == 2);  // of 8: one poll of 2 before the cancel landed
+    // 2 of 8 items came before the cancel landed: a partial download is never the mission.
+    CHECK(view->downloaded.items.empty());
+    // The Aborted answers a Cancel sent behind the client's back: the download is incomplete
+    // and fails at the client's retry timeout (one attempt in this rig).
+    CHECK(view->download_outcome.state == vsm::TransferState::InProgress);
+    paced.step(250);
+    CHECK(view->download_outcome.state == vsm::TransferState::Failed);
+    CHECK(view->download_outcome.reason.find("no complete answer within 2.0 s") == 0);
     CHECK(paced.v1.current_mission() == m);     // a download cancel touches nothing
   }
   SECTION("single waypoint download returns that waypoint's items") {
@@ -226,7 +233,7 @@ TEST_CASE("mission upload from a CUCS without control is refused and stores noth
 }
 
 TEST_CASE("the incoming buffer is bounded", "[vsm]") {
-  vsm::VsmConfig cfg;
+  vsm::VsmConfig cfg = immediate_config();
   cfg.max_mission_items = 4;
   MissionRig rig(cfg);
   rig.upload(demo_mission(5));

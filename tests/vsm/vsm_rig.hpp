@@ -36,6 +36,16 @@ inline vsm::StationSet stations(std::initializer_list<int> l) {
   return s;
 }
 
+/// A VsmConfig whose CUCS are established at their first datagram (no byte budget while
+/// pending): the functional tests of authorisation, commands, missions and status use it; the
+/// bounds themselves are tested with the defaults (vsm_bounds_test.cpp).
+inline vsm::VsmConfig immediate_config() {
+  vsm::VsmConfig c;
+  c.establish_datagrams = 1;
+  c.establish_s = 0.0;
+  return c;
+}
+
 struct Rig {
   double t{1.8e9};
   vsm::InMemoryNetwork net;
@@ -48,7 +58,7 @@ struct Rig {
   std::vector<std::unique_ptr<vsm::InMemoryTransport>> transports;
   std::vector<std::unique_ptr<vsm::CucsClient>> clients;
 
-  explicit Rig(vsm::VsmConfig c = vsm::VsmConfig{}, vsm::VehicleConfig vc1 = {},
+  explicit Rig(vsm::VsmConfig c = immediate_config(), vsm::VehicleConfig vc1 = {},
                vsm::VehicleConfig vc2 = {})
       : config(c) {
     vsm::set_log_level(vsm::LogLevel::Off);  // the log test turns it back on with a sink
@@ -65,6 +75,9 @@ struct Rig {
     vsm::CucsClientConfig cc;
     cc.cucs_id = id;
     cc.vsm = vsm_at;
+    // One try per transfer: these tests count the VSM's answers to each exchange (the retries
+    // are tested through the lossy link, tests/system/vsm_netfault_test.cpp).
+    cc.transfer_attempts = 1;
     clients.push_back(std::make_unique<vsm::CucsClient>(cc, *transports.back()));
     return *clients.back();
   }

@@ -169,7 +169,7 @@ TEST_CASE("an Edition 3 VSM streams the Ed 3 status messages to a static monitor
   vsm::InMemoryNetwork net;
   auto vsm_t = net.attach(vsm::Endpoint::parse("10.0.0.1:4586"));
   auto cucs_t = net.attach(vsm::Endpoint::parse("10.0.1.1:4587"));
-  vsm::VsmConfig cfg;
+  vsm::VsmConfig cfg = immediate_config();
   cfg.edition = vsm::Edition::Edition3;
   cfg.cucs_timeout_s = 1.0;
   vsm::Vsm core{cfg, *vsm_t};

@@ -66,6 +66,15 @@ std::vector<int> levels_of(vsm::LoiSet s) {
   return out;
 }
 
+py::dict outcome_dict(const vsm::TransferOutcome& o) {
+  py::dict d;
+  d["state"] = vsm::to_string(o.state);
+  d["attempts"] = o.attempts;
+  d["verified"] = o.verified;
+  d["reason"] = o.reason;
+  return d;
+}
+
 /// The CUCS: a UDP socket and a vsm::CucsClient on it.
 struct PyCucs {
   std::unique_ptr<vsm::UdpTransport> udp;
@@ -760,7 +769,37 @@ Example:
             const VehicleView* v = c.client->vehicle(id);
             return v != nullptr && v->upload_complete;
           },
-          py::arg("vehicle_id"), "True when the last upload ended with #900 Complete.")
+          py::arg("vehicle_id"), "True when the last upload is complete: #900 Complete and, by "
+          "default, downloaded back identical (see upload_outcome()).")
+      .def(
+          "upload_outcome",
+          [](const PyCucs& c, std::uint32_t id) { return outcome_dict(c.view(id, "upload_outcome").upload_outcome); },
+          py::arg("vehicle_id"),
+          "How the last upload stands: {'state': 'None'|'InProgress'|'Complete'|'Failed', "
+          "'attempts': int, 'verified': bool, 'reason': str} (reason says why it failed or was "
+          "repeated; see vsm::TransferOutcome).")
+      .def(
+          "download_outcome",
+          [](const PyCucs& c, std::uint32_t id) {
+            return outcome_dict(c.view(id, "download_outcome").download_outcome);
+          },
+          py::arg("vehicle_id"),
+          "How the last download stands, as upload_outcome(); downloaded() holds the mission "
+          "only when this is Complete.")
+      .def(
+          "link_state",
+          [](const PyCucs& c, std::uint32_t id, std::optional<double> t) {
+            const VehicleView& v = c.view(id, "link_state");
+            py::dict d;
+            d["state"] = vsm::to_string(v.link);
+            d["age_s"] = v.data_age_s(now_or(t));
+            d["losses"] = v.link_losses;
+            return d;
+          },
+          py::arg("vehicle_id"), py::arg("now_s") = py::none(),
+          "The link to a vehicle as the client sees it: {'state': 'Unknown'|'Up'|'Lost', 'age_s': "
+          "age of the last data [s], 'losses': int}. Lost after CucsClient's session timeout "
+          "(the VSM's, 5 s): control is then over until the next request_loi().")
       .def(
           "mission_status",
           [](const PyCucs& c, std::uint32_t id) -> py::object {
@@ -781,7 +820,7 @@ Example:
             const VehicleView* v = c.client->vehicle(id);
             return v != nullptr && v->download_complete;
           },
-          py::arg("vehicle_id"), "True when the last download ended with #900 Complete.")
+          py::arg("vehicle_id"), "True when the last download is whole (see download_outcome()).")
       .def(
           "downloaded",
           [](const PyCucs& c, std::uint32_t id) { return c.view(id, "downloaded").downloaded; },

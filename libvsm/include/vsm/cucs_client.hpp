@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -40,13 +41,54 @@ namespace vsm {
 /// | vsm_id               | U4          |      | 0xFFFFFFFF  | VSM ID put in #1 (broadcast = any)   |
 /// | codec                | CodecConfig |      | defaults    | Ed 2.5 codec options                 |
 /// | keepalive_interval_s | double      | s    | 1           | keep-alive period (0 = none)         |
+/// | discovery_retry_interval_s | double | s   | 0.25        | discover() repeats its #1 this often until a Vehicle ID arrives ... |
+/// | discovery_retry_for_s | double     | s    | 5           | ... for at most this long (0 = once) |
+/// | transfer_retry_s     | double      | s    | 2           | a mission transfer without progress this long is tried again (> 0) |
+/// | transfer_attempts    | int         |      | 5           | tries of one upload or download before it fails (>= 1) |
+/// | verify_upload        | bool        |      | true        | an upload counts as complete only when a download gives the same mission back |
+/// | vsm_numbers_frames   | bool        |      | true        | the VSM's Message Instance IDs count up by one per CUCS and message type, and each download datagram ends with its #900 (libvsm's Vsm does both): transfers are checked for lost, duplicated and reordered datagrams. false: accepted as they come (VehicleView::TransferOutcome::verified false) |
+/// | session_timeout_s    | double      | s    | 5           | the VSM's session timeout (VsmConfig::cucs_timeout_s): a vehicle silent this long is shown as link lost, its session as ended (> 0) |
 struct CucsClientConfig {
   std::uint32_t cucs_id{0x0700FF01u};
   Endpoint vsm{0x7F000001u, 4586};
   std::uint32_t vsm_id{kBroadcastId};
   CodecConfig codec;
   double keepalive_interval_s{1.0};
+  double discovery_retry_interval_s{0.25};
+  double discovery_retry_for_s{5.0};
+  double session_timeout_s{5.0};
+  double transfer_retry_s{2.0};
+  int transfer_attempts{5};
+  bool verify_upload{true};
+  bool vsm_numbers_frames{true};
 };
+
+/// How a mission transfer (upload or download) ended.
+enum class TransferState : std::uint8_t {
+  None,        ///< None requested.
+  InProgress,  ///< Being tried (see TransferOutcome::attempts).
+  Complete,    ///< Whole: every item, in order, once (verified unless vsm_numbers_frames is false).
+  Failed       ///< Given up or refused: TransferOutcome::reason says why.
+};
+/// @return the enumerator name.
+const char* to_string(TransferState s);
+
+/// The outcome of the last upload or download of a vehicle.
+struct TransferOutcome {
+  TransferState state{TransferState::None};  ///< Where it stands.
+  int attempts{0};        ///< Tries so far (each a full exchange).
+  bool verified{false};   ///< Complete and checked (numbered frames; upload: downloaded back).
+  std::string reason;     ///< Why it failed, or why the last try was repeated.
+};
+
+/// The link to a vehicle as the client sees it.
+enum class LinkState : std::uint8_t {
+  Unknown,  ///< Nothing heard from the vehicle yet.
+  Up,       ///< Heard within CucsClientConfig::session_timeout_s.
+  Lost      ///< Silent for longer: the VSM has (or will have) ended the session; data are stale.
+};
+/// @return the enumerator name.
+const char* to_string(LinkState s);
 
 /// Direction of the mission transfer a vehicle view is following.
 enum class MissionTransfer : std::uint8_t { None, Uploading, Downloading };
@@ -68,7 +110,16 @@ struct VehicleView {
   /// (#20) the VSM sends ahead of them.
   Mission downloaded;
   bool download_complete{false};  ///< The last download ended with #900 Complete.
-  bool upload_complete{false};    ///< The last upload ended with #900 Complete.
+  bool upload_complete{false};    ///< The last upload is complete (see upload_outcome).
+  TransferOutcome upload_outcome;    ///< The last upload.
+  TransferOutcome download_outcome;  ///< The last download (not the upload's check).
+  double last_heard_s{-1.0};      ///< Time [s] (poll clock) of the last frame from it; < 0: never.
+  LinkState link{LinkState::Unknown};  ///< Link state, updated by poll().
+  std::uint64_t link_losses{0};   ///< Times the link went Up -> Lost.
+  /// @return the age [s] of what was last heard at time now_s (infinity when nothing was).
+  [[nodiscard]] double data_age_s(double now_s) const {
+    return last_heard_s < 0.0 ? std::numeric_limits<double>::infinity() : now_s - last_heard_s;
+  }
   /// @return the last message of type T, or null (valid until the next poll()).
   template <class T>
   [[nodiscard]] const T* get() const {
@@ -115,11 +166,20 @@ class CucsClient {
   /// @return the first failed encode, or Ok.
   EncodeResult send_all(std::uint32_t vehicle_id, const std::vector<Message>& messages,
                         double now_s);
-  /// Upload a mission: every item in order, then #800 Load Mission with its ID. The outcome
-  /// arrives as #900 (VehicleView::upload_complete / mission_status).
+  /// Upload a mission: #800 Cancel (which empties the VSM's incoming buffer), every item in
+  /// order, then #800 Load Mission with its ID. The outcome is VehicleView::upload_outcome:
+  /// Complete once the VSM answered #900 Complete and (verify_upload) a download gave the same
+  /// mission back; an exchange without an answer within transfer_retry_s, a refusal that may
+  /// come from a lost item, or a different mission back is tried again, up to
+  /// transfer_attempts; a loiter type or mode the vehicle lacks (its NOT SUPPORTED alert) fails
+  /// at once. Failed says why (the VSM's alert text when it sent one).
   EncodeResult upload_mission(std::uint32_t vehicle_id, const Mission& mission, double now_s);
   /// Request the current mission (#800 Download Mission); items collect in
-  /// VehicleView::downloaded until #900 Complete.
+  /// VehicleView::downloaded, which is set only when the download is whole
+  /// (VehicleView::download_outcome Complete: the Vehicle ID with the Mission ID and every
+  /// datagram up to #900 Complete, checked by their #900 instance IDs, duplicates dropped, order
+  /// restored). A lost datagram or no answer within transfer_retry_s: requested again, up to
+  /// transfer_attempts, then Failed with the reason.
   EncodeResult download_mission(std::uint32_t vehicle_id, double now_s);
   /// Request the items of one waypoint (#800 Download Single Waypoint).
   EncodeResult download_waypoint(std::uint32_t vehicle_id, std::uint16_t waypoint_number,
@@ -140,7 +200,10 @@ class CucsClient {
   [[nodiscard]] const VehicleView* vehicle(std::uint32_t vehicle_id) const;
   /// Forget what was received for a vehicle (alerts, counts, field configuration, acks).
   void clear_received(std::uint32_t vehicle_id);
-  /// @return true when the last #21 for this vehicle says we control it (LOI 4 or 5 granted).
+  /// @return true when the last #21 for this vehicle says we control it (LOI 4 or 5 granted)
+  ///         and the link is not Lost (once the vehicle has been silent for
+  ///         CucsClientConfig::session_timeout_s, the VSM has ended the session: the grant is
+  ///         cleared and keep-alives stop until the next request_loi()).
   [[nodiscard]] bool in_control(std::uint32_t vehicle_id) const;
   /// @return the decode counters of received datagrams.
   [[nodiscard]] const DecodeStats& decode_stats() const;

@@ -118,6 +118,34 @@ namespace vsm {
 /// | max_mission_items      | size      |      | 1000        | incoming buffer capacity (>= 1)      |
 /// | max_rate_hz            | double    | Hz   | 50          | highest status rate a CUCS may schedule |
 /// | status_messages_per_poll | size    |      | 0           | scheduled status messages sent per poll (0 = all that are due); the rest go in the next polls, so a loop handles datagrams between parts of a burst |
+/// | max_cucs               | size      |      | 64          | CUCS IDs known at once (pending, established, static); a new one beyond it is dropped (TooManyCucs) |
+/// | max_pending_cucs       | size      |      | 16          | CUCS not yet established (see below); a new one beyond it is dropped (TooManyPending) |
+/// | max_sessions           | size      |      | 4096        | sessions (CUCS, vehicle) at once; an authorisation beyond it is refused (SessionLimit) |
+/// | establish_datagrams    | size      |      | 3           | datagrams a CUCS must send, ...          |
+/// | establish_s            | double    | s    | 1.5         | ... over at least this time, to be established (>= 0) |
+/// | source_rate_hz         | double    | Hz   | 200         | datagrams per second accepted from one address:port that is not an established CUCS (> 0) |
+/// | source_burst           | double    |      | 400         | burst of the same (>= 1) |
+/// | global_rate_hz         | double    | Hz   | 5000        | the same for all such sources together (> 0) |
+/// | global_burst           | double    |      | 10000       | burst of the same (>= 1) |
+/// | max_sources            | size      |      | 1024        | sources whose rate is tracked; a new one beyond it (none idle) is dropped |
+/// | status_silence_s       | double    | s    | 2.5         | periodic status goes only to a CUCS heard within this time (and the session timeout); > 0 |
+///
+/// Bounds and amplification (issue 16). A CUCS is *pending* from its first datagram until it
+/// has sent establish_datagrams datagrams spanning establish_s (an ordinary CUCS does so with its
+/// request and the keep-alives of the next two seconds), then *established* until its session
+/// times out. A pending CUCS earns a byte budget of exactly the bytes it sent; every frame sent to
+/// it (the #21 answer, discovery's #20s, #900, status) is paid from it and withheld when the
+/// budget is short (VsmStats::frames_withheld), and queued transfers (field configuration,
+/// download) wait until it is established. So an unknown or unauthorised CUCS, or a flood of
+/// fresh IDs from a forged address, never gets more bytes back than it sent. An established CUCS
+/// gets its status at the rates it asked for while it keeps the session alive (status stops
+/// after status_silence_s of silence, the session after cucs_timeout_s): the rate of what a
+/// monitor receives is what the protocol asks of a monitor, and it is bounded by max_cucs.
+/// Datagrams from a source that is not the bound address of an established CUCS pass per-source
+/// and global token buckets first (DropReason::RateLimited); an established CUCS's datagrams
+/// are never rate-limited, so a flood does not take the controlling CUCS's session or its
+/// telemetry. Per-CUCS state (bindings, refusal counters, sessions) is erased when the session
+/// ends, so fresh IDs do not grow memory.
 struct VsmConfig {
   std::uint32_t vsm_id{0x07000001u};
   std::uint32_t data_link_id{0};
@@ -130,6 +158,17 @@ struct VsmConfig {
   std::size_t max_mission_items{1000};
   double max_rate_hz{50.0};
   std::size_t status_messages_per_poll{0};
+  std::size_t max_cucs{64};
+  std::size_t max_pending_cucs{16};
+  std::size_t max_sessions{4096};
+  std::size_t establish_datagrams{3};
+  double establish_s{1.5};
+  double source_rate_hz{200.0};
+  double source_burst{400.0};
+  double global_rate_hz{5000.0};
+  double global_burst{10000.0};
+  std::size_t max_sources{1024};
+  double status_silence_s{2.5};
   /// @param error receives the first bad option (may be null). @return true when valid.
   [[nodiscard]] bool is_valid(std::string* error) const;
 };
@@ -157,9 +196,15 @@ enum class DropReason : std::uint8_t {
   UnknownVehicle,  ///< No vehicle with that ID behind this VSM.
   WrongVsmId,      ///< #1 naming another VSM.
   SpoofedSource,   ///< A CUCS ID heard from an address other than its bound one.
-  NotHandled       ///< A message the VSM does not act on (e.g. #1201, #1203).
+  NotHandled,      ///< A message the VSM does not act on (e.g. #1201, #1203).
+  RateLimited,     ///< Over the per-source or global rate (not from an established CUCS).
+  TooManyCucs,     ///< A new CUCS ID while VsmConfig::max_cucs are known.
+  TooManyPending,  ///< A new CUCS ID while VsmConfig::max_pending_cucs are pending.
+  Replayed         ///< A mission frame (#800-#806) whose Message Instance ID is not above the
+                   ///< last of its type from that CUCS, once that CUCS was seen counting up
+                   ///< (a duplicated or late datagram).
 };
-inline constexpr std::size_t kDropReasonCount = 7;  ///< Number of DropReason values.
+inline constexpr std::size_t kDropReasonCount = 11;  ///< Number of DropReason values.
 /// @return the enumerator name.
 const char* to_string(DropReason r);
 
@@ -177,9 +222,10 @@ enum class RefusalReason : std::uint8_t {
   MissionInvalid,       ///< An upload item or the whole plan failed validation.
   MissionBufferFull,    ///< More items than VsmConfig::max_mission_items.
   NothingToLoad,        ///< Load with an empty incoming buffer.
-  ControlDenied         ///< An authorisation request for control that could not be granted.
+  ControlDenied,        ///< An authorisation request for control that could not be granted.
+  SessionLimit          ///< VsmConfig::max_sessions sessions are open.
 };
-inline constexpr std::size_t kRefusalReasonCount = 13;  ///< Number of RefusalReason values.
+inline constexpr std::size_t kRefusalReasonCount = 14;  ///< Number of RefusalReason values.
 /// @return the enumerator name.
 const char* to_string(RefusalReason r);
 
@@ -195,6 +241,10 @@ struct VsmStats {
   std::uint64_t send_failures{0};      ///< Transport::send() not Sent.
   std::uint64_t encode_failures{0};    ///< Frames the codec could not encode (not sent).
   std::uint64_t link_losses{0};        ///< Sessions ended by timeout.
+  std::uint64_t bytes_in{0};           ///< Bytes of the datagrams handled.
+  std::uint64_t bytes_out{0};          ///< Bytes of the datagrams sent.
+  std::uint64_t frames_withheld{0};    ///< Frames not sent to a pending CUCS: over its byte budget.
+  std::uint64_t log_lines_suppressed{0};  ///< Log lines folded into a later "... and N more".
   /// @return the counter of r.
   [[nodiscard]] std::uint64_t count(DropReason r) const {
     return dropped[static_cast<std::size_t>(r)];
@@ -290,6 +340,12 @@ class Vsm {
       std::uint32_t cucs_id) const;
   /// @return the number of sessions (CUCS, vehicle) holding at least one level.
   [[nodiscard]] std::size_t session_count() const;
+  /// @return CUCS IDs known now (pending + established + static monitors).
+  [[nodiscard]] std::size_t cucs_count() const;
+  /// @return CUCS known now that are not yet established (see VsmConfig).
+  [[nodiscard]] std::size_t pending_cucs_count() const;
+  /// @return sources whose datagram rate is tracked now.
+  [[nodiscard]] std::size_t tracked_source_count() const;
 
  private:
   struct Impl;
