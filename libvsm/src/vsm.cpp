@@ -732,7 +732,13 @@ struct Vsm::Impl {
         ve.incoming = Mission{};
         plan.mission_id = c.mission_id;
         std::string why;
-        if (!plan.validate(&why)) {
+        const bool has_route = std::any_of(plan.items.begin(), plan.items.end(), [](const MissionItem& i) {
+          return std::holds_alternative<AvRoute>(i);
+        });
+        if (plan.validate(&why) && !has_route) {
+          why = "no AV Route (#801): nothing names the route's initial waypoint";
+        }
+        if (!why.empty()) {
           refuse(ve, cucs, RefusalReason::MissionInvalid, k);
           std::uint64_t more = 0;
           if (mission_log.allow(now_s, cfg.log_interval_s, &more)) {

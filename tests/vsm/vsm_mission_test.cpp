@@ -267,3 +267,23 @@ TEST_CASE("Mission::validate names the item and the problem", "[vsm]") {
   CHECK_FALSE(m.validate(&why));
   CHECK(why == "item 8 (PositionWaypoint): waypoint 1 defined twice");
 }
+
+TEST_CASE("a plan without an AV Route is refused with its reason", "[vsm]") {
+  MissionRig rig;
+  vsm::Mission m;
+  m.mission_id = "NOROUTE";
+  vsm::PositionWaypoint w;
+  w.waypoint_number = 1;
+  w.latitude_rad = 0.8;
+  w.longitude_rad = 0.14;
+  w.altitude_m = 500;
+  w.next_waypoint = 1;
+  m.items.push_back(w);
+  (void)rig.a.upload_mission(kV1, m, rig.t);
+  rig.step(5);
+  const auto* v = rig.a.vehicle(kV1);
+  CHECK(v->upload_outcome.state == vsm::TransferState::Failed);
+  CHECK(v->upload_outcome.reason.find("aborted by the VSM: MISSION REFUSED: no AV Route (#801)") == 0);
+  CHECK(rig.refused(RefusalReason::MissionInvalid) == 1);
+
+}
