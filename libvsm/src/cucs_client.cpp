@@ -59,6 +59,9 @@ struct UploadState {
   double last_progress_s{0.0};
   std::uint32_t baseline900{0};
   std::size_t alerts_at_start{0};
+  std::vector<std::vector<std::uint8_t>> paced;  // datagrams of this attempt still to send
+  std::size_t next_paced{0};
+  double next_send_s{0.0};
 };
 
 struct Tracker {
@@ -259,7 +262,22 @@ struct CucsClient::Impl {
     load.mission_id = u.mission.mission_id;
     load.mission_plan_mode = MissionPlanMode::LoadMission;
     ms.emplace_back(load);
-    (void)send_all(id, ms, now_s, false);
+    // The datagrams go upload_datagram_gap_s apart: a link that reorders (jitter) would
+    // otherwise often deliver the Load's datagram before the first items.
+    u.paced.clear();
+    u.next_paced = 0;
+    u.next_send_s = now_s + cfg.upload_datagram_gap_s;
+    (void)send_all(id, ms, now_s, false, cfg.upload_datagram_gap_s > 0.0 ? &u.paced : nullptr);
+  }
+
+  void send_paced(double now_s) {
+    for (auto& [id, t] : trackers) {
+      UploadState& u = t.ul;
+      if (!u.active || u.next_paced >= u.paced.size() || now_s < u.next_send_s) continue;
+      (void)transport->send(u.paced[u.next_paced++], destination(id));
+      u.next_send_s = now_s + cfg.upload_datagram_gap_s;
+      u.last_progress_s = now_s;  // the retry timeout runs from the last datagram
+    }
   }
 
   void upload_done(VehicleView& v, Tracker& t, bool ok, bool verified, const std::string& reason) {
@@ -416,6 +434,12 @@ struct CucsClient::Impl {
     if (!std::isfinite(cfg.session_timeout_s) || cfg.session_timeout_s <= 0.0) {
       throw Error("CucsClientConfig: session_timeout_s must be finite and > 0");
     }
+    if (!std::isfinite(cfg.transfer_retry_s) || cfg.transfer_retry_s <= 0.0 ||
+        cfg.transfer_attempts < 1 || !std::isfinite(cfg.upload_datagram_gap_s) ||
+        cfg.upload_datagram_gap_s < 0.0 || cfg.upload_datagram_gap_s > 10.0) {
+      throw Error("CucsClientConfig: transfer_retry_s must be finite and > 0, transfer_attempts "
+                  ">= 1, upload_datagram_gap_s 0..10 s");
+    }
     if (!std::isfinite(cfg.keepalive_interval_s) || cfg.keepalive_interval_s < 0.0 ||
         !std::isfinite(cfg.discovery_retry_interval_s) || cfg.discovery_retry_interval_s <= 0.0 ||
         !std::isfinite(cfg.discovery_retry_for_s) || cfg.discovery_retry_for_s < 0.0) {
@@ -432,8 +456,18 @@ struct CucsClient::Impl {
   }
 
   EncodeResult send_all(std::uint32_t vehicle_id, const std::vector<Message>& ms, double now_s,
-                        bool ack) {
+                        bool ack, std::vector<std::vector<std::uint8_t>>* later = nullptr) {
     const Endpoint to = destination(vehicle_id);
+    // later: every datagram after the first goes there instead of out (paced by the caller).
+    bool sent_one = false;
+    auto out = [&](const std::vector<std::uint8_t>& d) {
+      if (later && sent_one) {
+        later->push_back(d);
+      } else {
+        (void)transport->send(d, to);
+      }
+      sent_one = true;
+    };
     std::vector<std::uint8_t> datagram;
     std::array<std::uint8_t, kFrameBytes> frame;
     EncodeResult first_error;
@@ -450,12 +484,12 @@ struct CucsClient::Impl {
         continue;
       }
       if (datagram.size() + r.size > kMaxDatagramBytes) {
-        (void)transport->send(datagram, to);
+        out(datagram);
         datagram.clear();
       }
       datagram.insert(datagram.end(), frame.begin(), frame.begin() + static_cast<std::ptrdiff_t>(r.size));
     }
-    if (!datagram.empty()) (void)transport->send(datagram, to);
+    if (!datagram.empty()) out(datagram);
     return first_error;
   }
 
@@ -636,6 +670,7 @@ std::size_t CucsClient::poll(double now_s) {
         d.end_datagram(now_s);
       },
       4096);
+  d.send_paced(now_s);
   d.transfer_timeouts(now_s);
   d.update_links(now_s);
   if (d.discovery_until_s >= now_s && now_s >= d.next_discovery_s) {

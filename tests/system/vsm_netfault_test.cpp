@@ -83,6 +83,7 @@ struct FaultRig {
     c.vsm = proxy->client_endpoint();
     c.transfer_retry_s = 0.5;
     c.transfer_attempts = 8;
+    c.upload_datagram_gap_s = 0.06;  // above the proxy's jitter + reorder delay (40 ms)
     cucs = std::make_unique<vsm::CucsClient>(c, *cucs_udp);
   }
   void step() {

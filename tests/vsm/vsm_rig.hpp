@@ -78,6 +78,7 @@ struct Rig {
     // One try per transfer: these tests count the VSM's answers to each exchange (the retries
     // are tested through the lossy link, tests/system/vsm_netfault_test.cpp).
     cc.transfer_attempts = 1;
+    cc.upload_datagram_gap_s = 0.0;  // an upload's datagrams at once (no reordering here)
     clients.push_back(std::make_unique<vsm::CucsClient>(cc, *transports.back()));
     return *clients.back();
   }

@@ -45,6 +45,7 @@ namespace vsm {
 /// | discovery_retry_for_s | double     | s    | 5           | ... for at most this long (0 = once) |
 /// | transfer_retry_s     | double      | s    | 2           | a mission transfer without progress this long is tried again (> 0) |
 /// | transfer_attempts    | int         |      | 5           | tries of one upload or download before it fails (>= 1) |
+/// | upload_datagram_gap_s | double     | s    | 0.02        | the datagrams of one upload go this far apart (0: at once), so a link that reorders rarely delivers the Load before the items; the next is sent by poll() |
 /// | verify_upload        | bool        |      | true        | an upload counts as complete only when a download gives the same mission back |
 /// | vsm_numbers_frames   | bool        |      | true        | the VSM's Message Instance IDs count up by one per CUCS and message type, and each download datagram ends with its #900 (libvsm's Vsm does both): transfers are checked for lost, duplicated and reordered datagrams. false: accepted as they come (VehicleView::TransferOutcome::verified false) |
 /// | session_timeout_s    | double      | s    | 5           | the VSM's session timeout (VsmConfig::cucs_timeout_s): a vehicle silent this long is shown as link lost, its session as ended (> 0) |
@@ -59,6 +60,7 @@ struct CucsClientConfig {
   double session_timeout_s{5.0};
   double transfer_retry_s{2.0};
   int transfer_attempts{5};
+  double upload_datagram_gap_s{0.02};
   bool verify_upload{true};
   bool vsm_numbers_frames{true};
 };
