@@ -290,7 +290,8 @@ struct CucsConsole::Impl {
       // Done when answers stop arriving for one second.
       auto last_count = std::make_shared<std::size_t>(0);
       auto last_change = std::make_shared<double>(now_s);
-      return wait(timeout, [this, last_count, last_change](double n) {
+      auto retries = std::make_shared<int>(0);
+      return wait(timeout, [this, last_count, last_change, retries, type](double n) {
         const auto* v = view();
         const std::size_t c = v ? v->field_configuration.size() : 0;
         if (c != *last_count) {
@@ -303,8 +304,22 @@ struct CucsConsole::Impl {
           for (const auto& m : v->field_configuration) {
             if (std::holds_alternative<vsm::FieldConfigurationCommand>(m)) ++commands;
           }
-          return Outcome::ok("responses=" + std::to_string(c) + " fields=" +
-                             std::to_string(commands));
+          const std::string counts = "responses=" + std::to_string(c) + " fields=" +
+                                     std::to_string(commands);
+          if (v->field_configuration_missing != 0) {
+            // Answers lost on the way (gaps in the VSM's numbering): ask again, twice at most.
+            if (*retries < 2) {
+              ++*retries;
+              client.clear_received(vehicle);
+              (void)client.request_field_configuration(vehicle, type, n);
+              *last_count = 0;
+              *last_change = n;
+              return Outcome{};
+            }
+            return Outcome::fail(std::to_string(v->field_configuration_missing) +
+                                 " answer(s) lost after 3 requests (" + counts + ")");
+          }
+          return Outcome::ok(counts + (*retries ? " requests=" + std::to_string(*retries + 1) : ""));
         }
         return Outcome{};
       });

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 
@@ -65,6 +66,8 @@ struct UploadState {
 };
 
 struct Tracker {
+  std::map<MessageKind, std::uint32_t> field_last;            // highest instance ID per kind
+  std::map<MessageKind, std::set<std::uint32_t>> field_missing;  // IDs skipped, not yet seen
   std::uint32_t highest900{0};
   std::uint32_t highest20{0};
   DownloadState dl;
@@ -225,7 +228,13 @@ struct CucsClient::Impl {
     // (a late answer to an upload datagram) and only fills its place in the numbering.
     if (part.status->status == MissionTransferStatus::Aborted &&
         (!cfg.vsm_numbers_frames || k == d.baseline900 + 1)) {
-      download_done(id, v, t, false, false, "aborted by the VSM" + alert_reason(v, 0), now_s);
+      // A single waypoint the VSM does not have is a refusal; the whole mission is never
+      // refused to a session, so that Aborted is a late answer to another exchange: again.
+      if (d.mode == MissionPlanMode::DownloadSingleWaypoint || !cfg.vsm_numbers_frames) {
+        download_done(id, v, t, false, false, "aborted by the VSM" + alert_reason(v, 0), now_s);
+      } else {
+        retry_download(id, v, t, "an Aborted (#900) in place of the download's first answer", now_s);
+      }
       return;
     }
     if (part.status->status == MissionTransferStatus::Complete) {
@@ -529,7 +538,29 @@ struct CucsClient::Impl {
       case MessageKind::FieldConfigurationIntegerResponse:
       case MessageKind::FieldConfigurationDoubleResponse:
       case MessageKind::FieldConfigurationEnumeratedResponse:
-      case MessageKind::FieldConfigurationCommand: v.field_configuration.push_back(m); break;
+      case MessageKind::FieldConfigurationCommand: {
+        Tracker& t = trackers[h.vehicle_id];
+        if (cfg.vsm_numbers_frames) {
+          std::uint32_t& last = t.field_last[k];
+          auto& missing = t.field_missing[k];
+          if (last != 0 && h.instance_id <= last) {
+            if (missing.erase(h.instance_id) == 0) {  // neither new nor a late one: a copy
+              ++v.field_configuration_duplicates;
+              return;
+            }
+          } else {
+            if (last != 0 && h.instance_id - last <= 4096) {
+              for (std::uint32_t i = last + 1; i < h.instance_id; ++i) missing.insert(i);
+            }
+            last = h.instance_id;
+          }
+          std::size_t n = 0;
+          for (const auto& [kind, ids] : t.field_missing) n += ids.size();
+          v.field_configuration_missing = n;
+        }
+        v.field_configuration.push_back(m);
+        break;
+      }
       case MessageKind::MessageAcknowledgement:
         v.acknowledgements.push_back(std::get<MessageAcknowledgement>(m));
         break;
@@ -712,6 +743,9 @@ void CucsClient::clear_received(std::uint32_t vehicle_id) {
   v.counts.clear();
   v.alerts.clear();
   v.field_configuration.clear();
+  v.field_configuration_missing = 0;
+  v.field_configuration_duplicates = 0;
+  impl_->trackers[vehicle_id].field_missing.clear();
   v.acknowledgements.clear();
 }
 

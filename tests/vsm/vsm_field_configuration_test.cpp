@@ -211,3 +211,33 @@ TEST_CASE("LOI 2 and LOI 5 requests answer exactly the fields listed for that le
   CHECK(d.limits.low_caution == 100.0);
   CHECK(std::get<vsm::FieldConfigurationCommand>(rig.got()[1]).reported_field == 5);
 }
+
+TEST_CASE("the client counts field configuration answers lost, late and duplicated by their numbering",
+          "[vsm]") {
+  FieldRig rig;
+  auto peer = rig.net.attach(vsm::Endpoint::parse("10.0.0.9:4586"));
+  vsm::Edition25Codec codec;
+  auto send = [&](std::uint32_t instance) {
+    vsm::FieldConfigurationCommand c;
+    c.reported_message = 101;
+    c.reported_field = static_cast<std::uint8_t>(instance % 7);
+    vsm::Header h;
+    h.vehicle_id = kV1;
+    h.cucs_id = kA;
+    h.instance_id = instance;
+    std::array<std::uint8_t, 640> buf{};
+    const auto r = codec.encode(h, c, buf);
+    (void)peer->send(std::span(buf.data(), r.size), rig.cucs_endpoint(0));
+    rig.step();
+  };
+  send(1);
+  send(2);
+  send(5);  // 3 and 4 lost (so far)
+  const auto* v = rig.a.vehicle(kV1);
+  CHECK(v->field_configuration_missing == 2);
+  send(3);  // late: fills its place
+  CHECK(v->field_configuration_missing == 1);
+  send(5);  // a copy: dropped
+  CHECK(v->field_configuration_duplicates == 1);
+  CHECK(v->field_configuration.size() == 4);
+}

@@ -105,6 +105,11 @@ struct VehicleView {
   std::map<MessageKind, std::uint64_t> counts;      ///< Messages received, by kind.
   std::vector<SubsystemStatusAlert> alerts;         ///< Every alert received, oldest first.
   std::vector<Message> field_configuration;         ///< #1300-#1303 received, in order.
+  /// #1300-#1303 known lost: gaps in the VSM's per-CUCS Message Instance IDs of those types
+  /// (vsm_numbers_frames), less the ones a late (reordered) frame filled. Does not see answers
+  /// lost after the last one received.
+  std::size_t field_configuration_missing{0};
+  std::uint64_t field_configuration_duplicates{0};  ///< #1300-#1303 dropped as duplicates.
   std::vector<MessageAcknowledgement> acknowledgements;  ///< #1400 received, in order.
   MissionTransfer transfer{MissionTransfer::None};  ///< Transfer in progress.
   std::optional<MissionUploadDownloadStatus> mission_status;  ///< Last #900.
