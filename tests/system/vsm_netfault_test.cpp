@@ -204,11 +204,10 @@ TEST_CASE("mission cycles through 10 % loss, jitter, reorder and duplicates: who
               << " dup " << up.duplicated << " of " << up.received << ", down lost " << down.lost
               << " dup " << down.duplicated << " reordered " << down.reordered << " of "
               << down.received);
-  // Open defect (issue 16): one run of 100 cycles had 2 downloads that completed with a mission
-  // other than the vehicle's (the WARN above says how); three runs of 20/20/60 had none. Until
-  // it is found this is reported, not failed, so the suite stays usable: CHECK_NOFAIL prints
-  // the failure in the test output.
-  CHECK_NOFAIL(wrong == 0);
+  // One run of 100 cycles before the upload pacing (upload_datagram_gap_s) had 2 downloads that
+  // completed with a mission other than the vehicle's, cause not found; none in 280 cycles since.
+  // The WARN above prints both missions if it happens again.
+  CHECK(wrong == 0);
   CHECK(up_ok + up_failed == cycles);
   CHECK(up_ok >= cycles * 9 / 10);
   CHECK(down_ok >= cycles * 9 / 10);

@@ -46,6 +46,13 @@
 /// Mission ID is the current mission's (Ed 2.5 has no Mission ID in #801-#806 or #900), so a
 /// download gives back the whole plan, ID included. Every #20 names the current mission (the
 /// identity's Mission ID while none is loaded).
+/// Whole or failed (no wire change): the Message Instance IDs of the frames sent to a CUCS count
+/// up by one per CUCS and message type, and each download datagram ends with its #900, so a
+/// client can tell a lost, duplicated or reordered datagram (vsm::CucsClient does). A mission
+/// frame (#800-#806) whose instance ID is not above the last of its type from a CUCS seen
+/// counting up is dropped (DropReason::Replayed: a duplicated or late datagram must not re-run a
+/// Load). A refused Load or item also sends its reason as a Caution alert from VSM Status
+/// ("MISSION REFUSED: ...", warning ID 4400-4403); a plan without an AV Route is refused.
 ///
 /// Field configuration: #1200 Single Field answers that field (#1300/#1301 or one #1302 per
 /// enumeration, then a #1303), unknown fields with a #1300 saying "not supported"; LOI 2..5
