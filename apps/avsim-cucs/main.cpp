@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   double timeout_s{20.0};
   double wall_limit_s{0.0};
   double session_timeout_s{5.0};
+  bool no_frame_check{false};
   bool keep_going{false};
   bool interactive{false};
   std::string codec_json;
@@ -55,6 +56,9 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", timeout_s, "default timeout of waiting commands [s]");
   app.add_option("--wall-limit", wall_limit_s, "give up after this many seconds (0: none)");
   app.add_flag("--keep-going", keep_going, "go on after a failed script command");
+  app.add_flag("--no-frame-check", no_frame_check,
+               "the VSM does not number its frames per CUCS as libvsm does: accept mission "
+               "transfers as they come (reported NOT verified)");
   app.add_option("--session-timeout", session_timeout_s,
                  "the VSM's session timeout [s] (default 5): silence after which the link shows "
                  "as lost and control as ended");
@@ -106,6 +110,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   options.client.session_timeout_s = session_timeout_s;
+  options.client.vsm_numbers_frames = !no_frame_check;
+  if (no_frame_check) options.client.verify_upload = false;
   if (!(timeout_s > 0.0) || wall_limit_s < 0.0) {
     std::cerr << "avsim-cucs: --timeout must be > 0 and --wall-limit >= 0\n";
     return 2;

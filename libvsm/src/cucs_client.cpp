@@ -263,7 +263,8 @@ struct CucsClient::Impl {
     std::vector<Message> ms;
     MissionUploadCommand cancel;  // empties the VSM's incoming buffer (a lost Load leaves items)
     cancel.mission_plan_mode = MissionPlanMode::CancelUploadDownload;
-    ms.emplace_back(cancel);
+    // Without the numbering its Aborted answer cannot be told from a refusal: not sent then.
+    if (cfg.vsm_numbers_frames) ms.emplace_back(cancel);
     for (const auto& item : u.mission.items) {
       std::visit([&](const auto& x) { ms.emplace_back(x); }, item);
     }
