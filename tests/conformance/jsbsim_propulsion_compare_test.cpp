@@ -30,29 +30,12 @@
 #include <vector>
 
 #include "csv_table.hpp"
+#include "jsbsim_reference.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::optional<fs::path> reference_binary() {
-  if (const char* env = std::getenv("AVSIM_REFERENCE_JSBSIM"); env && *env) {
-    if (fs::is_regular_file(env)) return fs::path(env);
-  }
-  for (const fs::path& p : {test_paths::source_dir() / "build/reference/usr/games/JSBSim",
-                            test_paths::binary_dir() / "reference/usr/games/JSBSim"}) {
-    if (fs::is_regular_file(p)) return p;
-  }
-  return std::nullopt;
-}
-
-std::string quoted(const fs::path& p) {
-  std::string s = "'";
-  s += p.string();
-  s += '\'';
-  return s;
-}
 
 // Column `property` of a table (JSBSim writes /fdm/jsbsim/<name>), as (time, value) pairs.
 struct Series {
@@ -116,7 +99,7 @@ struct Case {
 TEST_CASE("avsim-fdm and the reference JSBSim agree on rockets, an engine-off glide and fuel "
           "starvation on unusable fuel",
           "[conformance][jsbsim][propulsion]") {
-  const std::optional<fs::path> jsbsim = reference_binary();
+  const std::optional<fs::path> jsbsim = conformance::reference_jsbsim();
   if (!jsbsim) {
     const char* ci = std::getenv("CI");
     if (ci && std::string(ci) == "true") FAIL("no reference JSBSim binary under CI (scripts/install-deps fetches it)");
@@ -183,9 +166,9 @@ TEST_CASE("avsim-fdm and the reference JSBSim agree on rockets, an engine-off gl
       out << "</output>\n";
     }
     const fs::path jsb_csv = root / ("jsbsim_" + name + ".csv");
-    const std::string jsb_cmd = quoted(*jsbsim) + " --root=" + quoted(root) + " --script=" +
-                                quoted(root / "scripts" / (name + ".xml")) + " --logdirectivefile=" +
-                                quoted(directive) + " > " + quoted(root / ("jsbsim_" + name + ".log")) + " 2>&1";
+    const std::string jsb_cmd = conformance::quoted(*jsbsim) + " --root=" + conformance::quoted(root) + " --script=" +
+                                conformance::quoted(root / "scripts" / (name + ".xml")) + " --logdirectivefile=" +
+                                conformance::quoted(directive) + " > " + conformance::quoted(root / ("jsbsim_" + name + ".log")) + " 2>&1";
     const int jrc = conformance::run_command(jsb_cmd);
     if (jrc != 0 || !fs::is_regular_file(jsb_csv)) {
       FAIL_CHECK(name << ": JSBSim failed (exit " << jrc << "): " << jsb_cmd);
@@ -193,10 +176,10 @@ TEST_CASE("avsim-fdm and the reference JSBSim agree on rockets, an engine-off gl
       continue;
     }
     const fs::path our_csv = root / ("avsim_" + name + ".csv");
-    std::string our_cmd = quoted(avsim_fdm) + " --root=" + quoted(root) + " --script=" +
-                          quoted(root / "scripts" / (name + ".xml")) + " --rate=10 --csv=" + quoted(our_csv);
+    std::string our_cmd = conformance::quoted(avsim_fdm) + " --root=" + conformance::quoted(root) + " --script=" +
+                          conformance::quoted(root / "scripts" / (name + ".xml")) + " --rate=10 --csv=" + conformance::quoted(our_csv);
     for (const Check& k : checks) our_cmd += std::string(" --column=") + k.property;
-    our_cmd += " > " + quoted(root / ("avsim_" + name + ".log")) + " 2>&1";
+    our_cmd += " > " + conformance::quoted(root / ("avsim_" + name + ".log")) + " 2>&1";
     const int orc = conformance::run_command(our_cmd);
     if (orc != 0 || !fs::is_regular_file(our_csv)) {
       FAIL_CHECK(name << ": avsim-fdm failed (exit " << orc << "): " << our_cmd);

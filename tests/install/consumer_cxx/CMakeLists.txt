@@ -11,5 +11,6 @@ foreach(t avsim::fdm avsim::avsim avsim::vsm avsim::c_api)
 endforeach()
 add_executable(consumer_cxx main.cpp)
 target_link_libraries(consumer_cxx PRIVATE avsim::avsim avsim::fdm avsim::vsm)
-add_executable(consumer_c_cmake consumer.c)
+# the same C program the pkg-config consumer builds, here through the CMake package
+add_executable(consumer_c_cmake ${CMAKE_CURRENT_SOURCE_DIR}/../consumer_c/consumer.c)
 target_link_libraries(consumer_c_cmake PRIVATE avsim::c_api)
