@@ -164,7 +164,10 @@ std::vector<py::array_t<double>> record(PyWorld& pw, double end_s, double every_
     };
     sample();
     next_sample += every_s;
-    while (world.time_s() + 0.5 * step < end_s) {
+    // The clock only moves in whole steps: the run ends at the first tick at or after end_s
+    // (with World::run_batch's 1e-9 s tolerance), i.e. where run_until(end_s) ends, so a
+    // remainder shorter than a step is covered by one more full step instead of being dropped.
+    while (world.time_s() < end_s - 1e-9) {
       pw.step();
       if (world.time_s() + 0.5 * step >= next_sample) {
         sample();
@@ -477,7 +480,10 @@ release the GIL while the simulation runs.)pbdoc")
           py::arg("end_s"), "Step every vehicle until the clock reaches end_s [s], as fast as possible.")
       .def("record", &record, py::arg("end_s"), py::arg("every_s") = 1.0,
            R"pbdoc(Run until end_s [s], sampling each vehicle every every_s [s]. Returns one
-numpy array of shape (n, len(TRAJECTORY_COLUMNS)) per vehicle, first row at the start time.)pbdoc")
+numpy array of shape (n, len(TRAJECTORY_COLUMNS)) per vehicle, first row at the start time.
+The clock moves in whole steps: the run ends at the first tick at or after end_s (within 1e-9 s),
+where run_until(end_s) ends, so afterwards time_s >= end_s - 1e-9 (record(10.005) with a 0.01 s
+step ends at 10.01 s).)pbdoc")
       .def_property_readonly(
           "time_s", [](const PyWorld& w) { return w.world.time_s(); }, "Clock time [s].")
       .def_property_readonly(
