@@ -55,3 +55,28 @@ def test_a_loop_on_record_terminates(data_dir):
     # at the end already: a further record flies nothing and returns the present state only
     (traj,) = w.record(end, every_s=1.0)
     assert w.step_count == 1001 and traj.shape[0] == 1
+
+
+def test_trajectory_ends_at_the_last_real_time_after_the_crash(data_dir):
+    # Flight termination at 1000 m: the vehicle falls, reaches the terrain and is no longer
+    # stepped; the trajectory keeps no rows with the frozen time stamp after that.
+    w = tactical_world(data_dir, 0.02)
+    sv = w.vehicle(0)
+    sv.arm_termination()
+    assert sv.execute_termination() == sim.CommandResult.Accepted
+    (traj,) = w.record(240.0, every_s=1.0)
+    assert sv.systems.on_ground, f"still flying at {sv.vehicle.truth.altitude_agl_m:.0f} m AGL"
+    t = traj[:, COL["time_s"]]
+    assert np.all(np.isfinite(t))
+    assert np.all(np.diff(t) > 0.0), "repeated time stamps"
+    t_ground = sv.vehicle.truth.time_s
+    # one row per second while flying (30.2 s from 1000 m), then the touchdown row last
+    assert 10.0 < t_ground < 200.0
+    assert t[-1] == pytest.approx(t_ground, abs=1e-12)
+    assert traj.shape[0] == int(t_ground) + 2 and t[-2] == pytest.approx(int(t_ground), abs=0.021)
+    assert traj[-1, COL["altitude_agl_m"]] < 50.0
+    # the world clock itself still reaches the end
+    assert w.time_s == pytest.approx(240.0, abs=1e-9)
+    # a further record adds no row with the frozen time
+    (more,) = w.record(250.0, every_s=1.0)
+    assert more.shape[0] == 1 and more[0, COL["time_s"]] == pytest.approx(t_ground)

@@ -158,6 +158,12 @@ std::vector<py::array_t<double>> record(PyWorld& pw, double end_s, double every_
     auto sample = [&] {
       for (std::size_t i = 0; i < nv; ++i) {
         auto& r = rows[i];
+        // A vehicle on the ground is no longer stepped: its time stands still, and its
+        // trajectory ends at that last real time instead of repeating the row.
+        if (!r.empty() && !(world.vehicle(i).vehicle().truth().time_s >
+                            r[r.size() - kTrajectoryColumns])) {
+          continue;
+        }
         r.resize(r.size() + kTrajectoryColumns);
         fill_row(r.data() + r.size() - kTrajectoryColumns, world.vehicle(i));
       }
@@ -480,7 +486,9 @@ release the GIL while the simulation runs.)pbdoc")
           py::arg("end_s"), "Step every vehicle until the clock reaches end_s [s], as fast as possible.")
       .def("record", &record, py::arg("end_s"), py::arg("every_s") = 1.0,
            R"pbdoc(Run until end_s [s], sampling each vehicle every every_s [s]. Returns one
-numpy array of shape (n, len(TRAJECTORY_COLUMNS)) per vehicle, first row at the start time.
+numpy array of shape (n, len(TRAJECTORY_COLUMNS)) per vehicle, first row at the start time; a
+vehicle that has reached the ground (systems.on_ground) is no longer stepped, and its array ends at
+its last real time (time stamps strictly increase).
 The clock moves in whole steps: the run ends at the first tick at or after end_s (within 1e-9 s),
 where run_until(end_s) ends, so afterwards time_s >= end_s - 1e-9 (record(10.005) with a 0.01 s
 step ends at 10.01 s).)pbdoc")
