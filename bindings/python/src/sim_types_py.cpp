@@ -441,7 +441,15 @@ time] (end_s = inf: permanent); engine -1 = all; subsystem/state/text for Subsys
       .def_readonly("bank_limited", &AS::bank_limited, "Roll demand clipped.")
       .def_readonly("pitch_limited", &AS::pitch_limited, "Pitch demand clipped.")
       .def_readonly("speed_limited", &AS::speed_limited, "Speed demand clipped.")
-      .def_readonly("underspeed", &AS::underspeed, "Below the minimum speed.");
+      .def_readonly("underspeed", &AS::underspeed, "Below the minimum speed.")
+      .def_readonly("engine_out", &AS::engine_out,
+                    "Flying the engine-out glide (VehicleConfig engine_out).")
+      .def_readonly("engine_out_derated", &AS::engine_out_derated,
+                    "The glide was started by a derate (throttle at its limit).")
+      .def_readonly("glide_speed_eas_m_s", &AS::glide_speed_eas_m_s,
+                    "Best-glide speed flown in the glide, EAS [m/s] (0: none).")
+      .def_readonly("throttle_limit_norm", &AS::throttle_limit_norm,
+                    "Throttle limit in force (set_throttle_limit) [0, 1].");
 
   using TR = avsim::TurnReport;
   py::class_<TR>(m, "TurnReport", "A turn at a waypoint onto the next leg, as planned (SI).")
