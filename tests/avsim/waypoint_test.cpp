@@ -169,3 +169,33 @@ TEST_CASE("invalid missions are refused naming route, waypoint and slot", "[avsi
   CHECK_THAT(v->last_command_error(), Catch::Contains("next_waypoint"));
   CHECK(v->command_waypoint(1) == CommandResult::NoMission);
 }
+
+TEST_CASE("a waypoint's own acceptance radius decides where it is reached", "[avsim][waypoint]") {
+  // A single waypoint 3 km straight ahead (end of route, so no turn): reached where the distance to
+  // it first drops below its own acceptance radius, 800 m here, far more than the vehicle default.
+  const avsim::VehicleConfig cfg = tactical_config();
+  auto v = make_vehicle();
+  const auto& s0 = v->truth();
+  LocalNe frame(s0.latitude_geod_rad, s0.longitude_rad);
+  avsim::Mission m;
+  m.origin_latitude_rad = s0.latitude_geod_rad;
+  m.origin_longitude_rad = s0.longitude_rad;
+  avsim::Route& r = m.routes.emplace_back();
+  r.name = "one";
+  r.waypoints.push_back(relative_wp(1, 3000, 0));
+  r.waypoints.back().acceptance_radius_m = 800.0;
+  REQUIRE(v->set_mission(m) == CommandResult::Accepted);
+  REQUIRE(v->command_waypoint(1) == CommandResult::Accepted);
+  double reached_at_m = -1.0;
+  fly(*v, 120.0, [&](avsim::Vehicle& x) {
+    if (reached_at_m >= 0.0 || x.navigation_status().waypoints_reached == 0) return;
+    const auto& s = x.truth();
+    reached_at_m = std::hypot(frame.north(s.latitude_geod_rad) - 3000.0, frame.east(s.longitude_rad));
+  });
+  std::printf("[acceptance radius] reached at %.1f m (radius 800 m, vehicle default %.1f m)\n",
+              reached_at_m, cfg.acceptance_radius_m);
+  REQUIRE(std::isfinite(reached_at_m));
+  // One 0.02 s step at ~42 m/s moves under 1 m: reached just inside 800 m.
+  CHECK(reached_at_m <= 800.0);
+  CHECK(reached_at_m > 795.0);
+}
