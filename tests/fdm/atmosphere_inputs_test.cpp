@@ -289,3 +289,28 @@ TEST_CASE("a <system> writing the inputs: applied in the step after; a bad value
   CHECK(warnings[0].find("a <system> of aircraft") != std::string::npos);
   CHECK(warnings[0].find("delta_temperature_k") != std::string::npos);
 }
+
+TEST_CASE("a vertical wind enters the air-relative velocity: a 10 ft/s downdraft lowers alpha by "
+          "about atan(10 / vt)", "[fdm][atmosphere][wind]") {
+  fdm::Model calm = trimmed();
+  fdm::Model down = trimmed();
+  down.set_property("atmosphere/wind-down-fps", 10.0);
+  calm.step();
+  down.step();
+  const double vt_fps = calm.property("velocities/vt-fps");
+  const double a_calm = calm.property("aero/alpha-rad");
+  const double a_down = down.property("aero/alpha-rad");
+  REQUIRE(std::isfinite(vt_fps));
+  REQUIRE(std::isfinite(a_calm));
+  REQUIRE(std::isfinite(a_down));
+  REQUIRE(vt_fps > 100.0);
+  CHECK(down.property("atmosphere/total-wind-down-fps") == Approx(10.0));
+  // Sinking air: the aircraft moves up through it, the relative wind comes from above.
+  const double expected = -std::atan(10.0 / vt_fps);
+  CHECK(a_down - a_calm == Approx(expected).epsilon(0.05));
+  // And the other way for an updraft.
+  fdm::Model up = trimmed();
+  up.set_property("atmosphere/wind-down-fps", -10.0);
+  up.step();
+  CHECK(up.property("aero/alpha-rad") - a_calm == Approx(-expected).epsilon(0.05));
+}
