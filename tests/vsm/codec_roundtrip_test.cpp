@@ -469,3 +469,48 @@ TEST_CASE("message table and enum names", "[vsm][codec]") {
     CHECK(std::string(to_string(static_cast<DecodeReason>(i))) != "unnamed");
   }
 }
+
+TEST_CASE("Ed 3: the 2-byte checksum is the byte sum of every byte before it, the last one "
+          "included (hand-computed frame)", "[vsm][codec][ed3]") {
+  // Our own vector, worked out by hand from the Ed 3 frame layout: #4000 with altitude 1500 m
+  // (raw 75000 = 01 24 F8 at 0.02 m) and heading 1.0 rad (raw round(32768 / pi) = 10430 = 28 BE).
+  const std::array<std::uint8_t, 26> expected{
+      0xFF, 0xFF, 0x00, 0x08,              // sequence, length (PV 3 + altitude 3 + heading 2)
+      0x07, 0x00, 0x01, 0x01,              // source: vehicle 0x07000101
+      0x07, 0x00, 0xFF, 0x01,              // destination: CUCS 0x0700FF01
+      0x0F, 0xA0, 0x1E, 0x40,              // type 4000, properties: IDD 30, 2-byte checksum
+      0x00, 0x20, 0x08,                    // presence vector: fields 4 and 14
+      0x01, 0x24, 0xF8, 0x28, 0xBE,        // altitude, heading
+      0x06, 0x4E};                         // checksum: 1614 = 0x064E (1424 without the last byte)
+  Edition3Codec codec;
+  InertialStates s;
+  s.present = FieldSet<InertialStates::Field>::none();
+  s.present.set(InertialStates::Field::Altitude);
+  s.present.set(InertialStates::Field::Heading);
+  s.altitude_m = 1500.0;
+  s.heading_rad = 1.0;
+  Header h = sample_header();
+  h.time_present = false;
+  std::array<std::uint8_t, kMaxDatagramBytes> buf{};
+  const EncodeResult e = codec.encode(h, s, buf);
+  REQUIRE(e.ok());
+  REQUIRE(e.size == expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    INFO("byte " << i);
+    CHECK(buf[i] == expected[i]);
+  }
+  Header rh;
+  Message m;
+  REQUIRE(codec.decode_frame(std::span(expected.data(), expected.size()), rh, m).ok());
+  CHECK(std::get<InertialStates>(m).heading_rad == Approx(1.0).margin(half_bam(2)));
+  // Any change of the last checksummed byte (the heading's low byte) must be refused.
+  for (const std::uint8_t last : {std::uint8_t{0xBF}, std::uint8_t{0x00}, std::uint8_t{0xBE ^ 0x80}}) {
+    std::array<std::uint8_t, 26> bad = expected;
+    bad[23] = last;
+    Message bm;
+    Header bh;
+    INFO("last checksummed byte 0x" << std::hex << int{last});
+    CHECK(codec.decode_frame(std::span(bad.data(), bad.size()), bh, bm).reason ==
+          DecodeReason::BadChecksum);
+  }
+}
