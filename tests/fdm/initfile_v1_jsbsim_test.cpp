@@ -5,6 +5,7 @@
 // (tests/conformance/jsbsim_script_forms_test.cpp compares them live when the binary is there).
 #include <catch2/catch.hpp>
 
+#include <cctype>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -129,5 +130,87 @@ TEST_CASE("init: the old text format is warned about (inside <initialize>) or re
     CHECK(e.file() == plain.string());
     CHECK(e.line() == 1);
     CHECK_THAT(e.message(), Contains("not an XML init file") && Contains("old text format"));
+  }
+}
+
+TEST_CASE("init: an altitude outside -50000..2e8 ft and a negative or non-finite speed are refused "
+          "naming file and line", "[fdm][initfile][errors]") {
+  test_paths::ScratchDir dir("avsim_ic_limits");
+  struct Case {
+    const char* name;
+    std::string text;
+    int line;
+    const char* what;
+  };
+  const std::string head = "<?xml version=\"1.0\"?>\n<initialize name=\"t\" version=\"1.0\">\n";
+  const Case cases[] = {
+      {"alt_1e30.xml", head + "  <altitude unit=\"FT\">1e30</altitude>\n</initialize>\n", 3, "<altitude> 1e30"},
+      {"msl_low.xml", head + "  <altitudeMSL unit=\"FT\">-60000</altitudeMSL>\n</initialize>\n", 3, "<altitudeMSL>"},
+      {"agl_m.xml", head + "  <altitudeAGL unit=\"M\">1e12</altitudeAGL>\n</initialize>\n", 3, "<altitudeAGL>"},
+      {"elev.xml", head + "  <elevation unit=\"FT\">inf</elevation>\n</initialize>\n", 3, "<elevation>"},
+      {"vt.xml", init_file("  <vt unit=\"KTS\">-80</vt>\n"), 6, "<vt> -80 must be >= 0"},
+      {"vc.xml", init_file("  <vc unit=\"KTS\">-1</vc>\n"), 6, "<vc> -1 must be >= 0"},
+      {"mach.xml", init_file("  <mach>-0.5</mach>\n"), 6, "<mach> -0.5 must be >= 0"},
+      {"mach_nan.xml", init_file("  <mach>nan</mach>\n"), 6, "<mach>"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.name);
+    const auto file = dir.write(c.name, c.text);
+    try {
+      (void)fdm::load_initial_conditions(file);
+      FAIL("accepted");
+    } catch (const fdm::XmlError& e) {
+      CHECK(e.file() == file.string());
+      CHECK(e.line() == c.line);
+      CHECK_THAT(e.message(), Contains(c.what));
+    }
+  }
+  // Inside the limits: the NASA check cases' 30000 ft, sea level, a low orbit, the Dead Sea.
+  for (const char* alt : {"30000.0", "0.0", "1312336", "-1400"}) {
+    INFO(alt);
+    const auto file = dir.write("ok.xml", head + "  <altitude unit=\"FT\">" + alt + "</altitude>\n"
+                                                 "  <vt unit=\"KTS\">0</vt>\n</initialize>\n");
+    const fdm::InitialConditions ic = fdm::load_initial_conditions(file);
+    REQUIRE(ic.altitude_msl_m.has_value());
+    CHECK(*ic.altitude_msl_m == Approx(std::stod(alt) * 0.3048));
+  }
+  // Version 2: the same altitude limit on <position>'s height.
+  const auto v2 = dir.write("v2.xml", "<?xml version=\"1.0\"?>\n<initialize name=\"t\" version=\"2.0\">\n"
+                                      "  <position frame=\"geodetic\">\n    <latitude unit=\"DEG\">0</latitude>\n"
+                                      "    <longitude unit=\"DEG\">0</longitude>\n"
+                                      "    <altitudeMSL unit=\"FT\">1e30</altitudeMSL>\n  </position>\n</initialize>\n");
+  try {
+    (void)fdm::load_initial_conditions(v2);
+    FAIL("v2 altitude 1e30 ft accepted");
+  } catch (const fdm::XmlError& e) {
+    CHECK(e.file() == v2.string());
+    CHECK(e.line() == 6);
+    CHECK_THAT(e.message(), Contains("<altitudeMSL> 1e30") && Contains("-50000..2e8 ft"));
+  }
+}
+
+TEST_CASE("aircraft: a given <wingarea> of 0, below 0 or not finite is refused naming file and line",
+          "[fdm][definition][errors]") {
+  test_paths::ScratchDir dir("avsim_wingarea");
+  for (const char* area : {"0", "-10", "inf", "nan"}) {
+    INFO(area);
+    const std::string name = std::string("wa") + (area[0] == '-' ? "neg" : area);
+    const auto file = dir.write("aircraft/" + name + "/" + name + ".xml",
+                                std::string("<?xml version=\"1.0\"?>\n<fdm_config name=\"w\" version=\"2.0\">\n"
+                                            "<metrics>\n  <wingarea unit=\"FT2\">") + area +
+                                    "</wingarea>\n</metrics>\n<mass_balance><emptywt unit=\"LBS\">500</emptywt>"
+                                    "</mass_balance>\n</fdm_config>\n");
+    try {
+      (void)fdm::AircraftDefinition::load(dir.path, name);
+      FAIL("accepted");
+    } catch (const fdm::XmlError& e) {
+      CHECK(e.file() == file.string());
+      CHECK(e.line() == 4);
+      CHECK_THAT(e.message(), Contains("<wingarea>"));
+      // (inf and nan are already refused by the number parser, "expected a number")
+      if (std::isdigit(static_cast<unsigned char>(area[0])) || area[0] == '-') {
+        CHECK_THAT(e.message(), Contains("must be a finite area > 0"));
+      }
+    }
   }
 }

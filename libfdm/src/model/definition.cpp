@@ -54,6 +54,11 @@ void load_metrics(Definition& d, const xml::Element& m) {
   m.warn_unknown_children({"wingarea", "wingspan", "chord", "htailarea", "htailarm", "vtailarea",
                            "vtailarm", "wing_incidence", "location", "documentation", "description"});
   d.wing_area_ft2 = m.child_number("wingarea", "FT2", 0.0);
+  // Given, the reference area scales every coefficient: it must be a real area (absent it stays
+  // JSBSim's default 0, for bodies with no coefficient aerodynamics).
+  if (const xml::Element e = m.child("wingarea"); e && !(std::isfinite(d.wing_area_ft2) && d.wing_area_ft2 > 0.0)) {
+    e.fail("<wingarea> " + e.text() + " must be a finite area > 0");
+  }
   d.wing_span_ft = m.child_number("wingspan", "FT", 0.0);
   d.chord_ft = m.child_number("chord", "FT", 0.0);
   d.htail_area_ft2 = m.child_number("htailarea", "FT2", 0.0);

@@ -42,6 +42,28 @@ double value_in(const xml::Element& e, const char* to, const char* fallback_unit
   return xml::convert(e.number(), unit.empty() ? std::string_view(fallback_unit) : std::string_view(unit), to, e);
 }
 
+// Plausibility limits of an initialization file's altitudes (and <elevation>), in feet: from
+// below the deepest dry land to beyond geostationary orbit. A value outside is a typo or a
+// corrupt file, refused naming the element rather than flown.
+constexpr double kMinInitAltitudeFt = -50000.0;
+constexpr double kMaxInitAltitudeFt = 2.0e8;
+
+// An altitude-like element in metres (unit attribute, else FT), within the limits above.
+double altitude_in(const xml::Element& e) {
+  const double h_m = value_in(e, "M", "FT");
+  const double h_ft = h_m / u::kFtToM;
+  if (!(std::isfinite(h_ft) && h_ft >= kMinInitAltitudeFt && h_ft <= kMaxInitAltitudeFt)) {
+    e.fail("<" + e.name() + "> " + e.text() + " is outside -50000..2e8 ft");
+  }
+  return h_m;
+}
+
+// A speed (<vt>, <vc>, <mach>): finite and >= 0.
+double speed_in(const xml::Element& e, double value) {
+  if (!(std::isfinite(value) && value >= 0.0)) e.fail("<" + e.name() + "> " + e.text() + " must be >= 0");
+  return value;
+}
+
 // <running> elements (both versions): -1 all engines, or an engine index.
 void read_running(const xml::Element& root, InitialConditions& ic) {
   for (const xml::Element& e : root.children("running")) {
@@ -89,20 +111,20 @@ void load_v1(const xml::Element& root, InitialConditions& ic) {
     if (std::abs(lat) > u::kPi / 2 + 1e-12) e.fail("latitude must be within -90..90 deg");
   }
   if (xml::Element e = root.child("longitude")) ic.longitude_rad = value_in(e, "RAD", "RAD");
-  if (xml::Element e = root.child("elevation")) ic.terrain_elevation_m = value_in(e, "M", "FT");
+  if (xml::Element e = root.child("elevation")) ic.terrain_elevation_m = altitude_in(e);
   // JSBSim's <altitude> is above the <elevation> (checked with the reference JSBSim 2020.3:
   // elevation 1000 ft, altitude 2000 ft flies at 3000 ft MSL); kept as the MSL altitude.
-  if (xml::Element e = root.child("altitude")) ic.altitude_msl_m = ic.terrain_elevation_m + value_in(e, "M", "FT");
-  if (xml::Element e = root.child("altitudeMSL")) ic.altitude_msl_m = value_in(e, "M", "FT");
-  if (xml::Element e = root.child("altitudeAGL")) ic.altitude_agl_m = value_in(e, "M", "FT");
+  if (xml::Element e = root.child("altitude")) ic.altitude_msl_m = ic.terrain_elevation_m + altitude_in(e);
+  if (xml::Element e = root.child("altitudeMSL")) ic.altitude_msl_m = altitude_in(e);
+  if (xml::Element e = root.child("altitudeAGL")) ic.altitude_agl_m = altitude_in(e);
   if (lat_gc) {
     const double h = ic.altitude_msl_m ? *ic.altitude_msl_m
                                        : ic.terrain_elevation_m + ic.altitude_agl_m.value_or(0.0);
     ic.latitude_geod_rad = geodetic_from_geocentric(*lat_gc, h);
   }
-  if (xml::Element e = root.child("vt")) ic.true_airspeed_m_s = value_in(e, "M/S", "KTS");
-  if (xml::Element e = root.child("vc")) ic.calibrated_airspeed_m_s = value_in(e, "M/S", "KTS");
-  if (xml::Element e = root.child("mach")) ic.mach = e.number();
+  if (xml::Element e = root.child("vt")) ic.true_airspeed_m_s = speed_in(e, value_in(e, "M/S", "KTS"));
+  if (xml::Element e = root.child("vc")) ic.calibrated_airspeed_m_s = speed_in(e, value_in(e, "M/S", "KTS"));
+  if (xml::Element e = root.child("mach")) ic.mach = speed_in(e, e.number());
   const bool has_body = root.child("ubody") || root.child("vbody") || root.child("wbody");
   if (has_body) {
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
@@ -282,6 +304,9 @@ void v2_position_geographic(const xml::Element& pos, const std::string& frame, I
   }
   const double h_m = v2_value(height, pos, "M", "FT");
   if (!std::isfinite(h_m)) height.fail(height.name() + " must be finite");
+  if (height.name() != "radius" && !(h_m / u::kFtToM >= kMinInitAltitudeFt && h_m / u::kFtToM <= kMaxInitAltitudeFt)) {
+    height.fail("<" + height.name() + "> " + height.text() + " is outside -50000..2e8 ft");
+  }
   if (height.name() == "radius") {
     if (h_m <= 0.0) height.fail("radius must be > 0");
     if (geodetic) {
@@ -331,7 +356,7 @@ void load_v2(const xml::Element& root, InitialConditions& ic) {
   if (xml::Element e = single_child(root, "earth_position_angle")) epa = value_in(e, "RAD", "RAD");
   if (xml::Element e = single_child(root, "planet_position_angle")) epa = value_in(e, "RAD", "RAD");
   const Eigen::Matrix3d R_ecef_from_file_eci = R_ecef_from_eci(epa);
-  if (xml::Element e = single_child(root, "elevation")) ic.terrain_elevation_m = value_in(e, "M", "FT");
+  if (xml::Element e = single_child(root, "elevation")) ic.terrain_elevation_m = altitude_in(e);
 
   const xml::Element pos = single_child(root, "position");
   if (!pos) root.fail("a version-2 init file needs a <position> (frame ECEF, ECI, geodetic or geocentric)");
