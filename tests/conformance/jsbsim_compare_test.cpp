@@ -48,6 +48,7 @@
 
 #include "csv_table.hpp"
 #include "jsbsim_reference.hpp"
+#include "jsbsim_runner.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -59,13 +60,9 @@ namespace {
 
 constexpr double kStartS = 1.0;  // comparison starts here (both programs trimmed by then)
 
-struct Quantity {
-  const char* label;
-  const char* property;
-  bool is_heading;
-  double floor;      // scale floor (unit of the property); 0: relative to the start value
-  double tolerance;  // allowed max error over the scale
-};
+using conformance::Metric;
+using conformance::Quantity;
+using conformance::Series;
 
 const Quantity kQuantities[] = {
     {"airspeed", "velocities/vtrue-kts", false, 0.0, 0.03},
@@ -76,93 +73,10 @@ const Quantity kQuantities[] = {
 };
 constexpr std::size_t kQuantityCount = sizeof(kQuantities) / sizeof(kQuantities[0]);
 
-// A series by time, headings unwrapped.
-struct Series {
-  std::vector<double> t, x;
-  double at(double time) const {
-    if (t.empty()) return NAN;
-    if (time <= t.front()) return x.front();
-    if (time >= t.back()) return x.back();
-    const auto it = std::upper_bound(t.begin(), t.end(), time);
-    const std::size_t i = static_cast<std::size_t>(it - t.begin());
-    const double f = (time - t[i - 1]) / (t[i] - t[i - 1]);
-    return x[i - 1] + f * (x[i] - x[i - 1]);
-  }
-};
-
-// Column whose name is `property` or ends in "/property" (JSBSim writes /fdm/jsbsim/<name>).
-int find_column(const conformance::CsvTable& table, const std::string& property) {
-  for (std::size_t i = 0; i < table.names.size(); ++i) {
-    const std::string& n = table.names[i];
-    if (n == property || (n.size() > property.size() && n.compare(n.size() - property.size(), property.size(), property) == 0 &&
-                          n[n.size() - property.size() - 1] == '/')) {
-      return static_cast<int>(i);
-    }
-  }
-  return -1;
-}
-
+// The runner's series and metric (jsbsim_runner.hpp: a series that does not cover JSBSim's time
+// span or holds a non-finite value compares as an infinite error).
 Series series(const conformance::CsvTable& table, const Quantity& q, const std::string& who) {
-  const int c = find_column(table, q.property);
-  if (c < 0) throw std::runtime_error(who + " output has no column " + q.property);
-  Series s;
-  double offset = 0.0;
-  for (const auto& row : table.rows) {
-    double v = row[static_cast<std::size_t>(c)];
-    if (q.is_heading && !s.x.empty()) {
-      v += offset;
-      const double jump = v - s.x.back();
-      if (jump > 180.0) offset -= 360.0, v -= 360.0;
-      else if (jump < -180.0) offset += 360.0, v += 360.0;
-    }
-    // Repeated times (a row written at t = 0 before and after a trim): keep the later one.
-    if (!s.t.empty() && row[0] <= s.t.back()) {
-      s.x.back() = v;
-      continue;
-    }
-    s.t.push_back(row[0]);
-    s.x.push_back(v);
-  }
-  return s;
-}
-
-struct Metric {
-  double error = 0.0;  // max |ours - JSBSim|
-  double at_s = 0.0;
-  double scale = 0.0;  // what the error is divided by
-  double ratio() const { return scale > 0 ? error / scale : INFINITY; }
-};
-
-// A series that does not cover JSBSim's time span (empty, or stopped early) or holds a
-// non-finite value compares as an infinite error: it can never pass.
-Metric compare(const Series& ref, const Series& ours, const Quantity& q, double start_s = kStartS) {
-  Metric m;
-  if (ref.t.empty() || ours.t.empty() || ours.t.back() < ref.t.back() - 1e-6) {
-    m.error = INFINITY;
-    m.at_s = ours.t.empty() ? 0.0 : ours.t.back();
-    return m;
-  }
-  const double ref0 = ref.at(start_s);
-  const double ours0 = ours.at(start_s);
-  // A heading unwrapped in one program may sit a turn away from the other's.
-  const double turn = q.is_heading ? 360.0 * std::round((ours0 - ref0) / 360.0) : 0.0;
-  double excursion = 0.0;
-  for (std::size_t i = 0; i < ref.t.size(); ++i) {
-    if (ref.t[i] < start_s) continue;
-    excursion = std::max(excursion, std::fabs(ref.x[i] - ref0));
-    const double e = std::fabs(ours.at(ref.t[i]) - turn - ref.x[i]);
-    if (!std::isfinite(e)) {  // NaN would never compare greater than the error so far
-      m.error = INFINITY;
-      m.at_s = ref.t[i];
-      return m;
-    }
-    if (e > m.error) {
-      m.error = e;
-      m.at_s = ref.t[i];
-    }
-  }
-  m.scale = q.floor > 0 ? std::max(excursion, q.floor) : std::fabs(ref0);
-  return m;
+  return conformance::series_of(table, q, who);
 }
 
 }  // namespace
@@ -309,7 +223,7 @@ TEST_CASE("avsim-fdm and the reference JSBSim fly our aircraft alike (airspeed w
         std::ostringstream lines;  // the same numbers, one quantity a line (Catch wraps long lines)
         lines << label << ":";
         for (const Quantity& q : kQuantities) {
-          const Metric m = compare(series(ref, q, "JSBSim"), series(ours, q, "avsim-fdm"), q);
+          const Metric m = conformance::compare(series(ref, q, "JSBSim"), series(ours, q, "avsim-fdm"), q, kStartS);
           std::ostringstream cell;
           cell << std::setprecision(3) << m.error << " (" << std::fixed << std::setprecision(1)
                << 100.0 * m.ratio() << "%)" << (m.ratio() > q.tolerance ? "!" : "");
@@ -424,7 +338,7 @@ TEST_CASE("avsim-fdm and the reference JSBSim fly our helicopter alike (rotor th
     std::ostringstream lines;
     lines << name << " (from " << kRotorStartS << " s to the end):";
     for (const Quantity& q : kRotorQuantities) {
-      const Metric m = compare(series(ref, q, "JSBSim"), series(ours, q, "avsim-fdm"), q, kRotorStartS);
+      const Metric m = conformance::compare(series(ref, q, "JSBSim"), series(ours, q, "avsim-fdm"), q, kRotorStartS);
       lines << "\n  " << std::setw(9) << q.label << " max error " << std::setprecision(3) << m.error << " at t = "
             << std::fixed << std::setprecision(1) << m.at_s << " s: " << 100.0 * m.ratio() << " % of "
             << std::setprecision(3) << std::defaultfloat << m.scale << " (tolerance " << 100.0 * q.tolerance << " %)";

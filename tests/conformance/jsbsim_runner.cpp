@@ -70,10 +70,9 @@ int find_column(const CsvTable& table, const std::string& property) {
 
 }  // namespace
 
-Series Flight::series(const Quantity& q, bool reference) const {
-  const CsvTable& table = reference ? jsbsim : avsim;
+Series series_of(const CsvTable& table, const Quantity& q, const std::string& who) {
   const int c = find_column(table, q.property);
-  if (c < 0) throw std::runtime_error(std::string(reference ? "JSBSim" : "avsim-fdm") + " output has no column " + q.property);
+  if (c < 0) throw std::runtime_error(who + " output has no column " + q.property);
   Series s;
   double offset = 0.0;
   for (const auto& row : table.rows) {
@@ -93,6 +92,10 @@ Series Flight::series(const Quantity& q, bool reference) const {
     s.x.push_back(v);
   }
   return s;
+}
+
+Series Flight::series(const Quantity& q, bool reference) const {
+  return series_of(reference ? jsbsim : avsim, q, reference ? "JSBSim" : "avsim-fdm");
 }
 
 Flight fly_both(const fs::path& jsbsim, const fs::path& avsim_fdm, const fs::path& data_root,

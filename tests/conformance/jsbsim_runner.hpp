@@ -47,6 +47,12 @@ struct Metric {
 // value at start_s, q.floor), or |ref(start_s)| when q.floor is 0.
 Metric compare(const Series& ref, const Series& ours, const Quantity& q, double start_s);
 
+// Column `q.property` of `table` (or a column ending in "/<property>", as JSBSim writes
+// /fdm/jsbsim/<name>) as a series by time, headings unwrapped, a row repeated at one time (written
+// before and after a trim) replaced by the later one. Throws std::runtime_error naming `who` when
+// the table has no such column.
+Series series_of(const CsvTable& table, const Quantity& q, const std::string& who);
+
 // Both programs' CSV outputs of one script (10 Hz).
 struct Flight {
   CsvTable jsbsim, avsim;
