@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "app_cli.hpp"
-#include "codec_options.hpp"
+#include "avsim_vsm/codec_options.hpp"
 #include "cucs_console.hpp"
 #include "vsm/error.hpp"
 #include "vsm/udp_transport.hpp"

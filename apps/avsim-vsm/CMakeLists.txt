@@ -2,6 +2,6 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(avsim-vsm main.cpp)
-target_link_libraries(avsim-vsm PRIVATE avsim_vsm_glue CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(avsim-vsm PRIVATE avsim::vsm_adapter avsim_cucs_console CLI11::CLI11 nlohmann_json::nlohmann_json
                       avsim_app_data avsim_app_cli avsim_warnings)
 install(TARGETS avsim-vsm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,16 +1,8 @@
-# avsim_vsm_glue: the small target joining libavsim and libvsm for the apps (the libraries stay
-# independent of each other): vsm::VehicleInterface over avsim::SimulatedVehicle, mission
-# conversions, mission files and the console CUCS interpreter.
-find_package(nlohmann_json 3 REQUIRED)
-add_library(avsim_vsm_glue STATIC
-  avsim_vsm_glue.cpp
-  codec_options.cpp
-  cucs_console.cpp
-  mission_file.cpp)
-target_include_directories(avsim_vsm_glue PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(avsim_vsm_glue PUBLIC avsim::avsim avsim::vsm
-                      PRIVATE nlohmann_json::nlohmann_json avsim_warnings)
-set_target_properties(avsim_vsm_glue PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# avsim_cucs_console: the console CUCS interpreter (avsim-cucs, and avsim-vsm's --console) over
+# the vehicle adapter library (avsim::vsm_adapter, libvsm_adapter/).
+add_library(avsim_cucs_console STATIC cucs_console.cpp)
+target_include_directories(avsim_cucs_console PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(avsim_cucs_console PUBLIC avsim::vsm_adapter PRIVATE avsim_warnings)
 
 # avsim_app_data: data_dir.hpp, where an application finds data/ (AVSIM_DATA_DIR, then
 # <exe>/../share/avsim, then the source tree for executables in this build tree's apps/ only).

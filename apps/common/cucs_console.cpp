@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "avsim/failures.hpp"
-#include "avsim_vsm_glue.hpp"
-#include "mission_file.hpp"
+#include "avsim_vsm/adapter.hpp"
+#include "avsim_vsm/mission_file.hpp"
 
 namespace avsim_vsm {
 namespace {

@@ -20,12 +20,9 @@ target_include_directories(avsim_c PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(avsim_c PRIVATE avsim::avsim avsim::fdm $<BUILD_INTERFACE:avsim_warnings>)
 target_compile_definitions(avsim_c PRIVATE AVSIM_C_BUILDING)
-# avsim_vsm_start/stop need the libavsim-libvsm glue of apps/common (target avsim_vsm_glue). The
-# top level adds apps/ after bindings/, so the target is named here and resolved at generation.
-if(AVSIM_BUILD_APPS AND EXISTS ${PROJECT_SOURCE_DIR}/apps/common/CMakeLists.txt)
-  target_link_libraries(avsim_c PRIVATE avsim_vsm_glue avsim::vsm)
-  target_compile_definitions(avsim_c PRIVATE AVSIM_C_HAVE_VSM)
-endif()
+# avsim_vsm_start/stop put a vehicle behind a VSM through the adapter library (avsim::vsm_adapter).
+target_link_libraries(avsim_c PRIVATE avsim::vsm_adapter avsim::vsm)
+target_compile_definitions(avsim_c PRIVATE AVSIM_C_HAVE_VSM)
 set_target_properties(avsim_c PROPERTIES
   C_VISIBILITY_PRESET hidden
   CXX_VISIBILITY_PRESET hidden

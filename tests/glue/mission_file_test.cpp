@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "mission_file.hpp"
+#include "avsim_vsm/mission_file.hpp"
 
 namespace {
 

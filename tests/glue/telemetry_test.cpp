@@ -9,7 +9,7 @@
 
 #include "avsim/vehicle_config.hpp"
 #include "avsim/world.hpp"
-#include "avsim_vsm_glue.hpp"
+#include "avsim_vsm/adapter.hpp"
 #include "fdm/units.hpp"
 #include "test_paths.hpp"
 #include "vsm/edition25_codec.hpp"

@@ -33,7 +33,7 @@
 #ifdef AVSIM_C_HAVE_VSM
 #include <chrono>
 
-#include "avsim_vsm_glue.hpp"
+#include "avsim_vsm/adapter.hpp"
 #include "vsm/error.hpp"
 #include "vsm/udp_transport.hpp"
 #include "vsm/vsm.hpp"

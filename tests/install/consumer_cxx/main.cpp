@@ -1,4 +1,4 @@
-// Uses avsim::fdm, avsim::avsim and avsim::vsm from an installed tree.
+// Uses avsim::fdm, avsim::avsim, avsim::vsm and avsim::vsm_adapter from an installed tree.
 // Usage: consumer_cxx <installed share/avsim> <scratch folder>
 #include <cmath>
 #include <cstdio>
@@ -7,6 +7,7 @@
 
 #include "avsim/scenario.hpp"
 #include "avsim/world.hpp"
+#include "avsim_vsm/adapter.hpp"
 #include "fdm/model.hpp"
 #include "vsm/pcap.hpp"
 #include "vsm/transport.hpp"
@@ -32,6 +33,15 @@ int main(int argc, char** argv) {
   const double alt_m = world.vehicle(0).vehicle().truth().altitude_msl_m;
   std::printf("avsim: %zu vehicle(s), alt=%.1f m at t=%.2f s\n", world.size(), alt_m, world.time_s());
   if (world.size() < 1 || !std::isfinite(alt_m) || alt_m < 10.0) ++failures;
+  // avsim::vsm_adapter: the vehicle behind the VSM's interface reports where it is.
+  {
+    avsim_vsm::SimulatedVehicleAdapter adapter{world.vehicle(0), 0x07000101, 0.0};
+    adapter.update();
+    const double adapter_alt_m = adapter.inertial_states().altitude_m;
+    std::printf("vsm_adapter: vehicle 0x%08x at %.1f m\n", static_cast<unsigned>(adapter.vehicle_id()),
+                adapter_alt_m);
+    if (!std::isfinite(adapter_alt_m) || std::abs(adapter_alt_m - alt_m) > 50.0) ++failures;
+  }
   // libvsm: a pcap file written and read back.
   const std::string file = (std::filesystem::path(argv[2]) / "consumer.pcap").string();
   {

@@ -1,5 +1,5 @@
 // Codec options from JSON (see codec_options.hpp).
-#include "codec_options.hpp"
+#include "avsim_vsm/codec_options.hpp"
 
 #include <cstdint>
 #include <limits>

@@ -1,5 +1,5 @@
 // Mission files (see mission_file.hpp and docs/avsim-vsm.md).
-#include "mission_file.hpp"
+#include "avsim_vsm/mission_file.hpp"
 
 #include <cctype>
 #include <cmath>

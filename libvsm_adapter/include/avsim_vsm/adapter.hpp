@@ -1,6 +1,7 @@
 /// @file
-/// Glue between libavsim and libvsm (used by the avsim-vsm and avsim-cucs apps only; the
-/// libraries themselves stay independent of each other).
+/// The vehicle adapter joining libavsim and libvsm (target avsim::vsm_adapter, used by
+/// avsim-vsm, avsim-cucs and the C ABI; the two libraries themselves stay independent of each
+/// other).
 ///
 /// avsim_vsm::SimulatedVehicleAdapter implements vsm::VehicleInterface on top of one
 /// avsim::SimulatedVehicle (an avsim::Vehicle plus its subsystems): status snapshots come from

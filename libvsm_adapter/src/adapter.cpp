@@ -1,5 +1,5 @@
 // SimulatedVehicleAdapter and the mission conversions (see avsim_vsm_glue.hpp).
-#include "avsim_vsm_glue.hpp"
+#include "avsim_vsm/adapter.hpp"
 
 #include <algorithm>
 #include <cmath>

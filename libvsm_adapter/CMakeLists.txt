@@ -1,0 +1,8 @@
+# vsm_adapter (avsim::vsm_adapter): joins libavsim and libvsm, which stay independent of each
+# other: avsim_vsm::SimulatedVehicleAdapter (vsm::VehicleInterface over an avsim::SimulatedVehicle),
+# the mission conversions both ways, mission files (JSON) and the `vsm.codec` options. Used by
+# avsim-vsm, avsim-cucs and the C ABI; exported and installed like the other libraries.
+find_package(nlohmann_json 3 REQUIRED)
+avsim_add_library(NAME vsm_adapter)
+target_link_libraries(vsm_adapter PUBLIC avsim::avsim avsim::vsm
+                      PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
