@@ -16,8 +16,10 @@ The fraction printed at the end is agrees / (scripts the reference completed).
 Tolerances (absolute, as in the corpus check of issue 12): altitude 50 ft, calibrated airspeed
 3 kt, roll and pitch 3 deg, heading 10 deg (the difference wrapped into [-180, 180)).
 
-JSBSim writes its output files relative to its --root, so it runs on a scratch root of links to
-ROOT's folders inside the work folder; avsim-fdm reads ROOT directly. The work folder is removed
+Both programs get the same command line (JSBSim's: --root, --script, --logdirectivefile, --end),
+on a scratch root of links to ROOT's folders inside the work folder: JSBSim writes its output
+files relative to its --root, and so does avsim-fdm, so ROOT itself is never written to. The rows
+come from the same output directive in both, scheduled by frame count as JSBSim does. The work folder is removed
 at the end unless --keep is given.
 
 Exit status: 0 when the agreement fraction is at least --require (default 0: always 0 when the
@@ -194,9 +196,11 @@ def first_error_line(log_path):
             lines = [l.strip() for l in f if l.strip()]
     except OSError:
         return "(no log)"
-    for l in lines:
-        if re.search(r"error|not supported|cannot|unknown|failed|malformed|diverged", l, re.I):
-            return l[:300]
+    # the most specific kind of line first: JSBSim's exception text, then our error lines
+    for pattern in (r"The message was:", r"^(error|FATAL)|: error", r"not supported|cannot|unknown|failed|malformed|diverged"):
+        for l in lines:
+            if re.search(pattern, l, re.I):
+                return l[:300]
     return lines[-1][:300] if lines else "(empty log)"
 
 
@@ -231,6 +235,7 @@ def fly(name, args, root, work):
     case.span_s = span
     cdir = os.path.join(work, name)
     jroot = os.path.join(cdir, "root")
+    shutil.rmtree(cdir, ignore_errors=True)  # a --work folder of an earlier run
     os.makedirs(jroot)
     for sub in os.listdir(root):
         full = os.path.join(root, sub)
@@ -243,20 +248,25 @@ def fly(name, args, root, work):
             f.write(f"  <property> {prop} </property>\n")
         f.write("</output>\n")
     end_arg = f"--end={span:.6g}"
+    # The same command line for both programs (JSBSim's), each writing the directive's file
+    # relative to the scratch root; each file is moved into the case folder after its run.
+    command = ["--root=" + jroot, "--script=" + os.path.join(jroot, "scripts", name + ".xml"),
+               "--logdirectivefile=" + directive, end_arg, "--nohighlight"]
+    written = os.path.join(jroot, "jsbsim.csv")
     jlog = os.path.join(cdir, "jsbsim.log")
-    rc, case.jsb_s = run([args.jsbsim, "--root=" + jroot, "--script=" + os.path.join(jroot, "scripts", name + ".xml"),
-                          "--logdirectivefile=" + directive, end_arg, "--nohighlight"], jlog, cdir, args.timeout)
-    jcsv = os.path.join(jroot, "jsbsim.csv")
+    rc, case.jsb_s = run([args.jsbsim] + command, jlog, cdir, args.timeout)
+    jcsv = os.path.join(cdir, "jsbsim.csv")
+    if os.path.isfile(written):
+        os.replace(written, jcsv)
     if rc != 0 or not os.path.isfile(jcsv) or os.path.getsize(jcsv) == 0:
         case.status = "JSBSim failed"
         case.detail = f"exit {rc}: {first_error_line(jlog)}"
         return case
     ocsv = os.path.join(cdir, "avsim.csv")
     olog = os.path.join(cdir, "avsim.log")
-    cmd = [args.avsim_fdm, "--root=" + root, "--script=" + script, "--rate=10", "--csv=" + ocsv, end_arg]
-    for _, prop, _, _ in QUANTITIES:
-        cmd.append("--column=" + prop)
-    rc, case.ours_s = run(cmd, olog, cdir, args.timeout)
+    rc, case.ours_s = run([args.avsim_fdm] + command, olog, cdir, args.timeout)
+    if os.path.isfile(written):
+        os.replace(written, ocsv)
     if rc != 0 or not os.path.isfile(ocsv):
         case.status = "refused"
         case.detail = first_error_line(olog)
