@@ -148,8 +148,9 @@ def wrapped(deg):
     return (deg + 180.0) % 360.0 - 180.0
 
 
-def compare(jsb_csv, our_csv, span_s):
-    """None when the runs agree, else (label, time s, error, unit); errors over t <= span_s."""
+def compare(jsb_csv, our_csv, span_s, maxima=None):
+    """None when the runs agree, else (label, time s, error, unit); errors over t <= span_s.
+    `maxima` (a dict), when given, receives each quantity's largest error over the span."""
     jn, jd = read_table(jsb_csv)
     on, od = read_table(our_csv)
     first = None
@@ -168,6 +169,8 @@ def compare(jsb_csv, our_csv, span_s):
             return (label, 0.0, math.inf, "no avsim-fdm rows")
         jsb_end = jt[-1] if jt else 0.0
         ours_end = ot[-1]
+        worst = 0.0
+        exceeded = False
         for ti, xi in zip(jt, jx):
             if ti > span_s + 1e-9:
                 break
@@ -180,10 +183,15 @@ def compare(jsb_csv, our_csv, span_s):
                     continue  # the reference itself went non-finite: not ours to match
                 if not math.isfinite(e):
                     e = math.inf
-            if e > tol:
+            worst = max(worst, e)
+            if e > tol and not exceeded:
+                exceeded = True  # this quantity's first time past its tolerance
                 if first is None or ti < first[1]:
                     first = (label, ti, e, UNITS[label])
-                break
+                if maxima is None:
+                    break
+        if maxima is not None:
+            maxima[label] = worst
     if first is not None and math.isinf(first[2]) and ours_end is not None:
         return (first[0], first[1], math.inf, f"avsim-fdm stopped at {ours_end:.2f} s")
     del jsb_end
@@ -212,6 +220,7 @@ class Case:
         self.jsb_s = math.nan
         self.ours_s = math.nan
         self.span_s = math.nan
+        self.maxima = {}
 
 
 def run(cmd, log, cwd, timeout_s):
@@ -282,10 +291,13 @@ def fly(name, args, root, work):
                 case.status = "diverges"
                 case.detail = describe(diff) + " (avsim-fdm: " + case.detail + ")"
         return case
+    maxima = {} if args.errors else None
     try:
-        diff = compare(jcsv, ocsv, span)
+        diff = compare(jcsv, ocsv, span, maxima)
     except (ValueError, OSError) as e:
         diff = ("output", 0.0, math.inf, str(e))
+    if maxima:
+        case.maxima = maxima
     if diff is None:
         case.status = "agrees"
     else:
@@ -315,6 +327,8 @@ def main():
     p.add_argument("--require", type=float, default=0.0, help="exit 1 when the agreement fraction is below this")
     p.add_argument("--expect", action="append", default=[],
                    help="NAME=STATUS (agrees, diverges, refused, JSBSim failed): exit 1 when a script's status differs")
+    p.add_argument("--errors", action="store_true",
+                   help="also print each quantity's largest difference over the span")
     p.add_argument("--work", help="work folder (default: a temporary one)")
     p.add_argument("--keep", action="store_true", help="keep the work folder (both programs' logs and CSVs)")
     args = p.parse_args()
@@ -366,7 +380,11 @@ def main():
     lines = []
     for c in cases:
         speed = f"{c.jsb_s / c.ours_s:5.1f}x" if c.status in ("agrees", "diverges") and c.ours_s > 0 else "     -"
-        lines.append((c, f"{c.name:<{width}}  {c.status:<13} {speed}  {c.detail}"))
+        detail = c.detail
+        if c.maxima:
+            detail += ("; " if detail else "") + "max " + ", ".join(
+                f"{k} {v:.3g}" for k, v in c.maxima.items())
+        lines.append((c, f"{c.name:<{width}}  {c.status:<13} {speed}  {detail}"))
     print(f"{'script':<{width}}  {'status':<13} {'speed':>6}  detail")
     for _, l in lines:
         print(l)
