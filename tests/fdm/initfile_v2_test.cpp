@@ -495,6 +495,31 @@ TEST_CASE("init v2: a position with only an altitude is at 0 N 0 E, as JSBSim's 
   CHECK((s.body_rates_rad_s - Eigen::Vector3d(0, fdm::kWgs84RotationRate_rad_s, 0)).norm() < kRateTolRadS);
 }
 
+TEST_CASE("init v2: a vector with none of x, y, z (u, v, w; an empty orientation) reads 0 with a warning, "
+          "as JSBSim's triplet reader",
+          "[fdm][initfile]") {
+  LogCapture log;
+  const fs::path f = write("uvw.xml", v2(R"(  <position frame="ECEF"> <latitude> 0 </latitude> <longitude> 0 </longitude>
+    <altitudeMSL unit="FT"> 800000.0 </altitudeMSL> </position>
+  <orientation unit="DEG" frame="LOCAL"> </orientation>
+  <velocity unit="FT/SEC" frame="ECEF">
+    <u> 24063.28 </u> <v> 0.0 </v> <w> 0.0 </w>
+  </velocity>
+)"));
+  const fdm::ModelState s = state_from(f);
+  const std::string file = f.string();
+  CHECK(log.has(file + ":5:", "<orientation> gives no coordinate"));
+  CHECK(log.has(file + ":6:", "<velocity> gives no coordinate"));
+  CHECK(log.has(file + ":6:", "all three read 0"));
+  CHECK(log.has(file + ":7:", "unknown element <u>"));
+  // at rest relative to the Earth, level, heading north (JSBSim 2020.3 flies this file at rest)
+  CHECK(s.velocity_ned_m_s.norm() < 1e-9);
+  CHECK(std::abs(s.phi_rad) < 1e-12);
+  CHECK(std::abs(s.theta_rad) < 1e-12);
+  CHECK(std::abs(s.psi_rad) < 1e-12);
+  CHECK(std::abs(s.altitude_msl_m / kFt - 800000.0) < kAltTolFt);
+}
+
 TEST_CASE("init v2: unsupported and version-1 elements are warned about with file and line", "[fdm][initfile]") {
   LogCapture log;
   const fs::path f =
@@ -572,9 +597,6 @@ TEST_CASE("init v2: malformed files throw fdm::XmlError naming file, line and wh
     <yaw> north </yaw> </orientation>
 )",
        5, "<yaw>: expected a number, found 'north'"},
-      {"empty orientation", pos + R"(  <orientation frame="local"> </orientation>
-)",
-       4, "<orientation> gives no coordinate"},
       {"roll and x", pos + R"(  <orientation frame="local"> <x> 1 </x>
     <roll> 1 </roll> </orientation>
 )",

@@ -235,7 +235,9 @@ double v2_value(const xml::Element& e, const xml::Element& parent, const char* t
 
 // The three components of a v2 vector element: <x> <y> <z>, or <roll> <pitch> <yaw> when
 // `rpy_alias` (JSBSim accepts either name for each axis). With `all_required` each must be there;
-// otherwise a missing one reads 0 (as JSBSim), but at least one must be given.
+// otherwise a missing one reads 0, as JSBSim's FGXMLElement::FindElementTripletConvertTo reads
+// it, and so does a vector with none of them (e.g. <u> <v> <w>, which JSBSim's own orbiting
+// ball's init file gives and JSBSim 2020.3 flies at rest): warned, naming what is read instead.
 Eigen::Vector3d v2_triplet(const xml::Element& e, const char* to, const char* fallback, bool rpy_alias,
                            bool all_required) {
   static constexpr const char* kXyz[3] = {"x", "y", "z"};
@@ -261,7 +263,10 @@ Eigen::Vector3d v2_triplet(const xml::Element& e, const char* to, const char* fa
     v[i] = v2_value(c, e, to, fallback);
     ++found;
   }
-  if (found == 0) e.fail("<" + e.name() + "> gives no coordinate (expected " + expected + ")");
+  if (found == 0) {
+    e.warn("<" + e.name() + "> gives no coordinate (expected " + expected +
+           "): all three read 0, as JSBSim reads them");
+  }
   return v;
 }
 
