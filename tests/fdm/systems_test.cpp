@@ -388,6 +388,61 @@ TEST_CASE("systems: kinematic traverses detents at their rates", "[fdm][systems]
   CHECK(r["fcs/flaps"] == 0.0);
 }
 
+TEST_CASE("systems: a kinematic with an <output> moves on from that property's value (gear down at the "
+          "start), as JSBSim's FGKinemat",
+          "[fdm][systems]") {
+  Rig r;
+  r.channel(R"(
+    <kinematic name="Gear Control"><input>gear/gear-cmd-norm</input>
+      <traverse>
+        <setting><position>0</position><time>0</time></setting>
+        <setting><position>1</position><time>5</time></setting>
+      </traverse>
+      <output>gear/gear-pos-norm</output>
+    </kinematic>)");
+  const double dt = 0.1;
+  // The catalog's defaults: gear commanded and standing down (JSBSim's FGFCS), so the gear stays
+  // down; a kinematic starting from its own 0 lowered it over 5 s (JSBSim's c310 then sat on its
+  // cabin for the first half second of JSBSim's c3105 take-off script).
+  CHECK(r["gear/gear-cmd-norm"] == 1.0);
+  CHECK(r["gear/gear-pos-norm"] == 1.0);
+  r.step(dt);
+  CHECK(r["gear/gear-pos-norm"] == 1.0);
+  CHECK(r["fcs/gear-control"] == 1.0);
+  r["gear/gear-cmd-norm"] = 0.0;  // retract: 0.2 per second
+  for (int k = 0; k < 10; ++k) r.step(dt);
+  CHECK(r["gear/gear-pos-norm"] == Approx(0.8));
+  r["gear/gear-pos-norm"] = 0.3;  // written from outside: the travel goes on from there
+  r.step(dt);
+  CHECK(r["gear/gear-pos-norm"] == Approx(0.28));
+}
+
+TEST_CASE("systems: an fcs_function with an <input> is the function times the input, as JSBSim's "
+          "FGFCSFunction",
+          "[fdm][systems]") {
+  Rig r;
+  r.channel(R"(
+    <fcs_function name="fcs/hdot-command">
+      <input>a/error</input>
+      <function><quotient><difference><value>25.7</value>
+        <quotient><property>a/h</property><value>833.33</value></quotient></difference>
+        <value>100.0</value></quotient></function>
+    </fcs_function>
+    <fcs_function name="plain"><function><property>a/h</property></function></fcs_function>
+    <fcs_function name="negated"><input>-a/error</input>
+      <function><value>2</value></function></fcs_function>)");
+  r["a/h"] = 1000.0;
+  r["a/error"] = -35.4;
+  r.step(0.01);
+  // c310 autopilot at 1000 ft with the altitude error clipped at 100 ft: 24.5 ft/s (its comment)
+  CHECK(r["fcs/hdot-command"] == Approx(-35.4 * (25.7 - 1000.0 / 833.33) / 100.0).epsilon(1e-12));
+  CHECK(r["fcs/plain"] == 1000.0);
+  CHECK(r["fcs/negated"] == Approx(70.8));
+  r["a/error"] = 100.0;
+  r.step(0.01);
+  CHECK(r["fcs/hdot-command"] == Approx(24.4999).epsilon(1e-4));
+}
+
 TEST_CASE("systems: sensor quantizes, biases, drifts, delays and fails", "[fdm][systems]") {
   Rig r;
   r.channel(R"(
@@ -558,6 +613,36 @@ TEST_CASE("systems: waypoint heading and distance, angle", "[fdm][systems]") {
   r["a/tlat"] = -0.5;
   r.step(0.01);
   CHECK(r["fcs/hdg"] == Approx(180.0));
+}
+
+TEST_CASE("systems: waypoint heading and distance away from the equator read the latitudes as given, as "
+          "JSBSim 2020.3 (the c310's first waypoint)",
+          "[fdm][systems]") {
+  Rig r;
+  r.channel(R"(
+    <waypoint_heading name="hdg" unit="RAD">
+      <target_latitude unit="RAD">a/tlat</target_latitude>
+      <target_longitude unit="RAD">a/tlon</target_longitude>
+      <source_latitude unit="RAD">a/slat</source_latitude>
+      <source_longitude unit="RAD">a/slon</source_longitude>
+    </waypoint_heading>
+    <waypoint_distance name="dist" unit="FT">
+      <target_latitude unit="RAD">a/tlat</target_latitude>
+      <target_longitude unit="RAD">a/tlon</target_longitude>
+      <source_latitude unit="RAD">a/slat</source_latitude>
+      <source_longitude unit="RAD">a/slon</source_longitude>
+    </waypoint_distance>)");
+  // JSBSim 2020.3's guidance/wp-heading-rad and guidance/wp-distance for these inputs (its c310
+  // flying JSBSim's c3105 script, 1 s after the start at Ellington): 3.76955379888503561 rad and
+  // 55871.2495380349283 ft. (Converting the source latitude to a geocentric one, as libfdm did,
+  // gave 5.14 rad and 36 000 ft: the autopilot turned to 281 deg where JSBSim's turns to 208.)
+  r["a/slat"] = 0.519399329037604329;
+  r["a/slon"] = -1.66092231939014368;
+  r["a/tlat"] = 0.517238;
+  r["a/tlon"] = -1.662727;
+  r.step(0.01);
+  CHECK(r["fcs/hdg"] == Approx(3.76955379888503561).epsilon(1e-12));
+  CHECK(r["fcs/dist"] == Approx(55871.2495380349283).epsilon(1e-9));
 }
 
 TEST_CASE("systems: distributor inclusive and exclusive", "[fdm][systems]") {

@@ -240,22 +240,36 @@ class Deadband final : public Component {
   Operand input_, width_, gain_;
 };
 
-// <fcs_function>: the value of its <function>.
+// <fcs_function>: the value of its <function>, times its <input> when it has one (JSBSim's
+// FGFCSFunction multiplies the function's value by the first input: the c310's autopilot
+// schedules its climb-rate command as <input> altitude error times a function of altitude).
 class FcsFunction final : public Component {
  public:
   FcsFunction(const xml::Element& e, LoadContext& ctx) : Component(e, ctx, {"function"}) {
     const xml::Element f = e.child("function");
     if (!f) e.fail("<fcs_function> '" + name_ + "' needs a <function>");
+    const std::vector<Operand> in = read_inputs(e, ctx.catalog, 0, -1);
+    if (in.size() > 1) e.warn("<fcs_function> '" + name_ + "': only the first <input> is used, as JSBSim does");
+    if (!in.empty()) {
+      input_ = in.front();
+      has_input_ = true;
+    }
     function_ = compile_function(f, ctx.catalog);
     if (function_.output() != kNoProperty) {
       add_output_targets(targets_, ctx.catalog.name(function_.output()), ctx.catalog);
       plan_writes();
     }
   }
-  void run(const RunContext& ctx) const override { finish(function_.evaluate(ctx.v, ctx.rng), ctx); }
+  void run(const RunContext& ctx) const override {
+    double value = function_.evaluate(ctx.v, ctx.rng);
+    if (has_input_) value *= input_.read(ctx.v);
+    finish(value, ctx);
+  }
 
  private:
   Function function_;
+  Operand input_;
+  bool has_input_ = false;
 };
 
 // Reads the factor turning an element's value into radians from its unit= (RAD default, DEG).
@@ -296,9 +310,8 @@ class Angle final : public Component {
 };
 
 // <waypoint_heading> / <waypoint_distance>: great-circle bearing (0 .. 2 pi) or distance from
-// the source to the target position. The source point sits on the WGS-84 ellipsoid: its
-// geocentric latitude and radius are used, as JSBSim's FGLocation does; a <radius> overrides the
-// radius.
+// the source to the target position on a sphere (the latitudes as given; the radius <radius>,
+// else the WGS-84 equatorial radius), as the 2020.3 reference binary computes them.
 class Waypoint final : public Component {
  public:
   Waypoint(const xml::Element& e, LoadContext& ctx, bool heading)
@@ -323,17 +336,15 @@ class Waypoint final : public Component {
     }
   }
   void run(const RunContext& ctx) const override {
-    const double slat_geod = source_lat_.read(ctx.v) * source_lat_unit_;
+    // JSBSim 2020.3's FGWaypoint: the haversine formulas on the latitudes as given (the source's
+    // geodetic latitude is not made geocentric), on a sphere of <radius> or of the WGS-84
+    // equatorial radius (checked with the 2020.3 binary: the c310's first waypoint from
+    // 0.5193993290 N, 1.6609223194 W reads 3.7695537989 rad and 55871.2495 ft in both).
+    const double slat = source_lat_.read(ctx.v) * source_lat_unit_;
     const double slon = source_lon_.read(ctx.v) * source_lon_unit_;
     const double tlat = target_lat_.read(ctx.v) * target_lat_unit_;
     const double tlon = target_lon_.read(ctx.v) * target_lon_unit_;
-    // Source on the ellipsoid surface: geocentric latitude and radius.
-    constexpr double a_ft = 20925646.32546;         // WGS-84 semi-major axis
-    constexpr double e2 = 6.69437999014e-3;         // first eccentricity squared
-    const double sphi = std::sin(slat_geod), cphi = std::cos(slat_geod);
-    const double n = a_ft / std::sqrt(1.0 - e2 * sphi * sphi);
-    const double x = n * cphi, z = n * (1.0 - e2) * sphi;
-    const double slat = std::atan2(z, x);
+    constexpr double kEquatorialRadiusFt = 20925646.32546;  // WGS-84 semi-major axis
     const double dlon = tlon - slon;
     double out;
     if (heading_) {
@@ -342,7 +353,7 @@ class Waypoint final : public Component {
       out = std::atan2(y, xx);
       if (out < 0) out += 2.0 * units::kPi;
     } else {
-      const double r = radius_ft_ > 0 ? radius_ft_ : std::sqrt(x * x + z * z);
+      const double r = radius_ft_ > 0 ? radius_ft_ : kEquatorialRadiusFt;
       const double s1 = std::sin(0.5 * (tlat - slat)), s2 = std::sin(0.5 * dlon);
       double h = s1 * s1 + std::cos(slat) * std::cos(tlat) * s2 * s2;
       h = h < 0 ? 0 : (h > 1 ? 1 : h);
@@ -362,7 +373,7 @@ class Waypoint final : public Component {
   Operand target_lat_, target_lon_, source_lat_, source_lon_;
   double target_lat_unit_ = 1, target_lon_unit_ = 1, source_lat_unit_ = 1, source_lon_unit_ = 1;
   double out_unit_ = 1;
-  double radius_ft_ = 0;  // 0: the ellipsoid radius at the source
+  double radius_ft_ = 0;  // 0: the WGS-84 equatorial radius, as JSBSim 2020.3
 };
 
 // <distributor type="inclusive|exclusive">: each <case> whose <test> passes (or that has none)

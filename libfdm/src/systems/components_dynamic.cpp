@@ -329,6 +329,11 @@ class Kinematic final : public Component {
     }
     if (detents_.size() < 2) t.fail("<kinematic> '" + name_ + "' needs at least 2 <setting>s");
     state_ = ctx.state.allocate(1);
+    // With an <output>, the travel starts from that property's value in every pass, as JSBSim's
+    // FGKinemat reads its output node first: a gear kinematic writing gear/gear-pos-norm (1,
+    // gear down, until something moves it) starts down, and a position written from outside
+    // (a script, the API) is where the next pass moves on from.
+    if (e.child("output")) from_output_ = first_output();
   }
 
   void run(const RunContext& ctx) const override {
@@ -337,7 +342,7 @@ class Kinematic final : public Component {
     double x = input_.read(ctx.v);
     if (scale_) x *= detents_.back();
     x = std::clamp(x, detents_.front(), detents_.back());
-    double out = s[0];
+    double out = from_output_ != kNoProperty ? ctx.v[from_output_] : s[0];
     if (ctx.trimming) {
       out = x;
     } else {
@@ -377,6 +382,7 @@ class Kinematic final : public Component {
   bool scale_ = true;
   std::vector<double> detents_, times_;
   PropertyIndex state_ = kNoProperty;
+  PropertyIndex from_output_ = kNoProperty;  // the first <output>, read before each pass
 };
 
 // <sensor>: lag, noise, drift, gain, bias, delay, failures, quantization, clip (JSBSim's order).
