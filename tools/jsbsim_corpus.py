@@ -273,7 +273,7 @@ def fly(name, args, root, work):
         return case
     ocsv = os.path.join(cdir, "avsim.csv")
     olog = os.path.join(cdir, "avsim.log")
-    rc, case.ours_s = run([args.avsim_fdm] + command, olog, cdir, args.timeout)
+    rc, case.ours_s = run([args.avsim_fdm] + command + args.avsim_arg, olog, cdir, args.timeout)
     if os.path.isfile(written):
         os.replace(written, ocsv)
     if rc != 0 or not os.path.isfile(ocsv):
@@ -320,6 +320,8 @@ def main():
     p.add_argument("--jsbsim", help="reference JSBSim binary (default: $AVSIM_REFERENCE_JSBSIM, "
                    "else build/reference/usr/games/JSBSim of this repository)")
     p.add_argument("--avsim-fdm", help="avsim-fdm binary (default: build/apps/avsim-fdm/avsim-fdm)")
+    p.add_argument("--avsim-arg", action="append", default=[],
+                   help="an extra avsim-fdm option (repeatable), e.g. --avsim-arg=--planet=data/planets/jsbsim_2020_earth.xml")
     p.add_argument("--max-time", type=float, default=120.0, help="compare up to min(script end, this) s")
     p.add_argument("--timeout", type=float, default=600.0, help="wall-clock limit of one program run (s)")
     p.add_argument("--jobs", type=int, default=1, help="scripts flown at once")
