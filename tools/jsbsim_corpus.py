@@ -139,6 +139,8 @@ def interpolate(t, x, time_s, angle):
             hi = mid
     f = (time_s - t[lo]) / (t[hi] - t[lo])
     a, b = x[lo], x[hi]
+    if f == 0.0:
+        return a  # a row at that very time (its neighbour, perhaps non-finite, plays no part)
     if angle:
         b = a + wrapped(b - a)
     return a + f * (b - a)
