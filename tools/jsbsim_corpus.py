@@ -207,9 +207,10 @@ def first_error_line(log_path):
     except OSError:
         return "(no log)"
     # the most specific kind of line first: JSBSim's exception text, then our error lines
-    for pattern in (r"The message was:", r"^(error|FATAL)|: error", r"not supported|cannot|unknown|failed|malformed|diverged"):
+    for pattern in (r"^avsim-fdm: ", r"The message was:", r"^(error|FATAL)|: error",
+                    r"not supported|cannot|unknown|failed|malformed|diverged"):
         for l in lines:
-            if re.search(pattern, l, re.I):
+            if re.search(pattern, l, re.I) and not l.startswith("fdm warning"):
                 return l[:300]
     return lines[-1][:300] if lines else "(empty log)"
 
