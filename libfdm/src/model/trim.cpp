@@ -117,6 +117,7 @@ void Model::trim(TrimMode mode) {
     }
   }
   const std::size_t n = vars.size();
+  const bool cl_squared_read = d.catalog.referenced(CoreProperty::AeroClSquared);
   // Sets the state for the variables, runs the model without advancing it, returns residuals.
   auto evaluate = [&](const std::vector<double>& x) {
     double alpha = 0, beta = 0, gamma = gamma0, theta = s0.theta_rad, phi = phi_turn, alt = alt0;
@@ -156,6 +157,21 @@ void Model::trim(TrimMode mode) {
     // propulsion settles them when ctx.trimming: manifold pressure, governed blade angle, rpm
     // at the torque balance; running engines kept running), and no fuel is drawn.
     internal::compute_loads(m, v, ctx);
+    // aero/cl-squared is the lift coefficient of the last loads, squared (JSBSim's, one frame
+    // old): within a trim the last loads are the previous evaluation's, at other values of the
+    // variables, so an aircraft whose drag reads it (the 737's induced drag) saw each evaluation
+    // depend on the one before and the differences went wrong (the trim failed at a quarter
+    // throttle). JSBSim's trim runs the model again and again until it settles, which leaves the
+    // coefficient consistent with the state: evaluate again until it is (a few passes).
+    if (cl_squared_read) {
+      for (int pass = 0; pass < 6; ++pass) {
+        const double before = v[fdm::index(CoreProperty::AeroClSquared)];
+        internal::publish_outputs(m, v, nullptr);
+        if (std::abs(v[fdm::index(CoreProperty::AeroClSquared)] - before) <= 1e-12 * std::max(1.0, before)) break;
+        d.systems->run(ctx);
+        internal::compute_loads(m, v, ctx);
+      }
+    }
     // Body-frame accelerations of the Earth-relative velocity and body rates.
     const Eigen::Vector3d f_m = m.loads.force_n / m.mass.mass_kg;
     // Gravity as felt in the rotating Earth frame (gravitation plus centrifugal), body axes.
