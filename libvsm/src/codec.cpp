@@ -1,6 +1,7 @@
 // Codec configuration checks, enum names, decode counters and the edition factory.
 #include "vsm/codec.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "vsm/edition25_codec.hpp"
@@ -62,6 +63,12 @@ std::uint64_t DecodeStats::dropped() const {
   return n;
 }
 
+bool Edition25Options::short_strings_for(std::uint32_t cucs_id) const {
+  return short_strings_cucs.empty() ||
+         std::find(short_strings_cucs.begin(), short_strings_cucs.end(), cucs_id) !=
+             short_strings_cucs.end();
+}
+
 bool CodecConfig::is_valid(std::string* error) const {
   auto fail = [&](const std::string& what) {
     if (error) *error = "vsm::CodecConfig: " + what;
@@ -83,6 +90,30 @@ bool CodecConfig::is_valid(std::string* error) const {
       return fail(std::string(name) + " = " + std::to_string(w) + " is outside 2.." +
                   std::to_string(kMaxTextField + 1));
     }
+  }
+  if (e2.eo_ir_type_bytes < 2 || e2.eo_ir_type_bytes > 32) {
+    return fail("edition25.eo_ir_type_bytes = " + std::to_string(e2.eo_ir_type_bytes) +
+                " is outside 2..32 (default 14)");
+  }
+  const auto distinct = [&](const char* name, const auto& table) {
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      for (std::size_t j = i + 1; j < table.size(); ++j) {
+        if (table[i] == table[j]) {
+          return fail(std::string("edition25.payload_codes.") + name + " gives code " +
+                      std::to_string(table[i]) + " to entries " + std::to_string(i) + " and " +
+                      std::to_string(j) + " (codes must differ)");
+        }
+      }
+    }
+    return true;
+  };
+  const auto& pc = e2.payload_codes;
+  if (!distinct("operating_mode", pc.operating_mode) || !distinct("eo_camera", pc.eo_camera) ||
+      !distinct("ir_polarity", pc.ir_polarity) || !distinct("image_output", pc.image_output) ||
+      !distinct("pointing_mode", pc.pointing_mode) || !distinct("zoom", pc.zoom) ||
+      !distinct("focus_type", pc.focus_type) || !distinct("payload_type", pc.payload_type) ||
+      !distinct("station_door", pc.station_door) || !distinct("bay_door", pc.bay_door)) {
+    return false;
   }
   const auto& e3 = edition3;
   if (e3.idd_version > 127) {

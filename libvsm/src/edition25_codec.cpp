@@ -32,10 +32,13 @@ LoiSet loi_from_wire(std::uint32_t w, LoiBitMapping m) {
 // ---- IO: byte counter -----------------------------------------------------------------------
 struct Sizer {
   const Edition25Options& o;
+  bool short_text{false};  // strings as text + NUL (write_short_strings)
   std::size_t n{0};
+  unsigned texts{0};       // string fields seen
   template <class T> void u1(const T&, const char*) { n += 1; }
   void i1(const std::int8_t&, const char*) { n += 1; }
   void u2(const std::uint16_t&, const char*) { n += 2; }
+  void i2(const std::int16_t&, const char*) { n += 2; }
   void u4(const std::uint32_t&, const char*) { n += 4; }
   void i4(const std::int32_t&, const char*) { n += 4; }
   void f4(const double&, const char*) { n += 4; }
@@ -43,7 +46,11 @@ struct Sizer {
   void time_d8(const double&, const char*) { n += 8; }
   void loi(const LoiSet&, const char*) { n += 1; }
   void stations(const StationSet&, const char*) { n += 4; }
-  template <std::size_t N> void text(const FixedString<N>&, std::size_t width, const char*) { n += width; }
+  template <std::size_t N> void text(const FixedString<N>& s, std::size_t width, const char*) {
+    n += short_text ? std::min(s.size(), width - 1) + 1 : width;
+    ++texts;
+  }
+  template <class E, std::size_t N> void code(const E&, const std::array<std::uint8_t, N>&, const char*) { n += 1; }
   void deg_i1(const double&, const char*) { n += 1; }
   void round_u2(const double&, const char*) { n += 2; }
   template <class M> void waypoint_position(const M&) { n += 17; }
@@ -54,6 +61,7 @@ struct Writer {
   const Edition25Options& o;
   LoiBitMapping loi_map;
   std::uint8_t* p;
+  bool short_text{false};  // strings as text + NUL (write_short_strings)
   EncodeStatus status{EncodeStatus::Ok};
   const char* field{""};
 
@@ -66,6 +74,7 @@ struct Writer {
   template <class T> void u1(const T& v, const char*) { put_u8(p, static_cast<std::uint8_t>(v)); }
   void i1(const std::int8_t& v, const char*) { put_u8(p, static_cast<std::uint8_t>(v)); }
   void u2(const std::uint16_t& v, const char*) { put_u16(p, v); }
+  void i2(const std::int16_t& v, const char*) { put_u16(p, static_cast<std::uint16_t>(v)); }
   void u4(const std::uint32_t& v, const char*) { put_u32(p, v); }
   void i4(const std::int32_t& v, const char*) { put_u32(p, static_cast<std::uint32_t>(v)); }
   void f4(const double& v, const char* f) {
@@ -87,8 +96,15 @@ struct Writer {
     if (s.size() >= width) fail(EncodeStatus::TextTooLong, f);
     const std::size_t k = std::min(s.size(), width - 1);
     std::copy_n(s.view().data(), k, p);
-    std::fill(p + k, p + width, std::uint8_t{0});
-    p += width;
+    const std::size_t used = short_text ? k + 1 : width;
+    std::fill(p + k, p + used, std::uint8_t{0});
+    p += used;
+  }
+  // An enumeration through its configured wire-code table (PayloadEnumCodes).
+  template <class E, std::size_t N>
+  void code(const E& v, const std::array<std::uint8_t, N>& table, const char*) {
+    const auto i = static_cast<std::size_t>(v);
+    put_u8(p, i < N ? table[i] : static_cast<std::uint8_t>(i));
   }
   void deg_i1(const double& rad, const char* f) {
     const double d = rad * kDegPerRad;
@@ -118,6 +134,11 @@ struct Reader {
   LoiBitMapping loi_map;
   const std::uint8_t* p;
   bool non_finite{false};
+  // Tolerant reading (accept_short_strings): bit i set = string field i is short (text + NUL).
+  // The caller then reads from a zero-padded copy of at least the table's length.
+  std::uint32_t short_mask{0};
+  unsigned text_index{0};
+  bool unterminated{false};  // a short string without its NUL within the field width
 
   template <class T> void u1(T& v, const char*) {
     if constexpr (std::is_same_v<T, bool>) v = get_u8(p) != 0;
@@ -125,6 +146,7 @@ struct Reader {
   }
   void i1(std::int8_t& v, const char*) { v = static_cast<std::int8_t>(get_u8(p)); }
   void u2(std::uint16_t& v, const char*) { v = static_cast<std::uint16_t>(get_u16(p)); }
+  void i2(std::int16_t& v, const char*) { v = static_cast<std::int16_t>(get_u16(p)); }
   void u4(std::uint32_t& v, const char*) { v = get_u32(p); }
   void i4(std::int32_t& v, const char*) { v = static_cast<std::int32_t>(get_u32(p)); }
   void f4(double& v, const char*) {
@@ -144,10 +166,29 @@ struct Reader {
   void stations(StationSet& s, const char*) { s = StationSet::from_bits(get_u32(p)); }
   template <std::size_t N>
   void text(FixedString<N>& s, std::size_t width, const char*) {
+    const bool is_short = ((short_mask >> text_index++) & 1u) != 0;
     std::size_t len = 0;
     while (len < width && p[len] != 0) ++len;
     (void)s.assign(std::string_view(reinterpret_cast<const char*>(p), std::min(len, N)));
-    p += width;
+    if (!is_short) {
+      p += width;
+    } else if (len < width) {
+      p += len + 1;
+    } else {
+      unterminated = true;
+      p += width;
+    }
+  }
+  template <class E, std::size_t N>
+  void code(E& v, const std::array<std::uint8_t, N>& table, const char*) {
+    const std::uint8_t c = static_cast<std::uint8_t>(get_u8(p));
+    for (std::size_t i = 0; i < N; ++i) {
+      if (table[i] == c) {
+        v = static_cast<E>(i);
+        return;
+      }
+    }
+    v = static_cast<E>(c >= N ? c : 0xFF);  // VSM specific code, or a named value's code: unnamed
   }
   void deg_i1(double& rad, const char*) {
     rad = static_cast<std::int8_t>(get_u8(p)) / kDegPerRad;
@@ -276,40 +317,57 @@ VSM_BODY(FromToNextWaypointStates) {  // #110
   waypoint_block(io, m.from, false); waypoint_block(io, m.to, true);
   waypoint_block(io, m.next, true);
 }
-VSM_BODY(PayloadSteeringCommand) {  // #200 [U layout]
+// Payload messages, ../shared/spec/stanag4586.md section 3.1b [1 src]. C(x) = the wire-code
+// table of that enumeration (Edition25Options::payload_codes).
+#define C(member, table) m.member, io.o.payload_codes.table, #member
+VSM_BODY(PayloadSteeringCommand) {  // #200
   io.stations(F(station)); io.f4(F(centreline_azimuth_rad)); io.f4(F(centreline_elevation_rad));
-  io.u1(F(zoom)); io.f4(F(horizontal_fov_rad)); io.f4(F(vertical_fov_rad));
+  io.code(C(zoom, zoom)); io.f4(F(horizontal_fov_rad)); io.f4(F(vertical_fov_rad));
   io.f4(F(horizontal_slew_rate_rad_s)); io.f4(F(vertical_slew_rate_rad_s));
-  io.d8(F(latitude_rad)); io.d8(F(longitude_rad)); io.f4(F(altitude_m)); io.u1(F(altitude_type));
-  io.u1(F(focus)); io.u1(F(focus_type));
+  io.d8(F(latitude_rad)); io.d8(F(longitude_rad));
+  if (io.o.payload_steering_altitude_f4) io.f4(F(altitude_m));
+  else io.d8(F(altitude_m));
+  io.u1(F(altitude_type)); io.u1(F(focus)); io.code(C(focus_type, focus_type));
 }
-VSM_BODY(EoIrLaserPayloadCommand) {  // #201 [U layout]
-  io.stations(F(station)); io.u1(F(addressed_sensor)); io.u1(F(system_operating_mode));
-  io.u1(F(eo_sensor_mode)); io.u1(F(ir_polarity)); io.u1(F(image_output));
-  io.u1(F(pointing_mode)); io.u1(F(fire_laser)); io.u1(F(laser_pulse_select));
+VSM_BODY(EoIrLaserPayloadCommand) {  // #201
+  io.stations(F(station)); io.u1(F(addressed_sensor));
+  io.code(C(system_operating_mode, operating_mode)); io.code(C(eo_sensor_mode, eo_camera));
+  io.code(C(ir_polarity, ir_polarity)); io.code(C(image_output, image_output));
+  io.code(C(pointing_mode, pointing_mode)); io.u1(F(fire_laser)); io.u1(F(laser_pulse_select));
   io.u2(F(laser_designator_code)); io.u1(F(initiate_laser_designator)); io.u1(F(preplanned_mode));
 }
-VSM_BODY(PayloadConfiguration) {  // #300 [U layout]
-  io.stations(F(station)); io.u1(F(payload_type)); io.u1(F(station_door));
+VSM_BODY(PayloadBayCommand) {  // #206
+  io.stations(F(station)); io.code(C(doors, bay_door));
+}
+VSM_BODY(PayloadConfiguration) {  // #300
+  io.u4(F(vsm_id)); io.stations(F(stations_available)); io.stations(F(station));
+  io.code(C(payload_type, payload_type)); io.code(C(station_door, station_door));
   io.u1(F(number_of_recording_devices));
 }
-VSM_BODY(EoIrConfiguration) {  // #301 [U layout]
-  io.stations(F(station)); io.text(m.eo_ir_type, 20, "eo_ir_type"); io.u1(F(eo_ir_type_revision));
-  io.u2(F(eo_vertical_pixels)); io.u2(F(eo_horizontal_pixels)); io.u2(F(ir_vertical_pixels));
-  io.u2(F(ir_horizontal_pixels)); io.f4(F(field_of_regard_elevation_min_rad));
+VSM_BODY(EoIrConfiguration) {  // #301
+  io.stations(F(station)); io.text(m.eo_ir_type, io.o.eo_ir_type_bytes, "eo_ir_type");
+  io.u1(F(eo_ir_type_revision));
+  io.i2(F(eo_vertical_pixels)); io.i2(F(eo_horizontal_pixels)); io.i2(F(ir_vertical_pixels));
+  io.i2(F(ir_horizontal_pixels)); io.f4(F(field_of_regard_elevation_min_rad));
   io.f4(F(field_of_regard_elevation_max_rad)); io.f4(F(field_of_regard_azimuth_min_rad));
-  io.f4(F(field_of_regard_azimuth_max_rad)); io.f4(F(min_horizontal_fov_rad));
-  io.f4(F(max_horizontal_fov_rad));
+  io.f4(F(field_of_regard_azimuth_max_rad));
 }
-VSM_BODY(EoIrLaserOperatingState) {  // #302 [U layout]
-  io.stations(F(station)); io.u1(F(addressed_sensor)); io.u1(F(system_operating_mode));
-  io.u1(F(eo_camera_status)); io.u1(F(ir_polarity_status)); io.u1(F(image_output_state));
+VSM_BODY(EoIrLaserOperatingState) {  // #302
+  io.stations(F(station)); io.u1(F(addressed_sensor));
+  io.code(C(system_operating_mode, operating_mode)); io.code(C(eo_camera_status, eo_camera));
+  io.code(C(ir_polarity_status, ir_polarity)); io.code(C(image_output_state, image_output));
   io.f4(F(centreline_elevation_rad)); io.f4(F(vertical_fov_rad));
   io.f4(F(centreline_azimuth_rad)); io.f4(F(horizontal_fov_rad)); io.f4(F(sensor_rotation_rad));
+  io.u1(F(image_position_valid));
   io.d8(F(image_latitude_rad)); io.d8(F(image_longitude_rad)); io.f4(F(image_altitude_m));
-  io.u1(F(pointing_mode_state)); io.u1(F(preplanned_mode)); io.u1(F(laser_status));
+  io.code(C(pointing_mode_state, pointing_mode)); io.u1(F(preplanned_mode));
+  io.f4(F(reported_range_m)); io.u1(F(laser_status)); io.u1(F(laser_pulse_selected));
   io.u2(F(laser_designator_code)); io.u1(F(laser_designator_status));
 }
+VSM_BODY(PayloadBayStatus) {  // #308
+  io.stations(F(station)); io.code(C(door_status, bay_door));
+}
+#undef C
 VSM_BODY(MissionUploadCommand) {  // #800
   io.text(m.mission_id, 20, "mission_id"); io.u1(F(mission_plan_mode)); io.u2(F(waypoint_number));
 }
@@ -426,6 +484,13 @@ std::size_t body_size(const Edition25Options& o) {
   body(s, probe);
   return s.n;
 }
+template <class T>
+unsigned text_fields(const Edition25Options& o) {
+  Sizer s{o};
+  const T probe{};
+  body(s, probe);
+  return s.texts;
+}
 
 struct DecodeContext {
   const Edition25Options& o;
@@ -436,18 +501,63 @@ struct DecodeContext {
   Message& message;
 };
 
+// Read prefix and body from data with the given short-string mask.
+// @return the bytes consumed, or 0 when a short string had no NUL within its width.
 template <class T>
-DecodeReason decode_as(DecodeContext& c) {
-  if (c.length != kPrefixBytes + body_size<T>(c.o)) return DecodeReason::WrongBodyLength;
-  Reader r{c.o, c.loi, c.data};
-  Header h = c.header;
+std::size_t read_frame(const DecodeContext& c, const std::uint8_t* data, std::uint32_t short_mask,
+                       Header& h, T& m, bool& non_finite) {
+  Reader r{c.o, c.loi, data};
+  r.short_mask = short_mask;
   r.time_d8(h.time_s, "time_s");
   h.time_present = true;
   h.vehicle_id = get_u32(r.p);
   h.cucs_id = get_u32(r.p);
-  T m{};
   body(r, m);
-  if (r.non_finite) return DecodeReason::NonFiniteValue;
+  non_finite = r.non_finite;
+  return r.unterminated ? 0 : static_cast<std::size_t>(r.p - data);
+}
+
+template <class T>
+DecodeReason decode_as(DecodeContext& c) {
+  const std::size_t fixed = kPrefixBytes + body_size<T>(c.o);
+  Header h = c.header;
+  T m{};
+  bool non_finite = false;
+  if (c.length == fixed) {
+    (void)read_frame(c, c.data, 0, h, m, non_finite);
+  } else {
+    // Tolerant reading of short NUL-terminated strings (Edition25Options::accept_short_strings):
+    // only a body shorter than the table, with strings, from a CUCS the option covers.
+    const unsigned n = text_fields<T>(c.o);
+    const std::uint8_t* cucs_at = c.data + 12;
+    if (!c.o.accept_short_strings || n == 0 || n > 8 || c.length > fixed ||
+        c.length < kPrefixBytes || !c.o.short_strings_for(get_u32(cucs_at))) {
+      return DecodeReason::WrongBodyLength;
+    }
+    // A zero-padded copy: every reading stays within the table's length.
+    std::array<std::uint8_t, kEdition25MaxDataBytes + 1> padded{};
+    std::copy_n(c.data, c.length, padded.begin());
+    const std::uint32_t all = (1u << n) - 1u;
+    std::uint32_t found = 0;
+    std::size_t matches = 0;
+    for (std::uint32_t mask = all; mask != 0; --mask) {  // all short first, then the mixes
+      Header th = c.header;
+      T tm{};
+      bool tn = false;
+      if (read_frame(c, padded.data(), mask, th, tm, tn) != c.length) continue;
+      if (matches > 0 && tm == m) continue;  // a string of full width reads alike both ways
+      if (matches == 0) {
+        found = mask;
+        h = th;
+        m = tm;
+        non_finite = tn;
+      }
+      ++matches;
+      if (mask == all) break;  // the whole short form fits: take it
+    }
+    if (matches == 0 || (matches > 1 && found != all)) return DecodeReason::WrongBodyLength;
+  }
+  if (non_finite) return DecodeReason::NonFiniteValue;
   mark_edition25_fields(m);
   h.ack_requested = false;
   c.header = h;
@@ -505,7 +615,13 @@ EncodeResult Edition25Codec::encode(const Header& header, const Message& message
   return std::visit(
       [&](const auto& m) -> EncodeResult {
         using T = std::decay_t<decltype(m)>;
-        const std::size_t length = kPrefixBytes + body_size<T>(o);
+        const bool short_text = o.write_short_strings && o.short_strings_for(header.cucs_id);
+        std::size_t length = kPrefixBytes + body_size<T>(o);
+        if (short_text) {
+          Sizer sz{o, true};
+          body(sz, m);
+          length = kPrefixBytes + sz.n;
+        }
         const std::size_t frame = kEdition25HeaderBytes + length + kEdition25ChecksumBytes;
         if (out.size() < frame) return {EncodeStatus::BufferTooSmall, 0, "out"};
         std::uint8_t* const start = out.data();
@@ -520,7 +636,7 @@ EncodeResult Edition25Codec::encode(const Header& header, const Message& message
         put_u32(p, static_cast<std::uint32_t>(length));
         put_u32(p, 0);  // Stream ID
         put_u32(p, o.packet_sequence_number);
-        Writer w{o, config_.loi_bits, p};
+        Writer w{o, config_.loi_bits, p, short_text};
         w.time_d8(header.time_s, "time_s");
         put_u32(w.p, header.vehicle_id);
         put_u32(w.p, header.cucs_id);

@@ -267,4 +267,89 @@ const char* to_string(PayloadType v) {
   return "unnamed";
 }
 
+const char* to_string(PayloadOperatingMode v) {
+  switch (v) {
+    case PayloadOperatingMode::Stow: return "Stow";
+    case PayloadOperatingMode::Off: return "Off";
+    case PayloadOperatingMode::Cage: return "Cage";
+    case PayloadOperatingMode::Initialise: return "Initialise";
+    case PayloadOperatingMode::Standby: return "Standby";
+    case PayloadOperatingMode::Active: return "Active";
+    case PayloadOperatingMode::Calibrate: return "Calibrate";
+  }
+  return "unnamed";
+}
+
+const char* to_string(EoCameraMode v) {
+  switch (v) {
+    case EoCameraMode::BlackWhite: return "BlackWhite";
+    case EoCameraMode::Colour: return "Colour";
+  }
+  return "unnamed";
+}
+
+const char* to_string(IrPolarity v) {
+  switch (v) {
+    case IrPolarity::BlackHot: return "BlackHot";
+    case IrPolarity::WhiteHot: return "WhiteHot";
+  }
+  return "unnamed";
+}
+
+const char* to_string(ImageOutput v) {
+  switch (v) {
+    case ImageOutput::None: return "None";
+    case ImageOutput::Eo: return "Eo";
+    case ImageOutput::Ir: return "Ir";
+    case ImageOutput::Both: return "Both";
+  }
+  return "unnamed";
+}
+
+const char* to_string(PayloadPointingMode v) {
+  switch (v) {
+    case PayloadPointingMode::NoValue: return "NoValue";
+    case PayloadPointingMode::AngleRelativeToVehicle: return "AngleRelativeToVehicle";
+    case PayloadPointingMode::SlewRateRelativeToVehicle: return "SlewRateRelativeToVehicle";
+    case PayloadPointingMode::SlewRateRelativeToInertial: return "SlewRateRelativeToInertial";
+    case PayloadPointingMode::LatLongSlaved: return "LatLongSlaved";
+    case PayloadPointingMode::TargetSlaved: return "TargetSlaved";
+  }
+  return "unnamed";
+}
+
+const char* to_string(ZoomCommand v) {
+  switch (v) {
+    case ZoomCommand::UseFov: return "UseFov";
+    case ZoomCommand::NoChange: return "NoChange";
+    case ZoomCommand::ZoomIn: return "ZoomIn";
+    case ZoomCommand::ZoomOut: return "ZoomOut";
+  }
+  return "unnamed";
+}
+
+const char* to_string(FocusType v) {
+  switch (v) {
+    case FocusType::Auto: return "Auto";
+    case FocusType::Manual: return "Manual";
+  }
+  return "unnamed";
+}
+
+const char* to_string(StationDoor v) {
+  switch (v) {
+    case StationDoor::No: return "No";
+    case StationDoor::Yes: return "Yes";
+  }
+  return "unnamed";
+}
+
+const char* to_string(PayloadBayDoor v) {
+  switch (v) {
+    case PayloadBayDoor::Closed: return "Closed";
+    case PayloadBayDoor::Open: return "Open";
+  }
+  return "unnamed";
+}
+
 }  // namespace vsm

@@ -61,13 +61,16 @@ constexpr std::array<MessageInfo, kMessageKindCount> kInfo{{
     {"MessageAcknowledgeConfiguration", 1401, 0, kBoth},
     {"ScheduleMessageUpdateCommand", 1402, 0, kBoth},
     {"GenericInformationRequest", 1403, 0, kBoth},
+    {"PayloadBayCommand", 206, 0, kCv},
+    {"PayloadBayStatus", 308, 0, kVc},
 }};
 
 static_assert(kInfo[static_cast<std::size_t>(MessageKind::InertialStates)].edition25_type == 101);
 static_assert(kInfo[static_cast<std::size_t>(MessageKind::GenericInformationRequest)].edition25_type == 1403);
 static_assert(kInfo[static_cast<std::size_t>(MessageKind::MissionUploadCommand)].edition25_type == 800);
+static_assert(kInfo[static_cast<std::size_t>(MessageKind::PayloadBayStatus)].edition25_type == 308);
 static_assert(std::variant_size_v<Message> ==
-              static_cast<std::size_t>(MessageKind::GenericInformationRequest) + 1);
+              static_cast<std::size_t>(MessageKind::PayloadBayStatus) + 1);
 
 }  // namespace
 

@@ -40,6 +40,19 @@ CommandResult VehicleInterface::steer_payload(const PayloadSteeringCommand&) {
 CommandResult VehicleInterface::command_eo_ir(const EoIrLaserPayloadCommand&) {
   return CommandResult::Unsupported;
 }
+CommandResult VehicleInterface::command_payload_bay(const PayloadBayCommand&) {
+  return CommandResult::Unsupported;
+}
+PayloadBayStatus VehicleInterface::payload_bay_state(int station) const {
+  PayloadBayStatus s;
+  s.station.add(station);
+  return s;
+}
+bool PayloadStation::is_eo_ir() const {
+  const PayloadType t = configuration.payload_type;
+  return t == PayloadType::Eo || t == PayloadType::Ir || t == PayloadType::EoIr ||
+         t == PayloadType::FixedCamera;
+}
 std::vector<MissionItem> VehicleInterface::mission_waypoint(std::uint16_t waypoint_number) const {
   return current_mission().waypoint_items(waypoint_number);
 }
@@ -54,7 +67,13 @@ SimpleVehicle::SimpleVehicle(VehicleIdentity identity, VehicleCapabilities capab
   for (const auto& p : capabilities_.payloads) {
     EoIrLaserOperatingState s;
     s.station.add(p.station);
+    s.system_operating_mode = PayloadOperatingMode::Standby;
+    s.horizontal_fov_rad = 0.5;
+    s.vertical_fov_rad = 0.375;
     payload_states_.push_back(s);
+    PayloadBayStatus b;
+    b.station.add(p.station);
+    bay_states_.push_back(b);
   }
   for (auto id : {SubsystemId::Engine, SubsystemId::Electrical, SubsystemId::Navigation,
                   SubsystemId::Payload}) {
@@ -86,6 +105,14 @@ VehicleCapabilities SimpleVehicle::default_capabilities() {
   p.station = 1;
   p.configuration.payload_type = PayloadType::EoIr;
   p.eo_ir.eo_ir_type = "EOIR-SIM";
+  p.eo_ir.eo_vertical_pixels = 1080;
+  p.eo_ir.eo_horizontal_pixels = 1920;
+  p.eo_ir.ir_vertical_pixels = 480;
+  p.eo_ir.ir_horizontal_pixels = 640;
+  p.eo_ir.field_of_regard_elevation_min_rad = -1.5708;
+  p.eo_ir.field_of_regard_elevation_max_rad = 0.1745;
+  p.eo_ir.field_of_regard_azimuth_min_rad = -3.1416;
+  p.eo_ir.field_of_regard_azimuth_max_rad = 3.1416;
   c.payloads.push_back(p);
   c.engine_count = 1;
   return c;
@@ -119,6 +146,13 @@ EoIrLaserOperatingState SimpleVehicle::payload_state(int station) const {
     if (s.station.has(station)) return s;
   }
   return {};
+}
+
+PayloadBayStatus SimpleVehicle::payload_bay_state(int station) const {
+  for (const auto& s : bay_states_) {
+    if (s.station.has(station)) return s;
+  }
+  return VehicleInterface::payload_bay_state(station);
 }
 
 CommandResult SimpleVehicle::count(CommandResult r) {
@@ -199,10 +233,20 @@ CommandResult SimpleVehicle::steer_payload(const PayloadSteeringCommand& c) {
   payload_steering_ = c;
   for (auto& s : payload_states_) {
     if ((s.station.bits() & c.station.bits()) == 0) continue;
+    // Instant pointing, no gimbal dynamics: angles as commanded, FOV when zoom says UseFov,
+    // the stare point as the image centre in lat/long slaved mode.
     s.centreline_azimuth_rad = c.centreline_azimuth_rad;
     s.centreline_elevation_rad = c.centreline_elevation_rad;
-    s.horizontal_fov_rad = c.horizontal_fov_rad;
-    s.vertical_fov_rad = c.vertical_fov_rad;
+    if (c.zoom == ZoomCommand::UseFov) {
+      s.horizontal_fov_rad = c.horizontal_fov_rad;
+      s.vertical_fov_rad = c.vertical_fov_rad;
+    }
+    if (s.pointing_mode_state == PayloadPointingMode::LatLongSlaved) {
+      s.image_position_valid = true;
+      s.image_latitude_rad = c.latitude_rad;
+      s.image_longitude_rad = c.longitude_rad;
+      s.image_altitude_m = c.altitude_m;
+    }
   }
   return count(CommandResult::Accepted);
 }
@@ -213,7 +257,21 @@ CommandResult SimpleVehicle::command_eo_ir(const EoIrLaserPayloadCommand& c) {
     if ((s.station.bits() & c.station.bits()) == 0) continue;
     s.addressed_sensor = c.addressed_sensor;
     s.system_operating_mode = c.system_operating_mode;
-    s.pointing_mode_state = c.pointing_mode;
+    s.eo_camera_status = c.eo_sensor_mode;
+    s.ir_polarity_status = c.ir_polarity;
+    s.image_output_state = c.image_output;
+    if (c.pointing_mode != PayloadPointingMode::NoValue) s.pointing_mode_state = c.pointing_mode;
+    if (s.pointing_mode_state != PayloadPointingMode::LatLongSlaved) s.image_position_valid = false;
+    s.preplanned_mode = c.preplanned_mode;
+    s.laser_designator_code = c.laser_designator_code;
+  }
+  return count(CommandResult::Accepted);
+}
+
+CommandResult SimpleVehicle::command_payload_bay(const PayloadBayCommand& c) {
+  bay_ = c;
+  for (auto& s : bay_states_) {
+    if ((s.station.bits() & c.station.bits()) != 0) s.door_status = c.doors;
   }
   return count(CommandResult::Accepted);
 }

@@ -39,7 +39,7 @@ bool finite_all(std::initializer_list<double> xs) {
 
 // Status message numbers a CUCS may schedule (#1402) and defaults may name.
 bool schedulable(std::uint32_t type) {
-  return (type >= 100 && type <= 110) || type == 302 || type == 1101;
+  return (type >= 100 && type <= 110) || type == 302 || type == 308 || type == 1101;
 }
 // ... and what a Generic Information Request may ask for once.
 bool requestable(std::uint32_t type) {
@@ -884,6 +884,7 @@ struct Vsm::Impl {
       case FieldConfigurationRequestType::Loi4:
       case FieldConfigurationRequestType::Loi5: {
         const int loi = static_cast<int>(r.request_type) + 1;
+        if (loi == 3) queue_payload_configuration(ve, *s, r.station);
         for (const FieldEntry* e : ve.config.fields.for_loi(loi)) queue_field(ve, *s, *e);
         return true;
       }
@@ -891,6 +892,33 @@ struct Vsm::Impl {
       case FieldConfigurationRequestType::AbortConfiguration: s->field_queue.clear(); return true;
     }
     return bad_value(ve, cucs, k);
+  }
+
+  // #300 of one station, with the fields the VSM fills.
+  PayloadConfiguration payload_configuration(const VehicleEntry& ve, const PayloadStation& p) const {
+    PayloadConfiguration c = p.configuration;
+    c.vsm_id = cfg.vsm_id;
+    c.stations_available = StationSet{};
+    for (const auto& q : ve.caps.payloads) c.stations_available.add(q.station);
+    c.station = StationSet{};
+    c.station.add(p.station);
+    return c;
+  }
+
+  // The payload configuration of the stations in st (all when empty or broadcast) ahead of the
+  // LOI 3 field answers: #300 per station, #301 per EO/IR station.
+  void queue_payload_configuration(const VehicleEntry& ve, Session& s, StationSet st) {
+    const bool all = st.bits() == 0 || st.bits() == kBroadcastId;
+    for (const auto& p : ve.caps.payloads) {
+      if (!all && !st.has(p.station)) continue;
+      s.field_queue.emplace_back(payload_configuration(ve, p));
+      if (p.is_eo_ir()) {
+        EoIrConfiguration c = p.eo_ir;
+        c.station = StationSet{};
+        c.station.add(p.station);
+        s.field_queue.emplace_back(c);
+      }
+    }
   }
 
   // ---- status ---------------------------------------------------------------------------
@@ -925,19 +953,25 @@ struct Vsm::Impl {
       case 300:
       case 301:
       case 302:
+      case 308:
         for (const auto& p : ve.caps.payloads) {
           StationSet st;
           st.add(p.station);
           if (type == 300) {
-            PayloadConfiguration c = p.configuration;
-            c.station = st;
-            emit_to_cucs(cucs, id, c);
+            emit_to_cucs(cucs, id, payload_configuration(ve, p));
           } else if (type == 301) {
+            if (!p.is_eo_ir()) continue;
             EoIrConfiguration c = p.eo_ir;
             c.station = st;
             emit_to_cucs(cucs, id, c);
-          } else {
+          } else if (type == 302) {
+            if (!p.is_eo_ir()) continue;
             EoIrLaserOperatingState c = v.payload_state(p.station);
+            c.station = st;
+            emit_to_cucs(cucs, id, c);
+          } else {
+            if (!p.has_door()) continue;
+            PayloadBayStatus c = v.payload_bay_state(p.station);
             c.station = st;
             emit_to_cucs(cucs, id, c);
           }
@@ -1047,11 +1081,26 @@ struct Vsm::Impl {
     return vehicle_result(ve, cucs, ve.vehicle->configure_loiter(c), k);
   }
 
-  bool handle_payload_gate(VehicleEntry& ve, std::uint32_t cucs, StationSet st, MessageKind k) {
+  // LOI 3, every addressed station exists (and has a door when need_door), and the CUCS controls
+  // every one. A station that does not exist is refused as NoSuchStation with a Caution alert
+  // (warning ID 4500 + station number, "PAYLOAD STATION n DOES NOT EXIST" / "... HAS NO DOOR").
+  bool handle_payload_gate(VehicleEntry& ve, std::uint32_t cucs, StationSet st, MessageKind k,
+                           bool need_door = false) {
     if (!gate(ve, cucs, 3, k)) return false;
     if (st.bits() == 0) {
       refuse(ve, cucs, RefusalReason::StationNotControlled, k);
       return false;
+    }
+    for (int n = 1; n <= 32; ++n) {
+      if (!st.has(n)) continue;
+      const PayloadStation* p = ve.caps.find_station(n);
+      if (p == nullptr || (need_door && !p->has_door())) {
+        refuse(ve, cucs, RefusalReason::NoSuchStation, k);
+        refusal_alert(ve, cucs, 4500 + n,
+                      "PAYLOAD STATION " + std::to_string(n) +
+                          (p == nullptr ? " DOES NOT EXIST" : " HAS NO DOOR"));
+        return false;
+      }
     }
     for (int n = 1; n <= 32; ++n) {
       if (!st.has(n)) continue;
@@ -1112,7 +1161,8 @@ struct Vsm::Impl {
         if (!finite_all({c.centreline_azimuth_rad, c.centreline_elevation_rad, c.horizontal_fov_rad,
                          c.vertical_fov_rad, c.horizontal_slew_rate_rad_s, c.vertical_slew_rate_rad_s,
                          c.latitude_rad, c.longitude_rad, c.altitude_m}) ||
-            !named(c.altitude_type)) {
+            !named(c.altitude_type) || !named(c.zoom) || !named(c.focus_type) ||
+            c.horizontal_fov_rad < 0.0 || c.vertical_fov_rad < 0.0) {
           return bad_value(ve, cucs, k);
         }
         return vehicle_result(ve, cucs, v.steer_payload(c), k);
@@ -1120,7 +1170,17 @@ struct Vsm::Impl {
       case MessageKind::EoIrLaserPayloadCommand: {
         const auto& c = std::get<EoIrLaserPayloadCommand>(m);
         if (!handle_payload_gate(ve, cucs, c.station, k)) return false;
+        if (!named(c.system_operating_mode) || !named(c.eo_sensor_mode) || !named(c.ir_polarity) ||
+            !named(c.image_output) || !named(c.pointing_mode)) {
+          return bad_value(ve, cucs, k);
+        }
         return vehicle_result(ve, cucs, v.command_eo_ir(c), k);
+      }
+      case MessageKind::PayloadBayCommand: {
+        const auto& c = std::get<PayloadBayCommand>(m);
+        if (!handle_payload_gate(ve, cucs, c.station, k, true)) return false;
+        if (!named(c.doors)) return bad_value(ve, cucs, k);
+        return vehicle_result(ve, cucs, v.command_payload_bay(c), k);
       }
       case MessageKind::MissionUploadCommand:
         return handle_mission_command(ve, cucs, std::get<MissionUploadCommand>(m));
@@ -1490,6 +1550,7 @@ const char* to_string(RefusalReason r) {
     case RefusalReason::InsufficientLoi: return "InsufficientLoi";
     case RefusalReason::NotInControl: return "NotInControl";
     case RefusalReason::StationNotControlled: return "StationNotControlled";
+    case RefusalReason::NoSuchStation: return "NoSuchStation";
     case RefusalReason::ModeNotSupported: return "ModeNotSupported";
     case RefusalReason::BadValue: return "BadValue";
     case RefusalReason::VehicleUnsupported: return "VehicleUnsupported";
@@ -1559,7 +1620,7 @@ bool VsmConfig::is_valid(std::string* error) const {
 
 std::map<std::uint32_t, double> VehicleConfig::default_status_rates() {
   return {{101, 10.0}, {102, 5.0}, {103, 5.0}, {104, 2.0}, {105, 1.0}, {106, 1.0},
-          {107, 1.0},  {108, 1.0}, {110, 1.0}, {302, 1.0}, {1101, 0.2}};
+          {107, 1.0},  {108, 1.0}, {110, 1.0}, {302, 1.0}, {308, 1.0}, {1101, 0.2}};
 }
 
 Vsm::Vsm(const VsmConfig& config, Transport& transport)

@@ -108,6 +108,11 @@ TEST_CASE("Ed 2.5: data lengths equal the byte counts of the spec table", "[vsm]
       {MessageKind::FieldConfigurationRequest, 35}, {MessageKind::FieldConfigurationCommand, 39},
       {MessageKind::MessageAcknowledgement, 40}, {MessageKind::MessageAcknowledgeConfiguration, 28},
       {MessageKind::ScheduleMessageUpdateCommand, 24}, {MessageKind::GenericInformationRequest, 32},
+      // payload messages, ../shared/spec/stanag4586.md section 3.1b
+      {MessageKind::PayloadSteeringCommand, 72}, {MessageKind::EoIrLaserPayloadCommand, 32},
+      {MessageKind::PayloadBayCommand, 21}, {MessageKind::PayloadConfiguration, 31},
+      {MessageKind::EoIrConfiguration, 59}, {MessageKind::EoIrLaserOperatingState, 77},
+      {MessageKind::PayloadBayStatus, 21},
   };
   for (const auto& [kind, bytes] : table) {
     INFO(to_string(kind));

@@ -207,24 +207,26 @@ inline std::vector<vsm::Message> all_sample_messages() {
   {
     PayloadSteeringCommand m;
     m.station = StationSet::from_bits(0x1); m.centreline_azimuth_rad = 0.5;
-    m.centreline_elevation_rad = -0.25; m.zoom = 2; m.horizontal_fov_rad = 0.375;
+    m.centreline_elevation_rad = -0.25; m.zoom = ZoomCommand::ZoomIn; m.horizontal_fov_rad = 0.375;
     m.vertical_fov_rad = 0.25; m.horizontal_slew_rate_rad_s = 0.125; m.vertical_slew_rate_rad_s = -0.125;
     m.latitude_rad = 0.9001; m.longitude_rad = 0.3001; m.altitude_m = 120.5;
-    m.altitude_type = AltitudeType::Agl; m.focus = 3; m.focus_type = 1;
+    m.altitude_type = AltitudeType::Agl; m.focus = 3; m.focus_type = FocusType::Manual;
     out.emplace_back(m);
   }
   {
     EoIrLaserPayloadCommand m;
-    m.station = StationSet::from_bits(0x1); m.addressed_sensor = 3; m.system_operating_mode = 4;
-    m.eo_sensor_mode = 1; m.ir_polarity = 1; m.image_output = 2; m.pointing_mode = 5;
-    m.fire_laser = 1; m.laser_pulse_select = 1; m.laser_designator_code = 1688;
-    m.initiate_laser_designator = 1; m.preplanned_mode = 2;
+    m.station = StationSet::from_bits(0x1); m.addressed_sensor = 3;
+    m.system_operating_mode = PayloadOperatingMode::Active; m.eo_sensor_mode = EoCameraMode::Colour;
+    m.ir_polarity = IrPolarity::BlackHot; m.image_output = ImageOutput::Ir;
+    m.pointing_mode = PayloadPointingMode::TargetSlaved; m.fire_laser = 1; m.laser_pulse_select = 1;
+    m.laser_designator_code = 1688; m.initiate_laser_designator = 1; m.preplanned_mode = 2;
     out.emplace_back(m);
   }
   {
     PayloadConfiguration m;
+    m.vsm_id = 0x07000001; m.stations_available = StationSet::from_bits(0x3);
     m.station = StationSet::from_bits(0x1); m.payload_type = PayloadType::EoIr;
-    m.station_door = 1; m.number_of_recording_devices = 2;
+    m.station_door = StationDoor::Yes; m.number_of_recording_devices = 2;
     out.emplace_back(m);
   }
   {
@@ -233,19 +235,20 @@ inline std::vector<vsm::Message> all_sample_messages() {
     m.eo_vertical_pixels = 1080; m.eo_horizontal_pixels = 1920; m.ir_vertical_pixels = 512;
     m.ir_horizontal_pixels = 640; m.field_of_regard_elevation_min_rad = -1.5;
     m.field_of_regard_elevation_max_rad = 0.25; m.field_of_regard_azimuth_min_rad = -3.0;
-    m.field_of_regard_azimuth_max_rad = 3.0; m.min_horizontal_fov_rad = 0.03125;
-    m.max_horizontal_fov_rad = 1.0;
+    m.field_of_regard_azimuth_max_rad = 3.0;
     out.emplace_back(m);
   }
   {
     EoIrLaserOperatingState m;
-    m.station = StationSet::from_bits(0x1); m.addressed_sensor = 1; m.system_operating_mode = 2;
-    m.eo_camera_status = 3; m.ir_polarity_status = 1; m.image_output_state = 2;
+    m.station = StationSet::from_bits(0x1); m.addressed_sensor = 1;
+    m.system_operating_mode = PayloadOperatingMode::Cage; m.eo_camera_status = EoCameraMode::Colour;
+    m.ir_polarity_status = IrPolarity::WhiteHot; m.image_output_state = ImageOutput::Ir;
     m.centreline_elevation_rad = -0.5; m.vertical_fov_rad = 0.25; m.centreline_azimuth_rad = 0.75;
-    m.horizontal_fov_rad = 0.375; m.sensor_rotation_rad = 0.0625; m.image_latitude_rad = 0.9002;
-    m.image_longitude_rad = 0.3002; m.image_altitude_m = 15.5; m.pointing_mode_state = 4;
-    m.preplanned_mode = 1; m.laser_status = 2; m.laser_designator_code = 1111;
-    m.laser_designator_status = 1;
+    m.horizontal_fov_rad = 0.375; m.sensor_rotation_rad = 0.0625; m.image_position_valid = true;
+    m.image_latitude_rad = 0.9002; m.image_longitude_rad = 0.3002; m.image_altitude_m = 15.5;
+    m.pointing_mode_state = PayloadPointingMode::LatLongSlaved; m.preplanned_mode = 1;
+    m.reported_range_m = 1234.5; m.laser_status = 2; m.laser_pulse_selected = 1;
+    m.laser_designator_code = 1111; m.laser_designator_status = 1;
     out.emplace_back(m);
   }
   {
@@ -372,6 +375,16 @@ inline std::vector<vsm::Message> all_sample_messages() {
     GenericInformationRequest m;
     m.vsm_id = 0x07000001; m.data_link_id = 0x07000002; m.station = 0x1;
     m.requested_message_type = 100;
+    out.emplace_back(m);
+  }
+  {
+    PayloadBayCommand m;
+    m.station = StationSet::from_bits(0x2); m.doors = PayloadBayDoor::Open;
+    out.emplace_back(m);
+  }
+  {
+    PayloadBayStatus m;
+    m.station = StationSet::from_bits(0x2); m.door_status = PayloadBayDoor::Open;
     out.emplace_back(m);
   }
   return out;

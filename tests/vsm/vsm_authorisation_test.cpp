@@ -187,7 +187,8 @@ TEST_CASE("payload station control follows the same rules per station", "[vsm]")
   (void)c.send(kV1, ps, rig.t);
   rig.step(2);
   CHECK(rig.refused(RefusalReason::InsufficientLoi) == 1);
-  CHECK(rig.refused(RefusalReason::StationNotControlled) == 1);
+  CHECK(rig.refused(RefusalReason::NoSuchStation) == 1);  // refused as such, with an alert
+  CHECK(rig.refused(RefusalReason::StationNotControlled) == 0);
   CHECK(rig.v1.last_payload_steering()->centreline_azimuth_rad == 0.5);
 
   SECTION("another CUCS overrides the station; the first then cannot command it") {

@@ -156,15 +156,16 @@ TEST_CASE("EO/IR payload command needs the station and reaches the vehicle", "[v
   rig.authorise(c, kV1, levels({2, 3}), vsm::ControlledStationMode::RequestControl, stations({1}));
   vsm::EoIrLaserPayloadCommand cmd;
   cmd.station = stations({1});
-  cmd.system_operating_mode = 4;
-  cmd.pointing_mode = 2;
+  cmd.system_operating_mode = vsm::PayloadOperatingMode::Standby;
+  cmd.pointing_mode = vsm::PayloadPointingMode::SlewRateRelativeToVehicle;
   (void)c.send(kV1, cmd, rig.t);
   rig.step(120);
   REQUIRE(rig.v1.last_eo_ir());
   CHECK(*rig.v1.last_eo_ir() == cmd);
   const auto* st = c.vehicle(kV1)->get<vsm::EoIrLaserOperatingState>();
   REQUIRE(st);
-  CHECK(st->system_operating_mode == 4);
+  CHECK(st->system_operating_mode == vsm::PayloadOperatingMode::Standby);
+  CHECK(st->pointing_mode_state == vsm::PayloadPointingMode::SlewRateRelativeToVehicle);
   CHECK(st->station == stations({1}));
 }
 

@@ -33,6 +33,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "vsm/fixed_string.hpp"
 #include "vsm/messages/message.hpp"
@@ -70,6 +71,25 @@ enum class LoiBitMapping : std::uint8_t {
 /// @return the enumerator name.
 const char* to_string(LoiBitMapping m);
 
+/// Wire codes of the Ed 2.5 payload enumerations (#200, #201, #206, #300, #302, #308) [U]. Entry
+/// i is the code sent for the enumerator of value i (see "vsm/messages/enums.hpp"); the
+/// defaults are the values of ../shared/spec/stanag4586.md section 3.1b (one source's Java
+/// ordinals), i.e. entry i = i. Codes within a table must differ. A received code that is in no
+/// entry decodes to itself when it is not the value of a named enumerator (a VSM-specific value,
+/// e.g. Payload Type 51..255), else to 255 (unnamed); the VSM refuses unnamed commands.
+struct PayloadEnumCodes {
+  std::array<std::uint8_t, 7> operating_mode{0, 1, 2, 3, 4, 5, 6};  ///< PayloadOperatingMode.
+  std::array<std::uint8_t, 2> eo_camera{0, 1};                      ///< EoCameraMode.
+  std::array<std::uint8_t, 2> ir_polarity{0, 1};                    ///< IrPolarity.
+  std::array<std::uint8_t, 4> image_output{0, 1, 2, 3};             ///< ImageOutput.
+  std::array<std::uint8_t, 6> pointing_mode{0, 1, 2, 3, 4, 5};      ///< PayloadPointingMode.
+  std::array<std::uint8_t, 4> zoom{0, 1, 2, 3};                     ///< ZoomCommand.
+  std::array<std::uint8_t, 2> focus_type{0, 1};                     ///< FocusType.
+  std::array<std::uint8_t, 12> payload_type{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};  ///< PayloadType.
+  std::array<std::uint8_t, 2> station_door{0, 1};                   ///< StationDoor.
+  std::array<std::uint8_t, 2> bay_door{0, 1};                       ///< PayloadBayDoor.
+};
+
 /// Ed 2.5 options. Each one is a value the public sources leave unconfirmed ([U]).
 ///
 /// | option                      | type   | default      | meaning                                  |
@@ -83,8 +103,27 @@ const char* to_string(LoiBitMapping m);
 /// | help_text_bytes             | size   | 80           | #1300-#1302 Help Text width [U size]     |
 /// | enumeration_text_bytes      | size   | 16           | #1302 Enumeration Text width [U size]    |
 /// | loiter_waypoint_bearing_f4  | bool   | false        | #803 Loiter Bearing as F4 (default D8)   |
+/// | payload_steering_altitude_f4| bool   | false        | #200 Altitude as F4 (default D8, skylight) |
+/// | eo_ir_type_bytes            | size   | 14           | #301 EO/IR Type width (C14) [U size]     |
+/// | payload_codes               | tables | sheet values | wire codes of the payload enumerations   |
+/// | accept_short_strings        | bool   | false        | tolerant input: short NUL-terminated Cn  |
+/// | write_short_strings         | bool   | false        | write every Cn as its text + one NUL     |
+/// | short_strings_cucs          | U4 list| empty (all)  | CUCS IDs the two options above apply to  |
 /// The wrapper is always 30 + data + 4 bytes (the Ed 2 clause's "24-byte wrapper" is [U] and
-/// matches no implementation). Text widths must be 2..128 (they include the NUL).
+/// matches no implementation). Text widths must be 2..128 (they include the NUL); the EO/IR
+/// Type width 2..32.
+///
+/// Short strings (an interoperability option, off by default). The standard's strings are
+/// fixed-width Cn fields; one public Ed 2.5 implementation writes them NUL-terminated and only
+/// as long as the text (its #800 Mission ID "SKYMISSION" is 11 bytes where C20 is specified, its
+/// #801 Route ID 4 bytes where C33 is expected). With accept_short_strings, a frame whose body
+/// is shorter than the table says is read again with each string ending at its first NUL and
+/// the fields after it following at once: first with every string short, then (bodies with
+/// several strings) with each mix of padded and short strings, and it is taken only when
+/// exactly one reading uses the whole body. Anything else stays WrongBodyLength. A frame of the
+/// table's length is always read the standard way. write_short_strings sends strings in that
+/// form. Both apply to every CUCS when short_strings_cucs is empty, else only to frames whose
+/// CUCS ID (body prefix) is in the list.
 struct Edition25Options {
   FixedString<9> idd_version{"2.5"};
   bool require_idd_version{false};
@@ -95,6 +134,14 @@ struct Edition25Options {
   std::size_t help_text_bytes{80};
   std::size_t enumeration_text_bytes{16};
   bool loiter_waypoint_bearing_f4{false};
+  bool payload_steering_altitude_f4{false};
+  std::size_t eo_ir_type_bytes{14};
+  PayloadEnumCodes payload_codes;
+  bool accept_short_strings{false};
+  bool write_short_strings{false};
+  std::vector<std::uint32_t> short_strings_cucs;
+  /// @param cucs_id the CUCS ID of a frame. @return whether the short-string options apply.
+  [[nodiscard]] bool short_strings_for(std::uint32_t cucs_id) const;
 };
 
 /// Ed 3 options.

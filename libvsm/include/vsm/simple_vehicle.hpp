@@ -59,6 +59,8 @@ class SimpleVehicle final : public VehicleInterface {
   }
   /// @return the last EO/IR command, if any.
   [[nodiscard]] const std::optional<EoIrLaserPayloadCommand>& last_eo_ir() const { return eo_ir_; }
+  /// @return the last payload bay command, if any.
+  [[nodiscard]] const std::optional<PayloadBayCommand>& last_payload_bay() const { return bay_; }
   /// @return the last vehicle configuration command, if any.
   [[nodiscard]] const std::optional<VehicleConfigurationCommand>& last_configuration_command()
       const {
@@ -102,6 +104,7 @@ class SimpleVehicle final : public VehicleInterface {
   }
   void take_subsystem_alerts(std::vector<SubsystemStatusAlert>& out) override;
   [[nodiscard]] EoIrLaserOperatingState payload_state(int station) const override;
+  [[nodiscard]] PayloadBayStatus payload_bay_state(int station) const override;
 
   [[nodiscard]] CommandResult set_operating_mode(FlightPathControlMode mode) override;
   [[nodiscard]] CommandResult steer(const VehicleSteeringCommand& command) override;
@@ -115,6 +118,7 @@ class SimpleVehicle final : public VehicleInterface {
   [[nodiscard]] CommandResult set_mode_preference(const ModePreferenceCommand& command) override;
   [[nodiscard]] CommandResult steer_payload(const PayloadSteeringCommand& command) override;
   [[nodiscard]] CommandResult command_eo_ir(const EoIrLaserPayloadCommand& command) override;
+  [[nodiscard]] CommandResult command_payload_bay(const PayloadBayCommand& command) override;
 
   [[nodiscard]] CommandResult load_mission(const Mission& mission) override;
   [[nodiscard]] Mission current_mission() const override { return mission_; }
@@ -139,10 +143,12 @@ class SimpleVehicle final : public VehicleInterface {
   std::vector<SubsystemStatusReport> subsystems_;
   std::vector<SubsystemStatusAlert> alerts_;
   std::vector<EoIrLaserOperatingState> payload_states_;
+  std::vector<PayloadBayStatus> bay_states_;
   std::optional<VehicleSteeringCommand> steering_;
   std::optional<LoiterConfiguration> loiter_;
   std::optional<PayloadSteeringCommand> payload_steering_;
   std::optional<EoIrLaserPayloadCommand> eo_ir_;
+  std::optional<PayloadBayCommand> bay_;
   std::optional<VehicleConfigurationCommand> configuration_command_;
   std::vector<LinkLossEvent> link_losses_;
   Mission mission_;

@@ -49,11 +49,19 @@ struct VehicleIdentity {
   std::uint16_t configuration_checksum{0};  ///< Configuration checksum.
 };
 
-/// One payload station of a vehicle.
+/// One payload station of a vehicle. The VSM answers #300 for every station (vsm_id,
+/// stations_available and station filled by the VSM), #301 for the EO/IR ones (payload type
+/// Eo, Ir, EoIr or FixedCamera), sends #302 for those periodically and #308 for the stations
+/// whose configuration says StationDoor::Yes. Commands (#200, #201, #206) to a station not in
+/// this list are refused (RefusalReason::NoSuchStation) before the vehicle sees them.
 struct PayloadStation {
   int station{1};                          ///< Station number 1..32.
-  PayloadConfiguration configuration;      ///< #300 content (station field filled by the VSM).
+  PayloadConfiguration configuration;      ///< #300 content (station fields filled by the VSM).
   EoIrConfiguration eo_ir;                 ///< #301 content (station field filled by the VSM).
+  /// @return whether this station reports #301/#302 (an EO, IR, EO/IR or fixed camera payload).
+  [[nodiscard]] bool is_eo_ir() const;
+  /// @return whether it has a payload bay door (#206/#308).
+  [[nodiscard]] bool has_door() const { return configuration.station_door == StationDoor::Yes; }
 };
 
 /// What a vehicle can do.
@@ -129,9 +137,13 @@ class VehicleInterface {
   /// subsystems or injected failures) into out. The VSM sends each to every CUCS monitoring.
   /// @param out appended to.
   virtual void take_subsystem_alerts(std::vector<SubsystemStatusAlert>& out) = 0;
-  /// @param station a station from capabilities().
-  /// @return its EO/IR/Laser Operating State (#302) (station field filled by the VSM).
+  /// @param station a station from capabilities() (an EO/IR one, PayloadStation::is_eo_ir()).
+  /// @return its EO/IR/Laser Operating State (#302) (station field filled by the VSM): actual
+  ///         angles and FOV, image centre with Image Position valid/not valid, laser range.
   [[nodiscard]] virtual EoIrLaserOperatingState payload_state(int station) const = 0;
+  /// @param station a station from capabilities() with a door (PayloadStation::has_door()).
+  /// @return its Payload Bay Status (#308) (station field filled by the VSM). Default: Closed.
+  [[nodiscard]] virtual PayloadBayStatus payload_bay_state(int station) const;
 
   // ---- commands (authorised and range-checked by the VSM) ---------------------------------
   /// Select a flight path control mode (#42). Modes outside capabilities().modes never arrive:
@@ -153,10 +165,17 @@ class VehicleInterface {
       const VehicleConfigurationCommand& command) = 0;
   /// Mode preference (#48). Default: Unsupported.
   [[nodiscard]] virtual CommandResult set_mode_preference(const ModePreferenceCommand& command);
-  /// Payload steering (#200) for the stations in command.station. Default: Unsupported.
+  /// Payload steering (#200) for the stations in command.station: every one exists in
+  /// capabilities().payloads and is controlled (LOI 3) by the sending CUCS; the numbers are
+  /// finite and the enumerations named. What it means depends on the pointing mode last set by
+  /// #201 (angles, slew rates, stare point). Default: Unsupported.
   [[nodiscard]] virtual CommandResult steer_payload(const PayloadSteeringCommand& command);
-  /// EO/IR/laser command (#201) for the stations in command.station. Default: Unsupported.
+  /// EO/IR/laser command (#201) for the stations in command.station (checked as for #200).
+  /// Default: Unsupported.
   [[nodiscard]] virtual CommandResult command_eo_ir(const EoIrLaserPayloadCommand& command);
+  /// Payload bay doors (#206) for the stations in command.station (checked as for #200; each
+  /// has a door). Default: Unsupported.
+  [[nodiscard]] virtual CommandResult command_payload_bay(const PayloadBayCommand& command);
 
   // ---- mission ----------------------------------------------------------------------------
   /// Replace the current mission with a complete, validated plan (the VSM's incoming buffer).

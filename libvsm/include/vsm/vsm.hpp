@@ -25,8 +25,9 @@
 ///   RefusalReason::ModeNotSupported and a Caution alert naming it (warning ID 4200 + mode,
 ///   4300 + loiter type); an upload with such a loiter waypoint is aborted.
 /// - Every command needs its level: #40-#46, #48, mission upload items, Load/Clear/Cancel: LOI 4
-///   with vehicle control (launch and autoland modes: LOI 5); #200/#201: LOI 3 and control of
-///   every addressed station; requests (#1000, #1200, #1401-#1403, mission download): LOI 2.
+///   with vehicle control (launch and autoland modes: LOI 5); #200/#201/#206: LOI 3 and control
+///   of every addressed station, each of which must exist (else NoSuchStation, counted, and a
+///   Caution alert "PAYLOAD STATION n DOES NOT EXIST", warning ID 4500 + n); requests (#1000, #1200, #1401-#1403, mission download): LOI 2.
 ///   Anything else is refused, counted (RefusalReason), logged, and reaches no vehicle.
 /// - A CUCS is bound to the address it was first heard from. A datagram with its CUCS ID from
 ///   another address is dropped (DropReason::SpoofedSource) unless the session has timed out.
@@ -56,7 +57,9 @@
 ///
 /// Field configuration: #1200 Single Field answers that field (#1300/#1301 or one #1302 per
 /// enumeration, then a #1303), unknown fields with a #1300 saying "not supported"; LOI 2..5
-/// answers every field of that level; Data Link answers nothing (no data-link fields);
+/// answers every field of that level (LOI 3 first sends the Payload Configuration #300 of each
+/// requested station, all when the request names none, and the EO/IR Configuration #301 of each
+/// EO/IR one); Data Link answers nothing (no data-link fields);
 /// Abort cancels the answers still queued.
 ///
 /// Status: each monitoring CUCS gets every message in VehicleConfig::status_rates_hz at its rate;
@@ -185,13 +188,15 @@ struct VehicleConfig {
   /// Field configuration (from FieldTable::load_file). Empty: every field "not supported".
   FieldTable fields;
   /// Default status rates by Ed 2 message number [Hz] for every monitoring CUCS. Known
-  /// numbers: 100-110, 302 (every station), 1101 (every subsystem). Default:
+  /// numbers: 100-110, 302 (every EO/IR station), 308 (every station with a door), 1101 (every
+  /// subsystem). Default:
   /// default_status_rates().
   std::map<std::uint32_t, double> status_rates_hz{default_status_rates()};
   /// CUCS allowed to talk to this vehicle, with the levels each may be granted. Empty: any CUCS,
   /// every level the vehicle offers.
   std::map<std::uint32_t, LoiSet> authorised_cucs;
-  /// @return 101 at 10 Hz, 102/103 at 5 Hz, 104 at 2 Hz, 105-108/110/302 at 1 Hz, 1101 at 0.2 Hz.
+  /// @return 101 at 10 Hz, 102/103 at 5 Hz, 104 at 2 Hz, 105-108/110/302/308 at 1 Hz, 1101 at
+  ///         0.2 Hz.
   static std::map<std::uint32_t, double> default_status_rates();
 };
 
@@ -221,7 +226,7 @@ enum class RefusalReason : std::uint8_t {
   NoSession,            ///< The CUCS holds no level for this vehicle.
   InsufficientLoi,      ///< It holds a lower level than the message needs.
   NotInControl,         ///< Another CUCS (or nobody) controls the vehicle.
-  StationNotControlled, ///< A payload station it does not control (or that does not exist).
+  StationNotControlled, ///< A payload station it does not control (or no station named).
   ModeNotSupported,     ///< A flight path control mode the vehicle lacks.
   BadValue,             ///< An unnamed enumeration, non-finite or out-of-range value.
   VehicleUnsupported,   ///< The vehicle answered Unsupported.
@@ -230,9 +235,11 @@ enum class RefusalReason : std::uint8_t {
   MissionBufferFull,    ///< More items than VsmConfig::max_mission_items.
   NothingToLoad,        ///< Load with an empty incoming buffer.
   ControlDenied,        ///< An authorisation request for control that could not be granted.
-  SessionLimit          ///< VsmConfig::max_sessions sessions are open.
+  SessionLimit,         ///< VsmConfig::max_sessions sessions are open.
+  NoSuchStation         ///< A payload command (#200/#201/#206) to a station the vehicle lacks
+                        ///< (or, for #206, one without a door); a Caution alert names it.
 };
-inline constexpr std::size_t kRefusalReasonCount = 14;  ///< Number of RefusalReason values.
+inline constexpr std::size_t kRefusalReasonCount = 15;  ///< Number of RefusalReason values.
 /// @return the enumerator name.
 const char* to_string(RefusalReason r);
 

@@ -96,6 +96,37 @@ enum class PayloadType : std::uint8_t {
   Dispensable = 7, Recorder = 8, PayloadBayDoor = 9, Cbrn = 10, Sms = 11
 };
 
+/// EO/IR System Operating Mode (#201 command) and System Operating Mode State (#302): the same
+/// values, the state reading "stowed, off, caged, initialising, standby, active, calibrating".
+/// Ed 2.5 values as one public source writes them (Java ordinals) [1 src]; the wire codes are a
+/// codec option (PayloadEnumCodes).
+enum class PayloadOperatingMode : std::uint8_t {
+  Stow = 0, Off = 1, Cage = 2, Initialise = 3, Standby = 4, Active = 5, Calibrate = 6
+};
+/// Set EO Sensor Mode (#201) / EO Camera Status (#302) [1 src].
+enum class EoCameraMode : std::uint8_t { BlackWhite = 0, Colour = 1 };
+/// Set IR Polarity (#201) / IR Polarity Status (#302) [1 src].
+enum class IrPolarity : std::uint8_t { BlackHot = 0, WhiteHot = 1 };
+/// Image Output (#201) / Image Output State (#302): which sensor feeds the video [1 src].
+enum class ImageOutput : std::uint8_t { None = 0, Eo = 1, Ir = 2, Both = 3 };
+/// Set EO/IR Pointing Mode (#201) / Pointing Mode State (#302) [1 src].
+enum class PayloadPointingMode : std::uint8_t {
+  NoValue = 0,                     ///< No pointing mode given (keep the current one).
+  AngleRelativeToVehicle = 1,      ///< #200 centreline azimuth/elevation, vehicle axes.
+  SlewRateRelativeToVehicle = 2,   ///< #200 slew rates, vehicle axes.
+  SlewRateRelativeToInertial = 3,  ///< #200 slew rates, stabilised in inertial space.
+  LatLongSlaved = 4,               ///< Stare at the #200 latitude/longitude/altitude.
+  TargetSlaved = 5                 ///< Track a target.
+};
+/// Set Zoom (#200) [1 src].
+enum class ZoomCommand : std::uint8_t { UseFov = 0, NoChange = 1, ZoomIn = 2, ZoomOut = 3 };
+/// Focus Type (#200) [1 src].
+enum class FocusType : std::uint8_t { Auto = 0, Manual = 1 };
+/// Station Door (#300): whether the station has a door [U values].
+enum class StationDoor : std::uint8_t { No = 0, Yes = 1 };
+/// Payload Bay Doors (#206 command) / Payload Bay Door Status (#308) [U values].
+enum class PayloadBayDoor : std::uint8_t { Closed = 0, Open = 1 };
+
 /// @return the enumerator name, or "unnamed" for a value without a name.
 const char* to_string(AltitudeType v);
 const char* to_string(SpeedType v);                      ///< @copydoc to_string(AltitudeType)
@@ -121,5 +152,14 @@ const char* to_string(SubsystemState v);                 ///< @copydoc to_string
 const char* to_string(AlertType v);                      ///< @copydoc to_string(AltitudeType)
 const char* to_string(FieldConfigurationRequestType v);  ///< @copydoc to_string(AltitudeType)
 const char* to_string(PayloadType v);                    ///< @copydoc to_string(AltitudeType)
+const char* to_string(PayloadOperatingMode v);           ///< @copydoc to_string(AltitudeType)
+const char* to_string(EoCameraMode v);                   ///< @copydoc to_string(AltitudeType)
+const char* to_string(IrPolarity v);                     ///< @copydoc to_string(AltitudeType)
+const char* to_string(ImageOutput v);                    ///< @copydoc to_string(AltitudeType)
+const char* to_string(PayloadPointingMode v);            ///< @copydoc to_string(AltitudeType)
+const char* to_string(ZoomCommand v);                    ///< @copydoc to_string(AltitudeType)
+const char* to_string(FocusType v);                      ///< @copydoc to_string(AltitudeType)
+const char* to_string(StationDoor v);                    ///< @copydoc to_string(AltitudeType)
+const char* to_string(PayloadBayDoor v);                 ///< @copydoc to_string(AltitudeType)
 
 }  // namespace vsm

@@ -40,7 +40,7 @@ using Message = std::variant<
     FieldConfigurationIntegerResponse, FieldConfigurationDoubleResponse,
     FieldConfigurationEnumeratedResponse, FieldConfigurationCommand,
     MessageAcknowledgement, MessageAcknowledgeConfiguration, ScheduleMessageUpdateCommand,
-    GenericInformationRequest>;
+    GenericInformationRequest, PayloadBayCommand, PayloadBayStatus>;
 
 /// Which message a Message holds; the value is the variant index.
 enum class MessageKind : std::uint8_t {
@@ -60,7 +60,7 @@ enum class MessageKind : std::uint8_t {
   FieldConfigurationIntegerResponse, FieldConfigurationDoubleResponse,
   FieldConfigurationEnumeratedResponse, FieldConfigurationCommand,
   MessageAcknowledgement, MessageAcknowledgeConfiguration, ScheduleMessageUpdateCommand,
-  GenericInformationRequest
+  GenericInformationRequest, PayloadBayCommand, PayloadBayStatus
 };
 
 /// Number of message kinds (= std::variant_size_v<Message>).
