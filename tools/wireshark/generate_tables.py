@@ -18,7 +18,7 @@ LUA = ROOT / "tools" / "wireshark" / "stanag4586.lua"
 
 # Ed 2.5 text widths that come from options: the codec's defaults (vsm::Edition25Options).
 OPTION_WIDTHS = {"route_id_bytes": 33, "alert_text_bytes": 80, "help_text_bytes": 80,
-                 "enumeration_text_bytes": 16}
+                 "enumeration_text_bytes": 16, "eo_ir_type_bytes": 14}
 
 
 def message_numbers():
@@ -34,6 +34,8 @@ def expand_ed25_body(body, name):
     fields = []
     # #803: the bearing is D8 unless an option says F4; the dissector follows the default.
     body = re.sub(r"if \(io\.o\.loiter_waypoint_bearing_f4\) io\.f4\(F\(bearing_rad\)\);\s*else ", "", body)
+    # #200: the stare point altitude is D8 unless an option says F4; the default again.
+    body = re.sub(r"if \(io\.o\.payload_steering_altitude_f4\) io\.f4\(F\(altitude_m\)\);\s*else ", "", body)
     if "field_response(io, m)" in body:
         limit = "i4" if "Integer" in name else "d8"
         fields += [("u4", "vsm_id", 0), ("u4", "data_link_id", 0), ("stations", "station", 0),
@@ -48,9 +50,12 @@ def expand_ed25_body(body, name):
         r"io\.(\w+)\(F\((\w+)\)\)"                                   # io.f4(F(name))
         r"|io\.text\(m\.(\w+), (?:(\d+)|io\.o\.(\w+)), \"\w+\"\)"     # io.text(m.x, 16, "x")
         r"|io\.waypoint_position\(m\)"
-        r"|waypoint_block\(io, m\.(\w+), (true|false)\)")
+        r"|waypoint_block\(io, m\.(\w+), (true|false)\)"
+        r"|io\.code\(C\((\w+), \w+\)\)")                            # enum through its code table
     for m in pattern.finditer(body):
-        if m.group(1):
+        if m.group(8):
+            fields.append(("u1", m.group(8), 0))  # the default code table is the identity
+        elif m.group(1):
             fields.append((m.group(1), m.group(2), 0))
         elif m.group(3):
             width = int(m.group(4)) if m.group(4) else OPTION_WIDTHS[m.group(5)]

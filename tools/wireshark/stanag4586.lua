@@ -57,11 +57,13 @@ local ED25 = {
   [108] = {"FlightTerminationModeReport", {{"u1", "state", 0}, {"u1", "mode", 0}}},
   [109] = {"ModePreferenceReport", {{"u1", "altitude_mode", 0}, {"u1", "speed_mode", 0}, {"u1", "course_heading_mode", 0}}},
   [110] = {"FromToNextWaypointStates", {{"u1", "altitude_type", 0}, {"u1", "speed_type", 0}, {"d8", "from_latitude_rad", 0}, {"d8", "from_longitude_rad", 0}, {"f4", "from_altitude_m", 0}, {"time_d8", "from_time_s", 0}, {"u2", "from_waypoint_number", 0}, {"d8", "to_latitude_rad", 0}, {"d8", "to_longitude_rad", 0}, {"f4", "to_altitude_m", 0}, {"f4", "to_speed_m_s", 0}, {"time_d8", "to_time_s", 0}, {"u2", "to_waypoint_number", 0}, {"d8", "next_latitude_rad", 0}, {"d8", "next_longitude_rad", 0}, {"f4", "next_altitude_m", 0}, {"f4", "next_speed_m_s", 0}, {"time_d8", "next_time_s", 0}, {"u2", "next_waypoint_number", 0}}},
-  [200] = {"PayloadSteeringCommand", {{"stations", "station", 0}, {"f4", "centreline_azimuth_rad", 0}, {"f4", "centreline_elevation_rad", 0}, {"u1", "zoom", 0}, {"f4", "horizontal_fov_rad", 0}, {"f4", "vertical_fov_rad", 0}, {"f4", "horizontal_slew_rate_rad_s", 0}, {"f4", "vertical_slew_rate_rad_s", 0}, {"d8", "latitude_rad", 0}, {"d8", "longitude_rad", 0}, {"f4", "altitude_m", 0}, {"u1", "altitude_type", 0}, {"u1", "focus", 0}, {"u1", "focus_type", 0}}},
+  [200] = {"PayloadSteeringCommand", {{"stations", "station", 0}, {"f4", "centreline_azimuth_rad", 0}, {"f4", "centreline_elevation_rad", 0}, {"u1", "zoom", 0}, {"f4", "horizontal_fov_rad", 0}, {"f4", "vertical_fov_rad", 0}, {"f4", "horizontal_slew_rate_rad_s", 0}, {"f4", "vertical_slew_rate_rad_s", 0}, {"d8", "latitude_rad", 0}, {"d8", "longitude_rad", 0}, {"d8", "altitude_m", 0}, {"u1", "altitude_type", 0}, {"u1", "focus", 0}, {"u1", "focus_type", 0}}},
   [201] = {"EoIrLaserPayloadCommand", {{"stations", "station", 0}, {"u1", "addressed_sensor", 0}, {"u1", "system_operating_mode", 0}, {"u1", "eo_sensor_mode", 0}, {"u1", "ir_polarity", 0}, {"u1", "image_output", 0}, {"u1", "pointing_mode", 0}, {"u1", "fire_laser", 0}, {"u1", "laser_pulse_select", 0}, {"u2", "laser_designator_code", 0}, {"u1", "initiate_laser_designator", 0}, {"u1", "preplanned_mode", 0}}},
-  [300] = {"PayloadConfiguration", {{"stations", "station", 0}, {"u1", "payload_type", 0}, {"u1", "station_door", 0}, {"u1", "number_of_recording_devices", 0}}},
-  [301] = {"EoIrConfiguration", {{"stations", "station", 0}, {"text", "eo_ir_type", 20}, {"u1", "eo_ir_type_revision", 0}, {"u2", "eo_vertical_pixels", 0}, {"u2", "eo_horizontal_pixels", 0}, {"u2", "ir_vertical_pixels", 0}, {"u2", "ir_horizontal_pixels", 0}, {"f4", "field_of_regard_elevation_min_rad", 0}, {"f4", "field_of_regard_elevation_max_rad", 0}, {"f4", "field_of_regard_azimuth_min_rad", 0}, {"f4", "field_of_regard_azimuth_max_rad", 0}, {"f4", "min_horizontal_fov_rad", 0}, {"f4", "max_horizontal_fov_rad", 0}}},
-  [302] = {"EoIrLaserOperatingState", {{"stations", "station", 0}, {"u1", "addressed_sensor", 0}, {"u1", "system_operating_mode", 0}, {"u1", "eo_camera_status", 0}, {"u1", "ir_polarity_status", 0}, {"u1", "image_output_state", 0}, {"f4", "centreline_elevation_rad", 0}, {"f4", "vertical_fov_rad", 0}, {"f4", "centreline_azimuth_rad", 0}, {"f4", "horizontal_fov_rad", 0}, {"f4", "sensor_rotation_rad", 0}, {"d8", "image_latitude_rad", 0}, {"d8", "image_longitude_rad", 0}, {"f4", "image_altitude_m", 0}, {"u1", "pointing_mode_state", 0}, {"u1", "preplanned_mode", 0}, {"u1", "laser_status", 0}, {"u2", "laser_designator_code", 0}, {"u1", "laser_designator_status", 0}}},
+  [206] = {"PayloadBayCommand", {{"stations", "station", 0}, {"u1", "doors", 0}}},
+  [300] = {"PayloadConfiguration", {{"u4", "vsm_id", 0}, {"stations", "stations_available", 0}, {"stations", "station", 0}, {"u1", "payload_type", 0}, {"u1", "station_door", 0}, {"u1", "number_of_recording_devices", 0}}},
+  [301] = {"EoIrConfiguration", {{"stations", "station", 0}, {"text", "eo_ir_type", 14}, {"u1", "eo_ir_type_revision", 0}, {"i2", "eo_vertical_pixels", 0}, {"i2", "eo_horizontal_pixels", 0}, {"i2", "ir_vertical_pixels", 0}, {"i2", "ir_horizontal_pixels", 0}, {"f4", "field_of_regard_elevation_min_rad", 0}, {"f4", "field_of_regard_elevation_max_rad", 0}, {"f4", "field_of_regard_azimuth_min_rad", 0}, {"f4", "field_of_regard_azimuth_max_rad", 0}}},
+  [302] = {"EoIrLaserOperatingState", {{"stations", "station", 0}, {"u1", "addressed_sensor", 0}, {"u1", "system_operating_mode", 0}, {"u1", "eo_camera_status", 0}, {"u1", "ir_polarity_status", 0}, {"u1", "image_output_state", 0}, {"f4", "centreline_elevation_rad", 0}, {"f4", "vertical_fov_rad", 0}, {"f4", "centreline_azimuth_rad", 0}, {"f4", "horizontal_fov_rad", 0}, {"f4", "sensor_rotation_rad", 0}, {"u1", "image_position_valid", 0}, {"d8", "image_latitude_rad", 0}, {"d8", "image_longitude_rad", 0}, {"f4", "image_altitude_m", 0}, {"u1", "pointing_mode_state", 0}, {"u1", "preplanned_mode", 0}, {"f4", "reported_range_m", 0}, {"u1", "laser_status", 0}, {"u1", "laser_pulse_selected", 0}, {"u2", "laser_designator_code", 0}, {"u1", "laser_designator_status", 0}}},
+  [308] = {"PayloadBayStatus", {{"stations", "station", 0}, {"u1", "door_status", 0}}},
   [800] = {"MissionUploadCommand", {{"text", "mission_id", 20}, {"u1", "mission_plan_mode", 0}, {"u2", "waypoint_number", 0}}},
   [801] = {"AvRoute", {{"u2", "initial_waypoint_number", 0}, {"text", "route_id", 33}, {"u1", "route_type", 0}}},
   [802] = {"PositionWaypoint", {{"u2", "waypoint_number", 0}, {"d8", "latitude_rad", 0}, {"d8", "longitude_rad", 0}, {"u1", "location_type", 0}, {"f4", "altitude_m", 0}, {"u1", "altitude_type", 0}, {"f4", "speed_m_s", 0}, {"u1", "speed_type", 0}, {"u2", "next_waypoint", 0}, {"u2", "contingency_waypoint_a", 0}, {"u2", "contingency_waypoint_b", 0}, {"time_d8", "arrival_time_s", 0}, {"u1", "turn_type", 0}}},
@@ -162,6 +164,7 @@ for t, m in pairs(ED25) do
     if kind == "u1" then pf = ProtoField.uint8(abbr, label, base.DEC)
     elseif kind == "i1" then pf = ProtoField.int8(abbr, label, base.DEC)
     elseif kind == "u2" or kind == "round_u2" then pf = ProtoField.uint16(abbr, label, base.DEC)
+    elseif kind == "i2" then pf = ProtoField.int16(abbr, label, base.DEC)
     elseif kind == "u4" then pf = ProtoField.uint32(abbr, label, base.DEC)
     elseif kind == "i4" then pf = ProtoField.int32(abbr, label, base.DEC)
     elseif kind == "f4" then pf = ProtoField.float(abbr, label)
@@ -202,7 +205,7 @@ local ef_unknown = ProtoExpert.new("stanag4586.unknown_type", "Message type not 
 proto.experts = { ef_malformed, ef_checksum, ef_unknown }
 
 -- ---- helpers ------------------------------------------------------------------------------------
-local ED25_WIDTH = { u1 = 1, i1 = 1, u2 = 2, u4 = 4, i4 = 4, f4 = 4, d8 = 8, time_d8 = 8, loi = 1,
+local ED25_WIDTH = { u1 = 1, i1 = 1, u2 = 2, i2 = 2, u4 = 4, i4 = 4, f4 = 4, d8 = 8, time_d8 = 8, loi = 1,
                      stations = 4, deg_i1 = 1, round_u2 = 2 }
 local function ed25_body_bytes(m)
   local n = 0
