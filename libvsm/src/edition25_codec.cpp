@@ -138,7 +138,8 @@ struct Reader {
   // The caller then reads from a zero-padded copy of at least the table's length.
   std::uint32_t short_mask{0};
   unsigned text_index{0};
-  bool unterminated{false};  // a short string without its NUL within the field width
+  bool unterminated{false};  // a short string without its NUL within its width, or a padded
+                             // one whose padding is not NUL (tolerant readings only)
 
   template <class T> void u1(T& v, const char*) {
     if constexpr (std::is_same_v<T, bool>) v = get_u8(p) != 0;
@@ -171,6 +172,13 @@ struct Reader {
     while (len < width && p[len] != 0) ++len;
     (void)s.assign(std::string_view(reinterpret_cast<const char*>(p), std::min(len, N)));
     if (!is_short) {
+      // In a tolerant reading a padded string must be NUL up to its width, so a reading that
+      // takes the next string's text for padding is not a fit.
+      if (short_mask != 0) {
+        for (std::size_t i = len; i < width; ++i) {
+          if (p[i] != 0) unterminated = true;
+        }
+      }
       p += width;
     } else if (len < width) {
       p += len + 1;

@@ -1,6 +1,7 @@
 // Codec options from JSON (see codec_options.hpp).
 #include "avsim_vsm/codec_options.hpp"
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -49,6 +50,36 @@ std::uint64_t get_unsigned(const Json& j, const std::string& where, std::uint64_
   return v;
 }
 
+template <std::size_t N>
+void get_codes(const Json& j, const std::string& where, std::array<std::uint8_t, N>& out) {
+  if (!j.is_array() || j.size() != N) {
+    fail(where, "not an array of " + std::to_string(N) + " wire codes (one per enumerator, in order)");
+  }
+  for (std::size_t i = 0; i < N; ++i) {
+    out[i] = static_cast<std::uint8_t>(get_unsigned(j[i], where + "[" + std::to_string(i) + "]", 255));
+  }
+}
+
+void parse_payload_codes(const Json& o, const std::string& where, vsm::PayloadEnumCodes& c) {
+  if (!o.is_object()) fail(where, "not an object");
+  for (auto it = o.begin(); it != o.end(); ++it) {
+    const std::string k = it.key();
+    const std::string w = where + "." + k;
+    const Json& x = it.value();
+    if (k == "operating_mode") get_codes(x, w, c.operating_mode);
+    else if (k == "eo_camera") get_codes(x, w, c.eo_camera);
+    else if (k == "ir_polarity") get_codes(x, w, c.ir_polarity);
+    else if (k == "image_output") get_codes(x, w, c.image_output);
+    else if (k == "pointing_mode") get_codes(x, w, c.pointing_mode);
+    else if (k == "zoom") get_codes(x, w, c.zoom);
+    else if (k == "focus_type") get_codes(x, w, c.focus_type);
+    else if (k == "payload_type") get_codes(x, w, c.payload_type);
+    else if (k == "station_door") get_codes(x, w, c.station_door);
+    else if (k == "bay_door") get_codes(x, w, c.bay_door);
+    else fail(w, "unknown key");
+  }
+}
+
 void parse_edition25(const Json& o, const std::string& where, vsm::Edition25Options& e) {
   if (!o.is_object()) fail(where, "not an object");
   for (auto it = o.begin(); it != o.end(); ++it) {
@@ -74,6 +105,23 @@ void parse_edition25(const Json& o, const std::string& where, vsm::Edition25Opti
       e.enumeration_text_bytes = get_unsigned(x, w, 1u << 16);
     } else if (k == "loiter_waypoint_bearing_f4") {
       e.loiter_waypoint_bearing_f4 = get_bool(x, w);
+    } else if (k == "payload_steering_altitude_f4") {
+      e.payload_steering_altitude_f4 = get_bool(x, w);
+    } else if (k == "eo_ir_type_bytes") {
+      e.eo_ir_type_bytes = get_unsigned(x, w, 1u << 16);
+    } else if (k == "payload_codes") {
+      parse_payload_codes(x, w, e.payload_codes);
+    } else if (k == "accept_short_strings") {
+      e.accept_short_strings = get_bool(x, w);
+    } else if (k == "write_short_strings") {
+      e.write_short_strings = get_bool(x, w);
+    } else if (k == "short_strings_cucs") {
+      if (!x.is_array()) fail(w, "not an array of CUCS IDs");
+      e.short_strings_cucs.clear();
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        e.short_strings_cucs.push_back(static_cast<std::uint32_t>(
+            get_unsigned(x[i], w + "[" + std::to_string(i) + "]", 0xFFFFFFFFu)));
+      }
     } else {
       fail(w, "unknown key");
     }

@@ -119,8 +119,8 @@ struct PayloadEnumCodes {
 /// #801 Route ID 4 bytes where C33 is expected). With accept_short_strings, a frame whose body
 /// is shorter than the table says is read again with each string ending at its first NUL and
 /// the fields after it following at once: first with every string short, then (bodies with
-/// several strings) with each mix of padded and short strings, and it is taken only when
-/// exactly one reading uses the whole body. Anything else stays WrongBodyLength. A frame of the
+/// several strings) with each mix of padded (NUL up to the width) and short strings, and it is
+/// taken only when exactly one reading uses the whole body. Anything else stays WrongBodyLength. A frame of the
 /// table's length is always read the standard way. write_short_strings sends strings in that
 /// form. Both apply to every CUCS when short_strings_cucs is empty, else only to frames whose
 /// CUCS ID (body prefix) is in the list.

@@ -12,6 +12,12 @@
 /// | edition25.packet_sequence_number      | integer   | sent, 0xFFFFFFFF |
 /// | edition25.route_id_bytes, alert_text_bytes, help_text_bytes, enumeration_text_bytes | integer | text widths 33, 80, 80, 16 |
 /// | edition25.loiter_waypoint_bearing_f4  | bool      | #803 bearing as F4, false (D8) |
+/// | edition25.payload_steering_altitude_f4 | bool     | #200 stare point altitude as F4, false (D8) |
+/// | edition25.eo_ir_type_bytes            | integer   | #301 EO/IR Type width, 14 (2..32) |
+/// | edition25.payload_codes.<enum>        | array     | wire codes of a payload enumeration, one per enumerator in order (vsm::PayloadEnumCodes): operating_mode (7), eo_camera (2), ir_polarity (2), image_output (4), pointing_mode (6), zoom (4), focus_type (2), payload_type (12), station_door (2), bay_door (2) |
+/// | edition25.accept_short_strings        | bool      | accept NUL-terminated short strings where Cn is specified, false |
+/// | edition25.write_short_strings         | bool      | write strings that way, false |
+/// | edition25.short_strings_cucs          | array     | CUCS IDs (numbers or "0x..." strings) the two apply to; empty/absent = every CUCS |
 /// | edition3.idd_version                  | integer   | 30 |
 /// | edition3.require_idd_version, require_checksum | bool | false |
 /// | edition3.checksum_bytes               | integer   | 0, 2 (default) or 4 |
