@@ -377,6 +377,85 @@ TEST_CASE("the dissector decodes Ed 3 recordings and flags bad checksums and tru
         std::vector<std::string>{"3"});
 }
 
+TEST_CASE("the dissector decodes the Ed 2.5 payload messages (#200-#308) field by field as libvsm "
+          "encodes them", "[system][record][payload]") {
+  if (!have_tshark()) AVSIM_SKIP_TEST("tshark not installed (scripts/install-deps installs it)");
+  test_paths::ScratchDir dir{"avsim_payload_dissector"};
+  const fs::path pcap = dir.path / "payload.pcap";
+  const vsm::Endpoint cucs = vsm::Endpoint::parse("10.0.1.1:4587");
+  const vsm::Endpoint vsm_at = vsm::Endpoint::parse("10.0.0.1:4586");
+  vsm::PayloadSteeringCommand steer;
+  steer.station.add(2);
+  steer.zoom = vsm::ZoomCommand::ZoomIn;
+  steer.altitude_m = 432.125;
+  steer.focus_type = vsm::FocusType::Manual;
+  vsm::EoIrLaserPayloadCommand eo;
+  eo.station.add(1);
+  eo.system_operating_mode = vsm::PayloadOperatingMode::Active;
+  eo.pointing_mode = vsm::PayloadPointingMode::TargetSlaved;
+  vsm::PayloadBayCommand bay;
+  bay.station.add(2);
+  bay.doors = vsm::PayloadBayDoor::Open;
+  vsm::PayloadConfiguration pc;
+  pc.vsm_id = 0x07000001;
+  pc.stations_available = vsm::StationSet::from_bits(0x3);
+  pc.station.add(2);
+  pc.payload_type = vsm::PayloadType::Dispensable;
+  vsm::EoIrConfiguration ec;
+  ec.station.add(1);
+  ec.eo_ir_type = "TURRET-9";
+  ec.eo_vertical_pixels = 1080;
+  ec.ir_horizontal_pixels = -1;  // I2: signed
+  vsm::EoIrLaserOperatingState st;
+  st.station.add(1);
+  st.image_position_valid = true;
+  st.image_altitude_m = 312.5;
+  st.reported_range_m = 1024.75;
+  vsm::PayloadBayStatus bs;
+  bs.station.add(2);
+  bs.door_status = vsm::PayloadBayDoor::Open;
+  {
+    vsm::PcapWriter w{pcap.string()};
+    vsm::Edition25Codec codec;
+    const vsm::Message msgs[] = {steer, eo, bay, pc, ec, st, bs};
+    double t = 1.8e9;
+    for (const auto& m : msgs) {
+      vsm::Header h;
+      h.time_s = t;
+      h.vehicle_id = 0x07000101;
+      h.cucs_id = 0x0700FF01;
+      std::array<std::uint8_t, 640> buf{};
+      const auto e = codec.encode(h, m, buf);
+      REQUIRE(e.ok());
+      const bool up = message_info(kind_of(m)).direction == vsm::Direction::CucsToVehicle;
+      w.write(t, up ? cucs : vsm_at, up ? vsm_at : cucs, Bytes(buf.begin(), buf.begin() + static_cast<long>(e.size)));
+      t += 0.1;
+    }
+  }
+  CHECK(lines_of(tshark(pcap, "-Y stanag4586 -T fields -e frame.number")).size() == 7);
+  CHECK(lines_of(tshark(pcap, kFlagged + std::string(" -T fields -e frame.number"))).empty());
+  auto field = [&](const std::string& name) {
+    const auto l = lines_of(tshark(pcap, "-Y " + name + " -T fields -e " + name));
+    return l.size() == 1 ? l[0] : std::string("(") + std::to_string(l.size()) + " rows)";
+  };
+  CHECK(field("stanag4586.payload_steering_command.altitude_m") == "432.125");  // D8
+  CHECK(field("stanag4586.payload_steering_command.zoom") == "2");
+  CHECK(field("stanag4586.payload_steering_command.focus_type") == "1");
+  CHECK(field("stanag4586.eo_ir_laser_payload_command.system_operating_mode") == "5");
+  CHECK(field("stanag4586.eo_ir_laser_payload_command.pointing_mode") == "5");
+  CHECK(field("stanag4586.payload_bay_command.doors") == "1");
+  CHECK(field("stanag4586.payload_configuration.vsm_id") == "117440513");
+  CHECK(field("stanag4586.payload_configuration.stations_available") == "0x00000003");
+  CHECK(field("stanag4586.payload_configuration.payload_type") == "7");
+  CHECK(field("stanag4586.eo_ir_configuration.eo_ir_type") == "TURRET-9");
+  CHECK(field("stanag4586.eo_ir_configuration.eo_vertical_pixels") == "1080");
+  CHECK(field("stanag4586.eo_ir_configuration.ir_horizontal_pixels") == "-1");
+  CHECK(field("stanag4586.eo_ir_laser_operating_state.image_position_valid") == "1");
+  CHECK(field("stanag4586.eo_ir_laser_operating_state.image_altitude_m") == "312.5");
+  CHECK(field("stanag4586.eo_ir_laser_operating_state.reported_range_m") == "1024.75");
+  CHECK(field("stanag4586.payload_bay_status.door_status") == "1");
+}
+
 TEST_CASE("avsim-replay plays a recorded CUCS session to a fresh VSM with the same bytes",
           "[system][record]") {
   for (const char* a : {"avsim-vsm", "avsim-replay", "avsim-cucs"}) {
