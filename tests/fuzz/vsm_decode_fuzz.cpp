@@ -1,4 +1,5 @@
-// libFuzzer target for the STANAG 4586 decoders (both editions). Built only with clang
+// libFuzzer target for the STANAG 4586 decoders (both editions, and Ed 2.5 with the tolerant
+// short-string reader). Built only with clang
 // (tests/fuzz/CMakeLists.txt). Besides "no crash, no sanitizer report", it checks two
 // invariants and traps when one breaks:
 //  - every frame result is counted: decoded + dropped == callbacks, one datagram counted;
@@ -45,8 +46,14 @@ void check_codec(vsm::Codec& codec, std::span<const std::uint8_t> data) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static vsm::Edition25Codec ed25;
   static vsm::Edition3Codec ed3;
+  static vsm::Edition25Codec tolerant{[] {  // short NUL-terminated strings accepted
+    vsm::CodecConfig c;
+    c.edition25.accept_short_strings = true;
+    return c;
+  }()};
   const std::span<const std::uint8_t> bytes(data, size);
   check_codec(ed25, bytes);
   check_codec(ed3, bytes);
+  check_codec(tolerant, bytes);
   return 0;
 }

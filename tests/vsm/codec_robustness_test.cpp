@@ -201,8 +201,8 @@ Bytes random_datagram(std::mt19937& rng, Edition edition, const std::vector<Byte
   return d;
 }
 
-void million_datagrams(Edition edition, std::uint32_t seed) {
-  auto codec = make_codec(edition);
+void million_datagrams(Edition edition, std::uint32_t seed, const CodecConfig& config = {}) {
+  auto codec = make_codec(edition, config);
   std::vector<Bytes> seeds;
   for (const Message& m : vsm_test::all_sample_messages()) {
     Header h;
@@ -249,6 +249,45 @@ void million_datagrams(Edition edition, std::uint32_t seed) {
 
 TEST_CASE("a million random Ed 2.5 datagrams: no crash, every one counted", "[vsm][codec][fuzz]") {
   million_datagrams(Edition::Edition25, 4586);
+}
+
+TEST_CASE("a million random Ed 2.5 datagrams through the tolerant short-string reader: no crash, "
+          "every one counted", "[vsm][codec][fuzz][strings]") {
+  CodecConfig tolerant;
+  tolerant.edition25.accept_short_strings = true;
+  tolerant.edition25.write_short_strings = true;  // the seeds carry short strings too
+  million_datagrams(Edition::Edition25, 2025, tolerant);
+}
+
+TEST_CASE("every truncation of every Ed 2.5 frame with strings, checksum fixed: decoded or "
+          "WrongBodyLength, never beyond the body", "[vsm][codec][strings]") {
+  CodecConfig tolerant;
+  tolerant.edition25.accept_short_strings = true;
+  Edition25Codec codec{tolerant};
+  std::uint64_t frames = 0, decoded = 0;
+  for (const Message& m : vsm_test::all_sample_messages()) {
+    const Bytes full = encode(codec, m);
+    const std::size_t data = full.size() - 34;
+    for (std::size_t cut = 1; cut < data; ++cut) {
+      Bytes f(full.begin(), full.end() - 4 - static_cast<long>(cut));
+      f.resize(f.size() + 4);
+      const std::uint32_t len = static_cast<std::uint32_t>(data - cut);
+      for (int i = 0; i < 4; ++i) f[18 + i] = static_cast<std::uint8_t>(len >> (24 - 8 * i));
+      fix_ed25_checksum(f);
+      const auto r = walk(codec, f);
+      REQUIRE(r.size() == 1);
+      ++frames;
+      if (r[0].ok()) {
+        ++decoded;
+        CHECK(r[0].size == f.size());
+      } else {
+        CHECK(r[0].reason == DecodeReason::WrongBodyLength);
+      }
+    }
+  }
+  CHECK(codec.stats().decoded() + codec.stats().dropped() == frames);
+  CHECK(decoded > 0);  // cuts that land on a string's NUL padding read as a short string
+  CHECK(decoded < frames / 10);
 }
 
 TEST_CASE("a million random Ed 3 datagrams: no crash, every one counted", "[vsm][codec][fuzz]") {
