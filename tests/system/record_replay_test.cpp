@@ -456,6 +456,53 @@ TEST_CASE("the dissector decodes the Ed 2.5 payload messages (#200-#308) field b
   CHECK(field("stanag4586.payload_bay_status.door_status") == "1");
 }
 
+TEST_CASE("the dissector flags short NUL-terminated strings as malformed, and reads them with its "
+          "short-strings preference", "[system][record][strings]") {
+  if (!have_tshark()) AVSIM_SKIP_TEST("tshark not installed (scripts/install-deps installs it)");
+  test_paths::ScratchDir dir{"avsim_short_strings_dissector"};
+  const fs::path pcap = dir.path / "short.pcap";
+  {
+    // #801 Route ID "RT1" + NUL (4 bytes for C33), #800 Mission ID "SKYMISSION" + NUL (11 for C20):
+    // the bytes tests/vsm/short_strings_test.cpp writes by hand.
+    vsm::CodecConfig c;
+    c.edition25.write_short_strings = true;
+    vsm::Edition25Codec codec{c};
+    vsm::AvRoute route;
+    route.initial_waypoint_number = 1;
+    route.route_id = "RT1";
+    route.route_type = vsm::RouteType::Flight;
+    vsm::MissionUploadCommand load;
+    load.mission_id = "SKYMISSION";
+    load.mission_plan_mode = vsm::MissionPlanMode::LoadMission;
+    vsm::PcapWriter w{pcap.string()};
+    double t = 1.8e9;
+    for (const vsm::Message& m : {vsm::Message{route}, vsm::Message{load}}) {
+      vsm::Header h;
+      h.time_s = t;
+      h.vehicle_id = 0x07000101;
+      h.cucs_id = 0x0700FF01;
+      std::array<std::uint8_t, 640> buf{};
+      const auto e = codec.encode(h, m, buf);
+      REQUIRE(e.ok());
+      CHECK(e.size == (std::holds_alternative<vsm::AvRoute>(m) ? 30u + 23u + 4u : 30u + 30u + 4u));
+      w.write(t, vsm::Endpoint::parse("10.0.1.1:4587"), vsm::Endpoint::parse("10.0.0.1:4586"),
+              Bytes(buf.begin(), buf.begin() + static_cast<long>(e.size)));
+      t += 0.1;
+    }
+  }
+  CHECK(lines_of(tshark(pcap, "-Y stanag4586.malformed -T fields -e frame.number")) ==
+        std::vector<std::string>{"1", "2"});
+  const std::string pref = "-o stanag4586.short_strings:TRUE ";
+  CHECK(lines_of(tshark(pcap, pref + kFlagged + " -T fields -e frame.number")).empty());
+  CHECK(lines_of(tshark(pcap, pref + "-Y \"stanag4586.type == 801\" -T fields -e stanag4586.av_route.route_id "
+                                     "-e stanag4586.av_route.route_type")) ==
+        std::vector<std::string>{"RT1\t2"});
+  CHECK(lines_of(tshark(pcap, pref + "-Y \"stanag4586.type == 800\" -T fields "
+                                     "-e stanag4586.mission_upload_command.mission_id "
+                                     "-e stanag4586.mission_upload_command.mission_plan_mode")) ==
+        std::vector<std::string>{"SKYMISSION\t2"});
+}
+
 TEST_CASE("avsim-replay plays a recorded CUCS session to a fresh VSM with the same bytes",
           "[system][record]") {
   for (const char* a : {"avsim-vsm", "avsim-replay", "avsim-cucs"}) {

@@ -27,6 +27,9 @@ proto.prefs.heuristic = Pref.bool("Heuristic on other UDP ports", true,
   "Try every UDP datagram whose wrapper looks like STANAG 4586")
 proto.prefs.ed25_epoch = Pref.uint("Ed 2.5 time epoch (Unix seconds)", 0,
   "Unix time of the Ed 2.5 D8 time stamp's zero (libvsm default: 0, 1970-01-01)")
+proto.prefs.short_strings = Pref.bool("Ed 2.5 short strings", false,
+  "Accept strings sent NUL-terminated and only as long as their text where the message has a " ..
+  "fixed-width field (libvsm's accept_short_strings; every string short)")
 proto.prefs.ed3_epoch = Pref.uint("Ed 3 time epoch (Unix seconds)", 946684800,
   "Unix time of the Ed 3 U5 time stamp's zero (2000-01-01)")
 
@@ -305,10 +308,35 @@ local function dissect_ed25(tvb, pinfo, tree, offset)
   sub:append_text(": " .. m[1] .. " (#" .. t .. ")")
   local expect = 16 + ed25_body_bytes(m)
   local d = offset + 30
+  -- Field widths: the table's, or with the short-strings preference and a shorter body, every
+  -- string up to and including its NUL (as libvsm's all-short reading).
+  local widths = {}
+  for i, fd in ipairs(m[2]) do widths[i] = fd[1] == "text" and fd[3] or ED25_WIDTH[fd[1]] end
+  local short_note = nil
+  if length ~= expect and proto.prefs.short_strings and length < expect then
+    local p, fits, texts = d + 16, true, 0
+    local stop = d + length
+    for i, fd in ipairs(m[2]) do
+      if fd[1] == "text" then
+        texts = texts + 1
+        local k = 0
+        while p + k < stop and k < fd[3] and tvb(p + k, 1):uint() ~= 0 do k = k + 1 end
+        if p + k >= stop or k >= fd[3] then fits = false break end
+        widths[i] = k + 1
+      end
+      p = p + widths[i]
+      if p > stop then fits = false break end
+    end
+    if fits and texts > 0 and p == stop then
+      expect = length
+      short_note = "short NUL-terminated strings"
+    end
+  end
   if length ~= expect then
     length_item:add_proto_expert_info(ef_malformed, m[1] .. " has " .. expect .. " bytes of data, the wrapper says " .. length)
     return frame
   end
+  if short_note then length_item:append_text(" (" .. short_note .. ")") end
   local ts = tvb(d, 8):float() + proto.prefs.ed25_epoch
   sub:add(f.time, tvb(d, 8), ts):append_text(" (" .. utc_text(ts) .. ")")
   sub:add(f.vehicle_id, tvb(d + 8, 4))
@@ -316,7 +344,7 @@ local function dissect_ed25(tvb, pinfo, tree, offset)
   local p = d + 16
   for i, fd in ipairs(m[2]) do
     local kind, name = fd[1], fd[2]
-    local w = kind == "text" and fd[3] or ED25_WIDTH[kind]
+    local w = widths[i]
     local r = tvb(p, w)
     local pf = ED25_FIELDS[t][i]
     local _, unit = label_of(name)
