@@ -1641,7 +1641,7 @@ void Vsm::add_vehicle(VehicleInterface& vehicle, VehicleConfig config) {
   for (const auto& [type, hz] : config.status_rates_hz) {
     if (!schedulable(type)) {
       throw Error(name + ": status_rates_hz names message " + std::to_string(type) +
-                  ", which is not a periodic status message (100-110, 302, 1101)");
+                  ", which is not a periodic status message (100-110, 302, 308, 1101)");
     }
     if (!std::isfinite(hz) || hz < 0.0 || hz > impl_->cfg.max_rate_hz) {
       throw Error(name + ": status rate of message " + std::to_string(type) +
