@@ -215,3 +215,34 @@ TEST_CASE("short strings: a mission upload #801/#802/#800 in the short form load
     CHECK(rig.v1.current_mission().mission_id.view() == "SKYMISSION");
   }
 }
+
+TEST_CASE("short strings on output: a VSM with write_short_strings sends #20 in the short form; a "
+          "CUCS with accept_short_strings reads it, a strict one drops it as WrongBodyLength",
+          "[vsm][strings]") {
+  vsm::VsmConfig vc = immediate_config();
+  vc.codec.edition25.write_short_strings = true;
+  vc.codec.edition25.short_strings_cucs = {kA, kB};
+  Rig rig{vc};
+  vsm::CucsClient& tolerant_cucs = [&]() -> vsm::CucsClient& {
+    rig.transports.push_back(rig.net.attach(vsm::Endpoint::parse("10.0.1.9:5000")));
+    vsm::CucsClientConfig cc;
+    cc.cucs_id = kA;
+    cc.vsm = rig.vsm_at;
+    cc.codec.edition25.accept_short_strings = true;
+    rig.clients.push_back(std::make_unique<vsm::CucsClient>(cc, *rig.transports.back()));
+    return *rig.clients.back();
+  }();
+  vsm::CucsClient& strict_cucs = rig.add_cucs(kB);
+  vsm::CucsClient& other_cucs = rig.add_cucs(kC);  // not in the list: the standard form
+  for (vsm::CucsClient* c : {&tolerant_cucs, &strict_cucs, &other_cucs}) c->discover(rig.t);
+  rig.step(3);
+  REQUIRE(tolerant_cucs.vehicle(kV1) != nullptr);
+  REQUIRE(tolerant_cucs.vehicle(kV1)->identity.has_value());
+  CHECK(tolerant_cucs.vehicle(kV1)->identity->tail_number.view() == "AVSIM");
+  CHECK(tolerant_cucs.vehicle(kV1)->identity->atc_call_sign.view() == "AVSIM");
+  CHECK(strict_cucs.decode_stats().count(DecodeReason::WrongBodyLength) >= 2);  // both vehicles
+  CHECK((strict_cucs.vehicle(kV1) == nullptr || !strict_cucs.vehicle(kV1)->identity.has_value()));
+  REQUIRE(other_cucs.vehicle(kV1) != nullptr);
+  CHECK(other_cucs.vehicle(kV1)->identity.has_value());
+  CHECK(other_cucs.decode_stats().count(DecodeReason::WrongBodyLength) == 0);
+}
