@@ -454,6 +454,12 @@ TEST_CASE("the dissector decodes the Ed 2.5 payload messages (#200-#308) field b
   CHECK(field("stanag4586.eo_ir_laser_operating_state.image_altitude_m") == "312.5");
   CHECK(field("stanag4586.eo_ir_laser_operating_state.reported_range_m") == "1024.75");
   CHECK(field("stanag4586.payload_bay_status.door_status") == "1");
+  // Enumerations are shown by name.
+  const std::string verbose = tshark(pcap, "-V");
+  for (const char* named : {"Active (5)", "TargetSlaved (5)", "ZoomIn (2)", "Dispensable (7)", "Open (1)"}) {
+    INFO(named);
+    CHECK(verbose.find(named) != std::string::npos);
+  }
 }
 
 TEST_CASE("the dissector flags short NUL-terminated strings as malformed, and reads them with its "

@@ -21,6 +21,25 @@ OPTION_WIDTHS = {"route_id_bytes": 33, "alert_text_bytes": 80, "help_text_bytes"
                  "enumeration_text_bytes": 16, "eo_ir_type_bytes": 14}
 
 
+def code_table_enums():
+    """PayloadEnumCodes table name -> the enum it codes (from the ///< comments in codec.hpp)."""
+    text = (ROOT / "libvsm" / "include" / "vsm" / "codec.hpp").read_text()
+    return dict(re.findall(r"std::array<std::uint8_t, \d+> (\w+)\{[^}]*\};\s*///< (\w+)\.", text))
+
+
+def enum_names():
+    """enum -> {value: name} for the enums of vsm/messages/enums.hpp."""
+    text = (ROOT / "libvsm" / "include" / "vsm" / "messages" / "enums.hpp").read_text()
+    out = {}
+    for name, body in re.findall(r"enum class (\w+) : std::uint8_t \{(.*?)\};", text, re.S):
+        body = re.sub(r"///<[^\n]*", "", body)
+        out[name] = {int(v): n for n, v in re.findall(r"(\w+) = (\d+)", body)}
+    return out
+
+
+CODE_TABLE_ENUM = code_table_enums()
+
+
 def message_numbers():
     text = (SRC / "message.cpp").read_text()
     out = {}
@@ -51,10 +70,11 @@ def expand_ed25_body(body, name):
         r"|io\.text\(m\.(\w+), (?:(\d+)|io\.o\.(\w+)), \"\w+\"\)"     # io.text(m.x, 16, "x")
         r"|io\.waypoint_position\(m\)"
         r"|waypoint_block\(io, m\.(\w+), (true|false)\)"
-        r"|io\.code\(C\((\w+), \w+\)\)")                            # enum through its code table
+        r"|io\.code\(C\((\w+), (\w+)\)\)")                          # enum through its code table
     for m in pattern.finditer(body):
         if m.group(8):
-            fields.append(("u1", m.group(8), 0))  # the default code table is the identity
+            # The default code table is the identity: the enumerator values, named.
+            fields.append(("u1", m.group(8), 0, CODE_TABLE_ENUM[m.group(9)]))
         elif m.group(1):
             fields.append((m.group(1), m.group(2), 0))
         elif m.group(3):
@@ -109,8 +129,17 @@ def lua_tables():
     for name, (t25, _) in sorted(numbers.items(), key=lambda kv: kv[1][0]):
         if name not in e25:
             raise SystemExit(f"no Ed 2.5 layout for {name} in edition25_codec.cpp")
-        fs = ", ".join('{"%s", "%s", %d}' % f for f in e25[name])
+        fs = ", ".join(('{"%s", "%s", %d, "%s"}' if len(f) == 4 else '{"%s", "%s", %d}') % f
+                       for f in e25[name])
         lines.append('  [%d] = {"%s", {%s}},' % (t25, name, fs))
+    lines.append("}")
+    used = sorted({f[3] for fs in e25.values() for f in fs if len(f) == 4})
+    names = enum_names()
+    lines.append("-- ENUMS[name] = {[value] = enumerator}: names of the enumeration fields above")
+    lines.append("local ENUMS = {")
+    for e in used:
+        vals = ", ".join('[%d] = "%s"' % kv for kv in sorted(names[e].items()))
+        lines.append("  %s = {%s}," % (e, vals))
     lines.append("}")
     lines.append("-- ED3[type] = {name, presence vector bytes, {{kind, field, bytes, lsb}, ...}}")
     lines.append("local ED3 = {")

@@ -60,13 +60,13 @@ local ED25 = {
   [108] = {"FlightTerminationModeReport", {{"u1", "state", 0}, {"u1", "mode", 0}}},
   [109] = {"ModePreferenceReport", {{"u1", "altitude_mode", 0}, {"u1", "speed_mode", 0}, {"u1", "course_heading_mode", 0}}},
   [110] = {"FromToNextWaypointStates", {{"u1", "altitude_type", 0}, {"u1", "speed_type", 0}, {"d8", "from_latitude_rad", 0}, {"d8", "from_longitude_rad", 0}, {"f4", "from_altitude_m", 0}, {"time_d8", "from_time_s", 0}, {"u2", "from_waypoint_number", 0}, {"d8", "to_latitude_rad", 0}, {"d8", "to_longitude_rad", 0}, {"f4", "to_altitude_m", 0}, {"f4", "to_speed_m_s", 0}, {"time_d8", "to_time_s", 0}, {"u2", "to_waypoint_number", 0}, {"d8", "next_latitude_rad", 0}, {"d8", "next_longitude_rad", 0}, {"f4", "next_altitude_m", 0}, {"f4", "next_speed_m_s", 0}, {"time_d8", "next_time_s", 0}, {"u2", "next_waypoint_number", 0}}},
-  [200] = {"PayloadSteeringCommand", {{"stations", "station", 0}, {"f4", "centreline_azimuth_rad", 0}, {"f4", "centreline_elevation_rad", 0}, {"u1", "zoom", 0}, {"f4", "horizontal_fov_rad", 0}, {"f4", "vertical_fov_rad", 0}, {"f4", "horizontal_slew_rate_rad_s", 0}, {"f4", "vertical_slew_rate_rad_s", 0}, {"d8", "latitude_rad", 0}, {"d8", "longitude_rad", 0}, {"d8", "altitude_m", 0}, {"u1", "altitude_type", 0}, {"u1", "focus", 0}, {"u1", "focus_type", 0}}},
-  [201] = {"EoIrLaserPayloadCommand", {{"stations", "station", 0}, {"u1", "addressed_sensor", 0}, {"u1", "system_operating_mode", 0}, {"u1", "eo_sensor_mode", 0}, {"u1", "ir_polarity", 0}, {"u1", "image_output", 0}, {"u1", "pointing_mode", 0}, {"u1", "fire_laser", 0}, {"u1", "laser_pulse_select", 0}, {"u2", "laser_designator_code", 0}, {"u1", "initiate_laser_designator", 0}, {"u1", "preplanned_mode", 0}}},
-  [206] = {"PayloadBayCommand", {{"stations", "station", 0}, {"u1", "doors", 0}}},
-  [300] = {"PayloadConfiguration", {{"u4", "vsm_id", 0}, {"stations", "stations_available", 0}, {"stations", "station", 0}, {"u1", "payload_type", 0}, {"u1", "station_door", 0}, {"u1", "number_of_recording_devices", 0}}},
+  [200] = {"PayloadSteeringCommand", {{"stations", "station", 0}, {"f4", "centreline_azimuth_rad", 0}, {"f4", "centreline_elevation_rad", 0}, {"u1", "zoom", 0, "ZoomCommand"}, {"f4", "horizontal_fov_rad", 0}, {"f4", "vertical_fov_rad", 0}, {"f4", "horizontal_slew_rate_rad_s", 0}, {"f4", "vertical_slew_rate_rad_s", 0}, {"d8", "latitude_rad", 0}, {"d8", "longitude_rad", 0}, {"d8", "altitude_m", 0}, {"u1", "altitude_type", 0}, {"u1", "focus", 0}, {"u1", "focus_type", 0, "FocusType"}}},
+  [201] = {"EoIrLaserPayloadCommand", {{"stations", "station", 0}, {"u1", "addressed_sensor", 0}, {"u1", "system_operating_mode", 0, "PayloadOperatingMode"}, {"u1", "eo_sensor_mode", 0, "EoCameraMode"}, {"u1", "ir_polarity", 0, "IrPolarity"}, {"u1", "image_output", 0, "ImageOutput"}, {"u1", "pointing_mode", 0, "PayloadPointingMode"}, {"u1", "fire_laser", 0}, {"u1", "laser_pulse_select", 0}, {"u2", "laser_designator_code", 0}, {"u1", "initiate_laser_designator", 0}, {"u1", "preplanned_mode", 0}}},
+  [206] = {"PayloadBayCommand", {{"stations", "station", 0}, {"u1", "doors", 0, "PayloadBayDoor"}}},
+  [300] = {"PayloadConfiguration", {{"u4", "vsm_id", 0}, {"stations", "stations_available", 0}, {"stations", "station", 0}, {"u1", "payload_type", 0, "PayloadType"}, {"u1", "station_door", 0, "StationDoor"}, {"u1", "number_of_recording_devices", 0}}},
   [301] = {"EoIrConfiguration", {{"stations", "station", 0}, {"text", "eo_ir_type", 14}, {"u1", "eo_ir_type_revision", 0}, {"i2", "eo_vertical_pixels", 0}, {"i2", "eo_horizontal_pixels", 0}, {"i2", "ir_vertical_pixels", 0}, {"i2", "ir_horizontal_pixels", 0}, {"f4", "field_of_regard_elevation_min_rad", 0}, {"f4", "field_of_regard_elevation_max_rad", 0}, {"f4", "field_of_regard_azimuth_min_rad", 0}, {"f4", "field_of_regard_azimuth_max_rad", 0}}},
-  [302] = {"EoIrLaserOperatingState", {{"stations", "station", 0}, {"u1", "addressed_sensor", 0}, {"u1", "system_operating_mode", 0}, {"u1", "eo_camera_status", 0}, {"u1", "ir_polarity_status", 0}, {"u1", "image_output_state", 0}, {"f4", "centreline_elevation_rad", 0}, {"f4", "vertical_fov_rad", 0}, {"f4", "centreline_azimuth_rad", 0}, {"f4", "horizontal_fov_rad", 0}, {"f4", "sensor_rotation_rad", 0}, {"u1", "image_position_valid", 0}, {"d8", "image_latitude_rad", 0}, {"d8", "image_longitude_rad", 0}, {"f4", "image_altitude_m", 0}, {"u1", "pointing_mode_state", 0}, {"u1", "preplanned_mode", 0}, {"f4", "reported_range_m", 0}, {"u1", "laser_status", 0}, {"u1", "laser_pulse_selected", 0}, {"u2", "laser_designator_code", 0}, {"u1", "laser_designator_status", 0}}},
-  [308] = {"PayloadBayStatus", {{"stations", "station", 0}, {"u1", "door_status", 0}}},
+  [302] = {"EoIrLaserOperatingState", {{"stations", "station", 0}, {"u1", "addressed_sensor", 0}, {"u1", "system_operating_mode", 0, "PayloadOperatingMode"}, {"u1", "eo_camera_status", 0, "EoCameraMode"}, {"u1", "ir_polarity_status", 0, "IrPolarity"}, {"u1", "image_output_state", 0, "ImageOutput"}, {"f4", "centreline_elevation_rad", 0}, {"f4", "vertical_fov_rad", 0}, {"f4", "centreline_azimuth_rad", 0}, {"f4", "horizontal_fov_rad", 0}, {"f4", "sensor_rotation_rad", 0}, {"u1", "image_position_valid", 0}, {"d8", "image_latitude_rad", 0}, {"d8", "image_longitude_rad", 0}, {"f4", "image_altitude_m", 0}, {"u1", "pointing_mode_state", 0, "PayloadPointingMode"}, {"u1", "preplanned_mode", 0}, {"f4", "reported_range_m", 0}, {"u1", "laser_status", 0}, {"u1", "laser_pulse_selected", 0}, {"u2", "laser_designator_code", 0}, {"u1", "laser_designator_status", 0}}},
+  [308] = {"PayloadBayStatus", {{"stations", "station", 0}, {"u1", "door_status", 0, "PayloadBayDoor"}}},
   [800] = {"MissionUploadCommand", {{"text", "mission_id", 20}, {"u1", "mission_plan_mode", 0}, {"u2", "waypoint_number", 0}}},
   [801] = {"AvRoute", {{"u2", "initial_waypoint_number", 0}, {"text", "route_id", 33}, {"u1", "route_type", 0}}},
   [802] = {"PositionWaypoint", {{"u2", "waypoint_number", 0}, {"d8", "latitude_rad", 0}, {"d8", "longitude_rad", 0}, {"u1", "location_type", 0}, {"f4", "altitude_m", 0}, {"u1", "altitude_type", 0}, {"f4", "speed_m_s", 0}, {"u1", "speed_type", 0}, {"u2", "next_waypoint", 0}, {"u2", "contingency_waypoint_a", 0}, {"u2", "contingency_waypoint_b", 0}, {"time_d8", "arrival_time_s", 0}, {"u1", "turn_type", 0}}},
@@ -89,6 +89,19 @@ local ED25 = {
   [1401] = {"MessageAcknowledgeConfiguration", {{"u4", "vsm_id", 0}, {"u4", "data_link_id", 0}, {"u4", "message_type", 0}}},
   [1402] = {"ScheduleMessageUpdateCommand", {{"u4", "requested_message_type", 0}, {"f4", "frequency_hz", 0}}},
   [1403] = {"GenericInformationRequest", {{"u4", "vsm_id", 0}, {"u4", "data_link_id", 0}, {"u4", "station", 0}, {"u4", "requested_message_type", 0}}},
+}
+-- ENUMS[name] = {[value] = enumerator}: names of the enumeration fields above
+local ENUMS = {
+  EoCameraMode = {[0] = "BlackWhite", [1] = "Colour"},
+  FocusType = {[0] = "Auto", [1] = "Manual"},
+  ImageOutput = {[0] = "None", [1] = "Eo", [2] = "Ir", [3] = "Both"},
+  IrPolarity = {[0] = "BlackHot", [1] = "WhiteHot"},
+  PayloadBayDoor = {[0] = "Closed", [1] = "Open"},
+  PayloadOperatingMode = {[0] = "Stow", [1] = "Off", [2] = "Cage", [3] = "Initialise", [4] = "Standby", [5] = "Active", [6] = "Calibrate"},
+  PayloadPointingMode = {[0] = "NoValue", [1] = "AngleRelativeToVehicle", [2] = "SlewRateRelativeToVehicle", [3] = "SlewRateRelativeToInertial", [4] = "LatLongSlaved", [5] = "TargetSlaved"},
+  PayloadType = {[0] = "Unspecified", [1] = "Eo", [2] = "Ir", [3] = "EoIr", [4] = "Sar", [5] = "FixedCamera", [6] = "CommsRelay", [7] = "Dispensable", [8] = "Recorder", [9] = "PayloadBayDoor", [10] = "Cbrn", [11] = "Sms"},
+  StationDoor = {[0] = "No", [1] = "Yes"},
+  ZoomCommand = {[0] = "UseFov", [1] = "NoChange", [2] = "ZoomIn", [3] = "ZoomOut"},
 }
 -- ED3[type] = {name, presence vector bytes, {{kind, field, bytes, lsb}, ...}}
 local ED3 = {
@@ -164,7 +177,7 @@ for t, m in pairs(ED25) do
     local kind, name = d[1], d[2]
     local abbr, label = prefix .. name, label_of(name)
     local pf
-    if kind == "u1" then pf = ProtoField.uint8(abbr, label, base.DEC)
+    if kind == "u1" then pf = ProtoField.uint8(abbr, label, base.DEC, d[4] and ENUMS[d[4]] or nil)
     elseif kind == "i1" then pf = ProtoField.int8(abbr, label, base.DEC)
     elseif kind == "u2" or kind == "round_u2" then pf = ProtoField.uint16(abbr, label, base.DEC)
     elseif kind == "i2" then pf = ProtoField.int16(abbr, label, base.DEC)
