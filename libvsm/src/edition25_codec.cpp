@@ -544,6 +544,7 @@ DecodeReason decode_as(DecodeContext& c) {
     }
     // A zero-padded copy: every reading stays within the table's length.
     std::array<std::uint8_t, kEdition25MaxDataBytes + 1> padded{};
+    if (fixed > padded.size()) return DecodeReason::WrongBodyLength;  // (no table is that long)
     std::copy_n(c.data, c.length, padded.begin());
     const std::uint32_t all = (1u << n) - 1u;
     std::uint32_t found = 0;
