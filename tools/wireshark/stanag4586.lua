@@ -27,6 +27,9 @@ proto.prefs.heuristic = Pref.bool("Heuristic on other UDP ports", true,
   "Try every UDP datagram whose wrapper looks like STANAG 4586")
 proto.prefs.ed25_epoch = Pref.uint("Ed 2.5 time epoch (Unix seconds)", 0,
   "Unix time of the Ed 2.5 D8 time stamp's zero (libvsm default: 0, 1970-01-01)")
+proto.prefs.short_strings = Pref.bool("Ed 2.5 short strings", false,
+  "Accept strings sent NUL-terminated and only as long as their text where the message has a " ..
+  "fixed-width field (libvsm's accept_short_strings; every string short)")
 proto.prefs.ed3_epoch = Pref.uint("Ed 3 time epoch (Unix seconds)", 946684800,
   "Unix time of the Ed 3 U5 time stamp's zero (2000-01-01)")
 
@@ -57,11 +60,13 @@ local ED25 = {
   [108] = {"FlightTerminationModeReport", {{"u1", "state", 0}, {"u1", "mode", 0}}},
   [109] = {"ModePreferenceReport", {{"u1", "altitude_mode", 0}, {"u1", "speed_mode", 0}, {"u1", "course_heading_mode", 0}}},
   [110] = {"FromToNextWaypointStates", {{"u1", "altitude_type", 0}, {"u1", "speed_type", 0}, {"d8", "from_latitude_rad", 0}, {"d8", "from_longitude_rad", 0}, {"f4", "from_altitude_m", 0}, {"time_d8", "from_time_s", 0}, {"u2", "from_waypoint_number", 0}, {"d8", "to_latitude_rad", 0}, {"d8", "to_longitude_rad", 0}, {"f4", "to_altitude_m", 0}, {"f4", "to_speed_m_s", 0}, {"time_d8", "to_time_s", 0}, {"u2", "to_waypoint_number", 0}, {"d8", "next_latitude_rad", 0}, {"d8", "next_longitude_rad", 0}, {"f4", "next_altitude_m", 0}, {"f4", "next_speed_m_s", 0}, {"time_d8", "next_time_s", 0}, {"u2", "next_waypoint_number", 0}}},
-  [200] = {"PayloadSteeringCommand", {{"stations", "station", 0}, {"f4", "centreline_azimuth_rad", 0}, {"f4", "centreline_elevation_rad", 0}, {"u1", "zoom", 0}, {"f4", "horizontal_fov_rad", 0}, {"f4", "vertical_fov_rad", 0}, {"f4", "horizontal_slew_rate_rad_s", 0}, {"f4", "vertical_slew_rate_rad_s", 0}, {"d8", "latitude_rad", 0}, {"d8", "longitude_rad", 0}, {"f4", "altitude_m", 0}, {"u1", "altitude_type", 0}, {"u1", "focus", 0}, {"u1", "focus_type", 0}}},
-  [201] = {"EoIrLaserPayloadCommand", {{"stations", "station", 0}, {"u1", "addressed_sensor", 0}, {"u1", "system_operating_mode", 0}, {"u1", "eo_sensor_mode", 0}, {"u1", "ir_polarity", 0}, {"u1", "image_output", 0}, {"u1", "pointing_mode", 0}, {"u1", "fire_laser", 0}, {"u1", "laser_pulse_select", 0}, {"u2", "laser_designator_code", 0}, {"u1", "initiate_laser_designator", 0}, {"u1", "preplanned_mode", 0}}},
-  [300] = {"PayloadConfiguration", {{"stations", "station", 0}, {"u1", "payload_type", 0}, {"u1", "station_door", 0}, {"u1", "number_of_recording_devices", 0}}},
-  [301] = {"EoIrConfiguration", {{"stations", "station", 0}, {"text", "eo_ir_type", 20}, {"u1", "eo_ir_type_revision", 0}, {"u2", "eo_vertical_pixels", 0}, {"u2", "eo_horizontal_pixels", 0}, {"u2", "ir_vertical_pixels", 0}, {"u2", "ir_horizontal_pixels", 0}, {"f4", "field_of_regard_elevation_min_rad", 0}, {"f4", "field_of_regard_elevation_max_rad", 0}, {"f4", "field_of_regard_azimuth_min_rad", 0}, {"f4", "field_of_regard_azimuth_max_rad", 0}, {"f4", "min_horizontal_fov_rad", 0}, {"f4", "max_horizontal_fov_rad", 0}}},
-  [302] = {"EoIrLaserOperatingState", {{"stations", "station", 0}, {"u1", "addressed_sensor", 0}, {"u1", "system_operating_mode", 0}, {"u1", "eo_camera_status", 0}, {"u1", "ir_polarity_status", 0}, {"u1", "image_output_state", 0}, {"f4", "centreline_elevation_rad", 0}, {"f4", "vertical_fov_rad", 0}, {"f4", "centreline_azimuth_rad", 0}, {"f4", "horizontal_fov_rad", 0}, {"f4", "sensor_rotation_rad", 0}, {"d8", "image_latitude_rad", 0}, {"d8", "image_longitude_rad", 0}, {"f4", "image_altitude_m", 0}, {"u1", "pointing_mode_state", 0}, {"u1", "preplanned_mode", 0}, {"u1", "laser_status", 0}, {"u2", "laser_designator_code", 0}, {"u1", "laser_designator_status", 0}}},
+  [200] = {"PayloadSteeringCommand", {{"stations", "station", 0}, {"f4", "centreline_azimuth_rad", 0}, {"f4", "centreline_elevation_rad", 0}, {"u1", "zoom", 0, "ZoomCommand"}, {"f4", "horizontal_fov_rad", 0}, {"f4", "vertical_fov_rad", 0}, {"f4", "horizontal_slew_rate_rad_s", 0}, {"f4", "vertical_slew_rate_rad_s", 0}, {"d8", "latitude_rad", 0}, {"d8", "longitude_rad", 0}, {"d8", "altitude_m", 0}, {"u1", "altitude_type", 0}, {"u1", "focus", 0}, {"u1", "focus_type", 0, "FocusType"}}},
+  [201] = {"EoIrLaserPayloadCommand", {{"stations", "station", 0}, {"u1", "addressed_sensor", 0}, {"u1", "system_operating_mode", 0, "PayloadOperatingMode"}, {"u1", "eo_sensor_mode", 0, "EoCameraMode"}, {"u1", "ir_polarity", 0, "IrPolarity"}, {"u1", "image_output", 0, "ImageOutput"}, {"u1", "pointing_mode", 0, "PayloadPointingMode"}, {"u1", "fire_laser", 0}, {"u1", "laser_pulse_select", 0}, {"u2", "laser_designator_code", 0}, {"u1", "initiate_laser_designator", 0}, {"u1", "preplanned_mode", 0}}},
+  [206] = {"PayloadBayCommand", {{"stations", "station", 0}, {"u1", "doors", 0, "PayloadBayDoor"}}},
+  [300] = {"PayloadConfiguration", {{"u4", "vsm_id", 0}, {"stations", "stations_available", 0}, {"stations", "station", 0}, {"u1", "payload_type", 0, "PayloadType"}, {"u1", "station_door", 0, "StationDoor"}, {"u1", "number_of_recording_devices", 0}}},
+  [301] = {"EoIrConfiguration", {{"stations", "station", 0}, {"text", "eo_ir_type", 14}, {"u1", "eo_ir_type_revision", 0}, {"i2", "eo_vertical_pixels", 0}, {"i2", "eo_horizontal_pixels", 0}, {"i2", "ir_vertical_pixels", 0}, {"i2", "ir_horizontal_pixels", 0}, {"f4", "field_of_regard_elevation_min_rad", 0}, {"f4", "field_of_regard_elevation_max_rad", 0}, {"f4", "field_of_regard_azimuth_min_rad", 0}, {"f4", "field_of_regard_azimuth_max_rad", 0}}},
+  [302] = {"EoIrLaserOperatingState", {{"stations", "station", 0}, {"u1", "addressed_sensor", 0}, {"u1", "system_operating_mode", 0, "PayloadOperatingMode"}, {"u1", "eo_camera_status", 0, "EoCameraMode"}, {"u1", "ir_polarity_status", 0, "IrPolarity"}, {"u1", "image_output_state", 0, "ImageOutput"}, {"f4", "centreline_elevation_rad", 0}, {"f4", "vertical_fov_rad", 0}, {"f4", "centreline_azimuth_rad", 0}, {"f4", "horizontal_fov_rad", 0}, {"f4", "sensor_rotation_rad", 0}, {"u1", "image_position_valid", 0}, {"d8", "image_latitude_rad", 0}, {"d8", "image_longitude_rad", 0}, {"f4", "image_altitude_m", 0}, {"u1", "pointing_mode_state", 0, "PayloadPointingMode"}, {"u1", "preplanned_mode", 0}, {"f4", "reported_range_m", 0}, {"u1", "laser_status", 0}, {"u1", "laser_pulse_selected", 0}, {"u2", "laser_designator_code", 0}, {"u1", "laser_designator_status", 0}}},
+  [308] = {"PayloadBayStatus", {{"stations", "station", 0}, {"u1", "door_status", 0, "PayloadBayDoor"}}},
   [800] = {"MissionUploadCommand", {{"text", "mission_id", 20}, {"u1", "mission_plan_mode", 0}, {"u2", "waypoint_number", 0}}},
   [801] = {"AvRoute", {{"u2", "initial_waypoint_number", 0}, {"text", "route_id", 33}, {"u1", "route_type", 0}}},
   [802] = {"PositionWaypoint", {{"u2", "waypoint_number", 0}, {"d8", "latitude_rad", 0}, {"d8", "longitude_rad", 0}, {"u1", "location_type", 0}, {"f4", "altitude_m", 0}, {"u1", "altitude_type", 0}, {"f4", "speed_m_s", 0}, {"u1", "speed_type", 0}, {"u2", "next_waypoint", 0}, {"u2", "contingency_waypoint_a", 0}, {"u2", "contingency_waypoint_b", 0}, {"time_d8", "arrival_time_s", 0}, {"u1", "turn_type", 0}}},
@@ -84,6 +89,19 @@ local ED25 = {
   [1401] = {"MessageAcknowledgeConfiguration", {{"u4", "vsm_id", 0}, {"u4", "data_link_id", 0}, {"u4", "message_type", 0}}},
   [1402] = {"ScheduleMessageUpdateCommand", {{"u4", "requested_message_type", 0}, {"f4", "frequency_hz", 0}}},
   [1403] = {"GenericInformationRequest", {{"u4", "vsm_id", 0}, {"u4", "data_link_id", 0}, {"u4", "station", 0}, {"u4", "requested_message_type", 0}}},
+}
+-- ENUMS[name] = {[value] = enumerator}: names of the enumeration fields above
+local ENUMS = {
+  EoCameraMode = {[0] = "BlackWhite", [1] = "Colour"},
+  FocusType = {[0] = "Auto", [1] = "Manual"},
+  ImageOutput = {[0] = "None", [1] = "Eo", [2] = "Ir", [3] = "Both"},
+  IrPolarity = {[0] = "BlackHot", [1] = "WhiteHot"},
+  PayloadBayDoor = {[0] = "Closed", [1] = "Open"},
+  PayloadOperatingMode = {[0] = "Stow", [1] = "Off", [2] = "Cage", [3] = "Initialise", [4] = "Standby", [5] = "Active", [6] = "Calibrate"},
+  PayloadPointingMode = {[0] = "NoValue", [1] = "AngleRelativeToVehicle", [2] = "SlewRateRelativeToVehicle", [3] = "SlewRateRelativeToInertial", [4] = "LatLongSlaved", [5] = "TargetSlaved"},
+  PayloadType = {[0] = "Unspecified", [1] = "Eo", [2] = "Ir", [3] = "EoIr", [4] = "Sar", [5] = "FixedCamera", [6] = "CommsRelay", [7] = "Dispensable", [8] = "Recorder", [9] = "PayloadBayDoor", [10] = "Cbrn", [11] = "Sms"},
+  StationDoor = {[0] = "No", [1] = "Yes"},
+  ZoomCommand = {[0] = "UseFov", [1] = "NoChange", [2] = "ZoomIn", [3] = "ZoomOut"},
 }
 -- ED3[type] = {name, presence vector bytes, {{kind, field, bytes, lsb}, ...}}
 local ED3 = {
@@ -159,9 +177,10 @@ for t, m in pairs(ED25) do
     local kind, name = d[1], d[2]
     local abbr, label = prefix .. name, label_of(name)
     local pf
-    if kind == "u1" then pf = ProtoField.uint8(abbr, label, base.DEC)
+    if kind == "u1" then pf = ProtoField.uint8(abbr, label, base.DEC, d[4] and ENUMS[d[4]] or nil)
     elseif kind == "i1" then pf = ProtoField.int8(abbr, label, base.DEC)
     elseif kind == "u2" or kind == "round_u2" then pf = ProtoField.uint16(abbr, label, base.DEC)
+    elseif kind == "i2" then pf = ProtoField.int16(abbr, label, base.DEC)
     elseif kind == "u4" then pf = ProtoField.uint32(abbr, label, base.DEC)
     elseif kind == "i4" then pf = ProtoField.int32(abbr, label, base.DEC)
     elseif kind == "f4" then pf = ProtoField.float(abbr, label)
@@ -202,7 +221,7 @@ local ef_unknown = ProtoExpert.new("stanag4586.unknown_type", "Message type not 
 proto.experts = { ef_malformed, ef_checksum, ef_unknown }
 
 -- ---- helpers ------------------------------------------------------------------------------------
-local ED25_WIDTH = { u1 = 1, i1 = 1, u2 = 2, u4 = 4, i4 = 4, f4 = 4, d8 = 8, time_d8 = 8, loi = 1,
+local ED25_WIDTH = { u1 = 1, i1 = 1, u2 = 2, i2 = 2, u4 = 4, i4 = 4, f4 = 4, d8 = 8, time_d8 = 8, loi = 1,
                      stations = 4, deg_i1 = 1, round_u2 = 2 }
 local function ed25_body_bytes(m)
   local n = 0
@@ -302,10 +321,35 @@ local function dissect_ed25(tvb, pinfo, tree, offset)
   sub:append_text(": " .. m[1] .. " (#" .. t .. ")")
   local expect = 16 + ed25_body_bytes(m)
   local d = offset + 30
+  -- Field widths: the table's, or with the short-strings preference and a shorter body, every
+  -- string up to and including its NUL (as libvsm's all-short reading).
+  local widths = {}
+  for i, fd in ipairs(m[2]) do widths[i] = fd[1] == "text" and fd[3] or ED25_WIDTH[fd[1]] end
+  local short_note = nil
+  if length ~= expect and proto.prefs.short_strings and length < expect then
+    local p, fits, texts = d + 16, true, 0
+    local stop = d + length
+    for i, fd in ipairs(m[2]) do
+      if fd[1] == "text" then
+        texts = texts + 1
+        local k = 0
+        while p + k < stop and k < fd[3] and tvb(p + k, 1):uint() ~= 0 do k = k + 1 end
+        if p + k >= stop or k >= fd[3] then fits = false break end
+        widths[i] = k + 1
+      end
+      p = p + widths[i]
+      if p > stop then fits = false break end
+    end
+    if fits and texts > 0 and p == stop then
+      expect = length
+      short_note = "short NUL-terminated strings"
+    end
+  end
   if length ~= expect then
     length_item:add_proto_expert_info(ef_malformed, m[1] .. " has " .. expect .. " bytes of data, the wrapper says " .. length)
     return frame
   end
+  if short_note then length_item:append_text(" (" .. short_note .. ")") end
   local ts = tvb(d, 8):float() + proto.prefs.ed25_epoch
   sub:add(f.time, tvb(d, 8), ts):append_text(" (" .. utc_text(ts) .. ")")
   sub:add(f.vehicle_id, tvb(d + 8, 4))
@@ -313,7 +357,7 @@ local function dissect_ed25(tvb, pinfo, tree, offset)
   local p = d + 16
   for i, fd in ipairs(m[2]) do
     local kind, name = fd[1], fd[2]
-    local w = kind == "text" and fd[3] or ED25_WIDTH[kind]
+    local w = widths[i]
     local r = tvb(p, w)
     local pf = ED25_FIELDS[t][i]
     local _, unit = label_of(name)
