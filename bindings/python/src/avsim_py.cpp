@@ -452,6 +452,14 @@ ScheduledFailure, times in [s] of the vehicle's clock), link_loss_action, home p
   m.def("load_scenario", &avsim::load_scenario, py::arg("file"),
         py::arg("data_dir") = std::filesystem::path{},
         "Read a scenario JSON file (data_dir defaults to the one the file names or implies).");
+  m.def(
+      "parse_scenario",
+      [](const std::string& text, const std::string& source, const std::filesystem::path& data_dir) {
+        return avsim::parse_scenario(text, source, data_dir);
+      },
+      py::arg("text"), py::arg("source"), py::arg("data_dir"),
+      "Parse scenario JSON text (comments allowed); source names it in error messages and data_dir "
+      "is the root of aircraft/ and vehicles/ (the text's own data_dir key is not used).");
 
   py::class_<PyWorld>(m, "World", R"pbdoc(Vehicles flown together on one clock. step/run_until/record
 release the GIL while the simulation runs.)pbdoc")
