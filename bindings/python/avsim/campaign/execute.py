@@ -1,0 +1,281 @@
+"""Running a campaign: on Dask distributed (a local cluster by default, or a scheduler's address),
+or in a plain loop; the results file (CSV, one row per run, appended as runs finish) and resuming.
+
+The results file starts with a header: ``run, seed, status, error, wall_time_s``, the parameters
+in the campaign file's order, then the metric columns. Rows are appended (and flushed) in the order
+runs finish; ``load_results`` reads the file into a pandas DataFrame sorted by run. Resuming reads
+the rows already there (a last line cut short by an interruption is dropped), checks that the
+file belongs to this campaign (same columns, and every row's seed is the run seed of this
+campaign), and runs only the missing runs.
+"""
+import csv
+import io
+import math
+import os
+import pathlib
+import signal
+import sys
+import time
+
+import numpy as np
+
+from .run import make_job, run_one
+from .spec import CampaignError, RESERVED_COLUMNS, metric_columns, run_seed
+
+
+def result_columns(campaign):
+    """The results file's columns, in order."""
+    cols = ["run", "seed", "status", "error", "wall_time_s"] + campaign.parameter_names()
+    for m in campaign.metrics:
+        cols += metric_columns(m)
+    return cols
+
+
+def trajectory_dir(results):
+    """Folder of the per-run trajectories of a results file: ``<results>.trajectories/``."""
+    results = pathlib.Path(results)
+    return results.with_name(results.name + ".trajectories")
+
+
+def _format(v):
+    if v is None:
+        return ""
+    if isinstance(v, bool):
+        return "True" if v else "False"
+    if isinstance(v, float):
+        return "" if math.isnan(v) else repr(v)
+    return str(v)
+
+
+class ResultsFile:
+    """The CSV results file of one campaign, opened for appending rows."""
+
+    def __init__(self, path, campaign, overwrite=False):
+        self.path = pathlib.Path(path)
+        self.columns = result_columns(campaign)
+        self.done = {}  # run -> status of the rows already in the file
+        if self.path.exists() and not overwrite:
+            self._read_existing(campaign)
+            self._fh = open(self.path, "a", newline="")
+        else:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self._fh = open(self.path, "w", newline="")
+            self._write_line(self.columns)
+        self._writer = None
+
+    def _read_existing(self, campaign):
+        data = self.path.read_bytes()
+        if data and not data.endswith(b"\n"):
+            # an interrupted write: drop the partial last line
+            cut = data.rfind(b"\n") + 1
+            with open(self.path, "r+b") as fh:
+                fh.truncate(cut)
+            data = data[:cut]
+        text = data.decode("utf-8")
+        if not text:
+            with open(self.path, "w", newline="") as fh:
+                fh.write(",".join(self.columns) + "\r\n")
+            return
+        reader = csv.reader(io.StringIO(text))
+        header = next(reader)
+        if header != self.columns:
+            raise CampaignError(f"{self.path}: its columns ({', '.join(header)}) are not this campaign's "
+                                f"({', '.join(self.columns)}): another campaign's results? (--overwrite "
+                                "starts it again)")
+        for line_no, fields in enumerate(reader, start=2):
+            if len(fields) != len(self.columns):
+                raise CampaignError(f"{self.path}:{line_no}: {len(fields)} fields, expected {len(self.columns)}")
+            try:
+                run, seed = int(fields[0]), int(fields[1])
+            except ValueError:
+                raise CampaignError(f"{self.path}:{line_no}: run/seed are not integers") from None
+            if not 0 <= run < campaign.runs or seed != run_seed(campaign.seed, run):
+                raise CampaignError(f"{self.path}:{line_no}: run {run} with seed {seed} is not a run of "
+                                    f"this campaign (seed {campaign.seed}, {campaign.runs} runs): another "
+                                    "campaign's results? (--overwrite starts it again)")
+            self.done[run] = fields[2]
+
+    def _write_line(self, fields):
+        buf = io.StringIO()
+        csv.writer(buf).writerow(fields)
+        self._fh.write(buf.getvalue())
+        self._fh.flush()
+
+    def append(self, row):
+        self._write_line([_format(row.get(c)) for c in self.columns])
+        self.done[row["run"]] = row["status"]
+
+    def close(self):
+        self._fh.close()
+
+
+class Progress:
+    """A one-line progress bar on a terminal (stderr); silent otherwise unless forced."""
+
+    def __init__(self, total, already, enabled=None, stream=None):
+        self.stream = stream or sys.stderr
+        self.enabled = self.stream.isatty() if enabled is None else enabled
+        self.total, self.count, self.failed = total, already, 0
+        self.start_count = already
+        self.t0 = time.monotonic()
+        self._last = 0.0
+
+    def update(self, status):
+        self.count += 1
+        self.failed += status != "ok"
+        now = time.monotonic()
+        if self.enabled and (now - self._last > 0.1 or self.count == self.total):
+            self._last = now
+            done = self.count - self.start_count
+            rate = done / max(now - self.t0, 1e-9)
+            eta = (self.total - self.count) / rate if rate > 0 else float("inf")
+            width = 30
+            filled = int(width * self.count / max(self.total, 1))
+            self.stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {self.count}/{self.total} runs"
+                              f", {self.failed} failed, {rate:.1f} runs/s, ETA {eta:.0f} s ")
+            self.stream.flush()
+
+    def close(self):
+        if self.enabled:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def _task(job, index):
+    # executed on a worker; trajectories go back to the client, which writes them
+    return run_one(job, index)
+
+
+class Summary:
+    """What run_campaign did: results (path), total runs, ran (this call), failed (this call),
+    skipped (already in the file), wall_s, runs_per_s (this call)."""
+
+    def __init__(self, **kw):
+        self.__dict__.update(kw)
+
+    def __repr__(self):
+        return "Summary(" + ", ".join(f"{k}={v!r}" for k, v in self.__dict__.items()) + ")"
+
+
+def _save_trajectory(results, index, traj):
+    d = trajectory_dir(results)
+    d.mkdir(parents=True, exist_ok=True)
+    tmp = d / f"run_{index:06d}.tmp.npz"
+    np.savez_compressed(tmp, **traj)
+    os.replace(tmp, d / f"run_{index:06d}.npz")
+
+
+def run_campaign(campaign, results, workers=2, scheduler=None, client=None, overwrite=False,
+                 progress=None, trajectories=None, executor="dask", max_runs=None):
+    """Run a campaign, appending one row per finished run to `results` (CSV).
+
+    @param campaign a Campaign (load_campaign) or the path of a campaign file.
+    @param results the results file; when it exists (and not overwrite) the campaign resumes:
+           only runs without a row are flown.
+    @param workers worker processes of the local Dask cluster (when no scheduler or client).
+    @param scheduler address of a running Dask scheduler, e.g. "tcp://host:8786".
+    @param client an existing distributed.Client to use instead.
+    @param progress True/False, or None: a progress bar when stderr is a terminal.
+    @param trajectories True/False (None: the campaign file's "trajectories"): save each run's
+           sampled trajectory as <results>.trajectories/run_NNNNNN.npz.
+    @param executor "dask", or "loop" (in this process, one after the other; no Dask).
+    @param max_runs stop after this many new runs (None: all).
+    @return Summary. A failed run is a row with status "failed" and its error, not an exception.
+    @throws CampaignError for a bad campaign or a results file of another campaign.
+    """
+    from .spec import load_campaign
+    if not hasattr(campaign, "runs"):
+        campaign = load_campaign(campaign)
+    if executor not in ("dask", "loop"):
+        raise CampaignError(f"executor: '{executor}' is not one of dask, loop")
+    job = make_job(campaign)
+    keep = campaign.trajectories if trajectories is None else bool(trajectories)
+    job.trajectories = keep
+    out = ResultsFile(results, campaign, overwrite=overwrite)
+    todo = [i for i in range(campaign.runs) if i not in out.done]
+    if max_runs is not None:
+        todo = todo[:max_runs]
+    bar = Progress(campaign.runs, campaign.runs - len([i for i in range(campaign.runs) if i not in out.done]),
+                   progress)
+    skipped = len(out.done)
+    failed = ran = 0
+    t0 = time.perf_counter()
+
+    def record(row, traj):
+        nonlocal failed, ran
+        if traj is not None:
+            _save_trajectory(results, row["run"], traj)
+        out.append(row)
+        ran += 1
+        failed += row["status"] != "ok"
+        bar.update(row["status"])
+
+    own_cluster = own_client = None
+    previous_sigterm = None
+    try:
+        if threading_main():
+            previous_sigterm = signal.signal(signal.SIGTERM, _sigterm_as_interrupt)
+        if not todo:
+            pass
+        elif executor == "loop":
+            for i in todo:
+                record(*run_one(job, i))
+        else:
+            from distributed import Client, LocalCluster, as_completed
+            if client is None:
+                if scheduler:
+                    try:
+                        client = own_client = Client(scheduler, timeout="20s")
+                    except (OSError, TimeoutError) as e:
+                        raise CampaignError(f"scheduler {scheduler}: cannot connect ({e})") from None
+                else:
+                    own_cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                               dashboard_address=None, silence_logs=40)
+                    client = own_client = Client(own_cluster)
+            job_future = client.scatter(job, broadcast=True, hash=False)
+            futures = client.map(_task, [job_future] * len(todo), todo, pure=False,
+                                 key=[f"avsim-campaign-run-{i}-{os.getpid()}-{id(job)}" for i in todo])
+            index_of = {f.key: i for f, i in zip(futures, todo)}
+            for fut in as_completed(futures):
+                i = index_of[fut.key]
+                if fut.status == "finished":
+                    record(*fut.result())
+                else:
+                    # the task itself failed (e.g. a worker died): recorded like a failed run
+                    exc = fut.exception()
+                    seed, params = campaign.draw(i)
+                    row = {"run": i, "seed": seed, "status": "failed",
+                           "error": f"{type(exc).__name__}: {exc}", "wall_time_s": float("nan")}
+                    row.update(params)
+                    record(row, None)
+                fut.release()
+    finally:
+        bar.close()
+        out.close()
+        if previous_sigterm is not None:
+            signal.signal(signal.SIGTERM, previous_sigterm)
+        if own_client is not None:
+            own_client.close()
+        if own_cluster is not None:
+            own_cluster.close()
+    wall = time.perf_counter() - t0
+    return Summary(results=str(results), total=campaign.runs, ran=ran, failed=failed, skipped=skipped,
+                   wall_s=wall, runs_per_s=ran / wall if wall > 0 else float("nan"))
+
+
+def threading_main():
+    import threading
+    return threading.current_thread() is threading.main_thread()
+
+
+def _sigterm_as_interrupt(signum, frame):
+    raise KeyboardInterrupt(f"signal {signum}")
+
+
+def load_results(path):
+    """The results file as a pandas DataFrame, one row per run, sorted by run."""
+    import pandas as pd
+    df = pd.read_csv(path, keep_default_na=True)
+    if "error" in df:
+        df["error"] = df["error"].fillna("")
+    return df.sort_values("run").reset_index(drop=True)
