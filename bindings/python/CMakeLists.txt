@@ -22,6 +22,10 @@ target_compile_definitions(avsim_python_core PRIVATE
 foreach(f __init__.py __init__.pyi fdm.pyi sim.pyi vsm.pyi py.typed)
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/avsim/${f} ${pkg_dir}/${f} COPYONLY)
 endforeach()
+# avsim.campaign (pure Python, Monte-Carlo campaigns on Dask): copied as well.
+foreach(f __init__.py __main__.py cli.py execute.py plots.py run.py spec.py)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/avsim/campaign/${f} ${pkg_dir}/campaign/${f} COPYONLY)
+endforeach()
 
 if(AVSIM_BUILD_TESTS)
   set(_py_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/package" "AVSIM_SOURCE_DIR=${Avsim_SOURCE_DIR}")

@@ -68,6 +68,13 @@ def main():
               f"{{north_m:.1f}} m north, altitude {{alt[-1]:.1f}} m")
     """)
     subprocess.run([str(py), "-c", check], check=True, env=env, cwd=work)
+    # the avsim-campaign entry point is installed with the package and checks a campaign file
+    campaign = venv / "bin" / "avsim-campaign"
+    out = subprocess.run([str(campaign), "check", str(a.source_dir.resolve() / "data" / "campaigns" /
+                                                     "engine_failure.json"), "--show", "1"],
+                         check=True, env=env, cwd=work, capture_output=True, text=True).stdout
+    assert "200 runs of" in out and '"run": 0' in out, out
+    print(f"pip_install_test: {campaign.name} check: {out.splitlines()[0]}")
     return 0
 
 
