@@ -14,8 +14,16 @@ import time
 
 import pytest
 
-pytest.importorskip("pandas")
-pytest.importorskip("distributed")
+# pandas and Dask distributed come from Debian (scripts/install-deps): without them the tests say
+# SKIPPED, and fail under CI=true.
+for _module in ("pandas", "distributed", "matplotlib"):
+    try:
+        __import__(_module)
+    except ImportError:
+        if os.environ.get("CI") == "true":
+            raise
+        pytest.skip(f"SKIPPED: python3 module {_module} is absent (scripts/install-deps installs it)",
+                    allow_module_level=True)
 
 from avsim import campaign  # noqa: E402
 from avsim.campaign import run as campaign_run  # noqa: E402
@@ -161,7 +169,9 @@ def test_interrupted_campaign_resumes_where_it_stopped(data_dir, tmp_dir):
     # an interruption in the middle of a write leaves a partial line: resuming drops it
     with open(results, "a") as fh:
         fh.write("99,123,ok,,0.1,1.0")
-    p2 = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=120)
+    # resumed in a plain loop (the results file is the same for every executor; this saves the
+    # start of a second cluster)
+    p2 = subprocess.run(cmd + ["--loop"], env=env, capture_output=True, text=True, timeout=120)
     assert p2.returncode == 0, p2.stderr
     assert f"{20 - len(rows_before)} runs flown (0 failed), {len(rows_before)} already there" in p2.stdout
     lines = results.read_text().splitlines()

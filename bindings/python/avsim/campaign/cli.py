@@ -25,6 +25,8 @@ def _parser():
                    help="save each run's trajectory (<results>.trajectories/run_NNNNNN.npz)")
     r.add_argument("--runs", type=int, help="override the campaign file's number of runs")
     r.add_argument("--max-runs", type=int, help="stop after this many new runs")
+    r.add_argument("--batch", type=int, help="runs per Dask task (default: about 4 tasks per worker, "
+                   "at most 8 runs each)")
     r.add_argument("--progress", dest="progress", action="store_true", default=None,
                    help="progress bar even when stderr is not a terminal")
     r.add_argument("--no-progress", dest="progress", action="store_false")
@@ -58,13 +60,15 @@ def main(argv=None):
                 if not 1 <= args.runs <= 10_000_000:
                     raise CampaignError(f"--runs {args.runs}: expected 1..10000000")
                 campaign.runs = args.runs
+            if args.batch is not None and args.batch < 1:
+                raise CampaignError(f"--batch {args.batch}: expected at least 1")
             if args.workers < 1:
                 raise CampaignError(f"--workers {args.workers}: expected at least 1")
             results = args.results or str(pathlib.Path(args.campaign).with_suffix("")) + ".results.csv"
             s = run_campaign(campaign, results, workers=args.workers, scheduler=args.scheduler,
                              overwrite=args.overwrite, progress=args.progress,
                              trajectories=args.trajectories, executor="loop" if args.loop else "dask",
-                             max_runs=args.max_runs)
+                             max_runs=args.max_runs, batch=args.batch)
             print(f"avsim-campaign: {results}: {s.ran} runs flown ({s.failed} failed), {s.skipped} already "
                   f"there, {s.total} in the campaign; {s.wall_s:.1f} s, {s.runs_per_s:.2f} runs/s")
             if args.plots:

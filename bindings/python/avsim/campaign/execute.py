@@ -141,9 +141,18 @@ class Progress:
             self.stream.flush()
 
 
-def _task(job, index):
-    # executed on a worker; trajectories go back to the client, which writes them
-    return run_one(job, index)
+def _task(job, indices):
+    # executed on a worker: a batch of runs, one after the other; the rows (and trajectories) go
+    # back to the client, which writes them
+    return [run_one(job, i) for i in indices]
+
+
+def _batches(todo, workers, batch):
+    """todo split into tasks of `batch` runs (None: about 4 tasks per worker, at most 8 runs each,
+    so that Dask's per-task cost is shared by several runs while rows still arrive often)."""
+    if batch is None:
+        batch = max(1, min(8, len(todo) // (4 * max(workers, 1))))
+    return [todo[k:k + batch] for k in range(0, len(todo), batch)]
 
 
 class Summary:
@@ -166,7 +175,7 @@ def _save_trajectory(results, index, traj):
 
 
 def run_campaign(campaign, results, workers=2, scheduler=None, client=None, overwrite=False,
-                 progress=None, trajectories=None, executor="dask", max_runs=None):
+                 progress=None, trajectories=None, executor="dask", max_runs=None, batch=None):
     """Run a campaign, appending one row per finished run to `results` (CSV).
 
     @param campaign a Campaign (load_campaign) or the path of a campaign file.
@@ -180,6 +189,8 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
            sampled trajectory as <results>.trajectories/run_NNNNNN.npz.
     @param executor "dask", or "loop" (in this process, one after the other; no Dask).
     @param max_runs stop after this many new runs (None: all).
+    @param batch runs per Dask task (None: about 4 tasks per worker, at most 8 runs per task);
+           rows are written when their task ends.
     @return Summary. A failed run is a row with status "failed" and its error, not an exception.
     @throws CampaignError for a bad campaign or a results file of another campaign.
     """
@@ -233,21 +244,25 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
                                                dashboard_address=None, silence_logs=40)
                     client = own_client = Client(own_cluster)
             job_future = client.scatter(job, broadcast=True, hash=False)
-            futures = client.map(_task, [job_future] * len(todo), todo, pure=False,
-                                 key=[f"avsim-campaign-run-{i}-{os.getpid()}-{id(job)}" for i in todo])
-            index_of = {f.key: i for f, i in zip(futures, todo)}
+            nworkers = max(1, sum(client.nthreads().values()))
+            batches = _batches(todo, nworkers, batch)
+            tag = f"{os.getpid()}-{id(job)}-{time.monotonic_ns()}"
+            futures = client.map(_task, [job_future] * len(batches), batches, pure=False,
+                                 key=[f"avsim-campaign-runs-{b[0]}-{b[-1]}-{tag}" for b in batches])
+            batch_of = {f.key: b for f, b in zip(futures, batches)}
             for fut in as_completed(futures):
-                i = index_of[fut.key]
                 if fut.status == "finished":
-                    record(*fut.result())
+                    for row, traj in fut.result():
+                        record(row, traj)
                 else:
-                    # the task itself failed (e.g. a worker died): recorded like a failed run
+                    # the task itself failed (e.g. its worker died): its runs are recorded as failed
                     exc = fut.exception()
-                    seed, params = campaign.draw(i)
-                    row = {"run": i, "seed": seed, "status": "failed",
-                           "error": f"{type(exc).__name__}: {exc}", "wall_time_s": float("nan")}
-                    row.update(params)
-                    record(row, None)
+                    for i in batch_of[fut.key]:
+                        seed, params = campaign.draw(i)
+                        row = {"run": i, "seed": seed, "status": "failed",
+                               "error": f"{type(exc).__name__}: {exc}", "wall_time_s": float("nan")}
+                        row.update(params)
+                        record(row, None)
                 fut.release()
     finally:
         bar.close()
