@@ -94,7 +94,7 @@ def main():
         for n in (1, 2):
             t0 = time.perf_counter()
             cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                   dashboard_address=None, silence_logs=40)
+                                   dashboard_address=":0", silence_logs=40)
             cl = Client(cluster)
             cl.run(lambda: __import__("avsim.campaign"))
             startup[f"local-{n}"] = time.perf_counter() - t0

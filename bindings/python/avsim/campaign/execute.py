@@ -241,7 +241,7 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
                         raise CampaignError(f"scheduler {scheduler}: cannot connect ({e})") from None
                 else:
                     own_cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                               dashboard_address=None, silence_logs=40)
+                                               dashboard_address=":0", silence_logs=40)
                     client = own_client = Client(own_cluster)
             job_future = client.scatter(job, broadcast=True, hash=False)
             nworkers = max(1, sum(client.nthreads().values()))
