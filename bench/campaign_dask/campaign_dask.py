@@ -9,9 +9,11 @@ CG, and records the usual metrics. The same runs (same indices, same seeds) are 
   local-2     the same with 2 worker processes
   tcp-2       a dask-scheduler and two dask-worker processes started here as separate programs
               over TCP on 127.0.0.1 (as a cluster would be), run_campaign(scheduler=...)
-Printed: wall time, runs/s, and the Dask overhead as a ratio: for one worker T(local-1)/T(loop)-1
-(the same work on one core); for two, 2*rate(loop)/rate(...)-1 (0 = perfect scaling). Cluster
-start-up is timed separately. Each Dask side checks its rows against the loop's (same numbers).
+Printed: wall time, runs/s, and the Dask overhead as ratios: for one worker T(local-1)/T(loop)-1
+(the same work on one core); for two, 2*rate(loop)/rate(...)-1 (0 = perfect scaling); and, as
+wall times mean little on a loaded machine, the CPU time of every process of the side (this
+client, the workers, a separate scheduler; psutil) against the loop's, CPU(side)/CPU(loop)-1.
+Cluster start-up is timed separately. Each Dask side checks its rows against the loop's (same numbers).
 Usage: campaign_dask.py [--runs N] [--flight-s S] [--reps R] [--data DIR] (PYTHONPATH must reach
 the avsim package; dask-scheduler/dask-worker from Debian's python3-distributed.)"""
 import argparse
@@ -76,15 +78,30 @@ def main():
         job = campaign.make_job(c)
         times = {}
 
+        import psutil
+        cpu = {}
+        pids = {}
+
+        def cpu_s(pid_list):
+            total = 0.0
+            for pid in pid_list:
+                t = psutil.Process(pid).cpu_times()
+                total += t.user + t.system
+            return total
+
         def loop():
+            c0 = cpu_s([os.getpid()])
             t0 = time.perf_counter()
             for i in range(c.runs):
                 campaign.run_one(job, i)
+            cpu.setdefault("loop", []).append(cpu_s([os.getpid()]) - c0)
             return time.perf_counter() - t0
 
         def on(client, name):
             out = tmp / f"{name}.csv"
+            c0 = cpu_s(pids[name])
             s = campaign.run_campaign(c, out, client=client, overwrite=True, progress=False)
+            cpu.setdefault(name, []).append(cpu_s(pids[name]) - c0)
             assert s.failed == 0 and s.ran == c.runs, s
             return s.wall_s, out
 
@@ -114,6 +131,10 @@ def main():
         tcp.run(lambda: __import__("avsim.campaign"))
         startup["tcp-2"] = time.perf_counter() - t0
         clients["tcp-2"] = (tcp, None)
+        for name, (cl, _) in clients.items():
+            pids[name] = [os.getpid()] + list(cl.run(os.getpid).values())
+        # (a LocalCluster's scheduler and nannies live in this process; the TCP scheduler does not)
+        pids["tcp-2"].append(procs[0].pid)
         # warm every worker (first aircraft load) with one throw-away campaign
         for name, (cl, _) in clients.items():
             campaign.run_campaign(c, tmp / "warm.csv", client=cl, overwrite=True, progress=False,
@@ -136,7 +157,9 @@ def main():
         rate = {k: c.runs / v for k, v in med.items()}
         print(f"campaign_dask: {c.runs} runs of {a.flight_s:g} s of flight (default.json survey), "
               f"median of {a.reps}; machine: {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f}")
-        print(f"{'side':10s} {'wall s':>8s} {'runs/s':>8s} {'overhead':>9s}  start-up s")
+        mcpu = {k: statistics.median(v) for k, v in cpu.items()}
+        print(f"{'side':10s} {'wall s':>8s} {'runs/s':>8s} {'overhead':>9s} {'CPU s':>7s} {'CPU ovh':>8s}"
+              f"  start-up s")
         for k in ("loop", "local-1", "local-2", "tcp-2"):
             if k == "loop":
                 ov = ""
@@ -144,7 +167,9 @@ def main():
                 ov = f"{med[k] / med['loop'] - 1:+.1%}"
             else:
                 ov = f"{2 * rate['loop'] / rate[k] - 1:+.1%}"
-            print(f"{k:10s} {med[k]:8.2f} {rate[k]:8.2f} {ov:>9s}  {startup.get(k, 0.0):.2f}")
+            cov = "" if k == "loop" else f"{mcpu[k] / mcpu['loop'] - 1:+.1%}"
+            print(f"{k:10s} {med[k]:8.2f} {rate[k]:8.2f} {ov:>9s} {mcpu[k]:7.2f} {cov:>8s}"
+                  f"  {startup.get(k, 0.0):.2f}")
         print(f"per run: loop {1000 * med['loop'] / c.runs:.1f} ms; Dask per task (1 worker) "
               f"{1000 * (med['local-1'] - med['loop']) / c.runs:+.2f} ms")
     finally:

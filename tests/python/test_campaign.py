@@ -349,3 +349,23 @@ def test_parse_scenario_binding(data_dir):
     assert wa.vehicle(0).state_array().tolist() == wb.vehicle(0).state_array().tolist()
     with pytest.raises(sim.Error, match=r"my text.*wind\.speed_m_s"):
         sim.parse_scenario('{"wind": {"speed_m_s": 500}, "vehicles": []}', "my text", data_dir)
+
+
+def test_world_seed_parameter_holds_turbulence_and_sensor_noise(data_dir, tmp_dir):
+    # moderate turbulence, nothing else drawn: with the run seed as the world seed two runs
+    # differ; with a fixed world_seed they are the same flight (the row's seed still differs)
+    def rows(params, name):
+        spec = short_campaign(data_dir, runs=2, end_s=20,
+                              parameters={"turbulence": "moderate", **params})
+        job = campaign.make_job(campaign.load_campaign(write(tmp_dir / name, spec)))
+        return [campaign.run_one(job, i, keep_trajectory=True) for i in range(2)]
+
+    (r0, t0), (r1, t1) = rows({}, "a.json")
+    assert r0["status"] == r1["status"] == "ok"
+    assert r0["seed"] != r1["seed"] and not (t0["phi_rad"] == t1["phi_rad"]).all()
+    (s0, u0), (s1, u1) = rows({"world_seed": {"value": 4586}}, "b.json")
+    assert s0["seed"] != s1["seed"]
+    assert (u0["phi_rad"] == u1["phi_rad"]).all() and (u0["latitude_rad"] == u1["latitude_rad"]).all()
+    with pytest.raises(campaign.CampaignError, match=r"parameters\.world_seed\.uniform: world_seed takes integers"):
+        campaign.load_campaign(write(tmp_dir / "c.json", short_campaign(
+            data_dir, parameters={"world_seed": {"uniform": [0, 10]}})))

@@ -13,6 +13,7 @@ import os
 import pathlib
 import re
 import shutil
+import sys
 import tempfile
 import time
 import xml.etree.ElementTree as ET
@@ -136,7 +137,7 @@ def scenario_document(job, seed, params):
     """The scenario JSON (a dict) of a run with these parameters."""
     t = job.template
     doc = copy.deepcopy(t.doc)
-    doc["seed"] = seed
+    doc["seed"] = params.get("world_seed", seed)
     if job.end_s is not None:
         doc["end_s"] = job.end_s
     vehicle = doc["vehicles"][t.vehicle_index]
@@ -303,12 +304,12 @@ def _load_function(spec):
     mod, fn = spec.rsplit(":", 1)
     if mod.endswith(".py"):
         name = "avsim_campaign_user_" + re.sub(r"\W", "_", mod)
-        module = importlib.sys.modules.get(name)
+        module = sys.modules.get(name)
         if module is None:
             s = importlib.util.spec_from_file_location(name, mod)
             module = importlib.util.module_from_spec(s)
             s.loader.exec_module(module)
-            importlib.sys.modules[name] = module
+            sys.modules[name] = module
     else:
         module = importlib.import_module(mod)
     f = getattr(module, fn, None)

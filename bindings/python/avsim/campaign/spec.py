@@ -10,7 +10,8 @@ Seeds: run ``i`` (0-based) of a campaign with seed ``S`` has the seed
 ``(i+1)``-th output of a SplitMix64 generator seeded with ``S``. The run's parameters are drawn
 from its own SplitMix64 stream seeded with the run seed, in the order the parameters appear in the
 file; the run seed is also the scenario's world seed (turbulence, sensor noise and random
-failures of every vehicle), so a run depends on the campaign seed and its index only.
+failures of every vehicle) unless a world_seed parameter sets it, so a run depends on the campaign
+seed and its index only.
 """
 import json
 import math
@@ -129,6 +130,7 @@ NAMED_PARAMETERS = {
     "start_altitude_m": (-1e4, 1e4),
     "start_heading_deg": (-720.0, 720.0),
     "start_airspeed_m_s": (-100.0, 100.0),
+    "world_seed": (0, MASK64),
     "mass_offset_kg": (-1e6, 1e6),
     "cg_offset_x_m": (-100.0, 100.0),
     "cg_offset_y_m": (-100.0, 100.0),
@@ -227,6 +229,8 @@ def _check_value_against(file, path, name, value):
     rule = NAMED_PARAMETERS.get(name)
     if rule is None:
         return
+    if name == "world_seed" and not (isinstance(value, int) and not isinstance(value, bool)):
+        _fail(file, path, f"expected an integer seed, got {value!r}")
     if isinstance(rule, tuple) and rule and isinstance(rule[0], str):
         if value not in rule:
             _fail(file, path, f"{value!r} is not one of {', '.join(rule)}")
@@ -261,6 +265,8 @@ def _parse_parameter(file, name, spec):
     rule = NAMED_PARAMETERS.get(name)
     if kind in ("uniform", "normal") and rule is not None and isinstance(rule[0], str):
         _fail(file, p, f"{name} takes one of {', '.join(rule)}: use choice, list or value")
+    if kind in ("uniform", "normal") and name == "world_seed":
+        _fail(file, p, "world_seed takes integers: use choice, list or value")
     if kind == "value":
         _check_value_against(file, p, name, arg)
         return Parameter(name, kind, arg)
