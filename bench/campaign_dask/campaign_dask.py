@@ -110,8 +110,10 @@ def main():
         startup = {}
         for n in (1, 2):
             t0 = time.perf_counter()
-            cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                   dashboard_address=":0", silence_logs=40)
+            import dask
+            with dask.config.set(campaign.execute.LOCAL_CLUSTER_CONFIG):  # as run_campaign's own
+                cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                       dashboard_address=":0", silence_logs=40)
             cl = Client(cluster)
             cl.run(lambda: __import__("avsim.campaign"))
             startup[f"local-{n}"] = time.perf_counter() - t0

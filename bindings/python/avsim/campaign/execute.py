@@ -20,7 +20,18 @@ import time
 import numpy as np
 
 from .run import make_job, run_one
-from .spec import CampaignError, RESERVED_COLUMNS, metric_columns, run_seed
+from .spec import CampaignError, metric_columns, run_seed
+
+
+# Dask settings of the local clusters run_campaign starts: its background monitors tick less
+# often than Dask's defaults (memory every 100 ms, system every 500 ms, event loop every 20 ms),
+# which cuts the idle CPU of a 2-worker cluster from about 9 % to 6 % of a core (runs are
+# CPU-bound and take tens of milliseconds, so nothing needs faster monitoring).
+LOCAL_CLUSTER_CONFIG = {
+    "distributed.worker.memory.monitor-interval": "1s",
+    "distributed.admin.system-monitor.interval": "2s",
+    "distributed.admin.tick.interval": "200ms",
+}
 
 
 def result_columns(campaign):
@@ -206,8 +217,7 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
     todo = [i for i in range(campaign.runs) if i not in out.done]
     if max_runs is not None:
         todo = todo[:max_runs]
-    bar = Progress(campaign.runs, campaign.runs - len([i for i in range(campaign.runs) if i not in out.done]),
-                   progress)
+    bar = Progress(campaign.runs, len(out.done), progress)
     skipped = len(out.done)
     failed = ran = 0
     t0 = time.perf_counter()
@@ -240,8 +250,11 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
                     except (OSError, TimeoutError) as e:
                         raise CampaignError(f"scheduler {scheduler}: cannot connect ({e})") from None
                 else:
-                    own_cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                               dashboard_address=":0", silence_logs=40)
+                    import dask
+                    with dask.config.set(LOCAL_CLUSTER_CONFIG):
+                        own_cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
+                                                   processes=True, dashboard_address=":0",
+                                                   silence_logs=40)
                     client = own_client = Client(own_cluster)
             job_future = client.scatter(job, broadcast=True, hash=False)
             nworkers = max(1, sum(client.nthreads().values()))

@@ -140,7 +140,7 @@ SCENARIO_PREFIX = "scenario:"
 DISTRIBUTIONS = ("uniform", "normal", "choice", "list", "value")
 
 METRIC_TYPES = {
-    # type: allowed option keys (besides "type" and "name")
+    # metric type -> its option keys (besides "type" and "name")
     "mission_completed": ("waypoint",),
     "flight_time": (),
     "distance_to_point": ("north_m", "east_m", "latitude_deg", "longitude_deg", "at"),
