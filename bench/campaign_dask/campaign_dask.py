@@ -141,6 +141,13 @@ def main():
         for name, (cl, _) in clients.items():
             campaign.run_campaign(c, tmp / "warm.csv", client=cl, overwrite=True, progress=False,
                                   max_runs=4)
+        # the idle CPU of each side (its background: heartbeats, monitors, event loops) per
+        # wall second, to tell it from the cost per run
+        idle = {}
+        for name in clients:
+            c0, t0 = cpu_s(pids[name]), time.perf_counter()
+            time.sleep(3.0)
+            idle[name] = (cpu_s(pids[name]) - c0) / (time.perf_counter() - t0)
         reference = None
         for rep in range(a.reps):  # in rotation, so machine load hits every side alike
             times.setdefault("loop", []).append(loop())
@@ -172,8 +179,16 @@ def main():
             cov = "" if k == "loop" else f"{mcpu[k] / mcpu['loop'] - 1:+.1%}"
             print(f"{k:10s} {med[k]:8.2f} {rate[k]:8.2f} {ov:>9s} {mcpu[k]:7.2f} {cov:>8s}"
                   f"  {startup.get(k, 0.0):.2f}")
-        print(f"per run: loop {1000 * med['loop'] / c.runs:.1f} ms; Dask per task (1 worker) "
-              f"{1000 * (med['local-1'] - med['loop']) / c.runs:+.2f} ms")
+        print(f"per run: loop {1000 * med['loop'] / c.runs:.1f} ms wall, {1000 * mcpu['loop'] / c.runs:.1f} ms CPU")
+        print("Dask's CPU split into its idle background (per wall second) and its cost per run "
+              "(the rest); quiet = the overhead this gives on an unloaded machine, where a side's "
+              "wall time is the loop's CPU time / workers:")
+        print(f"{'side':10s} {'idle CPU/s':>10s} {'per run ms':>10s} {'quiet ovh':>9s}")
+        for k, n in (("local-1", 1), ("local-2", 2), ("tcp-2", 2)):
+            per_run = (mcpu[k] - idle[k] * med[k] - mcpu["loop"]) / c.runs
+            # a negative cost per run is below what the machine's noise resolves: counted as 0
+            quiet = (max(per_run, 0.0) * c.runs + idle[k] * mcpu["loop"] / n) / mcpu["loop"]
+            print(f"{k:10s} {idle[k]:10.3f} {1000 * per_run:+10.2f} {quiet:+9.1%}")
     finally:
         for p in reversed(procs):
             p.terminate()

@@ -135,7 +135,8 @@ def success_rate(df, parameter, success, out_file, bins=8, title=None):
         rate = np.array([r[4] for r in rows])
         lo = np.array([r[5] for r in rows])
         hi = np.array([r[6] for r in rows])
-        ax.errorbar(xs, rate, yerr=[np.maximum(rate - lo, 0.0), np.maximum(hi - rate, 0.0)], fmt="o-",
+        ax.errorbar(xs, rate, yerr=[np.maximum(rate - lo, 0.0), np.maximum(hi - rate, 0.0)],
+                    fmt="o-" if numeric else "o",
                     capsize=3)
         for x, r in zip(xs, rows):
             ax.annotate(f"n={r[2]}", (x, r[4]), textcoords="offset points", xytext=(0, 6), fontsize=7,
