@@ -113,7 +113,8 @@ def main():
             import dask
             with dask.config.set(campaign.execute.LOCAL_CLUSTER_CONFIG):  # as run_campaign's own
                 cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                       dashboard_address=":0", silence_logs=40)
+                                       dashboard_address=":0", silence_logs=40,
+                                       local_directory=str(tmp))
             cl = Client(cluster)
             cl.run(lambda: __import__("avsim.campaign"))
             startup[f"local-{n}"] = time.perf_counter() - t0
@@ -126,7 +127,8 @@ def main():
                                       stderr=subprocess.DEVNULL))
         for _ in range(2):
             procs.append(subprocess.Popen(["dask-worker", f"tcp://127.0.0.1:{port}", "--nworkers", "1",
-                                           "--nthreads", "1", "--no-dashboard", "--no-nanny"], env=env,
+                                           "--nthreads", "1", "--no-dashboard", "--no-nanny",
+                                           "--local-directory", str(tmp)], env=env,
                                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
         tcp = Client(f"tcp://127.0.0.1:{port}", timeout="30s")
         tcp.wait_for_workers(2, timeout=60)

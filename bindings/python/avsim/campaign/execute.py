@@ -13,8 +13,10 @@ import io
 import math
 import os
 import pathlib
+import shutil
 import signal
 import sys
+import tempfile
 import time
 
 import numpy as np
@@ -231,7 +233,7 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
         failed += row["status"] != "ok"
         bar.update(row["status"])
 
-    own_cluster = own_client = None
+    own_cluster = own_client = own_space = None
     previous_sigterm = None
     try:
         if threading_main():
@@ -251,10 +253,12 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
                         raise CampaignError(f"scheduler {scheduler}: cannot connect ({e})") from None
                 else:
                     import dask
+                    # the workers' scratch space in a folder of our own, removed at the end
+                    own_space = tempfile.mkdtemp(prefix="avsim-campaign-dask-")
                     with dask.config.set(LOCAL_CLUSTER_CONFIG):
                         own_cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
                                                    processes=True, dashboard_address=":0",
-                                                   silence_logs=40)
+                                                   silence_logs=40, local_directory=own_space)
                     client = own_client = Client(own_cluster)
             job_future = client.scatter(job, broadcast=True, hash=False)
             nworkers = max(1, sum(client.nthreads().values()))
@@ -286,6 +290,8 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
             own_client.close()
         if own_cluster is not None:
             own_cluster.close()
+        if own_space is not None:
+            shutil.rmtree(own_space, ignore_errors=True)
     wall = time.perf_counter() - t0
     return Summary(results=str(results), total=campaign.runs, ran=ran, failed=failed, skipped=skipped,
                    wall_s=wall, runs_per_s=ran / wall if wall > 0 else float("nan"))
