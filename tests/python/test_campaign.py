@@ -137,6 +137,15 @@ def test_twenty_runs_on_two_workers_each_reproducible_alone(data_dir, tmp_dir):
         for col in header:
             if col != "wall_time_s":
                 assert csv_value(row[col]) == written[col], (i, col, row[col], written[col])
+    # and one through the command line: `avsim-campaign rerun` prints the same row as JSON
+    p = subprocess.run([sys.executable, "-m", "avsim.campaign", "rerun", str(cfile), "13"],
+                       capture_output=True, text=True, env=dict(os.environ), timeout=120)
+    assert p.returncode == 0, p.stderr
+    again = json.loads(p.stdout)
+    written = dict(zip(header, by_run[13].split(",")))
+    for col in header:
+        if col != "wall_time_s":
+            assert csv_value(float("nan") if again[col] is None else again[col]) == written[col], col
 
 
 def test_interrupted_campaign_resumes_where_it_stopped(data_dir, tmp_dir):
@@ -369,3 +378,24 @@ def test_world_seed_parameter_holds_turbulence_and_sensor_noise(data_dir, tmp_di
     with pytest.raises(campaign.CampaignError, match=r"parameters\.world_seed\.uniform: world_seed takes integers"):
         campaign.load_campaign(write(tmp_dir / "c.json", short_campaign(
             data_dir, parameters={"world_seed": {"uniform": [0, 10]}})))
+
+
+def test_progress_bar_on_a_terminal():
+    import io
+
+    class Tty(io.StringIO):
+        def isatty(self):
+            return True
+
+    out = Tty()
+    bar = campaign.execute.Progress(4, 1, stream=out)
+    for status in ("ok", "failed", "ok"):
+        bar.update(status)
+    bar.close()
+    text = out.getvalue()
+    assert "4/4 runs, 1 failed" in text and text.endswith("\n")
+    quiet = io.StringIO()  # not a terminal: silent
+    bar = campaign.execute.Progress(4, 0, stream=quiet)
+    bar.update("ok")
+    bar.close()
+    assert quiet.getvalue() == ""
