@@ -356,6 +356,11 @@ def test_parse_scenario_binding(data_dir):
     wa.run_until(2.0)
     wb.run_until(2.0)
     assert wa.vehicle(0).state_array().tolist() == wb.vehicle(0).state_array().tolist()
+    # without data_dir, load_scenario takes the file's own (default "..": data/), whatever the
+    # current folder (the binding's default used to be Path("."))
+    c = sim.load_scenario(f)
+    assert pathlib.Path(c.data_dir).resolve() == data_dir.resolve()
+    assert len(sim.World.from_scenario_file(f)) == 1
     with pytest.raises(sim.Error, match=r"my text.*wind\.speed_m_s"):
         sim.parse_scenario('{"wind": {"speed_m_s": 500}, "vehicles": []}', "my text", data_dir)
 

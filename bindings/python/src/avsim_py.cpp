@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -449,9 +450,15 @@ ScheduledFailure, times in [s] of the vehicle's clock), link_loss_action, home p
           py::arg("vehicle_id"), py::arg("failure"),
           "Add a ScheduledFailure to a vehicle's timeline before the world is built.");
 
-  m.def("load_scenario", &avsim::load_scenario, py::arg("file"),
-        py::arg("data_dir") = std::filesystem::path{},
-        "Read a scenario JSON file (data_dir defaults to the one the file names or implies).");
+  // data_dir defaults to None, not to path{}: pybind11 turns a default path{} into Path("."), which
+  // made the default "the current folder" instead of the one the file names or implies.
+  m.def(
+      "load_scenario",
+      [](const std::filesystem::path& file, const std::optional<std::filesystem::path>& data_dir) {
+        return avsim::load_scenario(file, data_dir.value_or(std::filesystem::path{}));
+      },
+      py::arg("file"), py::arg("data_dir") = py::none(),
+      "Read a scenario JSON file (data_dir, default None: the one the file names or implies).");
   m.def(
       "parse_scenario",
       [](const std::string& text, const std::string& source, const std::filesystem::path& data_dir) {
@@ -473,12 +480,12 @@ release the GIL while the simulation runs.)pbdoc")
            py::arg("scenario"), "Build the world of a Scenario.")
       .def_static(
           "from_scenario_file",
-          [](const std::filesystem::path& file, const std::filesystem::path& data_dir) {
-            return std::make_unique<PyWorld>(
-                avsim::build_world(avsim::load_scenario(file, data_dir)));
+          [](const std::filesystem::path& file, const std::optional<std::filesystem::path>& data_dir) {
+            return std::make_unique<PyWorld>(avsim::build_world(
+                avsim::load_scenario(file, data_dir.value_or(std::filesystem::path{}))));
           },
-          py::arg("file"), py::arg("data_dir") = std::filesystem::path{},
-          "Load a scenario file and build its world.")
+          py::arg("file"), py::arg("data_dir") = py::none(),
+          "Load a scenario file and build its world (data_dir as load_scenario).")
       .def("step", &PyWorld::step, py::call_guard<py::gil_scoped_release>(),
            "Advance one clock step.")
       .def(
