@@ -28,6 +28,8 @@
 #include "avsim_vsm/adapter.hpp"
 #include "avsim_vsm/codec_options.hpp"
 #include "app_cli.hpp"
+#include "control_channel.hpp"
+#include "control_session.hpp"
 #include "cucs_console.hpp"
 #include "data_dir.hpp"
 #include "avsim_vsm/mission_file.hpp"
@@ -302,6 +304,12 @@ int main(int argc, char** argv) {
   std::string record_file;
   app.add_option("--record", record_file,
                  "write every datagram in and out to this pcap file (docs/avsim-vsm.md)");
+  std::string control_address;
+  app.add_option("--control", control_address,
+                 "accept control commands on this local socket: HOST:PORT (TCP, port 0: any) or "
+                 "unix:PATH (docs/avsim-vsm.md, \"Control channel\")");
+  bool control_console = false;
+  app.add_flag("--console", control_console, "read control commands from standard input too");
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version
@@ -344,10 +352,9 @@ int main(int argc, char** argv) {
     uo.port = static_cast<std::uint16_t>(s.port);
     uo.multicast_groups = s.multicast_groups;
     vsm::UdpTransport udp{uo};
-    // --record: the VSM talks through a recording transport (every datagram in and out).
-    std::unique_ptr<vsm::PcapWriter> pcap;
-    if (!record_file.empty()) pcap = std::make_unique<vsm::PcapWriter>(record_file);
-    vsm::RecordingTransport recorder{udp, pcap.get()};
+    // --record (and the control channel's record): the VSM talks through a recording transport
+    // (every datagram in and out).
+    vsm::RecordingTransport recorder{udp, nullptr};
 
     vsm::VsmConfig vc;
     vc.vsm_id = s.vsm_id;
@@ -360,24 +367,32 @@ int main(int argc, char** argv) {
     const vsm::FieldTable fields = s.fields_file.empty()
                                        ? vsm::FieldTable::parse(kDefaultFields, "built-in fields")
                                        : vsm::FieldTable::load_file(s.fields_file);
-    std::vector<std::unique_ptr<avsim_vsm::SimulatedVehicleAdapter>> adapters;
-    for (std::size_t i = 0; i < world.size(); ++i) {
-      adapters.push_back(std::make_unique<avsim_vsm::SimulatedVehicleAdapter>(
-          world.vehicle(i), s.vehicle_id_base + static_cast<std::uint32_t>(i), epoch_unix_s));
-      vsm::VehicleConfig vcfg;
-      vcfg.fields = fields;
-      for (const auto& [n, hz] : s.rates) vcfg.status_rates_hz[n] = hz;
-      core.add_vehicle(*adapters.back(), vcfg);
-      for (const auto& [cucs, at] : s.static_monitors) {
-        core.add_static_monitor(adapters.back()->vehicle_id(), cucs, vsm::Endpoint::parse(at),
-                                unix_now_s());
-      }
+    // The vehicles behind the VSM, their pacing and the control channel's commands.
+    avsim_vsm_app::SimulationParts parts;
+    parts.world = &world;
+    parts.core = &core;
+    parts.recorder = &recorder;
+    parts.vehicle_config.fields = fields;
+    for (const auto& [n, hz] : s.rates) parts.vehicle_config.status_rates_hz[n] = hz;
+    parts.vehicle_id_base = s.vehicle_id_base;
+    parts.epoch_unix_s = epoch_unix_s;
+    parts.static_monitors = s.static_monitors;
+    parts.data_dir = s.data_dir;
+    const auto wall0 = std::chrono::steady_clock::now();
+    avsim_vsm_app::SimulationControl sim{parts, s.speed, 0.0, unix_now_s()};
+    if (!record_file.empty()) sim.start_recording(record_file);
+    std::unique_ptr<avsim_vsm_app::ControlChannel> control;
+    if (!control_address.empty() || control_console) {
+      control = std::make_unique<avsim_vsm_app::ControlChannel>(control_address, control_console);
     }
 
     std::cout << "avsim-vsm: scenario '" << scenario.name << "', " << world.size()
               << " vehicle(s), edition " << s.edition << ", listening on "
-              << udp.local_endpoint().to_string() << ", speed x" << s.speed << "\n"
-              << std::flush;
+              << udp.local_endpoint().to_string() << ", speed x" << s.speed << "\n";
+    if (control && !control->address().empty()) {
+      std::cout << "avsim-vsm: control channel on " << control->address() << "\n";
+    }
+    std::cout << std::flush;
 
     // Demo: the console CUCS in this process, on its own socket.
     std::unique_ptr<vsm::UdpTransport> demo_udp;
@@ -416,8 +431,6 @@ int main(int argc, char** argv) {
     sigaction(SIGINT, &sa, nullptr);
     sigaction(SIGTERM, &sa, nullptr);
 
-    const double step_s = world.options().step_s;
-    const auto wall0 = std::chrono::steady_clock::now();
     double next_status_wall_s = 0.0;
     const double sim_end_s = s.demo ? s.demo_seconds : s.end_s;
     auto status_line = [&](double wall_s) {
@@ -432,21 +445,22 @@ int main(int argc, char** argv) {
           << " wp=" << v.navigation_status().to_waypoint;
       }
       if (world.size() > 4) o << " | +" << world.size() - 4 << " more";
-      o << " | cucs=" << core.session_count() << " wall=" << wall_s << "s";
+      o << " | cucs=" << core.session_count() << (sim.paused() ? " paused" : "") << " wall=" << wall_s << "s";
       std::cout << o.str() << "\n" << std::flush;
     };
 
     while (!g_stop) {
       // Input first: a datagram that woke the loop acts before the next physics steps.
       core.service(unix_now_s());
-      const double wall_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-      const double target_s = wall_s * s.speed;
-      for (int n = 0; world.time_s() + 0.5 * step_s < target_s && n < 2000; ++n) {
-        if (sim_end_s > 0.0 && world.time_s() >= sim_end_s) break;
-        world.step();
-        for (auto& a : adapters) a->update();
+      auto wall_now = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      };
+      if (control) {
+        control->service([&](std::string_view line) { return sim.handle_line(line, wall_now(), unix_now_s()); });
+        if (sim.stop_requested()) break;
       }
+      const double wall_s = wall_now();
+      (void)sim.advance(wall_s, sim_end_s);
       const double now = unix_now_s();
       core.service(now);
       if (demo) {
@@ -462,19 +476,20 @@ int main(int argc, char** argv) {
       // Sleep until a datagram arrives, the next physics step is due, or the VSM has scheduled
       // work (next_deadline_s), whichever comes first; at most 50 ms.
       const bool sim_ended = sim_end_s > 0.0 && world.time_s() >= sim_end_s;
-      const double next_step_wall_s =
-          sim_ended ? wall_s + 1.0 : (world.time_s() + 0.5 * step_s) / s.speed;
+      const double next_step_wall_s = sim_ended ? wall_s + 1.0 : sim.next_step_wall_s();
       double wait_s = std::min({0.05, next_step_wall_s - wall_s, core.next_deadline_s() - now});
       if (!(wait_s > 0.0)) wait_s = 0.0;
-      pollfd fds[2] = {{udp.native_handle(), POLLIN, 0}, {-1, POLLIN, 0}};
-      if (demo_udp) fds[1].fd = demo_udp->native_handle();
+      std::vector<pollfd> fds{{udp.native_handle(), POLLIN, 0}};
+      if (demo_udp) fds.push_back({demo_udp->native_handle(), POLLIN, 0});
+      if (control) control->add_fds(fds);
       timespec ts{0, static_cast<long>(wait_s * 1e9)};
-      (void)::ppoll(fds, 2, &ts, nullptr);
+      (void)::ppoll(fds.data(), fds.size(), &ts, nullptr);
     }
     if (!demo_file.empty()) fs::remove(demo_file);
 
     const auto& st = core.stats();
-    std::cout << "avsim-vsm: stopped at t=" << world.time_s() << " s" << (g_stop ? " (signal)" : "")
+    std::cout << "avsim-vsm: stopped at t=" << world.time_s() << " s"
+              << (g_stop ? " (signal)" : sim.stop_requested() ? " (control: stop)" : "")
               << "; datagrams in=" << st.datagrams_in << " out=" << st.datagrams_out
               << " commands=" << st.commands_to_vehicle << " refused=" << st.total_refused();
     for (std::size_t r = 0; r < vsm::kRefusalReasonCount; ++r) {
@@ -490,11 +505,8 @@ int main(int argc, char** argv) {
     }
     std::cout << " withheld=" << st.frames_withheld << " bytes in=" << st.bytes_in
               << " out=" << st.bytes_out << "\n" << std::flush;
-    if (pcap) {
-      pcap->flush();
-      std::cout << "avsim-vsm: recorded " << pcap->packets() << " datagrams (in="
-                << recorder.recorded_in() << " out=" << recorder.recorded_out() << ") to "
-                << pcap->path() << "\n" << std::flush;
+    if (const std::string r = sim.stop_recording(); !r.empty()) {
+      std::cout << "avsim-vsm: recorded " << r << "\n" << std::flush;
     }
     if (demo && demo->failures() > 0) {
       std::cerr << "avsim-vsm: demo: " << demo->failures() << " command(s) failed\n";

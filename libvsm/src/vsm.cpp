@@ -175,6 +175,7 @@ struct Vsm::Impl {
   // Scheduling cache: poll() scans sessions only when schedule_dirty or now >= next_work_s.
   bool schedule_dirty{true};
   double next_work_s{0.0};
+  std::optional<double> fixed_time_stamp_s;  // set_fixed_time_stamp()
 
   Impl(const VsmConfig& c, Transport& t) : cfg(c), transport(&t) {
     std::string why;
@@ -278,7 +279,7 @@ struct Vsm::Impl {
             const Message& m, Binding* budget = nullptr) {
     std::array<std::uint8_t, kFrameBytes> frame;
     Header h;
-    h.time_s = now_s;
+    h.time_s = fixed_time_stamp_s ? *fixed_time_stamp_s : now_s;
     h.vehicle_id = vehicle_id;
     h.cucs_id = cucs_id;
     std::uint32_t& counter = budget ? budget->instance[m.index()] : instance[m.index()];
@@ -1590,6 +1591,19 @@ void Vsm::add_vehicle(VehicleInterface& vehicle, VehicleConfig config) {
   e.config = std::move(config);
   impl_->vehicles.emplace(id, std::move(e));
   impl_->schedule_dirty = true;
+}
+
+bool Vsm::remove_vehicle(std::uint32_t vehicle_id) {
+  auto it = impl_->vehicles.find(vehicle_id);
+  if (it == impl_->vehicles.end()) return false;
+  impl_->sessions_open -= std::min(impl_->sessions_open, it->second.sessions.size());
+  impl_->vehicles.erase(it);
+  impl_->schedule_dirty = true;
+  return true;
+}
+
+void Vsm::set_fixed_time_stamp(std::optional<double> time_stamp_unix_s) {
+  impl_->fixed_time_stamp_s = time_stamp_unix_s;
 }
 
 void Vsm::handle_datagram(std::span<const std::uint8_t> datagram, const Endpoint& from,

@@ -285,6 +285,18 @@ class Vsm {
   /// @throws vsm::Error when its ID is 0, broadcast or already present, or a rate is negative,
   ///         not finite or above VsmConfig::max_rate_hz.
   void add_vehicle(VehicleInterface& vehicle, VehicleConfig config);
+  /// Take a vehicle from behind this VSM: its sessions (and any control or static monitor of
+  /// it) end without a message, its incoming mission is dropped; nothing of it is sent again.
+  /// The vehicle object may be destroyed after this call.
+  /// @param vehicle_id its STANAG Vehicle ID.
+  /// @return false (and nothing changed) when no vehicle has that ID.
+  bool remove_vehicle(std::uint32_t vehicle_id);
+
+  /// Freeze the time stamp of the frames sent (e.g. while the simulation behind is paused):
+  /// while set, every frame carries `time_stamp_unix_s` instead of the time given to
+  /// service()/poll(); timeouts and rates still run on that time. nullopt returns to it.
+  /// @param time_stamp_unix_s Unix time [s], or nullopt.
+  void set_fixed_time_stamp(std::optional<double> time_stamp_unix_s);
 
   /// Handle one received datagram (untrusted). Never throws.
   /// @param datagram its bytes.
