@@ -1,0 +1,285 @@
+// avsim-vsm's control channel (--control, docs/avsim-vsm.md "Control channel") end to end over
+// loopback: a test client sends the line protocol over TCP while a static monitor receives the
+// VSM's telemetry (Inertial States #101 and Engine Operating States #105 at 10 Hz). Paused: the
+// position and the time stamps in the telemetry stay fixed while the VSM keeps sending; step N
+// advances exactly N frames; an injected engine stop shows as a stopped engine in #105; added
+// and removed vehicles appear in and leave the telemetry; record writes a pcap.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "test_paths.hpp"
+#include "vsm/edition25_codec.hpp"
+#include "vsm/pcap.hpp"
+#include "vsm/udp_transport.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path vsm_exe() { return test_paths::binary_dir() / "apps" / "avsim-vsm" / "avsim-vsm"; }
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// avsim-vsm as a child process, its output in files; killed at the end if still running.
+struct Child {
+  pid_t pid{-1};
+  fs::path out;
+  int status{-1};
+  Child(const std::vector<std::string>& args, const fs::path& dir) : out(dir / "vsm.out") {
+    std::fflush(nullptr);
+    pid = ::fork();
+    if (pid == 0) {
+      if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen((dir / "vsm.err").c_str(), "w", stderr) ||
+          !std::freopen("/dev/null", "r", stdin)) {
+        ::_exit(127);
+      }
+      std::vector<std::string> copy = args;
+      std::string e = vsm_exe().string();
+      std::vector<char*> argv{e.data()};
+      for (auto& a : copy) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(e.c_str(), argv.data());
+      ::_exit(127);
+    }
+  }
+  bool finished() {
+    int st = 0;
+    if (status >= 0) return true;
+    if (::waitpid(pid, &st, WNOHANG) == pid) {
+      status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+      return true;
+    }
+    return false;
+  }
+  void wait(double limit_s) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+    while (!finished()) {
+      if (std::chrono::steady_clock::now() > end) ::kill(pid, SIGKILL);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  ~Child() {
+    if (!finished()) {
+      ::kill(pid, SIGKILL);
+      wait(10);
+    }
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+};
+
+// One TCP connection speaking the control protocol: a line out, its reply line back.
+class ControlLink {
+ public:
+  explicit ControlLink(int port) {
+    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in sa{};
+    sa.sin_family = AF_INET;
+    sa.sin_port = htons(static_cast<std::uint16_t>(port));
+    sa.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&sa), sizeof sa) == 0;
+    timeval tv{10, 0};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  }
+  ~ControlLink() { ::close(fd_); }
+  ControlLink(const ControlLink&) = delete;
+  ControlLink& operator=(const ControlLink&) = delete;
+  bool connected() const { return connected_; }
+  std::string ask(const std::string& line) {
+    const std::string l = line + "\n";
+    if (::send(fd_, l.data(), l.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(l.size())) return "(send failed)";
+    for (;;) {
+      if (const auto nl = buffer_.find('\n'); nl != std::string::npos) {
+        std::string r = buffer_.substr(0, nl);
+        buffer_.erase(0, nl + 1);
+        return r;
+      }
+      char b[4096];
+      const ssize_t n = ::recv(fd_, b, sizeof b, 0);
+      if (n <= 0) return "(no reply)";
+      buffer_.append(b, static_cast<std::size_t>(n));
+    }
+  }
+  nlohmann::json status() {
+    const std::string r = ask("status");
+    REQUIRE(r.rfind("ok {", 0) == 0);
+    return nlohmann::json::parse(r.substr(3));
+  }
+
+ private:
+  int fd_{-1};
+  bool connected_{false};
+  std::string buffer_;
+};
+
+// Telemetry frames the monitor decoded, with their header.
+struct Frame {
+  vsm::Header header;
+  vsm::Message message;
+};
+
+std::vector<Frame> receive_for(vsm::UdpTransport& t, double seconds) {
+  std::vector<Frame> out;
+  vsm::Edition25Codec codec;
+  vsm::Header h;
+  vsm::Message m;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  do {
+    (void)t.wait_readable(0.02);
+    t.receive([&](std::span<const std::uint8_t> d, const vsm::Endpoint&) {
+      codec.decode_datagram(d, h, m, [&](const vsm::FrameResult& r, const vsm::Header& fh, const vsm::Message& msg) {
+        if (r.ok()) out.push_back({fh, msg});
+      });
+    }, 1024);
+  } while (std::chrono::steady_clock::now() < end);
+  return out;
+}
+
+template <class T>
+std::vector<std::pair<vsm::Header, T>> only(const std::vector<Frame>& frames) {
+  std::vector<std::pair<vsm::Header, T>> out;
+  for (const Frame& f : frames) {
+    if (const T* x = std::get_if<T>(&f.message)) out.emplace_back(f.header, *x);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("avsim-vsm --control: pause freezes the vehicles and the time stamps, step N advances N "
+          "frames, an injected failure shows in the telemetry", "[system][control]") {
+  if (!fs::exists(vsm_exe())) FAIL("build the avsim-vsm target first (ctest builds it first)");
+  test_paths::ScratchDir dir{"avsim_control"};
+  vsm::UdpOptions uo;
+  uo.bind_address = "127.0.0.1";
+  uo.port = 0;
+  vsm::UdpTransport monitor{uo};
+  const std::string scenario =
+      R"({ "name": "control-test", "seed": 3, "step_s": 0.02, "vehicles": [
+           { "id": "uav-0", "aircraft": "tactical_uav", "config": "vehicles/tactical_uav.json",
+             "initial": { "latitude_deg": 47.0, "longitude_deg": 8.0, "altitude_m": 1000,
+                          "airspeed_m_s": 41.7, "heading_deg": 0 } } ],
+         "vsm": { "status_rates_hz": { "101": 10, "105": 10 },
+                  "static_monitors": [ { "cucs_id": "0x0700FF10", "address": ")" +
+      monitor.local_endpoint().to_string() + R"(" } ] } })";
+  dir.write("scenario.json", scenario);
+  Child vsm({(dir.path / "scenario.json").string(), "--data=" + (test_paths::source_dir() / "data").string(),
+             "--listen=127.0.0.1", "--port=0", "--control=localhost:0", "--wall-limit=60", "--quiet"},
+            dir.path);
+  int port = -1;
+  for (int i = 0; i < 3000 && port < 0 && !vsm.finished(); ++i) {
+    std::smatch m;
+    const std::string text = slurp(vsm.out);
+    if (std::regex_search(text, m, std::regex("control channel on 127\\.0\\.0\\.1:([0-9]+)"))) port = std::stoi(m[1]);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  INFO("avsim-vsm: " << slurp(vsm.out) << slurp(dir.path / "vsm.err"));
+  REQUIRE(port > 0);
+  ControlLink link{port};
+  REQUIRE(link.connected());
+
+  // Running: the telemetry moves.
+  const std::vector<Frame> running = receive_for(monitor, 1.0);
+  const auto moving = only<vsm::InertialStates>(running);
+  REQUIRE(moving.size() >= 5);
+  CHECK(moving.back().second.latitude_rad != moving.front().second.latitude_rad);
+
+  // Paused: no vehicle moves and the time stamps stay, while #101 keeps coming at 10 Hz.
+  const std::string paused_reply = link.ask("pause");
+  CHECK(paused_reply.rfind("ok paused at", 0) == 0);
+  const nlohmann::json s0 = link.status();
+  CHECK(s0["paused"] == true);
+  (void)receive_for(monitor, 0.15);  // frames sent before the pause took effect
+  const auto frozen = only<vsm::InertialStates>(receive_for(monitor, 1.5));
+  CHECK(frozen.size() >= 10);
+  std::set<double> lats, alts, stamps;
+  for (const auto& [h, s] : frozen) {
+    REQUIRE(std::isfinite(s.latitude_rad));
+    lats.insert(s.latitude_rad);
+    alts.insert(s.altitude_m);
+    stamps.insert(h.time_s);
+  }
+  CHECK(lats.size() == 1);
+  CHECK(alts.size() == 1);
+  CHECK(stamps.size() == 1);
+  const nlohmann::json s1 = link.status();
+  CHECK(s1["frames"] == s0["frames"]);
+  CHECK(s1["vehicles"][0]["latitude_deg"] == s0["vehicles"][0]["latitude_deg"]);
+
+  // step N: exactly N frames, still paused.
+  CHECK(link.ask("step 25").rfind("ok stepped 25 frame(s)", 0) == 0);
+  const nlohmann::json s2 = link.status();
+  CHECK(s2["frames"].get<std::uint64_t>() == s1["frames"].get<std::uint64_t>() + 25);
+  CHECK(s2["time_s"].get<double>() == Approx(s1["time_s"].get<double>() + 0.5).margin(1e-9));
+  CHECK(s2["paused"] == true);
+  CHECK(s2["vehicles"][0]["latitude_deg"].get<double>() > s1["vehicles"][0]["latitude_deg"].get<double>());
+  CHECK(link.ask("step 0").rfind("error step:", 0) == 0);
+
+  // A failure injected shows in the telemetry: the engine is reported stopped.
+  CHECK(link.ask("resume").rfind("ok running", 0) == 0);
+  const auto before = only<vsm::EngineOperatingStates>(receive_for(monitor, 0.6));
+  REQUIRE(!before.empty());
+  CHECK(before.back().second.engine_status == vsm::EngineStatus::Running);
+  CHECK(link.ask("fail uav-0 engine_stop").rfind("ok uav-0: EngineStop injected", 0) == 0);
+  const auto after = only<vsm::EngineOperatingStates>(receive_for(monitor, 1.0));
+  REQUIRE(!after.empty());
+  CHECK(after.back().second.engine_status == vsm::EngineStatus::Stopped);
+  CHECK(link.status()["vehicles"][0]["failures"] == nlohmann::json::array({"EngineStop"}));
+  CHECK(link.ask("fail uav-0 no_such_failure").rfind("error fail: unknown failure kind", 0) == 0);
+  CHECK(link.ask("clear uav-0 engine_stop").rfind("error clear: EngineStop is permanent", 0) == 0);
+
+  // Add a vehicle: its telemetry arrives under the next Vehicle ID; remove it: it stops.
+  CHECK(link.ask("add uav-9 tactical_uav 47.05 8.05 1200 40 90").rfind("ok added uav-9", 0) == 0);
+  const auto two = only<vsm::InertialStates>(receive_for(monitor, 0.8));
+  std::set<std::uint32_t> ids;
+  for (const auto& [h, s] : two) ids.insert(h.vehicle_id);
+  CHECK(ids == std::set<std::uint32_t>{0x07000101u, 0x07000102u});
+  CHECK(link.ask("remove uav-9").rfind("ok removed uav-9", 0) == 0);
+  (void)receive_for(monitor, 0.15);
+  ids.clear();
+  for (const auto& [h, s] : only<vsm::InertialStates>(receive_for(monitor, 0.6))) ids.insert(h.vehicle_id);
+  CHECK(ids == std::set<std::uint32_t>{0x07000101u});
+  CHECK(link.ask("remove uav-9").rfind("error no vehicle 'uav-9'", 0) == 0);
+
+  // Wind and speed take effect; record start/stop writes a pcap of what was sent meanwhile.
+  CHECK(link.ask("wind 270 12") == "ok wind from 270.0 deg at 12.0 m/s");
+  CHECK(link.status()["wind"]["speed_m_s"].get<double>() == 12.0);
+  CHECK(link.ask("speed 2") == "ok speed x2.000");
+  const fs::path pcap = dir.path / "control.pcap";
+  CHECK(link.ask("record " + pcap.string()) == "ok recording to " + pcap.string());
+  (void)receive_for(monitor, 0.6);
+  const std::string rec = link.ask("record stop");
+  CHECK(rec.rfind("ok recorded ", 0) == 0);
+  const std::vector<vsm::PcapPacket> packets = vsm::read_pcap(pcap.string());
+  CHECK(packets.size() >= 3);
+  CHECK(rec.find("ok recorded " + std::to_string(packets.size()) + " datagrams") == 0);
+
+  CHECK(link.ask("bogus").rfind("error unknown command 'bogus'", 0) == 0);
+  CHECK(link.ask("stop").rfind("ok stopping", 0) == 0);
+  vsm.wait(20);
+  CHECK(vsm.status == 0);
+  CHECK(slurp(vsm.out).find("(control: stop)") != std::string::npos);
+}
