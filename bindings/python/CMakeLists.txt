@@ -19,7 +19,7 @@ target_include_directories(avsim_python_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(avsim_python_core PRIVATE
   AVSIM_VERSION_STRING="${Avsim_VERSION}")
 
-foreach(f __init__.py __init__.pyi fdm.pyi sim.pyi vsm.pyi py.typed)
+foreach(f __init__.py __init__.pyi fdm.pyi sim.pyi vsm.pyi py.typed control.py)
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/avsim/${f} ${pkg_dir}/${f} COPYONLY)
 endforeach()
 
