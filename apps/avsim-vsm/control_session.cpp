@@ -69,9 +69,39 @@ void SimulationControl::attach(std::size_t index, std::uint32_t vehicle_id, doub
     parts_.core->add_static_monitor(vehicle_id, cucs, vsm::Endpoint::parse(at), unix_s);
   }
   adapters_.insert(adapters_.begin() + static_cast<std::ptrdiff_t>(index), std::move(a));
+  for (FlightGearTarget& t : flightgear_) {
+    if (!t.output && t.vehicle == parts_.world->vehicle(index).id()) {
+      t.output = std::make_unique<avsim::FlightGearOutput>(parts_.world->vehicle(index), t.options);
+    }
+  }
+}
+
+void SimulationControl::add_flightgear(const avsim::FlightGearOptions& options, std::string vehicle) {
+  if (vehicle.empty()) {
+    if (parts_.world->size() == 0) throw avsim::Error("--flightgear: the scenario has no vehicle");
+    vehicle = parts_.world->vehicle(0).id();
+  }
+  const std::size_t i = index_of(vehicle);
+  FlightGearTarget t;
+  t.options = options;
+  t.vehicle = vehicle;
+  t.output = std::make_unique<avsim::FlightGearOutput>(parts_.world->vehicle(i), options);
+  t.output->send_now();
+  flightgear_.push_back(std::move(t));
+}
+
+std::uint64_t SimulationControl::flightgear_packets(std::size_t i) const {
+  const FlightGearTarget& t = flightgear_.at(i);
+  return t.sent_before + (t.output ? t.output->packets_sent() : 0);
 }
 
 void SimulationControl::detach(std::size_t index) {
+  for (FlightGearTarget& t : flightgear_) {
+    if (t.output && t.vehicle == parts_.world->vehicle(index).id()) {
+      t.sent_before += t.output->packets_sent();
+      t.output.reset();
+    }
+  }
   parts_.core->remove_vehicle(adapters_[index]->vehicle_id());
   adapters_.erase(adapters_.begin() + static_cast<std::ptrdiff_t>(index));
   parts_.world->remove_vehicle(index);
@@ -94,6 +124,9 @@ void SimulationControl::step_frames(std::uint64_t n) {
   for (std::uint64_t i = 0; i < n; ++i) {
     parts_.world->step();
     for (auto& a : adapters_) a->update();
+    for (FlightGearTarget& t : flightgear_) {
+      if (t.output) (void)t.output->update();
+    }
   }
 }
 

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "avsim/flightgear.hpp"
 #include "avsim/world.hpp"
 #include "avsim_vsm/adapter.hpp"
 #include "control_protocol.hpp"
@@ -82,6 +83,15 @@ class SimulationControl {
   /// @return the recording in progress, or nullptr.
   [[nodiscard]] const vsm::PcapWriter* recording() const { return pcap_.get(); }
 
+  /// Sends a vehicle to FlightGear (native-fdm over UDP) from now on, after every frame at the
+  /// options' rate; a vehicle moved or removed and added again keeps being sent.
+  /// @param options where to.
+  /// @param vehicle scenario id of the vehicle; empty: the first vehicle.
+  /// @throws avsim::Error for an unknown vehicle or a host that does not resolve.
+  void add_flightgear(const avsim::FlightGearOptions& options, std::string vehicle);
+  /// @return the packets sent to FlightGear target `i` (in add_flightgear() order).
+  [[nodiscard]] std::uint64_t flightgear_packets(std::size_t i) const;
+
   /// @return true once a `stop` command came.
   [[nodiscard]] bool stop_requested() const { return stop_requested_; }
   /// @return true while paused.
@@ -104,7 +114,14 @@ class SimulationControl {
   void step_frames(std::uint64_t n);
   void rebase(double wall_s);
 
+  struct FlightGearTarget {
+    avsim::FlightGearOptions options;
+    std::string vehicle;
+    std::unique_ptr<avsim::FlightGearOutput> output;  // null while the vehicle is absent
+    std::uint64_t sent_before{0};                     // packets of earlier outputs
+  };
   SimulationParts parts_;
+  std::vector<FlightGearTarget> flightgear_;
   std::vector<std::unique_ptr<avsim_vsm::SimulatedVehicleAdapter>> adapters_;
   std::unique_ptr<vsm::PcapWriter> pcap_;
   std::uint64_t recorded_in0_{0}, recorded_out0_{0};  // recorder counts when pcap_ began

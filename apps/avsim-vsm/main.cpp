@@ -308,6 +308,10 @@ int main(int argc, char** argv) {
   app.add_option("--control", control_address,
                  "accept control commands on this local socket: HOST:PORT (TCP, port 0: any) or "
                  "unix:PATH (docs/avsim-vsm.md, \"Control channel\")");
+  std::vector<std::string> flightgear;
+  app.add_option("--flightgear", flightgear,
+                 "send a vehicle to FlightGear (native-fdm over UDP, 30 Hz): HOST:PORT[,VEHICLE] "
+                 "(default the first vehicle); repeatable");
   bool control_console = false;
   app.add_flag("--console", control_console, "read control commands from standard input too");
   try {
@@ -381,6 +385,11 @@ int main(int argc, char** argv) {
     const auto wall0 = std::chrono::steady_clock::now();
     avsim_vsm_app::SimulationControl sim{parts, s.speed, 0.0, unix_now_s()};
     if (!record_file.empty()) sim.start_recording(record_file);
+    for (const std::string& f : flightgear) {
+      const std::size_t comma = f.find(',');
+      sim.add_flightgear(avsim::parse_flightgear_address(f.substr(0, comma)),
+                         comma == std::string::npos ? std::string() : f.substr(comma + 1));
+    }
     std::unique_ptr<avsim_vsm_app::ControlChannel> control;
     if (!control_address.empty() || control_console) {
       control = std::make_unique<avsim_vsm_app::ControlChannel>(control_address, control_console);
@@ -505,6 +514,9 @@ int main(int argc, char** argv) {
     }
     std::cout << " withheld=" << st.frames_withheld << " bytes in=" << st.bytes_in
               << " out=" << st.bytes_out << "\n" << std::flush;
+    for (std::size_t i = 0; i < flightgear.size(); ++i) {
+      std::cout << "avsim-vsm: sent " << sim.flightgear_packets(i) << " FlightGear packets to " << flightgear[i] << "\n";
+    }
     if (const std::string r = sim.stop_recording(); !r.empty()) {
       std::cout << "avsim-vsm: recorded " << r << "\n" << std::flush;
     }

@@ -25,12 +25,14 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.hpp"
 #include "test_paths.hpp"
 #include "vsm/edition25_codec.hpp"
 #include "vsm/pcap.hpp"
 #include "vsm/udp_transport.hpp"
 
 namespace fs = std::filesystem;
+using system_test::Child;
 
 namespace {
 
@@ -42,54 +44,6 @@ std::string slurp(const fs::path& p) {
   ss << in.rdbuf();
   return ss.str();
 }
-
-// avsim-vsm as a child process, its output in files; killed at the end if still running.
-struct Child {
-  pid_t pid{-1};
-  fs::path out;
-  int status{-1};
-  Child(const std::vector<std::string>& args, const fs::path& dir) : out(dir / "vsm.out") {
-    std::fflush(nullptr);
-    pid = ::fork();
-    if (pid == 0) {
-      if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen((dir / "vsm.err").c_str(), "w", stderr) ||
-          !std::freopen("/dev/null", "r", stdin)) {
-        ::_exit(127);
-      }
-      std::vector<std::string> copy = args;
-      std::string e = vsm_exe().string();
-      std::vector<char*> argv{e.data()};
-      for (auto& a : copy) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      ::execv(e.c_str(), argv.data());
-      ::_exit(127);
-    }
-  }
-  bool finished() {
-    int st = 0;
-    if (status >= 0) return true;
-    if (::waitpid(pid, &st, WNOHANG) == pid) {
-      status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-      return true;
-    }
-    return false;
-  }
-  void wait(double limit_s) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
-    while (!finished()) {
-      if (std::chrono::steady_clock::now() > end) ::kill(pid, SIGKILL);
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  }
-  ~Child() {
-    if (!finished()) {
-      ::kill(pid, SIGKILL);
-      wait(10);
-    }
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-};
 
 // One TCP connection speaking the control protocol: a line out, its reply line back.
 class ControlLink {
@@ -186,7 +140,7 @@ TEST_CASE("avsim-vsm --control: pause freezes the vehicles and the time stamps, 
                   "static_monitors": [ { "cucs_id": "0x0700FF10", "address": ")" +
       monitor.local_endpoint().to_string() + R"(" } ] } })";
   dir.write("scenario.json", scenario);
-  Child vsm({(dir.path / "scenario.json").string(), "--data=" + (test_paths::source_dir() / "data").string(),
+  Child vsm(vsm_exe(), {(dir.path / "scenario.json").string(), "--data=" + (test_paths::source_dir() / "data").string(),
              "--listen=127.0.0.1", "--port=0", "--control=localhost:0", "--wall-limit=60", "--quiet"},
             dir.path);
   int port = -1;
