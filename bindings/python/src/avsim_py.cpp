@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "avsim/flightgear.hpp"
 #include "avsim/scenario.hpp"
 #include "avsim/vehicle.hpp"
 #include "avsim/vehicle_config.hpp"
@@ -84,6 +85,7 @@ struct Pending {
 struct PyWorld {
   avsim::World world;
   std::vector<Pending> pending;  // sorted by time_s
+  std::uint64_t removals{0};     // remove_vehicle() calls: references held elsewhere re-resolve
 
   explicit PyWorld(avsim::World w) : world(std::move(w)) {}
 
@@ -138,6 +140,37 @@ struct PyWorld {
   void drop_pending_of(const avsim::SimulatedVehicle* v) {
     std::erase_if(pending, [v](const Pending& p) { return p.vehicle == v; });
   }
+};
+
+// FlightGearOutput bound to a World: re-resolves its vehicle (by id) after a removal, so a
+// vehicle removed and added again is followed, and a removed one is an error, never a dangling
+// reference.
+struct PyFlightGear {
+  PyWorld* w;
+  std::string id;
+  avsim::FlightGearOptions options;
+  std::uint64_t removals;
+  std::unique_ptr<avsim::FlightGearOutput> out;
+  std::uint64_t sent_before{0};
+
+  PyFlightGear(PyWorld& world, avsim::SimulatedVehicle& v, const avsim::FlightGearOptions& o)
+      : w(&world), id(v.id()), options(o), removals(world.removals),
+        out(std::make_unique<avsim::FlightGearOutput>(v, o)) {}
+  avsim::FlightGearOutput& current() {
+    if (removals != w->removals) {
+      sent_before += out ? out->packets_sent() : 0;
+      out.reset();
+      removals = w->removals;
+    }
+    if (!out) {
+      if (avsim::SimulatedVehicle* v = w->world.find(id)) out = std::make_unique<avsim::FlightGearOutput>(*v, options);
+    }
+    if (!out) throw py::key_error("FlightGearOutput: vehicle '" + id + "' was removed from the world");
+    return *out;
+  }
+  bool update() { return current().update(); }
+  void send_now() { current().send_now(); }
+  std::uint64_t packets_sent() const { return sent_before + (out ? out->packets_sent() : 0); }
 };
 
 // Runs the world to end_s, sampling every vehicle every `every_s` of simulated time. Returns a
@@ -508,6 +541,7 @@ step ends at 10.01 s).)pbdoc")
             avsim::SimulatedVehicle& v = w.resolve(vehicle, "remove_vehicle");
             w.drop_pending_of(&v);
             w.world.remove_vehicle(std::string_view(v.id()));
+            ++w.removals;
           },
           py::arg("vehicle"),
           "Remove a vehicle (index or id); later vehicles move down one index. References to "
@@ -545,6 +579,27 @@ for recoverable kinds with a finite end_s, ends at end_s.)pbdoc")
       .def_property_readonly(
           "pending_failures", [](const PyWorld& w) { return w.pending.size(); },
           "Number of scheduled begin/end events not yet applied.");
+
+  py::class_<PyFlightGear>(m, "FlightGearOutput", R"pbdoc(A 3D view of one vehicle: its state sent to
+FlightGear as native-fdm packets (FGNetFDM v24) over UDP, by libfdm's FLIGHTGEAR output. Call
+update() after each World.step(); FlightGear started with
+``fgfs --native-fdm=socket,in,30,,5500,udp --fdm=external`` shows the vehicle.)pbdoc")
+      .def(py::init([](PyWorld& w, const py::object& vehicle, const std::string& address, double rate_hz) {
+             avsim::FlightGearOptions o = avsim::parse_flightgear_address(address);
+             o.rate_hz = rate_hz;
+             if (const std::string e = o.validate(); !e.empty()) throw py::value_error("FlightGearOutput: " + e);
+             return std::make_unique<PyFlightGear>(w, w.resolve(vehicle, "FlightGearOutput"), o);
+           }),
+           py::arg("world"), py::arg("vehicle") = 0, py::arg("address") = "127.0.0.1:5500",
+           py::arg("rate_hz") = 30.0, py::keep_alive<1, 2>(),
+           "Send vehicle (index or id) of world to address \"HOST:PORT\" at rate_hz packets per "
+           "simulated second (0 < rate_hz <= 1000).")
+      .def("update", &PyFlightGear::update,
+           "Send a packet if one is due at the vehicle's present time (the first at once); "
+           "returns True when sent. Raises KeyError if the vehicle was removed.")
+      .def("send_now", &PyFlightGear::send_now, "Send a packet now, whatever the rate.")
+      .def_property_readonly("packets_sent", &PyFlightGear::packets_sent, "Packets sent so far.")
+      .def_property_readonly("vehicle_id", [](const PyFlightGear& f) { return f.id; }, "The vehicle's id.");
 
   // Benchmark helpers (bench/python_overhead): the C++ loops that Python's run_until and a
   // Python per-frame loop are compared with, timed inside C++ (steady clock). Private.
