@@ -4,6 +4,7 @@
 // a status code and the thread-local last-error message: no exception leaves this file.
 
 #include "avsim/avsim.h"
+#include "avsim/flightgear.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -57,6 +58,11 @@ double unix_now_s() {
 struct avsim_world {
   avsim::World world;
   double end_s{600.0};
+  // avsim_flightgear_start: native-fdm senders, after world (destroyed first).
+  std::vector<std::pair<const avsim::SimulatedVehicle*, std::unique_ptr<avsim::FlightGearOutput>>> flightgear;
+  void service_flightgear() {
+    for (auto& [v, out] : flightgear) (void)out->update();
+  }
   // Aircraft loaded by avsim_world_add_vehicle, keyed by "<root>\n<name>", shared by vehicles.
   std::map<std::string, std::shared_ptr<const fdm::AircraftDefinition>> aircraft;
 #ifdef AVSIM_C_HAVE_VSM
@@ -438,7 +444,7 @@ int avsim_world_remove_vehicle(avsim_world* world, int vehicle) {
     // Its VSM (if any) refers to the vehicle: stop it first.
     std::erase_if(world->vsms, [v](const VsmRun& r) { return r.vehicle == v; });
 #endif
-    (void)v;
+    std::erase_if(world->flightgear, [v](const auto& f) { return f.first == v; });
     world->world.remove_vehicle(static_cast<std::size_t>(vehicle));
     return AVSIM_OK;
   });
@@ -500,6 +506,7 @@ int avsim_world_step(avsim_world* world) {
     need(world, "world");
     world->world.step();  // documented never to throw; guarded all the same
     world->service_vsms();
+    world->service_flightgear();
     return AVSIM_OK;
   });
 }
@@ -509,16 +516,23 @@ int avsim_world_run_until(avsim_world* world, double end_s) {
     need(world, "world");
     need_finite(end_s, "end_s");
 #ifdef AVSIM_C_HAVE_VSM
-    if (!world->vsms.empty()) {
-      // With a VSM running, every step is followed by its servicing (as avsim_world_step).
+    const bool vsms = !world->vsms.empty();
+#else
+    const bool vsms = false;
+#endif
+    if (vsms || !world->flightgear.empty()) {
+      // With a VSM or a FlightGear output running, every step is followed by their servicing
+      // (as avsim_world_step).
       const double half_step_s = 0.5 * world->world.options().step_s;
       while (world->world.time_s() + half_step_s < end_s) {
         world->world.step();
+#ifdef AVSIM_C_HAVE_VSM
         world->service_vsms();
+#endif
+        world->service_flightgear();
       }
       return AVSIM_OK;
     }
-#endif
     world->world.run_batch(end_s);
     return AVSIM_OK;
   });
@@ -947,3 +961,42 @@ int avsim_vsm_service(avsim_world* world) {
 }
 
 }  // extern "C"
+
+int avsim_flightgear_start(avsim_world* world, int vehicle, const char* address, double rate_hz) {
+  return guard("avsim_flightgear_start", AVSIM_E_INVALID_ARGUMENT, [&]() -> int {
+    need(address, "address");
+    const avsim::SimulatedVehicle* v = &vehicle_at(world, vehicle);
+    for (const auto& f : world->flightgear) {
+      if (f.first == v) fail(AVSIM_E_STATE, "a FlightGear output already runs for vehicle " + std::to_string(vehicle));
+    }
+    avsim::FlightGearOptions o = avsim::parse_flightgear_address(address);
+    if (rate_hz != 0.0) o.rate_hz = rate_hz;
+    auto out = std::make_unique<avsim::FlightGearOutput>(*v, o);
+    out->send_now();
+    world->flightgear.emplace_back(v, std::move(out));
+    return AVSIM_OK;
+  });
+}
+
+int avsim_flightgear_stop(avsim_world* world, int vehicle) {
+  return guard("avsim_flightgear_stop", AVSIM_E_INVALID_ARGUMENT, [&]() -> int {
+    const avsim::SimulatedVehicle* v = &vehicle_at(world, vehicle);
+    if (std::erase_if(world->flightgear, [v](const auto& f) { return f.first == v; }) > 0) return AVSIM_OK;
+    fail(AVSIM_E_STATE, "no FlightGear output runs for vehicle " + std::to_string(vehicle));
+  });
+}
+
+int avsim_flightgear_packets(uint64_t* out, const avsim_world* world, int vehicle) {
+  return guard("avsim_flightgear_packets", AVSIM_E_INVALID_ARGUMENT, [&]() -> int {
+    need(out, "out");
+    *out = 0;
+    const avsim::SimulatedVehicle* v = &vehicle_at(world, vehicle);
+    for (const auto& f : world->flightgear) {
+      if (f.first == v) {
+        *out = f.second->packets_sent();
+        return AVSIM_OK;
+      }
+    }
+    fail(AVSIM_E_STATE, "no FlightGear output runs for vehicle " + std::to_string(vehicle));
+  });
+}

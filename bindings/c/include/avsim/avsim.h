@@ -563,6 +563,23 @@ AVSIM_API int avsim_vsm_start(avsim_world* world, int vehicle, const avsim_vsm_o
 /** Stops the vehicle's VSM and closes its socket. @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE,
  *  AVSIM_E_STATE (none running). */
 AVSIM_API int avsim_vsm_stop(avsim_world* world, int vehicle);
+/** Sends vehicle `vehicle` to FlightGear as native-fdm packets (FGNetFDM v24, libfdm's
+ *  FLIGHTGEAR output) over UDP: one now, then after every step of avsim_world_step and
+ *  avsim_world_run_until at `rate_hz` packets per simulated second (so run_until with one costs
+ *  a check per step). FlightGear started with `--native-fdm=socket,in,30,,PORT,udp
+ *  --fdm=external` shows it. Removing the vehicle stops it.
+ *  @param address "HOST:PORT" (an IPv4 address or a host name; port 1..65535).
+ *  @param rate_hz packets per simulated second, (0, 1000]; 0 means the default, 30.
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE (vehicle), AVSIM_E_STATE (one already runs for
+ *          it), AVSIM_E_INVALID_ARGUMENT (address or rate; the host does not resolve). */
+AVSIM_API int avsim_flightgear_start(avsim_world* world, int vehicle, const char* address, double rate_hz);
+/** Stops the vehicle's FlightGear output. @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE,
+ *  AVSIM_E_STATE (none running). */
+AVSIM_API int avsim_flightgear_stop(avsim_world* world, int vehicle);
+/** @param out receives the packets the vehicle's FlightGear output has sent.
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE, AVSIM_E_STATE (none running). */
+AVSIM_API int avsim_flightgear_packets(uint64_t* out, const avsim_world* world, int vehicle);
+
 /** @param out receives the UDP port the vehicle's VSM is bound to (useful with bind_port 0).
  *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE, AVSIM_E_STATE (none running). */
 AVSIM_API int avsim_vsm_port(uint16_t* out, const avsim_world* world, int vehicle);
