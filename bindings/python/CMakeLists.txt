@@ -9,7 +9,7 @@ find_package(pybind11 CONFIG REQUIRED)
 # serial LTO link costs minutes on a shared two-core machine.
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(avsim_python_core MODULE
-  src/module.cpp src/fdm_py.cpp src/avsim_py.cpp src/sim_types_py.cpp src/vsm_py.cpp)
+  src/module.cpp src/fdm_py.cpp src/avsim_py.cpp src/sim_types_py.cpp src/vsm_py.cpp src/jsbsim_py.cpp)
 set(pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/package/avsim)
 set_target_properties(avsim_python_core PROPERTIES
   OUTPUT_NAME _core
@@ -19,7 +19,7 @@ target_include_directories(avsim_python_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(avsim_python_core PRIVATE
   AVSIM_VERSION_STRING="${Avsim_VERSION}")
 
-foreach(f __init__.py __init__.pyi fdm.pyi sim.pyi vsm.pyi py.typed control.py)
+foreach(f __init__.py __init__.pyi fdm.pyi sim.pyi vsm.pyi jsbsim.pyi py.typed control.py)
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/avsim/${f} ${pkg_dir}/${f} COPYONLY)
 endforeach()
 
@@ -27,7 +27,7 @@ if(AVSIM_BUILD_TESTS)
   set(_py_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/package" "AVSIM_SOURCE_DIR=${Avsim_SOURCE_DIR}")
   if(AVSIM_BUILD_APPS)
     # avsim-vsm is defined later (apps/ comes after bindings/): resolved at generation.
-    list(APPEND _py_env "AVSIM_VSM_EXE=$<TARGET_FILE:avsim-vsm>")
+    list(APPEND _py_env "AVSIM_VSM_EXE=$<TARGET_FILE:avsim-vsm>" "AVSIM_FDM_EXE=$<TARGET_FILE:avsim-fdm>")
   endif()
   add_test(NAME python_tests
     COMMAND ${Python3_EXECUTABLE} -m pytest tests/python -q -p no:cacheprovider

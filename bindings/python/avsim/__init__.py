@@ -8,13 +8,16 @@ Submodules (all from the one native module ``avsim._core``):
   trajectories as numpy arrays.
 - ``avsim.vsm``: a STANAG 4586 Edition 2.5 CUCS client over UDP (CucsClient) with the message
   types it sends and receives.
+- ``avsim.jsbsim``: a JSBSim-style executive (FGFDMExec: load_model, load_script, run_ic, run,
+  get/set_property_value, the property catalog) so JSBSim Python scripts port by their import.
+- ``avsim.control``: client of avsim-vsm's control channel (pure Python).
 
 Manual: docs/python.md in the avsim repository.
 """
 import sys as _sys
 
 from . import _core
-from ._core import fdm, sim, vsm
+from ._core import fdm, jsbsim, sim, vsm
 
 __version__ = _core.__version__
 
@@ -22,6 +25,7 @@ __version__ = _core.__version__
 _sys.modules[__name__ + ".fdm"] = fdm
 _sys.modules[__name__ + ".sim"] = sim
 _sys.modules[__name__ + ".vsm"] = vsm
+_sys.modules[__name__ + ".jsbsim"] = jsbsim
 
 
 def _trajectory_columns(trajectory):

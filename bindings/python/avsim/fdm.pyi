@@ -5,7 +5,7 @@ from typing import Any, Callable, Dict, List, Optional, Tuple, Union, overload
 
 import numpy
 
-from . import sim, vsm
+from . import sim, vsm, jsbsim
 
 class AircraftDefinition:
     """An aircraft loaded from JSBSim-format XML; immutable and shared by the models flying it."""

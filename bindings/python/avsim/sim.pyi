@@ -5,7 +5,7 @@ from typing import Any, Callable, Dict, List, Optional, Tuple, Union, overload
 
 import numpy
 
-from . import fdm, vsm
+from . import fdm, vsm, jsbsim
 
 class ActionEvent:
     """A payload/airframe/vehicle-specific action that came due."""

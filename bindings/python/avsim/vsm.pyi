@@ -5,7 +5,7 @@ from typing import Any, Callable, Dict, List, Optional, Tuple, Union, overload
 
 import numpy
 
-from . import fdm, sim
+from . import fdm, sim, jsbsim
 
 class AirAndGroundRelativeStates:
     """Air and Ground Relative States (#102), SI."""

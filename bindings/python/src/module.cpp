@@ -9,6 +9,7 @@ namespace py = pybind11;
 void init_fdm(py::module_& m);
 void init_avsim(py::module_& m);
 void init_vsm(py::module_& m);
+void init_jsbsim(py::module_& m);
 
 #ifndef AVSIM_VERSION_STRING
 #define AVSIM_VERSION_STRING "0.0.0"
@@ -25,4 +26,6 @@ PYBIND11_MODULE(_core, m) {
   init_avsim(sim_m);
   py::module_ vsm_m = m.def_submodule("vsm", "STANAG 4586 vehicle-specific module (libvsm).");
   init_vsm(vsm_m);
+  py::module_ jsbsim_m = m.def_submodule("jsbsim", "JSBSim-style executive (FGFDMExec) over libfdm.");
+  init_jsbsim(jsbsim_m);
 }
