@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <csignal>
 #include <fstream>
 #include <iostream>
@@ -18,6 +19,7 @@
 #include "app_cli.hpp"
 #include "avsim_vsm/codec_options.hpp"
 #include "cucs_console.hpp"
+#include "line_input.hpp"
 #include "vsm/error.hpp"
 #include "vsm/udp_transport.hpp"
 
@@ -48,7 +50,7 @@ int main(int argc, char** argv) {
   std::string codec_json;
 
   CLI::App app{"avsim-cucs: console CUCS and test panel for a STANAG 4586 Ed 2.5 VSM"};
-  app.add_option("--vsm", vsm_address, "VSM address a.b.c.d:port (default 127.0.0.1:4586)");
+  app.add_option("--vsm", vsm_address, "VSM address HOST:PORT, a.b.c.d or a host name (default 127.0.0.1:4586)");
   app.add_option("--cucs-id", cucs_id_text, "this CUCS's ID (default 0x0700FF01)");
   app.add_option("--listen", listen, "local IPv4 address (default 127.0.0.1)");
   app.add_option("--port", port, "local UDP port (default 0: any)");
@@ -95,10 +97,12 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    options.client.vsm = vsm::Endpoint::parse(vsm_address);
-    if (options.client.vsm.port == 0) throw std::invalid_argument("port 0");
-  } catch (const std::exception&) {
-    std::cerr << "avsim-cucs: --vsm '" << vsm_address << "' is not a.b.c.d:port\n";
+    if (vsm_address.find(':') == std::string::npos) throw vsm::Error("no port");
+    options.client.vsm = vsm::Endpoint::resolve(vsm_address);
+    if (options.client.vsm.port == 0) throw vsm::Error("port 0");
+  } catch (const vsm::Error& e) {
+    std::cerr << "avsim-cucs: --vsm '" << vsm_address << "' is not HOST:PORT (a.b.c.d or a host name, port 1..65535): "
+              << e.what() << "\n";
     return 2;
   }
   try {
@@ -155,35 +159,25 @@ int main(int argc, char** argv) {
 
     if (interactive) std::cout << "avsim-cucs: commands on stdin (help, quit)\n" << std::flush;
     const double start = unix_now_s();
-    std::string pending;
-    bool stdin_open = interactive;
+    avsim_cucs::LineInput input{interactive};  // line editing and history on a terminal
     bool limit_hit = false;
     while (!g_stop && !console.quit_requested()) {
       const double now = unix_now_s();
       console.poll(now);
-      if (console.idle() && !stdin_open) break;
+      if (console.idle() && !input.open()) break;
       if (wall_limit_s > 0.0 && now - start >= wall_limit_s) {
         limit_hit = true;
         std::cout << "FAIL wall limit of " << wall_limit_s << " s reached\n";
         break;
       }
-      pollfd fds[2] = {{udp.native_handle(), POLLIN, 0}, {stdin_open ? 0 : -1, POLLIN, 0}};
-      if (::poll(fds, 2, 10) > 0 && stdin_open && (fds[1].revents & (POLLIN | POLLHUP))) {
-        char buf[4096];
-        const ssize_t n = ::read(0, buf, sizeof buf);
-        if (n <= 0) {
-          stdin_open = false;
-          if (!pending.empty()) console.add_line(pending);
-          pending.clear();
-        } else {
-          pending.append(buf, static_cast<std::size_t>(n));
-          for (std::size_t nl; (nl = pending.find('\n')) != std::string::npos;) {
-            console.add_line(pending.substr(0, nl));
-            pending.erase(0, nl + 1);
-          }
-        }
+      pollfd fds[2] = {{udp.native_handle(), POLLIN, 0}, {input.fd(), POLLIN, 0}};
+      if (::poll(fds, 2, 10) > 0 && input.open() && (fds[1].revents & (POLLIN | POLLHUP))) {
+        input.read([&](const std::string& line) { console.add_line(line); });
       }
     }
+    // Restart policy: release every vehicle this CUCS holds a level of, so that a rerun with the
+    // same CUCS ID (from a new port) is heard at once rather than dropped as a spoofed source.
+    (void)console.release_all(unix_now_s());
     return (console.failures() > 0 || limit_hit) ? 1 : 0;
   } catch (const std::exception& e) {
     std::cerr << "avsim-cucs: " << e.what() << "\n";

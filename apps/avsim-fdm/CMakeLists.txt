@@ -2,7 +2,7 @@
 find_package(CLI11 REQUIRED)
 add_executable(avsim-fdm main.cpp)
 # Default --root when none is given: apps/common/data_dir.hpp (AVSIM_DATA_DIR, <exe>/../share/avsim).
-target_link_libraries(avsim-fdm PRIVATE avsim::fdm CLI11::CLI11 avsim_app_data avsim_warnings)
+target_link_libraries(avsim-fdm PRIVATE avsim::fdm CLI11::CLI11 avsim_app_data avsim_app_progress avsim_warnings)
 # Start-up: a short run is dominated by the dynamic loader resolving libstdc++'s symbols (1.7 M
 # of 7.5 M instructions for a light aircraft and 0.01 s); linked statically there is nothing to
 # resolve. libfdm needs no shared library of its own, so the whole program links statically.

@@ -26,6 +26,7 @@
 #include <thread>
 #include <vector>
 
+#include "progress.hpp"
 #include "data_dir.hpp"
 #include "fdm/error.hpp"
 #include "fdm/library.hpp"
@@ -461,6 +462,7 @@ int run(int argc, char** argv) {
                                                    std::chrono::duration<double>(realtime_offset_s + model.time_s())));
   };
   int resets_seen = 0;
+  avsim_apps::Progress progress{"avsim-fdm", end_s};  // on a terminal, for runs over 2 s of wall time
   if (runner) {
     // The row at time 0 is the initial state (written above, as JSBSim's first row); each later
     // row is written after the event pass at its time, as JSBSim's executive writes its output
@@ -483,6 +485,7 @@ int run(int argc, char** argv) {
       ++steps;
       if (outputs) outputs->after_step();
       pace();
+      progress.update(model.time_s());
     }
     maybe_write();  // the last step's row (no pass follows it)
   } else {
@@ -493,8 +496,10 @@ int run(int argc, char** argv) {
       maybe_write();
       if (outputs) outputs->after_step();
       pace();
+      progress.update(model.time_s());
     }
   }
+  progress.finish();
   if (outputs) outputs->flush();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (csv) {

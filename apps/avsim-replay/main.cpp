@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -26,6 +27,7 @@
 #include <thread>
 #include <vector>
 
+#include "progress.hpp"
 #include "app_cli.hpp"
 #include "vsm/codec.hpp"
 #include "vsm/error.hpp"
@@ -42,29 +44,11 @@ void on_signal(int) { g_stop = 1; }
   std::exit(2);
 }
 
-// "HOST:PORT" with a dotted address or a host name (resolved to its first IPv4 address).
+// "HOST:PORT" with a dotted address or a host name (vsm::Endpoint::resolve).
 vsm::Endpoint resolve(const std::string& text, const std::string& option) {
-  const auto colon = text.rfind(':');
-  if (colon == std::string::npos) usage_error(option + "=" + text + ": expected HOST:PORT");
-  const std::string host = text.substr(0, colon);
+  if (text.rfind(':') == std::string::npos) usage_error(option + "=" + text + ": expected HOST:PORT");
   try {
-    return vsm::Endpoint::parse(text);
-  } catch (const vsm::Error&) {
-  }
-  addrinfo hints{};
-  hints.ai_family = AF_INET;
-  hints.ai_socktype = SOCK_DGRAM;
-  addrinfo* res = nullptr;
-  if (::getaddrinfo(host.c_str(), nullptr, &hints, &res) != 0 || !res) {
-    usage_error(option + "=" + text + ": cannot resolve host '" + host + "'");
-  }
-  const auto* sin = reinterpret_cast<const sockaddr_in*>(res->ai_addr);
-  const std::uint32_t address = ntohl(sin->sin_addr.s_addr);
-  ::freeaddrinfo(res);
-  try {
-    vsm::Endpoint e = vsm::Endpoint::parse("0.0.0.0" + text.substr(colon));
-    e.address = address;
-    return e;
+    return vsm::Endpoint::resolve(text);
   } catch (const vsm::Error& e) {
     usage_error(option + "=" + text + ": " + e.what());
   }
@@ -127,10 +111,11 @@ int main(int argc, char** argv) {
   app.add_flag("--compare", compare, "compare the answers with the recording by message type; "
                                      "exit 1 when they differ");
   app.add_option("--tolerance", tolerance,
-                 "--compare: relative difference of a message type's count that is still "
-                 "agreement (default 0.2; pacing and time make counts vary)");
+                 "--compare: relative difference of a message type's count (of a periodic status "
+                 "message's rate) that is still agreement (default 0.2)");
   app.add_option("--linger", linger_s, "seconds to wait for answers after the last datagram");
-  app.add_option("--record", output, "write the replayed session (sent and received) to this pcap");
+  app.add_option("--record", output, "write the replayed session (sent and received) to this pcap "
+                                     "('-': standard output, status lines then on standard error)");
   app.add_flag("--quiet", quiet, "no progress line");
   std::string log_level;
   app.set_version_flag("--version", avsim_apps::version_line("avsim-replay"));
@@ -149,6 +134,8 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     usage_error(e.what());
   }
+  // --record=-: the pcap goes to standard output, the status lines to standard error.
+  const avsim_apps::StatusToStderr status_to_stderr{output == "-"};
   if (side != "cucs" && side != "vsm") usage_error("--side must be cucs or vsm");
   if (!(speed > 0.0) || !std::isfinite(speed)) usage_error("--speed must be a finite number > 0");
   if (!(linger_s >= 0.0 && linger_s <= 3600.0)) usage_error("--linger must be 0 .. 3600 s");
@@ -255,10 +242,12 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &sa, nullptr);
 
   std::vector<std::vector<std::uint8_t>> answers;
+  std::vector<double> answer_times_s;  // steady clock, per answer
   auto drain = [&] {
     for (auto& r : recorders) {
       r->receive([&](std::span<const std::uint8_t> d, const vsm::Endpoint&) {
         answers.emplace_back(d.begin(), d.end());
+        answer_times_s.push_back(steady_s());
       }, 4096);
     }
   };
@@ -315,39 +304,66 @@ int main(int argc, char** argv) {
   auto codec = vsm::make_codec(edition);
   // Per message type: recorded and received counts, and received datagrams identical to a
   // recorded one (multiset match on the bytes).
+  // Periodic status (sent at a rate for as long as a session lasts) is compared by its rate
+  // over the time it was seen, so that a replay shorter or longer than the recording (a speed
+  // factor, a linger) does not flag it; every other type by its count.
   struct Row {
     std::uint64_t recorded{0}, received{0}, identical{0};
+    double recorded_first_s{0.0}, recorded_last_s{0.0}, received_first_s{0.0}, received_last_s{0.0};
   };
   std::map<std::string, Row> rows;
   std::multiset<std::vector<std::uint8_t>> recorded_bytes;
   for (const auto* p : expected) {
-    for (const auto& t : types_of(*codec, p->payload)) ++rows[t].recorded;
+    for (const auto& t : types_of(*codec, p->payload)) {
+      Row& r = rows[t];
+      if (r.recorded++ == 0) r.recorded_first_s = p->time_s;
+      r.recorded_last_s = p->time_s;
+    }
     recorded_bytes.insert(p->payload);
   }
-  for (const auto& a : answers) {
+  for (std::size_t i = 0; i < answers.size(); ++i) {
+    const auto& a = answers[i];
     const auto types = types_of(*codec, a);
     const auto it = recorded_bytes.find(a);
     const bool same = it != recorded_bytes.end();
     if (same) recorded_bytes.erase(it);
     for (const auto& t : types) {
-      ++rows[t].received;
-      if (same) ++rows[t].identical;
+      Row& r = rows[t];
+      if (r.received++ == 0) r.received_first_s = answer_times_s[i];
+      r.received_last_s = answer_times_s[i];
+      if (same) ++r.identical;
     }
   }
+  auto periodic = [](const std::string& type) {
+    if (type.empty() || type[0] != '#') return false;
+    const int n = std::atoi(type.c_str() + 1);
+    return (n >= 100 && n <= 110) || n == 302 || n == 1101 || n == 3002 || n == 3009 || n == 3010 || n == 4000;
+  };
+  // Rate [1/s] over the span it was seen, when that is long enough to tell (3 messages, 1 s).
+  auto rate_of = [](std::uint64_t n, double first_s, double last_s) {
+    return n >= 3 && last_s - first_s >= 1.0 ? static_cast<double>(n - 1) / (last_s - first_s) : -1.0;
+  };
   int differences = 0;
   std::cout << "avsim-replay: answers by message type (edition "
             << (edition == vsm::Edition::Edition3 ? "3" : "2.5") << "):\n";
   for (const auto& [type, r] : rows) {
     const double ref = static_cast<double>(std::max<std::uint64_t>(r.recorded, 1));
-    const double rel = std::fabs(static_cast<double>(r.received) - static_cast<double>(r.recorded)) / ref;
+    double rel = std::fabs(static_cast<double>(r.received) - static_cast<double>(r.recorded)) / ref;
+    char rates[64] = "";
+    const double rate_recorded = rate_of(r.recorded, r.recorded_first_s, r.recorded_last_s);
+    const double rate_received = rate_of(r.received, r.received_first_s, r.received_last_s);
+    if (periodic(type) && rate_recorded > 0.0 && rate_received > 0.0) {
+      rel = std::fabs(rate_received - rate_recorded) / rate_recorded;
+      std::snprintf(rates, sizeof rates, " rate %.2f/%.2f Hz", rate_recorded, rate_received);
+    }
     const bool differs = (r.recorded == 0) != (r.received == 0) || rel > tolerance ||
                          type.rfind("malformed", 0) == 0;
     differences += differs;
-    char line[200];
-    std::snprintf(line, sizeof line, "  %-28s recorded=%-7llu received=%-7llu identical=%-7llu %s\n",
+    char line[240];
+    std::snprintf(line, sizeof line, "  %-28s recorded=%-7llu received=%-7llu identical=%-7llu %s%s\n",
                   type.c_str(), static_cast<unsigned long long>(r.recorded),
                   static_cast<unsigned long long>(r.received),
-                  static_cast<unsigned long long>(r.identical), differs ? "DIFFERS" : "ok");
+                  static_cast<unsigned long long>(r.identical), differs ? "DIFFERS" : "ok", rates);
     std::cout << line;
   }
   std::cout << "avsim-replay: " << (differences ? std::to_string(differences) + " message type(s) differ"

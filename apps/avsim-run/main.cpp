@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "progress.hpp"
 #include "app_cli.hpp"
 #include "avsim/scenario.hpp"
 #include "avsim/world.hpp"
@@ -92,7 +93,7 @@ int main(int argc, char** argv) {
   double paced = 0.0;
   app.add_option("SCENARIO", scenario_file, "scenario file (data/scenarios/README.md)")->required();
   app.add_option("--end", end_s, "simulated seconds to fly (default: the scenario's end_s)");
-  app.add_option("--csv", csv_file, "CSV output file (default: no output)");
+  app.add_option("--csv", csv_file, "CSV output file ('-': standard output; default: no output)");
   app.add_option("--rate", rate_hz, "CSV rows per simulated second per vehicle (default 1)");
   app.add_option("--data", data_dir, "data folder with aircraft/ and vehicles/ (default: the "
                                      "scenario's data_dir)");
@@ -140,19 +141,25 @@ int main(int argc, char** argv) {
     }
     if (!end_given) end_s = scenario.end_s;
 
-    std::ofstream out;
-    if (!csv_file.empty()) {
-      out.open(csv_file);
-      if (!out) throw UsageError("--csv=" + csv_file + ": cannot open for writing");
-      write_header(out);
+    std::ofstream file;
+    std::ostream* csv = nullptr;  // --csv=FILE, or standard output for --csv=-
+    if (csv_file == "-") {
+      csv = &std::cout;
+    } else if (!csv_file.empty()) {
+      file.open(csv_file);
+      if (!file) throw UsageError("--csv=" + csv_file + ": cannot open for writing");
+      csv = &file;
     }
+    if (csv) write_header(*csv);
     avsim::World world = avsim::build_world(scenario);
     const double dt = world.options().step_s;
     const auto every = static_cast<std::uint64_t>(std::max(1.0, std::round(1.0 / (rate_hz * dt))));
+    avsim_apps::Progress progress{"avsim-run", end_s};  // on a terminal, runs over 2 s
     auto record = [&](const avsim::World& w) {
-      if (out.is_open() && w.step_count() % every == 0) write_rows(out, w);
+      if (csv && w.step_count() % every == 0) write_rows(*csv, w);
+      progress.update(w.time_s());
     };
-    if (out.is_open()) write_rows(out, world);
+    if (csv) write_rows(*csv, world);
     if (paced > 0.0) {
       world.run_paced(end_s, paced, record);
     } else {
@@ -161,9 +168,10 @@ int main(int argc, char** argv) {
         record(world);
       }
     }
-    if (out.is_open()) {
-      out.flush();
-      if (!out) throw std::runtime_error("--csv=" + csv_file + ": write failed");
+    progress.finish();
+    if (csv) {
+      csv->flush();
+      if (!*csv) throw std::runtime_error("--csv=" + csv_file + ": write failed");
     }
     std::size_t on_ground = 0;
     for (std::size_t i = 0; i < world.size(); ++i) {

@@ -66,7 +66,7 @@ void SimulationControl::attach(std::size_t index, std::uint32_t vehicle_id, doub
                                                                 vehicle_id, parts_.epoch_unix_s);
   parts_.core->add_vehicle(*a, parts_.vehicle_config);
   for (const auto& [cucs, at] : parts_.static_monitors) {
-    parts_.core->add_static_monitor(vehicle_id, cucs, vsm::Endpoint::parse(at), unix_s);
+    parts_.core->add_static_monitor(vehicle_id, cucs, vsm::Endpoint::resolve(at), unix_s);
   }
   adapters_.insert(adapters_.begin() + static_cast<std::ptrdiff_t>(index), std::move(a));
   for (FlightGearTarget& t : flightgear_) {

@@ -27,6 +27,7 @@
 #include "avsim/scenario.hpp"
 #include "avsim_vsm/adapter.hpp"
 #include "avsim_vsm/codec_options.hpp"
+#include "progress.hpp"
 #include "app_cli.hpp"
 #include "control_channel.hpp"
 #include "control_session.hpp"
@@ -165,17 +166,17 @@ std::string text_of(const Json& j, const std::string& where) {
   return j.get<std::string>();
 }
 
-// "a.b.c.d:port" (an IPv4 address and a port 1..65535), checked as libvsm will read it.
+// "HOST:port" (an IPv4 address or a host name, and a port 1..65535), resolved as libvsm does.
 std::string endpoint_of(const Json& j, const std::string& where) {
   const std::string t = text_of(j, where);
   vsm::Endpoint e;
   try {
-    e = vsm::Endpoint::parse(t);
+    e = vsm::Endpoint::resolve(t);
   } catch (const std::exception& ex) {
     throw std::runtime_error(where + ": " + ex.what());
   }
   if (t.find(':') == std::string::npos || e.port == 0) {
-    throw std::runtime_error(where + ": '" + t + "' needs a port 1..65535 (a.b.c.d:port)");
+    throw std::runtime_error(where + ": '" + t + "' needs a port 1..65535 (HOST:port)");
   }
   return t;
 }
@@ -303,7 +304,8 @@ int main(int argc, char** argv) {
                  "trace, debug, info, warn, error, off (default: SPDLOG_LEVEL, else warn); logs go to stderr");
   std::string record_file;
   app.add_option("--record", record_file,
-                 "write every datagram in and out to this pcap file (docs/avsim-vsm.md)");
+                 "write every datagram in and out to this pcap file ('-': standard output, status "
+                 "lines then on standard error; docs/avsim-vsm.md)");
   std::string control_address;
   app.add_option("--control", control_address,
                  "accept control commands on this local socket: HOST:PORT (TCP, port 0: any) or "
@@ -322,7 +324,9 @@ int main(int argc, char** argv) {
     std::cerr << "avsim-vsm: " << e.what() << " (see --help)\n";
     return 2;
   }
-  if (record_file == "-") usage_error("--record=-: standard output carries the status lines; name a file");
+  if (record_file == "-" && control_console) usage_error("--record=- with --console: standard output carries the pcap; drop one");
+  // --record=-: the pcap goes to standard output, the status lines to standard error.
+  const avsim_apps::StatusToStderr status_to_stderr{record_file == "-"};
   try {
     avsim_apps::setup_logging(log_level);
   } catch (const std::exception& e) {

@@ -16,3 +16,9 @@ target_compile_definitions(avsim_app_data INTERFACE
 add_library(avsim_app_cli STATIC app_cli.cpp)
 target_include_directories(avsim_app_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(avsim_app_cli PUBLIC avsim::vsm PRIVATE spdlog::spdlog avsim_warnings)
+
+# avsim_app_progress: progress.hpp, the progress line on a terminal and "-" = standard output for
+# data (status lines to stderr then). No dependencies (avsim-fdm links it statically).
+add_library(avsim_app_progress STATIC progress.cpp)
+target_include_directories(avsim_app_progress PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(avsim_app_progress PRIVATE avsim_warnings)

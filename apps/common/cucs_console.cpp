@@ -667,6 +667,17 @@ void CucsConsole::poll(double now_s) { impl_->poll(now_s); }
 bool CucsConsole::idle() const { return impl_->queue.empty() && !impl_->running; }
 bool CucsConsole::quit_requested() const { return impl_->quit; }
 int CucsConsole::failures() const { return impl_->failures; }
+int CucsConsole::release_all(double now_s) {
+  int n = 0;
+  for (const auto& [id, v] : impl_->client.vehicles()) {
+    if (v.authorisation && v.authorisation->loi_granted.mask() != 0 && v.link != vsm::LinkState::Lost) {
+      impl_->client.request_loi(id, vsm::LoiSet{}, vsm::ControlledStationMode::Relinquish, {}, now_s);
+      ++n;
+    }
+  }
+  return n;
+}
+
 const vsm::CucsClient& CucsConsole::client() const { return impl_->client; }
 std::string CucsConsole::telemetry_line() const { return impl_->telemetry(); }
 

@@ -58,6 +58,12 @@ class CucsConsole {
   [[nodiscard]] bool quit_requested() const;
   /// @return number of commands that failed.
   [[nodiscard]] int failures() const;
+  /// Restart policy (docs/avsim-vsm.md, "avsim-cucs"): sends a Relinquish with no level to
+  /// every vehicle that has granted this CUCS a level, so that the VSM ends the sessions and
+  /// frees the CUCS ID's address binding; a rerun with the same CUCS ID is then heard at once.
+  /// @param now_s Unix time [s].
+  /// @return the number of vehicles released.
+  int release_all(double now_s);
   /// @return the client (for status).
   [[nodiscard]] const vsm::CucsClient& client() const;
   /// @return one telemetry line for the selected vehicle ("no vehicle" when none).

@@ -1,6 +1,10 @@
 // Endpoint parsing and the in-memory test network.
 #include "vsm/transport.hpp"
 
+#include <arpa/inet.h>
+#include <netdb.h>
+#include <netinet/in.h>
+
 #include <charconv>
 
 #include "vsm/error.hpp"
@@ -49,6 +53,30 @@ Endpoint Endpoint::parse(std::string_view text) {
     addr = dot == std::string_view::npos ? std::string_view{} : addr.substr(dot + 1);
   }
   e.address = a;
+  return e;
+}
+
+Endpoint Endpoint::resolve(std::string_view text) {
+  try {
+    return parse(text);
+  } catch (const Error&) {
+  }
+  const auto colon = text.rfind(':');
+  const std::string host(text.substr(0, colon));
+  Endpoint e;
+  if (colon != std::string_view::npos) e = parse("0.0.0.0" + std::string(text.substr(colon)));  // checks the port
+  if (host.empty()) throw Error("endpoint \"" + std::string(text) + "\": no host (expected HOST or HOST:port)");
+  addrinfo hints{};
+  hints.ai_family = AF_INET;
+  hints.ai_socktype = SOCK_DGRAM;
+  addrinfo* found = nullptr;
+  const int rc = ::getaddrinfo(host.c_str(), nullptr, &hints, &found);
+  if (rc != 0 || !found) {
+    throw Error("endpoint \"" + std::string(text) + "\": cannot resolve host '" + host + "' to an IPv4 address (" +
+                ::gai_strerror(rc) + ")");
+  }
+  e.address = ntohl(reinterpret_cast<const sockaddr_in*>(found->ai_addr)->sin_addr.s_addr);
+  ::freeaddrinfo(found);
   return e;
 }
 

@@ -26,6 +26,18 @@ bool parse_ipv4(const std::string& s, std::uint32_t& out) {
   return true;
 }
 
+// The bind address: dotted, or a host name such as localhost (its first IPv4 address).
+bool bind_ipv4(const std::string& s, std::uint32_t& out) {
+  if (parse_ipv4(s, out)) return true;
+  if (s.empty() || s.find(':') != std::string::npos) return false;
+  try {
+    out = Endpoint::resolve(s).address;
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
 sockaddr_in to_sockaddr(const Endpoint& e) {
   sockaddr_in sa{};
   sa.sin_family = AF_INET;
@@ -42,7 +54,9 @@ bool UdpOptions::is_valid(std::string* error) const {
     return false;
   };
   std::uint32_t a = 0;
-  if (!parse_ipv4(bind_address, a)) return bad("bind_address \"" + bind_address + "\" is not IPv4");
+  if (!bind_ipv4(bind_address, a)) {
+    return bad("bind_address \"" + bind_address + "\" is not an IPv4 address or a host name that resolves to one");
+  }
   if (!parse_ipv4(multicast_interface, a)) {
     return bad("multicast_interface \"" + multicast_interface + "\" is not IPv4");
   }
@@ -82,7 +96,7 @@ UdpTransport::UdpTransport(const UdpOptions& o) {
   const int flags = ::fcntl(fd_, F_GETFL, 0);
   if (flags < 0 || ::fcntl(fd_, F_SETFL, flags | O_NONBLOCK) != 0) sys_fail("O_NONBLOCK");
   Endpoint bind_at;
-  (void)parse_ipv4(o.bind_address, bind_at.address);
+  (void)bind_ipv4(o.bind_address, bind_at.address);
   bind_at.port = o.port;
   sockaddr_in sa = to_sockaddr(bind_at);
   if (::bind(fd_, reinterpret_cast<sockaddr*>(&sa), sizeof sa) != 0) {

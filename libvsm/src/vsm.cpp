@@ -176,6 +176,7 @@ struct Vsm::Impl {
   bool schedule_dirty{true};
   double next_work_s{0.0};
   std::optional<double> fixed_time_stamp_s;  // set_fixed_time_stamp()
+  std::vector<std::uint32_t> releasing;      // CUCS that relinquished all in this datagram
 
   Impl(const VsmConfig& c, Transport& t) : cfg(c), transport(&t) {
     std::string why;
@@ -496,6 +497,7 @@ struct Vsm::Impl {
         it->second.granted = LoiSet{};
         emit_to_cucs(cucs, ve.identity.vehicle_id, auth_response(ve, cucs, false));
         close_session(ve, it);
+        releasing.push_back(cucs);  // its binding may be freed at the end of this datagram
         return true;
       }
       recompute_grant(ve, cucs, it->second, true);
@@ -1334,6 +1336,23 @@ struct Vsm::Impl {
                              handle_frame(h, m, from);
                            });
     flush_all();
+    release_idle_bindings();
+  }
+
+  // Restart policy: a CUCS that has relinquished every level of every vehicle (a Relinquish
+  // with no level, as avsim-cucs sends on exit) frees its address binding, so that the same
+  // CUCS ID may come back at once from another address (a restarted avsim-cucs on a new port)
+  // instead of being dropped as SpoofedSource until cucs_timeout_s. Only a datagram from the
+  // bound address can relinquish, so the guard against other addresses is unchanged while a
+  // session lives.
+  void release_idle_bindings() {
+    for (const std::uint32_t cucs : releasing) {
+      bool idle = true;
+      for (const auto& [id, v] : vehicles) idle = idle && v.sessions.count(cucs) == 0;
+      auto b = bindings.find(cucs);
+      if (idle && b != bindings.end() && !b->second.permanent) erase_binding(b);
+    }
+    releasing.clear();
   }
 
   // ---- periodic -------------------------------------------------------------------------

@@ -1,14 +1,18 @@
 // --version and --log-level / SPDLOG_LEVEL of avsim-vsm, avsim-cucs, avsim-run, avsim-replay:
 // the version line on stdout with status 0, a bad level refused with status 2 naming it, and
-// debug logs on stderr (never stdout).
+// debug logs on stderr (never stdout); "-" as standard output for data, the progress line only
+// on a terminal (AVSIM_PROGRESS=1 stands for one), host names where an address is.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
 
+#include "child_process.hpp"
 #include "test_paths.hpp"
 #include "vsm/version.hpp"
 
@@ -61,4 +65,91 @@ TEST_CASE("the apps print their version and take --log-level / SPDLOG_LEVEL", "[
   CHECK(slurp(out).find("trim") == std::string::npos);
   REQUIRE(run("SPDLOG_LEVEL=error", app("avsim-run"), "'" + scenario + "' --end=1", out, err) == 0);
   CHECK(slurp(err).find("trim") == std::string::npos);
+}
+
+TEST_CASE("'-' is standard output for data; the progress line shows on a terminal only",
+          "[system][apps]") {
+  test_paths::ScratchDir dir{"avsim_cli_dash"};
+  const fs::path out = dir.path / "out", err = dir.path / "err";
+  for (const std::string name : {"avsim-run", "avsim-fdm", "avsim-vsm"}) {
+    if (!fs::exists(app(name))) FAIL("build the " << name << " target first (ctest builds it first)");
+  }
+  const std::string data = (test_paths::source_dir() / "data").string();
+  const std::string scenario = data + "/scenarios/default.json";
+  // avsim-run --csv=-: the rows on stdout (header + 3 s at 1 Hz), the summary on stderr.
+  REQUIRE(run("", app("avsim-run"), "'" + scenario + "' --end=3 --csv=-", out, err) == 0);
+  const std::string csv = slurp(out);
+  CHECK(csv.rfind("time_s,", 0) == 0);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 5);  // header + rows at 0, 1, 2, 3 s
+  CHECK(slurp(err).find("avsim-run: default: 1 vehicle(s), 3 s flown") != std::string::npos);
+  // No terminal: no progress line, even for a run of several seconds of wall time.
+  REQUIRE(run("", app("avsim-fdm"), "--root='" + data + "' --script=scripts/light_aircraft_cruise.xml --end=2.6 --realtime",
+              out, err) == 0);
+  CHECK(slurp(err).find("% t=") == std::string::npos);
+  // AVSIM_PROGRESS=1 stands for a terminal: the line shows after 2 s and is erased at the end.
+  REQUIRE(run("AVSIM_PROGRESS=1", app("avsim-fdm"),
+              "--root='" + data + "' --script=scripts/light_aircraft_cruise.xml --end=2.6 --realtime", out, err) == 0);
+  const std::string progress = slurp(err);
+  CHECK(progress.find("\ravsim-fdm: ") != std::string::npos);
+  CHECK(progress.find("% t=2.") != std::string::npos);
+  CHECK(progress.find("/2.6 s,") != std::string::npos);
+  CHECK(progress.find("\r\033[K") != std::string::npos);
+  // avsim-vsm --record=-: a pcap on stdout (its magic number first), the status on stderr.
+  REQUIRE(run("", app("avsim-vsm"), "'" + scenario + "' --port=0 --end=0.5 --speed=5 --record=-", out, err) == 0);
+  const std::string pcap = slurp(out);
+  REQUIRE(pcap.size() >= 24);
+  CHECK(static_cast<unsigned char>(pcap[0]) == 0xD4);
+  CHECK(static_cast<unsigned char>(pcap[3]) == 0xA1);
+  CHECK(slurp(err).find("avsim-vsm: stopped at t=") != std::string::npos);
+  CHECK(slurp(err).find("recorded 0 datagrams (in=0 out=0) to -") != std::string::npos);
+}
+
+TEST_CASE("host names are accepted where an address is", "[system][apps]") {
+  test_paths::ScratchDir dir{"avsim_cli_host"};
+  const fs::path out = dir.path / "out", err = dir.path / "err";
+  // Nothing listens: avsim-cucs resolves localhost and reaches its wall limit (status 1), where
+  // an unresolvable name is a usage error (status 2) naming it.
+  CHECK(run("", app("avsim-cucs"), "--vsm=localhost:9 --command=discover --timeout=0.3 --wall-limit=1", out, err) == 1);
+  CHECK(slurp(err).find("not HOST:PORT") == std::string::npos);
+  CHECK(run("", app("avsim-cucs"), "--vsm=no-such-host.invalid:4586 --command=discover", out, err) == 2);
+  CHECK(slurp(err).find("cannot resolve host 'no-such-host.invalid'") != std::string::npos);
+  CHECK(run("", app("avsim-vsm"), "--listen=localhost --port=0 --end=0.2 --speed=5 --quiet", out, err) == 0);
+  CHECK(slurp(out).find("listening on 127.0.0.1:") != std::string::npos);
+}
+
+TEST_CASE("avsim-cucs rerun with the same CUCS ID right after the previous run gets control",
+          "[system][apps]") {
+  test_paths::ScratchDir dir{"avsim_cli_rerun"};
+  const std::string scenario = (test_paths::source_dir() / "data" / "scenarios" / "default.json").string();
+  system_test::Child vsm(app("avsim-vsm"), {scenario, "--port=0", "--listen=127.0.0.1", "--wall-limit=40", "--quiet"},
+                         dir.path);
+  std::string port;
+  for (int i = 0; i < 3000 && !vsm.finished() && port.empty(); ++i) {
+    std::smatch m;
+    const std::string text = slurp(vsm.out);
+    if (std::regex_search(text, m, std::regex("listening on 127\\.0\\.0\\.1:([0-9]+)"))) port = m[1].str();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  REQUIRE(!port.empty());
+  const std::string cucs_args = "--vsm=127.0.0.1:" + port +
+                                " --cucs-id=0x0700FF55 --timeout=5 -c discover -c 'authorise 2 4' -c status";
+  const fs::path out = dir.path / "cucs.out", err = dir.path / "cucs.err";
+  // Each run ends by relinquishing; the next one (a new source port, same CUCS ID) is heard at
+  // once and granted control, three times within the VSM's 5 s CUCS timeout.
+  for (int i = 0; i < 3; ++i) {
+    const int status = run("", app("avsim-cucs"), cucs_args, out, err);
+    INFO("run " << i << ": " << slurp(out) << slurp(err));
+    CHECK(status == 0);
+    CHECK(slurp(out).find("control=yes") != std::string::npos);
+  }
+  // The guard stays: while a session lives, the same ID from another address is dropped.
+  fs::create_directories(dir.path / "holder");
+  system_test::Child holder(app("avsim-cucs"), {"--vsm=127.0.0.1:" + port, "--cucs-id=0x0700FF56", "--timeout=5",
+                                                "-c", "discover", "-c", "authorise 2 4", "-c", "watch 4"},
+                            dir.path / "holder");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  CHECK(run("", app("avsim-cucs"), "--vsm=127.0.0.1:" + port + " --cucs-id=0x0700FF56 --timeout=1.5 -c discover",
+            out, err) == 1);
+  holder.wait(20);
+  CHECK(holder.status == 0);
 }

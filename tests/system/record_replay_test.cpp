@@ -425,6 +425,9 @@ TEST_CASE("avsim-replay plays a recorded CUCS session to a fresh VSM with the sa
   // The authorisation was answered as in the recording, and the report names message types.
   CHECK(std::regex_search(replay_out, std::regex("#21 +recorded=([1-9]) +received=\\1 .* ok")));
   CHECK(std::regex_search(replay_out, std::regex("#101 +recorded=[1-9][0-9]* +received=[1-9]")));
+  // Periodic status is compared by rate (the VSM's 10 Hz default-rate #101 either way), not by
+  // a count that follows how long each session lasted.
+  CHECK(std::regex_search(replay_out, std::regex("#101 +recorded=[0-9]+ +received=[0-9]+ +identical=[0-9]+ +ok rate [0-9.]+/[0-9.]+ Hz")));
 
   auto inbound = [](const fs::path& f, int vsm_port) {
     std::vector<Bytes> out;

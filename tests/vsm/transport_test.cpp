@@ -77,8 +77,17 @@ TEST_CASE("UDP unicast over 127.0.0.1 with one socket for several peers", "[vsm]
 TEST_CASE("UDP options are validated", "[vsm]") {
   using Catch::Matchers::Contains;
   vsm::UdpOptions o;
+  o.bind_address = "no-such-host.invalid";
+  REQUIRE_THROWS_WITH(vsm::UdpTransport{o}, Contains("bind_address \"no-such-host.invalid\""));
+  // A host name that resolves is bound at its first IPv4 address.
   o.bind_address = "localhost";
-  REQUIRE_THROWS_WITH(vsm::UdpTransport{o}, Contains("bind_address \"localhost\""));
+  o.port = 0;
+  vsm::UdpTransport named{o};
+  CHECK(named.local_endpoint().address == 0x7F000001u);
+  CHECK(vsm::Endpoint::resolve("localhost:4586") == vsm::Endpoint::parse("127.0.0.1:4586"));
+  CHECK(vsm::Endpoint::resolve("10.0.0.1:7") == vsm::Endpoint::parse("10.0.0.1:7"));
+  REQUIRE_THROWS_WITH(vsm::Endpoint::resolve("localhost:99999"), Contains("bad port"));
+  REQUIRE_THROWS_WITH(vsm::Endpoint::resolve("no-such-host.invalid:1"), Contains("cannot resolve host"));
   o = {};
   o.multicast_groups = {"10.1.1.1"};
   REQUIRE_THROWS_WITH(vsm::UdpTransport{o}, Contains("not an IPv4 multicast address"));

@@ -175,3 +175,28 @@ TEST_CASE("VSM settings are validated with a message naming the option", "[vsm]"
   ok.add_vehicle(v, {});
   REQUIRE_THROWS_WITH(ok.add_vehicle(v, {}), Contains("already behind this VSM"));
 }
+
+TEST_CASE("a CUCS that relinquishes everything frees its address for a restart; the guard stays",
+          "[vsm]") {
+  ForgeryRig rig;
+  vsm::CucsAuthorisationRequest release;
+  release.vsm_id = kVsmId;
+  release.controlled_station_mode = vsm::ControlledStationMode::Relinquish;  // no level: all
+  // While the session lives, the same CUCS ID from another address is dropped.
+  rig.inject(Rig::frame(kV1, kA, release), rig.attacker);
+  CHECK(rig.dropped(DropReason::SpoofedSource) == 1);
+  rig.check_unchanged();
+  // The CUCS itself releases everything (from its bound address): the session ends ...
+  (void)rig.a.send(kV1, release, rig.t);
+  rig.step(2);
+  CHECK(rig.vsm->session_count() == 0);
+  CHECK(!rig.vsm->controller(kV1));
+  // ... and a restarted CUCS with the same ID, from a new address, is heard at once.
+  vsm::CucsAuthorisationRequest again;
+  again.vsm_id = kVsmId;
+  again.requested_loi = levels({2, 4});
+  again.controlled_station_mode = vsm::ControlledStationMode::RequestControl;
+  rig.inject(Rig::frame(kV1, kA, again), vsm::Endpoint::parse("127.0.0.1:6001"));
+  CHECK(rig.dropped(DropReason::SpoofedSource) == 1);
+  CHECK(rig.vsm->granted_loi(kV1, kA) == levels({2, 4}));
+}

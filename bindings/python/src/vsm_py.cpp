@@ -88,7 +88,7 @@ struct PyCucs {
     udp = std::make_unique<vsm::UdpTransport>(uo);
     vsm::CucsClientConfig c;
     c.cucs_id = cucs_id;
-    c.vsm = vsm::Endpoint::parse(vsm_address);
+    c.vsm = vsm::Endpoint::resolve(vsm_address);
     if (c.vsm.port == 0) c.vsm.port = 4586;
     c.keepalive_interval_s = keepalive_interval_s;
     client = std::make_unique<vsm::CucsClient>(c, *udp);

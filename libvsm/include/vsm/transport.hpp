@@ -40,6 +40,13 @@ struct Endpoint {
   /// @return the endpoint.
   /// @throws vsm::Error naming the text when it is not a dotted IPv4 address with an optional port.
   static Endpoint parse(std::string_view text);
+  /// As parse(), and a host name in place of the dotted address ("localhost:4586"), resolved
+  /// to its first IPv4 address (getaddrinfo; may block on a name server). For user input
+  /// (command lines, files); wire data and tests use parse().
+  /// @param text "HOST:port" or "HOST" (port 0).
+  /// @return the endpoint.
+  /// @throws vsm::Error naming the text when the port is bad or the host does not resolve.
+  static Endpoint resolve(std::string_view text);
   /// @return "a.b.c.d:port".
   [[nodiscard]] std::string to_string() const;
   /// @return true for 224.0.0.0/4.

@@ -14,7 +14,7 @@
 /// Options (slot table):
 /// | option              | type     | default   | meaning                                         |
 /// |---------------------|----------|-----------|-------------------------------------------------|
-/// | bind_address        | string   | "0.0.0.0" | local IPv4 address to bind                      |
+/// | bind_address        | string   | "0.0.0.0" | local IPv4 address (or host name, e.g. localhost) to bind |
 /// | port                | uint16   | 4586      | local port (0 = any free port)                  |
 /// | multicast_groups    | strings  | none      | IPv4 groups joined for receiving                 |
 /// | multicast_interface | string   | "0.0.0.0" | interface address for joins and multicast sends  |

@@ -29,7 +29,10 @@
 ///   every addressed station; requests (#1000, #1200, #1401-#1403, mission download): LOI 2.
 ///   Anything else is refused, counted (RefusalReason), logged, and reaches no vehicle.
 /// - A CUCS is bound to the address it was first heard from. A datagram with its CUCS ID from
-///   another address is dropped (DropReason::SpoofedSource) unless the session has timed out.
+///   another address is dropped (DropReason::SpoofedSource) unless the session has timed out,
+///   or the CUCS has released it: a Relinquish with no level (from the bound address) that
+///   leaves it no session with any vehicle frees the binding, so a restarted CUCS with the same
+///   ID is heard at once from its new address (avsim-cucs sends it on exit).
 /// - A CUCS silent for longer than VsmConfig::cucs_timeout_s loses its session and whatever it
 ///   controlled; the vehicle hears it through VehicleInterface::on_link_loss(). Any message from
 ///   the CUCS (a Generic Information Request for message 0 is a pure keep-alive) refreshes it.
