@@ -24,7 +24,8 @@ foreach(f __init__.py __init__.pyi fdm.pyi sim.pyi vsm.pyi jsbsim.pyi py.typed c
 endforeach()
 
 if(AVSIM_BUILD_TESTS)
-  set(_py_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/package" "AVSIM_SOURCE_DIR=${Avsim_SOURCE_DIR}")
+  set(_py_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/package" "AVSIM_SOURCE_DIR=${Avsim_SOURCE_DIR}"
+      "AVSIM_BUILD_DIR=${PROJECT_BINARY_DIR}")
   if(AVSIM_BUILD_APPS)
     # avsim-vsm is defined later (apps/ comes after bindings/): resolved at generation.
     list(APPEND _py_env "AVSIM_VSM_EXE=$<TARGET_FILE:avsim-vsm>" "AVSIM_FDM_EXE=$<TARGET_FILE:avsim-fdm>")

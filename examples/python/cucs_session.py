@@ -12,6 +12,7 @@ Prints the telemetry and checks the numbers (exit 1 if something is off).
 """
 import argparse
 import math
+import os
 import pathlib
 import re
 import subprocess
@@ -21,6 +22,13 @@ from avsim import vsm
 
 R_EARTH_M = 6371000.0
 
+
+# The data folder: AVSIM_DATA_DIR, else the repository's data/ next to this script, so the
+# example runs from any folder.
+DEFAULT_DATA = pathlib.Path(os.environ.get("AVSIM_DATA_DIR") or pathlib.Path(__file__).resolve().parents[2] / "data")
+_BUILT_VSM = pathlib.Path(__file__).resolve().parents[2] / "build" / "apps" / "avsim-vsm" / "avsim-vsm"
+DEFAULT_VSM = (pathlib.Path(os.environ["AVSIM_VSM_EXE"]) if os.environ.get("AVSIM_VSM_EXE")
+               else _BUILT_VSM if _BUILT_VSM.exists() else None)
 
 def offset(lat_rad, lon_rad, north_m, east_m):
     return (lat_rad + north_m / R_EARTH_M,
@@ -55,9 +63,10 @@ def start_vsm(exe, data):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--avsim-vsm", type=pathlib.Path, help="the avsim-vsm executable to start")
+    ap.add_argument("--avsim-vsm", type=pathlib.Path, default=DEFAULT_VSM,
+                    help="the avsim-vsm executable to start (default: AVSIM_VSM_EXE, else the build tree's)")
     ap.add_argument("--vsm", help="address:port of a VSM already running (instead)")
-    ap.add_argument("--data", type=pathlib.Path, default=pathlib.Path("data"))
+    ap.add_argument("--data", type=pathlib.Path, default=DEFAULT_DATA)
     a = ap.parse_args()
     if not a.vsm and not a.avsim_vsm:
         ap.error("give --avsim-vsm EXE or --vsm ADDRESS:PORT")

@@ -11,6 +11,7 @@ The script checks the flight and exits 1 if something is off, so it doubles as a
 build/bindings/python/package.)
 """
 import argparse
+import os
 import math
 import pathlib
 import sys
@@ -23,6 +24,10 @@ import numpy as np  # noqa: E402
 
 from avsim import fdm, sim  # noqa: E402
 
+
+# The data folder: AVSIM_DATA_DIR, else the repository's data/ next to this script, so the
+# example runs from any folder.
+DEFAULT_DATA = pathlib.Path(os.environ.get("AVSIM_DATA_DIR") or pathlib.Path(__file__).resolve().parents[2] / "data")
 
 def build_mission(lat0_rad, lon0_rad):
     """A 1.8 km x 1.2 km box north-east of the start, flown clockwise; a photo at waypoint 2,
@@ -46,7 +51,7 @@ def build_mission(lat0_rad, lon0_rad):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--data", type=pathlib.Path, default=pathlib.Path("data"),
+    ap.add_argument("--data", type=pathlib.Path, default=DEFAULT_DATA,
                     help="avsim data folder (aircraft/, vehicles/)")
     ap.add_argument("--out", type=pathlib.Path, default=pathlib.Path("mission_track.png"))
     ap.add_argument("--fail-at", type=float, default=200.0, help="engine failure time [s]")
