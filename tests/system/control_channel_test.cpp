@@ -14,6 +14,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -236,4 +237,25 @@ TEST_CASE("avsim-vsm --control: pause freezes the vehicles and the time stamps, 
   vsm.wait(20);
   CHECK(vsm.status == 0);
   CHECK(slurp(vsm.out).find("(control: stop)") != std::string::npos);
+}
+
+TEST_CASE("avsim-vsm --console takes the same commands on standard input", "[system][control]") {
+  if (!fs::exists(vsm_exe())) FAIL("build the avsim-vsm target first (ctest builds it first)");
+  test_paths::ScratchDir dir{"avsim_console"};
+  const fs::path out = dir.path / "out";
+  const std::string scenario = (test_paths::source_dir() / "data" / "scenarios" / "default.json").string();
+  const std::string cmd = "printf 'pause\\nstep 5\\n# a comment\\n\\nbogus\\nstop\\n' | '" + vsm_exe().string() +
+                          "' '" + scenario + "' --port=0 --console --quiet --wall-limit=20 > '" + out.string() + "' 2>&1";
+  const int st = std::system(cmd.c_str());
+  REQUIRE(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 0);
+  const std::string text = slurp(out);
+  INFO(text);
+  std::smatch m;
+  REQUIRE(std::regex_search(text, m, std::regex("\nok paused at t=[0-9.]+ s frame=([0-9]+)\nok stepped 5 frame\\(s\\), "
+                                                "paused at t=[0-9.]+ s frame=([0-9]+)\nerror unknown command 'bogus' "
+                                                "\\(help lists them\\)\nok stopping at t=[0-9.]+ s frame=([0-9]+)\n")));
+  CHECK(std::stoi(m[2]) == std::stoi(m[1]) + 5);  // paused: nothing but the 5 frames
+  CHECK(m[3] == m[2]);
+  CHECK(text.find(" (control: stop)") != std::string::npos);
 }
