@@ -118,10 +118,11 @@ void ControlChannel::reply(const Client& c, const std::string& text) {
     std::cout << line << std::flush;
     return;
   }
-  // The client reads its replies; a client that does not is cut off when its buffer is full.
+  // The socket is non-blocking: a reply that does not fit the socket's send buffer (a client that
+  // stopped reading) is cut short rather than stalling the simulation.
   std::size_t done = 0;
   while (done < line.size()) {
-    const ssize_t n = ::send(c.fd, line.data() + done, line.size() - done, MSG_NOSIGNAL);
+    const ssize_t n = ::send(c.fd, line.data() + done, line.size() - done, MSG_NOSIGNAL | MSG_DONTWAIT);
     if (n <= 0) break;
     done += static_cast<std::size_t>(n);
   }
@@ -157,7 +158,8 @@ void ControlChannel::serve(Client& c, const Handler& handler) {
 
 void ControlChannel::service(const Handler& handler) {
   if (listen_fd_ >= 0) {
-    for (int fd; (fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC)) >= 0;) {
+    // Non-blocking: a client that stops reading its replies must not stall the simulation.
+    for (int fd; (fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK)) >= 0;) {
       Client c;
       c.fd = fd;
       clients_.push_back(c);
