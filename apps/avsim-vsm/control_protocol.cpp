@@ -68,6 +68,7 @@ const char* to_string(ControlVerb v) {
     case ControlVerb::Remove: return "remove";
     case ControlVerb::Record: return "record";
     case ControlVerb::RecordStop: return "record stop";
+    case ControlVerb::FlightGear: return "flightgear";
     case ControlVerb::Stop: return "stop";
     case ControlVerb::Close: return "close";
   }
@@ -78,7 +79,8 @@ std::string control_help() {
   return "commands: status | pause | resume | step N | speed X | fail VEHICLE KIND [ENGINE] | "
          "clear VEHICLE KIND | wind FROM_DEG SPEED_M_S | move VEHICLE LAT_DEG LON_DEG ALT_M "
          "[HEADING_DEG] | add VEHICLE AIRCRAFT LAT_DEG LON_DEG ALT_M SPEED_M_S HEADING_DEG | "
-         "add {JSON vehicle entry} | remove VEHICLE | record FILE.pcap | record stop | stop | "
+         "add {JSON vehicle entry} | remove VEHICLE | record FILE.pcap | record stop | "
+         "flightgear HOST:PORT [VEHICLE] | stop | "
          "close | help (docs/avsim-vsm.md)";
 }
 
@@ -176,6 +178,13 @@ std::optional<ControlCommand> parse_control_line(std::string_view line) {
     count(verb, w, 1, 1, "remove VEHICLE");
     c.verb = ControlVerb::Remove;
     c.vehicle = w[1];
+    return c;
+  }
+  if (verb == "flightgear") {
+    count(verb, w, 1, 2, "flightgear HOST:PORT [VEHICLE]");
+    c.verb = ControlVerb::FlightGear;
+    c.text = w[1];
+    if (w.size() == 3) c.vehicle = w[2];
     return c;
   }
   if (verb == "record") {

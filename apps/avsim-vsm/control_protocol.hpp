@@ -38,6 +38,7 @@ enum class ControlVerb {
   Remove,      ///< remove VEHICLE
   Record,      ///< record FILE.pcap: start recording every datagram (replaces a running one)
   RecordStop,  ///< record stop
+  FlightGear,  ///< flightgear HOST:PORT [VEHICLE]: send a vehicle to FlightGear from now on
   Stop,        ///< stop: end avsim-vsm as a signal would
   Close,       ///< close (or bye): end this connection only
 };
@@ -49,7 +50,7 @@ const char* to_string(ControlVerb v);
 struct ControlCommand {
   ControlVerb verb{ControlVerb::Help};
   std::string vehicle;                ///< scenario vehicle id (fail/clear/move/add/remove)
-  std::string text;                   ///< failure kind, aircraft name, JSON entry, or file
+  std::string text;                   ///< failure kind, aircraft name, JSON entry, file, or address
   std::uint64_t frames{0};            ///< step: 1 .. kMaxStepFrames
   double value{0.0};                  ///< speed factor [-]; wind direction from [deg]
   double wind_speed_m_s{0.0};         ///< wind: [0, 100]

@@ -336,6 +336,11 @@ std::string SimulationControl::execute(const ControlCommand& c, double wall_s, d
       if (r.empty()) throw ControlError("record stop: no recording in progress");
       return "ok recorded " + r;
     }
+    case ControlVerb::FlightGear: {
+      add_flightgear(avsim::parse_flightgear_address(c.text), c.vehicle);
+      return "ok sending " + flightgear_.back().vehicle + " to FlightGear at " + c.text + " (native-fdm, " +
+             fixed(flightgear_.back().options.rate_hz, 0) + " Hz)";
+    }
     case ControlVerb::Stop:
       stop_requested_ = true;
       return "ok stopping at " + at();

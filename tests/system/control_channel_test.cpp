@@ -232,6 +232,22 @@ TEST_CASE("avsim-vsm --control: pause freezes the vehicles and the time stamps, 
   CHECK(packets.size() >= 3);
   CHECK(rec.find("ok recorded " + std::to_string(packets.size()) + " datagrams") == 0);
 
+  // flightgear HOST:PORT VEHICLE: native-fdm packets (408 bytes, version 24) from now on.
+  vsm::UdpTransport fg{uo};
+  const std::string fg_at = fg.local_endpoint().to_string();
+  CHECK(link.ask("flightgear " + fg_at + " uav-0") == "ok sending uav-0 to FlightGear at " + fg_at + " (native-fdm, 30 Hz)");
+  CHECK(link.ask("flightgear " + fg_at + " nobody").rfind("error no vehicle 'nobody'", 0) == 0);
+  std::vector<std::vector<std::uint8_t>> fg_packets;
+  const auto fg_end = std::chrono::steady_clock::now() + std::chrono::milliseconds(600);
+  while (std::chrono::steady_clock::now() < fg_end) {
+    (void)fg.wait_readable(0.02);
+    fg.receive([&](std::span<const std::uint8_t> d, const vsm::Endpoint&) { fg_packets.emplace_back(d.begin(), d.end()); },
+               256);
+  }
+  REQUIRE(fg_packets.size() >= 10);  // 30 per simulated second at speed 2, over 0.6 s
+  CHECK(fg_packets.back().size() == 408);
+  CHECK(fg_packets.back()[3] == 24);
+
   CHECK(link.ask("bogus").rfind("error unknown command 'bogus'", 0) == 0);
   CHECK(link.ask("stop").rfind("ok stopping", 0) == 0);
   vsm.wait(20);

@@ -178,6 +178,10 @@ class Control:
         """Ends the recording; returns "N datagrams (in=A out=B) to PATH"."""
         return self.send("record stop")[len("recorded "):]
 
+    def flightgear(self, address, vehicle=None):
+        """Sends a vehicle (default the first) to FlightGear at "HOST:PORT" from now on."""
+        return self.send(f"flightgear {address}" + (f" {vehicle}" if vehicle else ""))
+
     def stop(self):
         """Ends avsim-vsm (as SIGTERM would)."""
         return self.send("stop")
