@@ -454,7 +454,7 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < world.size() && i < 4; ++i) {
         const auto& v = world.vehicle(i).vehicle();
         o << " | " << world.vehicle(i).id() << " " << avsim::to_string(v.mode())
-          << " alt=" << v.truth().altitude_msl_m << " tas=" << v.truth().true_airspeed_m_s
+          << " alt=" << v.truth().altitude_msl_m << "m tas=" << v.truth().true_airspeed_m_s << "m/s"
           << " wp=" << v.navigation_status().to_waypoint;
       }
       if (world.size() > 4) o << " | +" << world.size() - 4 << " more";

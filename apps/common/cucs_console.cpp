@@ -610,12 +610,12 @@ struct CucsConsole::Impl {
     if (const auto* m = v->get<vsm::VehicleOperatingModeReport>()) s << " mode=" << vsm::to_string(m->mode);
     if (const auto* i = v->get<vsm::InertialStates>()) {
       s.precision(5);
-      s << " lat=" << i->latitude_rad / kDeg << " lon=" << i->longitude_rad / kDeg;
+      s << " lat=" << i->latitude_rad / kDeg << "deg lon=" << i->longitude_rad / kDeg << "deg";
       s.precision(1);
       double hdg = std::fmod(i->heading_rad / kDeg + 360.0, 360.0);
-      s << " alt=" << i->altitude_m << " hdg=" << hdg;
+      s << " alt=" << i->altitude_m << "m hdg=" << hdg << "deg";
     }
-    if (const auto* a = v->get<vsm::AirAndGroundRelativeStates>()) s << " tas=" << a->true_airspeed_m_s;
+    if (const auto* a = v->get<vsm::AirAndGroundRelativeStates>()) s << " tas=" << a->true_airspeed_m_s << "m/s";
     if (const auto* w = v->get<vsm::FromToNextWaypointStates>()) {
       s << " from=" << w->from.waypoint_number << " to=" << w->to.waypoint_number;
     }
