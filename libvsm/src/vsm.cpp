@@ -175,6 +175,8 @@ struct Vsm::Impl {
   // Scheduling cache: poll() scans sessions only when schedule_dirty or now >= next_work_s.
   bool schedule_dirty{true};
   double next_work_s{0.0};
+  std::optional<double> fixed_time_stamp_s;  // set_fixed_time_stamp()
+  std::vector<std::uint32_t> releasing;      // CUCS that relinquished all in this datagram
 
   Impl(const VsmConfig& c, Transport& t) : cfg(c), transport(&t) {
     std::string why;
@@ -278,7 +280,7 @@ struct Vsm::Impl {
             const Message& m, Binding* budget = nullptr) {
     std::array<std::uint8_t, kFrameBytes> frame;
     Header h;
-    h.time_s = now_s;
+    h.time_s = fixed_time_stamp_s ? *fixed_time_stamp_s : now_s;
     h.vehicle_id = vehicle_id;
     h.cucs_id = cucs_id;
     std::uint32_t& counter = budget ? budget->instance[m.index()] : instance[m.index()];
@@ -495,6 +497,7 @@ struct Vsm::Impl {
         it->second.granted = LoiSet{};
         emit_to_cucs(cucs, ve.identity.vehicle_id, auth_response(ve, cucs, false));
         close_session(ve, it);
+        releasing.push_back(cucs);  // its binding may be freed at the end of this datagram
         return true;
       }
       recompute_grant(ve, cucs, it->second, true);
@@ -1393,6 +1396,23 @@ struct Vsm::Impl {
                              handle_frame(h, m, from);
                            });
     flush_all();
+    release_idle_bindings();
+  }
+
+  // Restart policy: a CUCS that has relinquished every level of every vehicle (a Relinquish
+  // with no level, as avsim-cucs sends on exit) frees its address binding, so that the same
+  // CUCS ID may come back at once from another address (a restarted avsim-cucs on a new port)
+  // instead of being dropped as SpoofedSource until cucs_timeout_s. Only a datagram from the
+  // bound address can relinquish, so the guard against other addresses is unchanged while a
+  // session lives.
+  void release_idle_bindings() {
+    for (const std::uint32_t cucs : releasing) {
+      bool idle = true;
+      for (const auto& [id, v] : vehicles) idle = idle && v.sessions.count(cucs) == 0;
+      auto b = bindings.find(cucs);
+      if (idle && b != bindings.end() && !b->second.permanent) erase_binding(b);
+    }
+    releasing.clear();
   }
 
   // ---- periodic -------------------------------------------------------------------------
@@ -1651,6 +1671,19 @@ void Vsm::add_vehicle(VehicleInterface& vehicle, VehicleConfig config) {
   e.config = std::move(config);
   impl_->vehicles.emplace(id, std::move(e));
   impl_->schedule_dirty = true;
+}
+
+bool Vsm::remove_vehicle(std::uint32_t vehicle_id) {
+  auto it = impl_->vehicles.find(vehicle_id);
+  if (it == impl_->vehicles.end()) return false;
+  impl_->sessions_open -= std::min(impl_->sessions_open, it->second.sessions.size());
+  impl_->vehicles.erase(it);
+  impl_->schedule_dirty = true;
+  return true;
+}
+
+void Vsm::set_fixed_time_stamp(std::optional<double> time_stamp_unix_s) {
+  impl_->fixed_time_stamp_s = time_stamp_unix_s;
 }
 
 void Vsm::handle_datagram(std::span<const std::uint8_t> datagram, const Endpoint& from,

@@ -5,7 +5,7 @@ from typing import Any, Callable, Dict, List, Optional, Tuple, Union, overload
 
 import numpy
 
-from . import fdm, vsm
+from . import fdm, vsm, jsbsim
 
 class ActionEvent:
     """A payload/airframe/vehicle-specific action that came due."""
@@ -202,6 +202,16 @@ class FlightDirectorCommand:
     def vertical_speed_m_s(self) -> float: ...
     @vertical_speed_m_s.setter
     def vertical_speed_m_s(self, value: float) -> None: ...
+
+class FlightGearOutput:
+    """A 3D view of one vehicle: its state sent to FlightGear as native-fdm packets (FGNetFDM v24) over UDP, by libfdm's FLIGHTGEAR output. Call update() after each World.step(); FlightGear started with ``fgfs --native-fdm=socket,in,30,,5500,udp --fdm=external`` shows the vehicle."""
+    def __init__(self: FlightGearOutput, world: World, vehicle: object = 0, address: str = '127.0.0.1:5500', rate_hz: float = 30.0) -> None: ...
+    @property
+    def packets_sent(self) -> int: ...
+    def send_now(self: FlightGearOutput) -> None: ...
+    def update(self: FlightGearOutput) -> bool: ...
+    @property
+    def vehicle_id(self) -> str: ...
 
 class FlightMode:
     """Autopilot mode of a vehicle."""

@@ -30,7 +30,10 @@
 ///   Caution alert "PAYLOAD STATION n DOES NOT EXIST", warning ID 4500 + n); requests (#1000, #1200, #1401-#1403, mission download): LOI 2.
 ///   Anything else is refused, counted (RefusalReason), logged, and reaches no vehicle.
 /// - A CUCS is bound to the address it was first heard from. A datagram with its CUCS ID from
-///   another address is dropped (DropReason::SpoofedSource) unless the session has timed out.
+///   another address is dropped (DropReason::SpoofedSource) unless the session has timed out,
+///   or the CUCS has released it: a Relinquish with no level (from the bound address) that
+///   leaves it no session with any vehicle frees the binding, so a restarted CUCS with the same
+///   ID is heard at once from its new address (avsim-cucs sends it on exit).
 /// - A CUCS silent for longer than VsmConfig::cucs_timeout_s loses its session and whatever it
 ///   controlled; the vehicle hears it through VehicleInterface::on_link_loss(). Any message from
 ///   the CUCS (a Generic Information Request for message 0 is a pure keep-alive) refreshes it.
@@ -292,6 +295,18 @@ class Vsm {
   /// @throws vsm::Error when its ID is 0, broadcast or already present, or a rate is negative,
   ///         not finite or above VsmConfig::max_rate_hz.
   void add_vehicle(VehicleInterface& vehicle, VehicleConfig config);
+  /// Take a vehicle from behind this VSM: its sessions (and any control or static monitor of
+  /// it) end without a message, its incoming mission is dropped; nothing of it is sent again.
+  /// The vehicle object may be destroyed after this call.
+  /// @param vehicle_id its STANAG Vehicle ID.
+  /// @return false (and nothing changed) when no vehicle has that ID.
+  bool remove_vehicle(std::uint32_t vehicle_id);
+
+  /// Freeze the time stamp of the frames sent (e.g. while the simulation behind is paused):
+  /// while set, every frame carries `time_stamp_unix_s` instead of the time given to
+  /// service()/poll(); timeouts and rates still run on that time. nullopt returns to it.
+  /// @param time_stamp_unix_s Unix time [s], or nullopt.
+  void set_fixed_time_stamp(std::optional<double> time_stamp_unix_s);
 
   /// Handle one received datagram (untrusted). Never throws.
   /// @param datagram its bytes.
