@@ -148,6 +148,26 @@ def readme_commands():
     return cmds
 
 
+def run_campaign_command(line, words, tmp_path):
+    """The README's campaign command as written (a local Dask cluster), with 4 runs instead of its
+    20 and the output files in tmp_path; then the results file it wrote is read back."""
+    args = words[4:]
+    out = tmp_path / "results.csv"
+    for flag, value in (("--runs", "4"), ("-o", str(out)), ("--plots", str(tmp_path / "plots"))):
+        if flag in args:
+            args[args.index(flag) + 1] = value
+    env = child_env()
+    env["PYTHONPATH"] = os.pathsep.join([str(BUILD / "bindings" / "python" / "package"), env["PYTHONPATH"]])
+    r = subprocess.run([sys.executable, "-m", "avsim.campaign"] + args, cwd=SOURCE_DIR, env=env,
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, f"README.md:{line}: {' '.join(words)}\n{r.stdout[-1000:]}{r.stderr[-2000:]}"
+    rows = out.read_text().splitlines()
+    header = rows[0].split(",")
+    assert len(rows) == 5 and "run" in header and "status" in header, rows[:2]
+    assert all(row.split(",")[header.index("status")] == "ok" for row in rows[1:]), rows
+    assert (tmp_path / "plots").is_dir() and any((tmp_path / "plots").iterdir())
+
+
 def test_every_readme_command_runs_or_is_covered(tmp_path):
     ran = 0
     for line, cmd in readme_commands():
@@ -155,6 +175,10 @@ def test_every_readme_command_runs_or_is_covered(tmp_path):
         if covered:
             continue
         words = shlex.split(cmd)
+        if words[0].startswith("PYTHONPATH=") and words[1:4] == ["/usr/bin/python3", "-m", "avsim.campaign"]:
+            run_campaign_command(line, words, tmp_path)
+            ran += 1
+            continue
         assert words[0].startswith("build/apps/"), f"README.md:{line}: '{cmd}' is neither run here nor covered"
         exe = app(pathlib.Path(words[0]).name)
         args = [a.replace("--root=data", f"--root={SOURCE_DIR / 'data'}") for a in words[1:]]
