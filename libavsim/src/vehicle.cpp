@@ -11,6 +11,7 @@
 #include "fdm/error.hpp"
 #include "fdm/units.hpp"
 #include "guidance.hpp"
+#include "launch.hpp"
 
 namespace avsim {
 
@@ -166,6 +167,10 @@ struct Vehicle::Impl {
   double derate_timer_s{0.0};
   double recover_timer_s{0.0};
 
+  // --- launch (launch.cpp) ------------------------------------------------------
+  internal::LaunchRun launch;
+  internal::LaunchControls launch_controls;
+
   Impl(std::shared_ptr<const fdm::AircraftDefinition> aircraft, const VehicleConfig& c,
        const fdm::InitialConditions& ic);
 
@@ -203,6 +208,11 @@ struct Vehicle::Impl {
   LateralDemand glide_lateral();
   void clear_route_report();
   void resume_route();
+  void derive_in_flight();
+  bool launch_step(double dt, internal::LaunchDemand& d);
+  void finish_launch(const internal::LaunchDemand& d);
+  void apply_launch_surfaces(const internal::LaunchDemand& d, double& elev, double& rud,
+                             double sched, double q_err);
 };
 
 // ----------------------------------------------------------------------------------------------
@@ -249,10 +259,71 @@ Vehicle::Impl::Impl(std::shared_ptr<const fdm::AircraftDefinition> aircraft,
   }
   if (cfg.trim_on_start) model.trim(cfg.trim_mode);
   frame = internal::LocalFrame(model.state().latitude_geod_rad, model.state().longitude_rad);
-  derive();
+  launch_controls.aileron = p_ail;
+  launch_controls.elevator = p_elev;
+  launch_controls.rudder = p_rud;
+  launch_controls.throttle = p_thr;
+  launch_controls.steer = model.find_property("fcs/steer-cmd-norm");
+  launch_controls.brake[0] = model.find_property("fcs/left-brake-cmd-norm");
+  launch_controls.brake[1] = model.find_property("fcs/right-brake-cmd-norm");
+  launch_controls.brake[2] = model.find_property("fcs/center-brake-cmd-norm");
+  launch_controls.wow = model.find_property("gear/wow");
+  // At rest (a parked start, on or just above its gear): the gains are measured on a copy
+  // trimmed in flight.
+  const bool at_rest = !cfg.trim_on_start && model.state().true_airspeed_m_s < 1.0 &&
+                       model.state().ground_speed_m_s < 1.0;
+  if (at_rest) derive_in_flight();
+  else derive();
+  launch_controls.sign_ail = sign_ail;
+  launch_controls.sign_elev = sign_elev;
+  launch_controls.sign_rud = sign_rud;
   update_navigation();
   hold_present();
   refresh_status();
+}
+
+void Vehicle::Impl::derive_in_flight() {
+  // The gains and trim values of a vehicle at rest on the ground: measured on the same aircraft
+  // trimmed in level flight 300 m above the ground at 1.5 times its stall speed (1.3, 1.8 and
+  // 2.2 times if that does not trim); the vehicle itself stays where it is.
+  const fdm::Model ground = model;
+  const fdm::ModelState& s = ground.state();
+  const double stall = pick(cfg.envelope.stall_speed_eas_m_s,
+                            std::sqrt(2.0 * s.mass_kg * kG /
+                                      (kRho0 * std::max(1e-6, model.definition().wing_area_m2()) *
+                                       cfg.envelope.cl_max)));
+  bool trimmed = false;
+  for (double factor : {1.5, 1.3, 1.8, 2.2}) {
+    fdm::InitialConditions ic;
+    ic.latitude_geod_rad = s.latitude_geod_rad;
+    ic.longitude_rad = s.longitude_rad;
+    ic.terrain_elevation_m = ground.terrain_elevation_m();
+    ic.altitude_msl_m = s.altitude_msl_m + 300.0;
+    ic.calibrated_airspeed_m_s = factor * stall;
+    ic.psi_rad = s.psi_rad;
+    ic.gamma_rad = 0.0;
+    ic.running_engines = {-1};
+    try {
+      model.set_initial_conditions(ic);
+      if (cfg.set_mixture_rich) {
+        for (auto m : p_mix) model.set_property(m, 1.0);
+      }
+      model.trim(cfg.trim_mode);
+      trimmed = true;
+      break;
+    } catch (const std::exception&) {
+    }
+  }
+  if (!trimmed) {
+    spdlog::warn("avsim vehicle '{}': parked start: the aircraft could not be trimmed in flight "
+                 "for its gains; they are measured at rest", cfg.name);
+    model = ground;
+  }
+  const NavigationSolution saved_nav = nav;
+  update_navigation();
+  derive();
+  model = ground;
+  nav = saved_nav;
 }
 
 Probe Vehicle::Impl::probe() const {
@@ -484,6 +555,9 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   if (mode == FlightMode::Waypoint && !glide_steers) waypoint_tick(dt);
   if (mode == FlightMode::Loiter && !glide_steers) loiter_tick(dt);
   if (mode == FlightMode::Manual) return;
+  internal::LaunchDemand launch_d;
+  const bool launching = mode == FlightMode::Launch;
+  if (launching && !launch_step(dt, launch_d)) return;  // on the ground roll: the launch flies
   // Engine-out: every engine stopped starts the glide; an engine running again ends it.
   if (cfg.engine_out.enabled) {
     const bool stopped = engines_stopped();
@@ -627,7 +701,7 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   const double ste_dot = hdot + V * vdot / kG;
   status.underspeed = V < v_min * 0.97 || V > v_max * 1.03;
   // Speed weight in the balance: 2 = pitch flies speed only (underspeed, engine-out glide).
-  const double ws = (status.underspeed || glide.active) ? 2.0 : 1.0;
+  const double ws = (status.underspeed || glide.active || launching) ? 2.0 : 1.0;
   const double seb_dot_dem = (2.0 - ws) * hdot_dem - ws * V * vdot_dem / kG;
   const double seb_dot = (2.0 - ws) * hdot - ws * V * vdot / kG;
 
@@ -644,6 +718,12 @@ void Vehicle::Impl::autopilot_tick(double dt) {
       i_thr = clampd(i_thr + g.throttle_integral_gain_1_m * ste_err * dt, -1.0, 1.0);
     }
     thr = clampd(trim_thr + thr_gain * (ste_dot_dem + 0.5 * ste_err) + i_thr, 0.0, throttle_limit);
+  }
+  if (launching && !glide.active) {
+    // Take-off throttle all through the climb-out; the integrator follows it so that the energy
+    // control takes over without a jump.
+    thr = std::min(launch_d.throttle, throttle_limit);
+    i_thr = clampd(thr - trim_thr - thr_gain * (ste_dot_dem + 0.5 * ste_err), -1.0, 1.0);
   }
   // Derate detection: at full available throttle, at or below the trim speed, wings nearly
   // level, and still losing total energy: the engines cannot hold level flight.
@@ -672,6 +752,13 @@ void Vehicle::Impl::autopilot_tick(double dt) {
     i_seb = clampd(i_seb + g.pitch_energy_integral_1_s * seb_err / V * dt, -0.35, 0.35);
   }
   theta_dem = theta_ff + i_seb + (seb_dot_dem + g.pitch_energy_gain * seb_err) / V;
+  if (launching && launch_d.hold_pitch) {
+    // Rotation, attitude hold, climb at the climb speed: the energy integrator follows so that
+    // the energy control takes over without a jump.
+    i_seb = clampd(launch_d.pitch_rad - theta_ff - (seb_dot_dem + g.pitch_energy_gain * seb_err) / V,
+                   -0.35, 0.35);
+    theta_dem = launch_d.pitch_rad;
+  }
   status.pitch_limited = theta_dem > l.max_pitch_rad || theta_dem < l.min_pitch_rad;
   theta_dem = clampd(theta_dem, l.min_pitch_rad, l.max_pitch_rad);
 
@@ -702,15 +789,16 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   if (std::abs(theta_err) < 5.0 * fdm::units::kDegToRad) i_pitch += theta_err * dt;
   i_pitch = clampd(i_pitch, -0.5 / std::max(1e-6, g.pitch_integral_gain),
                    0.5 / std::max(1e-6, g.pitch_integral_gain));
-  const double elev = clampd(
+  double elev = clampd(
       trim_elev - sign_elev * sched * (g.pitch_rate_gain_s * (q_dem - q) + g.pitch_integral_gain * i_pitch),
       -1.0, 1.0);
   // Yaw: damp the yaw rate towards the coordinated value and null the sideslip.
   const double r_coord = kG / V * sphi * std::cos(nav.theta_rad);
-  const double rud = clampd(trim_rud + sign_rud * sched * (g.yaw_rate_gain_s * (r - r_coord) -
+  double rud = clampd(trim_rud + sign_rud * sched * (g.yaw_rate_gain_s * (r - r_coord) -
                                                 g.sideslip_gain * nav.beta_rad),
                             -1.0, 1.0);
 
+  if (launching) apply_launch_surfaces(launch_d, elev, rud, sched, q_dem - q);
   model.set_property(p_ail, ail);
   model.set_property(p_elev, elev);
   model.set_property(p_rud, rud);
@@ -779,6 +867,7 @@ void Vehicle::Impl::report_lateral(const LateralDemand& eff) {
 void Vehicle::Impl::refresh_status() {
   // The demands of the mode just commanded (or of the start), before the first autopilot step
   // runs: what the autopilot will hold. The next step overwrites them with its own.
+  if (mode != FlightMode::Launch && launch.active()) launch.release(model);  // commanded away
   const bool glide_steers = glide.active && glide.steer;
   if (mode == FlightMode::Waypoint && !glide_steers) waypoint_tick(0.0);
   if (mode == FlightMode::Loiter && !glide_steers) loiter_tick(0.0);
@@ -815,6 +904,69 @@ void Vehicle::Impl::refresh_status() {
   status.throttle_cmd_norm = model.property(p_thr[0]);
   status.throttle_limit_norm = throttle_limit;
   status.engine_out = glide.active;
+}
+
+// ----------------------------------------------------------------------------------------------
+// Launch (the logic is in launch.cpp)
+
+bool Vehicle::Impl::launch_step(double dt, internal::LaunchDemand& d) {
+  d = launch.tick(dt, model, nav, ne, engines_stopped());
+  if (d.stopped) {
+    mode = FlightMode::Manual;
+    return false;
+  }
+  if (d.direct) return false;
+  if (d.finished) {
+    finish_launch(d);
+    return true;
+  }
+  // Climb on the runway centreline (extended) at the climb speed to the launch altitude.
+  const Vec2 t = internal::unit_from_bearing(d.line_course_rad);
+  const double e = (ne - d.line_origin).dot(internal::right_of(t));
+  lat.kind = LateralDemand::Kind::Accel;
+  lat.value = internal::l1_lateral_accel(t, e, vel_ne, guidance_l1_m(), 0.0, &lat.course);
+  nstat.cross_track_m = e;
+  alt = AltitudeChannel{};
+  alt.value_m = d.altitude_msl_m;
+  spd.type = SpeedType::IndicatedAirspeed;
+  spd.value_m_s = d.speed_eas_m_s;
+  return true;
+}
+
+void Vehicle::Impl::apply_launch_surfaces(const internal::LaunchDemand& d, double& elev,
+                                          double& rud, double sched, double q_err) {
+  if (!std::isnan(d.elevator_norm)) {
+    elev = d.elevator_norm;
+    // The pitch integrator follows, so that the pitch loop takes over the rotation's elevator.
+    const AutopilotGains& g = cfg.gains;
+    const double ki = std::max(1e-6, g.pitch_integral_gain);
+    i_pitch = clampd(((trim_elev - elev) / (sign_elev * sched) - g.pitch_rate_gain_s * q_err) / ki,
+                     -0.5 / ki, 0.5 / ki);
+  }
+  if (!std::isnan(d.rudder_norm)) rud = d.rudder_norm;
+}
+
+void Vehicle::Impl::finish_launch(const internal::LaunchDemand& d) {
+  launch.release(model);
+  const int next = launch.status().next_waypoint;
+  if (next > 0 && has_mission) {
+    if (auto loc = mission.find(next)) {
+      begin_leg(loc->route_index, loc->waypoint_index, ne, 0);
+      mode = FlightMode::Waypoint;
+      return;
+    }
+  }
+  hold_present();
+  mode = FlightMode::FlightDirector;
+  alt.value_m = d.altitude_msl_m;
+  fd.altitude_m = d.altitude_msl_m;
+  lat.kind = LateralDemand::Kind::Heading;
+  lat.value = d.line_course_rad;
+  fd.heading_rad = wrap_2pi(d.line_course_rad);
+  spd.type = SpeedType::IndicatedAirspeed;  // the climb speed
+  spd.value_m_s = d.speed_eas_m_s;
+  fd.speed_type = SpeedType::IndicatedAirspeed;
+  fd.speed_m_s = d.speed_eas_m_s;
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -1464,6 +1616,9 @@ CommandResult Vehicle::command_mode(FlightMode mode) {
       }
       return r;
     }
+    case FlightMode::Launch:
+      m.last_error = "command_mode: Launch is entered with command_launch() (runway or catapult)";
+      return CommandResult::Invalid;
     case FlightMode::Waypoint:
       if (!m.has_mission || m.route < 0) return CommandResult::NoMission;
       m.update_navigation();
@@ -1613,6 +1768,57 @@ CommandResult Vehicle::command_loiter(const LoiterPattern& pattern) {
     m.glide.steer = false;
   }
   return r;
+}
+
+CommandResult Vehicle::command_launch(const Runway* runway, int next_waypoint) {
+  Impl& m = *impl_;
+  const StatusRefresh refresh{m};
+  if (!m.cfg.autopilot_engaged) {
+    m.last_error = "launch: the autopilot is not engaged (VehicleConfig::autopilot_engaged)";
+    return CommandResult::Invalid;
+  }
+  if (m.p_running.empty() || m.engines_stopped()) {
+    m.last_error = "launch: no engine is running (start the engine first)";
+    return CommandResult::Invalid;
+  }
+  if (next_waypoint < 0 || (next_waypoint > 0 && !(m.has_mission && m.mission.find(next_waypoint)))) {
+    m.last_error = "launch: next waypoint " + std::to_string(next_waypoint) + " is not in the mission";
+    return CommandResult::UnknownWaypoint;
+  }
+  m.update_navigation();
+  const std::string err =
+      m.launch.start(m.model, m.nav, m.frame, m.ne, runway, m.cfg.launch, m.launch_controls,
+                     m.stall_eas, m.model.terrain_elevation_m(), next_waypoint);
+  if (!err.empty()) {
+    m.last_error = "launch: " + err;
+    return CommandResult::Invalid;
+  }
+  m.mode = FlightMode::Launch;
+  m.clear_route_report();
+  m.glide.steer = false;
+  m.i_seb = m.i_thr = m.i_pitch = m.i_roll = 0.0;
+  return CommandResult::Accepted;
+}
+
+CommandResult Vehicle::abort_launch() {
+  Impl& m = *impl_;
+  const StatusRefresh refresh{m};
+  if (m.mode != FlightMode::Launch || !m.launch.abort(m.model, "take-off aborted on command")) {
+    m.last_error = std::string("abort_launch: no launch that can be aborted (phase ") +
+                   to_string(m.launch.status().phase) + "; after rotation the take-off continues)";
+    return CommandResult::Invalid;
+  }
+  m.mode = FlightMode::Manual;
+  return CommandResult::Accepted;
+}
+
+const LaunchStatus& Vehicle::launch_status() const { return impl_->launch.status(); }
+
+void Vehicle::set_brakes(double norm) {
+  if (!std::isfinite(norm)) return;
+  for (auto b : impl_->launch_controls.brake) {
+    if (b != fdm::kNoProperty) impl_->model.set_property(b, clampd(norm, 0.0, 1.0));
+  }
 }
 
 const AutopilotStatus& Vehicle::autopilot_status() const { return impl_->status; }

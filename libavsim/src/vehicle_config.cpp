@@ -101,6 +101,44 @@ std::string VehicleConfig::validate() const {
   if (!(std::isfinite(default_loiter_radius_m) && default_loiter_radius_m >= 0)) {
     fail("default_loiter_radius_m", default_loiter_radius_m, ">= 0 m");
   }
+  const LaunchOptions& lo = launch;
+  if (!derivable_in(lo.rotation_speed_eas_m_s, 1.0, 300.0)) {
+    fail("launch.rotation_speed_eas_m_s", lo.rotation_speed_eas_m_s, "NaN or in [1, 300] m/s");
+  }
+  if (!derivable_in(lo.climb_speed_eas_m_s, 1.0, 300.0)) {
+    fail("launch.climb_speed_eas_m_s", lo.climb_speed_eas_m_s, "NaN or in [1, 300] m/s");
+  }
+  if (!(lo.rotation_pitch_rad > 0.0 && lo.rotation_pitch_rad <= 25.0 * fdm::units::kDegToRad)) {
+    fail("launch.rotation_pitch_rad", lo.rotation_pitch_rad, "in (0, 25 deg]");
+  }
+  if (!(lo.rotation_rate_rad_s > 0.0 && lo.rotation_rate_rad_s <= 20.0 * fdm::units::kDegToRad)) {
+    fail("launch.rotation_rate_rad_s", lo.rotation_rate_rad_s, "in (0, 20 deg/s]");
+  }
+  if (!(lo.climb_altitude_agl_m >= 10.0 && lo.climb_altitude_agl_m <= 3000.0)) {
+    fail("launch.climb_altitude_agl_m", lo.climb_altitude_agl_m, "in [10, 3000] m");
+  }
+  if (!(lo.takeoff_throttle > 0.0 && lo.takeoff_throttle <= 1.0)) {
+    fail("launch.takeoff_throttle", lo.takeoff_throttle, "in (0, 1]");
+  }
+  if (!(lo.steering_gain >= 0.0 && lo.steering_gain <= 100.0)) {
+    fail("launch.steering_gain", lo.steering_gain, "in [0, 100] per rad");
+  }
+  if (!(lo.centreline_gain_1_m >= 0.0 && lo.centreline_gain_1_m <= 1.0)) {
+    fail("launch.centreline_gain_1_m", lo.centreline_gain_1_m, "in [0, 1] per m");
+  }
+  if (!(lo.catapult_pitch_rad >= 0.0 && lo.catapult_pitch_rad <= 30.0 * fdm::units::kDegToRad)) {
+    fail("launch.catapult_pitch_rad", lo.catapult_pitch_rad, "in [0, 30 deg]");
+  }
+  if (lo.method == LaunchMethod::Catapult) {
+    if (!(lo.catapult_speed_m_s > 0.0 && lo.catapult_speed_m_s <= 200.0)) {
+      fail("launch.catapult_speed_m_s", lo.catapult_speed_m_s, "in (0, 200] m/s for a catapult");
+    }
+    if (!(lo.catapult_stroke_m > 0.0 && lo.catapult_stroke_m <= 500.0)) {
+      fail("launch.catapult_stroke_m", lo.catapult_stroke_m, "in (0, 500] m for a catapult");
+    }
+  } else if (!(std::isfinite(lo.catapult_speed_m_s) && std::isfinite(lo.catapult_stroke_m))) {
+    fail("launch.catapult_speed_m_s", lo.catapult_speed_m_s, "finite");
+  }
   const EngineOutOptions& eo = engine_out;
   if (!derivable_in(eo.best_glide_speed_eas_m_s, 1.0, 300.0)) {
     fail("engine_out.best_glide_speed_eas_m_s", eo.best_glide_speed_eas_m_s,
@@ -279,6 +317,27 @@ VehicleConfig load_vehicle_config(const std::filesystem::path& file) {
                     {"detect_derate", flag(eo.detect_derate)},
                     {"derate_detection_s", req(eo.derate_detection_s)},
                     {"derate_energy_rate_m_s", req(eo.derate_energy_rate_m_s)}});
+        }},
+       {"launch", [&](const json& v, const std::string& k) {
+          LaunchOptions& lo = c.launch;
+          r.object(v, k,
+                   {{"method",
+                     [&](const json& x, const std::string& key) {
+                       if (x == "runway") lo.method = LaunchMethod::Runway;
+                       else if (x == "catapult") lo.method = LaunchMethod::Catapult;
+                       else r.fail(key, "must be \"runway\" or \"catapult\", got " + x.dump());
+                     }},
+                    {"rotation_speed_eas_m_s", num(lo.rotation_speed_eas_m_s)},
+                    {"rotation_pitch_deg", req(lo.rotation_pitch_rad, d)},
+                    {"rotation_rate_deg_s", req(lo.rotation_rate_rad_s, d)},
+                    {"climb_speed_eas_m_s", num(lo.climb_speed_eas_m_s)},
+                    {"climb_altitude_agl_m", req(lo.climb_altitude_agl_m)},
+                    {"takeoff_throttle", req(lo.takeoff_throttle)},
+                    {"steering_gain", req(lo.steering_gain)},
+                    {"centreline_gain_1_m", req(lo.centreline_gain_1_m)},
+                    {"catapult_speed_m_s", req(lo.catapult_speed_m_s)},
+                    {"catapult_stroke_m", req(lo.catapult_stroke_m)},
+                    {"catapult_pitch_deg", req(lo.catapult_pitch_rad, d)}});
         }}});
   std::string err = c.validate();
   if (!err.empty()) throw Error(file.string() + ": " + err);

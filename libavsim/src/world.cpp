@@ -135,9 +135,9 @@ std::string VehicleSetup::validate() const {
     s << who << "idle_throttle = " << idle_throttle << " must be in [0, 1]";
     return s.str();
   }
-  if (parked && (mission || loiter || flight_director)) {
-    s << who << "parked: a parked vehicle cannot start on a mission, loiter or flight director "
-      << "command (take-off is not modelled yet)";
+  if (parked && (loiter || flight_director)) {
+    s << who << "parked: a parked vehicle cannot start in a loiter or on a flight director "
+      << "command (it takes off with Vehicle::command_launch(); a mission is loaded, not started)";
     return s.str();
   }
   for (std::size_t i = 0; i < failures.size(); ++i) {
@@ -254,6 +254,7 @@ SimulatedVehicle::SimulatedVehicle(const VehicleSetup& setup, std::uint64_t worl
       throw Error(who + "mission refused: " + vehicle_.last_command_error());
     }
     int wp = setup_.start_waypoint;
+    if (setup_.parked) wp = -1;  // on the ground: the mission is flown after the launch
     if (wp == 0) {
       for (const auto& r : setup_.mission->routes) {
         if (!r.waypoints.empty()) {
@@ -337,6 +338,12 @@ void SimulatedVehicle::step(double dt_s) {
     events_.clear();
     injector_.poll(t, events_);
     for (const auto& e : events_) apply(e);
+  }
+  if (setup_.terrain) {
+    // The wheels' ground is the terrain under the vehicle (flat or from the elevation file).
+    const fdm::ModelState& t = vehicle_.truth();
+    vehicle_.model().set_terrain_elevation_m(
+        setup_.terrain->elevation_m(t.latitude_geod_rad, t.longitude_rad));
   }
   vehicle_.step(dt_s);
   update_systems(dt_s);
@@ -507,6 +514,7 @@ void SimulatedVehicle::end_return_home() {
       (void)vehicle_.command_flight_director(fd_before_link_loss_);
       break;
     case FlightMode::Manual: (void)vehicle_.command_mode(FlightMode::Manual); break;
+    case FlightMode::Launch: break;  // link lost during a launch: the launch carries on
   }
 }
 
@@ -623,9 +631,26 @@ void SimulatedVehicle::update_systems(double dt_s) {
                   ground_m, t.ground_speed_m_s, t.velocity_ned_m_s.z(), t.time_s);
     health_.set(Subsystem::Mechanical, HealthState::Failed, m.diverged() ? "flight model diverged" : text);
   }
+  // Launch: an abort or a failed launch is reported once (a #1100 alert through the health).
+  const LaunchStatus& ls = vehicle_.launch_status();
+  const LaunchPhase launch_phase = ls.phase;
+  if (launch_phase != last_launch_phase_) {
+    if (launch_phase == LaunchPhase::Aborted) {
+      health_.set(Subsystem::Vsm, HealthState::Warning, ls.message);
+    } else if (launch_phase == LaunchPhase::Failed) {
+      health_.set(Subsystem::Vsm, HealthState::Emergency, ls.message);
+    } else if (launch_phase == LaunchPhase::GroundRoll || launch_phase == LaunchPhase::Catapult) {
+      health_.clear(Subsystem::Vsm);
+    }
+    last_launch_phase_ = launch_phase;
+  }
   // Phase.
   if (systems_.on_ground) {
     systems_.phase = VehiclePhase::Landed;
+  } else if (launch_phase == LaunchPhase::Aborted || launch_phase == LaunchPhase::Failed) {
+    systems_.phase = VehiclePhase::LaunchAbort;
+  } else if (!airborne_ && vehicle_.mode() == FlightMode::Launch) {
+    systems_.phase = VehiclePhase::Flight;  // the ground roll or the catapult stroke
   } else if (!airborne_) {
     systems_.phase = vehicle_.time_s() < setup_.power_up_s ? VehiclePhase::PowerUp
                      : systems_.engine_running            ? VehiclePhase::PreLaunch

@@ -197,6 +197,7 @@ vsm::FlightPathControlMode to_vsm_mode(avsim::FlightMode mode) {
     case avsim::FlightMode::FlightDirector: return vsm::FlightPathControlMode::FlightDirector;
     case avsim::FlightMode::Waypoint: return vsm::FlightPathControlMode::Waypoint;
     case avsim::FlightMode::Loiter: return vsm::FlightPathControlMode::Loiter;
+    case avsim::FlightMode::Launch: return vsm::FlightPathControlMode::Launch;
     case avsim::FlightMode::Manual: break;
   }
   return vsm::FlightPathControlMode::NoMode;

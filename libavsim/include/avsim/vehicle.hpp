@@ -58,6 +58,7 @@
 #include "avsim/commands.hpp"
 #include "avsim/loiter.hpp"
 #include "avsim/mission.hpp"
+#include "avsim/terrain.hpp"
 #include "avsim/vehicle_config.hpp"
 #include "fdm/model.hpp"
 
@@ -69,6 +70,7 @@ enum class FlightMode {
   Waypoint,        ///< flying the mission's routes
   Loiter,          ///< flying a loiter pattern
   Manual,          ///< autopilot disengaged: the FCS inputs are left to the user
+  Launch,          ///< taking off / being launched (command_launch(), LaunchOptions)
 };
 /// @return the enumerator name, e.g. "Waypoint".
 const char* to_string(FlightMode m);
@@ -176,6 +178,38 @@ struct ActionEvent {
   WaypointAction action;
 };
 
+/// Progress of a launch (Vehicle::command_launch()).
+enum class LaunchPhase {
+  None,        ///< no launch commanded
+  GroundRoll,  ///< runway: brakes off, take-off throttle, steering on the centreline
+  Rotation,    ///< runway: at the rotation speed, the nose coming up, wheels on the ground
+  Catapult,    ///< on the rail, being accelerated
+  ClimbOut,    ///< airborne, climbing on the extended centreline to the launch altitude
+  Complete,    ///< the launch altitude reached: the next mode is flown
+  Aborted,     ///< aborted before rotation (command or engine failure): braking to a stop
+  Failed,      ///< a catapult launch that did not fly (too slow at the rail's end, or sank)
+};
+/// @return the enumerator name, e.g. "GroundRoll".
+const char* to_string(LaunchPhase p);
+
+/// Where and how a launch is flown. SI.
+struct LaunchStatus {
+  LaunchPhase phase{LaunchPhase::None};
+  LaunchMethod method{LaunchMethod::Runway};
+  std::string runway;                    ///< runway name (empty for a catapult)
+  double start_time_s{0.0};              ///< brake release / catapult fire
+  double along_track_m{0.0};             ///< distance along the runway heading from the start point
+  double cross_track_m{0.0};             ///< right of the centreline positive
+  double max_abs_cross_track_m{0.0};     ///< largest |cross_track_m| on the ground
+  double rotation_speed_eas_m_s{0.0};    ///< in use
+  double climb_speed_eas_m_s{0.0};       ///< in use
+  double liftoff_distance_m{0.0};        ///< from the start point to the last wheel leaving the ground (0: not yet)
+  double liftoff_time_s{0.0};            ///< time of lift-off (or leaving the rail)
+  double liftoff_speed_eas_m_s{0.0};     ///< EAS at lift-off (or at the rail's end)
+  int next_waypoint{0};                  ///< flown when complete (0: a Flight Director hold)
+  std::string message;                   ///< why it aborted or failed (empty otherwise)
+};
+
 /// Result of the best-glide search (see estimate_best_glide()).
 struct GlideEstimate {
   double speed_eas_m_s{0.0};  ///< equivalent airspeed of the best lift/drag ratio [m/s]
@@ -255,6 +289,28 @@ class Vehicle {
   /// Loiter mode with `pattern`. Hover is Unsupported for fixed-wing; a radius below the minimum
   /// turn radius is raised to it (LimitedByEnvelope).
   [[nodiscard]] CommandResult command_loiter(const LoiterPattern& pattern);
+
+  /// Launches the vehicle (LaunchOptions, effective_config().launch): a runway take-off from the
+  /// present position along `runway`'s heading and centreline (the vehicle is expected lined up
+  /// near its threshold), or, with LaunchMethod::Catapult, a catapult launch along the present
+  /// heading (`runway` unused, may be null). Switches to FlightMode::Launch; when the launch
+  /// altitude is reached it flies waypoint `next_waypoint` (Waypoint mode, > 0) or holds the
+  /// altitude, the runway heading and the climb speed (Flight Director).
+  /// @return Accepted; Invalid (last_command_error() says why) when no engine runs, the vehicle
+  ///         is not at rest on the ground, it is more than half the runway width off the
+  ///         centreline or beyond the runway's first half, the runway is missing (runway take-off)
+  ///         or invalid; UnknownWaypoint when next_waypoint is not in the mission.
+  [[nodiscard]] CommandResult command_launch(const Runway* runway, int next_waypoint = 0);
+  /// Aborts a launch before rotation (or before the catapult fires): throttle closed, full
+  /// brakes, Manual mode; LaunchPhase::Aborted.
+  /// @return Accepted; Invalid when no launch is in a phase that can be aborted (after
+  ///         rotation the take-off is continued).
+  [[nodiscard]] CommandResult abort_launch();
+  /// @return the launch progress (phase None before any launch).
+  const LaunchStatus& launch_status() const;
+  /// Sets the wheel brakes (fcs/left-, right- and center-brake-cmd-norm where the aircraft has
+  /// them) to `norm`, clamped to [0, 1]; a launch releases them. Non-finite values are ignored.
+  void set_brakes(double norm);
 
   /// @return the autopilot's present demands.
   const AutopilotStatus& autopilot_status() const;

@@ -26,7 +26,12 @@
 ///                   "target_latitude_deg": null, "target_longitude_deg": null,
 ///                   "circle_radius_m": 0, "use_contingency_waypoint": true,
 ///                   "detect_derate": true, "derate_detection_s": 10,
-///                   "derate_energy_rate_m_s": 0.5 }
+///                   "derate_energy_rate_m_s": 0.5 },
+///   "launch": { "method": "runway", "rotation_speed_eas_m_s": null, "rotation_pitch_deg": 8,
+///               "rotation_rate_deg_s": 3, "climb_speed_eas_m_s": null,
+///               "climb_altitude_agl_m": 100, "takeoff_throttle": 1, "steering_gain": 3,
+///               "centreline_gain_1_m": 0.05, "catapult_speed_m_s": 0, "catapult_stroke_m": 0,
+///               "catapult_pitch_deg": 10 }
 /// }
 /// @endcode
 /// Angles in the file are in degrees where the key ends in _deg (converted once, at load).
@@ -171,6 +176,55 @@ struct EngineOutOptions {
   double derate_energy_rate_m_s{0.5};
 };
 
+/// How a vehicle is launched (Vehicle::command_launch()).
+enum class LaunchMethod {
+  Runway,    ///< conventional take-off: ground roll on the runway centreline, rotation, climb-out
+  Catapult,  ///< rail/catapult: the rail accelerates the vehicle to catapult_speed_m_s over the stroke
+};
+
+/// Launch (take-off) of a Vehicle from the ground, per vehicle (vehicle data file key "launch").
+/// Runway take-off: brakes released, take-off throttle, the ground roll held on the runway
+/// centreline by nose-wheel steering (fcs/steer-cmd-norm, where the aircraft has a steerable
+/// contact) and the rudder; at the rotation speed the nose is raised at rotation_rate_rad_s to
+/// rotation_pitch_rad; after lift-off the attitude is held until the aircraft is 10 m above the
+/// runway or at the climb speed, then it climbs at take-off throttle, the pitch holding the climb
+/// speed, on the extended centreline to climb_altitude_agl_m; then the launch is complete and the
+/// vehicle flies its next mode (the launch route's first waypoint, or a Flight Director hold).
+/// A stopped engine before rotation aborts the take-off (throttle closed, full brakes).
+/// Catapult: the vehicle is accelerated along its heading over catapult_stroke_m to
+/// catapult_speed_m_s by a force on the flight model (physics, the aerodynamics act all along),
+/// leaves the rail at catapult_pitch_rad and climbs out as above; below 1.05 times the stall speed
+/// at the rail's end, or sinking into the ground, is a launch failure.
+/// Slots:
+/// | name                   | type         | unit  | default | meaning                              |
+/// |------------------------|--------------|-------|---------|--------------------------------------|
+/// | method                 | LaunchMethod | -     | Runway  | "runway" or "catapult" in the file   |
+/// | rotation_speed_eas_m_s | double       | m/s   | NaN     | NaN: 1.1 * the stall speed (EAS)     |
+/// | rotation_pitch_rad     | double       | rad   | 8 deg   | (0, 25 deg]: attitude after rotation |
+/// | rotation_rate_rad_s    | double       | rad/s | 3 deg/s | (0, 20 deg/s]                        |
+/// | climb_speed_eas_m_s    | double       | m/s   | NaN     | NaN: 1.3 * the stall speed (EAS)     |
+/// | climb_altitude_agl_m   | double       | m     | 100     | [10, 3000]: launch complete here     |
+/// | takeoff_throttle       | double       | -     | 1       | (0, 1]                               |
+/// | steering_gain          | double       | 1/rad | 3       | [0, 100]: heading error -> steering command |
+/// | centreline_gain_1_m    | double       | 1/m   | 0.05    | [0, 1]: cross-track -> heading correction (rad per m, limited to 15 deg) |
+/// | catapult_speed_m_s     | double       | m/s   | 0       | > 0 for a catapult: speed at the rail's end (ground speed) |
+/// | catapult_stroke_m      | double       | m     | 0       | > 0 for a catapult: rail length      |
+/// | catapult_pitch_rad     | double       | rad   | 10 deg  | [0, 30 deg]: rail elevation          |
+struct LaunchOptions {
+  LaunchMethod method{LaunchMethod::Runway};
+  double rotation_speed_eas_m_s{kDerive};
+  double rotation_pitch_rad{8.0 * fdm::units::kDegToRad};
+  double rotation_rate_rad_s{3.0 * fdm::units::kDegToRad};
+  double climb_speed_eas_m_s{kDerive};
+  double climb_altitude_agl_m{100.0};
+  double takeoff_throttle{1.0};
+  double steering_gain{3.0};
+  double centreline_gain_1_m{0.05};
+  double catapult_speed_m_s{0.0};
+  double catapult_stroke_m{0.0};
+  double catapult_pitch_rad{10.0 * fdm::units::kDegToRad};
+};
+
 /// Names of the FCS input properties the autopilot writes (JSBSim names; normalised commands).
 struct ControlProperties {
   std::string elevator{"fcs/elevator-cmd-norm"};
@@ -198,6 +252,7 @@ struct ControlProperties {
 /// | default_loiter_radius_m  | double          | m    | 0            | >= 0; 0: 1.3 * the minimum turn radius |
 /// | fixed_wing               | bool            | -    | true         | false allows Hover (not implemented: still Unsupported) |
 /// | engine_out               | EngineOutOptions | -   | see there    | engine-out glide    |
+/// | launch                   | LaunchOptions   | -    | see there    | take-off / catapult launch |
 struct VehicleConfig {
   std::string name{"vehicle"};
   fdm::ModelOptions fdm{};
@@ -213,6 +268,7 @@ struct VehicleConfig {
   double default_loiter_radius_m{0.0};
   bool fixed_wing{true};
   EngineOutOptions engine_out{};
+  LaunchOptions launch{};
 
   /// @return empty when valid, else a message naming the slot, its value and the valid range.
   [[nodiscard]] std::string validate() const;

@@ -224,6 +224,7 @@ class SimulatedVehicle {
   std::vector<fdm::PropertyIndex> p_magneto_cmd_;
   std::vector<fdm::PropertyIndex> p_fuel_flow_pps_;
   bool airborne_{true};  // has been airborne (a parked start: not until it climbs above 3 m)
+  LaunchPhase last_launch_phase_{LaunchPhase::None};
 };
 
 /// Options of a World. Slots:

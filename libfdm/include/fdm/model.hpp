@@ -379,6 +379,22 @@ class Model {
   /// Starts (true) or stops (false) engine `engine` (-1: all). Stopping cuts fuel and ignition.
   void set_engine_running(int engine, bool running);
 
+  /// Sets the terrain elevation under the aircraft (above MSL, m): the ground the gear contacts
+  /// and the AGL altitude are measured from it from now on (JSBSim: a write to
+  /// position/terrain-elevation-asl-ft, which does the same). Nothing else changes: an aircraft
+  /// on its gear settles onto the new ground over the next steps. Non-finite values are ignored.
+  /// @param elevation_m terrain height above MSL [m].
+  void set_terrain_elevation_m(double elevation_m);
+  /// @return the terrain elevation in use (above MSL, m).
+  double terrain_elevation_m() const;
+  /// Applies a force at the centre of gravity, body axes (x forward, y right, z down) [N], from
+  /// the next step on, added to the aerodynamic, propulsive and ground loads (the gear's friction
+  /// sees it): a launcher's push (avsim's catapult), a tow. Zero removes it; non-finite
+  /// components are ignored. Not reported in the forces/ properties (they stay the aircraft's
+  /// own, as JSBSim's).
+  /// @param force_body_n the force [N].
+  void set_applied_force_body_n(const Eigen::Vector3d& force_body_n);
+
   struct Impl;
   /// Internal; not part of the stable API (fdm::OutputRun reads the state through it).
   const Impl& impl() const { return *impl_; }

@@ -663,6 +663,7 @@ void compute_loads(ModelImpl& m, double* v, StepContext& ctx) {
 
   Eigen::Vector3d f_total = Eigen::Vector3d(fax, fay, faz) + f_prop + f_gear;
   Eigen::Vector3d m_total = Eigen::Vector3d(max_, may, maz) + m_prop + m_gear;
+  if (m.has_applied_force) f_total += m.applied_force_lbf;
   if (!d.external_forces.empty()) {
     Eigen::Vector3d f_ext = Eigen::Vector3d::Zero(), m_ext = Eigen::Vector3d::Zero();
     external_loads(m, v, f_ext, m_ext);
@@ -1423,6 +1424,25 @@ void Model::set_engine_running(int engine, bool running) {
                 std::to_string(n) + ")");
   }
   if (impl_->def->has_propulsion) impl_->def->propulsion->set_running(values_.data(), engine, running);
+}
+
+void Model::set_terrain_elevation_m(double elevation_m) {
+  if (!std::isfinite(elevation_m)) return;
+  ModelImpl& m = *impl_;
+  m.terrain_elevation_m = elevation_m;
+  m.state.altitude_agl_m = m.state.altitude_msl_m - elevation_m;
+  values_[static_cast<std::size_t>(fdm::index(CoreProperty::PositionTerrainElevationAslFt))] =
+      elevation_m / units::kFtToM;
+  values_[static_cast<std::size_t>(fdm::index(CoreProperty::PositionHAglFt))] =
+      m.state.altitude_agl_m / units::kFtToM;
+}
+
+double Model::terrain_elevation_m() const { return impl_->terrain_elevation_m; }
+
+void Model::set_applied_force_body_n(const Eigen::Vector3d& force_body_n) {
+  if (!force_body_n.allFinite()) return;
+  impl_->applied_force_lbf = force_body_n * (1.0 / u::kLbfToN);
+  impl_->has_applied_force = force_body_n.squaredNorm() > 0.0;
 }
 
 }  // namespace fdm

@@ -163,6 +163,9 @@ struct ModelImpl {
   long frame = 0;
   double terrain_elevation_m = 0.0;
   bool diverged = false;
+  // A force at the CG set through Model::set_applied_force_body_n() (a launcher), body axes, lbf.
+  bool has_applied_force = false;
+  Eigen::Vector3d applied_force_lbf = Eigen::Vector3d::Zero();
 
   MassProperties mass;
   MassCache mass_cache;

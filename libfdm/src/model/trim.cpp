@@ -311,6 +311,9 @@ void Model::set_property(PropertyIndex index, double value) {
     // Any write resets, as JSBSim's simulation/reset (its value only picks whether JSBSim starts
     // a new output file).
     if (impl_->have_ic) set_initial_conditions(impl_->last_ic);
+  } else if (index == fdm::index(CoreProperty::PositionTerrainElevationAslFt)) {
+    // JSBSim: the terrain under the aircraft moves (its ground callback's elevation).
+    set_terrain_elevation_m(value * units::kFtToM);
   } else if (internal::write_atmosphere_input(*impl_, values_.data(), index, value)) {
     // atmosphere/ gusts, turbulence, wind heading and speed, temperature and pressure
   } else if (d.has_propulsion) {
