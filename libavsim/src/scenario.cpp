@@ -468,6 +468,16 @@ struct Loader {
       base.parked = true;
       base.power_up_s = pk.num_range("power_up_s", base.power_up_s, 0.0, 600.0);
       base.idle_throttle = pk.num_range("idle_throttle", base.idle_throttle, 0.0, 1.0);
+      if (pk.has("engine_start_s")) base.engine_start_s = pk.num_range("engine_start_s", 0.0, 0.0, 1e6);
+      if (pk.has("launch_s")) {
+        base.launch_s = pk.num_range("launch_s", 0.0, 0.0, 1e6);
+        if (!(base.launch_s > base.engine_start_s)) {
+          pk.fail_key("launch_s", "must come after engine_start_s (the engine must run for a launch)");
+        }
+      }
+      if (pk.has("launch_waypoint")) {
+        base.launch_waypoint = static_cast<int>(pk.num_range("launch_waypoint", -1.0, -1.0, 65535.0));
+      }
       double ground = base.initial.altitude_msl_m.value_or(base.initial.terrain_elevation_m);
       if (!pk.has("runway") && !o.has("initial") && !o.has("init_file")) {
         pk.fail_key("runway", "is required when the vehicle has no initial position");
@@ -482,6 +492,7 @@ struct Loader {
         base.initial.longitude_rad = r->threshold_longitude_rad;
         base.initial.psi_rad = r->heading_rad;
         ground = r->elevation_m;
+        base.launch_runway = name;
       }
       pk.finish();
       base.initial.terrain_elevation_m = ground;

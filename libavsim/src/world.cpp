@@ -140,6 +140,34 @@ std::string VehicleSetup::validate() const {
       << "command (it takes off with Vehicle::command_launch(); a mission is loaded, not started)";
     return s.str();
   }
+  if (!std::isnan(engine_start_s) || !std::isnan(launch_s)) {
+    if (!parked) return who + "engine_start_s / launch_s: only for a parked vehicle";
+    if (!std::isnan(engine_start_s) && !(engine_start_s >= 0.0 && engine_start_s <= 1e6)) {
+      s << who << "engine_start_s = " << engine_start_s << " must be in [0, 1e6] s";
+      return s.str();
+    }
+    if (!std::isnan(launch_s)) {
+      if (std::isnan(engine_start_s) || !(launch_s > engine_start_s) || !(launch_s <= 1e6)) {
+        s << who << "launch_s = " << launch_s << " must come after engine_start_s ("
+          << engine_start_s << " s): the engine must run for a launch";
+        return s.str();
+      }
+      if (config.launch.method == LaunchMethod::Runway) {
+        if (launch_runway.empty()) return who + "launch_runway: a runway launch needs the runway";
+        if (!terrain || terrain->find_runway(launch_runway) == nullptr) {
+          return who + "launch_runway '" + launch_runway + "' is not a runway of the terrain";
+        }
+      }
+    }
+  }
+  if (launch_waypoint < -1) {
+    s << who << "launch_waypoint = " << launch_waypoint << " must be >= -1";
+    return s.str();
+  }
+  if (launch_waypoint > 0 && !(mission && mission->find(launch_waypoint))) {
+    s << who << "launch_waypoint " << launch_waypoint << " is not a waypoint of the mission";
+    return s.str();
+  }
   for (std::size_t i = 0; i < failures.size(); ++i) {
     if (const std::string e = failures[i].validate(); !e.empty()) {
       s << who << "failures[" << i << "] (" << to_string(failures[i].kind) << "): " << e;
@@ -339,6 +367,7 @@ void SimulatedVehicle::step(double dt_s) {
     injector_.poll(t, events_);
     for (const auto& e : events_) apply(e);
   }
+  if (setup_.parked) run_ground_plan(t);
   if (setup_.terrain) {
     // The wheels' ground is the terrain under the vehicle (flat or from the elevation file).
     const fdm::ModelState& t = vehicle_.truth();
@@ -347,6 +376,38 @@ void SimulatedVehicle::step(double dt_s) {
   }
   vehicle_.step(dt_s);
   update_systems(dt_s);
+}
+
+void SimulatedVehicle::run_ground_plan(double t) {
+  // The setup's engine start and launch times (VehicleSetup::engine_start_s, launch_s).
+  if (!engine_start_done_ && t >= setup_.engine_start_s) {
+    engine_start_done_ = true;
+    if (!systems_.engine_failed) {
+      try {
+        vehicle_.model().set_engine_running(-1, true);
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  if (!launch_done_ && t >= setup_.launch_s) {
+    launch_done_ = true;
+    const Runway* rw = setup_.terrain ? setup_.terrain->find_runway(setup_.launch_runway) : nullptr;
+    int next = setup_.launch_waypoint;
+    if (next < 0) {
+      next = 0;
+      if (setup_.mission) {
+        for (const auto& r : setup_.mission->routes) {
+          if (!r.waypoints.empty()) {
+            next = r.waypoints.front().number;
+            break;
+          }
+        }
+      }
+    }
+    if (vehicle_.command_launch(rw, next) != CommandResult::Accepted) {
+      health_.set(Subsystem::Vsm, HealthState::Warning, vehicle_.last_command_error());
+    }
+  }
 }
 
 void SimulatedVehicle::inject(const ScheduledFailure& failure) {

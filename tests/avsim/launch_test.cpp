@@ -247,3 +247,156 @@ TEST_CASE("runway take-off in a 5 m/s crosswind stays within 4 m of the centreli
   }
 }
 
+
+TEST_CASE("a scenario starts the engine and launches a parked vehicle, which then flies its "
+          "mission", "[avsim][launch][scenario]") {
+  const avsim::Scenario s = avsim::parse_scenario(
+      R"({ "terrain": { "elevation_m": 420, "runways": "runways/example.json" },
+           "vehicles": [ { "id": "uav-1",
+             "parked": { "runway": "36", "power_up_s": 1, "engine_start_s": 2, "launch_s": 8 },
+             "mission": { "routes": [ { "name": "circuit", "waypoints": [
+               { "number": 1, "north_m": 2500, "east_m": 0, "altitude_m": 600, "speed_m_s": 40 },
+               { "number": 2, "north_m": 2500, "east_m": 1500, "altitude_m": 600, "speed_m_s": 40 } ] } ] } } ] })",
+      "plan.json", test_paths::source_dir() / "data");
+  REQUIRE(s.vehicles.size() == 1);
+  CHECK(s.vehicles[0].launch_runway == "36");
+  CHECK(s.vehicles[0].launch_s == 8.0);
+  avsim::World world = avsim::build_world(s);
+  avsim::SimulatedVehicle& sv = world.vehicle(0);
+  world.run_batch(5.0);
+  CHECK(sv.systems().phase == avsim::VehiclePhase::PreLaunch);
+  CHECK(sv.vehicle().mode() == avsim::FlightMode::Manual);
+  world.run_batch(9.0);
+  CHECK(sv.vehicle().mode() == avsim::FlightMode::Launch);
+  CHECK(sv.systems().phase == avsim::VehiclePhase::Flight);  // rolling
+  world.run_batch(90.0);
+  CHECK(sv.vehicle().launch_status().phase == avsim::LaunchPhase::Complete);
+  CHECK(sv.vehicle().mode() == avsim::FlightMode::Waypoint);
+  CHECK(sv.vehicle().navigation_status().to_waypoint >= 1);
+  CHECK_FALSE(sv.systems().on_ground);
+  CHECK(sv.vehicle().truth().altitude_msl_m > 510.0);
+
+  // A launch time before the engine start, or a launch waypoint the mission does not have.
+  CHECK_THROWS_WITH(avsim::parse_scenario(
+                        R"({ "terrain": { "elevation_m": 420, "runways": "runways/example.json" },
+                             "vehicles": [ { "id": "a", "parked": { "runway": "36", "launch_s": 8 } } ] })",
+                        "plan.json", test_paths::source_dir() / "data"),
+                    Catch::Contains("launch_s") && Catch::Contains("engine_start_s"));
+  avsim::Scenario bad = s;
+  bad.vehicles[0].launch_waypoint = 7;
+  CHECK_THROWS_WITH(avsim::build_world(bad), Catch::Contains("launch_waypoint 7"));
+}
+
+TEST_CASE("take-off refusals: engine off, not on the ground, off the runway, bad waypoint, "
+          "Launch through command_mode", "[avsim][launch]") {
+  avsim::World world = parked_world();
+  avsim::SimulatedVehicle& sv = world.vehicle(0);
+  avsim::Vehicle& v = sv.vehicle();
+  world.run_batch(3.0);
+  const avsim::Runway* rw = sv.setup().terrain->find_runway("36");
+  // Engine off.
+  CHECK(v.command_launch(rw) == avsim::CommandResult::Invalid);
+  CHECK_THAT(v.last_command_error(), Catch::Contains("no engine is running"));
+  CHECK(v.mode() == avsim::FlightMode::Manual);
+  v.model().set_engine_running(-1, true);
+  world.run_batch(6.0);
+  // No runway; the runway 18 (its threshold is 800 m away); a waypoint that does not exist.
+  CHECK(v.command_launch(nullptr) == avsim::CommandResult::Invalid);
+  CHECK_THAT(v.last_command_error(), Catch::Contains("no runway"));
+  const avsim::Runway* rw18 = sv.setup().terrain->find_runway("18");
+  REQUIRE(rw18 != nullptr);
+  CHECK(v.command_launch(rw18) == avsim::CommandResult::Invalid);
+  CHECK_THAT(v.last_command_error(), Catch::Contains("runway '18'") && Catch::Contains("along it"));
+  avsim::Runway shifted = *rw;
+  shifted.threshold_longitude_rad += 30.0 / (6.37e6 * std::cos(rw->threshold_latitude_rad));
+  CHECK(v.command_launch(&shifted) == avsim::CommandResult::Invalid);
+  CHECK_THAT(v.last_command_error(), Catch::Contains("off the centreline"));
+  CHECK(v.command_launch(rw, 12) == avsim::CommandResult::UnknownWaypoint);
+  CHECK(v.command_mode(avsim::FlightMode::Launch) == avsim::CommandResult::Invalid);
+  CHECK(v.mode() == avsim::FlightMode::Manual);
+  CHECK(v.launch_status().phase == avsim::LaunchPhase::None);
+  // Airborne: nothing to launch from.
+  auto flying = avsim_test::make_vehicle();
+  CHECK(flying->command_launch(rw) == avsim::CommandResult::Invalid);
+  CHECK_THAT(flying->last_command_error(), Catch::Contains("not on the ground"));
+  // Abort with nothing to abort.
+  CHECK(v.abort_launch() == avsim::CommandResult::Invalid);
+}
+
+TEST_CASE("a take-off aborted on command or by an engine failure before rotation stops on the "
+          "runway and reports launch abort", "[avsim][launch]") {
+  for (bool engine_failure : {false, true}) {
+    avsim::World world = parked_world();
+    avsim::SimulatedVehicle& sv = world.vehicle(0);
+    avsim::Vehicle& v = sv.vehicle();
+    start_engine(world);
+    const avsim::Runway* rw = sv.setup().terrain->find_runway("36");
+    REQUIRE(v.command_launch(rw) == avsim::CommandResult::Accepted);
+    world.run_batch(world.time_s() + 8.0);  // rolling at about 20 m/s
+    const double speed = v.truth().ground_speed_m_s;
+    CHECK(v.launch_status().phase == avsim::LaunchPhase::GroundRoll);
+    if (engine_failure) {
+      avsim::ScheduledFailure f;
+      f.kind = avsim::FailureKind::EngineStop;
+      sv.inject(f);
+    } else {
+      CHECK(v.abort_launch() == avsim::CommandResult::Accepted);
+    }
+    world.run_batch(world.time_s() + 25.0);
+    const avsim::LaunchStatus& ls = v.launch_status();
+    std::printf("[launch] abort (%s) at %.1f m/s: stopped %.1f m along the runway (length %.0f), "
+                "%.2f m off the centreline: %s\n", engine_failure ? "engine failure" : "command",
+                speed, ls.along_track_m, rw->length_m, ls.cross_track_m, ls.message.c_str());
+    CHECK(speed > 10.0);
+    CHECK(ls.phase == avsim::LaunchPhase::Aborted);
+    CHECK_THAT(ls.message, Catch::Contains(engine_failure ? "engine stopped" : "on command"));
+    CHECK(v.mode() == avsim::FlightMode::Manual);
+    CHECK(v.truth().ground_speed_m_s < 0.1);
+    CHECK(ls.along_track_m < rw->length_m);
+    CHECK(std::abs(ls.cross_track_m) < 0.5 * rw->width_m);
+    CHECK(sv.systems().phase == avsim::VehiclePhase::LaunchAbort);
+    CHECK(sv.health().get(avsim::Subsystem::Vsm).state == avsim::HealthState::Warning);
+    CHECK_FALSE(sv.systems().on_ground);  // not a crash
+  }
+}
+
+TEST_CASE("catapult launch: the vehicle flies away at 1.3 Vs; a catapult too weak for it is a "
+          "reported launch failure", "[avsim][launch][catapult]") {
+  for (double speed_m_s : {38.0, 20.0}) {
+    avsim::VehicleConfig cfg = avsim_test::tactical_config();
+    cfg.launch.method = avsim::LaunchMethod::Catapult;
+    cfg.launch.catapult_speed_m_s = speed_m_s;
+    cfg.launch.catapult_stroke_m = 12.0;
+    avsim::World world = parked_world_with(cfg);
+    avsim::SimulatedVehicle& sv = world.vehicle(0);
+    avsim::Vehicle& v = sv.vehicle();
+    start_engine(world);
+    REQUIRE(v.command_launch(nullptr) == avsim::CommandResult::Accepted);
+    CHECK(v.launch_status().phase == avsim::LaunchPhase::Catapult);
+    double max_agl = 0.0;
+    for (int i = 0; i < 60 * 50 && v.launch_status().phase != avsim::LaunchPhase::Complete; ++i) {
+      world.step();
+      max_agl = std::max(max_agl, v.truth().altitude_agl_m);
+    }
+    const avsim::LaunchStatus& ls = v.launch_status();
+    std::printf("[launch] catapult %.0f m/s over %.0f m: %s, left the rail at %.1f m/s EAS after "
+                "%.2f s, highest %.1f m AGL %s\n", speed_m_s, cfg.launch.catapult_stroke_m,
+                avsim::to_string(ls.phase), ls.liftoff_speed_eas_m_s,
+                ls.liftoff_time_s - ls.start_time_s, max_agl, ls.message.c_str());
+    REQUIRE(std::isfinite(ls.liftoff_speed_eas_m_s));
+    if (speed_m_s > 30.0) {
+      CHECK(ls.phase == avsim::LaunchPhase::Complete);
+      CHECK(ls.liftoff_speed_eas_m_s == Approx(speed_m_s).margin(4.0));
+      CHECK(ls.liftoff_time_s - ls.start_time_s == Approx(2.0 * 12.0 / speed_m_s).margin(0.3));
+      CHECK(v.truth().altitude_agl_m > 90.0);
+      CHECK(sv.systems().phase == avsim::VehiclePhase::Flight);
+    } else {
+      CHECK(ls.phase == avsim::LaunchPhase::Failed);
+      CHECK_THAT(ls.message, Catch::Contains("catapult launch failed"));
+      CHECK(v.mode() == avsim::FlightMode::Manual);
+      CHECK(sv.systems().phase == avsim::VehiclePhase::LaunchAbort);
+      CHECK(sv.health().get(avsim::Subsystem::Vsm).state == avsim::HealthState::Emergency);
+      CHECK(max_agl < 5.0);
+    }
+  }
+}

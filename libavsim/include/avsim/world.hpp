@@ -85,13 +85,22 @@ const char* to_string(LinkLossAction a);
 /// | power_up_s                | double               | s    | 5          | [0, 600]: parked, the systems start this long (VehiclePhase::PowerUp) |
 /// | terrain                   | shared_ptr<const Terrain> | - | null      | ground elevation (avsim/terrain.hpp): the AGL altitude of the navigation solution and the ground-contact check; null: the flight model's flat ground at the initial conditions' terrain elevation |
 /// | idle_throttle             | double               | -    | 0.2        | [0, 1]: parked, the throttle setting (ground idle: the default UAV's piston engine stalls below ~0.2) |
+/// | engine_start_s            | double               | s    | NaN        | parked: start the engines at this time (NaN: not started by the setup; e.g. #45 does) |
+/// | launch_s                  | double               | s    | NaN        | parked: command the launch at this time (Vehicle::command_launch(); NaN: not launched by the setup); after engine_start_s |
+/// | launch_runway             | string               | -    | ""         | runway of `terrain` taken off from (required for a runway launch at launch_s) |
+/// | launch_waypoint           | int                  | -    | -1         | flown once the launch is complete: > 0 that waypoint, 0 a Flight Director hold, -1 the mission's first waypoint (a hold without a mission) |
 ///
 /// Parked start: the vehicle sits where `initial` puts it (on the ground: altitude_agl_m about
 /// the gear height, no speed; config.trim_on_start is switched off), engines stopped, throttle
 /// at idle_throttle, the brakes set (fcs/left-, right- and center-brake-cmd-norm where the aircraft has
 /// them) and the autopilot disengaged (Manual mode): it reports PowerUp, then PreStart, and
-/// PreLaunch once an engine runs (e.g. started through the VSM, #45). Ground contact is a crash
-/// only after the vehicle has been airborne (above 3 m). Take-off is not modelled yet.
+/// PreLaunch once an engine runs (e.g. started through the VSM, #45, or at engine_start_s).
+/// A launch (Vehicle::command_launch(), or at launch_s) reports Flight from brake release (or the
+/// catapult's firing); an aborted or failed launch LaunchAbort with a Vsm subsystem alert
+/// (Warning: aborted, Emergency: a failed catapult launch). A mission given with a parked start
+/// is loaded, and flown after the launch. The wheels' ground is the terrain's elevation under
+/// the vehicle (Model::set_terrain_elevation_m() before every step when `terrain` is set).
+/// Ground contact is a crash only after the vehicle has been airborne (above 3 m).
 ///
 /// Engine-out glide: flown by the Vehicle itself (VehicleConfig::engine_out, EngineOutOptions):
 /// pitch holds the best-glide speed, no throttle, any sink rate (the envelope's max_sink_rate_m_s
@@ -128,6 +137,10 @@ struct VehicleSetup {
   bool parked{false};
   double power_up_s{5.0};
   double idle_throttle{0.2};
+  double engine_start_s{std::numeric_limits<double>::quiet_NaN()};
+  double launch_s{std::numeric_limits<double>::quiet_NaN()};
+  std::string launch_runway;
+  int launch_waypoint{-1};
 
   /// @return empty when valid, else a message naming the vehicle and slot.
   [[nodiscard]] std::string validate() const;
@@ -199,6 +212,7 @@ class SimulatedVehicle {
   void end_return_home();
   void update_systems(double dt_s);
   void park();
+  void run_ground_plan(double t);
 
   VehicleSetup setup_;
   Vehicle vehicle_;
@@ -225,6 +239,8 @@ class SimulatedVehicle {
   std::vector<fdm::PropertyIndex> p_fuel_flow_pps_;
   bool airborne_{true};  // has been airborne (a parked start: not until it climbs above 3 m)
   LaunchPhase last_launch_phase_{LaunchPhase::None};
+  bool engine_start_done_{false};
+  bool launch_done_{false};
 };
 
 /// Options of a World. Slots:
