@@ -211,6 +211,16 @@ struct Vehicle::Impl {
   void derive_in_flight();
   bool launch_step(double dt, internal::LaunchDemand& d);
   void finish_launch(const internal::LaunchDemand& d);
+  // On the ground roll or the catapult's rail a new mode is refused (abort_launch() first).
+  bool refuse_during_launch_roll() {
+    const LaunchPhase p = launch.status().phase;
+    if (mode != FlightMode::Launch || (p != LaunchPhase::GroundRoll && p != LaunchPhase::Catapult)) {
+      return false;
+    }
+    last_error = std::string("launching (") + to_string(p) +
+                 "): abort the launch first (abort_launch() or Manual mode)";
+    return true;
+  }
   void apply_launch_surfaces(const internal::LaunchDemand& d, double& elev, double& rud,
                              double sched, double q_err);
 };
@@ -1593,6 +1603,12 @@ CommandResult Vehicle::command_mode(FlightMode mode) {
   Impl& m = *impl_;
   const StatusRefresh refresh{m};
   if (mode == m.mode) return CommandResult::Accepted;
+  if (mode == FlightMode::Manual && m.mode == FlightMode::Launch &&
+      m.launch.abort(m.model, "take-off aborted: Manual mode commanded")) {
+    m.mode = FlightMode::Manual;
+    return CommandResult::Accepted;
+  }
+  if (m.refuse_during_launch_roll()) return CommandResult::Invalid;
   switch (mode) {
     case FlightMode::Manual:
       m.mode = FlightMode::Manual;
@@ -1638,6 +1654,8 @@ CommandResult Vehicle::command_flight_director(const FlightDirectorCommand& c) {
     m.last_error = "flight director command: " + err;
     return CommandResult::Invalid;
   }
+  if (m.refuse_during_launch_roll()) return CommandResult::Invalid;
+
   if (m.mode != FlightMode::FlightDirector) {
     m.hold_present();
     m.mode = FlightMode::FlightDirector;
@@ -1735,6 +1753,7 @@ const std::string& Vehicle::last_command_error() const { return impl_->last_erro
 CommandResult Vehicle::command_waypoint(int number) {
   Impl& m = *impl_;
   const StatusRefresh refresh{m};
+  if (m.refuse_during_launch_roll()) return CommandResult::Invalid;
   if (!m.has_mission) return CommandResult::NoMission;
   auto loc = m.mission.find(number);
   if (!loc) {
@@ -1760,6 +1779,8 @@ CommandResult Vehicle::command_loiter(const LoiterPattern& pattern) {
     m.last_error = "loiter pattern: Hover is not supported by a fixed-wing vehicle";
     return CommandResult::Unsupported;
   }
+  if (m.refuse_during_launch_roll()) return CommandResult::Invalid;
+
   m.update_navigation();
   CommandResult r = m.start_loiter(pattern, true);
   if (r == CommandResult::Accepted || r == CommandResult::LimitedByEnvelope) {

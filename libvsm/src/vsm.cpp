@@ -979,7 +979,16 @@ struct Vsm::Impl {
     const bool launch_recovery = c.mode == FlightPathControlMode::Launch ||
                                  c.mode == FlightPathControlMode::AutolandEngage ||
                                  c.mode == FlightPathControlMode::AutolandWaveOff;
-    if (!gate(ve, cucs, launch_recovery ? 5 : 4, k)) return false;
+    if (!gate(ve, cucs, launch_recovery ? 5 : 4, k)) {
+      // A launch or recovery mode asked by the controlling CUCS without LOI 5: say why.
+      const auto s = ve.sessions.find(cucs);
+      if (launch_recovery && s != ve.sessions.end() && ve.controller && ve.controller->cucs == cucs &&
+          s->second.vehicle_loi < 5) {
+        refusal_alert(ve, cucs, 4300 + static_cast<int>(c.mode),
+                      std::string("MODE ") + to_string(c.mode) + " NEEDS LOI 5");
+      }
+      return false;
+    }
     if (!ve.caps.supports(c.mode)) {
       // A clear answer: the unchanged mode report and an alert naming the refused mode.
       emit_to_cucs(cucs, ve.identity.vehicle_id, ve.vehicle->operating_mode());

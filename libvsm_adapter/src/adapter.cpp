@@ -426,9 +426,10 @@ vsm::VehicleIdentity SimulatedVehicleAdapter::identity() const {
 vsm::VehicleCapabilities SimulatedVehicleAdapter::capabilities() const {
   vsm::VehicleCapabilities c;
   c.modes = {vsm::FlightPathControlMode::FlightDirector, vsm::FlightPathControlMode::Waypoint,
-             vsm::FlightPathControlMode::Loiter};
+             vsm::FlightPathControlMode::Loiter, vsm::FlightPathControlMode::Launch};
   c.levels.add(2);
   c.levels.add(4);
+  c.levels.add(5);  // launch (and recovery): the Launch mode is authorised only with LOI 5
   // A fixed-wing vehicle cannot hover: the VSM refuses Hover clearly (ModeNotSupported + alert).
   c.loiter_types = {vsm::LoiterType::Unspecified, vsm::LoiterType::Circular,
                     vsm::LoiterType::Racetrack, vsm::LoiterType::FigureEight};
@@ -664,10 +665,67 @@ avsim::LoiterPattern SimulatedVehicleAdapter::loiter_pattern_here() const {
   return p;
 }
 
+void SimulatedVehicleAdapter::refusal_alert(const std::string& text) {
+  vsm::SubsystemStatusAlert a;
+  a.priority = to_vsm(avsim::HealthState::Caution);
+  a.subsystem_id = static_cast<vsm::SubsystemId>(avsim::Subsystem::Vsm);
+  a.report_reference = static_cast<std::int32_t>(avsim::Subsystem::Vsm);
+  a.warning_id = 1000 + static_cast<std::int32_t>(avsim::Subsystem::Vsm);
+  a.type = vsm::AlertType::ClearableByOperator;
+  a.text.assign(text.substr(0, 80));
+  a.persistence_s = -1;
+  alerts_.push_back(a);
+}
+
+vsm::CommandResult SimulatedVehicleAdapter::launch() {
+  auto& v = vehicle_.vehicle();
+  if (v.mode() == avsim::FlightMode::Launch) return vsm::CommandResult::Accepted;  // launching
+  // The runway under the vehicle (lined up on it, in its first half), if the terrain has one.
+  const avsim::Runway* runway = nullptr;
+  if (const auto& terrain = vehicle_.setup().terrain) {
+    const auto& nav = v.navigation();
+    for (const avsim::Runway& r : terrain->runways()) {
+      const double m_lat = 6.371e6, m_lon = 6.371e6 * std::cos(r.threshold_latitude_rad);
+      const double dn = (nav.latitude_rad - r.threshold_latitude_rad) * m_lat;
+      const double de = (nav.longitude_rad - r.threshold_longitude_rad) * m_lon;
+      const double along = dn * std::cos(r.heading_rad) + de * std::sin(r.heading_rad);
+      const double cross = -dn * std::sin(r.heading_rad) + de * std::cos(r.heading_rad);
+      if (std::abs(cross) <= 0.5 * r.width_m && along >= -20.0 && along <= 0.5 * r.length_m) {
+        runway = &r;
+        break;
+      }
+    }
+  }
+  // Then the launch route (#801 Route Type 0): its first waypoint; none: a Flight Director hold.
+  int next = 0;
+  for (const auto& item : mission_.items) {
+    if (const auto* r = std::get_if<vsm::AvRoute>(&item)) {
+      if (r->route_type == vsm::RouteType::Launch && v.mission().waypoint(r->initial_waypoint_number)) {
+        next = r->initial_waypoint_number;
+        break;
+      }
+    }
+  }
+  if (runway == nullptr &&
+      v.effective_config().launch.method == avsim::LaunchMethod::Runway) {
+    refusal_alert("launch refused: the vehicle is on no runway of its terrain");
+    return vsm::CommandResult::Rejected;
+  }
+  const avsim::CommandResult r = v.command_launch(runway, next);
+  if (r != avsim::CommandResult::Accepted) refusal_alert("launch refused: " + v.last_command_error());
+  return to_vsm(r);
+}
+
 vsm::CommandResult SimulatedVehicleAdapter::set_operating_mode(vsm::FlightPathControlMode mode) {
   note_contact();
   auto& v = vehicle_.vehicle();
+  // Another mode during the ground roll aborts the take-off (after rotation it continues).
+  if (mode != vsm::FlightPathControlMode::Launch && v.mode() == avsim::FlightMode::Launch &&
+      v.launch_status().phase == avsim::LaunchPhase::GroundRoll) {
+    return to_vsm(v.abort_launch());
+  }
   switch (mode) {
+    case vsm::FlightPathControlMode::Launch: return launch();
     case vsm::FlightPathControlMode::FlightDirector: {
       if (pending_fd_) {
         const auto r = v.command_flight_director(*pending_fd_);

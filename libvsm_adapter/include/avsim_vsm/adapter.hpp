@@ -127,6 +127,8 @@ class SimulatedVehicleAdapter final : public vsm::VehicleInterface {
 
  private:
   avsim::LoiterPattern loiter_pattern_here() const;
+  vsm::CommandResult launch();  // #42 Launch (launch.cpp's take-off or catapult)
+  void refusal_alert(const std::string& text);
   void note_contact();
 
   avsim::SimulatedVehicle& vehicle_;
