@@ -72,7 +72,7 @@ void write_rows(std::ostream& out, const avsim::World& world) {
                   sv.sensors().horizontal_error_m(), avsim::to_string(sv.vehicle().mode()),
                   s.engine_running ? 1 : 0, s.energy_fraction, s.link_lost ? 1 : 0,
                   s.gliding ? 1 : 0, s.returning_home ? 1 : 0,
-                  (s.on_ground || avsim::on_ground(s.phase)) ? 1 : 0,
+                  (s.on_ground || s.weight_on_wheels || avsim::on_ground(s.phase)) ? 1 : 0,
                   avsim::to_string(sv.health().worst()));
     out << buf << csv_text(text) << '\n';
   }
@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
     std::size_t on_ground = 0;
     for (std::size_t i = 0; i < world.size(); ++i) {
       const avsim::VehicleSystemsState& s = world.vehicle(i).systems();
-      on_ground += s.on_ground || avsim::on_ground(s.phase);  // parked ones too
+      on_ground += s.on_ground || s.weight_on_wheels || avsim::on_ground(s.phase);  // parked too
     }
     std::cerr << "avsim-run: " << scenario.name << ": " << world.size() << " vehicle(s), "
               << world.time_s() << " s flown, " << on_ground << " on the ground\n";

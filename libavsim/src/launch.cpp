@@ -12,6 +12,14 @@
 
 namespace avsim {
 
+const char* to_string(LaunchMethod m) {
+  switch (m) {
+    case LaunchMethod::Runway: return "Runway";
+    case LaunchMethod::Catapult: return "Catapult";
+  }
+  return "?";
+}
+
 const char* to_string(LaunchPhase p) {
   switch (p) {
     case LaunchPhase::None: return "None";

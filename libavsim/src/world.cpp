@@ -313,6 +313,7 @@ SimulatedVehicle::SimulatedVehicle(const VehicleSetup& setup, std::uint64_t worl
 
   const fdm::Model& m = vehicle_.model();
   p_fuel_lbs_ = m.find_property("propulsion/total-fuel-lbs");
+  p_wow_ = m.find_property("gear/wow");
   const int engines = m.definition().engine_count();
   for (int i = 0; i < engines; ++i) {
     p_power_hp_.push_back(m.find_property(engine_prop("propulsion/engine", i, "power-hp")));
@@ -675,6 +676,7 @@ void SimulatedVehicle::update_systems(double dt_s) {
   }
   systems_.energy_usage_rate_per_s = usage;
   systems_.thrust_n = m.property(fdm::CoreProperty::ForcesFbxPropLbs) * fdm::units::kLbfToN;
+  systems_.weight_on_wheels = p_wow_ != fdm::kNoProperty && m.property(p_wow_) > 0.5;
 
   const fdm::ModelState& t = vehicle_.truth();
   const double ground_m = setup_.terrain

@@ -147,9 +147,10 @@ TEST_CASE("LOI 5 is needed for launch and recovery modes, a missing mode is refu
   CHECK(rig.refused(RefusalReason::ModeNotSupported) == 2);
   CHECK(rig.v1.commands_received() == 0);
   const auto& alerts = a.vehicle(kV1)->alerts;
-  REQUIRE(alerts.size() == 2);
-  CHECK(alerts[1].text.view() == "MODE TerrainAvoidance NOT SUPPORTED");
-  CHECK(alerts[1].subsystem_id == vsm::SubsystemId::VsmStatus);
+  REQUIRE(alerts.size() == 3);  // the LOI refusal said why too
+  CHECK(alerts[0].text.view() == "MODE Launch NEEDS LOI 5");
+  CHECK(alerts[2].text.view() == "MODE TerrainAvoidance NOT SUPPORTED");
+  CHECK(alerts[2].subsystem_id == vsm::SubsystemId::VsmStatus);
 
   vsm::VehicleOperatingModeCommand wp;
   wp.mode = vsm::FlightPathControlMode::Waypoint;

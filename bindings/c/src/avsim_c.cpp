@@ -724,6 +724,61 @@ int avsim_vehicle_goto_waypoint(avsim_world* world, int vehicle, int number) {
   });
 }
 
+int avsim_vehicle_set_engine(avsim_world* world, int vehicle, int engine, int running) {
+  return guard("avsim_vehicle_set_engine", AVSIM_E_INVALID_ARGUMENT, [&] {
+    avsim::SimulatedVehicle& sv = vehicle_at(world, vehicle);
+    const int n = sv.vehicle().model().definition().engine_count();
+    if (engine < -1 || engine >= n) {
+      fail(AVSIM_E_RANGE, "engine " + std::to_string(engine) + " does not exist (the aircraft has " +
+                              std::to_string(n) + "; -1: all)");
+    }
+    if (running != 0 && sv.systems().engine_failed) {
+      fail(AVSIM_E_REFUSED, "the engine was stopped by a failure");
+    }
+    sv.vehicle().model().set_engine_running(engine, running != 0);
+    return AVSIM_OK;
+  });
+}
+
+int avsim_vehicle_set_brakes(avsim_world* world, int vehicle, double brake_norm) {
+  return guard("avsim_vehicle_set_brakes", AVSIM_E_INVALID_ARGUMENT, [&] {
+    avsim::SimulatedVehicle& sv = vehicle_at(world, vehicle);
+    if (!std::isfinite(brake_norm)) fail(AVSIM_E_INVALID_ARGUMENT, "brake_norm is not finite");
+    sv.vehicle().set_brakes(brake_norm);
+    return AVSIM_OK;
+  });
+}
+
+int avsim_vehicle_launch(avsim_world* world, int vehicle, const char* runway, int next_waypoint) {
+  return guard("avsim_vehicle_launch", AVSIM_E_INVALID_ARGUMENT, [&] {
+    avsim::SimulatedVehicle& sv = vehicle_at(world, vehicle);
+    const avsim::Runway* rw = nullptr;
+    if (runway != nullptr) {
+      rw = sv.setup().terrain ? sv.setup().terrain->find_runway(runway) : nullptr;
+      if (rw == nullptr) fail(AVSIM_E_RANGE, std::string("the terrain has no runway '") + runway + "'");
+    }
+    return command_status(sv.vehicle().command_launch(rw, next_waypoint), sv.vehicle(), "launch");
+  });
+}
+
+int avsim_vehicle_abort_launch(avsim_world* world, int vehicle) {
+  return guard("avsim_vehicle_abort_launch", AVSIM_E_INVALID_ARGUMENT, [&] {
+    avsim::Vehicle& v = vehicle_at(world, vehicle).vehicle();
+    return command_status(v.abort_launch(), v, "abort_launch");
+  });
+}
+
+int avsim_vehicle_launch_phase(int* out, double* liftoff_distance_m, const avsim_world* world,
+                               int vehicle) {
+  return guard("avsim_vehicle_launch_phase", AVSIM_E_INVALID_ARGUMENT, [&] {
+    need(out, "out");
+    const avsim::LaunchStatus& ls = vehicle_at(world, vehicle).vehicle().launch_status();
+    *out = static_cast<int>(ls.phase);
+    if (liftoff_distance_m != nullptr) *liftoff_distance_m = ls.liftoff_distance_m;
+    return AVSIM_OK;
+  });
+}
+
 int avsim_vehicle_inject_failure(avsim_world* world, int vehicle, const avsim_failure* f) {
   return guard("avsim_vehicle_inject_failure", AVSIM_E_INVALID_ARGUMENT, [&] {
     avsim::SimulatedVehicle& sv = vehicle_at(world, vehicle);

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -315,7 +316,15 @@ refused.)pbdoc")
       .def("minimum_turn_radius_m", &V::minimum_turn_radius_m, py::arg("tas_m_s"),
            "Smallest turn radius [m] the autopilot flies at true airspeed tas_m_s [m/s].")
       .def_property_readonly("trim_airspeed_m_s", &V::trim_airspeed_m_s, "Trim TAS [m/s].")
-      .def_property_readonly("stall_speed_eas_m_s", &V::stall_speed_eas_m_s, "Stall EAS [m/s].");
+      .def_property_readonly("stall_speed_eas_m_s", &V::stall_speed_eas_m_s, "Stall EAS [m/s].")
+      .def_property_readonly(
+          "launch_status", [](const V& v) { return v.launch_status(); },
+          "Copy of the LaunchStatus (phase None_ before any launch).")
+      .def(
+          "abort_launch", [](V& v) { return checked(v.abort_launch(), v, "abort_launch"); },
+          "Abort a launch before rotation (throttle closed, full brakes; CommandError if none).")
+      .def("set_brakes", &V::set_brakes, py::arg("norm"),
+           "Set the wheel brakes to norm in [0, 1] (where the aircraft has them).");
 
   using SV = avsim::SimulatedVehicle;
   py::class_<SV>(m, "SimulatedVehicle", R"pbdoc(A vehicle in a World with its sensors, subsystem
@@ -370,6 +379,23 @@ health, failures, engine, lights and flight termination.)pbdoc")
           },
           py::arg("engine"), py::arg("running"),
           "Start (running=True) or stop an engine (-1 = all), as STANAG #45 does.")
+      .def(
+          "launch",
+          [](SV& v, const std::optional<std::string>& runway, int next_waypoint) {
+            const avsim::Runway* rw = nullptr;
+            if (runway) {
+              rw = v.setup().terrain ? v.setup().terrain->find_runway(*runway) : nullptr;
+              if (rw == nullptr) {
+                throw py::value_error("launch: the vehicle's terrain has no runway '" + *runway + "'");
+              }
+            }
+            return checked(v.vehicle().command_launch(rw, next_waypoint), v.vehicle(), "launch");
+          },
+          py::arg("runway") = std::nullopt, py::arg("next_waypoint") = 0,
+          "Take off from `runway` (a runway name of the vehicle's terrain, lined up on it, engine "
+          "running) or, for a vehicle configured for it, launch from the catapult (runway None); "
+          "then fly waypoint next_waypoint (> 0) or hold. CommandError when refused (the message "
+          "says why).")
       .def("set_lights", &SV::set_lights, py::arg("lights"),
            "Set the exterior lights (LightsState; all off while the electrical system failed).")
       .def("arm_termination", &SV::arm_termination, "Arm the flight termination system.")
@@ -413,6 +439,14 @@ ScheduledFailure, times in [s] of the vehicle's clock), link_loss_action, home p
                      "Fly the best-glide descent when the engine fails.")
       .def_readwrite("home_latitude_rad", &VS::home_latitude_rad, "Home [rad]; NaN: start.")
       .def_readwrite("home_longitude_rad", &VS::home_longitude_rad, "Home [rad]; NaN: start.")
+      .def_readwrite("parked", &VS::parked, "Start on the ground (engines off, brakes set).")
+      .def_readwrite("power_up_s", &VS::power_up_s, "Parked: power-up time [s].")
+      .def_readwrite("idle_throttle", &VS::idle_throttle, "Parked: throttle setting.")
+      .def_readwrite("engine_start_s", &VS::engine_start_s, "Parked: start the engines then [s] (NaN: no).")
+      .def_readwrite("launch_s", &VS::launch_s, "Parked: launch then [s] (NaN: no).")
+      .def_readwrite("launch_runway", &VS::launch_runway, "Runway of the terrain to take off from.")
+      .def_readwrite("launch_waypoint", &VS::launch_waypoint,
+                     "After the launch: > 0 that waypoint, 0 a hold, -1 the mission's first.")
       .def("validate", &VS::validate, "Empty string when valid, else why not.");
 
   using SC = avsim::Scenario;

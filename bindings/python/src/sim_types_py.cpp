@@ -42,8 +42,41 @@ void init_sim_types(py::module_& m) {
       .value("FlightDirector", avsim::FlightMode::FlightDirector, "Holding a FlightDirectorCommand.")
       .value("Waypoint", avsim::FlightMode::Waypoint, "Flying the mission's routes.")
       .value("Loiter", avsim::FlightMode::Loiter, "Flying a LoiterPattern.")
-      .value("Manual", avsim::FlightMode::Manual, "Autopilot disengaged.");
+      .value("Manual", avsim::FlightMode::Manual, "Autopilot disengaged.")
+      .value("Launch", avsim::FlightMode::Launch, "Taking off / being launched (SimulatedVehicle.launch).");
   add_str(flight_mode);
+
+  py::enum_<avsim::LaunchPhase> launch_phase(m, "LaunchPhase", "Progress of a launch.");
+  launch_phase.value("None_", avsim::LaunchPhase::None, "No launch commanded.")
+      .value("GroundRoll", avsim::LaunchPhase::GroundRoll, "On the runway, accelerating.")
+      .value("Rotation", avsim::LaunchPhase::Rotation, "The nose coming up.")
+      .value("Catapult", avsim::LaunchPhase::Catapult, "On the rail.")
+      .value("ClimbOut", avsim::LaunchPhase::ClimbOut, "Airborne, climbing to the launch altitude.")
+      .value("Complete", avsim::LaunchPhase::Complete, "The next mode is flown.")
+      .value("Aborted", avsim::LaunchPhase::Aborted, "Aborted before rotation.")
+      .value("Failed", avsim::LaunchPhase::Failed, "A catapult launch that did not fly.");
+  add_str(launch_phase);
+  py::enum_<avsim::LaunchMethod> launch_method(m, "LaunchMethod", "How a vehicle is launched.");
+  launch_method.value("Runway", avsim::LaunchMethod::Runway, "Runway take-off.")
+      .value("Catapult", avsim::LaunchMethod::Catapult, "Catapult / rail launch.");
+  add_str(launch_method);
+  using LST = avsim::LaunchStatus;
+  py::class_<LST>(m, "LaunchStatus", "Progress of a launch (SI).")
+      .def_readonly("phase", &LST::phase, "LaunchPhase.")
+      .def_readonly("method", &LST::method, "LaunchMethod.")
+      .def_readonly("runway", &LST::runway, "Runway name (empty for a catapult).")
+      .def_readonly("start_time_s", &LST::start_time_s, "Brake release / catapult fire [s].")
+      .def_readonly("along_track_m", &LST::along_track_m, "Along the runway from the start [m].")
+      .def_readonly("cross_track_m", &LST::cross_track_m, "Right of the centreline [m].")
+      .def_readonly("max_abs_cross_track_m", &LST::max_abs_cross_track_m,
+                    "Largest |cross track| on the ground [m].")
+      .def_readonly("rotation_speed_eas_m_s", &LST::rotation_speed_eas_m_s, "Rotation EAS [m/s].")
+      .def_readonly("climb_speed_eas_m_s", &LST::climb_speed_eas_m_s, "Climb EAS [m/s].")
+      .def_readonly("liftoff_distance_m", &LST::liftoff_distance_m, "Start to lift-off [m] (0: not yet).")
+      .def_readonly("liftoff_time_s", &LST::liftoff_time_s, "Time of lift-off [s].")
+      .def_readonly("liftoff_speed_eas_m_s", &LST::liftoff_speed_eas_m_s, "EAS at lift-off [m/s].")
+      .def_readonly("next_waypoint", &LST::next_waypoint, "Flown when complete (0: a hold).")
+      .def_readonly("message", &LST::message, "Why it aborted or failed.");
 
   py::enum_<avsim::CommandResult> result(m, "CommandResult",
                                          "Result of a command given to a vehicle.");
@@ -403,6 +436,8 @@ time] (end_s = inf: permanent); engine -1 = all; subsystem/state/text for Subsys
       .def_readonly("gliding", &SYS::gliding, "Flying the engine-out glide.")
       .def_readonly("returning_home", &SYS::returning_home, "Flying home after a link loss.")
       .def_readonly("on_ground", &SYS::on_ground, "Reached the terrain (no longer stepped).")
+      .def_readonly("weight_on_wheels", &SYS::weight_on_wheels,
+                    "A contact touches the ground (gear/wow): parked, rolling.")
       .def_readonly("energy_usage_rate_per_s", &SYS::energy_usage_rate_per_s,
                     "Rate the energy fraction falls [1/s].")
       .def_readonly("thrust_n", &SYS::thrust_n, "Propulsive force along body x [N].")

@@ -106,7 +106,8 @@ enum class VehiclePhase {
   PowerUp,      ///< parked, the systems starting (the first VehicleSetup::power_up_s)
   PreStart,     ///< parked and ready, the engines not running
   PreLaunch,    ///< parked, the engines running, not launched
-  LaunchAbort,  ///< a launch was aborted (no launch is modelled yet: not reached)
+  LaunchAbort,  ///< a launch was aborted (Vehicle::abort_launch(), an engine stop on the ground
+                ///< roll) or failed (a catapult launch too slow to fly)
   Flight,       ///< airborne, flying its mode
   Contingency,  ///< airborne, flying a contingency: the engine-out glide or the link-loss return
   Terminated,   ///< flight termination executed, not yet on the ground
@@ -154,6 +155,7 @@ struct VehicleSystemsState {
   bool gliding{false};            ///< flying the engine-out glide
   bool returning_home{false};     ///< flying home after a link loss
   bool on_ground{false};          ///< reached the terrain: the vehicle is no longer stepped
+  bool weight_on_wheels{false};   ///< a contact touches the ground (gear/wow): parked, rolling
 };
 
 }  // namespace avsim

@@ -181,6 +181,8 @@ enum class LaunchMethod {
   Runway,    ///< conventional take-off: ground roll on the runway centreline, rotation, climb-out
   Catapult,  ///< rail/catapult: the rail accelerates the vehicle to catapult_speed_m_s over the stroke
 };
+/// @return the enumerator name, e.g. "Catapult".
+const char* to_string(LaunchMethod m);
 
 /// Launch (take-off) of a Vehicle from the ground, per vehicle (vehicle data file key "launch").
 /// Runway take-off: brakes released, take-off throttle, the ground roll held on the runway

@@ -233,6 +233,7 @@ class SimulatedVehicle {
   FlightDirectorCommand fd_before_link_loss_{};
   double next_health_update_s_{0.0};
   fdm::PropertyIndex p_fuel_lbs_{fdm::kNoProperty};
+  fdm::PropertyIndex p_wow_{fdm::kNoProperty};
   std::vector<fdm::PropertyIndex> p_power_hp_;
   std::vector<fdm::PropertyIndex> p_running_;
   std::vector<fdm::PropertyIndex> p_magneto_cmd_;

@@ -125,6 +125,7 @@ AVSIM_API int avsim_set_log_callback(avsim_log_callback callback, void* user_dat
 #define AVSIM_MODE_WAYPOINT 1        /**< flying the mission */
 #define AVSIM_MODE_LOITER 2          /**< flying a loiter pattern */
 #define AVSIM_MODE_MANUAL 3          /**< autopilot disengaged */
+#define AVSIM_MODE_LAUNCH 4          /**< taking off / being launched (avsim_vehicle_launch) */
 
 /* Altitude command types. */
 #define AVSIM_ALTITUDE_NONE 0
@@ -470,6 +471,42 @@ AVSIM_API int avsim_vehicle_upload_mission(avsim_world* world, int vehicle,
  *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE (vehicle, or no such waypoint), AVSIM_E_STATE
  *          (no mission loaded). */
 AVSIM_API int avsim_vehicle_goto_waypoint(avsim_world* world, int vehicle, int number);
+
+/* ---------------------------------------------------------------------------------------------
+ * Ground operations and launch (a parked vehicle: a scenario's "parked" start,
+ * data/scenarios/README.md)
+ * ------------------------------------------------------------------------------------------- */
+
+/** Starts (running = 1) or stops (0) engine `engine` (-1: all).
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE (vehicle or engine), AVSIM_E_REFUSED (start of an
+ *          engine stopped by a failure). */
+AVSIM_API int avsim_vehicle_set_engine(avsim_world* world, int vehicle, int engine, int running);
+/** Sets the wheel brakes, [0, 1] (where the aircraft has them).
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE, AVSIM_E_INVALID_ARGUMENT (not finite). */
+AVSIM_API int avsim_vehicle_set_brakes(avsim_world* world, int vehicle, double brake_norm);
+/** Launches the vehicle (AVSIM_MODE_LAUNCH): a take-off from runway `runway` of its terrain
+ *  (the vehicle lined up on it, its engine running), or a catapult launch for a vehicle
+ *  configured for it (`runway` NULL); then waypoint `next_waypoint` (> 0) or a hold (0).
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE (vehicle, runway name, waypoint),
+ *          AVSIM_E_INVALID_ARGUMENT (refused: the message says why, e.g. no engine running). */
+AVSIM_API int avsim_vehicle_launch(avsim_world* world, int vehicle, const char* runway,
+                                   int next_waypoint);
+/** Aborts a launch before rotation (throttle closed, full brakes).
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE, AVSIM_E_INVALID_ARGUMENT (nothing to abort). */
+AVSIM_API int avsim_vehicle_abort_launch(avsim_world* world, int vehicle);
+#define AVSIM_LAUNCH_NONE 0        /**< no launch commanded */
+#define AVSIM_LAUNCH_GROUND_ROLL 1 /**< on the runway, accelerating */
+#define AVSIM_LAUNCH_ROTATION 2    /**< nose coming up */
+#define AVSIM_LAUNCH_CATAPULT 3    /**< on the rail */
+#define AVSIM_LAUNCH_CLIMB_OUT 4   /**< airborne, climbing to the launch altitude */
+#define AVSIM_LAUNCH_COMPLETE 5    /**< the next mode is flown */
+#define AVSIM_LAUNCH_ABORTED 6     /**< aborted before rotation */
+#define AVSIM_LAUNCH_FAILED 7      /**< a catapult launch that did not fly */
+/** The launch phase (AVSIM_LAUNCH_*) and, if `liftoff_distance_m` is not NULL, the distance from
+ *  the start to lift-off [m] (0 before it).
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE. */
+AVSIM_API int avsim_vehicle_launch_phase(int* out, double* liftoff_distance_m,
+                                         const avsim_world* world, int vehicle);
 
 /* ---------------------------------------------------------------------------------------------
  * Failures
