@@ -528,6 +528,21 @@ vsm::VehicleOperatingStates SimulatedVehicleAdapter::operating_states() const {
                          ? std::clamp(100.0 * sys.thrust_n / sys.available_thrust_n, 0.0, 100.0)
                          : 0.0;
   s.thrust_direction_rad = 0.0;  // along the body x axis
+  // Ed 2 only: flaps, speed brake and landing gear, where the aircraft's files have them
+  // (JSBSim's fcs/flap-pos-deg, fcs/speedbrake-pos-rad, gear/gear-pos-norm).
+  const auto prop = [&model](const char* name, double fallback) {
+    const fdm::PropertyIndex i = model.find_property(name);
+    return i != fdm::kNoProperty ? model.property(i) : fallback;
+  };
+  s.flap_deployment_rad = prop("fcs/flap-pos-deg", 0.0) * (std::numbers::pi / 180.0);
+  s.speed_brake_rad = prop("fcs/speedbrake-pos-rad", 0.0);
+  s.landing_gear_state = kLandingGearNone;
+  if (model.find_property("gear/unit[0]/WOW") != fdm::kNoProperty) {  // has landing gear
+    const double gear = prop("gear/gear-pos-norm", 1.0);
+    s.landing_gear_state = gear >= 0.99   ? kLandingGearDown
+                           : gear <= 0.01 ? kLandingGearUp
+                                          : kLandingGearInTransit;
+  }
   return s;
 }
 

@@ -127,6 +127,9 @@ TEST_CASE("#42 Launch: refused without LOI 5 and with the engine off (alerts say
   (void)rig.cucs->send(kVehicle, start, rig.t);
   rig.run(5.0);
   CHECK(rig.adapter->operating_states().vehicle_state == vsm::VehicleState::PreLaunch);
+  // #104: the default UAV's fixed gear is down; it has no flaps.
+  CHECK(rig.adapter->operating_states().landing_gear_state == avsim_vsm::kLandingGearDown);
+  CHECK(rig.adapter->operating_states().flap_deployment_rad == 0.0);
   rig.mode(vsm::FlightPathControlMode::Launch);
   CHECK(v.mode() == avsim::FlightMode::Launch);
   CHECK(rig.adapter->operating_mode().mode == vsm::FlightPathControlMode::Launch);

@@ -282,8 +282,7 @@ TEST_CASE("a parked vehicle reports power up, pre-start and, once its engine run
   CHECK(run.thrust_percent < 30.0);
   CHECK_FALSE(sv.systems().on_ground);           // not a crash: it never flew
   CHECK(t.altitude_agl_m < 1.0);                 // still on its wheels
-  // (The present gear model's brakes do not hold the idle thrust: it creeps at a few m/s. The
-  // landing-gear/brake model is being rebuilt in libfdm.)
+  CHECK(t.ground_speed_m_s < 0.05);              // the brakes hold the idle thrust
 }
 
 TEST_CASE("#102 AGL altitude is the height above the terrain, and flying into it raises a #1100 "

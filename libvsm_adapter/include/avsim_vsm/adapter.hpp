@@ -75,6 +75,13 @@ vsm::Mission to_vsm_mission(const avsim::Mission& mission, const std::string& mi
 vsm::FlightPathControlMode to_vsm_mode(avsim::FlightMode mode);
 
 /// vsm::VehicleInterface over one avsim::SimulatedVehicle (see file comment).
+/// #104 (Ed 2) Landing Gear State as this VSM reports it (the public list gives no values):
+/// 0 the aircraft has no gear, 1 down, 2 up, 3 in transit (gear/gear-pos-norm).
+inline constexpr std::uint8_t kLandingGearNone = 0;
+inline constexpr std::uint8_t kLandingGearDown = 1;
+inline constexpr std::uint8_t kLandingGearUp = 2;
+inline constexpr std::uint8_t kLandingGearInTransit = 3;
+
 class SimulatedVehicleAdapter final : public vsm::VehicleInterface {
  public:
   /// @param vehicle the simulated vehicle; must outlive the adapter.
