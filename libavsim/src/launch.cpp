@@ -81,8 +81,16 @@ std::string LaunchRun::start(const fdm::Model& model, const NavigationSolution& 
                              const LaunchOptions& options, const LaunchControls& controls,
                              double stall_eas_m_s, double ground_elevation_m, int next_waypoint) {
   if (active()) return "a launch is already in progress (" + std::string(to_string(status_.phase)) + ")";
-  const bool on_ground = controls.wow != fdm::kNoProperty && model.property(controls.wow) > 0.5;
-  if (!on_ground) return "the vehicle is not on the ground (gear/wow = 0): nothing to launch from";
+  // On the ground: a wheel down (gear/wow), or, for a catapult, resting on any contact (skids,
+  // STRUCTURE contacts), i.e. within 5 m of the ground at rest.
+  const bool wow = controls.wow != fdm::kNoProperty && model.property(controls.wow) > 0.5;
+  const bool on_ground = wow || (options.method == LaunchMethod::Catapult &&
+                                 nav.altitude_agl_m < 5.0 && nav.true_airspeed_m_s < 1.0 + nav.wind_ned_m_s.norm());
+  if (!on_ground) {
+    return options.method == LaunchMethod::Runway
+               ? "the vehicle is not on its wheels (gear/wow = 0): nothing to take off from"
+               : "the vehicle is not at rest on the ground: nothing to launch from";
+  }
   if (nav.velocity_ned_m_s.head<2>().norm() > 1.0) {
     char t[96];
     std::snprintf(t, sizeof t, "the vehicle is moving (%.1f m/s): a launch starts at rest",
@@ -138,9 +146,13 @@ std::string LaunchRun::start(const fdm::Model& model, const NavigationSolution& 
                     ? measure_steer_sign(model, controls, options.takeoff_throttle)
                     : 0.0;
   if (options.method == LaunchMethod::Catapult) {
-    // The rail's push: the kinetic energy at the rail's end over the stroke, as a constant force.
-    catapult_force_n_ = model.state().mass_kg * options.catapult_speed_m_s *
-                        options.catapult_speed_m_s / (2.0 * options.catapult_stroke_m);
+    // The rail's push: the kinetic energy at the rail's end over the stroke, then trimmed as the
+    // vehicle moves so that it leaves the rail at the launch speed (drag, friction and thrust
+    // act all along).
+    catapult_nominal_n_ = model.state().mass_kg * options.catapult_speed_m_s *
+                          options.catapult_speed_m_s / (2.0 * options.catapult_stroke_m);
+    catapult_force_n_ = catapult_nominal_n_;
+    rail_speed_last_ = 0.0;
   }
   i_steer_ = 0.0;
   airborne_s_ = 0.0;
@@ -256,6 +268,17 @@ LaunchDemand LaunchRun::tick(double dt, fdm::Model& model, const NavigationSolut
           status_.liftoff_speed_eas_m_s = eas;
           if (c_.steer != fdm::kNoProperty) model.set_property(c_.steer, 0.0);
         }
+      } else if (nav.time_s - status_.liftoff_time_s > 3.0 && agl < 2.0 &&
+                 eas < 0.9 * stall_eas_) {
+        // Back on the ground and too slow to fly: the launch failed.
+        char t[160];
+        std::snprintf(t, sizeof t, "launch failed: back on the ground %.1f s after %s at %.1f m/s EAS "
+                      "(stall %.1f m/s)", nav.time_s - status_.liftoff_time_s,
+                      status_.method == LaunchMethod::Catapult ? "leaving the rail" : "lift-off",
+                      eas, stall_eas_);
+        fail(model, LaunchPhase::Failed, t);
+        d.stopped = true;
+        return d;
       } else if (wow && agl < 2.0 && nav.time_s - status_.liftoff_time_s > 1.0) {
         // Back on the wheels: roll on and steer until it flies.
         d.rudder_norm = ground_steering(dt, model, nav);
@@ -290,6 +313,17 @@ LaunchDemand LaunchRun::tick(double dt, fdm::Model& model, const NavigationSolut
       const Eigen::Vector3d rail_ned(cp * dir_.x(), cp * dir_.y(), -sp);
       const fdm::ModelState& s = model.state();
       const Eigen::Matrix3d R = s.q_ned_from_body.toRotationMatrix();
+      if (c_.hold_down != fdm::kNoProperty) model.set_property(c_.hold_down, 0.0);  // released
+      const double v_rail = nav.velocity_ned_m_s.head<2>().dot(dir_);
+      const double left_m = std::max(0.5, opt_.catapult_stroke_m - status_.along_track_m);
+      if (dt > 0.0 && status_.along_track_m > 0.05) {
+        const double vc = opt_.catapult_speed_m_s;
+        const double a_req = (vc * vc - v_rail * v_rail) / (2.0 * left_m);
+        const double a_meas = (v_rail - rail_speed_last_) / dt;
+        catapult_force_n_ = std::clamp(catapult_force_n_ + 0.5 * s.mass_kg * (a_req - a_meas), 0.0,
+                                       3.0 * catapult_nominal_n_);
+      }
+      rail_speed_last_ = v_rail;
       model.set_applied_force_body_n(R.transpose() * rail_ned * catapult_force_n_);
       set_brakes(model, 0.0);
       set_throttle(model, opt_.takeoff_throttle);

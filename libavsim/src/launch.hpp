@@ -25,6 +25,7 @@ struct LaunchControls {
   fdm::PropertyIndex steer{fdm::kNoProperty};  // fcs/steer-cmd-norm (kNoProperty: none)
   fdm::PropertyIndex brake[3]{fdm::kNoProperty, fdm::kNoProperty, fdm::kNoProperty};
   fdm::PropertyIndex wow{fdm::kNoProperty};    // gear/wow
+  fdm::PropertyIndex hold_down{fdm::kNoProperty};  // forces/hold-down (the catapult's hold)
   double sign_ail{1.0}, sign_elev{1.0}, sign_rud{1.0};
 };
 
@@ -90,7 +91,9 @@ class LaunchRun {
   double i_steer_{0.0};
   double rotation_t0_s_{0.0}, rotation_theta0_{0.0};
   double time_s_{0.0};
-  double catapult_force_n_{0.0};
+  double catapult_force_n_{0.0};    // the rail's push in force now
+  double catapult_nominal_n_{0.0};  // m V^2 / (2 stroke)
+  double rail_speed_last_{0.0};     // ground speed along the rail at the last step
   double airborne_s_{0.0};
   double line_xt_{0.0};         // cross-track from the line held
   double xt_f_{0.0};            // cross-track, low-passed (GPS noise)

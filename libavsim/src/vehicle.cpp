@@ -278,6 +278,7 @@ Vehicle::Impl::Impl(std::shared_ptr<const fdm::AircraftDefinition> aircraft,
   launch_controls.brake[1] = model.find_property("fcs/right-brake-cmd-norm");
   launch_controls.brake[2] = model.find_property("fcs/center-brake-cmd-norm");
   launch_controls.wow = model.find_property("gear/wow");
+  launch_controls.hold_down = model.find_property("forces/hold-down");
   // At rest (a parked start, on or just above its gear): the gains are measured on a copy
   // trimmed in flight.
   const bool at_rest = !cfg.trim_on_start && model.state().true_airspeed_m_s < 1.0 &&

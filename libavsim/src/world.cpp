@@ -355,6 +355,8 @@ void SimulatedVehicle::park() {
                         "fcs/center-brake-cmd-norm"}) {
     set(b, 1.0);
   }
+  // On a catapult: the launcher holds the vehicle (JSBSim's forces/hold-down) until it fires.
+  if (vehicle_.effective_config().launch.method == LaunchMethod::Catapult) set("forces/hold-down", 1.0);
   (void)vehicle_.command_mode(FlightMode::Manual);  // the autopilot leaves the controls alone
 }
 

@@ -318,7 +318,7 @@ TEST_CASE("take-off refusals: engine off, not on the ground, off the runway, bad
   // Airborne: nothing to launch from.
   auto flying = avsim_test::make_vehicle();
   CHECK(flying->command_launch(rw) == avsim::CommandResult::Invalid);
-  CHECK_THAT(flying->last_command_error(), Catch::Contains("not on the ground"));
+  CHECK_THAT(flying->last_command_error(), Catch::Contains("not on its wheels"));
   // Abort with nothing to abort.
   CHECK(v.abort_launch() == avsim::CommandResult::Invalid);
 }
@@ -386,7 +386,7 @@ TEST_CASE("catapult launch: the vehicle flies away at 1.3 Vs; a catapult too wea
     REQUIRE(std::isfinite(ls.liftoff_speed_eas_m_s));
     if (speed_m_s > 30.0) {
       CHECK(ls.phase == avsim::LaunchPhase::Complete);
-      CHECK(ls.liftoff_speed_eas_m_s == Approx(speed_m_s).margin(4.0));
+      CHECK(ls.liftoff_speed_eas_m_s == Approx(speed_m_s).margin(2.0));  // EAS, the rail's speed is ground speed
       CHECK(ls.liftoff_time_s - ls.start_time_s == Approx(2.0 * 12.0 / speed_m_s).margin(0.3));
       CHECK(v.truth().altitude_agl_m > 90.0);
       CHECK(sv.systems().phase == avsim::VehiclePhase::Flight);
