@@ -400,3 +400,28 @@ TEST_CASE("catapult launch: the vehicle flies away at 1.3 Vs; a catapult too wea
     }
   }
 }
+
+TEST_CASE("the shipped take-off and catapult scenarios launch and fly their circuits",
+          "[avsim][launch][scenario]") {
+  for (const char* name : {"takeoff.json", "catapult.json"}) {
+    const avsim::Scenario s =
+        avsim::load_scenario(test_paths::source_dir() / "data" / "scenarios" / name);
+    avsim::World world = avsim::build_world(s);
+    avsim::SimulatedVehicle& sv = world.vehicle(0);
+    const avsim::Vehicle& v = sv.vehicle();
+    world.run_batch(9.0);
+    CHECK(sv.systems().phase == avsim::VehiclePhase::PreLaunch);
+    world.run_batch(150.0);
+    const avsim::LaunchStatus& ls = v.launch_status();
+    std::printf("[launch] %s: %s %s, off the ground after %.1f m, at 150 s: %s to waypoint %d, "
+                "%.0f m above the runway\n", name, avsim::to_string(ls.method),
+                avsim::to_string(ls.phase), ls.liftoff_distance_m, avsim::to_string(v.mode()),
+                v.navigation_status().to_waypoint, v.truth().altitude_msl_m - 420.0);
+    CHECK(ls.phase == avsim::LaunchPhase::Complete);
+    CHECK(v.mode() == avsim::FlightMode::Waypoint);
+    CHECK(v.navigation_status().waypoints_reached >= 1);
+    CHECK(v.truth().altitude_msl_m - 420.0 > 150.0);
+    CHECK_FALSE(sv.systems().on_ground);
+    CHECK(sv.systems().phase == avsim::VehiclePhase::Flight);
+  }
+}
