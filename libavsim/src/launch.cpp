@@ -234,7 +234,7 @@ LaunchDemand LaunchRun::tick(double dt, fdm::Model& model, const NavigationSolut
     case LaunchPhase::GroundRoll: {
       if (engines_stopped) {
         fail(model, LaunchPhase::Aborted, "take-off aborted: engine stopped during the ground roll");
-        d.stopped = true;
+        d.direct = true;  // braking to a stop on the line (see Aborted)
         return d;
       }
       set_brakes(model, 0.0);
@@ -346,6 +346,19 @@ LaunchDemand LaunchRun::tick(double dt, fdm::Model& model, const NavigationSolut
         }
         status_.phase = LaunchPhase::ClimbOut;
       }
+      return d;
+    }
+    case LaunchPhase::Aborted: {
+      // Braking to a stop, steering on the line; at rest the vehicle is left in Manual mode.
+      if (nav.velocity_ned_m_s.head<2>().norm() < 0.5) {
+        if (c_.steer != fdm::kNoProperty) model.set_property(c_.steer, 0.0);
+        d.stopped = true;
+        return d;
+      }
+      set_brakes(model, 1.0);
+      set_throttle(model, 0.0);
+      model.set_property(c_.rudder, ground_steering(dt, model, nav));
+      d.direct = true;
       return d;
     }
     default: break;

@@ -33,7 +33,8 @@ struct LaunchControls {
 struct LaunchDemand {
   bool direct{false};       // the launch wrote every control: the autopilot writes nothing
   bool finished{false};     // launch complete: fly the next mode
-  bool stopped{false};      // aborted or failed: Manual mode, the controls as the launch left them
+  bool stopped{false};      // at rest after an abort, or failed: Manual mode, the controls as
+                            // the launch left them
   double pitch_rad{0.0};    // pitch demand (when hold_pitch)
   bool hold_pitch{false};
   double throttle{1.0};     // throttle in every launch phase the autopilot flies

@@ -214,7 +214,8 @@ struct Vehicle::Impl {
   // On the ground roll or the catapult's rail a new mode is refused (abort_launch() first).
   bool refuse_during_launch_roll() {
     const LaunchPhase p = launch.status().phase;
-    if (mode != FlightMode::Launch || (p != LaunchPhase::GroundRoll && p != LaunchPhase::Catapult)) {
+    if (mode != FlightMode::Launch ||
+        (p != LaunchPhase::GroundRoll && p != LaunchPhase::Catapult && p != LaunchPhase::Aborted)) {
       return false;
     }
     last_error = std::string("launching (") + to_string(p) +
@@ -1604,8 +1605,9 @@ CommandResult Vehicle::command_mode(FlightMode mode) {
   Impl& m = *impl_;
   const StatusRefresh refresh{m};
   if (mode == m.mode) return CommandResult::Accepted;
-  if (mode == FlightMode::Manual && m.mode == FlightMode::Launch &&
-      m.launch.abort(m.model, "take-off aborted: Manual mode commanded")) {
+  if (mode == FlightMode::Manual && m.mode == FlightMode::Launch) {
+    // On the ground roll an abort first (throttle closed, brakes); after it the launch is left.
+    (void)m.launch.abort(m.model, "take-off aborted: Manual mode commanded");
     m.mode = FlightMode::Manual;
     return CommandResult::Accepted;
   }
@@ -1830,8 +1832,7 @@ CommandResult Vehicle::abort_launch() {
                    to_string(m.launch.status().phase) + "; after rotation the take-off continues)";
     return CommandResult::Invalid;
   }
-  m.mode = FlightMode::Manual;
-  return CommandResult::Accepted;
+  return CommandResult::Accepted;  // braking to a stop on the line, then Manual mode
 }
 
 const LaunchStatus& Vehicle::launch_status() const { return impl_->launch.status(); }

@@ -186,7 +186,8 @@ enum class LaunchPhase {
   Catapult,    ///< on the rail, being accelerated
   ClimbOut,    ///< airborne, climbing on the extended centreline to the launch altitude
   Complete,    ///< the launch altitude reached: the next mode is flown
-  Aborted,     ///< aborted before rotation (command or engine failure): braking to a stop
+  Aborted,     ///< aborted before rotation (command or engine failure): braking to a stop on
+               ///< the line (FlightMode::Launch), then at rest (Manual mode)
   Failed,      ///< a catapult launch that did not fly (too slow at the rail's end, or sank)
 };
 /// @return the enumerator name, e.g. "GroundRoll".
@@ -301,8 +302,8 @@ class Vehicle {
   ///         centreline or beyond the runway's first half, the runway is missing (runway take-off)
   ///         or invalid; UnknownWaypoint when next_waypoint is not in the mission.
   [[nodiscard]] CommandResult command_launch(const Runway* runway, int next_waypoint = 0);
-  /// Aborts a launch before rotation (or before the catapult fires): throttle closed, full
-  /// brakes, Manual mode; LaunchPhase::Aborted.
+  /// Aborts a launch before rotation: throttle closed, full brakes, the nose wheel and rudder
+  /// holding the line until the vehicle stops, then Manual mode; LaunchPhase::Aborted.
   /// @return Accepted; Invalid when no launch is in a phase that can be aborted (after
   ///         rotation the take-off is continued).
   [[nodiscard]] CommandResult abort_launch();
