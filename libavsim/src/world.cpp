@@ -721,6 +721,7 @@ SimulatedVehicle* World::find(std::string_view id) {
 
 void World::step() {
   const double dt = options_.step_s;
+  if (!follows_.empty()) update_formations();
   for (auto& v : vehicles_) v->step(dt);
   ++steps_;
 }
@@ -745,6 +746,86 @@ void World::run_paced(double end_s, double speed_factor,
     if (Clock::now() < due) std::this_thread::sleep_until(due);
     step();
     if (after_step) after_step(*this);
+  }
+}
+
+}  // namespace avsim
+
+// --- follow the lead ------------------------------------------------------------------
+
+namespace avsim {
+
+CommandResult World::refuse_follow(std::string message) {
+  ++follow_refusals_;
+  last_follow_error_ = std::move(message);
+  return CommandResult::Invalid;
+}
+
+CommandResult World::command_follow(std::string_view follower_id, std::string_view leader_id,
+                                    const FormationOffset& offset,
+                                    const FormationOptions& options) {
+  if (find(leader_id) == nullptr)
+    return refuse_follow("follow: no vehicle '" + std::string(leader_id) + "' to follow");
+  if (leader_id == follower_id)
+    return refuse_follow("follow: vehicle '" + std::string(follower_id) +
+                         "' cannot follow itself");
+  return command_follow(follower_id, LeaderSource{}, std::string(leader_id), offset, options);
+}
+
+CommandResult World::command_follow(std::string_view follower_id, LeaderSource leader,
+                                    std::string leader_name, const FormationOffset& offset,
+                                    const FormationOptions& options) {
+  if (find(follower_id) == nullptr)
+    return refuse_follow("follow: no vehicle '" + std::string(follower_id) + "' to command");
+  const bool by_id = !leader;
+  if (by_id && find(leader_name) == nullptr)
+    return refuse_follow("follow: no leader given for vehicle '" + std::string(follower_id) + "'");
+  std::string err = offset.validate();
+  if (!err.empty()) return refuse_follow("follow: vehicle '" + std::string(follower_id) + "': " + err);
+  (void)stop_follow(follower_id);
+  follows_.push_back(Follow{std::string(follower_id), std::move(leader),
+                            by_id ? leader_name : std::string(),
+                            FormationController(leader_name, offset, options)});
+  return CommandResult::Accepted;
+}
+
+bool World::stop_follow(std::string_view follower_id) {
+  for (std::size_t i = 0; i < follows_.size(); ++i) {
+    if (follows_[i].follower == follower_id) {
+      follows_.erase(follows_.begin() + static_cast<std::ptrdiff_t>(i));
+      return true;
+    }
+  }
+  return false;
+}
+
+const FormationStatus* World::formation_status(std::string_view follower_id) const {
+  for (const Follow& f : follows_) {
+    if (f.follower == follower_id) return &f.controller.status();
+  }
+  return nullptr;
+}
+
+void World::update_formations() {
+  const double dt = options_.step_s;
+  for (Follow& f : follows_) {
+    if (!f.controller.active()) continue;
+    SimulatedVehicle* follower = find(f.follower);
+    if (follower == nullptr) continue;
+    std::optional<PlayerState> leader;
+    if (f.source) {
+      leader = f.source();
+    } else if (const SimulatedVehicle* lv = find(f.leader_id)) {
+      const fdm::ModelState& t = lv->vehicle().truth();
+      PlayerState p;
+      p.latitude_rad = t.latitude_geod_rad;
+      p.longitude_rad = t.longitude_rad;
+      p.altitude_msl_m = t.altitude_msl_m;
+      p.velocity_ned_m_s = t.velocity_ned_m_s;
+      p.heading_rad = t.psi_rad;
+      leader = p;
+    }
+    f.controller.update(follower->vehicle(), leader, dt);
   }
 }
 

@@ -42,6 +42,7 @@
 
 #include "avsim/commands.hpp"
 #include "avsim/failures.hpp"
+#include "avsim/formation.hpp"
 #include "avsim/loiter.hpp"
 #include "avsim/mission.hpp"
 #include "avsim/sensors.hpp"
@@ -295,9 +296,46 @@ class World {
   /// @return the options.
   const WorldOptions& options() const { return options_; }
 
+  /// Follow the lead (avsim/formation.hpp): vehicle `follower_id` flies formation on vehicle
+  /// `leader_id` at `offset`, from the next step on (replacing any formation it flew).
+  /// @return Accepted; Invalid (nothing changed, counted in follow_refusals(), the reason in
+  ///         last_follow_error()) for an unknown follower or leader, a vehicle told to follow
+  ///         itself, or an invalid offset.
+  [[nodiscard]] CommandResult command_follow(std::string_view follower_id,
+                                             std::string_view leader_id,
+                                             const FormationOffset& offset,
+                                             const FormationOptions& options = {});
+  /// Same, on any player that `leader` describes (called once per step; `leader_name` is
+  /// reported in the status). Invalid also for an empty `leader`.
+  [[nodiscard]] CommandResult command_follow(std::string_view follower_id, LeaderSource leader,
+                                             std::string leader_name,
+                                             const FormationOffset& offset,
+                                             const FormationOptions& options = {});
+  /// Ends the formation of `follower_id` (the follower keeps its last Flight Director command).
+  /// @return false when it flew none.
+  bool stop_follow(std::string_view follower_id);
+  /// @return the formation status of `follower_id`, or nullptr when it was never told to follow.
+  const FormationStatus* formation_status(std::string_view follower_id) const;
+  /// @return the number of follow commands refused.
+  int follow_refusals() const { return follow_refusals_; }
+  /// @return the reason of the last refused follow command ("" if none).
+  const std::string& last_follow_error() const { return last_follow_error_; }
+
  private:
+  struct Follow {
+    std::string follower;
+    LeaderSource source;      // empty: the leader is vehicle leader_id of this world
+    std::string leader_id;
+    FormationController controller;
+  };
+  CommandResult refuse_follow(std::string message);
+  void update_formations();
+
   WorldOptions options_;
   std::vector<std::unique_ptr<SimulatedVehicle>> vehicles_;
+  std::vector<Follow> follows_;
+  int follow_refusals_{0};
+  std::string last_follow_error_;
   std::uint64_t steps_{0};
 };
 

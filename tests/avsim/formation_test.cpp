@@ -1,0 +1,216 @@
+// Follow the lead (avsim/formation.hpp): station keeping through the leader's turn and speed
+// change, a leader faster than the follower's envelope, refused commands.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "avsim/world.hpp"
+#include "flight_helpers.hpp"
+
+namespace {
+
+using avsim_test::kDeg;
+
+avsim::VehicleSetup setup(const std::string& id, double north_m, double east_m,
+                          const avsim::VehicleConfig& cfg = avsim_test::tactical_config()) {
+  avsim::VehicleSetup s;
+  s.id = id;
+  s.aircraft = avsim_test::tactical_uav();
+  s.config = cfg;
+  s.initial = avsim_test::cruise_ic();
+  const avsim_test::LocalNe ne(s.initial.latitude_geod_rad, s.initial.longitude_rad);
+  s.initial.latitude_geod_rad = ne.lat_of(north_m);
+  s.initial.longitude_rad = ne.lon_of(east_m);
+  return s;
+}
+
+// Distance from the follower to its station (60 m behind, 40 m right, 20 m above the leader).
+double station_error_m(const avsim::World& w, const avsim::FormationOffset& off) {
+  const fdm::ModelState& l = w.vehicle(0).vehicle().truth();
+  const fdm::ModelState& f = w.vehicle(1).vehicle().truth();
+  const avsim_test::LocalNe ne(l.latitude_geod_rad, l.longitude_rad);
+  const double psi = l.psi_rad;
+  const double sn = -off.behind_m * std::cos(psi) - off.right_m * std::sin(psi);
+  const double se = -off.behind_m * std::sin(psi) + off.right_m * std::cos(psi);
+  const double dn = ne.north(f.latitude_geod_rad) - sn;
+  const double de = ne.east(f.longitude_rad) - se;
+  const double dh = f.altitude_msl_m - (l.altitude_msl_m + off.above_m);
+  return std::sqrt(dn * dn + de * de + dh * dh);
+}
+
+void command_leader(avsim::World& w, double heading_rad, double tas_m_s) {
+  avsim::FlightDirectorCommand c;
+  c.heading_type = avsim::HeadingCommandType::Heading;
+  c.heading_rad = heading_rad;
+  c.speed_type = avsim::SpeedType::TrueAirspeed;
+  c.speed_m_s = tas_m_s;
+  REQUIRE(w.vehicle(0).vehicle().command_flight_director(c) == avsim::CommandResult::Accepted);
+}
+
+}  // namespace
+
+TEST_CASE("Follow the lead: station-keeping error RMS under 10 m through a 90 deg standard-rate "
+          "turn and a 5 m/s speed change of the leader", "[avsim][formation]") {
+  avsim::World w;
+  w.add_vehicle(setup("lead", 0.0, 0.0));
+  w.add_vehicle(setup("wing", -60.0, 40.0));
+  avsim::FormationOffset off;
+  off.behind_m = 60.0;
+  off.right_m = 40.0;
+  off.above_m = 20.0;
+  REQUIRE(w.command_follow("wing", "lead", off) == avsim::CommandResult::Accepted);
+  const double v0 = w.vehicle(0).vehicle().truth().true_airspeed_m_s;
+  command_leader(w, 0.0, v0);
+
+  double sum_sq = 0.0, max_err = 0.0;
+  int n = 0;
+  bool turned = false, sped_up = false;
+  while (w.time_s() < 200.0) {
+    // The 90 deg turn at the standard rate (3 deg/s, 30 s), then a heading hold.
+    if (!turned && w.time_s() >= 40.0) {
+      avsim::FlightDirectorCommand c;
+      c.heading_type = avsim::HeadingCommandType::TurnRate;
+      c.turn_rate_rad_s = 3.0 * kDeg;
+      REQUIRE(w.vehicle(0).vehicle().command_flight_director(c) == avsim::CommandResult::Accepted);
+      turned = true;
+    }
+    if (turned && !sped_up && w.vehicle(0).vehicle().flight_director_command().heading_type ==
+                                  avsim::HeadingCommandType::TurnRate &&
+        avsim_test::wrap_pi(w.vehicle(0).vehicle().truth().psi_rad) >= 89.0 * kDeg) {
+      command_leader(w, 90.0 * kDeg, v0);
+    }
+    if (!sped_up && w.time_s() >= 110.0) {
+      command_leader(w, 90.0 * kDeg, v0 + 5.0);
+      sped_up = true;
+    }
+    w.step();
+    if (w.time_s() >= 30.0) {
+      const double e = station_error_m(w, off);
+      REQUIRE(std::isfinite(e));
+      sum_sq += e * e;
+      max_err = std::max(max_err, e);
+      ++n;
+    }
+  }
+  const double rms = std::sqrt(sum_sq / n);
+  INFO("station-keeping RMS " << rms << " m, max " << max_err << " m");
+  CHECK(rms < 10.0);
+  CHECK(max_err < 25.0);
+  // The leader did turn and speed up.
+  const fdm::ModelState& l = w.vehicle(0).vehicle().truth();
+  CHECK(std::abs(avsim_test::wrap_pi(l.psi_rad - 90.0 * kDeg)) < 5.0 * kDeg);
+  CHECK(l.true_airspeed_m_s == Approx(v0 + 5.0).margin(1.0));
+  const avsim::FormationStatus* s = w.formation_status("wing");
+  REQUIRE(s != nullptr);
+  CHECK(s->state == avsim::FormationState::StationKeeping);
+  CHECK(s->leader == "lead");
+  CHECK(s->envelope_reports == 0);
+  CHECK(s->error_m < 10.0);
+}
+
+TEST_CASE("Follow the lead: a leader faster than the follower's envelope is reported, not "
+          "followed into a stall or over the speed limit", "[avsim][formation]") {
+  avsim::VehicleConfig slow = avsim_test::tactical_config();
+  slow.envelope.max_speed_eas_m_s = 42.0;  // the follower cannot go faster than 42 m/s EAS
+  avsim::World w;
+  w.add_vehicle(setup("lead", 0.0, 0.0));
+  w.add_vehicle(setup("wing", -80.0, 0.0, slow));
+  avsim::FormationOffset off;
+  off.behind_m = 80.0;
+  REQUIRE(w.command_follow("wing", "lead", off) == avsim::CommandResult::Accepted);
+  command_leader(w, 0.0, 56.0);  // ~53 m/s EAS at 1000 m
+  double min_eas = 1e9, max_eas = 0.0;
+  while (w.time_s() < 120.0) {
+    w.step();
+    const fdm::ModelState& f = w.vehicle(1).vehicle().truth();
+    REQUIRE(std::isfinite(f.equivalent_airspeed_m_s));
+    if (w.time_s() > 10.0) {
+      min_eas = std::min(min_eas, f.equivalent_airspeed_m_s);
+      max_eas = std::max(max_eas, f.equivalent_airspeed_m_s);
+    }
+  }
+  const avsim::FormationStatus* s = w.formation_status("wing");
+  REQUIRE(s != nullptr);
+  INFO("follower EAS " << min_eas << " .. " << max_eas << " m/s; required TAS "
+                       << s->required_airspeed_m_s << ", error " << s->error_m << " m");
+  CHECK(s->state == avsim::FormationState::LeaderTooFast);
+  CHECK(s->envelope_reports == 1);
+  CHECK(s->error_m > 300.0);  // left behind, as it must be
+  CHECK(max_eas < 42.0 * 1.05);
+  CHECK(min_eas > 29.2 * 1.15);  // above the stall margin throughout
+  const fdm::ModelState& f = w.vehicle(1).vehicle().truth();
+  CHECK(f.altitude_msl_m > 1000.0 - 30.0);  // no descent: it did not trade height for speed
+}
+
+TEST_CASE("Follow the lead: unknown vehicles, following itself and bad offsets are refused and "
+          "counted; nothing changes", "[avsim][formation]") {
+  avsim::World w;
+  w.add_vehicle(setup("lead", 0.0, 0.0));
+  w.add_vehicle(setup("wing", -60.0, 0.0));
+  avsim::FormationOffset off;
+  CHECK(w.command_follow("wing", "ghost", off) == avsim::CommandResult::Invalid);
+  CHECK_THAT(w.last_follow_error(), Catch::Contains("ghost"));
+  CHECK(w.command_follow("ghost", "lead", off) == avsim::CommandResult::Invalid);
+  CHECK_THAT(w.last_follow_error(), Catch::Contains("ghost"));
+  CHECK(w.command_follow("wing", "wing", off) == avsim::CommandResult::Invalid);
+  CHECK_THAT(w.last_follow_error(), Catch::Contains("itself"));
+  off.behind_m = std::nan("");
+  CHECK(w.command_follow("wing", "lead", off) == avsim::CommandResult::Invalid);
+  CHECK_THAT(w.last_follow_error(), Catch::Contains("behind_m"));
+  off.behind_m = 3.0;
+  CHECK(w.command_follow("wing", "lead", off) == avsim::CommandResult::Invalid);
+  CHECK_THAT(w.last_follow_error(), Catch::Contains("at least 10 m"));
+  CHECK(w.command_follow("wing", avsim::LeaderSource{}, "", avsim::FormationOffset{}) ==
+        avsim::CommandResult::Invalid);
+  CHECK(w.follow_refusals() == 6);
+  CHECK(w.formation_status("wing") == nullptr);
+  CHECK(w.vehicle(1).vehicle().mode() == avsim::FlightMode::FlightDirector);
+
+  // Another command to the follower ends the formation.
+  REQUIRE(w.command_follow("wing", "lead", avsim::FormationOffset{}) ==
+          avsim::CommandResult::Accepted);
+  w.run_batch(5.0);
+  REQUIRE(w.formation_status("wing")->state != avsim::FormationState::Interrupted);
+  REQUIRE(w.vehicle(1).vehicle().command_mode(avsim::FlightMode::Loiter) ==
+          avsim::CommandResult::Accepted);
+  w.run_batch(6.0);
+  CHECK(w.formation_status("wing")->state == avsim::FormationState::Interrupted);
+  CHECK(w.vehicle(1).vehicle().mode() == avsim::FlightMode::Loiter);
+  CHECK(w.stop_follow("wing"));
+  CHECK(w.formation_status("wing") == nullptr);
+}
+
+TEST_CASE("Follow the lead: any player through a LeaderSource; a lost leader is reported",
+          "[avsim][formation]") {
+  avsim::World w;
+  w.add_vehicle(setup("wing", -100.0, 0.0));
+  const fdm::ModelState t0 = w.vehicle(0).vehicle().truth();
+  // A scripted player flying north at 42 m/s, level, starting at the origin.
+  double time_s = 0.0;
+  bool present = true;
+  avsim::LeaderSource src = [&]() -> std::optional<avsim::PlayerState> {
+    if (!present) return std::nullopt;
+    const avsim_test::LocalNe ne(t0.latitude_geod_rad, t0.longitude_rad);
+    avsim::PlayerState p;
+    p.latitude_rad = ne.lat_of(100.0 + 42.0 * time_s);
+    p.longitude_rad = t0.longitude_rad;
+    p.altitude_msl_m = t0.altitude_msl_m;
+    p.velocity_ned_m_s = Eigen::Vector3d(42.0, 0.0, 0.0);
+    p.heading_rad = 0.0;
+    return p;
+  };
+  avsim::FormationOffset off;
+  off.behind_m = 100.0;
+  REQUIRE(w.command_follow("wing", src, "target-7", off) == avsim::CommandResult::Accepted);
+  while (w.time_s() < 90.0) {
+    w.step();
+    time_s = w.time_s();
+  }
+  const avsim::FormationStatus* s = w.formation_status("wing");
+  REQUIRE(s != nullptr);
+  CHECK(s->leader == "target-7");
+  CHECK(s->state == avsim::FormationState::StationKeeping);
+  CHECK(s->error_m < 10.0);
+  present = false;
+  w.step();
+  CHECK(w.formation_status("wing")->state == avsim::FormationState::LeaderLost);
+}
