@@ -100,6 +100,15 @@ std::string VehicleSetup::validate() const {
     s << who << "start_waypoint = " << start_waypoint << " must be >= 0";
     return s.str();
   }
+  for (std::size_t i = 0; i < stores.size(); ++i) {
+    std::string e = stores[i].validate();
+    if (!e.empty()) return who + "stores[" + std::to_string(i) + "]: " + e;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (stores[j].station == stores[i].station)
+        return who + "stores[" + std::to_string(i) + "]: station " +
+               std::to_string(stores[i].station) + " is given twice";
+    }
+  }
   if (start_waypoint > 0 && !mission) {
     s << who << "start_waypoint = " << start_waypoint << " given without a mission";
     return s.str();
@@ -691,6 +700,7 @@ std::size_t World::add_vehicle(const VehicleSetup& setup) {
     w.set_turbulence(t);
   }
   vehicles_.push_back(std::move(v));
+  for (const StoreStation& st : setup.stores) racks_.push_back(StoreRack{setup.id, st, 0});
   return vehicles_.size() - 1;
 }
 
@@ -723,6 +733,7 @@ void World::step() {
   const double dt = options_.step_s;
   if (!follows_.empty()) update_formations();
   for (auto& v : vehicles_) v->step(dt);
+  if (!racks_.empty() || !falling_.empty()) update_stores();
   ++steps_;
 }
 
@@ -826,6 +837,85 @@ void World::update_formations() {
       leader = p;
     }
     f.controller.update(follower->vehicle(), leader, dt);
+  }
+}
+
+}  // namespace avsim
+
+// --- stores -----------------------------------------------------------------------------
+
+namespace avsim {
+
+CommandResult World::refuse_store(std::string message) {
+  ++store_refusals_;
+  last_store_error_ = std::move(message);
+  return CommandResult::Invalid;
+}
+
+CommandResult World::release_store(std::string_view vehicle_id, int station) {
+  SimulatedVehicle* v = find(vehicle_id);
+  if (v == nullptr)
+    return refuse_store("release_store: no vehicle '" + std::string(vehicle_id) + "'");
+  StoreRack* rack = nullptr;
+  for (StoreRack& r : racks_) {
+    if (r.vehicle == vehicle_id && r.station.station == station) rack = &r;
+  }
+  if (rack == nullptr)
+    return refuse_store("release_store: vehicle '" + std::string(vehicle_id) +
+                        "' has no store station " + std::to_string(station));
+  if (rack->station.count <= 0)
+    return refuse_store("release_store: station " + std::to_string(station) + " of vehicle '" +
+                        std::string(vehicle_id) + "' has no store left");
+  try {
+    falling_.emplace_back(rack->station.store, v->vehicle().truth(), v->setup().terrain,
+                          v->setup().initial.terrain_elevation_m);
+  } catch (const std::exception& e) {
+    return refuse_store("release_store: station " + std::to_string(station) + " of vehicle '" +
+                        std::string(vehicle_id) + "': the store cannot start its fall: " + e.what());
+  }
+  releases_.push_back(Release{std::string(vehicle_id), station, time_s()});
+  --rack->station.count;
+  return CommandResult::Accepted;
+}
+
+int World::stores_remaining(std::string_view vehicle_id, int station) const {
+  for (const StoreRack& r : racks_) {
+    if (r.vehicle == vehicle_id && r.station.station == station) return r.station.count;
+  }
+  return -1;
+}
+
+void World::update_stores() {
+  // Releases due at waypoints: a Payload action "release_store" (target_id = station) of a
+  // waypoint the carrier has just reached.
+  for (std::size_t i = 0; i < racks_.size(); ++i) {
+    SimulatedVehicle* v = find(racks_[i].vehicle);
+    if (v == nullptr) continue;
+    const NavigationStatus& ns = v->vehicle().navigation_status();
+    if (ns.waypoints_reached == racks_[i].waypoints_seen) continue;
+    racks_[i].waypoints_seen = ns.waypoints_reached;
+    const Waypoint* w = v->vehicle().mission().waypoint(ns.last_reached_waypoint);
+    if (w == nullptr) continue;
+    for (const WaypointAction& a : w->actions) {
+      if (a.type == WaypointActionType::Payload && a.text == "release_store" &&
+          a.target_id == racks_[i].station.station)
+        (void)release_store(racks_[i].vehicle, racks_[i].station.station);
+    }
+  }
+  const double dt = options_.step_s;
+  for (std::size_t i = 0; i < falling_.size();) {
+    if (!falling_[i].step(dt)) {
+      ++i;
+      continue;
+    }
+    StoreImpact imp = falling_[i].impact();
+    imp.vehicle = releases_[i].vehicle;
+    imp.station = releases_[i].station;
+    imp.release_time_s = releases_[i].time_s;
+    imp.impact_time_s += releases_[i].time_s;
+    impacts_.push_back(std::move(imp));
+    falling_.erase(falling_.begin() + static_cast<std::ptrdiff_t>(i));
+    releases_.erase(releases_.begin() + static_cast<std::ptrdiff_t>(i));
   }
 }
 

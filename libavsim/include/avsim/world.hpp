@@ -46,6 +46,7 @@
 #include "avsim/loiter.hpp"
 #include "avsim/mission.hpp"
 #include "avsim/sensors.hpp"
+#include "avsim/stores.hpp"
 #include "avsim/subsystems.hpp"
 #include "avsim/terrain.hpp"
 #include "avsim/vehicle.hpp"
@@ -86,6 +87,7 @@ const char* to_string(LinkLossAction a);
 /// | power_up_s                | double               | s    | 5          | [0, 600]: parked, the systems start this long (VehiclePhase::PowerUp) |
 /// | terrain                   | shared_ptr<const Terrain> | - | null      | ground elevation (avsim/terrain.hpp): the AGL altitude of the navigation solution and the ground-contact check; null: the flight model's flat ground at the initial conditions' terrain elevation |
 /// | idle_throttle             | double               | -    | 0.2        | [0, 1]: parked, the throttle setting (ground idle: the default UAV's piston engine stalls below ~0.2) |
+/// | stores                    | StoreStation[]       | -    | none       | dispensable stores (avsim/stores.hpp), released with World::release_store |
 ///
 /// Parked start: the vehicle sits where `initial` puts it (on the ground: altitude_agl_m about
 /// the gear height, no speed; config.trim_on_start is switched off), engines stopped, throttle
@@ -129,6 +131,7 @@ struct VehicleSetup {
   bool parked{false};
   double power_up_s{5.0};
   double idle_throttle{0.2};
+  std::vector<StoreStation> stores;
 
   /// @return empty when valid, else a message naming the vehicle and slot.
   [[nodiscard]] std::string validate() const;
@@ -316,6 +319,23 @@ class World {
   bool stop_follow(std::string_view follower_id);
   /// @return the formation status of `follower_id`, or nullptr when it was never told to follow.
   const FormationStatus* formation_status(std::string_view follower_id) const;
+  /// Releases one store from `station` of vehicle `vehicle_id` now (avsim/stores.hpp): it falls
+  /// from the carrier's present state and is stepped with the world until it reaches the ground.
+  /// @return Accepted; Invalid (nothing changed, counted in store_refusals(), the reason in
+  ///         last_store_error()) for an unknown vehicle, a station the vehicle does not have, or
+  ///         an empty station.
+  [[nodiscard]] CommandResult release_store(std::string_view vehicle_id, int station);
+  /// @return stores left on `station` of `vehicle_id`, or -1 when there is no such station.
+  int stores_remaining(std::string_view vehicle_id, int station) const;
+  /// @return the stores falling now.
+  const std::vector<FallingStore>& falling_stores() const { return falling_; }
+  /// @return every store impact so far, in order (times are world times).
+  const std::vector<StoreImpact>& store_impacts() const { return impacts_; }
+  /// @return the number of release commands refused.
+  int store_refusals() const { return store_refusals_; }
+  /// @return the reason of the last refused release ("" if none).
+  const std::string& last_store_error() const { return last_store_error_; }
+
   /// @return the number of follow commands refused.
   int follow_refusals() const { return follow_refusals_; }
   /// @return the reason of the last refused follow command ("" if none).
@@ -330,6 +350,25 @@ class World {
   };
   CommandResult refuse_follow(std::string message);
   void update_formations();
+  struct StoreRack {
+    std::string vehicle;
+    StoreStation station;
+    int waypoints_seen{0};  // waypoints_reached when the rack last looked at the mission
+  };
+  struct Release {
+    std::string vehicle;
+    int station{0};
+    double time_s{0.0};
+  };
+  CommandResult refuse_store(std::string message);
+  void update_stores();
+
+  std::vector<StoreRack> racks_;
+  std::vector<FallingStore> falling_;
+  std::vector<Release> releases_;  // parallel to falling_
+  std::vector<StoreImpact> impacts_;
+  int store_refusals_{0};
+  std::string last_store_error_;
 
   WorldOptions options_;
   std::vector<std::unique_ptr<SimulatedVehicle>> vehicles_;
