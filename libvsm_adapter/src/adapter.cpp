@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <set>
@@ -406,6 +407,54 @@ void SimulatedVehicleAdapter::update() {
                            : entries[i].text;
     a.text.assign(text);
     a.persistence_s = -1;
+    alerts_.push_back(a);
+  }
+  if (world_ != nullptr) report_world();
+}
+
+void SimulatedVehicleAdapter::report_world() {
+  if (const avsim::FormationStatus* f = world_->formation_status(vehicle_.id());
+      f != nullptr && f->state != last_formation_) {
+    const bool bad = f->state == avsim::FormationState::LeaderTooFast ||
+                     f->state == avsim::FormationState::LeaderTooSlow ||
+                     f->state == avsim::FormationState::LeaderLost;
+    const bool was_bad = last_formation_ == avsim::FormationState::LeaderTooFast ||
+                         last_formation_ == avsim::FormationState::LeaderTooSlow ||
+                         last_formation_ == avsim::FormationState::LeaderLost;
+    last_formation_ = f->state;
+    if (bad || was_bad) {
+      vsm::SubsystemStatusAlert a;
+      a.priority = bad ? vsm::SubsystemState::Caution : vsm::SubsystemState::Nominal;
+      a.subsystem_id = vsm::SubsystemId::VsmStatus;
+      a.report_reference = 1001;
+      a.warning_id = 1001;
+      a.type = bad ? vsm::AlertType::ClearableByOperator : vsm::AlertType::Clear;
+      char text[96];
+      std::snprintf(text, sizeof text, "follow %s: %s, needs %.1f m/s TAS, %.0f m off station",
+                    f->leader.c_str(), avsim::to_string(f->state), f->required_airspeed_m_s,
+                    f->error_m);
+      a.text.assign(text);
+      a.persistence_s = -1;
+      alerts_.push_back(a);
+    }
+  }
+  const auto& impacts = world_->store_impacts();
+  for (; impacts_seen_ < impacts.size(); ++impacts_seen_) {
+    const avsim::StoreImpact& i = impacts[impacts_seen_];
+    if (i.vehicle != vehicle_.id()) continue;
+    vsm::SubsystemStatusAlert a;
+    a.priority = vsm::SubsystemState::Nominal;
+    a.subsystem_id = vsm::SubsystemId::Payload;
+    a.report_reference = 2000 + i.station;
+    a.warning_id = 2000 + i.station;
+    a.type = vsm::AlertType::DisplayForFixedTime;
+    char text[96];
+    std::snprintf(text, sizeof text, "store %d impact %.6f %.6f %.0f m, %.0f m from release",
+                  i.station, i.latitude_rad * 180.0 / 3.14159265358979323846,
+                  i.longitude_rad * 180.0 / 3.14159265358979323846, i.altitude_msl_m,
+                  i.ground_range_m);
+    a.text.assign(text);
+    a.persistence_s = 30;
     alerts_.push_back(a);
   }
 }

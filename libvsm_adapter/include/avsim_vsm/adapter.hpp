@@ -86,6 +86,12 @@ class SimulatedVehicleAdapter final : public vsm::VehicleInterface {
   /// Compare subsystem health with the last call and queue an alert (#1100) per change. Call
   /// after each world step (or less often).
   void update();
+  /// Lets update() report what the world keeps for this vehicle: a formation that cannot be
+  /// flown (LeaderTooFast / LeaderTooSlow / LeaderLost: a Caution #1100 on VsmStatus, warning
+  /// ID 1001, cleared when back on station) and the impact point of each store it released (a
+  /// #1100 on Payload, DisplayForFixedTime, warning ID 2000 + station). See docs/avsim-vsm.md.
+  /// @param world the world holding the vehicle (must outlive the adapter), or null.
+  void attach_world(const avsim::World* world) { world_ = world; }
   /// @return the vehicle adapted.
   [[nodiscard]] const avsim::SimulatedVehicle& vehicle() const { return vehicle_; }
   /// @return the ID.
@@ -141,6 +147,10 @@ class SimulatedVehicleAdapter final : public vsm::VehicleInterface {
   std::vector<avsim::HealthState> last_health_;
   std::vector<vsm::SubsystemStatusAlert> alerts_;
   bool link_loss_injected_{false};
+  const avsim::World* world_{nullptr};
+  avsim::FormationState last_formation_{avsim::FormationState::Inactive};
+  std::size_t impacts_seen_{0};
+  void report_world();
 };
 
 }  // namespace avsim_vsm
