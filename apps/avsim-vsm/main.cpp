@@ -364,6 +364,7 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < world.size(); ++i) {
       adapters.push_back(std::make_unique<avsim_vsm::SimulatedVehicleAdapter>(
           world.vehicle(i), s.vehicle_id_base + static_cast<std::uint32_t>(i), epoch_unix_s));
+      adapters.back()->attach_world(&world);  // follow-the-lead and store alerts (#1100)
       vsm::VehicleConfig vcfg;
       vcfg.fields = fields;
       for (const auto& [n, hz] : s.rates) vcfg.status_rates_hz[n] = hz;

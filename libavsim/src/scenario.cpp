@@ -530,6 +530,38 @@ struct Loader {
         o.num_range("best_glide_speed_eas_m_s", base.best_glide_speed_eas_m_s, 1.0, 500.0);
     base.battery_capacity_wh = o.num_range("battery_capacity_wh", 0.0, 0.0, 1e7);
     base.battery_efficiency = o.num_range("battery_efficiency", 0.8, 0.01, 1.0);
+    if (o.has("stores")) {
+      const json& st = o.arr("stores");
+      for (std::size_t i = 0; i < st.size(); ++i) {
+        Obj so(st[i], o.sub("stores") + "[" + std::to_string(i) + "]", source);
+        StoreStation station;
+        station.station = static_cast<int>(so.integer("station", 1, 1, 255));
+        station.count = static_cast<int>(so.integer("count", 1, 0, 1000));
+        const std::string name = so.str("aircraft", "practice_bomb");
+        if (name.empty() || name.find_first_of("/\\") != std::string::npos || name == "." || name == "..") {
+          so.fail_key("aircraft", "'" + name + "' is not an aircraft name (no path separators)");
+        }
+        try {
+          station.store = load_aircraft(name);
+        } catch (const std::exception& e) {
+          so.fail_key("aircraft", "cannot load '" + name + "' from " + data_dir.string() + ": " + e.what());
+        }
+        so.finish();
+        base.stores.push_back(station);
+      }
+    }
+    if (o.has("follow")) {
+      Obj fo = o.obj("follow");
+      FollowSetup f;
+      f.leader = fo.str("leader", "");
+      if (f.leader.empty()) fo.fail_key("leader", "is required (the id of the vehicle to follow)");
+      f.offset.behind_m = fo.num_range("behind_m", f.offset.behind_m, -5000.0, 5000.0);
+      f.offset.right_m = fo.num_range("right_m", f.offset.right_m, -5000.0, 5000.0);
+      f.offset.above_m = fo.num_range("above_m", f.offset.above_m, -2000.0, 2000.0);
+      if (const std::string e = f.offset.validate(); !e.empty()) fo.fail(e);
+      fo.finish();
+      base.follow = f;
+    }
     bool home_given = false;
     Anchor home;
     if (o.has("home")) {
@@ -700,6 +732,11 @@ Scenario parse_scenario(std::string_view text, std::string_view source,
 World build_world(const Scenario& scenario) {
   World w(scenario.world);
   for (const auto& v : scenario.vehicles) w.add_vehicle(v);
+  for (const auto& v : scenario.vehicles) {
+    if (!v.follow) continue;
+    if (w.command_follow(v.id, v.follow->leader, v.follow->offset) != CommandResult::Accepted)
+      throw Error("scenario '" + scenario.name + "': vehicle '" + v.id + "': " + w.last_follow_error());
+  }
   return w;
 }
 

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "avsim/scenario.hpp"
 #include "avsim/world.hpp"
 #include "flight_helpers.hpp"
 
@@ -213,4 +214,42 @@ TEST_CASE("Follow the lead: any player through a LeaderSource; a lost leader is 
   present = false;
   w.step();
   CHECK(w.formation_status("wing")->state == avsim::FormationState::LeaderLost);
+}
+
+TEST_CASE("Follow the lead and stores from a scenario file: flown from the start; bad entries "
+          "name their JSON path", "[avsim][formation][stores][scenario]") {
+  const char* text = R"({ "vehicles": [
+    { "id": "lead", "initial": { "latitude_deg": 47, "longitude_deg": 8, "altitude_m": 1000,
+                                 "airspeed_m_s": 41.7 } },
+    { "id": "wing", "initial": { "latitude_deg": 46.9995, "longitude_deg": 8, "altitude_m": 1000,
+                                 "airspeed_m_s": 41.7 },
+      "follow": { "leader": "lead", "behind_m": 55, "right_m": -30 },
+      "stores": [ { "station": 1, "aircraft": "practice_bomb", "count": 2 } ] } ] })";
+  const std::filesystem::path data = test_paths::source_dir() / "data";
+  const avsim::Scenario s = avsim::parse_scenario(text, "follow.json", data);
+  REQUIRE(s.vehicles.size() == 2);
+  REQUIRE(s.vehicles[1].follow.has_value());
+  CHECK(s.vehicles[1].follow->offset.right_m == -30.0);
+  REQUIRE(s.vehicles[1].stores.size() == 1);
+  CHECK(s.vehicles[1].stores[0].count == 2);
+  avsim::World w = avsim::build_world(s);
+  w.run_batch(60.0);
+  const avsim::FormationStatus* f = w.formation_status("wing");
+  REQUIRE(f != nullptr);
+  CHECK(f->state == avsim::FormationState::StationKeeping);
+  CHECK(f->error_m < 10.0);
+  CHECK(w.stores_remaining("wing", 1) == 2);
+
+  std::string bad = text;
+  bad.replace(bad.find("\"leader\": \"lead\""), 16, "\"leader\": \"wing\"");
+  CHECK_THROWS_WITH(avsim::build_world(avsim::parse_scenario(bad, "follow.json", data)),
+                    Catch::Contains("cannot follow itself"));
+  bad = text;
+  bad.replace(bad.find("\"behind_m\": 55"), 14, "\"behind_m\": 5 ");
+  bad.replace(bad.find("\"right_m\": -30"), 14, "\"right_m\": 0  ");
+  CHECK_THROWS_WITH(avsim::parse_scenario(bad, "follow.json", data), Catch::Contains("at least 10 m"));
+  bad = text;
+  bad.replace(bad.find("practice_bomb"), 13, "no_such_store");
+  CHECK_THROWS_WITH(avsim::parse_scenario(bad, "follow.json", data),
+                    Catch::Contains("vehicles[1].stores[0].aircraft"));
 }

@@ -70,6 +70,13 @@ struct FormationOffset {
   [[nodiscard]] std::string validate() const;
 };
 
+/// A formation to fly from the start (a scenario vehicle's "follow"): applied by build_world()
+/// through World::command_follow once every vehicle is in the world.
+struct FollowSetup {
+  std::string leader;  ///< id of the leading vehicle
+  FormationOffset offset{};
+};
+
 /// Gains of the formation law (see the file comment). Defaults suit the tactical UAV.
 struct FormationOptions {
   double along_gain_1_s{0.12};          ///< ground speed per metre of along-track error [1/s]

@@ -88,6 +88,7 @@ const char* to_string(LinkLossAction a);
 /// | terrain                   | shared_ptr<const Terrain> | - | null      | ground elevation (avsim/terrain.hpp): the AGL altitude of the navigation solution and the ground-contact check; null: the flight model's flat ground at the initial conditions' terrain elevation |
 /// | idle_throttle             | double               | -    | 0.2        | [0, 1]: parked, the throttle setting (ground idle: the default UAV's piston engine stalls below ~0.2) |
 /// | stores                    | StoreStation[]       | -    | none       | dispensable stores (avsim/stores.hpp), released with World::release_store |
+/// | follow                    | optional<FollowSetup> | -   | none       | fly formation on another vehicle from the start (applied by build_world; avsim/formation.hpp) |
 ///
 /// Parked start: the vehicle sits where `initial` puts it (on the ground: altitude_agl_m about
 /// the gear height, no speed; config.trim_on_start is switched off), engines stopped, throttle
@@ -132,6 +133,7 @@ struct VehicleSetup {
   double power_up_s{5.0};
   double idle_throttle{0.2};
   std::vector<StoreStation> stores;
+  std::optional<FollowSetup> follow;
 
   /// @return empty when valid, else a message naming the vehicle and slot.
   [[nodiscard]] std::string validate() const;
