@@ -172,6 +172,22 @@ int main(int argc, char** argv) {
     }
     std::cerr << "avsim-run: " << scenario.name << ": " << world.size() << " vehicle(s), "
               << world.time_s() << " s flown, " << on_ground << " on the ground\n";
+    // Follow-the-lead and stores (avsim/formation.hpp, avsim/stores.hpp): one line each.
+    for (std::size_t i = 0; i < world.size(); ++i) {
+      const avsim::FormationStatus* f = world.formation_status(world.vehicle(i).id());
+      if (f == nullptr) continue;
+      std::fprintf(stderr, "avsim-run: follow: %s on %s: %s, %.1f m off station\n",
+                   world.vehicle(i).id().c_str(), f->leader.c_str(), avsim::to_string(f->state),
+                   f->error_m);
+    }
+    for (const avsim::StoreImpact& im : world.store_impacts()) {
+      std::fprintf(stderr,
+                   "avsim-run: store impact: %s station %d (%s) released %.2f s, impact %.2f s "
+                   "at %.7f %.7f deg, %.1f m, %.1f m from the release point\n",
+                   im.vehicle.c_str(), im.station, im.store.c_str(), im.release_time_s,
+                   im.impact_time_s, im.latitude_rad * kRadToDeg, im.longitude_rad * kRadToDeg,
+                   im.altitude_msl_m, im.ground_range_m);
+    }
   } catch (const UsageError& e) {
     std::cerr << "avsim-run: " << one_line(e.what()) << "\n";
     return 2;
