@@ -385,6 +385,51 @@ health, failures, engine, lights and flight termination.)pbdoc")
       .def("state_array", &state_row,
            "State as a numpy row with the columns of TRAJECTORY_COLUMNS.");
 
+  py::class_<avsim::FormationOffset>(m, "FormationOffset",
+                                     "Station offset in the leader's heading frame [m].")
+      .def(py::init<>())
+      .def(py::init([](double behind_m, double right_m, double above_m) {
+             return avsim::FormationOffset{behind_m, right_m, above_m};
+           }),
+           py::arg("behind_m"), py::arg("right_m") = 0.0, py::arg("above_m") = 0.0)
+      .def_readwrite("behind_m", &avsim::FormationOffset::behind_m, "Behind the leader [m].")
+      .def_readwrite("right_m", &avsim::FormationOffset::right_m, "Right of the leader [m].")
+      .def_readwrite("above_m", &avsim::FormationOffset::above_m, "Above the leader [m].")
+      .def("validate", &avsim::FormationOffset::validate, "Empty when valid, else the reason.");
+  py::enum_<avsim::FormationState>(m, "FormationState", "What a formation is doing.")
+      .value("Inactive", avsim::FormationState::Inactive)
+      .value("Joining", avsim::FormationState::Joining)
+      .value("StationKeeping", avsim::FormationState::StationKeeping)
+      .value("LeaderTooFast", avsim::FormationState::LeaderTooFast)
+      .value("LeaderTooSlow", avsim::FormationState::LeaderTooSlow)
+      .value("LeaderLost", avsim::FormationState::LeaderLost)
+      .value("Interrupted", avsim::FormationState::Interrupted);
+  using FS = avsim::FormationStatus;
+  py::class_<FS>(m, "FormationStatus", "Formation progress (SI).")
+      .def_readonly("state", &FS::state, "FormationState.")
+      .def_readonly("leader", &FS::leader, "Leader id.")
+      .def_readonly("offset", &FS::offset, "FormationOffset.")
+      .def_readonly("error_m", &FS::error_m, "Distance to the station [m].")
+      .def_readonly("along_error_m", &FS::along_error_m, "Station ahead positive [m].")
+      .def_readonly("cross_error_m", &FS::cross_error_m, "Station right positive [m].")
+      .def_readonly("vertical_error_m", &FS::vertical_error_m, "Station above positive [m].")
+      .def_readonly("required_airspeed_m_s", &FS::required_airspeed_m_s,
+                    "TAS the station needs [m/s].")
+      .def_readonly("envelope_reports", &FS::envelope_reports,
+                    "Times LeaderTooFast/LeaderTooSlow was entered.");
+  using SI = avsim::StoreImpact;
+  py::class_<SI>(m, "StoreImpact", "Where a store came down (SI, radians).")
+      .def_readonly("vehicle", &SI::vehicle, "Carrier id.")
+      .def_readonly("station", &SI::station, "Station number.")
+      .def_readonly("store", &SI::store, "Store aircraft name.")
+      .def_readonly("release_time_s", &SI::release_time_s, "World time of the release [s].")
+      .def_readonly("impact_time_s", &SI::impact_time_s, "World time of the impact [s].")
+      .def_readonly("latitude_rad", &SI::latitude_rad, "Impact latitude [rad].")
+      .def_readonly("longitude_rad", &SI::longitude_rad, "Impact longitude [rad].")
+      .def_readonly("altitude_msl_m", &SI::altitude_msl_m, "Terrain elevation there [m].")
+      .def_readonly("ground_range_m", &SI::ground_range_m, "From the release point [m].")
+      .def_readonly("impact_speed_m_s", &SI::impact_speed_m_s, "Speed at impact [m/s].");
+
   py::class_<avsim::WorldOptions>(m, "WorldOptions", "Options of a World.")
       .def(py::init<>())
       .def_readwrite("seed", &avsim::WorldOptions::seed, "World seed.")
@@ -533,6 +578,56 @@ step ends at 10.01 s).)pbdoc")
       .def(
           "find", [](PyWorld& w, std::string_view id) -> SV& { return w.by_id(id, "find"); },
           py::arg("id"), py::return_value_policy::reference_internal, "Vehicle by id.")
+      .def(
+          "command_follow",
+          [](PyWorld& w, const std::string& follower, const std::string& leader,
+             const avsim::FormationOffset& offset) {
+            return w.world.command_follow(follower, leader, offset);
+          },
+          py::arg("follower"), py::arg("leader"), py::arg("offset"),
+          "Follow the lead: vehicle `follower` flies formation on vehicle `leader` at `offset` "
+          "(FormationOffset). Returns CommandResult (Invalid, counted in follow_refusals, for an "
+          "unknown vehicle, following itself or a bad offset).")
+      .def(
+          "stop_follow", [](PyWorld& w, const std::string& id) { return w.world.stop_follow(id); },
+          py::arg("follower"), "End a formation; False when the vehicle flew none.")
+      .def(
+          "formation_status",
+          [](const PyWorld& w, const std::string& id) -> std::optional<avsim::FormationStatus> {
+            const avsim::FormationStatus* f = w.world.formation_status(id);
+            if (f == nullptr) return std::nullopt;
+            return *f;
+          },
+          py::arg("follower"), "FormationStatus of a follower, or None.")
+      .def_property_readonly(
+          "follow_refusals", [](const PyWorld& w) { return w.world.follow_refusals(); },
+          "Follow commands refused.")
+      .def_property_readonly(
+          "last_follow_error", [](const PyWorld& w) { return w.world.last_follow_error(); },
+          "Reason of the last refused follow command.")
+      .def(
+          "release_store",
+          [](PyWorld& w, const std::string& id, int station) {
+            return w.world.release_store(id, station);
+          },
+          py::arg("vehicle"), py::arg("station"),
+          "Release one store from a station now. Returns CommandResult (Invalid, counted in "
+          "store_refusals, for an unknown vehicle, a missing or an empty station).")
+      .def(
+          "stores_remaining",
+          [](const PyWorld& w, const std::string& id, int station) {
+            return w.world.stores_remaining(id, station);
+          },
+          py::arg("vehicle"), py::arg("station"), "Stores left on a station (-1: no such station).")
+      .def_property_readonly(
+          "store_impacts", [](const PyWorld& w) { return w.world.store_impacts(); },
+          "Every StoreImpact so far (world times).")
+      .def_property_readonly(
+          "store_refusals", [](const PyWorld& w) { return w.world.store_refusals(); },
+          "Release commands refused.")
+      .def_property_readonly(
+          "last_store_error", [](const PyWorld& w) { return w.world.last_store_error(); },
+          "Reason of the last refused release.")
       .def(
           "schedule_failure",
           [](PyWorld& w, const py::object& vehicle, const avsim::ScheduledFailure& f) {
