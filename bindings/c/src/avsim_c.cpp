@@ -600,6 +600,72 @@ int avsim_vehicle_set_mode(avsim_world* world, int vehicle, int mode) {
   });
 }
 
+int avsim_world_follow(avsim_world* world, int follower, int leader, double behind_m,
+                       double right_m, double above_m) {
+  return guard("avsim_world_follow", AVSIM_E_INVALID_ARGUMENT, [&] {
+    const std::string f = vehicle_at(world, follower).id();
+    const std::string l = vehicle_at(world, leader).id();
+    const avsim::FormationOffset off{behind_m, right_m, above_m};
+    if (world->world.command_follow(f, l, off) != avsim::CommandResult::Accepted)
+      fail(AVSIM_E_INVALID_ARGUMENT, world->world.last_follow_error());
+    return AVSIM_OK;
+  });
+}
+
+int avsim_world_formation_state(int* out_state, double* out_error_m, const avsim_world* world,
+                                int follower) {
+  return guard("avsim_world_formation_state", AVSIM_E_INVALID_ARGUMENT, [&] {
+    need(out_state, "out_state");
+    const std::string id = vehicle_at(world, follower).id();
+    const avsim::FormationStatus* f = world->world.formation_status(id);
+    *out_state = f ? static_cast<int>(f->state) : AVSIM_FORMATION_INACTIVE;
+    if (out_error_m != nullptr) *out_error_m = f ? f->error_m : 0.0;
+    return AVSIM_OK;
+  });
+}
+
+int avsim_world_release_store(avsim_world* world, int vehicle, int station) {
+  return guard("avsim_world_release_store", AVSIM_E_STATE, [&] {
+    const std::string id = vehicle_at(world, vehicle).id();
+    if (world->world.release_store(id, station) != avsim::CommandResult::Accepted)
+      fail(AVSIM_E_STATE, world->world.last_store_error());
+    return AVSIM_OK;
+  });
+}
+
+int avsim_world_store_impact_count(int* out, const avsim_world* world) {
+  return guard("avsim_world_store_impact_count", AVSIM_E_INVALID_ARGUMENT, [&] {
+    need(out, "out");
+    need(world, "world");
+    *out = static_cast<int>(world->world.store_impacts().size());
+    return AVSIM_OK;
+  });
+}
+
+int avsim_world_get_store_impact(avsim_store_impact* out, const avsim_world* world, int index) {
+  return guard("avsim_world_get_store_impact", AVSIM_E_INVALID_ARGUMENT, [&] {
+    need(out, "out");
+    need(world, "world");
+    const auto& all = world->world.store_impacts();
+    if (index < 0 || static_cast<std::size_t>(index) >= all.size())
+      fail(AVSIM_E_RANGE, "store impact index " + std::to_string(index) + " out of range (" +
+                              std::to_string(all.size()) + " impacts)");
+    const avsim::StoreImpact& i = all[static_cast<std::size_t>(index)];
+    out->vehicle = -1;
+    for (std::size_t k = 0; k < world->world.size(); ++k) {
+      if (world->world.vehicle(k).id() == i.vehicle) out->vehicle = static_cast<int>(k);
+    }
+    out->station = i.station;
+    out->release_time_s = i.release_time_s;
+    out->impact_time_s = i.impact_time_s;
+    out->latitude_rad = i.latitude_rad;
+    out->longitude_rad = i.longitude_rad;
+    out->altitude_msl_m = i.altitude_msl_m;
+    out->ground_range_m = i.ground_range_m;
+    return AVSIM_OK;
+  });
+}
+
 int avsim_vehicle_steer(avsim_world* world, int vehicle, const avsim_steering* c) {
   return guard("avsim_vehicle_steer", AVSIM_E_INVALID_ARGUMENT, [&] {
     avsim::Vehicle& v = vehicle_at(world, vehicle).vehicle();
@@ -893,6 +959,7 @@ int avsim_vsm_start(avsim_world* world, int vehicle, const avsim_vsm_options* op
     // Simulation time 0 of this vehicle is now minus its present time (waypoint times).
     run.adapter = std::make_unique<avsim_vsm::SimulatedVehicleAdapter>(
         sv, o.vehicle_id, unix_now_s() - sv.vehicle().time_s());
+    run.adapter->attach_world(&world->world);  // follow-the-lead and store alerts (#1100)
     try {
       vsm::VsmConfig vc;
       run.core = std::make_unique<vsm::Vsm>(vc, *run.udp);

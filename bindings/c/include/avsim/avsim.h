@@ -388,6 +388,43 @@ AVSIM_API int avsim_steering_init(avsim_steering* out);
  *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE, AVSIM_E_VERSION, AVSIM_E_INVALID_ARGUMENT. */
 AVSIM_API int avsim_vehicle_steer(avsim_world* world, int vehicle, const avsim_steering* command);
 
+/** Follow the lead (libavsim avsim/formation.hpp): vehicle `follower` flies formation on vehicle
+ *  `leader` at an offset in the leader's heading frame (behind, right, above [m]; at least 10 m
+ *  from it). @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE (no such vehicle),
+ *  AVSIM_E_INVALID_ARGUMENT (itself, a bad offset: named in the message; counted by the world). */
+AVSIM_API int avsim_world_follow(avsim_world* world, int follower, int leader, double behind_m,
+                                 double right_m, double above_m);
+/* Formation states (avsim::FormationState). */
+#define AVSIM_FORMATION_INACTIVE 0
+#define AVSIM_FORMATION_JOINING 1
+#define AVSIM_FORMATION_STATION_KEEPING 2
+#define AVSIM_FORMATION_LEADER_TOO_FAST 3
+#define AVSIM_FORMATION_LEADER_TOO_SLOW 4
+#define AVSIM_FORMATION_LEADER_LOST 5
+#define AVSIM_FORMATION_INTERRUPTED 6
+/** @param out_state receives AVSIM_FORMATION_* (INACTIVE when the vehicle follows nobody).
+ *  @param out_error_m receives the distance to the station [m] (0 when inactive); may be NULL.
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE. */
+AVSIM_API int avsim_world_formation_state(int* out_state, double* out_error_m,
+                                          const avsim_world* world, int follower);
+/** Releases one store from `station` of a vehicle (libavsim avsim/stores.hpp); stations come from
+ *  the scenario's "stores". @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE (no such vehicle),
+ *  AVSIM_E_STATE (no such station, or it is empty: named in the message; counted). */
+AVSIM_API int avsim_world_release_store(avsim_world* world, int vehicle, int station);
+/** Where a store came down (SI, radians; times are world times). */
+typedef struct avsim_store_impact {
+  int vehicle;            /**< carrier index (-1 if it has left the world) */
+  int station;
+  double release_time_s, impact_time_s;
+  double latitude_rad, longitude_rad, altitude_msl_m;
+  double ground_range_m;  /**< from the release point [m] */
+} avsim_store_impact;
+/** @param out receives the number of store impacts so far. @return AVSIM_OK, AVSIM_E_NULL. */
+AVSIM_API int avsim_world_store_impact_count(int* out, const avsim_world* world);
+/** @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE (index >= the count). */
+AVSIM_API int avsim_world_get_store_impact(avsim_store_impact* out, const avsim_world* world,
+                                           int index);
+
 #define AVSIM_LOITER_VERSION 1u
 /** A loiter pattern (STANAG 4586 Loiter Configuration). */
 typedef struct avsim_loiter {
