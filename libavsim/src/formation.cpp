@@ -74,8 +74,18 @@ void FormationController::update(Vehicle& follower, const std::optional<PlayerSt
       return;
     }
   }
-  if (!leader) {
-    // Keep the last commands (the follower flies on straight); report it.
+  if (follower.autopilot_status().engine_out) {
+    // The engine-out glide flies the follower now (best-glide speed to its target): let it.
+    status_.state = FormationState::Interrupted;
+    return;
+  }
+  const bool finite = leader && std::isfinite(leader->latitude_rad) &&
+                      std::isfinite(leader->longitude_rad) &&
+                      std::isfinite(leader->altitude_msl_m) && leader->velocity_ned_m_s.allFinite() &&
+                      std::isfinite(leader->heading_rad);
+  if (!finite) {
+    // No leader (or a state with non-finite values): keep the last commands (the follower flies
+    // on straight) and report it.
     status_.state = FormationState::LeaderLost;
     return;
   }

@@ -214,6 +214,18 @@ TEST_CASE("Follow the lead: any player through a LeaderSource; a lost leader is 
   present = false;
   w.step();
   CHECK(w.formation_status("wing")->state == avsim::FormationState::LeaderLost);
+  // A non-finite leader state is a lost leader too; the follower flies on, finite.
+  avsim::FormationOffset off2;
+  REQUIRE(w.command_follow("wing",
+                           []() -> std::optional<avsim::PlayerState> {
+                             avsim::PlayerState p;
+                             p.latitude_rad = std::nan("");
+                             return p;
+                           },
+                           "broken", off2) == avsim::CommandResult::Accepted);
+  w.run_batch(100.0);
+  CHECK(w.formation_status("wing")->state == avsim::FormationState::LeaderLost);
+  CHECK(std::isfinite(w.vehicle(0).vehicle().truth().altitude_msl_m));
 }
 
 TEST_CASE("Follow the lead and stores from a scenario file: flown from the start; bad entries "
@@ -252,4 +264,19 @@ TEST_CASE("Follow the lead and stores from a scenario file: flown from the start
   bad.replace(bad.find("practice_bomb"), 13, "no_such_store");
   CHECK_THROWS_WITH(avsim::parse_scenario(bad, "follow.json", data),
                     Catch::Contains("vehicles[1].stores[0].aircraft"));
+}
+
+TEST_CASE("Follow the lead: the follower's engine-out glide ends the formation",
+          "[avsim][formation]") {
+  avsim::World w;
+  w.add_vehicle(setup("lead", 0.0, 0.0));
+  w.add_vehicle(setup("wing", -60.0, 0.0));
+  REQUIRE(w.command_follow("wing", "lead", avsim::FormationOffset{}) ==
+          avsim::CommandResult::Accepted);
+  w.run_batch(10.0);
+  REQUIRE(w.formation_status("wing")->state == avsim::FormationState::StationKeeping);
+  w.vehicle(1).inject(avsim::scheduled(avsim::FailureKind::EngineStop, 10.0));
+  w.run_batch(40.0);
+  CHECK(w.vehicle(1).vehicle().autopilot_status().engine_out);
+  CHECK(w.formation_status("wing")->state == avsim::FormationState::Interrupted);
 }

@@ -95,8 +95,10 @@ enum class FormationState {
   StationKeeping,  ///< on station
   LeaderTooFast,   ///< the station needs more speed than the follower's envelope allows
   LeaderTooSlow,   ///< the station needs less speed than the follower's minimum speed
-  LeaderLost,      ///< the leader source gave no state (removed): the follower holds its course
-  Interrupted,     ///< another command was given to the follower: formation ended
+  LeaderLost,      ///< the leader gave no state (removed) or a non-finite one: the follower
+                   ///< keeps its last commands
+  Interrupted,     ///< another command was given to the follower, or its engine-out glide
+                   ///< began: formation ended
 };
 /// @return the enumerator name, e.g. "StationKeeping".
 const char* to_string(FormationState s);
