@@ -64,6 +64,7 @@ SimulationControl::~SimulationControl() {
 void SimulationControl::attach(std::size_t index, std::uint32_t vehicle_id, double unix_s) {
   auto a = std::make_unique<avsim_vsm::SimulatedVehicleAdapter>(parts_.world->vehicle(index),
                                                                 vehicle_id, parts_.epoch_unix_s);
+  a->attach_world(parts_.world);  // follow-the-lead and store alerts (#1100)
   parts_.core->add_vehicle(*a, parts_.vehicle_config);
   for (const auto& [cucs, at] : parts_.static_monitors) {
     parts_.core->add_static_monitor(vehicle_id, cucs, vsm::Endpoint::resolve(at), unix_s);

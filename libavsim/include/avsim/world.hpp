@@ -42,9 +42,11 @@
 
 #include "avsim/commands.hpp"
 #include "avsim/failures.hpp"
+#include "avsim/formation.hpp"
 #include "avsim/loiter.hpp"
 #include "avsim/mission.hpp"
 #include "avsim/sensors.hpp"
+#include "avsim/stores.hpp"
 #include "avsim/subsystems.hpp"
 #include "avsim/terrain.hpp"
 #include "avsim/vehicle.hpp"
@@ -89,6 +91,8 @@ const char* to_string(LinkLossAction a);
 /// | launch_s                  | double               | s    | NaN        | parked: command the launch at this time (Vehicle::command_launch(); NaN: not launched by the setup); after engine_start_s |
 /// | launch_runway             | string               | -    | ""         | runway of `terrain` taken off from (required for a runway launch at launch_s) |
 /// | launch_waypoint           | int                  | -    | -1         | flown once the launch is complete: > 0 that waypoint, 0 a Flight Director hold, -1 the mission's first waypoint (a hold without a mission) |
+/// | stores                    | StoreStation[]       | -    | none       | dispensable stores (avsim/stores.hpp), released with World::release_store |
+/// | follow                    | optional<FollowSetup> | -   | none       | fly formation on another vehicle from the start (applied by build_world; avsim/formation.hpp) |
 ///
 /// Parked start: the vehicle sits where `initial` puts it (on the ground: altitude_agl_m about
 /// the gear height, no speed; config.trim_on_start is switched off), engines stopped, throttle
@@ -141,6 +145,8 @@ struct VehicleSetup {
   double launch_s{std::numeric_limits<double>::quiet_NaN()};
   std::string launch_runway;
   int launch_waypoint{-1};
+  std::vector<StoreStation> stores;
+  std::optional<FollowSetup> follow;
 
   /// @return empty when valid, else a message naming the vehicle and slot.
   [[nodiscard]] std::string validate() const;
@@ -313,9 +319,82 @@ class World {
   /// @return the options.
   const WorldOptions& options() const { return options_; }
 
+  /// Follow the lead (avsim/formation.hpp): vehicle `follower_id` flies formation on vehicle
+  /// `leader_id` at `offset`, from the next step on (replacing any formation it flew).
+  /// @return Accepted; Invalid (nothing changed, counted in follow_refusals(), the reason in
+  ///         last_follow_error()) for an unknown follower or leader, a vehicle told to follow
+  ///         itself, or an invalid offset.
+  [[nodiscard]] CommandResult command_follow(std::string_view follower_id,
+                                             std::string_view leader_id,
+                                             const FormationOffset& offset,
+                                             const FormationOptions& options = {});
+  /// Same, on any player that `leader` describes (called once per step; `leader_name` is
+  /// reported in the status). Invalid also for an empty `leader`.
+  [[nodiscard]] CommandResult command_follow(std::string_view follower_id, LeaderSource leader,
+                                             std::string leader_name,
+                                             const FormationOffset& offset,
+                                             const FormationOptions& options = {});
+  /// Ends the formation of `follower_id` (the follower keeps its last Flight Director command).
+  /// @return false when it flew none.
+  bool stop_follow(std::string_view follower_id);
+  /// @return the formation status of `follower_id`, or nullptr when it was never told to follow.
+  const FormationStatus* formation_status(std::string_view follower_id) const;
+  /// Releases one store from `station` of vehicle `vehicle_id` now (avsim/stores.hpp): it falls
+  /// from the carrier's present state and is stepped with the world until it reaches the ground.
+  /// @return Accepted; Invalid (nothing changed, counted in store_refusals(), the reason in
+  ///         last_store_error()) for an unknown vehicle, a station the vehicle does not have, or
+  ///         an empty station.
+  [[nodiscard]] CommandResult release_store(std::string_view vehicle_id, int station);
+  /// @return stores left on `station` of `vehicle_id`, or -1 when there is no such station.
+  int stores_remaining(std::string_view vehicle_id, int station) const;
+  /// @return the stores falling now.
+  const std::vector<FallingStore>& falling_stores() const { return falling_; }
+  /// @return every store impact so far, in order (times are world times).
+  const std::vector<StoreImpact>& store_impacts() const { return impacts_; }
+  /// @return the number of release commands refused.
+  int store_refusals() const { return store_refusals_; }
+  /// @return the reason of the last refused release ("" if none).
+  const std::string& last_store_error() const { return last_store_error_; }
+
+  /// @return the number of follow commands refused.
+  int follow_refusals() const { return follow_refusals_; }
+  /// @return the reason of the last refused follow command ("" if none).
+  const std::string& last_follow_error() const { return last_follow_error_; }
+
  private:
+  struct Follow {
+    std::string follower;
+    LeaderSource source;      // empty: the leader is vehicle leader_id of this world
+    std::string leader_id;
+    FormationController controller;
+  };
+  CommandResult refuse_follow(std::string message);
+  void update_formations();
+  struct StoreRack {
+    std::string vehicle;
+    StoreStation station;
+    int waypoints_seen{0};  // waypoints_reached when the rack last looked at the mission
+  };
+  struct Release {
+    std::string vehicle;
+    int station{0};
+    double time_s{0.0};
+  };
+  CommandResult refuse_store(std::string message);
+  void update_stores();
+
+  std::vector<StoreRack> racks_;
+  std::vector<FallingStore> falling_;
+  std::vector<Release> releases_;  // parallel to falling_
+  std::vector<StoreImpact> impacts_;
+  int store_refusals_{0};
+  std::string last_store_error_;
+
   WorldOptions options_;
   std::vector<std::unique_ptr<SimulatedVehicle>> vehicles_;
+  std::vector<Follow> follows_;
+  int follow_refusals_{0};
+  std::string last_follow_error_;
   std::uint64_t steps_{0};
 };
 
