@@ -116,6 +116,7 @@ const char* to_string(FlightMode m) {
     case FlightMode::Waypoint: return "Waypoint";
     case FlightMode::Loiter: return "Loiter";
     case FlightMode::Manual: return "Manual";
+    case FlightMode::Landing: return "Landing";
   }
   return "?";
 }

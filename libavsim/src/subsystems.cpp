@@ -69,6 +69,8 @@ const char* to_string(VehiclePhase p) {
     case VehiclePhase::Contingency: return "Contingency";
     case VehiclePhase::Terminated: return "Terminated";
     case VehiclePhase::Landed: return "Landed";
+    case VehiclePhase::Landing: return "Landing";
+    case VehiclePhase::Rollout: return "Rollout";
   }
   return "unknown";
 }

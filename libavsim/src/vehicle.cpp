@@ -11,6 +11,7 @@
 #include "fdm/error.hpp"
 #include "fdm/units.hpp"
 #include "guidance.hpp"
+#include "recovery_law.hpp"
 
 namespace avsim {
 
@@ -166,6 +167,16 @@ struct Vehicle::Impl {
   double derate_timer_s{0.0};
   double recover_timer_s{0.0};
 
+  // --- landing (recovery.cpp) ------------------------------------------------------
+  internal::RecoveryLaw recovery;
+  double gear_height{0.0};  // CG above the lowest gear contact [m]; 0: no gear
+  fdm::PropertyIndex p_steer{fdm::kNoProperty}, p_flap{fdm::kNoProperty};
+  fdm::PropertyIndex p_brake[3]{fdm::kNoProperty, fdm::kNoProperty, fdm::kNoProperty};
+  bool engines_shut_down{false};
+  void setup_recovery();
+  internal::RecoveryInputs recovery_inputs(double dt) const;
+  void end_landing_in_loiter();
+
   Impl(std::shared_ptr<const fdm::AircraftDefinition> aircraft, const VehicleConfig& c,
        const fdm::InitialConditions& ic);
 
@@ -250,9 +261,58 @@ Vehicle::Impl::Impl(std::shared_ptr<const fdm::AircraftDefinition> aircraft,
   if (cfg.trim_on_start) model.trim(cfg.trim_mode);
   frame = internal::LocalFrame(model.state().latitude_geod_rad, model.state().longitude_rad);
   derive();
+  setup_recovery();
   update_navigation();
   hold_present();
   refresh_status();
+}
+
+void Vehicle::Impl::setup_recovery() {
+  const int units = static_cast<int>(model.property("gear/num-units"));
+  const double cg_z_in = model.property(fdm::CoreProperty::InertiaCgZIn);
+  double lowest_in = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < units; ++i) {
+    const fdm::PropertyIndex z = model.find_property("gear/unit[" + std::to_string(i) + "]/z-position");
+    if (z != fdm::kNoProperty) lowest_in = std::min(lowest_in, model.property(z));
+  }
+  gear_height = std::isfinite(lowest_in) ? std::max(0.0, (cg_z_in - lowest_in) * 0.0254) : 0.0;
+  RecoveryOptions& ro = cfg.recovery;
+  ro.approach_speed_eas_m_s = pick(ro.approach_speed_eas_m_s, 1.3 * stall_eas);
+  recovery.configure(ro, ro.approach_speed_eas_m_s, gear_height);
+  p_steer = model.find_property("fcs/steer-cmd-norm");
+  p_flap = model.find_property(ro.flap_property);
+  p_brake[0] = model.find_property("fcs/left-brake-cmd-norm");
+  p_brake[1] = model.find_property("fcs/right-brake-cmd-norm");
+  p_brake[2] = model.find_property("fcs/center-brake-cmd-norm");
+}
+
+internal::RecoveryInputs Vehicle::Impl::recovery_inputs(double dt) const {
+  internal::RecoveryInputs in;
+  in.dt_s = dt;
+  in.time_s = nav.time_s;
+  in.nav = &nav;
+  in.ne = ne;
+  in.vel_ne = vel_ne;
+  in.weight_on_wheels = model.property(fdm::CoreProperty::GearWowAny) != 0.0;
+  const double tas_per_eas = nav.equivalent_airspeed_m_s > 1.0
+                                 ? nav.true_airspeed_m_s / nav.equivalent_airspeed_m_s
+                                 : 1.0;
+  in.tas_per_eas = tas_per_eas;
+  in.turn_radius_m = min_radius(cfg.recovery.approach_speed_eas_m_s * tas_per_eas);
+  in.l1_m = guidance_l1_m();
+  in.throttle_norm = model.property(p_thr[0]);
+  return in;
+}
+
+void Vehicle::Impl::end_landing_in_loiter() {
+  LoiterPattern p;
+  const Vec2 c = recovery.aim_point_ne();
+  frame.to_geodetic(c, p.latitude_rad, p.longitude_rad);
+  p.altitude_m = recovery.go_around_altitude_msl_m();
+  p.altitude_reference = AltitudeReference::Wgs84;
+  recovery.cancel();
+  if (start_loiter(p, false) == CommandResult::Accepted) mode = FlightMode::Loiter;
+  else { hold_present(); mode = FlightMode::FlightDirector; }
 }
 
 Probe Vehicle::Impl::probe() const {
@@ -484,8 +544,19 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   if (mode == FlightMode::Waypoint && !glide_steers) waypoint_tick(dt);
   if (mode == FlightMode::Loiter && !glide_steers) loiter_tick(dt);
   if (mode == FlightMode::Manual) return;
-  // Engine-out: every engine stopped starts the glide; an engine running again ends it.
-  if (cfg.engine_out.enabled) {
+  // Landing (recovery.cpp): its demands replace the mode's below.
+  internal::RecoveryDemand rd;
+  bool landing = mode == FlightMode::Landing && recovery.active();
+  if (landing) {
+    rd = recovery.tick(recovery_inputs(dt));
+    if (rd.end_in_loiter) {
+      end_landing_in_loiter();
+      landing = false;
+    }
+  }
+  // Engine-out: every engine stopped starts the glide; an engine running again ends it. (Not
+  // while landing: the landing goes on without the engine.)
+  if (cfg.engine_out.enabled && !landing) {
     const bool stopped = engines_stopped();
     if (stopped && !glide.active) {
       begin_glide(false);
@@ -514,7 +585,9 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   double roll_rate_limit = l.max_roll_rate_rad_s;
   double r_dem = 0.0;
   // The engine-out glide may steer (to its target point); otherwise the mode's demand.
-  const LateralDemand eff = (glide.active && glide.steer) ? glide_lateral() : lat;
+  const LateralDemand eff =
+      landing ? LateralDemand{LateralDemand::Kind::Accel, rd.lateral_accel_m_s2, 0.0, rd.course_rad}
+              : (glide.active && glide.steer) ? glide_lateral() : lat;
   switch (eff.kind) {
     case LateralDemand::Kind::Roll:
       phi_dem = eff.value;
@@ -559,7 +632,9 @@ void Vehicle::Impl::autopilot_tick(double dt) {
                                                               std::abs(nav.phi_rad))));
   const double v_min = l.stall_margin * stall_eas * std::sqrt(n_turn) * tas_per_eas;
   const double v_max = max_eas * tas_per_eas;
-  double v_dem_raw = glide.active ? best_glide_eas * tas_per_eas : tas_from(spd.type, spd.value_m_s);
+  double v_dem_raw = landing        ? rd.tas_m_s
+                     : glide.active ? best_glide_eas * tas_per_eas
+                                    : tas_from(spd.type, spd.value_m_s);
   double v_dem = clampd(v_dem_raw, v_min, std::max(v_min, v_max));
   status.speed_limited = v_dem != v_dem_raw;
 
@@ -599,6 +674,11 @@ void Vehicle::Impl::autopilot_tick(double dt) {
     }
   }
   hdot_dem = clampd(hdot_dem, -l.max_sink_rate_m_s, climb_max);
+  if (landing) {
+    h_target = h_final = rd.altitude_target_msl_m;
+    hdot_dem = clampd(rd.climb_rate_m_s, rd.free_sink ? -3.0 * l.max_sink_rate_m_s : -l.max_sink_rate_m_s,
+                      climb_max);
+  }
   if (glide.active) {
     // Engine out: the descent is what the glide gives; no altitude demand, no sink limit.
     hdot_dem = hdot;
@@ -638,6 +718,8 @@ void Vehicle::Impl::autopilot_tick(double dt) {
     // Engine out: no throttle when stopped; what is left of the engine when derated.
     thr = glide.derated ? throttle_limit : 0.0;
     i_thr = 0.0;
+  } else if (landing && rd.throttle_norm >= 0.0) {
+    thr = std::min(rd.throttle_norm, throttle_limit);  // flare, rollout: the landing's setting
   } else {
     thr = trim_thr + thr_gain * (ste_dot_dem + 0.5 * ste_err) + i_thr;
     if (!((thr >= throttle_limit && ste_err > 0) || (thr <= 0.0 && ste_err < 0))) {
@@ -673,6 +755,7 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   }
   theta_dem = theta_ff + i_seb + (seb_dot_dem + g.pitch_energy_gain * seb_err) / V;
   status.pitch_limited = theta_dem > l.max_pitch_rad || theta_dem < l.min_pitch_rad;
+  if (landing && std::isfinite(rd.pitch_rad)) theta_dem = rd.pitch_rad;  // the flare's pitch
   theta_dem = clampd(theta_dem, l.min_pitch_rad, l.max_pitch_rad);
 
   // ---- inner loops ----
@@ -702,20 +785,39 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   if (std::abs(theta_err) < 5.0 * fdm::units::kDegToRad) i_pitch += theta_err * dt;
   i_pitch = clampd(i_pitch, -0.5 / std::max(1e-6, g.pitch_integral_gain),
                    0.5 / std::max(1e-6, g.pitch_integral_gain));
-  const double elev = clampd(
+  double elev = clampd(
       trim_elev - sign_elev * sched * (g.pitch_rate_gain_s * (q_dem - q) + g.pitch_integral_gain * i_pitch),
       -1.0, 1.0);
   // Yaw: damp the yaw rate towards the coordinated value and null the sideslip.
   const double r_coord = kG / V * sphi * std::cos(nav.theta_rad);
-  const double rud = clampd(trim_rud + sign_rud * sched * (g.yaw_rate_gain_s * (r - r_coord) -
+  double rud = clampd(trim_rud + sign_rud * sched * (g.yaw_rate_gain_s * (r - r_coord) -
                                                 g.sideslip_gain * nav.beta_rad),
                             -1.0, 1.0);
 
+  if (landing) {
+    // On the wheels: nose down, rudder and nose wheel steer onto the centreline, brakes.
+    if (rd.ground) {
+      elev = clampd(trim_elev + sign_elev * rd.elevator_down_norm, -1.0, 1.0);
+      rud = clampd(trim_rud - sign_rud * rd.yaw_right_norm, -1.0, 1.0);
+      if (p_steer != fdm::kNoProperty) model.set_property(p_steer, rd.yaw_right_norm);
+    }
+    for (auto b : p_brake) {
+      if (b != fdm::kNoProperty) model.set_property(b, rd.ground ? rd.brake_norm : 0.0);
+    }
+    if (p_flap != fdm::kNoProperty) model.set_property(p_flap, rd.flap_norm);
+    if (rd.stop_engines && !engines_shut_down) {
+      engines_shut_down = true;
+      try {
+        model.set_engine_running(-1, false);
+      } catch (const std::exception&) {
+      }
+    }
+  }
   model.set_property(p_ail, ail);
   model.set_property(p_elev, elev);
   model.set_property(p_rud, rud);
   for (auto pt : p_thr) model.set_property(pt, thr);
-  if (cfg.set_mixture_rich) {
+  if (cfg.set_mixture_rich && !engines_shut_down) {
     for (auto m : p_mix) model.set_property(m, 1.0);
   }
 
@@ -1387,7 +1489,16 @@ namespace {
 // Refreshes the reported demands when a command returns (see Impl::refresh_status).
 struct StatusRefresh {
   Vehicle::Impl& m;
-  ~StatusRefresh() { m.refresh_status(); }
+  ~StatusRefresh() {
+    // Another mode commanded: the landing ends (brakes released).
+    if (m.mode != FlightMode::Landing && m.recovery.active()) {
+      m.recovery.cancel();
+      for (auto b : m.p_brake) {
+        if (b != fdm::kNoProperty) m.model.set_property(b, 0.0);
+      }
+    }
+    m.refresh_status();
+  }
 };
 }  // namespace
 
@@ -1445,6 +1556,9 @@ CommandResult Vehicle::command_mode(FlightMode mode) {
     case FlightMode::Manual:
       m.mode = FlightMode::Manual;
       return CommandResult::Accepted;
+    case FlightMode::Landing:
+      m.last_error = "command_mode: Landing needs a runway (command_landing)";
+      return CommandResult::Invalid;
     case FlightMode::FlightDirector:
       m.update_navigation();
       m.hold_present();
@@ -1614,6 +1728,53 @@ CommandResult Vehicle::command_loiter(const LoiterPattern& pattern) {
   }
   return r;
 }
+
+CommandResult Vehicle::command_landing(const Runway& runway) {
+  Impl& m = *impl_;
+  const StatusRefresh refresh{m};
+  const std::string err = runway.validate();
+  if (!err.empty()) {
+    m.last_error = "command_landing: " + err;
+    return CommandResult::Invalid;
+  }
+  if (!(m.gear_height > 0.0)) {
+    m.last_error = "command_landing: the aircraft has no landing gear (gear/unit[i])";
+    return CommandResult::Unsupported;
+  }
+  m.update_navigation();
+  if (m.model.property(fdm::CoreProperty::GearWowAny) != 0.0) {
+    m.last_error = "command_landing: the vehicle is on the ground";
+    return CommandResult::Invalid;
+  }
+  const Vec2 thr = m.frame.to_ne(runway.threshold_latitude_rad, runway.threshold_longitude_rad);
+  if ((thr - m.ne).norm() > 50000.0) {
+    m.last_error = "command_landing: runway '" + runway.name + "' is " +
+                   std::to_string(static_cast<long>((thr - m.ne).norm() / 1000.0)) +
+                   " km away (at most 50 km)";
+    return CommandResult::Invalid;
+  }
+  m.recovery.begin(runway, thr, m.recovery_inputs(1.0 / m.cfg.autopilot_rate_hz));
+  m.mode = FlightMode::Landing;
+  m.clear_route_report();
+  m.glide.steer = false;
+  return CommandResult::Accepted;
+}
+
+CommandResult Vehicle::command_wave_off() {
+  Impl& m = *impl_;
+  if (m.mode != FlightMode::Landing || !m.recovery.active()) {
+    m.last_error = "command_wave_off: no landing in progress";
+    return CommandResult::Invalid;
+  }
+  if (!m.recovery.wave_off()) {
+    m.last_error = "command_wave_off: the wheels are down, the landing is committed";
+    return CommandResult::Invalid;
+  }
+  return CommandResult::Accepted;
+}
+
+const RecoveryStatus& Vehicle::recovery_status() const { return impl_->recovery.status(); }
+double Vehicle::gear_height_m() const { return impl_->gear_height; }
 
 const AutopilotStatus& Vehicle::autopilot_status() const { return impl_->status; }
 

@@ -125,6 +125,10 @@ std::string VehicleConfig::validate() const {
   if (!(eo.derate_energy_rate_m_s > 0.0 && eo.derate_energy_rate_m_s <= 20.0)) {
     fail("engine_out.derate_energy_rate_m_s", eo.derate_energy_rate_m_s, "in (0, 20] m/s");
   }
+  if (e.tellp() == 0) {
+    const std::string rec = recovery.validate();
+    if (!rec.empty()) e << "VehicleConfig '" << name << "': " << rec;
+  }
   const std::pair<const char*, const std::string*> names[] = {
       {"controls.elevator", &controls.elevator}, {"controls.aileron", &controls.aileron},
       {"controls.rudder", &controls.rudder},     {"controls.throttle", &controls.throttle},
@@ -279,6 +283,48 @@ VehicleConfig load_vehicle_config(const std::filesystem::path& file) {
                     {"detect_derate", flag(eo.detect_derate)},
                     {"derate_detection_s", req(eo.derate_detection_s)},
                     {"derate_energy_rate_m_s", req(eo.derate_energy_rate_m_s)}});
+        }},
+       {"recovery", [&](const json& v, const std::string& k) {
+          RecoveryOptions& ro = c.recovery;
+          auto flag = [&r](bool& slot) {
+            return [&r, &slot](const json& x, const std::string& key) {
+              if (!x.is_boolean()) r.fail(key, "must be true or false, got " + x.dump());
+              slot = x.get<bool>();
+            };
+          };
+          r.object(v, k,
+                   {{"glide_path_deg", req(ro.glide_path_rad, d)},
+                    {"approach_height_m", req(ro.approach_height_m)},
+                    {"aim_point_m", req(ro.aim_point_m)},
+                    {"approach_speed_eas_m_s", num(ro.approach_speed_eas_m_s)},
+                    {"flare_time_s", req(ro.flare_time_s)},
+                    {"touchdown_sink_m_s", req(ro.touchdown_sink_m_s)},
+                    {"gate_height_m", req(ro.gate_height_m)},
+                    {"speed_tolerance_m_s", req(ro.speed_tolerance_m_s)},
+                    {"path_tolerance_m", req(ro.path_tolerance_m)},
+                    {"lateral_tolerance_m", req(ro.lateral_tolerance_m)},
+                    {"long_landing_m", req(ro.long_landing_m)},
+                    {"go_around_height_m", num(ro.go_around_height_m)},
+                    {"max_go_arounds",
+                     [&r, &ro](const json& x, const std::string& key) {
+                       if (!x.is_number_integer()) r.fail(key, "must be an integer, got " + x.dump());
+                       ro.max_go_arounds = x.get<int>();
+                     }},
+                    {"reenter_after_go_around", flag(ro.reenter_after_go_around)},
+                    {"flap_property",
+                     [&r, &ro](const json& x, const std::string& key) {
+                       if (!x.is_string()) r.fail(key, "must be a string, got " + x.dump());
+                       ro.flap_property = x.get<std::string>();
+                     }},
+                    {"approach_flap_norm", req(ro.approach_flap_norm)},
+                    {"landing_flap_norm", req(ro.landing_flap_norm)},
+                    {"idle_throttle_norm", req(ro.idle_throttle_norm)},
+                    {"max_brake_norm", req(ro.max_brake_norm)},
+                    {"nose_down_s", req(ro.nose_down_s)},
+                    {"rollout_elevator_norm", req(ro.rollout_elevator_norm)},
+                    {"steer_gain_1_m", req(ro.steer_gain_1_m)},
+                    {"steer_heading_gain_1_rad", req(ro.steer_heading_gain_1_rad)},
+                    {"stop_engine_on_stop", flag(ro.stop_engine_on_stop)}});
         }}});
   std::string err = c.validate();
   if (!err.empty()) throw Error(file.string() + ": " + err);

@@ -467,6 +467,8 @@ void SimulatedVehicle::apply(const FailureEvent& e) {
 }
 
 void SimulatedVehicle::start_return_home() {
+  // A landing in progress goes on without the link (it needs no command to finish).
+  if (vehicle_.mode() == FlightMode::Landing) return;
   mode_before_link_loss_ = vehicle_.mode();
   loiter_before_link_loss_ = vehicle_.navigation_status().loiter;
   fd_before_link_loss_ = vehicle_.flight_director_command();
@@ -507,6 +509,7 @@ void SimulatedVehicle::end_return_home() {
       (void)vehicle_.command_flight_director(fd_before_link_loss_);
       break;
     case FlightMode::Manual: (void)vehicle_.command_mode(FlightMode::Manual); break;
+    case FlightMode::Landing: break;  // not left for a link loss (start_return_home)
   }
 }
 
@@ -614,8 +617,14 @@ void SimulatedVehicle::update_systems(double dt_s) {
   // Above the higher of the terrain and the flight model's own ground.
   const double agl_m = std::min(t.altitude_agl_m, t.altitude_msl_m - ground_m);
   if (!airborne_ && agl_m > 3.0) airborne_ = true;
+  // A landing's touchdown (Landing mode, the gear on the flight model's ground) is no crash.
+  const RecoveryPhase rp = vehicle_.recovery_status().phase;
+  const bool landing = vehicle_.mode() == FlightMode::Landing && rp != RecoveryPhase::None;
+  const bool wheels_down = m.property(fdm::CoreProperty::GearWowAny) != 0.0;
+  const bool landing_contact = landing && (wheels_down || rp == RecoveryPhase::Rollout ||
+                                           rp == RecoveryPhase::Stopped);
   // 1 m: the gear of a vehicle at rest on the ground keeps its CG above the terrain.
-  if ((airborne_ && agl_m <= 1.0) || m.diverged()) {
+  if ((airborne_ && agl_m <= 1.0 && !landing_contact) || m.diverged()) {
     systems_.on_ground = true;
     char text[160];
     std::snprintf(text, sizeof text,
@@ -624,8 +633,12 @@ void SimulatedVehicle::update_systems(double dt_s) {
     health_.set(Subsystem::Mechanical, HealthState::Failed, m.diverged() ? "flight model diverged" : text);
   }
   // Phase.
-  if (systems_.on_ground) {
+  if (systems_.on_ground || (landing && rp == RecoveryPhase::Stopped)) {
     systems_.phase = VehiclePhase::Landed;
+  } else if (landing_contact) {
+    systems_.phase = VehiclePhase::Rollout;
+  } else if (landing && airborne_) {
+    systems_.phase = VehiclePhase::Landing;
   } else if (!airborne_) {
     systems_.phase = vehicle_.time_s() < setup_.power_up_s ? VehiclePhase::PowerUp
                      : systems_.engine_running            ? VehiclePhase::PreLaunch

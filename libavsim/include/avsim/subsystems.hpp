@@ -110,14 +110,17 @@ enum class VehiclePhase {
   Flight,       ///< airborne, flying its mode
   Contingency,  ///< airborne, flying a contingency: the engine-out glide or the link-loss return
   Terminated,   ///< flight termination executed, not yet on the ground
-  Landed,       ///< on the ground after a flight (ground contact: no longer stepped)
+  Landed,       ///< on the ground after a flight: stopped after a landing, or ground contact
+                ///< outside a landing (a crash: no longer stepped)
+  Landing,      ///< airborne in Landing mode: approach, final, flare, go-around
+  Rollout,      ///< on the wheels after a touchdown in Landing mode, not yet stopped
 };
 /// @return the enumerator name, e.g. "PreLaunch".
 const char* to_string(VehiclePhase p);
 /// @return whether the phase is one on the ground (parked, launch abort, landed).
 constexpr bool on_ground(VehiclePhase p) {
   return p == VehiclePhase::PowerUp || p == VehiclePhase::PreStart || p == VehiclePhase::PreLaunch ||
-         p == VehiclePhase::LaunchAbort || p == VehiclePhase::Landed;
+         p == VehiclePhase::LaunchAbort || p == VehiclePhase::Landed || p == VehiclePhase::Rollout;
 }
 
 /// Exterior lights.

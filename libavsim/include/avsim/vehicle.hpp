@@ -58,6 +58,8 @@
 #include "avsim/commands.hpp"
 #include "avsim/loiter.hpp"
 #include "avsim/mission.hpp"
+#include "avsim/recovery.hpp"
+#include "avsim/terrain.hpp"
 #include "avsim/vehicle_config.hpp"
 #include "fdm/model.hpp"
 
@@ -69,6 +71,7 @@ enum class FlightMode {
   Waypoint,        ///< flying the mission's routes
   Loiter,          ///< flying a loiter pattern
   Manual,          ///< autopilot disengaged: the FCS inputs are left to the user
+  Landing,         ///< approach, landing and rollout on a runway (avsim/recovery.hpp)
 };
 /// @return the enumerator name, e.g. "Waypoint".
 const char* to_string(FlightMode m);
@@ -255,6 +258,23 @@ class Vehicle {
   /// Loiter mode with `pattern`. Hover is Unsupported for fixed-wing; a radius below the minimum
   /// turn radius is raised to it (LimitedByEnvelope).
   [[nodiscard]] CommandResult command_loiter(const LoiterPattern& pattern);
+
+  /// Lands on `runway` (Landing mode, avsim/recovery.hpp): approach, glide path, flare,
+  /// touchdown near the aim point, rollout on the centreline braking to a stop, as
+  /// VehicleConfig::recovery sets them. The runway's elevation should be the flight model's
+  /// ground (the initial conditions' terrain elevation), where its wheels touch.
+  /// @return Invalid (naming the runway slot, nothing changed) for an invalid runway, a runway
+  ///         more than 50 km away, or when on the ground; Unsupported for an aircraft without
+  ///         landing gear.
+  [[nodiscard]] CommandResult command_landing(const Runway& runway);
+  /// Wave-off: the landing goes around (then re-enters the approach, see RecoveryOptions).
+  /// @return Invalid when not in Landing mode or once the wheels are down (the landing is
+  ///         committed).
+  [[nodiscard]] CommandResult command_wave_off();
+  /// @return the progress of the landing (phase None when none is flown).
+  const RecoveryStatus& recovery_status() const;
+  /// @return the CG height above the lowest landing-gear contact point [m] (0 without gear).
+  double gear_height_m() const;
 
   /// @return the autopilot's present demands.
   const AutopilotStatus& autopilot_status() const;

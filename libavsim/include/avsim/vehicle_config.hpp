@@ -43,6 +43,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "avsim/recovery.hpp"
 #include "fdm/model.hpp"
 #include "fdm/units.hpp"
 
@@ -198,6 +199,7 @@ struct ControlProperties {
 /// | default_loiter_radius_m  | double          | m    | 0            | >= 0; 0: 1.3 * the minimum turn radius |
 /// | fixed_wing               | bool            | -    | true         | false allows Hover (not implemented: still Unsupported) |
 /// | engine_out               | EngineOutOptions | -   | see there    | engine-out glide    |
+/// | recovery                 | RecoveryOptions | -    | see there    | approach and landing (avsim/recovery.hpp); file key "recovery" |
 struct VehicleConfig {
   std::string name{"vehicle"};
   fdm::ModelOptions fdm{};
@@ -213,6 +215,7 @@ struct VehicleConfig {
   double default_loiter_radius_m{0.0};
   bool fixed_wing{true};
   EngineOutOptions engine_out{};
+  RecoveryOptions recovery{};
 
   /// @return empty when valid, else a message naming the slot, its value and the valid range.
   [[nodiscard]] std::string validate() const;
