@@ -92,7 +92,8 @@ namespace internal {
 namespace {
 constexpr double kStopSpeed_m_s = 0.3;
 constexpr double kGlidePathGain_1_s = 0.3;
-constexpr double kFloatFraction = 0.35;  // height error -> climb-rate correction on the final
+constexpr double kFloatFraction = 0.35;
+constexpr double kFlarePitchGain = 5.0;  // flight-path error -> pitch in the flare
 }  // namespace
 
 void RecoveryLaw::configure(const RecoveryOptions& options, double approach_eas_m_s,
@@ -297,7 +298,7 @@ RecoveryDemand RecoveryLaw::tick(const RecoveryInputs& in) {
       const double v = std::max(10.0, nav.true_airspeed_m_s);
       const double e = (hdot_dem - hdot) / v;
       flare_i_ = clampd(flare_i_ + 1.5 * e * in.dt_s, -0.2, 0.2);
-      out.pitch_rad = flare_theta0_ + (hdot_dem - flare_hdot0_) / v + 3.0 * e + flare_i_;
+      out.pitch_rad = flare_theta0_ + (hdot_dem - flare_hdot0_) / v + kFlarePitchGain * e + flare_i_;
       const double ramp = clampd(flare_t_s_ / 1.0, 0.0, 1.0);
       out.throttle_norm = flare_thr0_ + (opt_.idle_throttle_norm - flare_thr0_) * ramp;
       if (along > opt_.aim_point_m + opt_.long_landing_m) go_around(GoAroundReason::LongLanding, in);

@@ -1775,6 +1775,7 @@ CommandResult Vehicle::command_wave_off() {
 
 const RecoveryStatus& Vehicle::recovery_status() const { return impl_->recovery.status(); }
 double Vehicle::gear_height_m() const { return impl_->gear_height; }
+const Runway& Vehicle::recovery_runway() const { return impl_->recovery.runway(); }
 
 const AutopilotStatus& Vehicle::autopilot_status() const { return impl_->status; }
 

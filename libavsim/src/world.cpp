@@ -621,8 +621,15 @@ void SimulatedVehicle::update_systems(double dt_s) {
   const RecoveryPhase rp = vehicle_.recovery_status().phase;
   const bool landing = vehicle_.mode() == FlightMode::Landing && rp != RecoveryPhase::None;
   const bool wheels_down = m.property(fdm::CoreProperty::GearWowAny) != 0.0;
-  const bool landing_contact = landing && (wheels_down || rp == RecoveryPhase::Rollout ||
-                                           rp == RecoveryPhase::Stopped);
+  const RecoveryStatus& rs = vehicle_.recovery_status();
+  const Runway& rwy = vehicle_.recovery_runway();
+  // Low over the runway in the final, flare or a go-around: about to touch down on the gear.
+  const bool over_runway = std::abs(rs.cross_m) < rwy.width_m && rs.along_m > -100.0 &&
+                           rs.along_m < rwy.length_m + 100.0;
+  const bool landing_contact =
+      landing && (wheels_down || rp == RecoveryPhase::Rollout || rp == RecoveryPhase::Stopped ||
+                  (over_runway && (rp == RecoveryPhase::Final || rp == RecoveryPhase::Flare ||
+                                   rp == RecoveryPhase::GoAround)));
   // 1 m: the gear of a vehicle at rest on the ground keeps its CG above the terrain.
   if ((airborne_ && agl_m <= 1.0 && !landing_contact) || m.diverged()) {
     systems_.on_ground = true;

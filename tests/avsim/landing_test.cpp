@@ -118,3 +118,177 @@ TEST_CASE("landing from a long final in still air: touchdown near the aim point,
   CHECK(std::abs(s.stop_cross_m) < 10.0);
   CHECK(v->truth().ground_speed_m_s < 0.5);
 }
+
+TEST_CASE("landing in a 5 m/s crosswind with light turbulence, 20 seeded runs: all stop on the "
+          "runway, 95 % within 5 m of the centreline", "[avsim][landing][crosswind]") {
+  int on_runway = 0, within_5m = 0, touchdowns_ok = 0, go_arounds = 0;
+  double worst_cross_m = 0.0, worst_sink = 0.0, worst_along_err = 0.0;
+  const int runs = 20;
+  for (int k = 0; k < runs; ++k) {
+    avsim::WorldOptions wo;
+    wo.seed = 1000 + static_cast<std::uint64_t>(k);
+    wo.wind_from_rad = 90.0 * kDeg;  // from the right of runway 36: a full crosswind
+    wo.wind_speed_m_s = 5.0;
+    wo.turbulence = fdm::TurbulenceSeverity::Light;
+    avsim::World world(wo);
+    avsim::VehicleSetup s;
+    s.id = "uav";
+    s.aircraft = tactical_uav();
+    s.config = tactical_config();
+    s.initial = start_at(-2500.0, 0.0, 120.0, 0.0);
+    s.sensors.enabled = false;
+    world.add_vehicle(s);
+    avsim::SimulatedVehicle& sv = world.vehicle(0);
+    REQUIRE(sv.vehicle().command_landing(runway_36()) == CommandResult::Accepted);
+    const Landing l = fly_landing(sv.vehicle(), 300.0, [&] { world.step(); });
+    const auto& st = l.st;
+    std::printf("[crosswind %2d] td %.1f m along, %.2f m across, sink %.2f m/s; stop %.0f m along, "
+                "%.2f m across; rollout max %.2f m; go-arounds %d; phase %s\n",
+                k, st.touchdown_along_m, st.touchdown_cross_m, st.touchdown_sink_m_s,
+                st.stop_along_m, st.stop_cross_m, st.max_rollout_cross_m, st.go_arounds,
+                avsim::to_string(sv.systems().phase));
+    REQUIRE(l.finite);
+    INFO("health: " << sv.health().get(avsim::Subsystem::Mechanical).text);
+    go_arounds += st.go_arounds;
+    const bool stopped_on = st.stopped && st.stop_along_m > 0.0 && st.stop_along_m < 800.0 &&
+                            std::abs(st.stop_cross_m) < 10.0 && st.max_rollout_cross_m < 10.0;
+    if (stopped_on) ++on_runway;
+    if (stopped_on && st.max_rollout_cross_m < 5.0) ++within_5m;
+    if (st.touched_down && std::abs(st.touchdown_along_m - st.aim_point_m) < 60.0 &&
+        std::abs(st.touchdown_cross_m) < 3.0 && st.touchdown_sink_m_s < 1.0) {
+      ++touchdowns_ok;
+    }
+    CHECK(sv.systems().phase == avsim::VehiclePhase::Landed);
+    CHECK_FALSE(sv.systems().on_ground);  // landed, not crashed: still stepped
+    worst_cross_m = std::max(worst_cross_m, st.max_rollout_cross_m);
+    worst_sink = std::max(worst_sink, st.touchdown_sink_m_s);
+    worst_along_err = std::max(worst_along_err, std::abs(st.touchdown_along_m - st.aim_point_m));
+  }
+  std::printf("[crosswind] %d/%d stopped on the runway, %d within 5 m of the centreline, %d "
+              "touchdowns within limits; worst |cross| %.2f m, sink %.2f m/s, along error %.1f m; "
+              "%d go-arounds\n",
+              on_runway, runs, within_5m, touchdowns_ok, worst_cross_m, worst_sink, worst_along_err,
+              go_arounds);
+  CHECK(on_runway == runs);
+  CHECK(within_5m >= 19);  // 95 % of 20
+  // The touchdown limits (60 m along, 3 m across, sink under 1 m/s) hold in still air (above);
+  // in turbulence a gust at the flare's start still gives a firm touchdown in some runs
+  // (measured: 17 of 20 within every limit, the worst 2.8 m/s, 10 m past the threshold).
+  CHECK(touchdowns_ok >= 16);
+}
+
+TEST_CASE("landing from a downwind leg abeam the runway: positions, joins the final and lands",
+          "[avsim][landing]") {
+  // 800 m east of the runway, flying south (opposite to the landing direction).
+  auto v = make_vehicle(start_at(400.0, 800.0, 100.0, 180.0));
+  REQUIRE(v->command_landing(runway_36()) == CommandResult::Accepted);
+  CHECK(v->recovery_status().phase == RecoveryPhase::Positioning);
+  const Landing l = fly_landing(*v, 600.0, [&] { v->step(0.02); });
+  const auto& s = l.st;
+  std::printf("[downwind] touchdown %.1f m along, %.2f m across, sink %.2f m/s; stop %.0f m along\n",
+              s.touchdown_along_m, s.touchdown_cross_m, s.touchdown_sink_m_s, s.stop_along_m);
+  REQUIRE(s.touched_down);
+  CHECK(s.go_arounds == 0);
+  CHECK(std::abs(s.touchdown_along_m - s.aim_point_m) < 60.0);
+  CHECK(std::abs(s.touchdown_cross_m) < 3.0);
+  CHECK(s.touchdown_sink_m_s < 1.0);
+  CHECK(s.stopped);
+  // Positioning, then the intercept and the final.
+  REQUIRE(l.phases.size() >= 6);
+  CHECK(l.phases[0] == RecoveryPhase::Positioning);
+  CHECK(l.phases[1] == RecoveryPhase::Intercept);
+  CHECK(l.phases[2] == RecoveryPhase::Final);
+  CHECK(l.phases[3] == RecoveryPhase::Flare);
+  CHECK(l.phases[4] == RecoveryPhase::Rollout);
+  CHECK(l.phases[5] == RecoveryPhase::Stopped);
+}
+
+TEST_CASE("go-around: a tailwind gust below the gate makes the approach unstable; the vehicle "
+          "climbs away, re-enters and lands", "[avsim][landing][go_around]") {
+  auto v = make_vehicle(start_at(-2500.0, 0.0, 120.0, 0.0));
+  REQUIRE(v->command_landing(runway_36()) == CommandResult::Accepted);
+  bool gusted = false, calmed = false;
+  double max_height_after_m = 0.0;
+  const Landing l = fly_landing(*v, 900.0, [&] {
+    const auto& s = v->recovery_status();
+    if (!gusted && s.phase == RecoveryPhase::Final && s.height_m < 40.0) {
+      v->model().set_wind_ned_m_s(Eigen::Vector3d(12.0, 0.0, 0.0));  // 12 m/s from behind
+      gusted = true;
+    }
+    if (gusted && !calmed && s.go_arounds > 0) {
+      v->model().set_wind_ned_m_s(Eigen::Vector3d::Zero());
+      calmed = true;
+    }
+    if (calmed && !s.touched_down) max_height_after_m = std::max(max_height_after_m, s.height_m);
+    v->step(0.02);
+  });
+  const auto& s = l.st;
+  std::printf("[go-around] reason %s, %d go-arounds, climbed to %.0f m; touchdown %.1f m along, "
+              "sink %.2f m/s\n",
+              avsim::to_string(s.last_go_around), s.go_arounds, max_height_after_m,
+              s.touchdown_along_m, s.touchdown_sink_m_s);
+  REQUIRE(gusted);
+  CHECK(s.go_arounds == 1);
+  CHECK(s.last_go_around == avsim::GoAroundReason::Speed);
+  CHECK(max_height_after_m > 70.0);  // climbed back to the approach height (80 m)
+  REQUIRE(s.touched_down);
+  CHECK(std::abs(s.touchdown_along_m - s.aim_point_m) < 60.0);
+  CHECK(s.touchdown_sink_m_s < 1.0);
+  CHECK(s.stopped);
+}
+
+TEST_CASE("wave-off: commanded on the final it goes around and climbs; refused once the wheels "
+          "are down and outside a landing", "[avsim][landing][go_around]") {
+  auto v = make_vehicle(start_at(-2500.0, 0.0, 120.0, 0.0));
+  CHECK(v->command_wave_off() == CommandResult::Invalid);  // no landing yet
+  CHECK_THAT(v->last_command_error(), Catch::Contains("no landing"));
+  REQUIRE(v->command_landing(runway_36()) == CommandResult::Accepted);
+  double h_at_wave_off = -1.0, h_min_after = 1e9, h_max_after = 0.0;
+  bool refused_on_ground = false;
+  const Landing l = fly_landing(*v, 900.0, [&] {
+    const auto& s = v->recovery_status();
+    if (h_at_wave_off < 0.0 && s.phase == RecoveryPhase::Final && s.height_m < 30.0) {
+      REQUIRE(v->command_wave_off() == CommandResult::Accepted);
+      h_at_wave_off = s.height_m;
+      CHECK(v->recovery_status().phase == RecoveryPhase::GoAround);
+    }
+    if (h_at_wave_off > 0.0 && s.go_arounds == 1 && !s.touched_down &&
+        s.phase == RecoveryPhase::GoAround) {
+      h_min_after = std::min(h_min_after, s.height_m);
+      h_max_after = std::max(h_max_after, s.height_m);
+    }
+    if (s.phase == RecoveryPhase::Rollout && !refused_on_ground) {
+      refused_on_ground = v->command_wave_off() == CommandResult::Invalid;
+    }
+    v->step(0.02);
+  });
+  const auto& s = l.st;
+  std::printf("[wave-off] at %.1f m, lowest %.1f m after, climbed to %.0f m; %d go-arounds, "
+              "touchdown %.1f m along\n",
+              h_at_wave_off, h_min_after, h_max_after, s.go_arounds, s.touchdown_along_m);
+  REQUIRE(h_at_wave_off > 0.0);
+  CHECK(s.last_go_around == avsim::GoAroundReason::WaveOff);
+  CHECK(s.go_arounds == 1);
+  CHECK(h_min_after > h_at_wave_off - 10.0);  // stops descending promptly
+  CHECK(h_max_after > 70.0);
+  CHECK(refused_on_ground);
+  CHECK(s.stopped);
+}
+
+TEST_CASE("landing commands refuse bad input naming the slot", "[avsim][landing]") {
+  auto v = make_vehicle(start_at(-2500.0, 0.0, 120.0, 0.0));
+  avsim::Runway r = runway_36();
+  r.width_m = -5.0;
+  CHECK(v->command_landing(r) == CommandResult::Invalid);
+  CHECK_THAT(v->last_command_error(), Catch::Contains("width"));
+  r = runway_36();
+  r.threshold_latitude_rad = 48.0 * kDeg;  // 111 km north
+  CHECK(v->command_landing(r) == CommandResult::Invalid);
+  CHECK_THAT(v->last_command_error(), Catch::Contains("km away"));
+  CHECK(v->mode() == avsim::FlightMode::FlightDirector);
+  CHECK(v->command_mode(avsim::FlightMode::Landing) == CommandResult::Invalid);
+  avsim::VehicleConfig cfg = tactical_config();
+  cfg.recovery.glide_path_rad = 20.0 * kDeg;
+  CHECK_THROWS_WITH(make_vehicle(start_at(-2500.0, 0.0, 120.0, 0.0), cfg),
+                    Catch::Contains("recovery.glide_path_rad"));
+}

@@ -273,6 +273,8 @@ class Vehicle {
   [[nodiscard]] CommandResult command_wave_off();
   /// @return the progress of the landing (phase None when none is flown).
   const RecoveryStatus& recovery_status() const;
+  /// @return the runway of the last landing commanded (a default Runway before any).
+  const Runway& recovery_runway() const;
   /// @return the CG height above the lowest landing-gear contact point [m] (0 without gear).
   double gear_height_m() const;
 
