@@ -5,7 +5,10 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
+
+#include "fdm/earth.hpp"
 
 namespace avsim_vsm {
 namespace {
@@ -129,6 +132,8 @@ vsm::VehicleState to_vsm(avsim::VehiclePhase p) {
     case avsim::VehiclePhase::Contingency: return kAvStateContingency;
     case avsim::VehiclePhase::Terminated: return kAvStateTerminated;
     case avsim::VehiclePhase::Landed: return kAvStateLanded;
+    case avsim::VehiclePhase::Landing: return kAvStateLanding;
+    case avsim::VehiclePhase::Rollout: return kAvStateRollout;
   }
   return vsm::VehicleState::Unknown;
 }
@@ -197,6 +202,7 @@ vsm::FlightPathControlMode to_vsm_mode(avsim::FlightMode mode) {
     case avsim::FlightMode::FlightDirector: return vsm::FlightPathControlMode::FlightDirector;
     case avsim::FlightMode::Waypoint: return vsm::FlightPathControlMode::Waypoint;
     case avsim::FlightMode::Loiter: return vsm::FlightPathControlMode::Loiter;
+    case avsim::FlightMode::Landing: return vsm::FlightPathControlMode::AutolandEngage;
     case avsim::FlightMode::Manual: break;
   }
   return vsm::FlightPathControlMode::NoMode;
@@ -428,6 +434,12 @@ vsm::VehicleCapabilities SimulatedVehicleAdapter::capabilities() const {
              vsm::FlightPathControlMode::Loiter};
   c.levels.add(2);
   c.levels.add(4);
+  // Recovery (Autoland Engage / Wave-off, LOI 5) for an aircraft with landing gear.
+  if (vehicle_.vehicle().gear_height_m() > 0.0) {
+    c.modes.push_back(vsm::FlightPathControlMode::AutolandEngage);
+    c.modes.push_back(vsm::FlightPathControlMode::AutolandWaveOff);
+    c.levels.add(5);
+  }
   // A fixed-wing vehicle cannot hover: the VSM refuses Hover clearly (ModeNotSupported + alert).
   c.loiter_types = {vsm::LoiterType::Unspecified, vsm::LoiterType::Circular,
                     vsm::LoiterType::Racetrack, vsm::LoiterType::FigureEight};
@@ -690,9 +702,117 @@ vsm::CommandResult SimulatedVehicleAdapter::set_operating_mode(vsm::FlightPathCo
       return to_vsm(r);
     }
     case vsm::FlightPathControlMode::Loiter: return to_vsm(v.command_loiter(loiter_pattern_here()));
+    case vsm::FlightPathControlMode::AutolandEngage: {
+      std::string why;
+      const auto runway = landing_runway(&why);
+      if (!runway) {
+        refuse_with_alert("Autoland Engage refused: " + why);
+        return vsm::CommandResult::Rejected;
+      }
+      const auto r = v.command_landing(*runway);
+      if (r != avsim::CommandResult::Accepted) {
+        refuse_with_alert("Autoland Engage refused: " + v.last_command_error());
+      }
+      return to_vsm(r);
+    }
+    case vsm::FlightPathControlMode::AutolandWaveOff: {
+      const auto r = v.command_wave_off();
+      if (r != avsim::CommandResult::Accepted) {
+        refuse_with_alert("Autoland Wave-off refused: " + v.last_command_error());
+      }
+      return to_vsm(r);
+    }
     default: break;
   }
   return vsm::CommandResult::Unsupported;
+}
+
+void SimulatedVehicleAdapter::refuse_with_alert(const std::string& text) {
+  vsm::SubsystemStatusAlert a;
+  a.priority = vsm::SubsystemState::Caution;
+  a.subsystem_id = static_cast<vsm::SubsystemId>(avsim::Subsystem::Recovery);
+  a.report_reference = static_cast<std::int32_t>(avsim::Subsystem::Recovery);
+  a.warning_id = 4700;  // recovery command refused
+  a.type = vsm::AlertType::ClearableByOperator;
+  a.text.assign(text.substr(0, 80));
+  a.persistence_s = -1;
+  alerts_.push_back(a);
+}
+
+std::optional<avsim::Runway> SimulatedVehicleAdapter::landing_runway(std::string* why) const {
+  const auto& v = vehicle_.vehicle();
+  const avsim::Terrain* terrain = vehicle_.setup().terrain.get();
+  const std::vector<avsim::Runway> none;
+  const std::vector<avsim::Runway>& runways = terrain ? terrain->runways() : none;
+  auto distance_m = [](double lat1, double lon1, double lat2, double lon2) {
+    const double m_lat = fdm::meridian_radius_m(lat1);
+    const double m_lon = fdm::prime_vertical_radius_m(lat1) * std::cos(lat1);
+    return std::hypot((lat2 - lat1) * m_lat, (lon2 - lon1) * m_lon);
+  };
+  // The approach route's last leg.
+  const avsim::Mission& m = v.mission();
+  for (const auto& item : mission_.items) {
+    const auto* r = std::get_if<vsm::AvRoute>(&item);
+    if (r == nullptr || r->route_type != vsm::RouteType::Approach) continue;
+    std::string name(r->route_id.view());
+    if (name.empty()) name = "route-" + std::to_string(r->initial_waypoint_number);
+    const avsim::Route* route = nullptr;
+    for (const auto& candidate : m.routes) {
+      if (candidate.name == name) route = &candidate;
+    }
+    if (route == nullptr || route->waypoints.size() < 2) {
+      if (why) *why = "approach route '" + name + "' needs at least two waypoints";
+      return std::nullopt;
+    }
+    double lat[2], lon[2];
+    for (int k = 0; k < 2; ++k) {
+      const avsim::Waypoint& w = route->waypoints[route->waypoints.size() - 2 + k];
+      if (w.position_type == avsim::PositionType::Absolute) {
+        lat[k] = w.latitude_rad;
+        lon[k] = w.longitude_rad;
+      } else {
+        const double lat0 = m.origin_latitude_rad;
+        lat[k] = lat0 + w.north_m / fdm::meridian_radius_m(lat0);
+        lon[k] = m.origin_longitude_rad +
+                 w.east_m / (fdm::prime_vertical_radius_m(lat0) * std::cos(lat0));
+      }
+    }
+    avsim::Runway rw;
+    rw.name = name;
+    rw.threshold_latitude_rad = lat[1];
+    rw.threshold_longitude_rad = lon[1];
+    const double dn = (lat[1] - lat[0]) * fdm::meridian_radius_m(lat[1]);
+    const double de = (lon[1] - lon[0]) * fdm::prime_vertical_radius_m(lat[1]) * std::cos(lat[1]);
+    rw.heading_rad = std::fmod(std::atan2(de, dn) + 2.0 * std::numbers::pi, 2.0 * std::numbers::pi);
+    rw.length_m = 800.0;
+    rw.width_m = 20.0;
+    // The flight model's ground where the wheels touch.
+    rw.elevation_m = terrain ? terrain->elevation_m(lat[1], lon[1])
+                             : v.truth().altitude_msl_m - v.truth().altitude_agl_m;
+    for (const auto& known : runways) {
+      if (distance_m(lat[1], lon[1], known.threshold_latitude_rad, known.threshold_longitude_rad) < 200.0) {
+        rw = known;  // the runway the route leads to
+        break;
+      }
+    }
+    return rw;
+  }
+  // No approach route: the terrain's runway nearest to the vehicle.
+  const avsim::Runway* best = nullptr;
+  double best_m = 1e300;
+  for (const auto& known : runways) {
+    const double d = distance_m(v.truth().latitude_geod_rad, v.truth().longitude_rad,
+                                known.threshold_latitude_rad, known.threshold_longitude_rad);
+    if (d < best_m) {
+      best_m = d;
+      best = &known;
+    }
+  }
+  if (best == nullptr) {
+    if (why) *why = "no approach route (#801 Route Type 1) and no runway in the terrain";
+    return std::nullopt;
+  }
+  return *best;
 }
 
 vsm::CommandResult SimulatedVehicleAdapter::steer(const vsm::VehicleSteeringCommand& c) {

@@ -47,6 +47,8 @@ inline constexpr auto kAvStateFlight = static_cast<vsm::VehicleState>(10);      
 inline constexpr auto kAvStateContingency = static_cast<vsm::VehicleState>(11);  ///< engine-out glide / link-loss return
 inline constexpr auto kAvStateTerminated = static_cast<vsm::VehicleState>(12);   ///< termination executed
 inline constexpr auto kAvStateLanded = static_cast<vsm::VehicleState>(13);       ///< on the ground after flight
+inline constexpr auto kAvStateLanding = static_cast<vsm::VehicleState>(20);      ///< approach, final, flare, go-around (Landing mode)
+inline constexpr auto kAvStateRollout = static_cast<vsm::VehicleState>(21);      ///< on the wheels after touchdown, braking
 
 /// Convert a vsm mission to an avsim one.
 /// Routes: each AV Route (#801) becomes a route that starts at its initial waypoint and follows
@@ -127,6 +129,12 @@ class SimulatedVehicleAdapter final : public vsm::VehicleInterface {
 
  private:
   avsim::LoiterPattern loiter_pattern_here() const;
+  /// The runway an Autoland Engage lands on: the last leg of the mission's approach route
+  /// (#801 Route Type 1; the threshold at its last waypoint, the heading of that leg), matched
+  /// to a runway of the vehicle's terrain within 200 m when one is there (its length, width and
+  /// elevation), else the terrain's runway nearest to the vehicle. nullopt (and `why`) if none.
+  std::optional<avsim::Runway> landing_runway(std::string* why) const;
+  void refuse_with_alert(const std::string& text);
   void note_contact();
 
   avsim::SimulatedVehicle& vehicle_;
