@@ -525,6 +525,17 @@ struct Loader {
     base.link_loss_action = enum_value(o, "link_loss", LinkLossAction::ReturnHome,
                                        {{"return_home", LinkLossAction::ReturnHome},
                                         {"continue", LinkLossAction::Continue}});
+    if (o.has("land")) {
+      // Landing on a runway of the terrain: at a time, or when the route ends.
+      Obj ld = o.obj("land");
+      const std::string name = ld.str("runway", "");
+      if (terrain == nullptr || terrain->find_runway(name) == nullptr) {
+        ld.fail_key("runway", "'" + name + "' is not a runway of the scenario's terrain.runways");
+      }
+      base.land_runway = name;
+      base.land_at_s = ld.num_range("at_s", base.land_at_s, 0.0, 1e7);
+      ld.finish();
+    }
     base.glide_on_engine_failure = o.boolean("glide_on_engine_failure", true);
     base.best_glide_speed_eas_m_s =
         o.num_range("best_glide_speed_eas_m_s", base.best_glide_speed_eas_m_s, 1.0, 500.0);

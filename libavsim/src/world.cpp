@@ -119,6 +119,13 @@ std::string VehicleSetup::validate() const {
       << ") rad is out of range";
     return s.str();
   }
+  if (!land_runway.empty() && (!terrain || terrain->find_runway(land_runway) == nullptr)) {
+    return who + "land_runway '" + land_runway + "' is not a runway of the terrain";
+  }
+  if (!(std::isnan(land_at_s) || (std::isfinite(land_at_s) && land_at_s >= 0.0))) {
+    s << who << "land_at_s = " << land_at_s << " must be >= 0 (or NaN: at the route's end)";
+    return s.str();
+  }
   if (!std::isfinite(battery_capacity_wh) || battery_capacity_wh < 0.0) {
     s << who << "battery_capacity_wh = " << battery_capacity_wh << " must be >= 0";
     return s.str();
@@ -339,7 +346,22 @@ void SimulatedVehicle::step(double dt_s) {
     for (const auto& e : events_) apply(e);
   }
   vehicle_.step(dt_s);
+  if (!landing_commanded_ && !setup_.land_runway.empty()) maybe_begin_landing();
   update_systems(dt_s);
+}
+
+void SimulatedVehicle::maybe_begin_landing() {
+  const bool due = std::isfinite(setup_.land_at_s)
+                       ? vehicle_.time_s() >= setup_.land_at_s
+                       : (!setup_.mission || (vehicle_.mode() == FlightMode::Waypoint &&
+                                              vehicle_.navigation_status().route_finished));
+  if (!due || !airborne_) return;
+  landing_commanded_ = true;
+  const Runway* r = setup_.terrain ? setup_.terrain->find_runway(setup_.land_runway) : nullptr;
+  if (r == nullptr || vehicle_.command_landing(*r) != CommandResult::Accepted) {
+    health_.set(Subsystem::Recovery, HealthState::Caution,
+                "landing on runway '" + setup_.land_runway + "' refused: " + vehicle_.last_command_error());
+  }
 }
 
 void SimulatedVehicle::inject(const ScheduledFailure& failure) {
@@ -626,10 +648,12 @@ void SimulatedVehicle::update_systems(double dt_s) {
   // Low over the runway in the final, flare or a go-around: about to touch down on the gear.
   const bool over_runway = std::abs(rs.cross_m) < rwy.width_m && rs.along_m > -100.0 &&
                            rs.along_m < rwy.length_m + 100.0;
+  const bool touched_down =
+      landing && (wheels_down || rp == RecoveryPhase::Rollout || rp == RecoveryPhase::Stopped);
   const bool landing_contact =
-      landing && (wheels_down || rp == RecoveryPhase::Rollout || rp == RecoveryPhase::Stopped ||
-                  (over_runway && (rp == RecoveryPhase::Final || rp == RecoveryPhase::Flare ||
-                                   rp == RecoveryPhase::GoAround)));
+      touched_down || (landing && over_runway &&
+                       (rp == RecoveryPhase::Final || rp == RecoveryPhase::Flare ||
+                        rp == RecoveryPhase::GoAround));
   // 1 m: the gear of a vehicle at rest on the ground keeps its CG above the terrain.
   if ((airborne_ && agl_m <= 1.0 && !landing_contact) || m.diverged()) {
     systems_.on_ground = true;
@@ -642,7 +666,7 @@ void SimulatedVehicle::update_systems(double dt_s) {
   // Phase.
   if (systems_.on_ground || (landing && rp == RecoveryPhase::Stopped)) {
     systems_.phase = VehiclePhase::Landed;
-  } else if (landing_contact) {
+  } else if (touched_down) {
     systems_.phase = VehiclePhase::Rollout;
   } else if (landing && airborne_) {
     systems_.phase = VehiclePhase::Landing;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "avsim/vehicle.hpp"
+#include "avsim/scenario.hpp"
 #include "avsim/world.hpp"
 #include "flight_helpers.hpp"
 
@@ -291,4 +292,48 @@ TEST_CASE("landing commands refuse bad input naming the slot", "[avsim][landing]
   cfg.recovery.glide_path_rad = 20.0 * kDeg;
   CHECK_THROWS_WITH(make_vehicle(start_at(-2500.0, 0.0, 120.0, 0.0), cfg),
                     Catch::Contains("recovery.glide_path_rad"));
+}
+
+TEST_CASE("the landing scenario: two waypoints, then a landing on runway 36 in a 5 m/s crosswind; "
+          "on_ground is 0 in the air and 1 from the touchdown on", "[avsim][landing][scenario]") {
+  const avsim::Scenario sc =
+      avsim::load_scenario(test_paths::source_dir() / "data" / "scenarios" / "landing.json");
+  REQUIRE(sc.vehicles.size() == 1);
+  CHECK(sc.vehicles[0].land_runway == "36");
+  avsim::World world = avsim::build_world(sc);
+  const avsim::SimulatedVehicle& v = world.vehicle(0);
+  bool ground_in_air = false, air_after_touchdown = false, saw_landing = false, saw_rollout = false;
+  int waypoints_before_landing = 0;
+  while (world.time_s() < sc.end_s) {
+    world.step();
+    const auto& st = v.vehicle().recovery_status();
+    const bool on_ground = v.systems().on_ground || avsim::on_ground(v.systems().phase);
+    const bool wheels = v.vehicle().model().property(fdm::CoreProperty::GearWowAny) != 0.0;
+    if (v.systems().phase == avsim::VehiclePhase::Landing) saw_landing = true;
+    if (v.systems().phase == avsim::VehiclePhase::Rollout) saw_rollout = true;
+    if (!st.touched_down) {
+      waypoints_before_landing = v.vehicle().navigation_status().waypoints_reached;
+      if (on_ground && !wheels) ground_in_air = true;
+    } else if (!on_ground) {
+      air_after_touchdown = true;
+    }
+    if (st.phase == RecoveryPhase::Stopped) break;
+  }
+  const auto& st = v.vehicle().recovery_status();
+  std::printf("[landing scenario] t %.0f s: %d waypoints, touchdown %.1f m along, %.2f m across, "
+              "sink %.2f m/s; stop %.0f m along %.2f m across; phase %s\n",
+              world.time_s(), waypoints_before_landing, st.touchdown_along_m, st.touchdown_cross_m,
+              st.touchdown_sink_m_s, st.stop_along_m, st.stop_cross_m,
+              avsim::to_string(v.systems().phase));
+  CHECK(waypoints_before_landing == 2);
+  CHECK(saw_landing);
+  CHECK(saw_rollout);
+  CHECK_FALSE(ground_in_air);
+  CHECK_FALSE(air_after_touchdown);
+  REQUIRE(st.stopped);
+  CHECK(v.systems().phase == avsim::VehiclePhase::Landed);
+  CHECK(std::abs(st.touchdown_along_m - st.aim_point_m) < 60.0);
+  CHECK(std::abs(st.touchdown_cross_m) < 3.0);
+  CHECK(st.max_rollout_cross_m < 5.0);
+  CHECK(st.stop_along_m < 800.0);
 }

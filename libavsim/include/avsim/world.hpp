@@ -85,6 +85,8 @@ const char* to_string(LinkLossAction a);
 /// | power_up_s                | double               | s    | 5          | [0, 600]: parked, the systems start this long (VehiclePhase::PowerUp) |
 /// | terrain                   | shared_ptr<const Terrain> | - | null      | ground elevation (avsim/terrain.hpp): the AGL altitude of the navigation solution and the ground-contact check; null: the flight model's flat ground at the initial conditions' terrain elevation |
 /// | idle_throttle             | double               | -    | 0.2        | [0, 1]: parked, the throttle setting (ground idle: the default UAV's piston engine stalls below ~0.2) |
+/// | land_runway               | string               | -    | ""         | a runway of `terrain`: the vehicle lands on it (Vehicle::command_landing, avsim/recovery.hpp) at land_at_s, or (land_at_s NaN) when its mission's route ends, or at once without a mission |
+/// | land_at_s                 | double               | s    | NaN        | >= 0: when to begin the landing (NaN: see land_runway) |
 ///
 /// Parked start: the vehicle sits where `initial` puts it (on the ground: altitude_agl_m about
 /// the gear height, no speed; config.trim_on_start is switched off), engines stopped, throttle
@@ -128,6 +130,8 @@ struct VehicleSetup {
   bool parked{false};
   double power_up_s{5.0};
   double idle_throttle{0.2};
+  std::string land_runway;
+  double land_at_s{std::numeric_limits<double>::quiet_NaN()};
 
   /// @return empty when valid, else a message naming the vehicle and slot.
   [[nodiscard]] std::string validate() const;
@@ -224,6 +228,8 @@ class SimulatedVehicle {
   std::vector<fdm::PropertyIndex> p_magneto_cmd_;
   std::vector<fdm::PropertyIndex> p_fuel_flow_pps_;
   bool airborne_{true};  // has been airborne (a parked start: not until it climbs above 3 m)
+  bool landing_commanded_{false};  // setup_.land_runway's landing has been commanded
+  void maybe_begin_landing();
 };
 
 /// Options of a World. Slots:
