@@ -271,7 +271,9 @@ RecoveryDemand RecoveryLaw::tick(const RecoveryInputs& in) {
           go_around(GoAroundReason::Lateral, in);
         }
       }
-      const double s0 = vg_along * tan_gp_;
+      // The flare begins where its sink demand meets the sink rate flown (the glide path's, or
+      // more when a gust pushes the vehicle down: then it begins higher).
+      const double s0 = std::max(vg_along * tan_gp_, -hdot);
       const double flare_h = opt_.flare_time_s * std::max(0.0, s0 - opt_.touchdown_sink_m_s);
       if (status_.phase == RecoveryPhase::Final && on_path && h <= flare_h) {
         status_.phase = RecoveryPhase::Flare;

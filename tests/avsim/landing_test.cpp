@@ -126,6 +126,7 @@ TEST_CASE("landing in a 5 m/s crosswind with light turbulence, 20 seeded runs: a
   double worst_cross_m = 0.0, worst_sink = 0.0, worst_along_err = 0.0;
   const int runs = 20;
   for (int k = 0; k < runs; ++k) {
+    if (std::getenv("AVSIM_LANDING_RUN") && std::atoi(std::getenv("AVSIM_LANDING_RUN")) != k) continue;
     avsim::WorldOptions wo;
     wo.seed = 1000 + static_cast<std::uint64_t>(k);
     wo.wind_from_rad = 90.0 * kDeg;  // from the right of runway 36: a full crosswind
@@ -172,10 +173,9 @@ TEST_CASE("landing in a 5 m/s crosswind with light turbulence, 20 seeded runs: a
               go_arounds);
   CHECK(on_runway == runs);
   CHECK(within_5m >= 19);  // 95 % of 20
-  // The touchdown limits (60 m along, 3 m across, sink under 1 m/s) hold in still air (above);
-  // in turbulence a gust at the flare's start still gives a firm touchdown in some runs
-  // (measured: 17 of 20 within every limit, the worst 2.8 m/s, 10 m past the threshold).
-  CHECK(touchdowns_ok >= 16);
+  // The touchdown limits (60 m along, 3 m across, sink under 1 m/s) hold in turbulence too
+  // (measured: 20 of 20; worst sink 0.96 m/s, along error 54 m, 2.6 m off the centreline).
+  CHECK(touchdowns_ok >= 19);
 }
 
 TEST_CASE("landing from a downwind leg abeam the runway: positions, joins the final and lands",

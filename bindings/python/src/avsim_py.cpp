@@ -302,6 +302,34 @@ refused.)pbdoc")
           py::arg("pattern"),
           "Loiter with a LoiterPattern (circular/racetrack/figure-8); a radius below the minimum "
           "turn radius is raised (LimitedByEnvelope).")
+      .def(
+          "command_landing",
+          [](V& v, const std::string& name, double latitude_deg, double longitude_deg,
+             double heading_deg, double length_m, double width_m, double elevation_m) {
+            avsim::Runway r;
+            r.name = name;
+            r.threshold_latitude_rad = latitude_deg * fdm::units::kDegToRad;
+            r.threshold_longitude_rad = longitude_deg * fdm::units::kDegToRad;
+            r.heading_rad = heading_deg * fdm::units::kDegToRad;
+            r.length_m = length_m;
+            r.width_m = width_m;
+            r.elevation_m = elevation_m;
+            return checked(v.command_landing(r), v, "command_landing");
+          },
+          py::arg("name"), py::arg("latitude_deg"), py::arg("longitude_deg"), py::arg("heading_deg"),
+          py::arg("length_m"), py::arg("width_m"), py::arg("elevation_m"),
+          "Land on the runway whose threshold is at latitude_deg/longitude_deg, heading_deg true "
+          "(Landing mode: approach, glide path, flare, rollout braking to a stop; the vehicle "
+          "file's recovery options). CommandError when refused (naming the slot).")
+      .def(
+          "command_wave_off", [](V& v) { return checked(v.command_wave_off(), v, "command_wave_off"); },
+          "Go around (then re-enter the approach); CommandError outside a landing or once the "
+          "wheels are down.")
+      .def_property_readonly(
+          "recovery_status", [](const V& v) { return v.recovery_status(); },
+          "Copy of the RecoveryStatus (landing progress).")
+      .def_property_readonly("gear_height_m", &V::gear_height_m,
+                             "CG height above the lowest gear contact [m] (0: no gear).")
       .def_property_readonly("last_command_error", &V::last_command_error,
                              "Why the last command was refused as Invalid (empty if none).")
       .def_property_readonly(
@@ -327,6 +355,17 @@ health, failures, engine, lights and flight termination.)pbdoc")
                              "Best-glide EAS [m/s] (NaN until the engine fails, if derived).")
       .def_property_readonly(
           "systems", [](const SV& v) { return v.systems(); }, "Copy of the VehicleSystemsState.")
+      .def(
+          "command_landing_runway",
+          [](SV& sv, const std::string& name) {
+            const avsim::Runway* r = sv.setup().terrain ? sv.setup().terrain->find_runway(name) : nullptr;
+            if (r == nullptr) {
+              throw CommandRefused("command_landing_runway: '" + name +
+                                   "' is not a runway of the vehicle's terrain");
+            }
+            return checked(sv.vehicle().command_landing(*r), sv.vehicle(), "command_landing_runway");
+          },
+          py::arg("name"), "Land on the runway `name` of the vehicle's terrain (scenario terrain.runways).")
       .def_property_readonly("failure_log", &SV::failure_log,
                              "List of FailureEvent applied so far, in order.")
       .def(

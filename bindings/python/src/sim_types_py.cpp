@@ -42,8 +42,29 @@ void init_sim_types(py::module_& m) {
       .value("FlightDirector", avsim::FlightMode::FlightDirector, "Holding a FlightDirectorCommand.")
       .value("Waypoint", avsim::FlightMode::Waypoint, "Flying the mission's routes.")
       .value("Loiter", avsim::FlightMode::Loiter, "Flying a LoiterPattern.")
-      .value("Manual", avsim::FlightMode::Manual, "Autopilot disengaged.");
+      .value("Manual", avsim::FlightMode::Manual, "Autopilot disengaged.")
+      .value("Landing", avsim::FlightMode::Landing, "Approach, landing and rollout on a runway.");
   add_str(flight_mode);
+
+  py::enum_<avsim::RecoveryPhase> rph(m, "RecoveryPhase", "Where a landing is (Vehicle.recovery_status).");
+  rph.value("None_", avsim::RecoveryPhase::None, "No landing commanded.")
+      .value("Positioning", avsim::RecoveryPhase::Positioning, "Flying to the entry point of the final.")
+      .value("Intercept", avsim::RecoveryPhase::Intercept, "Joining the extended centreline.")
+      .value("Final", avsim::RecoveryPhase::Final, "On the final: glide path.")
+      .value("Flare", avsim::RecoveryPhase::Flare, "Flaring.")
+      .value("Rollout", avsim::RecoveryPhase::Rollout, "On the wheels, braking.")
+      .value("Stopped", avsim::RecoveryPhase::Stopped, "At rest on the runway.")
+      .value("GoAround", avsim::RecoveryPhase::GoAround, "Climbing away.");
+  add_str(rph);
+
+  py::enum_<avsim::GoAroundReason> gar(m, "GoAroundReason", "Why the last go-around was flown.");
+  gar.value("None_", avsim::GoAroundReason::None, "No go-around.")
+      .value("WaveOff", avsim::GoAroundReason::WaveOff, "Commanded.")
+      .value("Speed", avsim::GoAroundReason::Speed, "Airspeed off the approach speed below the gate.")
+      .value("Path", avsim::GoAroundReason::Path, "Off the glide path below the gate.")
+      .value("Lateral", avsim::GoAroundReason::Lateral, "Off the centreline below the gate.")
+      .value("LongLanding", avsim::GoAroundReason::LongLanding, "No touchdown by the aim point + long_landing_m.");
+  add_str(gar);
 
   py::enum_<avsim::CommandResult> result(m, "CommandResult",
                                          "Result of a command given to a vehicle.");
@@ -163,7 +184,9 @@ void init_sim_types(py::module_& m) {
       .value("Flight", avsim::VehiclePhase::Flight, "Airborne, flying its mode.")
       .value("Contingency", avsim::VehiclePhase::Contingency, "Engine-out glide or link-loss return.")
       .value("Terminated", avsim::VehiclePhase::Terminated, "Flight termination executed.")
-      .value("Landed", avsim::VehiclePhase::Landed, "On the ground after a flight.");
+      .value("Landed", avsim::VehiclePhase::Landed, "On the ground after a flight.")
+      .value("Landing", avsim::VehiclePhase::Landing, "Airborne in Landing mode.")
+      .value("Rollout", avsim::VehiclePhase::Rollout, "On the wheels after a touchdown, not stopped.");
   add_str(vp);
 
   py::enum_<avsim::LinkLossAction> lla(m, "LinkLossAction", "Reaction to a lost command link.");
@@ -416,6 +439,31 @@ time] (end_s = inf: permanent); engine -1 = all; subsystem/state/text for Subsys
       .def_readonly("text", &SH::text, "Reason (empty when Nominal).");
 
   // ---------------------------------------------------------------- autopilot and navigation
+  using RS = avsim::RecoveryStatus;
+  py::class_<RS>(m, "RecoveryStatus", R"pbdoc(Progress of a landing (SI; runway frame: along past the
+threshold positive, cross right of the centreline positive).)pbdoc")
+      .def_readonly("phase", &RS::phase, "RecoveryPhase.")
+      .def_readonly("runway", &RS::runway, "Runway name.")
+      .def_readonly("along_m", &RS::along_m, "Along the runway from the threshold [m].")
+      .def_readonly("cross_m", &RS::cross_m, "Right of the centreline [m].")
+      .def_readonly("height_m", &RS::height_m, "Wheel height above the runway [m].")
+      .def_readonly("glide_path_error_m", &RS::glide_path_error_m, "Height above the glide path [m].")
+      .def_readonly("approach_speed_eas_m_s", &RS::approach_speed_eas_m_s, "Approach EAS [m/s].")
+      .def_readonly("go_arounds", &RS::go_arounds, "Go-arounds flown.")
+      .def_readonly("last_go_around", &RS::last_go_around, "GoAroundReason of the last one.")
+      .def_readonly("touched_down", &RS::touched_down, "The wheels have touched.")
+      .def_readonly("touchdown_time_s", &RS::touchdown_time_s, "Time of the touchdown [s].")
+      .def_readonly("touchdown_along_m", &RS::touchdown_along_m, "Touchdown from the threshold [m].")
+      .def_readonly("touchdown_cross_m", &RS::touchdown_cross_m, "Touchdown right of the centreline [m].")
+      .def_readonly("touchdown_sink_m_s", &RS::touchdown_sink_m_s, "Sink rate at touchdown [m/s].")
+      .def_readonly("touchdown_speed_eas_m_s", &RS::touchdown_speed_eas_m_s, "EAS at touchdown [m/s].")
+      .def_readonly("aim_point_m", &RS::aim_point_m, "Aim point from the threshold [m].")
+      .def_readonly("stopped", &RS::stopped, "At rest on the runway.")
+      .def_readonly("stop_along_m", &RS::stop_along_m, "Stop from the threshold [m].")
+      .def_readonly("stop_cross_m", &RS::stop_cross_m, "Stop right of the centreline [m].")
+      .def_readonly("max_rollout_cross_m", &RS::max_rollout_cross_m,
+                    "Largest |cross| from the touchdown to the stop [m].");
+
   using AS = avsim::AutopilotStatus;
   py::class_<AS>(m, "AutopilotStatus", "What the autopilot commands now (SI, after envelope limits).")
       .def_readonly("altitude_target_msl_m", &AS::altitude_target_msl_m, "Altitude demand [m].")
