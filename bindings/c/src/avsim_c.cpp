@@ -724,6 +724,51 @@ int avsim_vehicle_goto_waypoint(avsim_world* world, int vehicle, int number) {
   });
 }
 
+int avsim_vehicle_land(avsim_world* world, int vehicle, const char* runway) {
+  return guard("avsim_vehicle_land", AVSIM_E_INVALID_ARGUMENT, [&] {
+    avsim::SimulatedVehicle& sv = vehicle_at(world, vehicle);
+    need(runway, "runway");
+    const avsim::Runway* r = sv.setup().terrain ? sv.setup().terrain->find_runway(runway) : nullptr;
+    if (r == nullptr) {
+      fail(AVSIM_E_RANGE, std::string("'") + runway + "' is not a runway of the vehicle's terrain");
+    }
+    return command_status(sv.vehicle().command_landing(*r), sv.vehicle(), "land");
+  });
+}
+
+int avsim_vehicle_wave_off(avsim_world* world, int vehicle) {
+  return guard("avsim_vehicle_wave_off", AVSIM_E_INVALID_ARGUMENT, [&] {
+    avsim::Vehicle& v = vehicle_at(world, vehicle).vehicle();
+    return command_status(v.command_wave_off(), v, "wave_off");
+  });
+}
+
+int avsim_vehicle_get_landing_status(avsim_landing_status* out, const avsim_world* world,
+                                     int vehicle) {
+  return guard("avsim_vehicle_get_landing_status", AVSIM_E_INVALID_ARGUMENT, [&] {
+    need(out, "out");
+    need_version(out->version, AVSIM_LANDING_STATUS_VERSION, "avsim_landing_status");
+    const avsim::RecoveryStatus& s = vehicle_at(world, vehicle).vehicle().recovery_status();
+    avsim_landing_status o = AVSIM_LANDING_STATUS_INIT;
+    o.phase = static_cast<int>(s.phase);
+    o.go_arounds = s.go_arounds;
+    o.last_go_around = static_cast<int>(s.last_go_around);
+    o.touched_down = s.touched_down ? 1 : 0;
+    o.stopped = s.stopped ? 1 : 0;
+    o.along_m = s.along_m;
+    o.cross_m = s.cross_m;
+    o.height_m = s.height_m;
+    o.aim_point_m = s.aim_point_m;
+    o.touchdown_along_m = s.touchdown_along_m;
+    o.touchdown_cross_m = s.touchdown_cross_m;
+    o.touchdown_sink_m_s = s.touchdown_sink_m_s;
+    o.stop_along_m = s.stop_along_m;
+    o.stop_cross_m = s.stop_cross_m;
+    *out = o;
+    return AVSIM_OK;
+  });
+}
+
 int avsim_vehicle_inject_failure(avsim_world* world, int vehicle, const avsim_failure* f) {
   return guard("avsim_vehicle_inject_failure", AVSIM_E_INVALID_ARGUMENT, [&] {
     avsim::SimulatedVehicle& sv = vehicle_at(world, vehicle);

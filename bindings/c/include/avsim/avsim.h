@@ -125,6 +125,7 @@ AVSIM_API int avsim_set_log_callback(avsim_log_callback callback, void* user_dat
 #define AVSIM_MODE_WAYPOINT 1        /**< flying the mission */
 #define AVSIM_MODE_LOITER 2          /**< flying a loiter pattern */
 #define AVSIM_MODE_MANUAL 3          /**< autopilot disengaged */
+#define AVSIM_MODE_LANDING 4         /**< approach, landing and rollout (avsim_vehicle_land) */
 
 /* Altitude command types. */
 #define AVSIM_ALTITUDE_NONE 0
@@ -470,6 +471,65 @@ AVSIM_API int avsim_vehicle_upload_mission(avsim_world* world, int vehicle,
  *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE (vehicle, or no such waypoint), AVSIM_E_STATE
  *          (no mission loaded). */
 AVSIM_API int avsim_vehicle_goto_waypoint(avsim_world* world, int vehicle, int number);
+
+/* Landing phases (avsim_landing_status.phase; avsim/recovery.hpp). */
+#define AVSIM_LANDING_NONE 0        /**< no landing */
+#define AVSIM_LANDING_POSITIONING 1 /**< flying to the entry point of the final */
+#define AVSIM_LANDING_INTERCEPT 2   /**< joining the extended centreline */
+#define AVSIM_LANDING_FINAL 3       /**< on the glide path */
+#define AVSIM_LANDING_FLARE 4
+#define AVSIM_LANDING_ROLLOUT 5     /**< on the wheels, braking */
+#define AVSIM_LANDING_STOPPED 6     /**< at rest on the runway */
+#define AVSIM_LANDING_GO_AROUND 7
+/* Go-around reasons (avsim_landing_status.last_go_around). */
+#define AVSIM_GO_AROUND_NONE 0
+#define AVSIM_GO_AROUND_WAVE_OFF 1
+#define AVSIM_GO_AROUND_SPEED 2
+#define AVSIM_GO_AROUND_PATH 3
+#define AVSIM_GO_AROUND_LATERAL 4
+#define AVSIM_GO_AROUND_LONG_LANDING 5
+
+/** Lands on runway `runway` of the vehicle's terrain (a scenario's terrain.runways): approach,
+ *  glide path, flare, touchdown near the aim point, rollout braking to a stop (the vehicle file's
+ *  "recovery" options).
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE (vehicle, or no such runway),
+ *          AVSIM_E_INVALID_ARGUMENT (refused: the message says why), AVSIM_E_REFUSED (no gear). */
+AVSIM_API int avsim_vehicle_land(avsim_world* world, int vehicle, const char* runway);
+/** Wave-off: the landing goes around, then re-enters the approach.
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE, AVSIM_E_INVALID_ARGUMENT (no landing, or the
+ *          wheels are down). */
+AVSIM_API int avsim_vehicle_wave_off(avsim_world* world, int vehicle);
+
+#define AVSIM_LANDING_STATUS_VERSION 1u
+/** Progress of a landing (runway frame: along past the threshold, cross right of the
+ *  centreline, metres). Set `version` (AVSIM_LANDING_STATUS_INIT) before reading it. */
+typedef struct avsim_landing_status {
+  uint32_t version;    /**< AVSIM_LANDING_STATUS_VERSION, set by the caller */
+  int phase;           /**< AVSIM_LANDING_* */
+  int go_arounds;      /**< go-arounds flown */
+  int last_go_around;  /**< AVSIM_GO_AROUND_* */
+  int touched_down;    /**< 1 once the wheels have touched */
+  int stopped;         /**< 1 at rest on the runway */
+  double along_m, cross_m, height_m; /**< now (height: of the wheels above the runway) */
+  double aim_point_m;                /**< from the threshold */
+  double touchdown_along_m, touchdown_cross_m;
+  double touchdown_sink_m_s;         /**< sink rate at touchdown [m/s] */
+  double stop_along_m, stop_cross_m;
+} avsim_landing_status;
+#ifdef __cplusplus
+static inline avsim_landing_status avsim_landing_status_initial_(void) {
+  avsim_landing_status s = {};
+  s.version = AVSIM_LANDING_STATUS_VERSION;
+  return s;
+}
+#  define AVSIM_LANDING_STATUS_INIT avsim_landing_status_initial_()
+#else
+#  define AVSIM_LANDING_STATUS_INIT {.version = AVSIM_LANDING_STATUS_VERSION}
+#endif
+/** Reads the landing progress of vehicle `vehicle`.
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_RANGE, AVSIM_E_VERSION. */
+AVSIM_API int avsim_vehicle_get_landing_status(avsim_landing_status* out, const avsim_world* world,
+                                               int vehicle);
 
 /* ---------------------------------------------------------------------------------------------
  * Failures
