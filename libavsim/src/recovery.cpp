@@ -338,6 +338,7 @@ RecoveryDemand RecoveryLaw::tick(const RecoveryInputs& in) {
     status_.touchdown_cross_m = cross;
     status_.touchdown_sink_m_s = nav.velocity_ned_m_s.z();
     status_.touchdown_speed_eas_m_s = nav.equivalent_airspeed_m_s;
+    status_.touchdown_heading_error_rad = wrap_pi(nav.psi_rad - runway_.heading_rad);
     status_.max_rollout_cross_m = std::abs(cross);
     ground_t_s_ = 0.0;
   }

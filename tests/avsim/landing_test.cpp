@@ -144,9 +144,10 @@ TEST_CASE("landing in a 5 m/s crosswind with light turbulence, 20 seeded runs: a
     REQUIRE(sv.vehicle().command_landing(runway_36()) == CommandResult::Accepted);
     const Landing l = fly_landing(sv.vehicle(), 300.0, [&] { world.step(); });
     const auto& st = l.st;
-    std::printf("[crosswind %2d] td %.1f m along, %.2f m across, sink %.2f m/s; stop %.0f m along, "
-                "%.2f m across; rollout max %.2f m; go-arounds %d; phase %s\n",
+    std::printf("[crosswind %2d] td %.1f m along, %.2f m across, sink %.2f m/s, heading %+.1f deg; "
+                "stop %.0f m along, %.2f m across; rollout max %.2f m; go-arounds %d; phase %s\n",
                 k, st.touchdown_along_m, st.touchdown_cross_m, st.touchdown_sink_m_s,
+                st.touchdown_heading_error_rad / kDeg,
                 st.stop_along_m, st.stop_cross_m, st.max_rollout_cross_m, st.go_arounds,
                 avsim::to_string(sv.systems().phase));
     REQUIRE(l.finite);

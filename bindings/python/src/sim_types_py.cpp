@@ -457,6 +457,8 @@ threshold positive, cross right of the centreline positive).)pbdoc")
       .def_readonly("touchdown_cross_m", &RS::touchdown_cross_m, "Touchdown right of the centreline [m].")
       .def_readonly("touchdown_sink_m_s", &RS::touchdown_sink_m_s, "Sink rate at touchdown [m/s].")
       .def_readonly("touchdown_speed_eas_m_s", &RS::touchdown_speed_eas_m_s, "EAS at touchdown [m/s].")
+      .def_readonly("touchdown_heading_error_rad", &RS::touchdown_heading_error_rad,
+                    "Heading minus the runway's at touchdown (the crab) [rad].")
       .def_readonly("aim_point_m", &RS::aim_point_m, "Aim point from the threshold [m].")
       .def_readonly("stopped", &RS::stopped, "At rest on the runway.")
       .def_readonly("stop_along_m", &RS::stop_along_m, "Stop from the threshold [m].")

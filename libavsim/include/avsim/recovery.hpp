@@ -151,6 +151,7 @@ struct RecoveryStatus {
   double touchdown_cross_m{0.0};
   double touchdown_sink_m_s{0.0};  ///< sink rate at the first weight on wheels
   double touchdown_speed_eas_m_s{0.0};
+  double touchdown_heading_error_rad{0.0};  ///< heading minus the runway's at touchdown
   double aim_point_m{0.0};         ///< from the threshold
   bool stopped{false};
   double stop_along_m{0.0};
