@@ -142,9 +142,37 @@ std::string VehicleSetup::validate() const {
     s << who << "idle_throttle = " << idle_throttle << " must be in [0, 1]";
     return s.str();
   }
-  if (parked && (mission || loiter || flight_director)) {
-    s << who << "parked: a parked vehicle cannot start on a mission, loiter or flight director "
-      << "command (take-off is not modelled yet)";
+  if (parked && (loiter || flight_director)) {
+    s << who << "parked: a parked vehicle cannot start in a loiter or on a flight director "
+      << "command (it takes off with Vehicle::command_launch(); a mission is loaded, not started)";
+    return s.str();
+  }
+  if (!std::isnan(engine_start_s) || !std::isnan(launch_s)) {
+    if (!parked) return who + "engine_start_s / launch_s: only for a parked vehicle";
+    if (!std::isnan(engine_start_s) && !(engine_start_s >= 0.0 && engine_start_s <= 1e6)) {
+      s << who << "engine_start_s = " << engine_start_s << " must be in [0, 1e6] s";
+      return s.str();
+    }
+    if (!std::isnan(launch_s)) {
+      if (std::isnan(engine_start_s) || !(launch_s > engine_start_s) || !(launch_s <= 1e6)) {
+        s << who << "launch_s = " << launch_s << " must come after engine_start_s ("
+          << engine_start_s << " s): the engine must run for a launch";
+        return s.str();
+      }
+      if (config.launch.method == LaunchMethod::Runway) {
+        if (launch_runway.empty()) return who + "launch_runway: a runway launch needs the runway";
+        if (!terrain || terrain->find_runway(launch_runway) == nullptr) {
+          return who + "launch_runway '" + launch_runway + "' is not a runway of the terrain";
+        }
+      }
+    }
+  }
+  if (launch_waypoint < -1) {
+    s << who << "launch_waypoint = " << launch_waypoint << " must be >= -1";
+    return s.str();
+  }
+  if (launch_waypoint > 0 && !(mission && mission->find(launch_waypoint))) {
+    s << who << "launch_waypoint " << launch_waypoint << " is not a waypoint of the mission";
     return s.str();
   }
   for (std::size_t i = 0; i < failures.size(); ++i) {
@@ -261,6 +289,7 @@ SimulatedVehicle::SimulatedVehicle(const VehicleSetup& setup, std::uint64_t worl
       throw Error(who + "mission refused: " + vehicle_.last_command_error());
     }
     int wp = setup_.start_waypoint;
+    if (setup_.parked) wp = -1;  // on the ground: the mission is flown after the launch
     if (wp == 0) {
       for (const auto& r : setup_.mission->routes) {
         if (!r.waypoints.empty()) {
@@ -291,6 +320,7 @@ SimulatedVehicle::SimulatedVehicle(const VehicleSetup& setup, std::uint64_t worl
 
   const fdm::Model& m = vehicle_.model();
   p_fuel_lbs_ = m.find_property("propulsion/total-fuel-lbs");
+  p_wow_ = m.find_property("gear/wow");
   const int engines = m.definition().engine_count();
   for (int i = 0; i < engines; ++i) {
     p_power_hp_.push_back(m.find_property(engine_prop("propulsion/engine", i, "power-hp")));
@@ -332,6 +362,8 @@ void SimulatedVehicle::park() {
                         "fcs/center-brake-cmd-norm"}) {
     set(b, 1.0);
   }
+  // On a catapult: the launcher holds the vehicle (JSBSim's forces/hold-down) until it fires.
+  if (vehicle_.effective_config().launch.method == LaunchMethod::Catapult) set("forces/hold-down", 1.0);
   (void)vehicle_.command_mode(FlightMode::Manual);  // the autopilot leaves the controls alone
 }
 
@@ -344,6 +376,13 @@ void SimulatedVehicle::step(double dt_s) {
     events_.clear();
     injector_.poll(t, events_);
     for (const auto& e : events_) apply(e);
+  }
+  if (setup_.parked) run_ground_plan(t);
+  if (setup_.terrain) {
+    // The wheels' ground is the terrain under the vehicle (flat or from the elevation file).
+    const fdm::ModelState& t = vehicle_.truth();
+    vehicle_.model().set_terrain_elevation_m(
+        setup_.terrain->elevation_m(t.latitude_geod_rad, t.longitude_rad));
   }
   vehicle_.step(dt_s);
   if (!landing_commanded_ && !setup_.land_runway.empty()) maybe_begin_landing();
@@ -361,6 +400,40 @@ void SimulatedVehicle::maybe_begin_landing() {
   if (r == nullptr || vehicle_.command_landing(*r) != CommandResult::Accepted) {
     health_.set(Subsystem::Recovery, HealthState::Caution,
                 "landing on runway '" + setup_.land_runway + "' refused: " + vehicle_.last_command_error());
+  }
+}
+
+void SimulatedVehicle::run_ground_plan(double t) {
+  // The setup's engine start and launch times (VehicleSetup::engine_start_s, launch_s).
+  // (Not before the first step: the default UAV's engine started at t = 0 dies within 2 s, while
+  // one started at 0.3 s or later runs; seen in libfdm, not understood yet.)
+  if (!engine_start_done_ && t >= setup_.engine_start_s && t > 0.0) {
+    engine_start_done_ = true;
+    if (!systems_.engine_failed) {
+      try {
+        vehicle_.model().set_engine_running(-1, true);
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  if (!launch_done_ && t >= setup_.launch_s) {
+    launch_done_ = true;
+    const Runway* rw = setup_.terrain ? setup_.terrain->find_runway(setup_.launch_runway) : nullptr;
+    int next = setup_.launch_waypoint;
+    if (next < 0) {
+      next = 0;
+      if (setup_.mission) {
+        for (const auto& r : setup_.mission->routes) {
+          if (!r.waypoints.empty()) {
+            next = r.waypoints.front().number;
+            break;
+          }
+        }
+      }
+    }
+    if (vehicle_.command_launch(rw, next) != CommandResult::Accepted) {
+      health_.set(Subsystem::Vsm, HealthState::Warning, vehicle_.last_command_error());
+    }
   }
 }
 
@@ -532,6 +605,7 @@ void SimulatedVehicle::end_return_home() {
       break;
     case FlightMode::Manual: (void)vehicle_.command_mode(FlightMode::Manual); break;
     case FlightMode::Landing: break;  // not left for a link loss (start_return_home)
+    case FlightMode::Launch: break;  // link lost during a launch: the launch carries on
   }
 }
 
@@ -631,6 +705,7 @@ void SimulatedVehicle::update_systems(double dt_s) {
   }
   systems_.energy_usage_rate_per_s = usage;
   systems_.thrust_n = m.property(fdm::CoreProperty::ForcesFbxPropLbs) * fdm::units::kLbfToN;
+  systems_.weight_on_wheels = p_wow_ != fdm::kNoProperty && m.property(p_wow_) > 0.5;
 
   const fdm::ModelState& t = vehicle_.truth();
   const double ground_m = setup_.terrain
@@ -663,6 +738,19 @@ void SimulatedVehicle::update_systems(double dt_s) {
                   ground_m, t.ground_speed_m_s, t.velocity_ned_m_s.z(), t.time_s);
     health_.set(Subsystem::Mechanical, HealthState::Failed, m.diverged() ? "flight model diverged" : text);
   }
+  // Launch: an abort or a failed launch is reported once (a #1100 alert through the health).
+  const LaunchStatus& ls = vehicle_.launch_status();
+  const LaunchPhase launch_phase = ls.phase;
+  if (launch_phase != last_launch_phase_) {
+    if (launch_phase == LaunchPhase::Aborted) {
+      health_.set(Subsystem::Vsm, HealthState::Warning, ls.message);
+    } else if (launch_phase == LaunchPhase::Failed) {
+      health_.set(Subsystem::Vsm, HealthState::Emergency, ls.message);
+    } else if (launch_phase == LaunchPhase::GroundRoll || launch_phase == LaunchPhase::Catapult) {
+      health_.clear(Subsystem::Vsm);
+    }
+    last_launch_phase_ = launch_phase;
+  }
   // Phase.
   if (systems_.on_ground || (landing && rp == RecoveryPhase::Stopped)) {
     systems_.phase = VehiclePhase::Landed;
@@ -670,6 +758,10 @@ void SimulatedVehicle::update_systems(double dt_s) {
     systems_.phase = VehiclePhase::Rollout;
   } else if (landing && airborne_) {
     systems_.phase = VehiclePhase::Landing;
+  } else if (launch_phase == LaunchPhase::Aborted || launch_phase == LaunchPhase::Failed) {
+    systems_.phase = VehiclePhase::LaunchAbort;
+  } else if (!airborne_ && vehicle_.mode() == FlightMode::Launch) {
+    systems_.phase = VehiclePhase::Flight;  // the ground roll or the catapult stroke
   } else if (!airborne_) {
     systems_.phase = vehicle_.time_s() < setup_.power_up_s ? VehiclePhase::PowerUp
                      : systems_.engine_running            ? VehiclePhase::PreLaunch
