@@ -128,6 +128,13 @@ std::string VehicleSetup::validate() const {
       << ") rad is out of range";
     return s.str();
   }
+  if (!land_runway.empty() && (!terrain || terrain->find_runway(land_runway) == nullptr)) {
+    return who + "land_runway '" + land_runway + "' is not a runway of the terrain";
+  }
+  if (!(std::isnan(land_at_s) || (std::isfinite(land_at_s) && land_at_s >= 0.0))) {
+    s << who << "land_at_s = " << land_at_s << " must be >= 0 (or NaN: at the route's end)";
+    return s.str();
+  }
   if (!std::isfinite(battery_capacity_wh) || battery_capacity_wh < 0.0) {
     s << who << "battery_capacity_wh = " << battery_capacity_wh << " must be >= 0";
     return s.str();
@@ -387,7 +394,22 @@ void SimulatedVehicle::step(double dt_s) {
         setup_.terrain->elevation_m(t.latitude_geod_rad, t.longitude_rad));
   }
   vehicle_.step(dt_s);
+  if (!landing_commanded_ && !setup_.land_runway.empty()) maybe_begin_landing();
   update_systems(dt_s);
+}
+
+void SimulatedVehicle::maybe_begin_landing() {
+  const bool due = std::isfinite(setup_.land_at_s)
+                       ? vehicle_.time_s() >= setup_.land_at_s
+                       : (!setup_.mission || (vehicle_.mode() == FlightMode::Waypoint &&
+                                              vehicle_.navigation_status().route_finished));
+  if (!due || !airborne_) return;
+  landing_commanded_ = true;
+  const Runway* r = setup_.terrain ? setup_.terrain->find_runway(setup_.land_runway) : nullptr;
+  if (r == nullptr || vehicle_.command_landing(*r) != CommandResult::Accepted) {
+    health_.set(Subsystem::Recovery, HealthState::Caution,
+                "landing on runway '" + setup_.land_runway + "' refused: " + vehicle_.last_command_error());
+  }
 }
 
 void SimulatedVehicle::run_ground_plan(double t) {
@@ -549,6 +571,8 @@ void SimulatedVehicle::apply(const FailureEvent& e) {
 }
 
 void SimulatedVehicle::start_return_home() {
+  // A landing in progress goes on without the link (it needs no command to finish).
+  if (vehicle_.mode() == FlightMode::Landing) return;
   mode_before_link_loss_ = vehicle_.mode();
   loiter_before_link_loss_ = vehicle_.navigation_status().loiter;
   fd_before_link_loss_ = vehicle_.flight_director_command();
@@ -589,6 +613,7 @@ void SimulatedVehicle::end_return_home() {
       (void)vehicle_.command_flight_director(fd_before_link_loss_);
       break;
     case FlightMode::Manual: (void)vehicle_.command_mode(FlightMode::Manual); break;
+    case FlightMode::Landing: break;  // not left for a link loss (start_return_home)
     case FlightMode::Launch: break;  // link lost during a launch: the launch carries on
   }
 }
@@ -698,8 +723,23 @@ void SimulatedVehicle::update_systems(double dt_s) {
   // Above the higher of the terrain and the flight model's own ground.
   const double agl_m = std::min(t.altitude_agl_m, t.altitude_msl_m - ground_m);
   if (!airborne_ && agl_m > 3.0) airborne_ = true;
+  // A landing's touchdown (Landing mode, the gear on the flight model's ground) is no crash.
+  const RecoveryPhase rp = vehicle_.recovery_status().phase;
+  const bool landing = vehicle_.mode() == FlightMode::Landing && rp != RecoveryPhase::None;
+  const bool wheels_down = m.property(fdm::CoreProperty::GearWowAny) != 0.0;
+  const RecoveryStatus& rs = vehicle_.recovery_status();
+  const Runway& rwy = vehicle_.recovery_runway();
+  // Low over the runway in the final, flare or a go-around: about to touch down on the gear.
+  const bool over_runway = std::abs(rs.cross_m) < rwy.width_m && rs.along_m > -100.0 &&
+                           rs.along_m < rwy.length_m + 100.0;
+  const bool touched_down =
+      landing && (wheels_down || rp == RecoveryPhase::Rollout || rp == RecoveryPhase::Stopped);
+  const bool landing_contact =
+      touched_down || (landing && over_runway &&
+                       (rp == RecoveryPhase::Final || rp == RecoveryPhase::Flare ||
+                        rp == RecoveryPhase::GoAround));
   // 1 m: the gear of a vehicle at rest on the ground keeps its CG above the terrain.
-  if ((airborne_ && agl_m <= 1.0) || m.diverged()) {
+  if ((airborne_ && agl_m <= 1.0 && !landing_contact) || m.diverged()) {
     systems_.on_ground = true;
     char text[160];
     std::snprintf(text, sizeof text,
@@ -721,8 +761,12 @@ void SimulatedVehicle::update_systems(double dt_s) {
     last_launch_phase_ = launch_phase;
   }
   // Phase.
-  if (systems_.on_ground) {
+  if (systems_.on_ground || (landing && rp == RecoveryPhase::Stopped)) {
     systems_.phase = VehiclePhase::Landed;
+  } else if (touched_down) {
+    systems_.phase = VehiclePhase::Rollout;
+  } else if (landing && airborne_) {
+    systems_.phase = VehiclePhase::Landing;
   } else if (launch_phase == LaunchPhase::Aborted || launch_phase == LaunchPhase::Failed) {
     systems_.phase = VehiclePhase::LaunchAbort;
   } else if (!airborne_ && vehicle_.mode() == FlightMode::Launch) {

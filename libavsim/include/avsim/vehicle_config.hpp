@@ -48,6 +48,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "avsim/recovery.hpp"
 #include "fdm/model.hpp"
 #include "fdm/units.hpp"
 
@@ -255,6 +256,7 @@ struct ControlProperties {
 /// | fixed_wing               | bool            | -    | true         | false allows Hover (not implemented: still Unsupported) |
 /// | engine_out               | EngineOutOptions | -   | see there    | engine-out glide    |
 /// | launch                   | LaunchOptions   | -    | see there    | take-off / catapult launch |
+/// | recovery                 | RecoveryOptions | -    | see there    | approach and landing (avsim/recovery.hpp); file key "recovery" |
 struct VehicleConfig {
   std::string name{"vehicle"};
   fdm::ModelOptions fdm{};
@@ -271,6 +273,7 @@ struct VehicleConfig {
   bool fixed_wing{true};
   EngineOutOptions engine_out{};
   LaunchOptions launch{};
+  RecoveryOptions recovery{};
 
   /// @return empty when valid, else a message naming the slot, its value and the valid range.
   [[nodiscard]] std::string validate() const;

@@ -87,6 +87,8 @@ const char* to_string(LinkLossAction a);
 /// | power_up_s                | double               | s    | 5          | [0, 600]: parked, the systems start this long (VehiclePhase::PowerUp) |
 /// | terrain                   | shared_ptr<const Terrain> | - | null      | ground elevation (avsim/terrain.hpp): the AGL altitude of the navigation solution and the ground-contact check; null: the flight model's flat ground at the initial conditions' terrain elevation |
 /// | idle_throttle             | double               | -    | 0.2        | [0, 1]: parked, the throttle setting (ground idle: the default UAV's piston engine stalls below ~0.2) |
+/// | land_runway               | string               | -    | ""         | a runway of `terrain`: the vehicle lands on it (Vehicle::command_landing, avsim/recovery.hpp) at land_at_s, or (land_at_s NaN) when its mission's route ends, or at once without a mission |
+/// | land_at_s                 | double               | s    | NaN        | >= 0: when to begin the landing (NaN: see land_runway) |
 /// | engine_start_s            | double               | s    | NaN        | parked: start the engines at this time (NaN: not started by the setup; e.g. #45 does) |
 /// | launch_s                  | double               | s    | NaN        | parked: command the launch at this time (Vehicle::command_launch(); NaN: not launched by the setup); after engine_start_s |
 /// | launch_runway             | string               | -    | ""         | runway of `terrain` taken off from (required for a runway launch at launch_s) |
@@ -141,6 +143,8 @@ struct VehicleSetup {
   bool parked{false};
   double power_up_s{5.0};
   double idle_throttle{0.2};
+  std::string land_runway;
+  double land_at_s{std::numeric_limits<double>::quiet_NaN()};
   double engine_start_s{std::numeric_limits<double>::quiet_NaN()};
   double launch_s{std::numeric_limits<double>::quiet_NaN()};
   std::string launch_runway;
@@ -245,6 +249,8 @@ class SimulatedVehicle {
   std::vector<fdm::PropertyIndex> p_magneto_cmd_;
   std::vector<fdm::PropertyIndex> p_fuel_flow_pps_;
   bool airborne_{true};  // has been airborne (a parked start: not until it climbs above 3 m)
+  bool landing_commanded_{false};  // setup_.land_runway's landing has been commanded
+  void maybe_begin_landing();
   LaunchPhase last_launch_phase_{LaunchPhase::None};
   bool engine_start_done_{false};
   bool launch_done_{false};
