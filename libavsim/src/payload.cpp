@@ -374,7 +374,7 @@ PayloadCommandResult Gimbal::command(const PayloadCommand& c, const TargetSource
 
 void Gimbal::axis(double demand, double demand_rate, double dt, bool azimuth) {
   double& angle = azimuth ? status_.azimuth_rad : status_.elevation_rad;
-  double& rate = azimuth ? status_.azimuth_rate_rad_s : status_.elevation_rate_rad_s;
+  double& rate = azimuth ? servo_az_rate_rad_s_ : servo_el_rate_rad_s_;
   const bool wraps = azimuth && config_.continuous_azimuth();
   const double e = wraps ? wrap_pi(demand - angle) : demand - angle;
   const double a = config_.max_acceleration_rad_s2;
@@ -413,6 +413,30 @@ void Gimbal::step(double dt, const fdm::ModelState& v, const Terrain* terrain,
   const Eigen::Matrix3d R_ecef_from_ned = fdm::R_ecef_from_ned(v.latitude_geod_rad, v.longitude_rad);
   const Eigen::Matrix3d R_ned_from_base = R_ned_from_body * body_from_base(config_);
   const Eigen::Vector3d mount_ecef = v.position_ecef_m + R_ecef_from_ned * (R_ned_from_body * config_.mount_body_m);
+
+  // Stabilisation: in the inertially referenced modes the gimbal keeps last step's LOS fixed in
+  // the local level frame while the airframe rotates under it (joint motion not limited by the
+  // servo's slew limits, only by the joint limits and 4 x max_rate_rad_s).
+  const double az0 = s.azimuth_rad, el0 = s.elevation_rad;
+  const bool stabilised = s.mode == GimbalMode::Active &&
+                          (s.pointing == PointingMode::SlewInertial ||
+                           s.pointing == PointingMode::LatLonSlaved ||
+                           s.pointing == PointingMode::TargetSlaved);
+  if (stabilised && have_prev_los_) {
+    double a = s.azimuth_rad, e = s.elevation_rad;
+    angles_of(R_ned_from_base.transpose() * prev_los_ned_, a, e);
+    const double cap = 4.0 * config_.max_rate_rad_s * dt;
+    const bool wraps = config_.continuous_azimuth();
+    double da = std::clamp(wraps ? wrap_pi(a - s.azimuth_rad) : a - s.azimuth_rad, -cap, cap);
+    s.azimuth_rad += da;
+    if (wraps) {
+      s.azimuth_rad = wrap_pi(s.azimuth_rad);
+    } else {
+      s.azimuth_rad = std::clamp(s.azimuth_rad, config_.min_azimuth_rad, config_.max_azimuth_rad);
+    }
+    s.elevation_rad = std::clamp(s.elevation_rad + std::clamp(e - s.elevation_rad, -cap, cap),
+                                 config_.min_elevation_rad, config_.max_elevation_rad);
+  }
 
   // Demanded LOS (base frame) of the mode.
   double d_az = s.azimuth_rad, d_el = s.elevation_rad;
@@ -493,12 +517,15 @@ void Gimbal::step(double dt, const fdm::ModelState& v, const Terrain* terrain,
       break;  // Off, Initialising, Standby, Calibrating: hold
   }
   if (differentiate) {
+    // Feed-forward: the demand's own motion in the local level frame (the last demand seen in
+    // today's base frame), the airframe's rotation being taken out by the stabilisation.
     if (have_prev_demand_) {
-      ff_az = wrap_pi(d_az - prev_demand_az_rad_) / dt;
-      ff_el = (d_el - prev_demand_el_rad_) / dt;
+      double pa = d_az, pe = d_el;
+      angles_of(R_ned_from_base.transpose() * prev_demand_los_ned_, pa, pe);
+      ff_az = wrap_pi(d_az - pa) / dt;
+      ff_el = (d_el - pe) / dt;
     }
-    prev_demand_az_rad_ = d_az;
-    prev_demand_el_rad_ = d_el;
+    prev_demand_los_ned_ = R_ned_from_base * los_of(d_az, d_el);
     have_prev_demand_ = true;
   } else {
     have_prev_demand_ = false;
@@ -524,6 +551,10 @@ void Gimbal::step(double dt, const fdm::ModelState& v, const Terrain* terrain,
   // Servo.
   axis(c_az, ff_az, dt, true);
   axis(c_el, ff_el, dt, false);
+  s.servo_azimuth_rate_rad_s = servo_az_rate_rad_s_;
+  s.servo_elevation_rate_rad_s = servo_el_rate_rad_s_;
+  s.azimuth_rate_rad_s = (config_.continuous_azimuth() ? wrap_pi(s.azimuth_rad - az0) : s.azimuth_rad - az0) / dt;
+  s.elevation_rate_rad_s = (s.elevation_rad - el0) / dt;
   // Zoom (log-space rate) and FOV.
   auto zoom = [dt](double& hfov, double cmd, const CameraConfig& c) {
     if (!c.present) return;
@@ -542,6 +573,8 @@ void Gimbal::step(double dt, const fdm::ModelState& v, const Terrain* terrain,
   // Actual LOS, pointing error, obstruction.
   const Eigen::Vector3d los_base = los_of(s.azimuth_rad, s.elevation_rad);
   s.los_ned = R_ned_from_base * los_base;
+  prev_los_ned_ = s.los_ned;
+  have_prev_los_ = true;
   s.pointing_error_rad = angle_between(los_of(d_az, d_el), los_base);
   s.obstructed = false;
   for (const MaskSector& m : config_.mask) {
@@ -620,6 +653,12 @@ PayloadCommandResult PayloadSet::command(const PayloadCommand& c, const TargetSo
   ++refused_;
   last_refusal_text_ = "payload station " + std::to_string(c.station) + ": no payload at this station";
   return PayloadCommandResult::NoSuchStation;
+}
+
+PayloadCommandResult PayloadSet::refuse(PayloadCommandResult result, std::string why) {
+  ++refused_;
+  last_refusal_text_ = std::move(why);
+  return result;
 }
 
 void PayloadSet::step(double dt_s, const fdm::ModelState& vehicle, const Terrain* terrain,

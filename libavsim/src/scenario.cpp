@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "avsim/json_text.hpp"
+#include "payload_json.hpp"
 #include "fdm/units.hpp"
 
 namespace avsim {
@@ -211,9 +212,59 @@ WaypointAction waypoint_action(Obj o, const Anchor& anchor) {
     a.command = static_cast<int>(o.integer("command", 0, -2147483647, 2147483647));
     a.value = o.num("value", 0.0);
     a.text = o.str("text", "");
+    if (o.has("payload")) {
+      if (a.type != WaypointActionType::Payload) o.fail_key("payload", "only for actions of type payload");
+      auto pos = [&](const json& j, const std::string& path, double& lat, double& lon) {
+        Obj p(j, path, o.source());
+        position(p, anchor, lat, lon, true);
+        p.finish();
+      };
+      a.payload = internal::payload_command_from_json(o.at("payload"), o.source(), o.sub("payload"), pos);
+      a.target_id = a.payload->station;
+    }
   }
   o.finish();
   return a;
+}
+
+// "players" entry: one player, or a convoy of `count` on the same route `interval_s` apart.
+void players(Obj o, const Anchor& anchor, std::vector<PlayerSetup>& out) {
+  PlayerSetup p;
+  p.id = o.str("id", "");
+  if (p.id.empty()) o.fail_key("id", "is required (a unique, non-empty string)");
+  p.identity = o.str("identity", "");
+  p.side = enum_value(o, "side", Side::Unknown,
+                      {{"friend", Side::Friend}, {"hostile", Side::Hostile},
+                       {"neutral", Side::Neutral}, {"unknown", Side::Unknown}});
+  p.kind = enum_value(o, "kind", PlayerKind::GroundVehicle,
+                      {{"ground_vehicle", PlayerKind::GroundVehicle},
+                       {"stationary", PlayerKind::StationaryTarget},
+                       {"aircraft", PlayerKind::Aircraft}});
+  if (!o.has("route")) o.fail_key("route", "is required (at least one point)");
+  const json& r = o.arr("route");
+  if (r.empty()) o.fail_key("route", "must hold at least one point");
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    Obj q(r[i], o.sub("route") + "[" + std::to_string(i) + "]", o.source());
+    RoutePoint pt;
+    position(q, anchor, pt.latitude_rad, pt.longitude_rad, true);
+    pt.altitude_m = q.num_range("altitude_m", 0.0, -500.0, 30000.0);
+    q.finish();
+    p.route.push_back(pt);
+  }
+  p.speed_m_s = o.num_range("speed_m_s", 0.0, 0.0, 400.0);
+  p.start_s = o.num_range("start_s", 0.0, 0.0, 1e7);
+  p.loop = o.boolean("loop", false);
+  p.height_agl_m = o.num_range("height_agl_m", 0.0, 0.0, 1000.0);
+  const int count = static_cast<int>(o.integer("count", 1, 1, 1000));
+  const double interval = o.num_range("interval_s", 0.0, 0.0, 1e5);
+  o.finish();
+  for (int k = 0; k < count; ++k) {
+    PlayerSetup c = p;
+    if (count > 1) c.id = p.id + "-" + std::to_string(k + 1);
+    c.start_s = p.start_s + k * interval;
+    if (const std::string e = c.validate(); !e.empty()) o.fail(e);
+    out.push_back(std::move(c));
+  }
 }
 
 Mission mission(Obj o, const Anchor& initial, int& start_waypoint) {
@@ -655,10 +706,24 @@ Scenario parse_impl(const json& doc, const std::string& source, std::filesystem:
     if (!vs[i].is_object()) throw Error(source + ": " + path + ": must be an object");
     loader.vehicle(merged(defaults, vs[i]), path, s.vehicles);
   }
+  s.terrain = loader.terrain;
+  if (top.has("players")) {
+    // Relative positions (north_m/east_m) are measured from the first vehicle's start.
+    Anchor a{s.vehicles.front().initial.latitude_geod_rad, s.vehicles.front().initial.longitude_rad};
+    const json& ps = top.arr("players");
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      players(Obj(ps[i], "players[" + std::to_string(i) + "]", source), a, s.players);
+    }
+  }
   top.finish();
   std::set<std::string> ids;
   for (const auto& v : s.vehicles) {
     if (!ids.insert(v.id).second) throw Error(source + ": vehicle id '" + v.id + "' is used twice");
+  }
+  for (const auto& p : s.players) {
+    if (!ids.insert(p.id).second) {
+      throw Error(source + ": player id '" + p.id + "' is used twice (by a vehicle or a player)");
+    }
   }
   return s;
 }
@@ -699,7 +764,9 @@ Scenario parse_scenario(std::string_view text, std::string_view source,
 
 World build_world(const Scenario& scenario) {
   World w(scenario.world);
+  w.set_player_terrain(scenario.terrain);
   for (const auto& v : scenario.vehicles) w.add_vehicle(v);
+  for (const auto& p : scenario.players) w.add_player(p);
   return w;
 }
 

@@ -8,6 +8,7 @@
 
 #include "avsim/json_text.hpp"
 #include "avsim/vehicle_config.hpp"
+#include "payload_json.hpp"
 
 namespace avsim {
 
@@ -135,6 +136,17 @@ std::string VehicleConfig::validate() const {
         << "' is not a valid property name";
     }
   }
+  for (std::size_t i = 0; i < payloads.size() && e.tellp() == 0; ++i) {
+    if (const std::string pe = payloads[i].validate(); !pe.empty()) {
+      e << "VehicleConfig '" << name << "': payloads[" << i << "]: " << pe;
+    }
+    for (std::size_t j = 0; j < i && e.tellp() == 0; ++j) {
+      if (payloads[j].station == payloads[i].station) {
+        e << "VehicleConfig '" << name << "': payloads[" << i << "]: station "
+          << payloads[i].station << " is used twice";
+      }
+    }
+  }
   return e.str();
 }
 
@@ -259,6 +271,9 @@ VehicleConfig load_vehicle_config(const std::filesystem::path& file) {
           r.object(v, k,
                    {{"acceptance_radius_m", req(c.acceptance_radius_m)},
                     {"default_loiter_radius_m", req(c.default_loiter_radius_m)}});
+        }},
+       {"payloads", [&](const json& v, const std::string& k) {
+          c.payloads = internal::gimbal_configs_from_json(v, file.string(), k);
         }},
        {"engine_out", [&](const json& v, const std::string& k) {
           EngineOutOptions& eo = c.engine_out;

@@ -235,7 +235,8 @@ SimulatedVehicle::SimulatedVehicle(const VehicleSetup& setup, std::uint64_t worl
     : setup_(setup),
       vehicle_(setup.aircraft, seeded_config(setup, world_seed), setup.initial),
       sensors_(setup.sensors, derive_seed(world_seed, setup.id, 1)),
-      injector_(setup.failures, setup.random_failures, derive_seed(world_seed, setup.id, 2)) {
+      injector_(setup.failures, setup.random_failures, derive_seed(world_seed, setup.id, 2)),
+      payloads_(setup.config.payloads) {
   const std::string who = "vehicle '" + setup_.id + "': ";
   vehicle_.set_navigation_filter([this](const fdm::ModelState& truth, NavigationSolution& nav) {
     sensors_.apply(truth, nav);
@@ -331,15 +332,42 @@ void SimulatedVehicle::park() {
 SimulatedVehicle::~SimulatedVehicle() = default;
 
 void SimulatedVehicle::step(double dt_s) {
-  if (systems_.on_ground || !(dt_s > 0.0)) return;
-  const double t = vehicle_.time_s();
-  if (injector_.next_event_time_s() <= t) {
-    events_.clear();
-    injector_.poll(t, events_);
-    for (const auto& e : events_) apply(e);
+  if (!(dt_s > 0.0)) return;
+  if (!systems_.on_ground) {
+    const double t = vehicle_.time_s();
+    if (injector_.next_event_time_s() <= t) {
+      events_.clear();
+      injector_.poll(t, events_);
+      for (const auto& e : events_) apply(e);
+    }
+    vehicle_.step(dt_s);
+    update_systems(dt_s);
   }
-  vehicle_.step(dt_s);
-  update_systems(dt_s);
+  step_payloads(dt_s);
+}
+
+void SimulatedVehicle::step_payloads(double dt_s) {
+  const NavigationStatus& n = vehicle_.navigation_status();
+  if (n.waypoints_reached != waypoints_reached_seen_) {
+    waypoints_reached_seen_ = n.waypoints_reached;
+    if (const Waypoint* w = vehicle_.mission().waypoint(n.last_reached_waypoint)) {
+      for (const WaypointAction& a : w->actions) {
+        if (a.type == WaypointActionType::Payload && a.payload) (void)command_payload(*a.payload);
+      }
+    }
+  }
+  if (payloads_.gimbals().empty()) return;
+  payloads_.step(dt_s, vehicle_.truth(), setup_.terrain.get(), targets_);
+}
+
+PayloadCommandResult SimulatedVehicle::command_payload(const PayloadCommand& command) {
+  if (payloads_.find(command.station) != nullptr &&
+      health_.get(Subsystem::Payload).state == HealthState::Failed) {
+    return payloads_.refuse(PayloadCommandResult::NotAvailable,
+                            "payload station " + std::to_string(command.station) +
+                                ": the payload has failed (" + health_.get(Subsystem::Payload).text + ")");
+  }
+  return payloads_.command(command, targets_);
 }
 
 void SimulatedVehicle::inject(const ScheduledFailure& failure) {
@@ -670,9 +698,45 @@ void SimulatedVehicle::update_systems(double dt_s) {
 // ---------------------------------------------------------------------------------------------
 // World
 
-World::World(const WorldOptions& options) : options_(options) {
+// Players plus a lookup of the vehicles by id: what the payloads track (TargetSlaved). Held by
+// pointer so that the vehicles' pointers to it stay valid when the World moves.
+struct World::Directory final : TargetSource {
+  PlayerSet players;
+  std::vector<SimulatedVehicle*> vehicles;
+
+  std::optional<TargetPosition> find_target(std::string_view id) const override {
+    if (const Player* p = players.find(id)) {
+      const PlayerState& s = p->state();
+      return TargetPosition{s.latitude_rad, s.longitude_rad, s.altitude_m};
+    }
+    for (const SimulatedVehicle* v : vehicles) {
+      if (v->id() == id) {
+        const fdm::ModelState& t = v->vehicle().truth();
+        return TargetPosition{t.latitude_geod_rad, t.longitude_rad, t.altitude_msl_m};
+      }
+    }
+    return std::nullopt;
+  }
+};
+
+World::World(const WorldOptions& options)
+    : options_(options), directory_(std::make_unique<Directory>()) {
   if (const std::string err = options_.validate(); !err.empty()) throw Error(err);
 }
+
+std::size_t World::add_player(const PlayerSetup& setup) {
+  if (find(setup.id) != nullptr) {
+    throw Error("player '" + setup.id + "': the id is already used by a vehicle of this world");
+  }
+  return directory_->players.add(setup);
+}
+
+bool World::remove_player(std::string_view id) { return directory_->players.remove(id); }
+const PlayerSet& World::players() const { return directory_->players; }
+void World::set_player_terrain(std::shared_ptr<const Terrain> terrain) {
+  directory_->players.set_terrain(std::move(terrain));
+}
+const TargetSource& World::targets() const { return *directory_; }
 World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
@@ -681,7 +745,11 @@ std::size_t World::add_vehicle(const VehicleSetup& setup) {
   if (find(setup.id) != nullptr) {
     throw Error("vehicle '" + setup.id + "': the id is already used in this world");
   }
+  if (directory_->players.find(setup.id) != nullptr) {
+    throw Error("vehicle '" + setup.id + "': the id is already used by a player of this world");
+  }
   auto v = std::make_unique<SimulatedVehicle>(setup, options_.seed);
+  v->set_target_source(directory_.get());
   fdm::WindModel& w = v->vehicle().model().wind();
   if (options_.wind_speed_m_s > 0.0) w.set_steady_wind_from(options_.wind_from_rad, options_.wind_speed_m_s);
   if (options_.turbulence && *options_.turbulence != fdm::TurbulenceSeverity::None) {
@@ -690,6 +758,7 @@ std::size_t World::add_vehicle(const VehicleSetup& setup) {
     t.wingspan_m = setup.aircraft->wing_span_m();
     w.set_turbulence(t);
   }
+  directory_->vehicles.push_back(v.get());
   vehicles_.push_back(std::move(v));
   return vehicles_.size() - 1;
 }
@@ -699,13 +768,14 @@ void World::remove_vehicle(std::size_t index) {
     throw Error("world: remove_vehicle index " + std::to_string(index) + " is out of range (" +
                 std::to_string(vehicles_.size()) + " vehicles)");
   }
+  directory_->vehicles.erase(directory_->vehicles.begin() + static_cast<std::ptrdiff_t>(index));
   vehicles_.erase(vehicles_.begin() + static_cast<std::ptrdiff_t>(index));
 }
 
 bool World::remove_vehicle(std::string_view id) {
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
     if (vehicles_[i]->id() == id) {
-      vehicles_.erase(vehicles_.begin() + static_cast<std::ptrdiff_t>(i));
+      remove_vehicle(i);
       return true;
     }
   }
@@ -721,6 +791,7 @@ SimulatedVehicle* World::find(std::string_view id) {
 
 void World::step() {
   const double dt = options_.step_s;
+  directory_->players.step(dt);
   for (auto& v : vehicles_) v->step(dt);
   ++steps_;
 }

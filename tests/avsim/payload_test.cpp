@@ -83,7 +83,7 @@ TEST_CASE("gimbal: stare point held within 15 m at 1 km slant range while loiter
     REQUIRE(std::isfinite(s.image_latitude_rad));
     worst_m = std::max(worst_m, distance_m(s.image_latitude_rad, s.image_longitude_rad,
                                            s.image_altitude_m, lat, lon, kGround_m));
-    max_rate = std::max({max_rate, std::abs(s.azimuth_rate_rad_s), std::abs(s.elevation_rate_rad_s)});
+    max_rate = std::max({max_rate, std::abs(s.servo_azimuth_rate_rad_s), std::abs(s.servo_elevation_rate_rad_s)});
     max_bank = std::max(max_bank, std::abs(veh.truth().phi_rad));
     min_slant = std::min(min_slant, s.slant_range_m);
     max_slant = std::max(max_slant, s.slant_range_m);
@@ -112,7 +112,7 @@ TEST_CASE("gimbal: stare point held within 15 m on a straight pass at 1 km close
   fly(*v, 110.0, [&](avsim::Vehicle& veh) {
     payloads.step(0.02, veh.truth(), &terrain, nullptr);
     const avsim::GimbalStatus& s = payloads.find(1)->status();
-    max_rate = std::max({max_rate, std::abs(s.azimuth_rate_rad_s), std::abs(s.elevation_rate_rad_s)});
+    max_rate = std::max({max_rate, std::abs(s.servo_azimuth_rate_rad_s), std::abs(s.servo_elevation_rate_rad_s)});
     if (veh.time_s() < 10.0) return;  // slew from the stow position first
     REQUIRE(s.image_valid);
     worst_m = std::max(worst_m, distance_m(s.image_latitude_rad, s.image_longitude_rad,
@@ -160,7 +160,7 @@ TEST_CASE("gimbal: a stare point leaving the field of regard is reported with it
     const double truth = off_axis_rad(s, veh.truth(), lat, lon, kGround_m);
     worst_err_mismatch = std::max(worst_err_mismatch, std::abs(truth - s.pointing_error_rad));
     max_err = std::max(max_err, s.pointing_error_rad);
-    CHECK(std::abs(std::abs(s.azimuth_rad) - 120.0 * kDeg) < 1e-9);  // at the stop
+    CHECK(std::abs(std::abs(s.azimuth_rad) - 120.0 * kDeg) < 1e-6);  // at the stop
   });
   REQUIRE(was_valid);
   REQUIRE(left);

@@ -69,6 +69,7 @@
 
 #include "avsim/commands.hpp"
 #include "avsim/loiter.hpp"
+#include "avsim/payload.hpp"
 
 namespace avsim {
 
@@ -109,6 +110,7 @@ const char* to_string(WaypointActionType t);
 /// | command         | int                | -    | 0        | Payload/Airframe/VehicleSpecific command value |
 /// | value           | double             | -    | 0        | free parameter passed through    |
 /// | text            | string             | -    | ""       | free text passed through         |
+/// | payload         | optional<PayloadCommand> | - | none   | Payload: the command a SimulatedVehicle gives its payload at the waypoint (sensor mode, pointing, stare point; avsim/payload.hpp); station = payload->station |
 struct WaypointAction {
   WaypointActionType type{WaypointActionType::Loiter};
   LoiterPattern loiter{};
@@ -118,6 +120,7 @@ struct WaypointAction {
   int command{0};
   double value{0.0};
   std::string text;
+  std::optional<PayloadCommand> payload;
 };
 
 /// One position waypoint. Slots:

@@ -29,6 +29,13 @@
 /// Servo: each axis follows its demanded angle with a proportional loop plus the demand's own
 /// rate (feed-forward), limited to max_rate_rad_s and max_acceleration_rad_s2, and braking so as
 /// to stop at the demand with that acceleration. An axis with limits stops at them.
+/// Stabilisation: in SlewInertial, LatLonSlaved and TargetSlaved the gimbal first holds the last
+/// LOS fixed in the local level frame while the airframe turns under it (as a gyro-stabilised
+/// turret does), the servo limits applying to the slew on top of that (its rate and
+/// acceleration relative to space); the stabilising joint motion is bounded only by the joint
+/// limits and 4 x max_rate_rad_s. Near the nadir an azimuth/elevation gimbal cannot follow a
+/// LOS that passes through it (the keyhole: the azimuth would have to turn 180 deg at once);
+/// the pointing error then shows it.
 ///
 /// Limits and obstruction: a demand outside the field of regard (azimuth/elevation limits) drives
 /// the gimbal to the nearest limit and sets GimbalStatus::outside_field_of_regard; a LOS inside
@@ -246,8 +253,10 @@ struct GimbalStatus {
   ImageOutput image_output{ImageOutput::Eo};
   double azimuth_rad{0.0};            ///< actual gimbal azimuth [rad]
   double elevation_rad{0.0};          ///< actual gimbal elevation [rad]
-  double azimuth_rate_rad_s{0.0};     ///< [rad/s]
-  double elevation_rate_rad_s{0.0};   ///< [rad/s]
+  double azimuth_rate_rad_s{0.0};     ///< joint rate (stabilisation included) [rad/s]
+  double elevation_rate_rad_s{0.0};   ///< joint rate [rad/s]
+  double servo_azimuth_rate_rad_s{0.0};   ///< the servo's slew, limited by max_rate/max_acceleration [rad/s]
+  double servo_elevation_rate_rad_s{0.0}; ///< [rad/s]
   double demanded_azimuth_rad{0.0};   ///< demand of the pointing mode (before the limits) [rad]
   double demanded_elevation_rad{0.0}; ///< [rad]
   double eo_hfov_rad{0.0}, eo_vfov_rad{0.0};  ///< actual EO FOV [rad]
@@ -314,8 +323,11 @@ class Gimbal {
   double stare_lat_rad_{0.0}, stare_lon_rad_{0.0}, stare_alt_m_{0.0};
   std::string target_id_;
   double mode_timer_s_{0.0};
-  double prev_demand_az_rad_{0.0}, prev_demand_el_rad_{0.0};
+  Eigen::Vector3d prev_demand_los_ned_{1.0, 0.0, 0.0};  // last demand, local level frame
   bool have_prev_demand_{false};
+  Eigen::Vector3d prev_los_ned_{1.0, 0.0, 0.0};  // last actual LOS (stabilisation)
+  bool have_prev_los_{false};
+  double servo_az_rate_rad_s_{0.0}, servo_el_rate_rad_s_{0.0};
 };
 
 /// The payloads of one vehicle, by station. Thread-compatible.
@@ -336,9 +348,13 @@ class PayloadSet {
   [[nodiscard]] const Gimbal* find(int station) const;
   /// @return the gimbals, in configuration order.
   [[nodiscard]] const std::vector<Gimbal>& gimbals() const { return gimbals_; }
-  /// @return the number of commands refused for a station without a payload.
+  /// Counts a refusal decided outside the gimbals (e.g. the payload has failed).
+  /// @return `result`.
+  PayloadCommandResult refuse(PayloadCommandResult result, std::string why);
+  /// @return the number of commands refused here (a station without a payload, refuse()); the
+  ///         gimbals count their own refusals in their status.
   [[nodiscard]] std::uint32_t refused_commands() const { return refused_; }
-  /// @return why the last such command was refused.
+  /// @return why the last command refused here was refused.
   [[nodiscard]] const std::string& last_refusal_text() const { return last_refusal_text_; }
 
  private:

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,6 +36,8 @@ struct Scenario {
   double end_s{600.0};              ///< default run length [s]
   WorldOptions world{};             ///< seed, clock step, wind
   std::vector<VehicleSetup> vehicles;  ///< one per vehicle ("count" expanded)
+  std::vector<PlayerSetup> players;    ///< other players ("players", "count" expanded)
+  std::shared_ptr<const Terrain> terrain;  ///< the "terrain" (null: none given), shared by all
 };
 
 /// Reads a scenario file.

@@ -26,7 +26,18 @@
 ///                   "target_latitude_deg": null, "target_longitude_deg": null,
 ///                   "circle_radius_m": 0, "use_contingency_waypoint": true,
 ///                   "detect_derate": true, "derate_detection_s": 10,
-///                   "derate_energy_rate_m_s": 0.5 }
+///                   "derate_energy_rate_m_s": 0.5 },
+///   "payloads": [                        // EO/IR gimbals, GimbalConfig slots (avsim/payload.hpp)
+///     { "station": 1, "name": "EO/IR", "mount_body_m": [0.5, 0, 0.3],
+///       "mount_roll_deg": 0, "mount_pitch_deg": 0, "mount_yaw_deg": 0,
+///       "azimuth_deg": [-180, 180], "elevation_deg": [-90, 10],
+///       "max_rate_deg_s": 60, "max_acceleration_deg_s2": 120, "servo_gain_1_s": 8,
+///       "stow_deg": [0, 0], "cage_deg": [0, -45], "initial_mode": "standby", "initialise_s": 2,
+///       "eo": { "hfov_deg": [1, 30], "aspect": 0.75, "zoom_time_s": 3, "image_px": [1280, 720] },
+///       "ir": { "hfov_deg": [2, 24], "aspect": 0.8, "zoom_time_s": 3, "image_px": [640, 512] },
+///       "rangefinder": true, "rangefinder_m": [20, 10000], "max_image_range_m": 30000,
+///       "mask": [ { "azimuth_deg": [-10, 10], "elevation_deg": [-30, -20] } ] } ]
+///   // "eo": null or "ir": null: no such camera
 /// }
 /// @endcode
 /// Angles in the file are in degrees where the key ends in _deg (converted once, at load).
@@ -43,6 +54,9 @@
 #include <stdexcept>
 #include <string>
 
+#include <vector>
+
+#include "avsim/payload.hpp"
 #include "fdm/model.hpp"
 #include "fdm/units.hpp"
 
@@ -198,6 +212,7 @@ struct ControlProperties {
 /// | default_loiter_radius_m  | double          | m    | 0            | >= 0; 0: 1.3 * the minimum turn radius |
 /// | fixed_wing               | bool            | -    | true         | false allows Hover (not implemented: still Unsupported) |
 /// | engine_out               | EngineOutOptions | -   | see there    | engine-out glide    |
+/// | payloads                 | GimbalConfig[]  | -    | none         | EO/IR payloads (avsim/payload.hpp), stations unique; flown by SimulatedVehicle |
 struct VehicleConfig {
   std::string name{"vehicle"};
   fdm::ModelOptions fdm{};
@@ -213,6 +228,7 @@ struct VehicleConfig {
   double default_loiter_radius_m{0.0};
   bool fixed_wing{true};
   EngineOutOptions engine_out{};
+  std::vector<GimbalConfig> payloads;
 
   /// @return empty when valid, else a message naming the slot, its value and the valid range.
   [[nodiscard]] std::string validate() const;

@@ -12,6 +12,13 @@
 /// from the world seed and the vehicle's id only (derive_seed()), never from the order of
 /// stepping or from the wall clock; vehicles do not interact. So a vehicle flies bit-identically
 /// whether the world is run in batch or paced, and whether it flies alone or with 49 others.
+/// (A payload tracking another vehicle (TargetSlaved) reads that vehicle's truth as it is when
+/// the tracking vehicle steps: a vehicle earlier in the list has already moved. This changes
+/// only the payload's state, never a flight.)
+///
+/// Other players (add_player(), avsim/players.hpp: ground vehicles, stationary targets,
+/// scripted aircraft) are stepped first in each world step; payloads track them and vehicles
+/// by id (targets()).
 ///
 /// Performance: vehicles are held by unique_ptr in one vector and stepped in order; a step
 /// allocates nothing (unless a failure event or waypoint action comes due).
@@ -44,6 +51,8 @@
 #include "avsim/failures.hpp"
 #include "avsim/loiter.hpp"
 #include "avsim/mission.hpp"
+#include "avsim/payload.hpp"
+#include "avsim/players.hpp"
 #include "avsim/sensors.hpp"
 #include "avsim/subsystems.hpp"
 #include "avsim/terrain.hpp"
@@ -193,12 +202,27 @@ class SimulatedVehicle {
   /// Sets the exterior lights (ignored, all off, while the electrical system has failed).
   void set_lights(const LightsState& lights);
 
+  /// Commands a payload (config.payloads, avsim/payload.hpp): applied whole or refused whole
+  /// (a station without a payload, pointing outside the field of regard, an unknown target...),
+  /// refusals counted in payloads(). Refused (NotAvailable) while the electrical system or the
+  /// Payload subsystem has failed.
+  /// @return Accepted or why not.
+  [[nodiscard]] PayloadCommandResult command_payload(const PayloadCommand& command);
+  /// @return the payloads and their state (stepped after the vehicle, each step). Payload
+  ///         waypoint actions that carry a PayloadCommand are given to them when the waypoint is
+  ///         reached.
+  const PayloadSet& payloads() const { return payloads_; }
+  /// Sets what TargetSlaved pointing looks targets up in (a World sets itself: its players and
+  /// vehicles). Null: no targets. The source must outlive the vehicle or be reset.
+  void set_target_source(const TargetSource* targets) { targets_ = targets; }
+
  private:
   void apply(const FailureEvent& e);
   void start_return_home();
   void end_return_home();
   void update_systems(double dt_s);
   void park();
+  void step_payloads(double dt_s);
 
   VehicleSetup setup_;
   Vehicle vehicle_;
@@ -224,6 +248,9 @@ class SimulatedVehicle {
   std::vector<fdm::PropertyIndex> p_magneto_cmd_;
   std::vector<fdm::PropertyIndex> p_fuel_flow_pps_;
   bool airborne_{true};  // has been airborne (a parked start: not until it climbs above 3 m)
+  PayloadSet payloads_;
+  const TargetSource* targets_{nullptr};
+  int waypoints_reached_seen_{0};  // payload actions: the navigation counter last looked at
 };
 
 /// Options of a World. Slots:
@@ -295,8 +322,25 @@ class World {
   /// @return the options.
   const WorldOptions& options() const { return options_; }
 
+  /// Adds another player (avsim/players.hpp; stepped before the vehicles, each step). Ground
+  /// players drive on the terrain set with set_player_terrain().
+  /// @return its index in players().
+  /// @throws avsim::Error for an invalid setup or an id already used by a player or a vehicle.
+  std::size_t add_player(const PlayerSetup& setup);
+  /// Removes the player called `id`. @return false when there is none.
+  bool remove_player(std::string_view id);
+  /// @return the players.
+  const PlayerSet& players() const;
+  /// Sets the terrain ground players drive on (null: their route altitudes).
+  void set_player_terrain(std::shared_ptr<const Terrain> terrain);
+  /// @return the target lookup the vehicles' payloads use: players, then vehicles (their truth),
+  ///         by id. Valid while the world exists (it moves with the world).
+  const TargetSource& targets() const;
+
  private:
+  struct Directory;
   WorldOptions options_;
+  std::unique_ptr<Directory> directory_;  // players + vehicle lookup: a stable address
   std::vector<std::unique_ptr<SimulatedVehicle>> vehicles_;
   std::uint64_t steps_{0};
 };
