@@ -9,7 +9,7 @@ find_package(pybind11 CONFIG REQUIRED)
 # serial LTO link costs minutes on a shared two-core machine.
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(avsim_python_core MODULE
-  src/module.cpp src/fdm_py.cpp src/avsim_py.cpp src/sim_types_py.cpp src/vsm_py.cpp)
+  src/module.cpp src/fdm_py.cpp src/avsim_py.cpp src/sim_types_py.cpp src/payload_py.cpp src/vsm_py.cpp)
 set(pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/package/avsim)
 set_target_properties(avsim_python_core PROPERTIES
   OUTPUT_NAME _core

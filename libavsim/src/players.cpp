@@ -13,12 +13,16 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Horizontal offset (north, east) [m] of `b` from `a`, on the local level of `a`.
+// Horizontal offset (north, east) [m] of `b` from `a` along the rhumb line between them (what
+// the linear latitude/longitude interpolation of place() drives along), on the radii of
+// curvature at the middle latitude.
 Eigen::Vector2d north_east_m(const RoutePoint& a, const RoutePoint& b) {
-  const Eigen::Vector3d pa = fdm::ecef_from_geodetic({a.latitude_rad, a.longitude_rad, 0.0});
-  const Eigen::Vector3d pb = fdm::ecef_from_geodetic({b.latitude_rad, b.longitude_rad, 0.0});
-  const Eigen::Vector3d ned = fdm::R_ecef_from_ned(a.latitude_rad, a.longitude_rad).transpose() * (pb - pa);
-  return {ned.x(), ned.y()};
+  const double mid = 0.5 * (a.latitude_rad + b.latitude_rad);
+  double dlon = b.longitude_rad - a.longitude_rad;
+  if (dlon > kPi) dlon -= 2.0 * kPi;
+  if (dlon < -kPi) dlon += 2.0 * kPi;
+  return {(b.latitude_rad - a.latitude_rad) * fdm::meridian_radius_m(mid),
+          dlon * fdm::prime_vertical_radius_m(mid) * std::cos(mid)};
 }
 
 bool is_ground(PlayerKind k) { return k != PlayerKind::Aircraft; }

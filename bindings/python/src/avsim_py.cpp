@@ -214,6 +214,7 @@ void init_avsim(py::module_& m) {
   for (const char* c : kColumnNames) cols.append(c);
   m.attr("TRAJECTORY_COLUMNS") = cols;
 
+  init_payload_types(m);  // before the types that hold payload commands
   init_sim_types(m);
 
   using NS = avsim::NavigationSolution;
@@ -235,6 +236,8 @@ void init_avsim(py::module_& m) {
                                    "A vehicle's autopilot/envelope configuration (load_vehicle_config).")
       .def(py::init<>(), "The defaults.")
       .def_readwrite("name", &avsim::VehicleConfig::name, "Name.")
+      .def_readwrite("payloads", &avsim::VehicleConfig::payloads,
+                     "List of GimbalConfig: the EO/IR payloads (a copy: assign a list).")
       .def_readwrite("autopilot_rate_hz", &avsim::VehicleConfig::autopilot_rate_hz,
                      "Autopilot rate [Hz].")
       .def_readwrite("acceptance_radius_m", &avsim::VehicleConfig::acceptance_radius_m,
@@ -382,7 +385,31 @@ health, failures, engine, lights and flight termination.)pbdoc")
           [](SV& v) { return checked(v.execute_termination(), v.vehicle(), "execute_termination"); },
           "Terminate the flight (needs arm_termination first, else CommandError).")
       .def("state_array", &state_row,
-           "State as a numpy row with the columns of TRAJECTORY_COLUMNS.");
+           "State as a numpy row with the columns of TRAJECTORY_COLUMNS.")
+      .def("command_payload", &SV::command_payload, py::arg("command"),
+           "Give a PayloadCommand to the payload at command.station: applied whole or refused "
+           "whole; returns the PayloadCommandResult (refusals are counted).")
+      .def_property_readonly(
+          "payload_stations",
+          [](const SV& v) {
+            std::vector<int> s;
+            for (const auto& g : v.payloads().gimbals()) s.push_back(g.config().station);
+            return s;
+          },
+          "Station numbers of the vehicle's payloads.")
+      .def(
+          "payload_status",
+          [](const SV& v, int station) {
+            const avsim::Gimbal* g = v.payloads().find(station);
+            if (g == nullptr) {
+              throw py::key_error("payload_status: no payload at station " + std::to_string(station));
+            }
+            return g->status();
+          },
+          py::arg("station"), "Copy of the GimbalStatus of a station.")
+      .def_property_readonly(
+          "payload_refusals", [](const SV& v) { return v.payloads().refused_commands(); },
+          "Payload commands refused before reaching a gimbal (no such station, payload failed).");
 
   py::class_<avsim::WorldOptions>(m, "WorldOptions", "Options of a World.")
       .def(py::init<>())
@@ -424,6 +451,7 @@ ScheduledFailure, times in [s] of the vehicle's clock), link_loss_action, home p
       .def_readwrite("end_s", &SC::end_s, "Default run length [s].")
       .def_readwrite("world", &SC::world, "WorldOptions.")
       .def_readwrite("vehicles", &SC::vehicles, "List of VehicleSetup (a copy: assign a list).")
+      .def_readwrite("players", &SC::players, "List of PlayerSetup (a copy: assign a list).")
       .def_property_readonly(
           "vehicle_ids",
           [](const SC& s) {
@@ -544,7 +572,37 @@ first step where the vehicle's clock reaches failure.start_s [s] (at once if alr
 for recoverable kinds with a finite end_s, ends at end_s.)pbdoc")
       .def_property_readonly(
           "pending_failures", [](const PyWorld& w) { return w.pending.size(); },
-          "Number of scheduled begin/end events not yet applied.");
+          "Number of scheduled begin/end events not yet applied.")
+      .def(
+          "add_player", [](PyWorld& w, const avsim::PlayerSetup& p) { return w.world.add_player(p); },
+          py::arg("setup"), "Add another player (PlayerSetup); returns its index.")
+      .def(
+          "remove_player", [](PyWorld& w, std::string_view id) { return w.world.remove_player(id); },
+          py::arg("id"), "Remove the player called id; False if there is none.")
+      .def_property_readonly(
+          "player_ids",
+          [](const PyWorld& w) {
+            std::vector<std::string> ids;
+            for (std::size_t i = 0; i < w.world.players().size(); ++i) ids.push_back(w.world.players().at(i).setup().id);
+            return ids;
+          },
+          "Ids of the other players.")
+      .def(
+          "player_state",
+          [](const PyWorld& w, std::string_view id) {
+            const avsim::Player* p = w.world.players().find(id);
+            if (p == nullptr) throw py::key_error("World.player_state: no player '" + std::string(id) + "'");
+            return p->state();
+          },
+          py::arg("id"), "Copy of a player's PlayerState.")
+      .def(
+          "player_setup",
+          [](const PyWorld& w, std::string_view id) {
+            const avsim::Player* p = w.world.players().find(id);
+            if (p == nullptr) throw py::key_error("World.player_setup: no player '" + std::string(id) + "'");
+            return p->setup();
+          },
+          py::arg("id"), "Copy of a player's PlayerSetup.");
 
   // Benchmark helpers (bench/python_overhead): the C++ loops that Python's run_until and a
   // Python per-frame loop are compared with, timed inside C++ (steady clock). Private.

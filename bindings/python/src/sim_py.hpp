@@ -8,6 +8,8 @@
 
 /// Registers the enumerations and value types of avsim.sim (sim_types_py.cpp).
 void init_sim_types(pybind11::module_& m);
+/// Registers the payload and player types of avsim.sim (payload_py.cpp).
+void init_payload_types(pybind11::module_& m);
 
 namespace avsim_py {
 

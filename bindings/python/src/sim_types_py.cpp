@@ -221,7 +221,7 @@ altitude_m NaN keeps the present altitude; speed_type None_ keeps the present sp
 [s] or loiter_turns turns; both 0 = until commanded) or a payload/airframe/vehicle-specific command
 reported as an ActionEvent when the waypoint is reached.)pbdoc");
   with_kwargs(wa, {"type", "loiter", "loiter_time_s", "loiter_turns", "target_id", "command",
-                   "value", "text"});
+                   "value", "text", "payload"});
   wa.def_readwrite("type", &WA::type, "WaypointActionType.")
       .def_readwrite("loiter", &WA::loiter, "LoiterPattern (centre = the waypoint).")
       .def_readwrite("loiter_time_s", &WA::loiter_time_s, "Loiter this long [s].")
@@ -230,6 +230,9 @@ reported as an ActionEvent when the waypoint is reached.)pbdoc");
       .def_readwrite("command", &WA::command, "Command value.")
       .def_readwrite("value", &WA::value, "Free parameter.")
       .def_readwrite("text", &WA::text, "Free text.")
+      .def_readwrite("payload", &WA::payload,
+                     "PayloadCommand given to the vehicle's payload when the waypoint is reached "
+                     "(Payload type), or None.")
       .def_static(
           "make_loiter",
           [](double time_s, double turns, const LP& pattern) {

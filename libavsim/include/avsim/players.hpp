@@ -5,8 +5,8 @@
 /// (avsim/payload.hpp, PointingMode::TargetSlaved) and avsim-run writes their positions.
 ///
 /// Motion: a player starts at its first route point at start_s and moves along the legs between
-/// consecutive points at speed_m_s (a straight line on the local level between two points: legs
-/// are meant to be a few km at most), turning at each point at once (a road vehicle at a
+/// consecutive points at speed_m_s (along the rhumb line between two points, latitude and
+/// longitude interpolated linearly: legs are meant to be some km, at most 500 km), turning at each point at once (a road vehicle at a
 /// crossroads). At the last point it stops (or starts again at the first point when `loop`).
 /// Ground players (GroundVehicle, StationaryTarget) sit on the terrain (+ height_agl_m) when a
 /// Terrain is given, else at each point's altitude_m; aircraft fly at the points' altitudes,
