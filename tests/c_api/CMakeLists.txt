@@ -20,7 +20,7 @@ add_test(NAME "c_api: header compiles as C++ -pedantic -Werror"
          COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 ${_c_api_strict} -fsyntax-only
                  -I${PROJECT_SOURCE_DIR}/bindings/c/include ${CMAKE_CURRENT_SOURCE_DIR}/header_cxx.cpp)
 
-foreach(prog mission_flight misuse)
+foreach(prog mission_flight misuse payload_track)
   add_executable(c_api_${prog} ${prog}.c)
   target_link_libraries(c_api_${prog} PRIVATE avsim_c m Threads::Threads)
   set_target_properties(c_api_${prog} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
@@ -30,11 +30,14 @@ add_test(NAME "c_api: C program flies a mission through the ABI"
          COMMAND c_api_mission_flight ${PROJECT_SOURCE_DIR})
 add_test(NAME "c_api: misuse returns errors and never crashes"
          COMMAND c_api_misuse ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME "c_api: EO/IR payload tracks a player through the ABI"
+         COMMAND c_api_payload_track ${PROJECT_SOURCE_DIR})
 set_tests_properties(
   "c_api: header compiles as C99 -pedantic -Werror"
   "c_api: header compiles as C++ -pedantic -Werror"
   "c_api: C program flies a mission through the ABI"
   "c_api: misuse returns errors and never crashes"
+  "c_api: EO/IR payload tracks a player through the ABI"
   PROPERTIES LABELS c_api)
 
 # The C ABI's VSM against libvsm's CucsClient over loopback UDP (C++, Catch2). Needs the VSM glue

@@ -947,3 +947,151 @@ int avsim_vsm_service(avsim_world* world) {
 }
 
 }  // extern "C"
+
+// ------------------------------------------------------------------ players and payloads
+
+int avsim_world_add_player(int* out_index, avsim_world* world, const avsim_player_options* o) {
+  return guard("avsim_world_add_player", AVSIM_E_INVALID_ARGUMENT, [&] {
+    need(world, "world");
+    need(o, "player");
+    need_version(o->version, AVSIM_PLAYER_OPTIONS_VERSION, "avsim_player_options");
+    need(o->id, "player->id");
+    if (o->route_count < 1) fail(AVSIM_E_INVALID_ARGUMENT, "player->route_count must be >= 1");
+    need(o->route_latitude_rad, "player->route_latitude_rad");
+    need(o->route_longitude_rad, "player->route_longitude_rad");
+    if (o->side < AVSIM_SIDE_FRIEND || o->side > AVSIM_SIDE_UNKNOWN) {
+      fail(AVSIM_E_INVALID_ARGUMENT, "player->side " + std::to_string(o->side) + " is not an AVSIM_SIDE_*");
+    }
+    if (o->kind < AVSIM_PLAYER_GROUND_VEHICLE || o->kind > AVSIM_PLAYER_AIRCRAFT) {
+      fail(AVSIM_E_INVALID_ARGUMENT, "player->kind " + std::to_string(o->kind) + " is not an AVSIM_PLAYER_*");
+    }
+    avsim::PlayerSetup p;
+    p.id = o->id;
+    p.identity = o->identity != nullptr ? o->identity : "";
+    p.side = static_cast<avsim::Side>(o->side);
+    p.kind = static_cast<avsim::PlayerKind>(o->kind);
+    for (int i = 0; i < o->route_count; ++i) {
+      p.route.push_back({o->route_latitude_rad[i], o->route_longitude_rad[i],
+                         o->route_altitude_m != nullptr ? o->route_altitude_m[i] : 0.0});
+    }
+    p.speed_m_s = o->speed_m_s;
+    p.start_s = o->start_s;
+    p.loop = o->loop != 0;
+    p.height_agl_m = o->height_agl_m;
+    const std::size_t i = world->world.add_player(p);
+    if (out_index != nullptr) *out_index = static_cast<int>(i);
+    return AVSIM_OK;
+  });
+}
+
+int avsim_world_player_count(int* out, const avsim_world* world) {
+  return guard("avsim_world_player_count", AVSIM_E_INVALID_ARGUMENT, [&] {
+    need(out, "out");
+    need(world, "world");
+    *out = static_cast<int>(world->world.players().size());
+    return AVSIM_OK;
+  });
+}
+
+int avsim_world_get_player_state(avsim_player_state* out, const avsim_world* world, int player) {
+  return guard("avsim_world_get_player_state", AVSIM_E_INVALID_ARGUMENT, [&] {
+    need(out, "out");
+    need_version(out->version, AVSIM_PLAYER_STATE_VERSION, "avsim_player_state");
+    need(world, "world");
+    const avsim::PlayerSet& ps = world->world.players();
+    if (player < 0 || static_cast<std::size_t>(player) >= ps.size()) {
+      fail(AVSIM_E_RANGE, "player index " + std::to_string(player) + " out of range (the world has " +
+                              std::to_string(ps.size()) + " players)");
+    }
+    const avsim::Player& p = ps.at(static_cast<std::size_t>(player));
+    const avsim::PlayerState& s = p.state();
+    out->latitude_rad = s.latitude_rad;
+    out->longitude_rad = s.longitude_rad;
+    out->altitude_m = s.altitude_m;
+    out->heading_rad = s.heading_rad;
+    out->speed_m_s = s.speed_m_s;
+    out->side = static_cast<int>(p.setup().side);
+    out->kind = static_cast<int>(p.setup().kind);
+    out->finished = s.finished ? 1 : 0;
+    return AVSIM_OK;
+  });
+}
+
+int avsim_payload_command_init(avsim_payload_command* out) {
+  if (out == nullptr) return set_error(AVSIM_E_NULL, "avsim_payload_command_init: out is NULL");
+  const double nan = std::nan("");
+  *out = avsim_payload_command{AVSIM_PAYLOAD_COMMAND_VERSION, 1, -1, -1, nan, nan, 0.0, 0.0,
+                               nan, nan, nan, nullptr, nan, nan, -1};
+  return AVSIM_OK;
+}
+
+int avsim_vehicle_command_payload(int* out_result, avsim_world* world, int vehicle,
+                                  const avsim_payload_command* c) {
+  return guard("avsim_vehicle_command_payload", AVSIM_E_INVALID_ARGUMENT, [&] {
+    need(c, "command");
+    need_version(c->version, AVSIM_PAYLOAD_COMMAND_VERSION, "avsim_payload_command");
+    avsim::SimulatedVehicle& sv = vehicle_at(world, vehicle);
+    if (c->mode < -1 || c->mode > AVSIM_GIMBAL_CALIBRATING) {
+      fail(AVSIM_E_INVALID_ARGUMENT, "command->mode " + std::to_string(c->mode) + " is not an AVSIM_GIMBAL_* (or -1)");
+    }
+    if (c->pointing < -1 || c->pointing > AVSIM_POINTING_TRACK) {
+      fail(AVSIM_E_INVALID_ARGUMENT, "command->pointing " + std::to_string(c->pointing) + " is not an AVSIM_POINTING_* (or -1)");
+    }
+    avsim::PayloadCommand p;
+    p.station = c->station;
+    if (c->mode >= 0) p.mode = static_cast<avsim::GimbalMode>(c->mode);
+    if (c->pointing >= 0) p.pointing = static_cast<avsim::PointingMode>(c->pointing);
+    p.azimuth_rad = c->azimuth_rad;
+    p.elevation_rad = c->elevation_rad;
+    p.azimuth_rate_rad_s = c->azimuth_rate_rad_s;
+    p.elevation_rate_rad_s = c->elevation_rate_rad_s;
+    p.latitude_rad = c->latitude_rad;
+    p.longitude_rad = c->longitude_rad;
+    p.altitude_m = c->altitude_m;
+    if (c->target_id != nullptr) p.target_id = c->target_id;
+    p.eo_hfov_rad = c->eo_hfov_rad;
+    p.ir_hfov_rad = c->ir_hfov_rad;
+    if (c->laser >= 0) p.laser_firing = c->laser != 0;
+    const avsim::PayloadCommandResult r = sv.command_payload(p);
+    if (out_result != nullptr) *out_result = static_cast<int>(r);
+    if (r == avsim::PayloadCommandResult::Accepted) return AVSIM_OK;
+    const avsim::Gimbal* g = sv.payloads().find(p.station);
+    const std::string why = (g != nullptr && r != avsim::PayloadCommandResult::NotAvailable)
+                                ? g->status().last_refusal_text
+                                : sv.payloads().last_refusal_text();
+    fail(AVSIM_E_REFUSED, std::string(avsim::to_string(r)) + ": " + why);
+  });
+}
+
+int avsim_vehicle_get_payload_state(avsim_payload_state* out, const avsim_world* world, int vehicle,
+                                    int station) {
+  return guard("avsim_vehicle_get_payload_state", AVSIM_E_INVALID_ARGUMENT, [&] {
+    need(out, "out");
+    need_version(out->version, AVSIM_PAYLOAD_STATE_VERSION, "avsim_payload_state");
+    const avsim::SimulatedVehicle& sv = vehicle_at(world, vehicle);
+    const avsim::Gimbal* g = sv.payloads().find(station);
+    if (g == nullptr) {
+      fail(AVSIM_E_RANGE, "vehicle " + std::to_string(vehicle) + " has no payload at station " +
+                              std::to_string(station));
+    }
+    const avsim::GimbalStatus& s = g->status();
+    out->mode = static_cast<int>(s.mode);
+    out->pointing = static_cast<int>(s.pointing);
+    out->azimuth_rad = s.azimuth_rad;
+    out->elevation_rad = s.elevation_rad;
+    out->hfov_rad = s.hfov_rad;
+    out->vfov_rad = s.vfov_rad;
+    out->image_valid = s.image_valid ? 1 : 0;
+    out->image_latitude_rad = s.image_latitude_rad;
+    out->image_longitude_rad = s.image_longitude_rad;
+    out->image_altitude_m = s.image_altitude_m;
+    out->slant_range_m = s.slant_range_m;
+    out->laser_range_m = s.laser_range_m;
+    out->pointing_error_rad = s.pointing_error_rad;
+    out->outside_field_of_regard = s.outside_field_of_regard ? 1 : 0;
+    out->obstructed = s.obstructed ? 1 : 0;
+    out->accepted_commands = s.accepted_commands;
+    out->refused_commands = s.refused_commands;
+    return AVSIM_OK;
+  });
+}

@@ -571,6 +571,136 @@ AVSIM_API int avsim_vsm_port(uint16_t* out, const avsim_world* world, int vehicl
  *  @return AVSIM_OK, AVSIM_E_NULL. */
 AVSIM_API int avsim_vsm_service(avsim_world* world);
 
+/* ---------------------------------------------------------------------------------------------
+ * Other players and payloads (avsim/players.hpp, avsim/payload.hpp)
+ * ------------------------------------------------------------------------------------------- */
+
+#define AVSIM_SIDE_FRIEND 0
+#define AVSIM_SIDE_HOSTILE 1
+#define AVSIM_SIDE_NEUTRAL 2
+#define AVSIM_SIDE_UNKNOWN 3
+#define AVSIM_PLAYER_GROUND_VEHICLE 0 /**< drives its route on the terrain */
+#define AVSIM_PLAYER_STATIONARY 1     /**< stays at its first route point */
+#define AVSIM_PLAYER_AIRCRAFT 2       /**< flies its route at the points' altitudes */
+
+#define AVSIM_PLAYER_OPTIONS_VERSION 1u
+/** Another player: a ground vehicle on a route, a stationary target or a scripted aircraft. The
+ *  strings and arrays are copied; they need only live during the call. */
+typedef struct avsim_player_options {
+  uint32_t version;               /**< AVSIM_PLAYER_OPTIONS_VERSION */
+  const char* id;                 /**< unique among players and vehicles, not empty */
+  const char* identity;           /**< free text (NULL: "") */
+  int side;                       /**< AVSIM_SIDE_*; AVSIM_SIDE_UNKNOWN */
+  int kind;                       /**< AVSIM_PLAYER_*; AVSIM_PLAYER_GROUND_VEHICLE */
+  const double* route_latitude_rad;  /**< route_count latitudes [rad] */
+  const double* route_longitude_rad; /**< route_count longitudes [rad] */
+  const double* route_altitude_m;    /**< route_count WGS-84 altitudes [m]; NULL: all 0 */
+  int route_count;                /**< >= 1 */
+  double speed_m_s;               /**< [0, 400]; 0 */
+  double start_s;                 /**< waits at the first point until then [s]; 0 */
+  int loop;                       /**< 1: start again after the last point; 0 */
+  double height_agl_m;            /**< ground players: above the terrain [m]; 0 */
+} avsim_player_options;
+#define AVSIM_PLAYER_OPTIONS_INIT \
+  {AVSIM_PLAYER_OPTIONS_VERSION, NULL, NULL, AVSIM_SIDE_UNKNOWN, AVSIM_PLAYER_GROUND_VEHICLE, NULL, NULL, NULL, 0, 0.0, 0.0, 0, 0.0}
+
+#define AVSIM_PLAYER_STATE_VERSION 1u
+/** Where a player is (truth). Set `version` before calling avsim_world_get_player_state. */
+typedef struct avsim_player_state {
+  uint32_t version;              /**< AVSIM_PLAYER_STATE_VERSION, set by the caller */
+  double latitude_rad, longitude_rad; /**< geodetic [rad] */
+  double altitude_m;             /**< WGS-84 [m] */
+  double heading_rad;            /**< direction of motion, true [rad] */
+  double speed_m_s;              /**< [m/s] */
+  int side, kind;                /**< AVSIM_SIDE_*, AVSIM_PLAYER_* */
+  int finished;                  /**< 1: reached its last point */
+} avsim_player_state;
+#define AVSIM_PLAYER_STATE_INIT {AVSIM_PLAYER_STATE_VERSION, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0, 0}
+
+/** Adds a player (stepped before the vehicles, each world step).
+ *  @param out_index receives its index (may be NULL).
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_VERSION, AVSIM_E_INVALID_ARGUMENT (bad value or an id
+ *          in use; the message names it). */
+AVSIM_API int avsim_world_add_player(int* out_index, avsim_world* world,
+                                     const avsim_player_options* player);
+/** @param out receives the number of players. @return AVSIM_OK, AVSIM_E_NULL. */
+AVSIM_API int avsim_world_player_count(int* out, const avsim_world* world);
+/** @param out receives player `player`'s state.
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_VERSION, AVSIM_E_RANGE. */
+AVSIM_API int avsim_world_get_player_state(avsim_player_state* out, const avsim_world* world,
+                                           int player);
+
+/* Payload operating modes (STANAG 4586 #201 order) and pointing modes. */
+#define AVSIM_GIMBAL_STOWED 0
+#define AVSIM_GIMBAL_OFF 1
+#define AVSIM_GIMBAL_CAGED 2
+#define AVSIM_GIMBAL_INITIALISING 3
+#define AVSIM_GIMBAL_STANDBY 4
+#define AVSIM_GIMBAL_ACTIVE 5
+#define AVSIM_GIMBAL_CALIBRATING 6
+#define AVSIM_POINTING_NONE 0           /**< keep the angles */
+#define AVSIM_POINTING_ANGLE 1          /**< gimbal angles relative to the vehicle */
+#define AVSIM_POINTING_SLEW 2           /**< slew rates relative to the vehicle */
+#define AVSIM_POINTING_SLEW_INERTIAL 3  /**< slew rates in the local level frame (stabilised) */
+#define AVSIM_POINTING_STARE 4          /**< lat/long slaved: stare at a point */
+#define AVSIM_POINTING_TRACK 5          /**< target slaved: track a player or vehicle by id */
+/* Why a payload command was refused (out_result of avsim_vehicle_command_payload). */
+#define AVSIM_PAYLOAD_ACCEPTED 0
+#define AVSIM_PAYLOAD_NO_SUCH_STATION 1
+#define AVSIM_PAYLOAD_OUTSIDE_FIELD_OF_REGARD 2
+#define AVSIM_PAYLOAD_UNKNOWN_TARGET 3
+#define AVSIM_PAYLOAD_INVALID_VALUE 4
+#define AVSIM_PAYLOAD_NOT_AVAILABLE 5
+
+#define AVSIM_PAYLOAD_COMMAND_VERSION 1u
+/** A payload command: applied whole or refused whole. -1 / NaN: not given. */
+typedef struct avsim_payload_command {
+  uint32_t version;              /**< AVSIM_PAYLOAD_COMMAND_VERSION */
+  int station;                   /**< payload station; 1 */
+  int mode;                      /**< AVSIM_GIMBAL_*, or -1 */
+  int pointing;                  /**< AVSIM_POINTING_*, or -1 */
+  double azimuth_rad, elevation_rad;              /**< ANGLE (elevation up positive) [rad] */
+  double azimuth_rate_rad_s, elevation_rate_rad_s; /**< SLEW, SLEW_INERTIAL [rad/s] */
+  double latitude_rad, longitude_rad;             /**< STARE point [rad] */
+  double altitude_m;             /**< STARE point WGS-84 [m]; NaN: the terrain there */
+  const char* target_id;         /**< TRACK: player or vehicle id (copied) */
+  double eo_hfov_rad, ir_hfov_rad; /**< zoom: horizontal FOV [rad], or NaN */
+  int laser;                     /**< 1 fire, 0 stop the rangefinder, -1 unchanged */
+} avsim_payload_command;
+/** Fills `out` with the defaults (station 1, nothing set). @return AVSIM_OK, AVSIM_E_NULL. */
+AVSIM_API int avsim_payload_command_init(avsim_payload_command* out);
+
+#define AVSIM_PAYLOAD_STATE_VERSION 1u
+/** A payload's state after the last step (what STANAG #302 reports). */
+typedef struct avsim_payload_state {
+  uint32_t version;              /**< AVSIM_PAYLOAD_STATE_VERSION, set by the caller */
+  int mode, pointing;            /**< AVSIM_GIMBAL_*, AVSIM_POINTING_* */
+  double azimuth_rad, elevation_rad;  /**< actual gimbal angles [rad] */
+  double hfov_rad, vfov_rad;     /**< output image FOV [rad] */
+  int image_valid;               /**< 1: the image centre is valid */
+  double image_latitude_rad, image_longitude_rad, image_altitude_m; /**< LOS on the terrain */
+  double slant_range_m;          /**< [m] */
+  double laser_range_m;          /**< rangefinder range [m] (0: not firing or no return) */
+  double pointing_error_rad;     /**< demanded vs actual LOS [rad] */
+  int outside_field_of_regard;   /**< 1: the demand is beyond the gimbal limits */
+  int obstructed;                /**< 1: the airframe blocks the LOS */
+  uint32_t accepted_commands, refused_commands;
+} avsim_payload_state;
+#define AVSIM_PAYLOAD_STATE_INIT \
+  {AVSIM_PAYLOAD_STATE_VERSION, 0, 0, 0.0, 0.0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0, 0u, 0u}
+
+/** Commands a vehicle's payload.
+ *  @param out_result receives AVSIM_PAYLOAD_* (may be NULL).
+ *  @return AVSIM_OK (accepted), AVSIM_E_REFUSED (refused; out_result and the message say why:
+ *          no such station, outside the field of regard, unknown target, ...), AVSIM_E_NULL,
+ *          AVSIM_E_VERSION, AVSIM_E_RANGE (vehicle). */
+AVSIM_API int avsim_vehicle_command_payload(int* out_result, avsim_world* world, int vehicle,
+                                            const avsim_payload_command* command);
+/** @param out receives the state of the payload at `station`.
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_VERSION, AVSIM_E_RANGE (vehicle or station). */
+AVSIM_API int avsim_vehicle_get_payload_state(avsim_payload_state* out, const avsim_world* world,
+                                              int vehicle, int station);
+
 #ifdef __cplusplus
 } /* extern "C" */
 #endif
