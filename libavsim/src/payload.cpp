@@ -376,12 +376,14 @@ void Gimbal::axis(double demand, double demand_rate, double dt, bool azimuth) {
   double& angle = azimuth ? status_.azimuth_rad : status_.elevation_rad;
   double& rate = azimuth ? servo_az_rate_rad_s_ : servo_el_rate_rad_s_;
   const bool wraps = azimuth && config_.continuous_azimuth();
-  const double e = wraps ? wrap_pi(demand - angle) : demand - angle;
   const double a = config_.max_acceleration_rad_s2;
   const double vmax = config_.max_rate_rad_s;
+  const double ff = std::clamp(demand_rate, -vmax, vmax);
+  // The demand already moved by this step's feed-forward: the feedback acts on the rest (else
+  // the gimbal would settle one step's motion ahead of the demand).
+  const double e = (wraps ? wrap_pi(demand - angle) : demand - angle) - ff * dt;
   const double ae = std::abs(e);
-  double v_des = std::clamp(demand_rate, -vmax, vmax) +
-                 std::copysign(std::min(config_.servo_gain_1_s * ae, std::sqrt(2.0 * a * ae)), e);
+  double v_des = ff + std::copysign(std::min(config_.servo_gain_1_s * ae, std::sqrt(2.0 * a * ae)), e);
   v_des = std::clamp(v_des, -vmax, vmax);
   rate += std::clamp(v_des - rate, -a * dt, a * dt);
   angle += rate * dt;
