@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "fdm/earth.hpp"
 #include "fdm/properties.hpp"
 #include "fdm/units.hpp"
 
@@ -716,6 +717,31 @@ struct World::Directory final : TargetSource {
       }
     }
     return std::nullopt;
+  }
+
+  std::optional<std::string> nearest_target(double lat, double lon, std::string_view exclude,
+                                            double max_distance_m) const override {
+    std::optional<std::string> best;
+    double best_m = max_distance_m;
+    const double m_lat = fdm::meridian_radius_m(lat);
+    const double m_lon = fdm::prime_vertical_radius_m(lat) * std::cos(lat);
+    auto consider = [&](const std::string& id, double plat, double plon) {
+      if (id == exclude) return;
+      const double d = std::hypot((plat - lat) * m_lat, std::remainder(plon - lon, 2.0 * kPi) * m_lon);
+      if (d <= best_m) {
+        best_m = d;
+        best = id;
+      }
+    };
+    for (std::size_t i = 0; i < players.size(); ++i) {
+      const PlayerState& s = players.at(i).state();
+      consider(players.at(i).setup().id, s.latitude_rad, s.longitude_rad);
+    }
+    for (const SimulatedVehicle* v : vehicles) {
+      const fdm::ModelState& t = v->vehicle().truth();
+      consider(v->id(), t.latitude_geod_rad, t.longitude_rad);
+    }
+    return best;
   }
 };
 

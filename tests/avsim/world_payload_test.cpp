@@ -163,3 +163,18 @@ TEST_CASE("scenario players: errors name the path", "[avsim][payload]") {
   CHECK_THROWS_WITH(avsim::parse_scenario(bad_action, "m.json", data),
                     Catch::Contains("payload.stare': is required"));
 }
+
+TEST_CASE("world payloads: the nearest target to a ground point", "[avsim][payload]") {
+  const avsim::Scenario s = avsim::parse_scenario(kScenario, "eoir.json", test_paths::source_dir() / "data");
+  avsim::World w = avsim::build_world(s);
+  const LocalNe ne(47.0 * kDeg, 8.0 * kDeg);
+  const avsim::TargetSource& t = w.targets();
+  // sam-site at north 6000, east 500 (the scenario's spherical offsets: within a few metres)
+  auto near_sam = t.nearest_target(ne.lat_of(5990.0), ne.lon_of(520.0), "uav-1", 200.0);
+  REQUIRE(near_sam.has_value());
+  CHECK(*near_sam == "sam-site");
+  CHECK_FALSE(t.nearest_target(ne.lat_of(5000.0), ne.lon_of(-5000.0), "uav-1", 200.0).has_value());
+  // the vehicle itself is excluded, another id is not
+  CHECK_FALSE(t.nearest_target(47.0 * kDeg, 8.0 * kDeg, "uav-1", 50.0).has_value());
+  CHECK(t.nearest_target(47.0 * kDeg, 8.0 * kDeg, "", 50.0) == std::optional<std::string>("uav-1"));
+}

@@ -198,6 +198,18 @@ class TargetSource {
   virtual ~TargetSource() = default;
   /// @return the target's present position, or nullopt when there is no such id.
   [[nodiscard]] virtual std::optional<TargetPosition> find_target(std::string_view id) const = 0;
+  /// The target nearest to a ground point (e.g. to designate one from a stare point, as the
+  /// STANAG #200 steering command has no target id). Default: none.
+  /// @param exclude an id not to return (the vehicle asking).
+  /// @param max_distance_m farthest horizontal distance accepted [m].
+  /// @return its id, or nullopt when none is within max_distance_m.
+  [[nodiscard]] virtual std::optional<std::string> nearest_target(double latitude_rad,
+                                                                  double longitude_rad,
+                                                                  std::string_view exclude,
+                                                                  double max_distance_m) const {
+    (void)latitude_rad, (void)longitude_rad, (void)exclude, (void)max_distance_m;
+    return std::nullopt;
+  }
 };
 
 /// A payload command: every slot that is set is applied, all or none (see Gimbal::command()).

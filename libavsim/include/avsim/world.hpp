@@ -215,6 +215,8 @@ class SimulatedVehicle {
   /// Sets what TargetSlaved pointing looks targets up in (a World sets itself: its players and
   /// vehicles). Null: no targets. The source must outlive the vehicle or be reset.
   void set_target_source(const TargetSource* targets) { targets_ = targets; }
+  /// @return the target lookup in use (null: none).
+  const TargetSource* target_source() const { return targets_; }
 
  private:
   void apply(const FailureEvent& e);
