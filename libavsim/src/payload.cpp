@@ -281,7 +281,10 @@ PayloadCommandResult Gimbal::command(const PayloadCommand& c, const TargetSource
         break;
       }
       case PointingMode::TargetSlaved: {
-        if (c.target_id.empty()) return refuse(R::UnknownTarget, "TargetSlaved needs a target id");
+        if (c.target_id.empty()) {
+          return refuse(R::UnknownTarget, "TargetSlaved needs a target id (or, through a "
+                                          "SimulatedVehicle, a point with a player within 500 m)");
+        }
         if (targets == nullptr || !targets->find_target(c.target_id)) {
           return refuse(R::UnknownTarget, "no player or vehicle '" + c.target_id + "' to track");
         }

@@ -368,6 +368,17 @@ PayloadCommandResult SimulatedVehicle::command_payload(const PayloadCommand& com
                             "payload station " + std::to_string(command.station) +
                                 ": the payload has failed (" + health_.get(Subsystem::Payload).text + ")");
   }
+  if (command.pointing == PointingMode::TargetSlaved && command.target_id.empty() &&
+      std::isfinite(command.latitude_rad) && std::isfinite(command.longitude_rad) &&
+      targets_ != nullptr) {
+    // A designated point instead of an id (STANAG #200/#804 carry no target id): the player or
+    // vehicle nearest to it, within 500 m.
+    if (auto id = targets_->nearest_target(command.latitude_rad, command.longitude_rad, setup_.id, 500.0)) {
+      PayloadCommand c = command;
+      c.target_id = *id;
+      return payloads_.command(c, targets_);
+    }
+  }
   return payloads_.command(command, targets_);
 }
 

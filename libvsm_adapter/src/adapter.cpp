@@ -1,5 +1,6 @@
 // SimulatedVehicleAdapter and the mission conversions (see avsim_vsm_glue.hpp).
 #include "avsim_vsm/adapter.hpp"
+#include "payload_conversion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -243,6 +244,7 @@ std::optional<avsim::Mission> to_avsim_mission(const vsm::Mission& mission,
         }
       }
       a.command = pa->sensor_1_mode;
+      a.payload = internal::payload_command_of(*pa, a.target_id);
     } else if (const auto* af = std::get_if<vsm::AirframeActionWaypoint>(&item)) {
       a.type = avsim::WaypointActionType::Airframe;
       a.target_id = af->function;
@@ -352,6 +354,7 @@ vsm::Mission to_vsm_mission(const avsim::Mission& mission, const std::string& mi
             pa.waypoint_number = p.waypoint_number;
             pa.station.add(a.target_id);
             pa.sensor_1_mode = static_cast<std::uint8_t>(a.command);
+            if (a.payload) internal::fill_payload_action(pa, *a.payload);
             out.items.push_back(pa);
             break;
           }
@@ -432,6 +435,8 @@ vsm::VehicleCapabilities SimulatedVehicleAdapter::capabilities() const {
   c.loiter_types = {vsm::LoiterType::Unspecified, vsm::LoiterType::Circular,
                     vsm::LoiterType::Racetrack, vsm::LoiterType::FigureEight};
   c.engine_count = std::max(1, vehicle_.vehicle().model().definition().engine_count());
+  c.payloads = internal::payload_stations(vehicle_.payloads());
+  if (!c.payloads.empty()) c.levels.add(3);  // LOI 3: payload control
   return c;
 }
 
@@ -638,7 +643,6 @@ void SimulatedVehicleAdapter::take_subsystem_alerts(std::vector<vsm::SubsystemSt
   alerts_.clear();
 }
 
-vsm::EoIrLaserOperatingState SimulatedVehicleAdapter::payload_state(int) const { return {}; }
 
 avsim::LoiterPattern SimulatedVehicleAdapter::loiter_pattern_here() const {
   const auto& nav = vehicle_.vehicle().navigation();

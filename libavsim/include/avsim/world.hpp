@@ -205,7 +205,8 @@ class SimulatedVehicle {
   /// Commands a payload (config.payloads, avsim/payload.hpp): applied whole or refused whole
   /// (a station without a payload, pointing outside the field of regard, an unknown target...),
   /// refusals counted in payloads(). Refused (NotAvailable) while the electrical system or the
-  /// Payload subsystem has failed.
+  /// Payload subsystem has failed. TargetSlaved without a target_id but with a point
+  /// (latitude_rad/longitude_rad) tracks the player or vehicle nearest to it within 500 m.
   /// @return Accepted or why not.
   [[nodiscard]] PayloadCommandResult command_payload(const PayloadCommand& command);
   /// @return the payloads and their state (stepped after the vehicle, each step). Payload

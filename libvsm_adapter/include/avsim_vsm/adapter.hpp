@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -105,6 +106,9 @@ class SimulatedVehicleAdapter final : public vsm::VehicleInterface {
   [[nodiscard]] vsm::VehicleConfiguration vehicle_configuration() const override;
   [[nodiscard]] std::vector<vsm::SubsystemStatusReport> subsystem_reports() const override;
   void take_subsystem_alerts(std::vector<vsm::SubsystemStatusAlert>& out) override;
+  /// #302 of a payload station: the avsim gimbal's actual angles, FOV, image centre (Image
+  /// Position valid only when avsim says so: not beyond the field of regard, not obstructed,
+  /// on the terrain), pointing mode, rangefinder range.
   [[nodiscard]] vsm::EoIrLaserOperatingState payload_state(int station) const override;
 
   [[nodiscard]] vsm::CommandResult set_operating_mode(vsm::FlightPathControlMode mode) override;
@@ -117,6 +121,19 @@ class SimulatedVehicleAdapter final : public vsm::VehicleInterface {
       const vsm::FlightTerminationCommand& command) override;
   [[nodiscard]] vsm::CommandResult configure_vehicle(
       const vsm::VehicleConfigurationCommand& command) override;
+  /// #200: kept per station; its values feed the pointing mode in force (angles, slew rates, the
+  /// stare point; target slaved: the player nearest to its stare point, within 500 m); zoom:
+  /// UseFov sets the output camera's horizontal FOV, ZoomIn/ZoomOut drive it to the narrowest /
+  /// widest at the camera's zoom rate. A refused value (outside the field of regard or the zoom
+  /// range, no target there) answers Rejected and changes nothing (last_payload_refusal()).
+  [[nodiscard]] vsm::CommandResult steer_payload(const vsm::PayloadSteeringCommand& command) override;
+  /// #201: System Operating Mode, Image Output, the pointing mode (with the station's last #200
+  /// values: without a #200, angles keep the present ones and a stare/track uses the present
+  /// image centre), the laser rangefinder (Addressed Sensor with the laser bit: Fire Laser != 0
+  /// fires, 0 stops).
+  [[nodiscard]] vsm::CommandResult command_eo_ir(const vsm::EoIrLaserPayloadCommand& command) override;
+  /// @return why the last payload command was refused (empty if none).
+  [[nodiscard]] const std::string& last_payload_refusal() const { return last_payload_refusal_; }
 
   [[nodiscard]] vsm::CommandResult load_mission(const vsm::Mission& mission) override;
   [[nodiscard]] vsm::Mission current_mission() const override;
@@ -129,7 +146,12 @@ class SimulatedVehicleAdapter final : public vsm::VehicleInterface {
   avsim::LoiterPattern loiter_pattern_here() const;
   void note_contact();
 
+  vsm::CommandResult payload_result(avsim::PayloadCommandResult r, int station);
+  std::optional<avsim::PayloadCommand> pointing_command(int station, avsim::PointingMode p) const;
+
   avsim::SimulatedVehicle& vehicle_;
+  std::map<int, vsm::PayloadSteeringCommand> steering_;  // last #200 per station
+  std::string last_payload_refusal_;
   std::uint32_t vehicle_id_;
   double epoch_unix_s_;
   vsm::Mission mission_;  // what was uploaded (downloads send it back identical)
