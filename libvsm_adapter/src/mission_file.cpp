@@ -185,6 +185,23 @@ vsm::Mission parse_mission_json(std::string_view text, const std::string& origin
       l.bearing_rad = it.number_in("bearing_deg", 0.0, -360.0, 360.0) * kDeg;
       l.direction = it.enumeration("direction", vsm::LoiterDirection::VehicleDependent, 3);
       m.items.push_back(l);
+    } else if (type == "payload") {
+      vsm::PayloadActionWaypoint pa;
+      pa.waypoint_number = waypoint(it, "number", true);
+      const int station = static_cast<int>(it.integer("station", 1, 1, 32));
+      pa.station.add(station);
+      pa.sensor_1_mode = static_cast<std::uint8_t>(it.integer("sensor_1_mode", 255, 0, 255));
+      pa.sensor_2_mode = static_cast<std::uint8_t>(it.integer("sensor_2_mode", 0, 0, 255));
+      pa.sensor_output = static_cast<std::uint8_t>(it.integer("sensor_output", 255, 0, 255));
+      pa.sensor_pointing_mode = static_cast<std::uint8_t>(it.integer("pointing_mode", 0, 0, 255));
+      pa.starepoint_latitude_rad = it.number_in("starepoint_latitude_deg", 0.0, -90.0, 90.0) * kDeg;
+      pa.starepoint_longitude_rad = it.number_in("starepoint_longitude_deg", 0.0, -180.0, 180.0) * kDeg;
+      pa.starepoint_altitude_m = it.number_in("starepoint_altitude_m", 0.0, kMinAltitudeM, kMaxAltitudeM);
+      pa.starepoint_altitude_type = it.enumeration("altitude_type", vsm::AltitudeType::Wgs84, 3);
+      pa.payload_azimuth_rad = it.number_in("azimuth_deg", 0.0, -360.0, 360.0) * kDeg;
+      pa.payload_elevation_rad = it.number_in("elevation_deg", 0.0, -90.0, 90.0) * kDeg;
+      pa.sensor_rotation_rad = it.number_in("sensor_rotation_deg", 0.0, -360.0, 360.0) * kDeg;
+      m.items.push_back(pa);
     } else if (type == "airframe") {
       vsm::AirframeActionWaypoint a;
       a.waypoint_number = waypoint(it, "number", true);
@@ -201,7 +218,7 @@ vsm::Mission parse_mission_json(std::string_view text, const std::string& origin
       m.items.push_back(v);
     } else {
       throw MissionFileError(it.where() + ".type: '" + type +
-                             "' is not route, position, loiter, airframe or vehicle_specific");
+                             "' is not route, position, loiter, payload, airframe or vehicle_specific");
     }
     it.finish();
   }
@@ -249,6 +266,24 @@ std::string mission_to_json(const vsm::Mission& m) {
            {"loiter_type", vsm::to_string(l->loiter_type)}, {"radius_m", l->radius_m},
            {"length_m", l->length_m}, {"bearing_deg", l->bearing_rad / kDeg},
            {"direction", vsm::to_string(l->direction)}};
+    } else if (const auto* pa = std::get_if<vsm::PayloadActionWaypoint>(&item)) {
+      int station = 1;
+      for (int k = 1; k <= 32; ++k) {
+        if (pa->station.has(k)) {
+          station = k;  // the file form names one station
+          break;
+        }
+      }
+      j = {{"type", "payload"}, {"number", pa->waypoint_number}, {"station", station},
+           {"sensor_1_mode", pa->sensor_1_mode}, {"sensor_2_mode", pa->sensor_2_mode},
+           {"sensor_output", pa->sensor_output}, {"pointing_mode", pa->sensor_pointing_mode},
+           {"starepoint_latitude_deg", pa->starepoint_latitude_rad / kDeg},
+           {"starepoint_longitude_deg", pa->starepoint_longitude_rad / kDeg},
+           {"starepoint_altitude_m", pa->starepoint_altitude_m},
+           {"altitude_type", vsm::to_string(pa->starepoint_altitude_type)},
+           {"azimuth_deg", pa->payload_azimuth_rad / kDeg},
+           {"elevation_deg", pa->payload_elevation_rad / kDeg},
+           {"sensor_rotation_deg", pa->sensor_rotation_rad / kDeg}};
     } else if (const auto* a = std::get_if<vsm::AirframeActionWaypoint>(&item)) {
       j = {{"type", "airframe"}, {"number", a->waypoint_number}, {"function", a->function},
            {"state", a->enumerated_state}};
@@ -256,7 +291,7 @@ std::string mission_to_json(const vsm::Mission& m) {
       j = {{"type", "vehicle_specific"}, {"number", v->waypoint_number}, {"tag_type", v->tag_type},
            {"data", std::string(v->data.view())}};
     } else {
-      continue;  // payload action waypoints are not written (no file form)
+      continue;
     }
     items.push_back(j);
   }

@@ -7,6 +7,7 @@
 #include "avsim/vehicle_config.hpp"
 #include "avsim/world.hpp"
 #include "avsim_vsm/adapter.hpp"
+#include "avsim_vsm/mission_file.hpp"
 #include "fdm/earth.hpp"
 #include "fdm/units.hpp"
 #include "test_paths.hpp"
@@ -244,4 +245,28 @@ TEST_CASE("adapter payloads: #804 becomes the waypoint's payload command and bac
     }
   }
   CHECK(found);
+}
+
+TEST_CASE("mission files: a payload item (#804) reads, writes and reads back the same", "[glue][payload]") {
+  const std::string text = R"({ "mission_id": "EOIR", "items": [
+    { "type": "route", "initial_waypoint": 1, "route_id": "MAIN" },
+    { "type": "position", "number": 1, "latitude_deg": 47.01, "longitude_deg": 8.0, "altitude_m": 1000 },
+    { "type": "payload", "number": 1, "station": 1, "sensor_1_mode": 5, "sensor_output": 1,
+      "pointing_mode": 4, "starepoint_latitude_deg": 47.02, "starepoint_longitude_deg": 8.01,
+      "starepoint_altitude_m": 420, "altitude_type": "Wgs84" } ] })";
+  const vsm::Mission m = avsim_vsm::parse_mission_json(text, "eoir.json");
+  REQUIRE(m.items.size() == 3);
+  const auto* pa = std::get_if<vsm::PayloadActionWaypoint>(&m.items[2]);
+  REQUIRE(pa != nullptr);
+  CHECK(pa->station.has(1));
+  CHECK(pa->sensor_1_mode == 5);
+  CHECK(pa->sensor_pointing_mode == 4);
+  CHECK(pa->starepoint_latitude_rad == Approx(47.02 * kDeg));
+  CHECK(pa->starepoint_altitude_m == 420.0);
+  const vsm::Mission back = avsim_vsm::parse_mission_json(avsim_vsm::mission_to_json(m), "back.json");
+  CHECK(back == m);
+  CHECK_THROWS_WITH(avsim_vsm::parse_mission_json(R"({ "mission_id": "X", "items": [
+    { "type": "position", "number": 1, "latitude_deg": 47.01, "longitude_deg": 8.0, "altitude_m": 1000 },
+    { "type": "payload", "number": 1, "station": 40 } ] })", "bad.json"),
+                    Catch::Contains("station"));
 }
