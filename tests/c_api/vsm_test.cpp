@@ -26,22 +26,23 @@ double unix_now_s() {
       .count();
 }
 
-/// A world with the default scenario's vehicle (index 0) flying its mission.
-avsim_world* default_world() {
+/// A world with a scenario's vehicle (index 0; default: the default scenario's, flying its
+/// mission).
+avsim_world* default_world(const char* file = "default.json") {
   avsim_world* w = nullptr;
-  const std::string scenario = (test_paths::source_dir() / "data/scenarios/default.json").string();
+  const std::string scenario = (test_paths::source_dir() / "data/scenarios" / file).string();
   const std::string data = (test_paths::source_dir() / "data").string();
   REQUIRE(avsim_world_create_from_scenario(&w, scenario.c_str(), data.c_str()) == AVSIM_OK);
   return w;
 }
 
 struct Rig {
-  avsim_world* world{default_world()};
+  avsim_world* world;
   std::uint16_t port{0};
   std::unique_ptr<vsm::UdpTransport> udp;
   std::unique_ptr<vsm::CucsClient> cucs;
 
-  Rig() {
+  explicit Rig(const char* scenario = "default.json") : world(default_world(scenario)) {
     vsm::set_log_level(vsm::LogLevel::Off);
     avsim_vsm_options o = AVSIM_VSM_OPTIONS_INIT;
     o.bind_address = "127.0.0.1";
@@ -140,6 +141,57 @@ TEST_CASE("a CUCS in control commands the vehicle stepped through the C ABI", "[
     const auto* m = rig.view()->get<vsm::VehicleOperatingModeReport>();
     return m != nullptr && m->mode == vsm::FlightPathControlMode::Loiter;
   }));
+}
+
+TEST_CASE("a CUCS with LOI 3 points the simulated EO/IR turret over the wire and reads #302", "[c_api][vsm][payload]") {
+  Rig rig("eoir_convoy.json");  // tactical_uav with the turret of tactical_uav_eoir.json
+  vsm::StationSet st;
+  st.add(1);
+  rig.cucs->request_loi(kVehicleId, levels({2, 3, 4}), vsm::ControlledStationMode::RequestControl,
+                        st, unix_now_s());
+  REQUIRE(rig.until([&] { return rig.cucs->in_control(kVehicleId); }));
+  // The SAM site of the scenario (north 4300 m, east 1200 m of the start, spherical offsets as
+  // the scenario file computes them; ground 400 m + 2 m).
+  int sam = -1, players = 0;
+  REQUIRE(avsim_world_player_count(&players, rig.world) == AVSIM_OK);
+  avsim_player_state ps = AVSIM_PLAYER_STATE_INIT;
+  for (int i = 0; i < players; ++i) {
+    REQUIRE(avsim_world_get_player_state(&ps, rig.world, i) == AVSIM_OK);
+    if (ps.kind == AVSIM_PLAYER_STATIONARY) sam = i;
+  }
+  REQUIRE(sam >= 0);
+  REQUIRE(avsim_world_get_player_state(&ps, rig.world, sam) == AVSIM_OK);
+  vsm::PayloadSteeringCommand steer;
+  steer.station = st;
+  steer.latitude_rad = ps.latitude_rad;
+  steer.longitude_rad = ps.longitude_rad;
+  steer.altitude_m = ps.altitude_m;
+  steer.zoom = vsm::ZoomCommand::UseFov;
+  steer.horizontal_fov_rad = 3.0 * 3.14159265358979323846 / 180.0;
+  vsm::EoIrLaserPayloadCommand eo;
+  eo.station = st;
+  eo.system_operating_mode = vsm::PayloadOperatingMode::Active;
+  eo.pointing_mode = vsm::PayloadPointingMode::LatLongSlaved;
+  eo.image_output = vsm::ImageOutput::Eo;
+  REQUIRE(rig.cucs->send(kVehicleId, steer, unix_now_s()).ok());
+  REQUIRE(rig.cucs->send(kVehicleId, eo, unix_now_s()).ok());
+  // #302 comes back with a valid image position on the SAM site (the vehicle reaches its
+  // waypoint 2, where the mission's own payload action changes the stare, after ~84 s).
+  auto near_sam = [&] {
+    const auto* s = rig.view()->get<vsm::EoIrLaserOperatingState>();
+    if (s == nullptr || !s->image_position_valid ||
+        s->pointing_mode_state != vsm::PayloadPointingMode::LatLongSlaved) {
+      return false;
+    }
+    const double dn = (s->image_latitude_rad - ps.latitude_rad) * 6.371e6;
+    const double de = (s->image_longitude_rad - ps.longitude_rad) * 6.371e6 * std::cos(ps.latitude_rad);
+    return std::hypot(dn, de) < 15.0 && std::fabs(s->horizontal_fov_rad - steer.horizontal_fov_rad) < 1e-6;
+  };
+  CHECK(rig.until(near_sam, 3000));
+  avsim_payload_state p = AVSIM_PAYLOAD_STATE_INIT;
+  REQUIRE(avsim_vehicle_get_payload_state(&p, rig.world, 0, 1) == AVSIM_OK);
+  CHECK(p.mode == AVSIM_GIMBAL_ACTIVE);
+  CHECK(p.accepted_commands >= 2);
 }
 
 TEST_CASE("avsim_vsm_start and avsim_vsm_stop: states and ports and vehicle removal", "[c_api][vsm]") {
