@@ -586,7 +586,7 @@ void Gimbal::step(double dt, const fdm::ModelState& v, const Terrain* terrain,
     if (in_sector(m, s.azimuth_rad, s.elevation_rad)) s.obstructed = true;
   }
 
-  // Image centre: march along the LOS to the terrain, then bisect.
+  // Image centre: the LOS from the mount intersected with the terrain.
   bool hit = false;
   double range = 0.0;
   fdm::GeodeticPosition g_hit;
@@ -599,33 +599,59 @@ void Gimbal::step(double dt, const fdm::ModelState& v, const Terrain* terrain,
     fdm::GeodeticPosition g;
     double h = height_at(0.0, g);
     const bool flat = terrain == nullptr || !terrain->has_raster();
-    const double sin_dep = std::max(s.los_ned.z(), 0.1);
-    double r = 0.0;
-    for (int i = 0; i < 4000 && h > 0.0 && r < config_.max_image_range_m; ++i) {
-      if (flat) {  // flat ground: stop once the LOS no longer descends
-        const Eigen::Vector3d down_here = fdm::R_ecef_from_ned(g.lat_rad, g.lon_rad).col(2);
-        if (d.dot(down_here) <= 0.0) break;
-      }
-      const double ds = std::clamp(0.7 * h / sin_dep, 2.0, 200.0);
-      const double r1 = std::min(r + ds, config_.max_image_range_m);
-      fdm::GeodeticPosition g1;
-      const double h1 = height_at(r1, g1);
-      if (h1 <= 0.0) {
-        double lo = r, hi = r1;
-        for (int k = 0; k < 30 && hi - lo > 0.01; ++k) {
-          const double mid = 0.5 * (lo + hi);
-          fdm::GeodeticPosition gm;
-          (height_at(mid, gm) > 0.0 ? lo : hi) = mid;
+    if (flat && h > 0.0) {
+      // Flat ground at height h0 above the ellipsoid: the ray meets the ellipsoid of semi-axes
+      // (a + h0, b + h0) (closer than a millimetre to the surface of constant height at UAV
+      // heights), then Newton steps on the geodetic height make it exact.
+      const double h0 = terrain_elevation(terrain, g.lat_rad, g.lon_rad);
+      const double A = fdm::kWgs84SemiMajorAxis_m + h0, B = fdm::kWgs84SemiMinorAxis_m + h0;
+      const Eigen::Vector3d os(mount_ecef.x() / A, mount_ecef.y() / A, mount_ecef.z() / B);
+      const Eigen::Vector3d ds(d.x() / A, d.y() / A, d.z() / B);
+      const double qa = ds.squaredNorm(), qb = 2.0 * os.dot(ds), qc = os.squaredNorm() - 1.0;
+      const double disc = qb * qb - 4.0 * qa * qc;
+      if (disc >= 0.0) {
+        double r = (-qb - std::sqrt(disc)) / (2.0 * qa);
+        if (r > 0.0 && r <= config_.max_image_range_m * 1.01) {
+          fdm::GeodeticPosition gr;
+          for (int k = 0; k < 4; ++k) {
+            const double hr = height_at(r, gr);
+            const double up = -d.dot(fdm::R_ecef_from_ned(gr.lat_rad, gr.lon_rad).col(2));
+            if (std::abs(hr) < 1e-3 || up >= 0.0) break;
+            r -= hr / up;
+          }
+          if (r > 0.0 && r <= config_.max_image_range_m) {
+            range = r;
+            height_at(range, g_hit);
+            hit = true;
+          }
         }
-        range = 0.5 * (lo + hi);
-        height_at(range, g_hit);
-        hit = true;
-        break;
       }
-      if (r1 >= config_.max_image_range_m) break;
-      r = r1;
-      h = h1;
-      g = g1;
+    } else {
+      // Elevation raster: march along the LOS (steps of 0.7 h / sin(depression), 2-200 m), then
+      // bisect the crossing to 1 cm.
+      const double sin_dep = std::max(s.los_ned.z(), 0.1);
+      double r = 0.0;
+      for (int i = 0; i < 4000 && h > 0.0 && r < config_.max_image_range_m; ++i) {
+        const double ds = std::clamp(0.7 * h / sin_dep, 2.0, 200.0);
+        const double r1 = std::min(r + ds, config_.max_image_range_m);
+        fdm::GeodeticPosition g1;
+        const double h1 = height_at(r1, g1);
+        if (h1 <= 0.0) {
+          double lo = r, hi = r1;
+          for (int k = 0; k < 30 && hi - lo > 0.01; ++k) {
+            const double mid = 0.5 * (lo + hi);
+            fdm::GeodeticPosition gm;
+            (height_at(mid, gm) > 0.0 ? lo : hi) = mid;
+          }
+          range = 0.5 * (lo + hi);
+          height_at(range, g_hit);
+          hit = true;
+          break;
+        }
+        if (r1 >= config_.max_image_range_m) break;
+        r = r1;
+        h = h1;
+      }
     }
   }
   s.image_valid = image_mode && hit && !s.obstructed && !s.outside_field_of_regard &&
