@@ -4,10 +4,14 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <string>
 
 #include "avsim/payload.hpp"
 #include "avsim/players.hpp"
 #include "flight_helpers.hpp"
+#include "test_paths.hpp"
 
 using namespace avsim_test;
 
@@ -384,4 +388,44 @@ TEST_CASE("gimbal: modes, stabilised slew, rangefinder and airframe mask", "[avs
     CHECK_FALSE(st.range_valid);
     CHECK(st.laser_range_m == 0.0);
   }
+}
+
+TEST_CASE("gimbal: stare on an elevation raster (image centre on the sloping terrain)", "[avsim][payload]") {
+  if (!avsim::terrain_files_supported()) {
+    const char* ci = std::getenv("CI");
+    if (ci && std::string(ci) == "true") FAIL("libavsim was built without GDAL (libgdal-dev)");
+    WARN("SKIPPED: libavsim was built without GDAL (install libgdal-dev: scripts/install-deps)");
+    return;
+  }
+  // 5 x 5 posts 0.01 deg apart from 47.00 N 8.00 E: 400 m + 20 m per 0.001 deg north (a slope
+  // of about 10 deg rising north).
+  std::ostringstream grid;
+  grid << "ncols 5\nnrows 5\nxllcorner 7.995\nyllcorner 46.995\ncellsize 0.01\nNODATA_value -9999\n";
+  for (int row = 0; row < 5; ++row) {
+    for (int col = 0; col < 5; ++col) grid << 400.0 + 20000.0 * (0.04 - 0.01 * row) << ' ';
+    grid << '\n';
+  }
+  test_paths::ScratchDir dir("avsim_gimbal_raster");
+  avsim::TerrainOptions o;
+  o.elevation_m = 400.0;
+  o.elevation_file = dir.write("slope.asc", grid.str());
+  const avsim::Terrain terrain = avsim::Terrain::load(o);
+  auto v = make_vehicle();  // 47.0 N 8.0 E, 1000 m, north
+  const double lat = 47.01 * kDeg, lon = 8.005 * kDeg;
+  const double ground_m = terrain.elevation_m(lat, lon);
+  REQUIRE(ground_m == Approx(600.0).margin(0.5));
+  avsim::PayloadSet payloads({belly_turret()});
+  REQUIRE(payloads.command(stare_at(lat, lon), nullptr) == avsim::PayloadCommandResult::Accepted);
+  double worst_m = 0.0;
+  fly(*v, 20.0, [&](avsim::Vehicle& veh) {
+    payloads.step(0.02, veh.truth(), &terrain, nullptr);
+    if (veh.time_s() < 8.0) return;
+    const avsim::GimbalStatus& s = payloads.find(1)->status();
+    REQUIRE(s.image_valid);
+    CHECK(s.image_altitude_m == Approx(terrain.elevation_m(s.image_latitude_rad, s.image_longitude_rad)).margin(0.05));
+    worst_m = std::max(worst_m, distance_m(s.image_latitude_rad, s.image_longitude_rad,
+                                           s.image_altitude_m, lat, lon, ground_m));
+  });
+  INFO("worst " << worst_m << " m");
+  CHECK(worst_m < 15.0);
 }
