@@ -7,6 +7,8 @@
 
 #include "avsim/scenario.hpp"
 #include "flight_helpers.hpp"
+#include "test_paths.hpp"
+#include "avsim/vehicle_config.hpp"
 
 using namespace avsim_test;
 
@@ -177,4 +179,21 @@ TEST_CASE("world payloads: the nearest target to a ground point", "[avsim][paylo
   // the vehicle itself is excluded, another id is not
   CHECK_FALSE(t.nearest_target(47.0 * kDeg, 8.0 * kDeg, "uav-1", 50.0).has_value());
   CHECK(t.nearest_target(47.0 * kDeg, 8.0 * kDeg, "", 50.0) == std::optional<std::string>("uav-1"));
+}
+
+TEST_CASE("vehicle data files: bad payload entries are errors naming the file and key", "[avsim][payload]") {
+  test_paths::ScratchDir dir("avsim_payload_cfg");
+  auto load = [&](const std::string& payloads) {
+    return avsim::load_vehicle_config(dir.write("v.json", "{ \"payloads\": " + payloads + " }"));
+  };
+  CHECK(load(R"([{ "station": 2, "eo": null }])").payloads.at(0).eo.present == false);
+  CHECK_THROWS_WITH(load(R"([{ "station": 40 }])"), Catch::Contains("v.json: key 'payloads[0].station': must be an integer 1..32"));
+  CHECK_THROWS_WITH(load(R"([{ "station": 1, "zoom": 3 }])"), Catch::Contains("payloads[0].zoom': unknown key"));
+  CHECK_THROWS_WITH(load(R"([{ "station": 1 }, { "station": 1 }])"), Catch::Contains("station 1 is used twice"));
+  CHECK_THROWS_WITH(load(R"([{ "eo": { "hfov_deg": [30, 1] } }])"), Catch::Contains("eo.min_hfov_rad"));
+  CHECK_THROWS_WITH(load(R"([{ "elevation_deg": [10, -90] }])"), Catch::Contains("min_elevation_rad"));
+  CHECK_THROWS_WITH(load(R"([{ "eo": null, "ir": null }])"), Catch::Contains("at least one camera"));
+  CHECK_THROWS_WITH(load(R"([{ "initial_mode": "on" }])"), Catch::Contains("unknown value 'on'"));
+  CHECK_THROWS_WITH(load(R"([{ "max_rate_deg_s": 0 }])"), Catch::Contains("max_rate_rad_s = 0"));
+  CHECK_THROWS_WITH(load(R"({ "station": 1 })"), Catch::Contains("must be an array"));
 }
