@@ -248,6 +248,12 @@ SimulatedVehicle::SimulatedVehicle(const VehicleSetup& setup, std::uint64_t worl
     }
   });
   const fdm::ModelState& t = vehicle_.truth();
+  payload_ground_ = setup_.terrain;
+  if (!payload_ground_ && !payloads_.gimbals().empty()) {
+    // The payloads look at the ground the flight model flies over (flat at its terrain elevation).
+    payload_ground_ = std::make_shared<const Terrain>(
+        std::clamp(t.altitude_msl_m - t.altitude_agl_m, -500.0, 9000.0));
+  }
   home_lat_rad_ = std::isnan(setup_.home_latitude_rad) ? t.latitude_geod_rad : setup_.home_latitude_rad;
   home_lon_rad_ = std::isnan(setup_.home_longitude_rad) ? t.longitude_rad : setup_.home_longitude_rad;
 
@@ -358,7 +364,7 @@ void SimulatedVehicle::step_payloads(double dt_s) {
     }
   }
   if (payloads_.gimbals().empty()) return;
-  payloads_.step(dt_s, vehicle_.truth(), setup_.terrain.get(), targets_);
+  payloads_.step(dt_s, vehicle_.truth(), payload_ground_.get(), targets_);
 }
 
 PayloadCommandResult SimulatedVehicle::command_payload(const PayloadCommand& command) {

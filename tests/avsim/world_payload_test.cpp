@@ -197,3 +197,25 @@ TEST_CASE("vehicle data files: bad payload entries are errors naming the file an
   CHECK_THROWS_WITH(load(R"([{ "max_rate_deg_s": 0 }])"), Catch::Contains("max_rate_rad_s = 0"));
   CHECK_THROWS_WITH(load(R"({ "station": 1 })"), Catch::Contains("must be an array"));
 }
+
+TEST_CASE("world payloads: without a scenario terrain the payload sees the flight model's ground", "[avsim][payload]") {
+  avsim::World w;
+  avsim::VehicleSetup s;
+  s.id = "uav-g";
+  s.aircraft = tactical_uav();
+  s.config = avsim::load_vehicle_config(test_paths::source_dir() / "data" / "vehicles" / "tactical_uav_eoir.json");
+  s.initial = cruise_ic();  // 1000 m
+  s.initial.terrain_elevation_m = 300.0;
+  w.add_vehicle(s);
+  avsim::PayloadCommand c;
+  c.mode = avsim::GimbalMode::Active;
+  c.pointing = avsim::PointingMode::AngleRelative;
+  c.azimuth_rad = 0.0;
+  c.elevation_rad = -60.0 * kDeg;
+  REQUIRE(w.vehicle(0).command_payload(c) == avsim::PayloadCommandResult::Accepted);
+  w.run_batch(5.0);
+  const avsim::GimbalStatus& st = w.vehicle(0).payloads().find(1)->status();
+  REQUIRE(st.image_valid);
+  CHECK(st.image_altitude_m == Approx(300.0).margin(0.01));
+  CHECK(st.slant_range_m == Approx(700.0 / std::sin(60.0 * kDeg - w.vehicle(0).vehicle().truth().theta_rad)).margin(5.0));
+}

@@ -209,7 +209,8 @@ class SimulatedVehicle {
   /// (latitude_rad/longitude_rad) tracks the player or vehicle nearest to it within 500 m.
   /// @return Accepted or why not.
   [[nodiscard]] PayloadCommandResult command_payload(const PayloadCommand& command);
-  /// @return the payloads and their state (stepped after the vehicle, each step). Payload
+  /// @return the payloads and their state (stepped after the vehicle, each step, on the setup's
+  ///         terrain, else on the flight model's flat ground at its initial elevation). Payload
   ///         waypoint actions that carry a PayloadCommand are given to them when the waypoint is
   ///         reached.
   const PayloadSet& payloads() const { return payloads_; }
@@ -252,6 +253,7 @@ class SimulatedVehicle {
   std::vector<fdm::PropertyIndex> p_fuel_flow_pps_;
   bool airborne_{true};  // has been airborne (a parked start: not until it climbs above 3 m)
   PayloadSet payloads_;
+  std::shared_ptr<const Terrain> payload_ground_;  // setup_.terrain, else the flight model's flat ground
   const TargetSource* targets_{nullptr};
   int waypoints_reached_seen_{0};  // payload actions: the navigation counter last looked at
 };
