@@ -32,6 +32,17 @@
 ///               "climb_altitude_agl_m": 100, "takeoff_throttle": 1, "steering_gain": 3,
 ///               "centreline_gain_1_m": 0.05, "catapult_speed_m_s": 0, "catapult_stroke_m": 0,
 ///               "catapult_pitch_deg": 10 }
+///   "payloads": [                        // EO/IR gimbals, GimbalConfig slots (avsim/payload.hpp)
+///     { "station": 1, "name": "EO/IR", "mount_body_m": [0.5, 0, 0.3],
+///       "mount_roll_deg": 0, "mount_pitch_deg": 0, "mount_yaw_deg": 0,
+///       "azimuth_deg": [-180, 180], "elevation_deg": [-90, 10],
+///       "max_rate_deg_s": 60, "max_acceleration_deg_s2": 120, "servo_gain_1_s": 8,
+///       "stow_deg": [0, 0], "cage_deg": [0, -45], "initial_mode": "standby", "initialise_s": 2,
+///       "eo": { "hfov_deg": [1, 30], "aspect": 0.75, "zoom_time_s": 3, "image_px": [1280, 720] },
+///       "ir": { "hfov_deg": [2, 24], "aspect": 0.8, "zoom_time_s": 3, "image_px": [640, 512] },
+///       "rangefinder": true, "rangefinder_m": [20, 10000], "max_image_range_m": 30000,
+///       "mask": [ { "azimuth_deg": [-10, 10], "elevation_deg": [-30, -20] } ] } ]
+///   // "eo": null or "ir": null: no such camera
 /// }
 /// @endcode
 /// Angles in the file are in degrees where the key ends in _deg (converted once, at load).
@@ -49,6 +60,9 @@
 #include <string>
 
 #include "avsim/recovery.hpp"
+#include <vector>
+
+#include "avsim/payload.hpp"
 #include "fdm/model.hpp"
 #include "fdm/units.hpp"
 
@@ -257,6 +271,7 @@ struct ControlProperties {
 /// | engine_out               | EngineOutOptions | -   | see there    | engine-out glide    |
 /// | launch                   | LaunchOptions   | -    | see there    | take-off / catapult launch |
 /// | recovery                 | RecoveryOptions | -    | see there    | approach and landing (avsim/recovery.hpp); file key "recovery" |
+/// | payloads                 | GimbalConfig[]  | -    | none         | EO/IR payloads (avsim/payload.hpp), stations unique; flown by SimulatedVehicle |
 struct VehicleConfig {
   std::string name{"vehicle"};
   fdm::ModelOptions fdm{};
@@ -274,6 +289,7 @@ struct VehicleConfig {
   EngineOutOptions engine_out{};
   LaunchOptions launch{};
   RecoveryOptions recovery{};
+  std::vector<GimbalConfig> payloads;
 
   /// @return empty when valid, else a message naming the slot, its value and the valid range.
   [[nodiscard]] std::string validate() const;

@@ -12,6 +12,13 @@
 /// from the world seed and the vehicle's id only (derive_seed()), never from the order of
 /// stepping or from the wall clock; vehicles do not interact. So a vehicle flies bit-identically
 /// whether the world is run in batch or paced, and whether it flies alone or with 49 others.
+/// (A payload tracking another vehicle (TargetSlaved) reads that vehicle's truth as it is when
+/// the tracking vehicle steps: a vehicle earlier in the list has already moved. This changes
+/// only the payload's state, never a flight.)
+///
+/// Other players (add_player(), avsim/players.hpp: ground vehicles, stationary targets,
+/// scripted aircraft) are stepped first in each world step; payloads track them and vehicles
+/// by id (targets()).
 ///
 /// Performance: vehicles are held by unique_ptr in one vector and stepped in order; a step
 /// allocates nothing (unless a failure event or waypoint action comes due).
@@ -45,6 +52,8 @@
 #include "avsim/formation.hpp"
 #include "avsim/loiter.hpp"
 #include "avsim/mission.hpp"
+#include "avsim/payload.hpp"
+#include "avsim/players.hpp"
 #include "avsim/sensors.hpp"
 #include "avsim/stores.hpp"
 #include "avsim/subsystems.hpp"
@@ -216,6 +225,24 @@ class SimulatedVehicle {
   /// Sets the exterior lights (ignored, all off, while the electrical system has failed).
   void set_lights(const LightsState& lights);
 
+  /// Commands a payload (config.payloads, avsim/payload.hpp): applied whole or refused whole
+  /// (a station without a payload, pointing outside the field of regard, an unknown target...),
+  /// refusals counted in payloads(). Refused (NotAvailable) while the electrical system or the
+  /// Payload subsystem has failed. TargetSlaved without a target_id but with a point
+  /// (latitude_rad/longitude_rad) tracks the player or vehicle nearest to it within 500 m.
+  /// @return Accepted or why not.
+  [[nodiscard]] PayloadCommandResult command_payload(const PayloadCommand& command);
+  /// @return the payloads and their state (stepped after the vehicle, each step, on the setup's
+  ///         terrain, else on the flight model's flat ground at its initial elevation). Payload
+  ///         waypoint actions that carry a PayloadCommand are given to them when the waypoint is
+  ///         reached.
+  const PayloadSet& payloads() const { return payloads_; }
+  /// Sets what TargetSlaved pointing looks targets up in (a World sets itself: its players and
+  /// vehicles). Null: no targets. The source must outlive the vehicle or be reset.
+  void set_target_source(const TargetSource* targets) { targets_ = targets; }
+  /// @return the target lookup in use (null: none).
+  const TargetSource* target_source() const { return targets_; }
+
  private:
   void apply(const FailureEvent& e);
   void start_return_home();
@@ -223,6 +250,7 @@ class SimulatedVehicle {
   void update_systems(double dt_s);
   void park();
   void run_ground_plan(double t);
+  void step_payloads(double dt_s);
 
   VehicleSetup setup_;
   Vehicle vehicle_;
@@ -254,6 +282,10 @@ class SimulatedVehicle {
   LaunchPhase last_launch_phase_{LaunchPhase::None};
   bool engine_start_done_{false};
   bool launch_done_{false};
+  PayloadSet payloads_;
+  std::shared_ptr<const Terrain> payload_ground_;  // setup_.terrain, else the flight model's flat ground
+  const TargetSource* targets_{nullptr};
+  int waypoints_reached_seen_{0};  // payload actions: the navigation counter last looked at
 };
 
 /// Options of a World. Slots:
@@ -325,6 +357,22 @@ class World {
   /// @return the options.
   const WorldOptions& options() const { return options_; }
 
+  /// Adds another player (avsim/players.hpp; stepped before the vehicles, each step). Ground
+  /// players drive on the terrain set with set_player_terrain().
+  /// @return its index in players().
+  /// @throws avsim::Error for an invalid setup or an id already used by a player or a vehicle.
+  std::size_t add_player(const PlayerSetup& setup);
+  /// Removes the player called `id`. @return false when there is none.
+  bool remove_player(std::string_view id);
+  /// @return the players.
+  const PlayerSet& players() const;
+  /// Sets the terrain ground players drive on (null: their route altitudes).
+  void set_player_terrain(std::shared_ptr<const Terrain> terrain);
+  /// @return the target lookup the vehicles' payloads use: players, then vehicles (their truth),
+  ///         by id. Valid while the world exists (it moves with the world).
+  const TargetSource& targets() const;
+
+
   /// Follow the lead (avsim/formation.hpp): vehicle `follower_id` flies formation on vehicle
   /// `leader_id` at `offset`, from the next step on (replacing any formation it flew).
   /// @return Accepted; Invalid (nothing changed, counted in follow_refusals(), the reason in
@@ -368,6 +416,7 @@ class World {
   const std::string& last_follow_error() const { return last_follow_error_; }
 
  private:
+  struct Directory;
   struct Follow {
     std::string follower;
     LeaderSource source;      // empty: the leader is vehicle leader_id of this world
@@ -397,6 +446,7 @@ class World {
   std::string last_store_error_;
 
   WorldOptions options_;
+  std::unique_ptr<Directory> directory_;  // players + vehicle lookup: a stable address
   std::vector<std::unique_ptr<SimulatedVehicle>> vehicles_;
   std::vector<Follow> follows_;
   int follow_refusals_{0};
