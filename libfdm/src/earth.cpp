@@ -1,10 +1,10 @@
 // WGS-84 / spherical Earth geodesy, frame rotations and gravitation. See fdm/earth.hpp.
 #include "fdm/earth.hpp"
 
-#include <emmintrin.h>
 
 #include <cmath>
 
+#include "kernels/kernels.hpp"
 #include "planet_impl.hpp"
 
 namespace fdm {
@@ -108,36 +108,35 @@ GeodeticSolution wgs84_geodetic_without_angles(const Eigen::Vector3d& p_ecef_m) 
   // Bowring's initial latitude (from the parametric latitude u), then the exact fixed-point
   // relation tan(lat) = (z + e^2 N sin(lat)) / p, iterated on (sin, cos) without trigonometric
   // calls; it contracts by about e^2 per iteration and is well defined at the poles (p = 0).
-  // The (sine, cosine) pairs are kept in one SSE2 register, low lane the sine: every lane does
+  // The (sine, cosine) pairs are kept as kernels::Pair, the sine in the low lane: every lane does
   // the scalar formula's own operations in its order (the cosine's "p - X" as p + (-X), which is
   // the same IEEE operation), so the results are those of the scalar code bit for bit.
-  const __m128d zp = _mm_set_pd(p, z);
-  const __m128d v = _mm_mul_pd(_mm_set_pd(kB, kA), zp);  // (a z, b p)
-  const __m128d v2 = _mm_mul_pd(v, v);
-  const double ru = std::sqrt(_mm_cvtsd_f64(v2) + _mm_cvtsd_f64(_mm_unpackhi_pd(v2, v2)));
-  const __m128d scu = _mm_div_pd(v, _mm_set1_pd(ru));  // (sin u, cos u)
+  namespace k = kernels;
+  const k::Pair zp = k::make(z, p);
+  const k::Pair v = k::make(kA, kB) * zp;  // (a z, b p)
+  const k::Pair v2 = v * v;
+  const double ru = std::sqrt(k::low(v2) + k::high(v2));
+  const k::Pair scu = v / k::splat(ru);  // (sin u, cos u)
   // (e'^2 b su^3, -(e^2 a cu^3)), each as ((k u) u) u.
-  __m128d w = _mm_mul_pd(_mm_set_pd(-(kE2 * kA), kEp2 * kB), scu);
-  w = _mm_mul_pd(_mm_mul_pd(w, scu), scu);
-  const __m128d syx = _mm_add_pd(zp, w);  // (z + ..., p - ...)
-  const __m128d syx2 = _mm_mul_pd(syx, syx);
-  double r = std::sqrt(_mm_cvtsd_f64(syx2) + _mm_cvtsd_f64(_mm_unpackhi_pd(syx2, syx2)));
-  __m128d sc = _mm_div_pd(syx, _mm_set1_pd(r));  // (s, c)
+  const k::Pair w = k::make(kEp2 * kB, -(kE2 * kA)) * scu * scu * scu;
+  const k::Pair syx = zp + w;  // (z + ..., p - ...)
+  const k::Pair syx2 = syx * syx;
+  double r = std::sqrt(k::low(syx2) + k::high(syx2));
+  k::Pair sc = syx / k::splat(r);  // (s, c)
   const double pp = p * p;
-  const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
-  for (int k = 0; k < 20; ++k) {
-    const double s = _mm_cvtsd_f64(sc);
+  for (int i = 0; i < 20; ++i) {
+    const double s = k::low(sc);
     const double n = prime_vertical(s);
     const double sy = z + kE2 * n * s;
     r = std::sqrt(sy * sy + pp);
-    const __m128d next = _mm_div_pd(_mm_set_pd(p, sy), _mm_set1_pd(r));
-    const __m128d d = _mm_and_pd(_mm_sub_pd(next, sc), abs_mask);
-    const double change = _mm_cvtsd_f64(d) + _mm_cvtsd_f64(_mm_unpackhi_pd(d, d));
+    const k::Pair next = k::make(sy, p) / k::splat(r);
+    const k::Pair d = k::abs(next - sc);
+    const double change = k::low(d) + k::high(d);
     sc = next;
     if (!(change > 5e-16)) break;  // a few ulp; also leaves on NaN
   }
-  const double s = _mm_cvtsd_f64(sc);
-  const double c = _mm_cvtsd_f64(_mm_unpackhi_pd(sc, sc));
+  const double s = k::low(sc);
+  const double c = k::high(sc);
   out.alt_m = ellipsoid_height_m(p, z, s, c);
   solution.sin_lat = s;
   solution.cos_lat = c;

@@ -5,6 +5,7 @@
 // that holds every table's breakpoints and values. Operands push, operations pop their
 // arguments and push one result; ifthen compiles to conditional jumps so only the branch taken
 // runs. Sub-expressions whose operands are all constant are folded at compile time.
+#include "kernels/dispatch.hpp"
 #include "math/function.hpp"
 #include "math/templates.hpp"
 
@@ -1817,6 +1818,8 @@ void FunctionBatch::build() {
 
   // Where each operation runs (the labels of evaluate(), which it hands out to a batch whose
   // one operation is kEnd + kCodeCount), and the records of the 1-D tables.
+  // (Portable dispatch: no addresses; evaluate() switches on the code.)
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
   static const void* const* const labels = [] {
     FunctionBatch request;  // not built: its one operation is the end
     request.ops_[0].code = kCodeCount;
@@ -1826,8 +1829,11 @@ void FunctionBatch::build() {
     std::memcpy(&table, out, sizeof table);
     return table;
   }();
+#endif
   for (Instr& o : ops_) {
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
     o.l = labels[o.code];
+#endif
     const std::uint8_t base = o.code >= kCodeCount ? o.code - kCodeCount : o.code;
     if (is_table1(base) || (base > 0 && is_table1(base - 1))) o.t = t1data_.data() + o.e;
   }
@@ -1887,54 +1893,67 @@ namespace {
 // that a batch never built, whose one operation is the end, needs no address); code
 // kEnd + kCodeCount, never built, writes the address of the label table (indexed by code) to
 // the first 8 bytes of sums instead (build() asks for it once).
+// Without threaded dispatch (kernels/dispatch.hpp) every jump goes through one switch on the
+// code instead, to the same labels. The labels by code:
+#define AVSIM_BATCH_LABELS(X) X(0, end) X(1, load_reg) X(2, load_prop) X(3, load_abs) \
+  X(4, load_neg) X(5, load_const) X(6, load_table) X(7, load_table1) X(8, load_table1_r) \
+  X(9, mul_prop) X(10, mul_abs) X(11, mul_neg) X(12, mul_const) X(13, mul_table) \
+  X(14, mul_table1) X(15, mul_table1_r) X(16, save) X(17, neg) X(18, out) X(19, sum) \
+  X(20, out_sum) X(21, general) X(22, reg_prop) X(23, reg_abs) X(24, mul_prop_const) \
+  X(25, mul_prop_save) X(26, reg_prop_save) X(27, prop_prop_save) X(28, const_out_sum) \
+  X(29, mul_prop_const_out_sum) X(30, mul_abs_const_out_sum) X(31, reg_prop_const_out_sum) \
+  X(32, reg_abs_const_out_sum) X(33, reg_const_out_sum) X(34, mul_table1_out_sum) \
+  X(35, mul_table1_out_sum_r) X(36, reg_table1_out_sum) X(37, reg_table1_out_sum_r) \
+  X(38, reg_prop_save_prop_const_out_sum) X(39, mul_prop_save_const_out_sum) \
+  X(40, reg_prop_save_const_out_sum) X(41, reg_prop_save_prop_save_const_out_sum) \
+  X(42, prop_prop_save_table1_out_sum) X(43, prop_prop_save_table1_out_sum_r) \
+  X(44, reg_prop_save_table1_out_sum) X(45, reg_prop_save_table1_out_sum_r) \
+  X(46, reg_prop_const_out_sum2) X(47, reg_abs_const_out_sum2) X(48, reg_const_out_sum2) \
+  X(49, reg_prop_save_const_out_sum2) X(50, label_request) X(51, unfinished) X(52, end) \
+  X(53, end) X(54, end) X(55, end) X(56, end) X(57, end) X(58, end) X(59, end) X(60, end) \
+  X(61, end) X(62, end) X(63, end) X(64, end) X(65, end) X(66, end) X(67, end) X(68, end) \
+  X(69, sum_sw) X(70, out_sum_sw) X(71, end) X(72, end) X(73, end) X(74, end) X(75, end) \
+  X(76, end) X(77, end) X(78, const_out_sum_sw) X(79, mul_prop_const_out_sum_sw) \
+  X(80, mul_abs_const_out_sum_sw) X(81, reg_prop_const_out_sum_sw) \
+  X(82, reg_abs_const_out_sum_sw) X(83, reg_const_out_sum_sw) X(84, mul_table1_out_sum_sw) \
+  X(85, mul_table1_out_sum_r_sw) X(86, reg_table1_out_sum_sw) X(87, reg_table1_out_sum_r_sw) \
+  X(88, reg_prop_save_prop_const_out_sum_sw) X(89, mul_prop_save_const_out_sum_sw) \
+  X(90, reg_prop_save_const_out_sum_sw) X(91, reg_prop_save_prop_save_const_out_sum_sw) \
+  X(92, prop_prop_save_table1_out_sum_sw) X(93, prop_prop_save_table1_out_sum_r_sw) \
+  X(94, reg_prop_save_table1_out_sum_sw) X(95, reg_prop_save_table1_out_sum_r_sw) \
+  X(96, reg_prop_const_out_sum2_sw) X(97, reg_abs_const_out_sum2_sw) \
+  X(98, reg_const_out_sum2_sw) X(99, reg_prop_save_const_out_sum2_sw)
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpedantic"
+#endif
 void FunctionBatch::evaluate(double* values, Rng* rng, double* sums) const {
-  // kLabels[code]; the second half: the sum operations that switch slots (see build()); the
-  // other entries of that half are never emitted.
-  static const void* const kLabels[] = {
-      &&end, &&load_reg, &&load_prop, &&load_abs, &&load_neg, &&load_const, &&load_table,
-      &&load_table1, &&load_table1_r, &&mul_prop, &&mul_abs, &&mul_neg, &&mul_const,
-      &&mul_table, &&mul_table1, &&mul_table1_r, &&save, &&neg, &&out, &&sum, &&out_sum,
-      &&general, &&reg_prop, &&reg_abs, &&mul_prop_const, &&mul_prop_save, &&reg_prop_save,
-      &&prop_prop_save, &&const_out_sum, &&mul_prop_const_out_sum, &&mul_abs_const_out_sum,
-      &&reg_prop_const_out_sum, &&reg_abs_const_out_sum, &&reg_const_out_sum,
-      &&mul_table1_out_sum, &&mul_table1_out_sum_r, &&reg_table1_out_sum,
-      &&reg_table1_out_sum_r, &&reg_prop_save_prop_const_out_sum,
-      &&mul_prop_save_const_out_sum, &&reg_prop_save_const_out_sum,
-      &&reg_prop_save_prop_save_const_out_sum, &&prop_prop_save_table1_out_sum,
-      &&prop_prop_save_table1_out_sum_r, &&reg_prop_save_table1_out_sum,
-      &&reg_prop_save_table1_out_sum_r, &&reg_prop_const_out_sum2, &&reg_abs_const_out_sum2,
-      &&reg_const_out_sum2, &&reg_prop_save_const_out_sum2,
-      // + kCodeCount
-      &&label_request, &&unfinished, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end,
-      &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&sum_sw, &&out_sum_sw,
-      &&end, &&end, &&end, &&end, &&end, &&end, &&end, &&const_out_sum_sw,
-      &&mul_prop_const_out_sum_sw,
-      &&mul_abs_const_out_sum_sw, &&reg_prop_const_out_sum_sw, &&reg_abs_const_out_sum_sw,
-      &&reg_const_out_sum_sw, &&mul_table1_out_sum_sw, &&mul_table1_out_sum_r_sw,
-      &&reg_table1_out_sum_sw, &&reg_table1_out_sum_r_sw,
-      &&reg_prop_save_prop_const_out_sum_sw, &&mul_prop_save_const_out_sum_sw,
-      &&reg_prop_save_const_out_sum_sw, &&reg_prop_save_prop_save_const_out_sum_sw,
-      &&prop_prop_save_table1_out_sum_sw, &&prop_prop_save_table1_out_sum_r_sw,
-      &&reg_prop_save_table1_out_sum_sw, &&reg_prop_save_table1_out_sum_r_sw,
-      &&reg_prop_const_out_sum2_sw, &&reg_abs_const_out_sum2_sw, &&reg_const_out_sum2_sw,
-      &&reg_prop_save_const_out_sum2_sw};
+  // kLabels[code]; the second half (from kCodeCount): the sum operations that switch slots (see
+  // build()); the other entries of that half are never emitted.
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
+  static const void* const kLabels[] = {AVSIM_BATCH_LABELS(AVSIM_FDM_LABEL_ADDRESS)};
   static_assert(sizeof kLabels / sizeof kLabels[0] == 2 * kCodeCount, "two labels per code");
+  static_assert(sizeof(const void*) <= sizeof(double), "the label request");
+#endif
   static_assert(kSum == 19 && kOutSum == 20 && kConstOutSum == 28 && kLoadTable1 == 7 &&
                     kMulTable1 == 14 && kMulTable1OutSum == 34 &&
                     kPropPropSaveTable1OutSum == 42 && kCodeCount == 50,
                 "the table above");
-  static_assert(sizeof(const void*) <= sizeof(double), "the label request");
   double reg[kMaxRegisters];
   std::int64_t bi[kMaxBrackets];
   double bf[kMaxBrackets];
   double x = 0.0;
   double acc = first_slot_ >= 0 ? sums[first_slot_] : 0.0;  // the current slot's total
   const Instr* o = ops_.data();
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
 #define AVSIM_NEXT  \
   ++o;              \
   goto* o->l;
+#else
+#define AVSIM_NEXT  \
+  ++o;              \
+  goto dispatch;
+#endif
 // An operation ending in "values[o] = x; sums[s] += x", in its two forms: the second stores
 // the running total to sums[p], starts from sums[s] and continues as the first.
 #define AVSIM_OUT_SUM(name, before, ...) \
@@ -1964,12 +1983,22 @@ void FunctionBatch::evaluate(double* values, Rng* rng, double* sums) const {
   values[o->e] = x;                         \
   acc += x;                                 \
   AVSIM_NEXT
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
   goto* kLabels[o->code];  // the first by its code: see build()
+#else
+dispatch:
+  switch (o->code) {
+    AVSIM_BATCH_LABELS(AVSIM_FDM_LABEL_CASE)
+    default: goto end;  // (never: build() emits only the codes above)
+  }
+#endif
 unfinished:
   refuse_unfinished(items_.size());
 label_request: {
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
   const void* const* table = kLabels;
   std::memcpy(sums, &table, sizeof table);
+#endif
   return;
 }
 load_reg: x = reg[o->r]; AVSIM_NEXT
@@ -2067,7 +2096,10 @@ reg_prop_save_const_out_sum2:
 end:
   if (last_slot_ >= 0) sums[last_slot_] = acc;
 }
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
 #pragma GCC diagnostic pop
+#endif
+#undef AVSIM_BATCH_LABELS
 
 const std::vector<PropertyIndex>& Function::inputs() const {
   static const std::vector<PropertyIndex> kNone;

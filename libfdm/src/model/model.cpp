@@ -7,6 +7,7 @@
 
 #include "fdm/error.hpp"
 #include "fdm/units.hpp"
+#include "kernels/kernels.hpp"
 #include "model/fast_atan2.hpp"
 #include "model/model_impl.hpp"
 #include "propulsion/propulsion.hpp"
@@ -181,9 +182,9 @@ V multistep(const V& x, Integrator method, const V& d0, const V* d1, const V* d2
 struct Rates {
   double p, q, r;
 };
-// (w, x) and (y, z) in pairs (GCC's and Clang's vector extension: SSE2 registers), so that an
-// element-wise update takes one instruction for two elements.
-typedef double Pair __attribute__((vector_size(16)));
+// (w, x) and (y, z) in pairs (kernels::Pair: SSE2 registers where the build has them), so that
+// an element-wise update takes one instruction for two elements.
+using kernels::Pair;
 struct Quat {
   Pair wx, yz;
 };
@@ -197,7 +198,7 @@ struct InverseInertia {
 };
 [[gnu::always_inline]] inline Rates rates_of(const InverseInertia& K, const Rates& H) {
   const Pair pq = K.c0 * H.p + K.c1 * H.q + K.c2 * H.r;
-  return Rates{pq[0], pq[1], K.kxz * H.p + K.kyz * H.q + K.kzz * H.r};
+  return Rates{kernels::low(pq), kernels::high(pq), K.kxz * H.p + K.kyz * H.q + K.kzz * H.r};
 }
 [[gnu::always_inline]] inline Rates momentum_rate(const Rates& w, const Rates& H, double mx, double my, double mz) {
   return Rates{mx - (w.q * H.r - w.r * H.q), my - (w.r * H.p - w.p * H.r), mz - (w.p * H.q - w.q * H.p)};
@@ -209,7 +210,8 @@ struct InverseInertia {
 // Twice the quaternion rate: q (x) (0, w), i.e.
 // (w', x') = p (-x, w) + q (-y, -z) + r (-z, y), (y', z') = p (z, -y) + q (w, x) + r (-x, w).
 [[gnu::always_inline]] inline Quat quaternion_rate2(const Quat& s, const Rates& w) {
-  const Pair u{-s.wx[1], s.wx[0]}, t{-s.yz[1], s.yz[0]};  // (-x, w), (-z, y)
+  const Pair u = kernels::make(-kernels::high(s.wx), kernels::low(s.wx));
+  const Pair t = kernels::make(-kernels::high(s.yz), kernels::low(s.yz));  // (-x, w), (-z, y)
   return Quat{w.p * u - w.q * s.yz + w.r * t, w.q * s.wx + w.r * u - w.p * t};
 }
 [[gnu::always_inline]] inline Quat quat_plus(const Quat& a, double h, const Quat& d) {
@@ -223,9 +225,9 @@ struct InverseInertia {
   const Eigen::Vector3d& v = x.v_eci_m_s;
   const Eigen::Vector3d& w = x.omega_body_rad_s;
   const Eigen::Quaterniond& q = x.q_eci_from_body;
-  const Pair z = ((Pair{r.x(), r.y()} * 0.0 + Pair{r.z(), v.x()} * 0.0) + (Pair{v.y(), v.z()} * 0.0 + Pair{q.x(), q.y()} * 0.0)) +
-                 ((Pair{q.z(), q.w()} * 0.0 + Pair{w.x(), w.y()} * 0.0) + Pair{w.z(), 0.0} * 0.0);
-  return z[0] + z[1] == 0.0;
+  const Pair z = ((kernels::make(r.x(), r.y()) * 0.0 + kernels::make(r.z(), v.x()) * 0.0) + (kernels::make(v.y(), v.z()) * 0.0 + kernels::make(q.x(), q.y()) * 0.0)) +
+                 ((kernels::make(q.z(), q.w()) * 0.0 + kernels::make(w.x(), w.y()) * 0.0) + kernels::make(w.z(), 0.0) * 0.0);
+  return kernels::low(z) + kernels::high(z) == 0.0;
 }
 
 // One step of the rigid body under loads extrapolated linearly over the step: the classical RK4
@@ -303,7 +305,7 @@ bool integrate_rk4(ModelImpl& m, double dt) {
   const Rates w1{w0.x(), w0.y(), w0.z()};
   const Rates H1{J[kXX] * w1.p + J[kXY] * w1.q + J[kXZ] * w1.r, J[kXY] * w1.p + J[kYY] * w1.q + J[kYZ] * w1.r,
                  J[kXZ] * w1.p + J[kYZ] * w1.q + J[kZZ] * w1.r};
-  const InverseInertia Kp{Pair{K[kXX], K[kXY]}, Pair{K[kXY], K[kYY]}, Pair{K[kXZ], K[kYZ]}, K[kXZ], K[kYZ], K[kZZ]};
+  const InverseInertia Kp{kernels::make(K[kXX], K[kXY]), kernels::make(K[kXY], K[kYY]), kernels::make(K[kXZ], K[kYZ]), K[kXZ], K[kYZ], K[kZZ]};
   const double mhx = M0.x() + 0.5 * dM.x(), mhy = M0.y() + 0.5 * dM.y(), mhz = M0.z() + 0.5 * dM.z();
   const double h = 0.5 * dt;
   const Rates k1 = momentum_rate(w1, H1, M0.x(), M0.y(), M0.z());
@@ -320,7 +322,7 @@ bool integrate_rk4(ModelImpl& m, double dt) {
                  H1.r + dt6 * (k1.r + 2.0 * (k2.r + k3s.r) + k4.r)};
   const Rates w5 = rates_of(Kp, H5);
   x.omega_body_rad_s = Eigen::Vector3d(w5.p, w5.q, w5.r);
-  const Quat a1{Pair{q0.w(), q0.x()}, Pair{q0.y(), q0.z()}};
+  const Quat a1{kernels::make(q0.w(), q0.x()), kernels::make(q0.y(), q0.z())};
   const Quat d1 = quaternion_rate2(a1, w1);
   Quat sum = d1;
   Quat d = quaternion_rate2(quat_plus(a1, 0.5 * h, d1), w2);
@@ -332,15 +334,15 @@ bool integrate_rk4(ModelImpl& m, double dt) {
   const Quat s1 = quat_plus(a1, dt * (1.0 / 12.0), sum);
   // the quaternion normalised
   const Pair n2 = s1.wx * s1.wx + s1.yz * s1.yz;
-  const double qn2 = n2[0] + n2[1];
+  const double qn2 = kernels::low(n2) + kernels::high(n2);
   const double qk = qn2 > 0.0 ? 1.0 / std::sqrt(qn2) : 1.0;
   const Pair wx = s1.wx * qk, yz = s1.yz * qk;
-  x.q_eci_from_body = Eigen::Quaterniond(wx[0], wx[1], yz[0], yz[1]);
+  x.q_eci_from_body = Eigen::Quaterniond(kernels::low(wx), kernels::high(wx), kernels::low(yz), kernels::high(yz));
 
   RigidDerivative& last = m.last_derivative;  // at the step's start
   last.r_dot = v0;
   last.v_dot = a0;
-  last.q_dot = Eigen::Vector4d(0.5 * d1.wx[0], 0.5 * d1.wx[1], 0.5 * d1.yz[0], 0.5 * d1.yz[1]);
+  last.q_dot = Eigen::Vector4d(0.5 * kernels::low(d1.wx), 0.5 * kernels::high(d1.wx), 0.5 * kernels::low(d1.yz), 0.5 * kernels::high(d1.yz));
   const Rates w_dot = rates_of(Kp, k1);
   last.omega_dot = Eigen::Vector3d(w_dot.p, w_dot.q, w_dot.r);
   return state_finite(x);

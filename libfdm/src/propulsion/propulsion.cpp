@@ -10,12 +10,9 @@
 #include <cstring>
 #include <system_error>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "fdm/error.hpp"
 #include "fdm/units.hpp"
+#include "kernels/kernels.hpp"
 #include "propulsion/propulsion_impl.hpp"
 #include "propulsion/turbine.hpp"
 #include "propulsion/turboprop.hpp"
@@ -156,39 +153,30 @@ struct Balance {
 }
 
 // Whether any of the seven inputs the lagged Jacobian watches has moved from where it was computed
-// (see kJacobianRefreshSteps): moved(x, ref, rel, abs) of each, as one test. With SSE2 the seven
-// tests run in pairs (an eighth lane that never moves pads the last pair): the same subtraction,
-// absolute value, multiplication, addition and comparison per lane as the scalar test, so the
-// same answer for every input, NaN included (a NaN fails <= in either form).
+// (see kJacobianRefreshSteps): moved(x, ref, rel, abs) of each, as one test. The seven tests
+// run in pairs (kernels::Pair; an eighth lane that never moves pads the last pair): the same
+// subtraction, absolute value, multiplication, addition and comparison per lane as moved(), so
+// the same answer for every input, NaN included (a NaN fails <= in either form).
 [[gnu::always_inline]] inline bool jacobian_inputs_moved(const double* v, const EngineProps& p,
                                                          double rpm, double j, double rho,
                                                          double map_pa, double phi,
                                                          double throttle, double pitch) {
+  namespace k = kernels;
   constexpr double rel = kJacobianRelative;
-#if defined(__SSE2__)
-  const __m128d sign = _mm_set1_pd(-0.0);
-  const auto pair_ok = [sign](double x0, double x1, double r0, double r1, double rel0,
-                              double rel1, double abs0, double abs1) {
-    const __m128d ref = _mm_set_pd(r1, r0);
-    const __m128d diff = _mm_andnot_pd(sign, _mm_sub_pd(_mm_set_pd(x1, x0), ref));
-    const __m128d tol = _mm_add_pd(_mm_mul_pd(_mm_set_pd(rel1, rel0), _mm_andnot_pd(sign, ref)),
-                                   _mm_set_pd(abs1, abs0));
-    return _mm_cmple_pd(diff, tol);
+  const auto pair_ok = [](double x0, double x1, double r0, double r1, double rel0, double rel1,
+                          double abs0, double abs1) {
+    const k::Pair ref = k::make(r0, r1);
+    return k::less_equal(k::abs(k::make(x0, x1) - ref),
+                         k::make(rel0, rel1) * k::abs(ref) + k::make(abs0, abs1));
   };
   // (paired in EngineProps order, k_throttle ... k_rpm, so that each pair of references is
   // one load in an engine's block)
-  const __m128d ok =
-      _mm_and_pd(_mm_and_pd(pair_ok(throttle, phi, v[p.k_throttle], v[p.k_phi], rel, rel, 0.005, 0.0),
-                            pair_ok(map_pa, pitch, v[p.k_map], v[p.k_pitch], rel, 0.0, 0.0, 0.25)),
-                 _mm_and_pd(pair_ok(j, rho, v[p.k_j], v[p.k_rho], rel, rel, 0.002, 0.0),
-                            pair_ok(rpm, 0.0, v[p.k_rpm], 0.0, rel, 0.0, 1.0, 1.0)));
-  return _mm_movemask_pd(ok) != 3;
-#else
-  return moved(rpm, v[p.k_rpm], rel, 1.0) || moved(j, v[p.k_j], rel, 0.002) ||
-         moved(rho, v[p.k_rho], rel, 0.0) || moved(map_pa, v[p.k_map], rel, 0.0) ||
-         moved(phi, v[p.k_phi], rel, 0.0) || moved(throttle, v[p.k_throttle], rel, 0.005) ||
-         moved(pitch, v[p.k_pitch], 0.0, 0.25);
-#endif
+  const k::PairMask ok =
+      (pair_ok(throttle, phi, v[p.k_throttle], v[p.k_phi], rel, rel, 0.005, 0.0) &
+       pair_ok(map_pa, pitch, v[p.k_map], v[p.k_pitch], rel, 0.0, 0.0, 0.25)) &
+      (pair_ok(j, rho, v[p.k_j], v[p.k_rho], rel, rel, 0.002, 0.0) &
+       pair_ok(rpm, 0.0, v[p.k_rpm], 0.0, rel, 0.0, 1.0, 1.0));
+  return !k::all(ok);
 }
 
 // The discrete part of the engine state as one number (magnetos, running, cranking, boost

@@ -4,12 +4,11 @@
 #include <atomic>
 #include <cmath>
 #include <utility>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "fdm/error.hpp"
 #include "fdm/units.hpp"
+#include "kernels/dispatch.hpp"
+#include "kernels/kernels.hpp"
 #include "math/templates.hpp"
 #include "load_settings.hpp"
 #include "systems/components.hpp"
@@ -45,15 +44,18 @@ constexpr const char* kCommands[] = {
 
 // Systems::run() hands out the code addresses of its row loop here when called without values
 // (plan_program() sets FlatOp::code from them; the same table every time).
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
 std::atomic<const void* const*> g_row_labels{nullptr};
 std::atomic<const void* const*> g_row_tails{nullptr};  // [clip * 3 + rad_pair]
+#endif
 
-#if defined(__SSE2__)
+namespace k = kernels;
+
 // The usual case of Systems::sync_surfaces(): when no -rad or -deg of a set of paired surfaces
 // has changed since the last sync, its loop only stores mag- = |rad| for each surface. Both
 // functions here store those and return whether every surface is unchanged; false: the loop
 // runs (and stores every mag- again, from the values it settles on; the stores here touch no
-// -rad, -deg or remembered value, so they change nothing the loop reads). _mm_cmpeq_pd is IEEE
+// -rad, -deg or remembered value, so they change nothing the loop reads). kernels::equal is IEEE
 // ==, as the scalar test (false for NaN, true for -0 == +0).
 //
 // all_unchanged() returns at the first changed surface: for the set the channels write, changed
@@ -62,13 +64,13 @@ template <class SyncSet>
 [[gnu::always_inline]] inline bool all_unchanged(const SyncSet& set, double* v) {
   const PropertyIndex* p = set.with_mag.data();
   for (const PropertyIndex* const e = p + set.with_mag.size(); p != e; p += 3) {
-    const __m128d now = _mm_loadu_pd(v + p[0]);  // -rad, -deg
-    if (_mm_movemask_pd(_mm_cmpeq_pd(now, _mm_loadu_pd(v + p[1]))) != 3) return false;
-    v[p[2]] = std::fabs(_mm_cvtsd_f64(now));
+    const k::Pair now = k::load(v + p[0]);  // -rad, -deg
+    if (!k::all(k::equal(now, k::load(v + p[1])))) return false;
+    v[p[2]] = std::fabs(k::low(now));
   }
   p = set.without_mag.data();
   for (const PropertyIndex* const e = p + set.without_mag.size(); p != e; p += 2) {
-    if (_mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(v + p[0]), _mm_loadu_pd(v + p[1]))) != 3) return false;
+    if (!k::all(k::equal(k::load(v + p[0]), k::load(v + p[1])))) return false;
   }
   return true;
 }
@@ -79,20 +81,19 @@ template <class SyncSet>
 // surfaces ANDed and tested once (no branch per surface).
 template <std::size_t kMag, std::size_t kPlain, class SyncSet>
 [[gnu::always_inline]] inline bool all_unchanged_fixed(const SyncSet& set, double* v) {
-  __m128d same = _mm_castsi128_pd(_mm_set1_epi32(-1));
+  k::PairMask same = k::all_true();
   const PropertyIndex* p = set.with_mag.data();
   for (std::size_t i = 0; i < kMag; ++i, p += 3) {
-    const __m128d now = _mm_loadu_pd(v + p[0]);  // -rad, -deg
-    same = _mm_and_pd(same, _mm_cmpeq_pd(now, _mm_loadu_pd(v + p[1])));
-    v[p[2]] = std::fabs(_mm_cvtsd_f64(now));
+    const k::Pair now = k::load(v + p[0]);  // -rad, -deg
+    same = same & k::equal(now, k::load(v + p[1]));
+    v[p[2]] = std::fabs(k::low(now));
   }
   p = set.without_mag.data();
   for (std::size_t i = 0; i < kPlain; ++i, p += 2) {
-    same = _mm_and_pd(same, _mm_cmpeq_pd(_mm_loadu_pd(v + p[0]), _mm_loadu_pd(v + p[1])));
+    same = same & k::equal(k::load(v + p[0]), k::load(v + p[1]));
   }
-  return _mm_movemask_pd(same) == 3;
+  return k::all(same);
 }
-#endif
 
 // The standard surfaces as publish_standard() lays them out in a catalog that holds none of
 // their names yet: per surface -rad, -deg, -norm, mag- (if any), then its two hidden slots
@@ -114,22 +115,20 @@ constexpr PropertyIndex layout_last(std::size_t i) {
   return kLayout.rad[i] + (kSurfaceSpecs[i].has_mag ? 4 : 3);
 }
 
-#if defined(__SSE2__)
 // all_unchanged_fixed() for the standard surfaces in the standard layout from `b` (the first
 // -rad): every offset a constant, no index list read.
 template <std::size_t kI>
-[[gnu::always_inline]] inline void layout_one(double* b, __m128d& same) {
-  const __m128d now = _mm_loadu_pd(b + kLayout.rad[kI]);  // -rad, -deg
-  same = _mm_and_pd(same, _mm_cmpeq_pd(now, _mm_loadu_pd(b + layout_last(kI))));
-  if constexpr (kSurfaceSpecs[kI].has_mag) b[layout_mag(kI)] = std::fabs(_mm_cvtsd_f64(now));
+[[gnu::always_inline]] inline void layout_one(double* b, k::PairMask& same) {
+  const k::Pair now = k::load(b + kLayout.rad[kI]);  // -rad, -deg
+  same = same & k::equal(now, k::load(b + layout_last(kI)));
+  if constexpr (kSurfaceSpecs[kI].has_mag) b[layout_mag(kI)] = std::fabs(k::low(now));
 }
 template <std::size_t... kI>
 [[gnu::always_inline]] inline bool layout_unchanged(double* b, std::index_sequence<kI...>) {
-  __m128d same = _mm_castsi128_pd(_mm_set1_epi32(-1));
+  k::PairMask same = k::all_true();
   (layout_one<kI>(b, same), ...);
-  return _mm_movemask_pd(same) == 3;
+  return k::all(same);
 }
-#endif
 
 constexpr std::size_t kMagSurfaces = [] {
   std::size_t n = 0;
@@ -294,6 +293,7 @@ void Systems::plan_program() {
   StepContext none;
   none.values = nullptr;
   run(none);
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
   const void* const* labels = g_row_labels.load(std::memory_order_relaxed);
   const void* const* tails = g_row_tails.load(std::memory_order_relaxed);
   for (std::vector<FlatOp>* row : {&program_, &timed_}) {
@@ -302,6 +302,7 @@ void Systems::plan_program() {
       op.tail = tails[(op.clip ? 3 : 0) + op.rad_pair];
     }
   }
+#endif
 }
 
 std::vector<bool> Systems::plan_owned_surfaces(const std::vector<PropertyIndex>& written) {
@@ -498,16 +499,11 @@ void Systems::sync_surfaces(const SyncSet& set, double* v) const {
   const std::vector<Surface>& surfaces = set.surfaces;
   for (const Surface& s : surfaces) {
     bool same;
-#if defined(__SSE2__)
     if (s.paired) {
       // -rad, -deg and their remembered values side by side: both == tests at once
-      // (_mm_cmpeq_pd is IEEE ==, as the scalar test: false for NaN, true for -0 == +0).
-      const __m128d now = _mm_loadu_pd(v + s.rad);
-      const __m128d last = _mm_loadu_pd(v + s.last_rad);
-      same = _mm_movemask_pd(_mm_cmpeq_pd(now, last)) == 3;
-    } else
-#endif
-    {
+      // (kernels::equal is IEEE ==, as the scalar test: false for NaN, true for -0 == +0).
+      same = k::all(k::equal(k::load(v + s.rad), k::load(v + s.last_rad)));
+    } else {
       same = v[s.rad] == v[s.last_rad] && v[s.deg] == v[s.last_deg];
     }
     double r = v[s.rad];
@@ -528,32 +524,40 @@ void Systems::sync_surfaces(const SyncSet& set, double* v) const {
   }
 }
 
+// run()'s row loop: the code of each FlatOp::Kind (in order), and the tails by clip * 3 + rad_pair.
+#define FDM_ROW_LABELS(X)                                                                   \
+  X(0, op_call) X(1, op_summer1) X(2, op_summer2) X(3, op_summer3) X(4, op_summer4)         \
+  X(5, op_pure_gain) X(6, op_scale_zero) X(7, op_scale_lin) X(8, op_switch) X(9, op_channel) \
+  X(10, op_channel_every) X(11, op_every_group) X(12, op_jump) X(13, op_switch_eq)          \
+  X(14, op_switch_ne) X(15, op_switch_gt) X(16, op_switch_ge) X(17, op_switch_lt)           \
+  X(18, op_switch_le) X(19, op_end)
+#define FDM_ROW_TAILS(X) \
+  X(0, tail_plain) X(1, tail_rad) X(2, tail_owned) X(3, tail_clip) X(4, tail_clip_rad) X(5, tail_clip_owned)
+
 void Systems::run(StepContext& ctx) const {
   // The row loop below: each op holds the address of its kind's code here (FlatOp::code, set
   // at load from this table: kLabels[kind]), so an op's dispatch is one indirect jump. The
   // arithmetic of each FlatOp kind is that of the component's run() (components_basic.cpp)
   // and of Component::finish() and write(), step for step; a channel header does what the
   // channel loop of JSBSim's FGFCS does (execute= test, frame count, the channel step).
+  // Without threaded dispatch (kernels/dispatch.hpp) the jumps go through one switch on the
+  // kind (and one on the tail) to the same labels.
+  static_assert(static_cast<int>(FlatOp::Kind::End) == 19, "one label per FlatOp::Kind, in order");
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpedantic"  // (labels as values: GCC and Clang)
-  static const void* const kLabels[] = {
-      &&op_call,          &&op_summer1,     &&op_summer2,  &&op_summer3,   &&op_summer4,
-      &&op_pure_gain,     &&op_scale_zero,  &&op_scale_lin, &&op_switch,   &&op_channel,
-      &&op_channel_every, &&op_every_group, &&op_jump,     &&op_switch_eq, &&op_switch_ne,
-      &&op_switch_gt,     &&op_switch_ge,   &&op_switch_lt, &&op_switch_le, &&op_end,
-  };
-  static_assert(std::size(kLabels) == static_cast<std::size_t>(FlatOp::Kind::End) + 1,
-                "one label per FlatOp::Kind, in order");
+  static const void* const kLabels[] = {FDM_ROW_LABELS(AVSIM_FDM_LABEL_ADDRESS)};
   // [clip][rad_pair]: the tail a value op jumps to (FlatOp::tail).
-  static const void* const kTails[2][3] = {{&&tail_plain, &&tail_rad, &&tail_owned},
-                                           {&&tail_clip, &&tail_clip_rad, &&tail_clip_owned}};
+  static const void* const kTails[] = {FDM_ROW_TAILS(AVSIM_FDM_LABEL_ADDRESS)};
+#endif
   double* v = ctx.values;
   if (!v) {
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
     g_row_labels.store(kLabels, std::memory_order_relaxed);
-    g_row_tails.store(&kTails[0][0], std::memory_order_relaxed);
+    g_row_tails.store(kTails, std::memory_order_relaxed);
+#endif
     return;
   }
-#if defined(__SSE2__)
   if (standard_layout_) {
     if (!layout_unchanged(v + layout_base_, std::make_index_sequence<std::size(kSurfaceSpecs)>{})) {
       sync_surfaces(all_sync_, v);
@@ -561,9 +565,6 @@ void Systems::run(StepContext& ctx) const {
   } else if (!all_sync_.standard || !all_unchanged_fixed<kMagSurfaces, kPlainSurfaces>(all_sync_, v)) {
     sync_surfaces(all_sync_, v);
   }
-#else
-  sync_surfaces(all_sync_, v);
-#endif
   for (const Function& f : pre_functions_) v[f.output()] = f.evaluate(v, ctx.rng);
   // Four pairs per engine (throttle, mixture, advance, feather), copied in order.
   for (const EnginePair *p = engine_pairs_.data(), *const e = p + engine_pairs_.size(); p != e; p += 4) {
@@ -587,27 +588,35 @@ void Systems::run(StepContext& ctx) const {
     const PropertyIndex channel_dt = channel_dt_;
     const FlatOp* op = timed && !trimming ? timed_.data() : program_.data();
     double x = 0.0;  // (each value op sets it before its tail)
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
 #define FDM_NEXT_OP goto* op->code
+#define FDM_TAIL goto* op->tail
     FDM_NEXT_OP;
+#else
+#define FDM_NEXT_OP goto dispatch_op
+#define FDM_TAIL goto dispatch_tail
+  dispatch_op:
+    switch (static_cast<int>(op->kind)) {
+      FDM_ROW_LABELS(AVSIM_FDM_LABEL_CASE)
+      default: goto op_end;  // (never: every kind is listed)
+    }
+  dispatch_tail:
+    switch ((op->clip ? 3 : 0) + op->rad_pair) {
+      FDM_ROW_TAILS(AVSIM_FDM_LABEL_CASE)
+      default: goto tail_plain;  // (never: rad_pair is 0, 1 or 2)
+    }
+#endif
     // (The usual kinds and the tails first, the rarer ones after: GCC keeps this order, and the
     // code a step runs stays on fewer cache lines.)
     op_every_group: {
       // Each channel's header would find its counter 1 (>= 1: 0, then + 1), leave it 1 and run
       // the channel with dt; no op of the group writes a counter or channel-dt (Systems checks at
       // load), so one store of each serves all. (in[counters..] repeat in[0]: always four tests,
-      // two SSE2 compares.)
-      bool every;
-#if defined(__SSE2__)
-      {
-        const __m128d one = _mm_set1_pd(1.0);
-        const __m128d c01 = _mm_loadh_pd(_mm_load_sd(v + op->in[0]), v + op->in[1]);
-        const __m128d c23 = _mm_loadh_pd(_mm_load_sd(v + op->in[2]), v + op->in[3]);
-        every = _mm_movemask_pd(_mm_and_pd(_mm_cmpeq_pd(c01, one), _mm_cmpeq_pd(c23, one))) == 3;
-      }
-#else
-      every = v[op->in[0]] == 1.0 && v[op->in[1]] == 1.0 && v[op->in[2]] == 1.0 && v[op->in[3]] == 1.0;
-#endif
-      if (__builtin_expect(!every, 0)) {
+      // two pair compares.)
+      const k::Pair one = k::splat(1.0);
+      const bool every = k::all(k::equal(k::gather(v + op->in[0], v + op->in[1]), one) &
+                                k::equal(k::gather(v + op->in[2], v + op->in[3]), one));
+      if (!every) [[unlikely]] {
         op += op->jump;
         FDM_NEXT_OP;
       }
@@ -620,31 +629,31 @@ void Systems::run(StepContext& ctx) const {
       x = op->k;
       x += v[op->in[0]];
       x += v[op->in[1]];
-      goto* op->tail;
+      FDM_TAIL;
     op_summer1:
       x = op->k;
       x += v[op->in[0]];
-      goto* op->tail;
+      FDM_TAIL;
     op_pure_gain:
       x = op->k * v[op->in[0]];
-      goto* op->tail;
+      FDM_TAIL;
     op_scale_zero: {
       const double in = v[op->in[0]];
       if (in == 0.0) x = 0.0;
       else if (in > 0.0) x = in / op->a * op->b;
       else x = in / op->c * op->d;
       x *= op->k;
-      goto* op->tail;
+      FDM_TAIL;
     }
     op_scale_lin:
       x = op->a + (v[op->in[0]] - op->b) / op->c * op->d;
       x *= op->k;
-      goto* op->tail;
+      FDM_TAIL;
       // The tails (FlatOp::tail, chosen at load from clip and rad_pair): Component::finish()'s
       // clip (one range test for the usual value inside the bounds, then its comparisons; NaN
       // fails the range test and stays), then write(): the plain targets, the -rad companions.
 #define FDM_CLIP                                                     \
-  if (__builtin_expect(!(x > op->lo && x < op->hi), 0)) {            \
+  if (!(x > op->lo && x < op->hi)) [[unlikely]] {                   \
     if (x <= op->lo) x = op->lo;                                     \
     else if (x >= op->hi) x = op->hi;                                \
   }
@@ -676,24 +685,13 @@ void Systems::run(StepContext& ctx) const {
       const double d = x * units::kRadToDeg;
       v[op->mag] = std::fabs(x);
       double* const last = v + op->last;
-#if defined(__SSE2__)
-      const __m128d now = _mm_set_pd(d, x);
-      _mm_storeu_pd(v + op->rad, now);
-      const int same = _mm_movemask_pd(_mm_cmpeq_pd(now, _mm_loadu_pd(last)));
-      if (__builtin_expect(same != 3, 0)) {
-        if (!(same & 1)) _mm_storeu_pd(last, now);
+      const k::Pair now = k::make(x, d);
+      k::store(v + op->rad, now);
+      const k::PairMask same = k::equal(now, k::load(last));
+      if (!k::all(same)) [[unlikely]] {
+        if (!k::low(same)) k::store(last, now);
         else resync = true;
       }
-#else
-      v[op->rad] = x;
-      v[op->rad + 1] = d;
-      if (!(x == last[0])) {
-        last[0] = x;
-        last[1] = d;
-      } else if (!(d == last[1])) {
-        resync = true;
-      }
-#endif
       ++op;
       FDM_NEXT_OP;
     }
@@ -701,35 +699,35 @@ void Systems::run(StepContext& ctx) const {
       // (Condition::holds() of each comparison; the reads have no side effects)
     op_switch_eq:
       x = v[op->in[0]] == op->k ? op->value.read(v) : op->fallback.read(v);
-      goto* op->tail;
+      FDM_TAIL;
     op_switch_ne:
       x = v[op->in[0]] != op->k ? op->value.read(v) : op->fallback.read(v);
-      goto* op->tail;
+      FDM_TAIL;
     op_switch_gt:
       x = v[op->in[0]] > op->k ? op->value.read(v) : op->fallback.read(v);
-      goto* op->tail;
+      FDM_TAIL;
     op_switch_ge:
       x = v[op->in[0]] >= op->k ? op->value.read(v) : op->fallback.read(v);
-      goto* op->tail;
+      FDM_TAIL;
     op_switch_lt:
       x = v[op->in[0]] < op->k ? op->value.read(v) : op->fallback.read(v);
-      goto* op->tail;
+      FDM_TAIL;
     op_switch_le:
       x = v[op->in[0]] <= op->k ? op->value.read(v) : op->fallback.read(v);
-      goto* op->tail;
+      FDM_TAIL;
     op_summer3:
       x = op->k;
       x += v[op->in[0]];
       x += v[op->in[1]];
       x += v[op->in[2]];
-      goto* op->tail;
+      FDM_TAIL;
     op_summer4:
       x = op->k;
       x += v[op->in[0]];
       x += v[op->in[1]];
       x += v[op->in[2]];
       x += v[op->in[3]];
-      goto* op->tail;
+      FDM_TAIL;
     op_switch:
       x = op->fallback.read(v);
       for (const SwitchTest *t = op->tests, *e = op->tests + op->count; t != e; ++t) {
@@ -738,7 +736,7 @@ void Systems::run(StepContext& ctx) const {
           break;
         }
       }
-      goto* op->tail;
+      FDM_TAIL;
     op_call:
       op->component->run(rc);
       ++op;
@@ -782,21 +780,23 @@ void Systems::run(StepContext& ctx) const {
     op_jump:
       op += op->jump;
       FDM_NEXT_OP;
+#undef FDM_TAIL
 #undef FDM_NEXT_OP
-#pragma GCC diagnostic pop
     op_end:;
   }
+#if defined(AVSIM_FDM_THREADED_DISPATCH)
+#pragma GCC diagnostic pop
+#endif
   for (const Function& f : post_functions_) v[f.output()] = f.evaluate(v, ctx.rng);
   // Only the surfaces written since the first sync can have changed: the others' check would
   // find -rad and -deg as that sync left them and store mag- = |rad| again. The owned ones
   // (flat mode) were synced by their writer, unless it asked for the sync.
-  if (__builtin_expect(resync, 0)) sync_surfaces(owned_sync_, v);
+  if (resync) [[unlikely]] sync_surfaces(owned_sync_, v);
   if (written_sync_.surfaces.empty()) return;
-#if defined(__SSE2__)
   if (!written_sync_.paired || !all_unchanged(written_sync_, v)) sync_surfaces(written_sync_, v);
-#else
-  sync_surfaces(written_sync_, v);
-#endif
 }
+
+#undef FDM_ROW_TAILS
+#undef FDM_ROW_LABELS
 
 }  // namespace fdm::internal
