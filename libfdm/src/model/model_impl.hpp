@@ -295,8 +295,15 @@ void publish_step_outputs(ModelImpl& impl, double* values, const RigidDerivative
 void publish_output_groups(ModelImpl& impl, double* values, std::uint32_t groups);
 // Derivative of the rigid-body state with the given loads at time t.
 RigidDerivative rigid_derivative(const ModelImpl& impl, const RigidState& s, double t, const Loads& loads);
+// Structural (x aft, y right, z up, inches) difference to body axes (x fwd, y right, z down, ft).
+inline Eigen::Vector3d structural_to_body_ft(const Eigen::Vector3d& d_in) {
+  return Eigen::Vector3d(-d_in.x(), d_in.y(), -d_in.z()) * (1.0 / 12.0);
+}
 // Mass properties from the definition and current values (point masses, tanks).
 void update_mass(ModelImpl& impl, double* values);
+// One step of the rigid-body state (integration.cpp); @return false when the new state is not
+// finite.
+bool integrate(ModelImpl& impl);
 
 }  // namespace fdm::internal
 
