@@ -671,4 +671,17 @@ struct PropOutput {
   return o;
 }
 
+// Shared by loading (propulsion_load.cpp) and stepping (propulsion.cpp).
+inline constexpr double kRpmToRadS = 2.0 * units::kPi / 60.0;
+// The value set-running reads for "idle" and the global commands' "no command".
+inline constexpr double kSetRunningIdle = -2.0;
+inline constexpr double kNoCommand = -1.0;
+// The lagged Jacobian's longest life in steps (see propulsion.cpp, kJacobianRelative).
+inline constexpr double kJacobianRefreshSteps = 10.0;
+
+// Sets engine i running or stopped (JSBSim's set-running), with the propeller's steady state
+// (propulsion.cpp; cold).
+void apply_running(const PropulsionData& d, double* v, int i, bool running, bool keep_mixture_command,
+                   bool initial_condition = false);
+
 }  // namespace fdm::internal
