@@ -1,4 +1,4 @@
-// Tests for the JSBSim <function> / <table> compiler (libfdm/src/math/function.cpp).
+// Tests for the JSBSim <function> / <table> compiler (libfdm/src/math/function_compiler.cpp, function.cpp).
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Tests of the mass properties a step publishes (update_mass in libfdm/src/model/model.cpp):
+// Tests of the mass properties a step publishes (update_mass in libfdm/src/model/mass_update.cpp):
 // the cached empty-plus-point-masses part, the tanks combined per pound of contents, the update
 // kept while no input changes, against a direct computation about the final CG.
 #include <catch2/catch.hpp>

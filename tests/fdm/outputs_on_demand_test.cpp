@@ -1,5 +1,5 @@
 // Tests of the outputs a Model computes only when read (ModelOptions::outputs_on_demand,
-// libfdm/src/model/model.cpp publish_step_outputs / publish_output_groups).
+// libfdm/src/model/publish.cpp publish_step_outputs / publish_output_groups).
 #include <catch2/catch.hpp>
 
 #include <algorithm>

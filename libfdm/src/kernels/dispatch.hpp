@@ -1,5 +1,5 @@
 #pragma once
-// The dispatch of libfdm's two interpreters (the function batch of math/function.cpp and the
+// The dispatch of libfdm's two interpreters (the function batch of math/function_batch.cpp and the
 // systems row of systems/systems.cpp): how an operation goes on to the next one's code.
 //
 // Each interpreter lists its labels once, as an X-macro of (index, label) entries, and writes

@@ -61,7 +61,7 @@ struct CompileOptions {
   std::string output_name;
 };
 
-struct Program;  // implementation detail (function.cpp)
+struct Program;  // implementation detail (function_program.hpp)
 
 // A compiled expression. Cheap to copy (shares its immutable program); evaluation never throws
 // and never allocates.
@@ -148,7 +148,7 @@ class FunctionBatch {
   // Number of prefix values kept in registers (for tests and diagnostics).
   int register_count() const { return registers_; }
 
-  // One factor of a product: kind (see function.cpp), a property index or table header offset,
+  // One factor of a product: kind (see function_batch.cpp), a property index or table header offset,
   // a constant, and the table's program data.
   struct Term {
     std::uint8_t kind = 0;
@@ -157,7 +157,7 @@ class FunctionBatch {
     const double* data = nullptr;
     std::int32_t table_id = -1;  // tables equal in content (and inputs) share an id
   };
-  // One flat operation of the compiled batch (see function.cpp).
+  // One flat operation of the compiled batch (see function_batch.cpp).
   struct Instr {
     const void* l = nullptr;  // where evaluate() runs it (set by build() from code)
     std::uint8_t code = 0;
@@ -167,8 +167,8 @@ class FunctionBatch {
     std::int32_t d = 0;   // register written
     std::int32_t o = 0;   // output property
     std::int32_t s = 0;   // sum slot
-    std::int32_t e = 0;   // a second register written; a 1-D table's record (see function.cpp)
-    std::int32_t p = 0;   // the sum slot whose running total is stored first (see function.cpp)
+    std::int32_t e = 0;   // a second register written; a 1-D table's record (see function_batch.cpp)
+    std::int32_t p = 0;   // the sum slot whose running total is stored first (see function_batch.cpp)
     std::int32_t ti = 0;  // a 1-D table's input property
     std::int32_t tk = 0;  // a 1-D table's bracket slot
     union {
@@ -189,7 +189,7 @@ class FunctionBatch {
     PropertyIndex output = kNoProperty;
     std::int32_t slot = -1;
   };
-  // Load-time planning (see function.cpp): a node of the trie of product prefixes, and what
+  // Load-time planning (see function_batch.cpp): a node of the trie of product prefixes, and what
   // each item takes from it.
   struct TrieNode {
     std::vector<PropertyIndex> reads;  // properties the prefix reads
@@ -217,7 +217,7 @@ class FunctionBatch {
   int needed_ = 0;
   std::vector<Instr> ops_ = std::vector<Instr>(1);  // an empty batch: just the end
   // Records of the 1-D tables looked up inline (breakpoints, values and differences, search
-  // starts: see function.cpp), by the table's data in its program (-1: not eligible).
+  // starts: see function_batch.cpp), by the table's data in its program (-1: not eligible).
   std::vector<double> t1data_;
   std::map<const double*, std::int32_t> t1records_;
   std::vector<Function> functions_;  // every function added (keeps the programs alive)
