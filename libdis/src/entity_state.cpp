@@ -1,0 +1,216 @@
+// Entity State PDU wire encoding: big-endian fields at the offsets listed in entity_state.hpp.
+#include "dis/entity_state.hpp"
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+
+namespace dis {
+namespace {
+
+class Writer {
+ public:
+  explicit Writer(std::vector<std::uint8_t>& out) : out_(out) {}
+  void u8(std::uint8_t v) { out_.push_back(v); }
+  void u16(std::uint16_t v) {
+    out_.push_back(static_cast<std::uint8_t>(v >> 8));
+    out_.push_back(static_cast<std::uint8_t>(v));
+  }
+  void u32(std::uint32_t v) {
+    for (int s = 24; s >= 0; s -= 8) out_.push_back(static_cast<std::uint8_t>(v >> s));
+  }
+  void u64(std::uint64_t v) {
+    for (int s = 56; s >= 0; s -= 8) out_.push_back(static_cast<std::uint8_t>(v >> s));
+  }
+  void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
+  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
+  void v3f(const Vec3f& v) { f32(v.x); f32(v.y); f32(v.z); }
+  void type(const EntityType& t) {
+    u8(t.kind); u8(t.domain); u16(t.country); u8(t.category); u8(t.subcategory);
+    u8(t.specific); u8(t.extra);
+  }
+
+ private:
+  std::vector<std::uint8_t>& out_;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::span<const std::uint8_t> in) : in_(in) {}
+  std::uint8_t u8() { return in_[pos_++]; }
+  std::uint16_t u16() {
+    const auto v = static_cast<std::uint16_t>((in_[pos_] << 8) | in_[pos_ + 1]);
+    pos_ += 2;
+    return v;
+  }
+  std::uint32_t u32() {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v = (v << 8) | in_[pos_++];
+    return v;
+  }
+  std::uint64_t u64() {
+    std::uint64_t v = 0;
+    for (int i = 0; i < 8; ++i) v = (v << 8) | in_[pos_++];
+    return v;
+  }
+  float f32() { return std::bit_cast<float>(u32()); }
+  double f64() { return std::bit_cast<double>(u64()); }
+  Vec3f v3f() {
+    Vec3f v;
+    v.x = f32(); v.y = f32(); v.z = f32();
+    return v;
+  }
+  EntityType type() {
+    EntityType t;
+    t.kind = u8(); t.domain = u8(); t.country = u16(); t.category = u8();
+    t.subcategory = u8(); t.specific = u8(); t.extra = u8();
+    return t;
+  }
+  void bytes(std::uint8_t* dst, std::size_t n) {
+    std::memcpy(dst, in_.data() + pos_, n);
+    pos_ += n;
+  }
+
+ private:
+  std::span<const std::uint8_t> in_;
+  std::size_t pos_{0};
+};
+
+bool finite(const Vec3f& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+}  // namespace
+
+void EntityStatePdu::set_marking(const std::string& text) {
+  marking_charset = 1;
+  marking.fill('\0');
+  for (std::size_t i = 0; i < marking.size() && i < text.size(); ++i) marking[i] = text[i];
+}
+
+std::string EntityStatePdu::marking_text() const {
+  std::size_t n = 0;
+  while (n < marking.size() && marking[n] != '\0') ++n;
+  return {marking.data(), n};
+}
+
+void encode(const EntityStatePdu& pdu, std::vector<std::uint8_t>& out) {
+  out.clear();
+  const std::size_t nvp = pdu.variable_parameters.size() > 255 ? 255 : pdu.variable_parameters.size();
+  const std::size_t length = kEntityStateBytes + nvp * kVariableParameterBytes;
+  out.reserve(length);
+  Writer w(out);
+  w.u8(pdu.header.protocol_version);
+  w.u8(pdu.header.exercise_id);
+  w.u8(pdu.header.pdu_type);
+  w.u8(pdu.header.protocol_family);
+  w.u32(pdu.header.timestamp);
+  w.u16(static_cast<std::uint16_t>(length));
+  w.u8(pdu.header.pdu_status);
+  w.u8(0);
+  w.u16(pdu.entity_id.site);
+  w.u16(pdu.entity_id.application);
+  w.u16(pdu.entity_id.entity);
+  w.u8(static_cast<std::uint8_t>(pdu.force_id));
+  w.u8(static_cast<std::uint8_t>(nvp));
+  w.type(pdu.entity_type);
+  w.type(pdu.alternate_type);
+  w.v3f(pdu.linear_velocity_m_s);
+  w.f64(pdu.location_m.x);
+  w.f64(pdu.location_m.y);
+  w.f64(pdu.location_m.z);
+  w.v3f(pdu.orientation_rad);
+  w.u32(pdu.appearance);
+  w.u8(static_cast<std::uint8_t>(pdu.dead_reckoning.algorithm));
+  for (std::uint8_t b : pdu.dead_reckoning.other) w.u8(b);
+  w.v3f(pdu.dead_reckoning.linear_acceleration_m_s2);
+  w.v3f(pdu.dead_reckoning.angular_velocity_rad_s);
+  w.u8(pdu.marking_charset);
+  for (char c : pdu.marking) w.u8(static_cast<std::uint8_t>(c));
+  w.u32(pdu.capabilities);
+  for (std::size_t i = 0; i < nvp; ++i)
+    for (std::uint8_t b : pdu.variable_parameters[i]) w.u8(b);
+}
+
+std::vector<std::uint8_t> encode(const EntityStatePdu& pdu) {
+  std::vector<std::uint8_t> out;
+  encode(pdu, out);
+  return out;
+}
+
+const char* to_string(DecodeError e) {
+  switch (e) {
+    case DecodeError::None: return "none";
+    case DecodeError::Short: return "short";
+    case DecodeError::WrongVersion: return "wrong version";
+    case DecodeError::WrongPduType: return "wrong PDU type";
+    case DecodeError::BadLength: return "bad length";
+    case DecodeError::NotFinite: return "not finite";
+  }
+  return "?";
+}
+
+std::optional<EntityStatePdu> decode(std::span<const std::uint8_t> bytes, DecodeError* error) {
+  auto fail = [&](DecodeError e) -> std::optional<EntityStatePdu> {
+    if (error != nullptr) *error = e;
+    return std::nullopt;
+  };
+  if (error != nullptr) *error = DecodeError::None;
+  if (bytes.size() < kHeaderBytes) return fail(DecodeError::Short);
+  Reader r(bytes);
+  EntityStatePdu pdu;
+  pdu.header.protocol_version = r.u8();
+  pdu.header.exercise_id = r.u8();
+  pdu.header.pdu_type = r.u8();
+  pdu.header.protocol_family = r.u8();
+  pdu.header.timestamp = r.u32();
+  pdu.header.length_bytes = r.u16();
+  pdu.header.pdu_status = r.u8();
+  (void)r.u8();
+  if (pdu.header.protocol_version != kProtocolVersion7) return fail(DecodeError::WrongVersion);
+  if (pdu.header.pdu_type != kPduTypeEntityState) return fail(DecodeError::WrongPduType);
+  if (bytes.size() < kEntityStateBytes || pdu.header.length_bytes > bytes.size())
+    return fail(DecodeError::Short);
+  pdu.entity_id.site = r.u16();
+  pdu.entity_id.application = r.u16();
+  pdu.entity_id.entity = r.u16();
+  pdu.force_id = static_cast<ForceId>(r.u8());
+  const std::size_t nvp = r.u8();
+  if (pdu.header.length_bytes != kEntityStateBytes + nvp * kVariableParameterBytes)
+    return fail(DecodeError::BadLength);
+  pdu.entity_type = r.type();
+  pdu.alternate_type = r.type();
+  pdu.linear_velocity_m_s = r.v3f();
+  pdu.location_m.x = r.f64();
+  pdu.location_m.y = r.f64();
+  pdu.location_m.z = r.f64();
+  pdu.orientation_rad = r.v3f();
+  pdu.appearance = r.u32();
+  pdu.dead_reckoning.algorithm = static_cast<DrAlgorithm>(r.u8());
+  r.bytes(pdu.dead_reckoning.other.data(), pdu.dead_reckoning.other.size());
+  pdu.dead_reckoning.linear_acceleration_m_s2 = r.v3f();
+  pdu.dead_reckoning.angular_velocity_rad_s = r.v3f();
+  pdu.marking_charset = r.u8();
+  r.bytes(reinterpret_cast<std::uint8_t*>(pdu.marking.data()), pdu.marking.size());
+  pdu.capabilities = r.u32();
+  pdu.variable_parameters.resize(nvp);
+  for (auto& vp : pdu.variable_parameters) r.bytes(vp.data(), vp.size());
+  if (!std::isfinite(pdu.location_m.x) || !std::isfinite(pdu.location_m.y) ||
+      !std::isfinite(pdu.location_m.z) || !finite(pdu.linear_velocity_m_s) ||
+      !finite(pdu.orientation_rad) || !finite(pdu.dead_reckoning.linear_acceleration_m_s2) ||
+      !finite(pdu.dead_reckoning.angular_velocity_rad_s))
+    return fail(DecodeError::NotFinite);
+  return pdu;
+}
+
+std::uint32_t make_timestamp(double seconds_past_hour, bool absolute) {
+  double s = std::fmod(seconds_past_hour, 3600.0);
+  if (!(s >= 0.0)) s = s < 0.0 ? s + 3600.0 : 0.0;
+  auto units = static_cast<std::uint64_t>(s / 3600.0 * 2147483648.0);
+  if (units > 0x7FFFFFFFu) units = 0x7FFFFFFFu;
+  return static_cast<std::uint32_t>(units << 1) | (absolute ? 1u : 0u);
+}
+
+double timestamp_seconds(std::uint32_t timestamp) {
+  return static_cast<double>(timestamp >> 1) * 3600.0 / 2147483648.0;
+}
+
+}  // namespace dis
