@@ -130,6 +130,13 @@ long UdpSocket::receive(std::span<std::uint8_t> buffer) {
   return n < 0 ? -1 : static_cast<long>(n);
 }
 
+std::uint16_t UdpSocket::local_port() const {
+  sockaddr_in a{};
+  socklen_t n = sizeof a;
+  if (::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &n) != 0) return 0;
+  return ntohs(a.sin_port);
+}
+
 bool UdpSocket::wait(int timeout_ms) {
   pollfd p{fd_, POLLIN, 0};
   return ::poll(&p, 1, timeout_ms) > 0;

@@ -107,6 +107,8 @@ class Listener {
   /// @return the remote entities extrapolated to `time_s` (stale ones dropped).
   std::vector<RemoteEntity> entities_at(double time_s) { return table_.entities_at(time_s); }
   [[nodiscard]] const Counts& counts() const { return counts_; }
+  /// @return the port listened on (the system's choice when Config::port was 0).
+  [[nodiscard]] std::uint16_t port() const { return socket_.local_port(); }
 
  private:
   Config config_;

@@ -52,6 +52,8 @@ class UdpSocket {
   bool wait(int timeout_ms);
   [[nodiscard]] std::size_t send_failures() const { return send_failures_; }
   [[nodiscard]] int fd() const { return fd_; }
+  /// @return the local port the socket is bound to (0 when not bound).
+  [[nodiscard]] std::uint16_t local_port() const;
 
  private:
   UdpSocket() = default;
