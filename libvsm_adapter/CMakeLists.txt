@@ -4,5 +4,5 @@
 # avsim-vsm, avsim-cucs and the C ABI; exported and installed like the other libraries.
 find_package(nlohmann_json 3 REQUIRED)
 avsim_add_library(NAME vsm_adapter)
-target_link_libraries(vsm_adapter PUBLIC avsim::avsim avsim::vsm
+target_link_libraries(vsm_adapter PUBLIC avsim::avsim avsim::vsm avsim::dis
                       PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -1,0 +1,114 @@
+/// @file
+/// DIS for an avsim World (joins libavsim and libdis, which stay independent of each other):
+/// every vehicle of the world is published as an Entity State PDU (dead reckoning decides when),
+/// and the entities other simulators publish are received and kept (position, velocity, type,
+/// marking, age), extrapolated to the world's time.
+///
+/// Options from JSON (the scenario's "dis" object, avsim-vsm --dis); every key optional:
+/// | key                       | JSON type        | meaning (default) |
+/// |---------------------------|------------------|-------------------|
+/// | address                   | string           | "HOST[:PORT]" PDUs go to, unicast or broadcast ("127.0.0.1:3000") |
+/// | broadcast                 | bool             | set SO_BROADCAST (false; set anyway for .255 addresses) |
+/// | exercise_id               | integer          | 1..255 (1) |
+/// | site, application         | integer          | 1..65534 (1, 1) |
+/// | algorithm                 | string or integer| dead-reckoning algorithm "FPW", "RPW", "RVW", "FVW", "FPB", "RPB", "RVB", "FVB", "Static" or 1..9 ("RVW") |
+/// | position_threshold_m      | number           | > 0 (1) |
+/// | orientation_threshold_deg | number           | > 0 (3) |
+/// | heartbeat_s               | number           | > 0 (5) |
+/// | entity_type               | array of 7 ints  | kind, domain, country, category, subcategory, specific, extra of every vehicle ([1, 2, 0, 50, 0, 0, 0]: an unmanned air platform) |
+/// | force                     | string           | "Friendly", "Opposing", "Neutral", "Other" ("Friendly") |
+/// | vehicles                  | object           | per vehicle id: {"entity": 1..65534, "entity_type": [...], "marking": "...", "force": "..."} (entity: index + 1; marking: the id) |
+/// | listen                    | bool             | receive other entities (true) |
+/// | listen_address, listen_port | string, integer | where to receive ("0.0.0.0", the address's port) |
+/// | timeout_s                 | number           | a remote entity not heard for this long is dropped (12) |
+///
+///     avsim_vsm::DisOptions o = avsim_vsm::parse_dis_options(R"({"exercise_id": 3})", "--dis");
+///     avsim_vsm::DisLink link(o, world);
+///     world.step(); link.update();   // each step
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "avsim/world.hpp"
+#include "dis/exercise.hpp"
+#include "fdm/model.hpp"
+
+namespace avsim_vsm {
+
+/// How one vehicle appears in the exercise.
+struct DisVehicleEntity {
+  std::string vehicle_id;
+  int entity{0};                          ///< 0: the vehicle's index + 1
+  std::optional<dis::EntityType> type;    ///< none: DisOptions::entity_type
+  std::optional<std::string> marking;     ///< none: the vehicle id (first 11 characters)
+  std::optional<dis::ForceId> force;      ///< none: DisOptions::force
+};
+
+/// DIS options of a World (see the file comment for the JSON form).
+struct DisOptions {
+  dis::Endpoint address;
+  bool broadcast{false};
+  std::uint8_t exercise_id{1};
+  std::uint16_t site{1};
+  std::uint16_t application{1};
+  dis::DrAlgorithm algorithm{dis::DrAlgorithm::RVW};
+  dis::DeadReckoningThresholds thresholds;
+  dis::EntityType entity_type{1, 2, 0, 50, 0, 0, 0};
+  dis::ForceId force{dis::ForceId::Friendly};
+  std::vector<DisVehicleEntity> vehicles;
+  bool listen{true};
+  std::string listen_address{"0.0.0.0"};
+  int listen_port{-1};  ///< -1: address.port
+  double timeout_s{dis::kDefaultEntityTimeout_s};
+};
+
+/// Reads DIS options.
+/// @param json_text a JSON object (see the file comment).
+/// @param origin where it comes from, for error messages (e.g. "scenario.json: dis").
+/// @param base the values of keys not given.
+/// @throws std::runtime_error naming origin and the key for a bad key, type or value.
+DisOptions parse_dis_options(const std::string& json_text, const std::string& origin,
+                             const DisOptions& base = DisOptions{});
+
+/// @return the DIS world-frame kinematics of a flight-model state: geocentric position,
+///         velocity, acceleration (specific force plus gravity, rotated to the world frame),
+///         psi/theta/phi and the body rates relative to the Earth.
+dis::KinematicState dis_kinematics(const fdm::ModelState& s);
+
+/// A remote entity in local terms (geodetic position, NED velocity and Euler angles).
+struct DisRemotePlayer {
+  dis::RemoteEntity entity;
+  double latitude_rad{0.0};
+  double longitude_rad{0.0};
+  double altitude_m{0.0};  ///< above the WGS-84 ellipsoid
+  double velocity_ned_m_s[3]{0.0, 0.0, 0.0};
+  double heading_rad{0.0};
+  double pitch_rad{0.0};
+  double roll_rad{0.0};
+};
+
+/// Publishes a World's vehicles and receives the other entities.
+class DisLink {
+ public:
+  /// @throws std::runtime_error for options naming an unknown vehicle or a duplicate entity
+  ///         number; dis::SocketError when a socket cannot be opened.
+  DisLink(const DisOptions& options, avsim::World& world);
+  /// After each world step: publishes the vehicles whose PDU is due, receives what arrived.
+  void update();
+  /// @return the remote entities, extrapolated to the world's time, in local terms.
+  std::vector<DisRemotePlayer> remote_players();
+  [[nodiscard]] const dis::Publisher& publisher() const { return *publisher_; }
+  /// @return the listener (null when options.listen is false).
+  [[nodiscard]] const dis::Listener* listener() const { return listener_.get(); }
+
+ private:
+  avsim::World& world_;
+  std::unique_ptr<dis::Publisher> publisher_;
+  std::unique_ptr<dis::Listener> listener_;
+};
+
+}  // namespace avsim_vsm

@@ -1,0 +1,261 @@
+// DIS for a World: options from JSON, flight-model state to DIS kinematics, the link.
+#include "avsim_vsm/dis_link.hpp"
+
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+
+#include "avsim/json_text.hpp"
+#include "dis/geodesy.hpp"
+
+namespace avsim_vsm {
+namespace {
+
+using Json = nlohmann::json;
+
+[[noreturn]] void fail(const std::string& where, const std::string& why) {
+  throw std::runtime_error(where + ": " + why);
+}
+
+bool get_bool(const Json& j, const std::string& where) {
+  if (!j.is_boolean()) fail(where, "not true or false");
+  return j.get<bool>();
+}
+
+double get_positive(const Json& j, const std::string& where) {
+  if (!j.is_number()) fail(where, "not a number");
+  const double v = j.get<double>();
+  if (!(v > 0.0) || !std::isfinite(v)) fail(where, j.dump() + " is not a number > 0");
+  return v;
+}
+
+long get_int(const Json& j, const std::string& where, long lo, long hi) {
+  if (!j.is_number_integer()) fail(where, "not an integer");
+  const long v = j.get<long>();
+  if (v < lo || v > hi)
+    fail(where, std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+std::string get_text(const Json& j, const std::string& where) {
+  if (!j.is_string()) fail(where, "not a string");
+  return j.get<std::string>();
+}
+
+dis::EntityType get_type(const Json& j, const std::string& where) {
+  if (!j.is_array() || j.size() != 7)
+    fail(where, "not an array of 7 integers [kind, domain, country, category, subcategory, specific, extra]");
+  auto b = [&](std::size_t i, long hi) {
+    return get_int(j[i], where + "[" + std::to_string(i) + "]", 0, hi);
+  };
+  dis::EntityType t;
+  t.kind = static_cast<std::uint8_t>(b(0, 255));
+  t.domain = static_cast<std::uint8_t>(b(1, 255));
+  t.country = static_cast<std::uint16_t>(b(2, 65535));
+  t.category = static_cast<std::uint8_t>(b(3, 255));
+  t.subcategory = static_cast<std::uint8_t>(b(4, 255));
+  t.specific = static_cast<std::uint8_t>(b(5, 255));
+  t.extra = static_cast<std::uint8_t>(b(6, 255));
+  return t;
+}
+
+dis::ForceId get_force(const Json& j, const std::string& where) {
+  const std::string f = get_text(j, where);
+  if (f == "Other") return dis::ForceId::Other;
+  if (f == "Friendly") return dis::ForceId::Friendly;
+  if (f == "Opposing") return dis::ForceId::Opposing;
+  if (f == "Neutral") return dis::ForceId::Neutral;
+  fail(where, "'" + f + "' is not Friendly, Opposing, Neutral or Other");
+}
+
+dis::DrAlgorithm get_algorithm(const Json& j, const std::string& where) {
+  if (j.is_number_integer()) return static_cast<dis::DrAlgorithm>(get_int(j, where, 1, 9));
+  const std::string a = get_text(j, where);
+  static const std::map<std::string, dis::DrAlgorithm> names = {
+      {"Static", dis::DrAlgorithm::Static}, {"FPW", dis::DrAlgorithm::FPW},
+      {"RPW", dis::DrAlgorithm::RPW},       {"RVW", dis::DrAlgorithm::RVW},
+      {"FVW", dis::DrAlgorithm::FVW},       {"FPB", dis::DrAlgorithm::FPB},
+      {"RPB", dis::DrAlgorithm::RPB},       {"RVB", dis::DrAlgorithm::RVB},
+      {"FVB", dis::DrAlgorithm::FVB}};
+  const auto it = names.find(a);
+  if (it == names.end()) fail(where, "'" + a + "' is not a dead-reckoning algorithm (FPW, RPW, RVW, FVW, FPB, RPB, RVB, FVB, Static or 1..9)");
+  return it->second;
+}
+
+constexpr double kGravity_m_s2 = 9.80665;
+
+}  // namespace
+
+DisOptions parse_dis_options(const std::string& json_text, const std::string& origin,
+                             const DisOptions& base) {
+  avsim::check_json_text(json_text, origin);
+  Json root;
+  try {
+    root = Json::parse(json_text, nullptr, true, true);
+  } catch (const std::exception& e) {
+    fail(origin, std::string("JSON parse error: ") + e.what());
+  }
+  if (!root.is_object()) fail(origin, "not a JSON object");
+  DisOptions o = base;
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    const std::string& k = it.key();
+    const std::string where = origin + "." + k;
+    const Json& x = it.value();
+    if (k == "address") {
+      try {
+        o.address = dis::Endpoint::parse(get_text(x, where));
+      } catch (const std::invalid_argument& e) {
+        fail(where, e.what());
+      }
+    } else if (k == "broadcast") {
+      o.broadcast = get_bool(x, where);
+    } else if (k == "exercise_id") {
+      o.exercise_id = static_cast<std::uint8_t>(get_int(x, where, 1, 255));
+    } else if (k == "site") {
+      o.site = static_cast<std::uint16_t>(get_int(x, where, 1, 65534));
+    } else if (k == "application") {
+      o.application = static_cast<std::uint16_t>(get_int(x, where, 1, 65534));
+    } else if (k == "algorithm") {
+      o.algorithm = get_algorithm(x, where);
+    } else if (k == "position_threshold_m") {
+      o.thresholds.position_m = get_positive(x, where);
+    } else if (k == "orientation_threshold_deg") {
+      o.thresholds.orientation_deg = get_positive(x, where);
+    } else if (k == "heartbeat_s") {
+      o.thresholds.heartbeat_s = get_positive(x, where);
+    } else if (k == "entity_type") {
+      o.entity_type = get_type(x, where);
+    } else if (k == "force") {
+      o.force = get_force(x, where);
+    } else if (k == "listen") {
+      o.listen = get_bool(x, where);
+    } else if (k == "listen_address") {
+      o.listen_address = get_text(x, where);
+      if (o.listen_address.empty()) fail(where, "empty address");
+    } else if (k == "listen_port") {
+      o.listen_port = static_cast<int>(get_int(x, where, 0, 65535));
+    } else if (k == "timeout_s") {
+      o.timeout_s = get_positive(x, where);
+    } else if (k == "vehicles") {
+      if (!x.is_object()) fail(where, "not an object of vehicle id -> {entity, entity_type, marking, force}");
+      for (auto v = x.begin(); v != x.end(); ++v) {
+        const std::string vw = where + "." + v.key();
+        if (!v.value().is_object()) fail(vw, "not an object");
+        DisVehicleEntity e;
+        e.vehicle_id = v.key();
+        for (auto f = v.value().begin(); f != v.value().end(); ++f) {
+          const std::string fw = vw + "." + f.key();
+          if (f.key() == "entity") {
+            e.entity = static_cast<int>(get_int(f.value(), fw, 1, 65534));
+          } else if (f.key() == "entity_type") {
+            e.type = get_type(f.value(), fw);
+          } else if (f.key() == "marking") {
+            e.marking = get_text(f.value(), fw);
+            if (e.marking->size() > 11) fail(fw, "'" + *e.marking + "' is longer than 11 characters");
+          } else if (f.key() == "force") {
+            e.force = get_force(f.value(), fw);
+          } else {
+            fail(fw, "unknown key");
+          }
+        }
+        o.vehicles.push_back(e);
+      }
+    } else {
+      fail(where, "unknown key");
+    }
+  }
+  return o;
+}
+
+dis::KinematicState dis_kinematics(const fdm::ModelState& s) {
+  const double lat = s.latitude_geod_rad, lon = s.longitude_rad;
+  dis::KinematicState k;
+  k.position_m = dis::geodetic_to_ecef({lat, lon, s.altitude_msl_m});
+  k.velocity_m_s = dis::ned_to_ecef(
+      lat, lon, {s.velocity_ned_m_s.x(), s.velocity_ned_m_s.y(), s.velocity_ned_m_s.z()});
+  const Eigen::Vector3d a_ned =
+      s.q_ned_from_body * s.accel_body_m_s2 + Eigen::Vector3d(0.0, 0.0, kGravity_m_s2);
+  k.acceleration_m_s2 = dis::ned_to_ecef(lat, lon, {a_ned.x(), a_ned.y(), a_ned.z()});
+  k.orientation_rad = dis::dis_orientation_from_ned(lat, lon, {s.psi_rad, s.theta_rad, s.phi_rad});
+  k.angular_velocity_rad_s = {s.body_rates_rad_s.x(), s.body_rates_rad_s.y(), s.body_rates_rad_s.z()};
+  return k;
+}
+
+DisLink::DisLink(const DisOptions& o, avsim::World& world) : world_(world) {
+  dis::Publisher::Config pc;
+  pc.to = o.address;
+  pc.broadcast = o.broadcast;
+  pc.exercise_id = o.exercise_id;
+  pc.site = o.site;
+  pc.application = o.application;
+  pc.algorithm = o.algorithm;
+  pc.thresholds = o.thresholds;
+  publisher_ = std::make_unique<dis::Publisher>(pc);
+  std::set<int> used;
+  for (const auto& e : o.vehicles) {
+    bool found = false;
+    for (std::size_t i = 0; i < world.size(); ++i) found = found || world.vehicle(i).id() == e.vehicle_id;
+    if (!found) throw std::runtime_error("dis.vehicles." + e.vehicle_id + ": no vehicle with this id");
+  }
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    const std::string& id = world.vehicle(i).id();
+    DisVehicleEntity e;
+    for (const auto& c : o.vehicles)
+      if (c.vehicle_id == id) e = c;
+    int number = e.entity > 0 ? e.entity : static_cast<int>(i) + 1;
+    if (used.count(number) != 0)
+      throw std::runtime_error("dis.vehicles." + id + ": entity number " + std::to_string(number) +
+                               " used twice");
+    used.insert(number);
+    publisher_->add_entity(static_cast<std::uint16_t>(number), e.type.value_or(o.entity_type),
+                           e.marking.value_or(id.substr(0, 11)), e.force.value_or(o.force));
+  }
+  if (o.listen) {
+    dis::Listener::Config lc;
+    lc.port = static_cast<std::uint16_t>(o.listen_port >= 0 ? o.listen_port : o.address.port);
+    lc.bind_address = o.listen_address;
+    lc.exercise_id = o.exercise_id;
+    lc.own_site = o.site;
+    lc.own_application = o.application;
+    lc.timeout_s = o.timeout_s;
+    listener_ = std::make_unique<dis::Listener>(lc);
+  }
+}
+
+void DisLink::update() {
+  const double t = world_.time_s();
+  const std::size_t n = std::min(world_.size(), publisher_->entity_count());
+  for (std::size_t i = 0; i < n; ++i) {
+    const fdm::ModelState& s = world_.vehicle(i).vehicle().truth();
+    if (!std::isfinite(s.latitude_geod_rad) || !std::isfinite(s.altitude_msl_m)) continue;
+    publisher_->publish(i, t, dis_kinematics(s));
+  }
+  if (listener_) listener_->poll(t);
+}
+
+std::vector<DisRemotePlayer> DisLink::remote_players() {
+  std::vector<DisRemotePlayer> out;
+  if (!listener_) return out;
+  for (auto& e : listener_->entities_at(world_.time_s())) {
+    DisRemotePlayer p;
+    const dis::Geodetic g = dis::ecef_to_geodetic(e.state.position_m);
+    p.latitude_rad = g.latitude_rad;
+    p.longitude_rad = g.longitude_rad;
+    p.altitude_m = g.height_m;
+    const dis::Vec3d v = dis::ecef_to_ned(g.latitude_rad, g.longitude_rad, e.state.velocity_m_s);
+    p.velocity_ned_m_s[0] = v.x;
+    p.velocity_ned_m_s[1] = v.y;
+    p.velocity_ned_m_s[2] = v.z;
+    const dis::NedEuler a = dis::ned_from_dis_orientation(g.latitude_rad, g.longitude_rad, e.state.orientation_rad);
+    p.heading_rad = a.heading_rad;
+    p.pitch_rad = a.pitch_rad;
+    p.roll_rad = a.roll_rad;
+    p.entity = std::move(e);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace avsim_vsm
