@@ -27,6 +27,7 @@
 #include "avsim/scenario.hpp"
 #include "avsim_vsm/adapter.hpp"
 #include "avsim_vsm/codec_options.hpp"
+#include "avsim_vsm/dis_link.hpp"
 #include "app_cli.hpp"
 #include "cucs_console.hpp"
 #include "data_dir.hpp"
@@ -101,6 +102,8 @@ struct Settings {
   bool quiet{false};
   bool demo{false};
   double demo_seconds{60.0};
+  std::string dis_json;     // the scenario's "dis" object (JSON text), empty when none
+  std::string dis_address;  // --dis HOST:PORT
 };
 
 // The longest run a time option may ask for (116 days): a larger value is a typo, not a run.
@@ -259,6 +262,11 @@ std::string apply_vsm_section(const std::string& file, Settings& s, bool port_gi
       }
     }
   }
+  if (root.contains("dis")) {  // DIS (avsim_vsm/dis_link.hpp), off unless given
+    if (!root["dis"].is_object()) throw std::runtime_error(file + ": dis: not an object");
+    s.dis_json = root["dis"].dump();
+    root.erase("dis");
+  }
   if (s.data_dir.empty()) {
     const std::string rel = root.contains("data_dir") && root["data_dir"].is_string()
                                 ? root["data_dir"].get<std::string>()
@@ -299,6 +307,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", avsim_apps::version_line("avsim-vsm"));
   app.add_option("--log-level", log_level,
                  "trace, debug, info, warn, error, off (default: SPDLOG_LEVEL, else warn); logs go to stderr");
+  app.add_option("--dis", s.dis_address,
+                 "publish the vehicles as DIS entities to HOST[:PORT] (port 3000) and receive others; "
+                 "the scenario's \"dis\" object sets the rest (docs/avsim-vsm.md)");
   std::string record_file;
   app.add_option("--record", record_file,
                  "write every datagram in and out to this pcap file (docs/avsim-vsm.md)");
@@ -374,6 +385,24 @@ int main(int argc, char** argv) {
       }
     }
 
+    // DIS: the scenario's "dis" object and/or --dis (which overrides its address).
+    std::unique_ptr<avsim_vsm::DisLink> dis_link;
+    if (!s.dis_json.empty() || !s.dis_address.empty()) {
+      avsim_vsm::DisOptions dopt;
+      if (!s.dis_json.empty()) dopt = avsim_vsm::parse_dis_options(s.dis_json, s.scenario + ": dis");
+      if (!s.dis_address.empty()) {
+        try {
+          dopt.address = dis::Endpoint::parse(s.dis_address);
+        } catch (const std::invalid_argument& e) {
+          usage_error(std::string("--dis: ") + e.what());
+        }
+      }
+      dis_link = std::make_unique<avsim_vsm::DisLink>(dopt, world);
+      std::cout << "avsim-vsm: DIS exercise " << int(dopt.exercise_id) << " site " << dopt.site
+                << " application " << dopt.application << " to " << dopt.address.host << ":"
+                << dopt.address.port << "\n";
+    }
+
     std::cout << "avsim-vsm: scenario '" << scenario.name << "', " << world.size()
               << " vehicle(s), edition " << s.edition << ", listening on "
               << udp.local_endpoint().to_string() << ", speed x" << s.speed << "\n"
@@ -446,6 +475,7 @@ int main(int argc, char** argv) {
         if (sim_end_s > 0.0 && world.time_s() >= sim_end_s) break;
         world.step();
         for (auto& a : adapters) a->update();
+        if (dis_link) dis_link->update();
       }
       const double now = unix_now_s();
       core.service(now);
@@ -472,6 +502,17 @@ int main(int argc, char** argv) {
       (void)::ppoll(fds, 2, &ts, nullptr);
     }
     if (!demo_file.empty()) fs::remove(demo_file);
+    if (dis_link) {
+      std::cout << "avsim-vsm: DIS: PDUs sent=" << dis_link->publisher().sent()
+                << " send failures=" << dis_link->publisher().send_failures();
+      if (const dis::Listener* l = dis_link->listener()) {
+        const auto& c = l->counts();
+        std::cout << " received=" << c.datagrams << " accepted=" << c.accepted
+                  << " refused=" << c.refused() << " own=" << c.own
+                  << " remote entities=" << dis_link->remote_players().size();
+      }
+      std::cout << "\n";
+    }
 
     const auto& st = core.stats();
     std::cout << "avsim-vsm: stopped at t=" << world.time_s() << " s" << (g_stop ? " (signal)" : "")
