@@ -1,4 +1,4 @@
-// Uses avsim::fdm, avsim::avsim, avsim::vsm and avsim::vsm_adapter from an installed tree.
+// Uses avsim::fdm, avsim::avsim, avsim::vsm, avsim::vsm_adapter and avsim::dis from an installed tree.
 // Usage: consumer_cxx <installed share/avsim> <scratch folder>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +8,7 @@
 #include "avsim/scenario.hpp"
 #include "avsim/world.hpp"
 #include "avsim_vsm/adapter.hpp"
+#include "dis/entity_state.hpp"
 #include "fdm/model.hpp"
 #include "vsm/pcap.hpp"
 #include "vsm/transport.hpp"
@@ -53,6 +54,14 @@ int main(int argc, char** argv) {
   std::printf("vsm: %zu packet(s), to %s\n", packets.size(),
               packets.empty() ? "-" : packets[0].destination.to_string().c_str());
   if (packets.size() != 1 || packets[0].payload.size() != 3 || packets[0].destination.port != 4586) ++failures;
+  // avsim::dis: an Entity State PDU round trip.
+  {
+    dis::EntityStatePdu pdu;
+    pdu.set_marking("CONSUMER");
+    const auto decoded = dis::decode(dis::encode(pdu));
+    std::printf("dis: %s\n", decoded ? decoded->marking_text().c_str() : "-");
+    if (!decoded || decoded->marking_text() != "CONSUMER") ++failures;
+  }
   std::printf("%s\n", failures ? "FAILED" : "consumer_cxx OK");
   return failures ? 1 : 0;
 }
