@@ -235,26 +235,29 @@ void DisLink::update() {
   if (listener_) listener_->poll(t);
 }
 
+DisRemotePlayer to_local(const dis::RemoteEntity& e) {
+  DisRemotePlayer p;
+  const dis::Geodetic g = dis::ecef_to_geodetic(e.state.position_m);
+  p.latitude_rad = g.latitude_rad;
+  p.longitude_rad = g.longitude_rad;
+  p.altitude_m = g.height_m;
+  const dis::Vec3d v = dis::ecef_to_ned(g.latitude_rad, g.longitude_rad, e.state.velocity_m_s);
+  p.velocity_ned_m_s[0] = v.x;
+  p.velocity_ned_m_s[1] = v.y;
+  p.velocity_ned_m_s[2] = v.z;
+  const dis::NedEuler a =
+      dis::ned_from_dis_orientation(g.latitude_rad, g.longitude_rad, e.state.orientation_rad);
+  p.heading_rad = a.heading_rad;
+  p.pitch_rad = a.pitch_rad;
+  p.roll_rad = a.roll_rad;
+  p.entity = e;
+  return p;
+}
+
 std::vector<DisRemotePlayer> DisLink::remote_players() {
   std::vector<DisRemotePlayer> out;
   if (!listener_) return out;
-  for (auto& e : listener_->entities_at(world_.time_s())) {
-    DisRemotePlayer p;
-    const dis::Geodetic g = dis::ecef_to_geodetic(e.state.position_m);
-    p.latitude_rad = g.latitude_rad;
-    p.longitude_rad = g.longitude_rad;
-    p.altitude_m = g.height_m;
-    const dis::Vec3d v = dis::ecef_to_ned(g.latitude_rad, g.longitude_rad, e.state.velocity_m_s);
-    p.velocity_ned_m_s[0] = v.x;
-    p.velocity_ned_m_s[1] = v.y;
-    p.velocity_ned_m_s[2] = v.z;
-    const dis::NedEuler a = dis::ned_from_dis_orientation(g.latitude_rad, g.longitude_rad, e.state.orientation_rad);
-    p.heading_rad = a.heading_rad;
-    p.pitch_rad = a.pitch_rad;
-    p.roll_rad = a.roll_rad;
-    p.entity = std::move(e);
-    out.push_back(std::move(p));
-  }
+  for (const auto& e : listener_->entities_at(world_.time_s())) out.push_back(to_local(e));
   return out;
 }
 

@@ -91,6 +91,9 @@ struct DisRemotePlayer {
   double roll_rad{0.0};
 };
 
+/// @return `e` in local terms (geodetic position, NED velocity and Euler angles).
+DisRemotePlayer to_local(const dis::RemoteEntity& e);
+
 /// Publishes a World's vehicles and receives the other entities.
 class DisLink {
  public:
