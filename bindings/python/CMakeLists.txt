@@ -9,17 +9,17 @@ find_package(pybind11 CONFIG REQUIRED)
 # serial LTO link costs minutes on a shared two-core machine.
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(avsim_python_core MODULE
-  src/module.cpp src/fdm_py.cpp src/avsim_py.cpp src/sim_types_py.cpp src/vsm_py.cpp)
+  src/module.cpp src/fdm_py.cpp src/avsim_py.cpp src/sim_types_py.cpp src/vsm_py.cpp src/dis_py.cpp)
 set(pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/package/avsim)
 set_target_properties(avsim_python_core PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${pkg_dir})
-target_link_libraries(avsim_python_core PRIVATE avsim::vsm avsim::avsim avsim::fdm)
+target_link_libraries(avsim_python_core PRIVATE avsim::vsm avsim::avsim avsim::fdm avsim::vsm_adapter)
 target_include_directories(avsim_python_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(avsim_python_core PRIVATE
   AVSIM_VERSION_STRING="${Avsim_VERSION}")
 
-foreach(f __init__.py __init__.pyi fdm.pyi sim.pyi vsm.pyi py.typed)
+foreach(f __init__.py __init__.pyi fdm.pyi sim.pyi vsm.pyi dis.pyi py.typed)
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/avsim/${f} ${pkg_dir}/${f} COPYONLY)
 endforeach()
 # avsim.campaign (pure Python, Monte-Carlo campaigns on Dask): copied as well.

@@ -8,13 +8,15 @@ Submodules (all from the one native module ``avsim._core``):
   trajectories as numpy arrays.
 - ``avsim.vsm``: a STANAG 4586 Edition 2.5 CUCS client over UDP (CucsClient) with the message
   types it sends and receives.
+- ``avsim.dis``: DIS (IEEE 1278.1-2012) Entity State PDUs: a Publisher of vehicles and a Listener
+  of other entities (libdis).
 
 Manual: docs/python.md in the avsim repository.
 """
 import sys as _sys
 
 from . import _core
-from ._core import fdm, sim, vsm
+from ._core import fdm, sim, vsm, dis
 
 __version__ = _core.__version__
 
@@ -22,6 +24,7 @@ __version__ = _core.__version__
 _sys.modules[__name__ + ".fdm"] = fdm
 _sys.modules[__name__ + ".sim"] = sim
 _sys.modules[__name__ + ".vsm"] = vsm
+_sys.modules[__name__ + ".dis"] = dis
 
 
 def _trajectory_columns(trajectory):

@@ -9,6 +9,7 @@ namespace py = pybind11;
 void init_fdm(py::module_& m);
 void init_avsim(py::module_& m);
 void init_vsm(py::module_& m);
+void init_dis(py::module_& m);
 
 #ifndef AVSIM_VERSION_STRING
 #define AVSIM_VERSION_STRING "0.0.0"
@@ -25,4 +26,6 @@ PYBIND11_MODULE(_core, m) {
   init_avsim(sim_m);
   py::module_ vsm_m = m.def_submodule("vsm", "STANAG 4586 vehicle-specific module (libvsm).");
   init_vsm(vsm_m);
+  py::module_ dis_m = m.def_submodule("dis", "DIS (IEEE 1278.1-2012) Entity State PDUs (libdis).");
+  init_dis(dis_m);
 }
