@@ -1,6 +1,7 @@
 // DIS for a World: options from JSON, flight-model state to DIS kinematics, the link.
 #include "avsim_vsm/dis_link.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -136,6 +137,8 @@ DisOptions parse_dis_options(const std::string& json_text, const std::string& or
       if (o.listen_address.empty()) fail(where, "empty address");
     } else if (k == "listen_port") {
       o.listen_port = static_cast<int>(get_int(x, where, 0, 65535));
+    } else if (k == "players") {
+      o.players = get_bool(x, where);
     } else if (k == "timeout_s") {
       o.timeout_s = get_positive(x, where);
     } else if (k == "vehicles") {
@@ -221,6 +224,7 @@ DisLink::DisLink(const DisOptions& o, avsim::World& world) : world_(world) {
     lc.own_application = o.application;
     lc.timeout_s = o.timeout_s;
     listener_ = std::make_unique<dis::Listener>(lc);
+    players_enabled_ = o.players;
   }
 }
 
@@ -233,6 +237,79 @@ void DisLink::update() {
     publisher_->publish(i, t, dis_kinematics(s));
   }
   if (listener_) listener_->poll(t);
+  if (players_enabled_) update_players();
+}
+
+void DisLink::update_players() {
+  const auto remote = remote_players();
+  std::set<dis::EntityId> alive;
+  for (const DisRemotePlayer& p : remote) {
+    alive.insert(p.entity.id);
+    auto it = players_.find(p.entity.id);
+    if (it != players_.end() && it->second.pdus == p.entity.pdus) continue;  // no new PDU
+    const avsim::PlayerSetup setup = player_setup(p);
+    if (it != players_.end()) world_.remove_player(it->second.id);
+    if (!setup.validate().empty() || world_.find(setup.id) != nullptr) {
+      ++refused_players_;  // e.g. below -500 m or above 30 km: not a player of ours
+      if (it != players_.end()) players_.erase(it);
+      continue;
+    }
+    world_.add_player(setup);
+    players_[p.entity.id] = Placed{setup.id, p.entity.pdus};
+  }
+  for (auto it = players_.begin(); it != players_.end();) {
+    if (alive.count(it->first) == 0) {
+      world_.remove_player(it->second.id);
+      it = players_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+std::string player_id(const dis::EntityId& id) {
+  return "dis:" + std::to_string(id.site) + "." + std::to_string(id.application) + "." +
+         std::to_string(id.entity);
+}
+
+avsim::PlayerSetup player_setup(const DisRemotePlayer& p) {
+  constexpr double kAhead_s = 60.0;
+  constexpr double kEarthRadius_m = 6371000.0;
+  avsim::PlayerSetup s;
+  s.id = player_id(p.entity.id);
+  const dis::EntityType& t = p.entity.type;
+  s.identity = !p.entity.marking.empty()
+                   ? p.entity.marking
+                   : "DIS " + std::to_string(t.kind) + ":" + std::to_string(t.domain) + ":" +
+                         std::to_string(t.country) + ":" + std::to_string(t.category) + ":" +
+                         std::to_string(t.subcategory) + ":" + std::to_string(t.specific) + ":" +
+                         std::to_string(t.extra);
+  switch (p.entity.force_id) {
+    case dis::ForceId::Friendly: s.side = avsim::Side::Friend; break;
+    case dis::ForceId::Opposing: s.side = avsim::Side::Hostile; break;
+    case dis::ForceId::Neutral: s.side = avsim::Side::Neutral; break;
+    default: s.side = avsim::Side::Unknown; break;
+  }
+  const bool land = t.kind == 1 && t.domain == 1;
+  s.kind = land ? avsim::PlayerKind::GroundVehicle : avsim::PlayerKind::Aircraft;
+  const avsim::RoutePoint here{p.latitude_rad, p.longitude_rad, p.altitude_m};
+  s.route.push_back(here);
+  const double vn = p.velocity_ned_m_s[0], ve = p.velocity_ned_m_s[1], vd = p.velocity_ned_m_s[2];
+  const double speed = std::min(std::hypot(vn, ve), 400.0);
+  if (speed > 0.05) {
+    const double r = kEarthRadius_m + p.altitude_m;
+    const double scale = speed / std::hypot(vn, ve);
+    avsim::RoutePoint ahead = here;
+    ahead.latitude_rad += vn * scale * kAhead_s / r;
+    ahead.longitude_rad += ve * scale * kAhead_s / (r * std::max(std::cos(p.latitude_rad), 1e-6));
+    ahead.altitude_m = std::clamp(p.altitude_m - vd * kAhead_s, -500.0, 30000.0);
+    ahead.latitude_rad = std::clamp(ahead.latitude_rad, -M_PI / 2.0, M_PI / 2.0);
+    if (ahead.longitude_rad > M_PI) ahead.longitude_rad -= 2.0 * M_PI;
+    if (ahead.longitude_rad < -M_PI) ahead.longitude_rad += 2.0 * M_PI;
+    s.route.push_back(ahead);
+    s.speed_m_s = speed;
+  }
+  return s;
 }
 
 DisRemotePlayer to_local(const dis::RemoteEntity& e) {

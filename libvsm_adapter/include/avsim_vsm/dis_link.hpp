@@ -2,7 +2,11 @@
 /// DIS for an avsim World (joins libavsim and libdis, which stay independent of each other):
 /// every vehicle of the world is published as an Entity State PDU (dead reckoning decides when),
 /// and the entities other simulators publish are received and kept (position, velocity, type,
-/// marking, age), extrapolated to the world's time.
+/// marking, age), extrapolated to the world's time, and become players of the World
+/// (avsim/players.hpp) that the vehicles' payloads can track: a player per entity, called
+/// "dis:SITE.APPLICATION.ENTITY", re-placed at each new PDU on a straight route along its velocity
+/// (the receiver's first-order extrapolation; the world moves it between PDUs) and removed when
+/// the entity times out.
 ///
 /// Options from JSON (the scenario's "dis" object, avsim-vsm --dis); every key optional:
 /// | key                       | JSON type        | meaning (default) |
@@ -21,6 +25,7 @@
 /// | listen                    | bool             | receive other entities (true) |
 /// | listen_address, listen_port | string, integer | where to receive ("0.0.0.0", the address's port) |
 /// | timeout_s                 | number           | a remote entity not heard for this long is dropped (12) |
+/// | players                   | bool             | each remote entity is also a player of the World (id "dis:SITE.APP.ENTITY"), which payloads can track (true) |
 ///
 ///     avsim_vsm::DisOptions o = avsim_vsm::parse_dis_options(R"({"exercise_id": 3})", "--dis");
 ///     avsim_vsm::DisLink link(o, world);
@@ -28,11 +33,13 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "avsim/players.hpp"
 #include "avsim/world.hpp"
 #include "dis/exercise.hpp"
 #include "fdm/model.hpp"
@@ -64,6 +71,7 @@ struct DisOptions {
   std::string listen_address{"0.0.0.0"};
   int listen_port{-1};  ///< -1: address.port
   double timeout_s{dis::kDefaultEntityTimeout_s};
+  bool players{true};  ///< remote entities become World players (needs listen)
 };
 
 /// Reads DIS options.
@@ -94,6 +102,15 @@ struct DisRemotePlayer {
 /// @return `e` in local terms (geodetic position, NED velocity and Euler angles).
 DisRemotePlayer to_local(const dis::RemoteEntity& e);
 
+/// @return the World player id of a remote entity: "dis:SITE.APPLICATION.ENTITY".
+std::string player_id(const dis::EntityId& id);
+
+/// @return the player setup of a remote entity: its identity the marking (or the entity type
+///         when there is none), its side from the force ID, a ground vehicle for the land domain
+///         (1) and an aircraft otherwise, on a route from where it is now along its velocity
+///         (60 s ahead; one point when it stands still).
+avsim::PlayerSetup player_setup(const DisRemotePlayer& p);
+
 /// Publishes a World's vehicles and receives the other entities.
 class DisLink {
  public:
@@ -107,9 +124,19 @@ class DisLink {
   [[nodiscard]] const dis::Publisher& publisher() const { return *publisher_; }
   /// @return the listener (null when options.listen is false).
   [[nodiscard]] const dis::Listener* listener() const { return listener_.get(); }
+  /// @return remote entities that are players of the World now.
+  [[nodiscard]] std::size_t player_count() const { return players_.size(); }
 
  private:
+  void update_players();
+  struct Placed {
+    std::string id;
+    std::size_t pdus{0};
+  };
   avsim::World& world_;
+  bool players_enabled_{false};
+  std::map<dis::EntityId, Placed> players_;
+  std::size_t refused_players_{0};
   std::unique_ptr<dis::Publisher> publisher_;
   std::unique_ptr<dis::Listener> listener_;
 };
