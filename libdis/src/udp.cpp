@@ -79,9 +79,7 @@ UdpSocket UdpSocket::receiver(std::uint16_t port, const std::string& bind_addres
   if (s.fd_ < 0) throw SocketError("DIS: socket(): " + sys_error());
   int on = 1;
   (void)setsockopt(s.fd_, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
-#ifdef SO_REUSEPORT
-  (void)setsockopt(s.fd_, SOL_SOCKET, SO_REUSEPORT, &on, sizeof on);
-#endif
+  // Not SO_REUSEPORT: Linux would share unicast datagrams out among the sockets on the port.
   (void)setsockopt(s.fd_, SOL_SOCKET, SO_RCVBUF, &receive_buffer_bytes, sizeof receive_buffer_bytes);
   sockaddr_in a = resolve(bind_address, port);
   if (::bind(s.fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0)

@@ -1,7 +1,8 @@
 /// @file
 /// A small IPv4 UDP socket for DIS traffic: a sender to a unicast or broadcast address (SO_BROADCAST
 /// is set when the address is a broadcast one, or when asked), and a non-blocking receiver bound
-/// to a port (SO_REUSEADDR, so several programs on one machine can listen to one exercise).
+/// to a port (SO_REUSEADDR: several programs on one machine can listen to one exercise's
+/// broadcast; a unicast datagram reaches only one of them).
 #pragma once
 
 #include <cstdint>
