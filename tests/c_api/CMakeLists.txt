@@ -40,11 +40,12 @@ set_tests_properties(
   "c_api: EO/IR payload tracks a player through the ABI"
   PROPERTIES LABELS c_api)
 
-# The C ABI's VSM against libvsm's CucsClient over loopback UDP (C++, Catch2). Needs the VSM glue
+# The C ABI's VSM against libvsm's CucsClient, and its DIS against a libdis Listener, over loopback
+# UDP (C++, Catch2). Needs the VSM glue
 # (built with the apps).
 if(AVSIM_BUILD_APPS)
-  add_executable(c_api_vsm_tests vsm_test.cpp)
-  target_link_libraries(c_api_vsm_tests PRIVATE avsim_test_main avsim_c avsim::vsm avsim_warnings)
+  add_executable(c_api_vsm_tests vsm_test.cpp dis_test.cpp)
+  target_link_libraries(c_api_vsm_tests PRIVATE avsim_test_main avsim_c avsim::vsm avsim::dis avsim_warnings)
   catch_discover_tests(c_api_vsm_tests TEST_PREFIX "c_api: " PROPERTIES LABELS c_api SKIP_REGULAR_EXPRESSION "SKIPPED:"
                        WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()

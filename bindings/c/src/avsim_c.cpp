@@ -34,6 +34,7 @@
 #include <chrono>
 
 #include "avsim_vsm/adapter.hpp"
+#include "avsim_vsm/dis_link.hpp"
 #include "vsm/error.hpp"
 #include "vsm/udp_transport.hpp"
 #include "vsm/vsm.hpp"
@@ -61,8 +62,11 @@ struct avsim_world {
   std::map<std::string, std::shared_ptr<const fdm::AircraftDefinition>> aircraft;
 #ifdef AVSIM_C_HAVE_VSM
   std::vector<VsmRun> vsms;  // declared after `world`: destroyed first
-  /// Adapters see the step just taken, then each VSM handles its datagrams and sends status.
+  std::unique_ptr<avsim_vsm::DisLink> dis;  // avsim_dis_start
+  /// Adapters see the step just taken, then each VSM handles its datagrams and sends status;
+  /// DIS publishes and receives.
   void service_vsms() {
+    if (dis) dis->update();
     if (vsms.empty()) return;
     const double now = unix_now_s();
     for (VsmRun& r : vsms) {
@@ -76,6 +80,8 @@ struct avsim_world {
     }
     return nullptr;
   }
+  /// @return whether every step must be followed by service_vsms().
+  bool serviced() const { return !vsms.empty() || dis != nullptr; }
 #else
   void service_vsms() {}
 #endif
@@ -509,8 +515,8 @@ int avsim_world_run_until(avsim_world* world, double end_s) {
     need(world, "world");
     need_finite(end_s, "end_s");
 #ifdef AVSIM_C_HAVE_VSM
-    if (!world->vsms.empty()) {
-      // With a VSM running, every step is followed by its servicing (as avsim_world_step).
+    if (world->serviced()) {
+      // With a VSM (or DIS) running, every step is followed by its servicing (as avsim_world_step).
       const double half_step_s = 0.5 * world->world.options().step_s;
       while (world->world.time_s() + half_step_s < end_s) {
         world->world.step();
@@ -943,6 +949,62 @@ int avsim_vsm_service(avsim_world* world) {
     need(world, "world");
     world->service_vsms();
     return AVSIM_OK;
+  });
+}
+
+int avsim_dis_start(avsim_world* world, const char* options_json) {
+  return guard("avsim_dis_start", AVSIM_E_INVALID_ARGUMENT, [&]() -> int {
+    need(world, "world");
+#ifdef AVSIM_C_HAVE_VSM
+    if (world->dis) fail(AVSIM_E_STATE, "DIS is already started for this world; avsim_dis_stop it first");
+    avsim_vsm::DisOptions o;
+    try {
+      if (options_json != nullptr) o = avsim_vsm::parse_dis_options(options_json, "options_json");
+    } catch (const std::exception& e) {
+      fail(AVSIM_E_INVALID_ARGUMENT, e.what());
+    }
+    try {
+      world->dis = std::make_unique<avsim_vsm::DisLink>(o, world->world);
+    } catch (const dis::SocketError& e) {
+      fail(AVSIM_E_REFUSED, e.what());
+    } catch (const std::exception& e) {
+      fail(AVSIM_E_INVALID_ARGUMENT, e.what());
+    }
+    return AVSIM_OK;
+#else
+    (void)options_json;
+    fail(AVSIM_E_NOT_AVAILABLE, "DIS is not available in this build");
+#endif
+  });
+}
+
+int avsim_dis_stop(avsim_world* world) {
+  return guard("avsim_dis_stop", AVSIM_E_INVALID_ARGUMENT, [&]() -> int {
+    need(world, "world");
+#ifdef AVSIM_C_HAVE_VSM
+    if (world->dis) {
+      world->dis.reset();
+      return AVSIM_OK;
+    }
+#endif
+    fail(AVSIM_E_STATE, "DIS is not started for this world");
+  });
+}
+
+int avsim_dis_counts(uint64_t* out_sent, uint64_t* out_accepted, int* out_remote, avsim_world* world) {
+  return guard("avsim_dis_counts", AVSIM_E_INVALID_ARGUMENT, [&]() -> int {
+    need(world, "world");
+#ifdef AVSIM_C_HAVE_VSM
+    if (world->dis) {
+      if (out_sent) *out_sent = world->dis->publisher().sent();
+      const dis::Listener* l = world->dis->listener();
+      if (out_accepted) *out_accepted = l ? l->counts().accepted : 0;
+      if (out_remote) *out_remote = static_cast<int>(world->dis->remote_players().size());
+      return AVSIM_OK;
+    }
+#endif
+    (void)out_sent, (void)out_accepted, (void)out_remote;
+    fail(AVSIM_E_STATE, "DIS is not started for this world");
   });
 }
 

@@ -118,6 +118,7 @@ class DisLink {
   ///         number; dis::SocketError when a socket cannot be opened.
   DisLink(const DisOptions& options, avsim::World& world);
   /// After each world step: publishes the vehicles whose PDU is due, receives what arrived.
+  /// The vehicles published are those of the world when the link was made (by index).
   void update();
   /// @return the remote entities, extrapolated to the world's time, in local terms.
   std::vector<DisRemotePlayer> remote_players();

@@ -572,6 +572,28 @@ AVSIM_API int avsim_vsm_port(uint16_t* out, const avsim_world* world, int vehicl
 AVSIM_API int avsim_vsm_service(avsim_world* world);
 
 /* ---------------------------------------------------------------------------------------------
+ * DIS (IEEE 1278.1-2012 Entity State PDUs; libdis, avsim_vsm/dis_link.hpp)
+ * ------------------------------------------------------------------------------------------- */
+
+/** Starts DIS for the world: every vehicle is published as Entity State PDUs when dead reckoning
+ *  says one is due (1 m, 3 deg, 5 s heartbeat), and entities received from other simulators
+ *  become players of the world. Serviced on the caller's thread after every step of
+ *  avsim_world_step and avsim_world_run_until, like the VSMs.
+ *  @param options_json the keys of a scenario's "dis" object (docs/avsim-vsm.md), e.g.
+ *         "{\"address\": \"192.168.1.255:3000\", \"exercise_id\": 2}"; NULL: the defaults
+ *         (127.0.0.1:3000, exercise 1, site 1, application 1).
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_STATE (already started), AVSIM_E_INVALID_ARGUMENT
+ *          (bad options: the message names the key), AVSIM_E_REFUSED (socket), AVSIM_E_NOT_AVAILABLE. */
+AVSIM_API int avsim_dis_start(avsim_world* world, const char* options_json);
+/** Stops DIS (its players are left as they are). @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_STATE. */
+AVSIM_API int avsim_dis_stop(avsim_world* world);
+/** @param out_sent PDUs sent; @param out_accepted PDUs received and accepted; @param out_remote
+ *  remote entities heard within the time-out (each NULL to skip).
+ *  @return AVSIM_OK, AVSIM_E_NULL, AVSIM_E_STATE (not started). */
+AVSIM_API int avsim_dis_counts(uint64_t* out_sent, uint64_t* out_accepted, int* out_remote,
+                               avsim_world* world);
+
+/* ---------------------------------------------------------------------------------------------
  * Other players and payloads (avsim/players.hpp, avsim/payload.hpp)
  * ------------------------------------------------------------------------------------------- */
 
