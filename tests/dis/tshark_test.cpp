@@ -104,7 +104,6 @@ TEST_CASE("DIS: tshark's DIS dissector decodes our Entity State PDUs field by fi
   std::vector<std::vector<std::uint8_t>> payloads;
   for (int i = 0; i < 4; ++i) payloads.push_back(dis::encode(sample(i)));
   write_pcap(pcap, payloads);
-  write_pcap("/tmp/dis_inspect.pcap", payloads);
 
   const std::vector<std::string> fields = {
       "dis.proto_ver", "dis.exer_id", "dis.pdu_type", "dis.proto_fam", "dis.pdu_length",
