@@ -11,13 +11,15 @@ Submodules (all from the one native module ``avsim._core``):
 - ``avsim.jsbsim``: a JSBSim-style executive (FGFDMExec: load_model, load_script, run_ic, run,
   get/set_property_value, the property catalog) so JSBSim Python scripts port by their import.
 - ``avsim.control``: client of avsim-vsm's control channel (pure Python).
+- ``avsim.dis``: DIS (IEEE 1278.1-2012) Entity State PDUs: a Publisher of vehicles and a Listener
+  of other entities (libdis).
 
 Manual: docs/python.md in the avsim repository.
 """
 import sys as _sys
 
 from . import _core
-from ._core import fdm, jsbsim, sim, vsm
+from ._core import dis, fdm, jsbsim, sim, vsm
 
 __version__ = _core.__version__
 
@@ -26,6 +28,7 @@ _sys.modules[__name__ + ".fdm"] = fdm
 _sys.modules[__name__ + ".sim"] = sim
 _sys.modules[__name__ + ".vsm"] = vsm
 _sys.modules[__name__ + ".jsbsim"] = jsbsim
+_sys.modules[__name__ + ".dis"] = dis
 
 
 def _trajectory_columns(trajectory):

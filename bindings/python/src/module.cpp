@@ -10,6 +10,7 @@ void init_fdm(py::module_& m);
 void init_avsim(py::module_& m);
 void init_vsm(py::module_& m);
 void init_jsbsim(py::module_& m);
+void init_dis(py::module_& m);
 
 #ifndef AVSIM_VERSION_STRING
 #define AVSIM_VERSION_STRING "0.0.0"
@@ -28,4 +29,6 @@ PYBIND11_MODULE(_core, m) {
   init_vsm(vsm_m);
   py::module_ jsbsim_m = m.def_submodule("jsbsim", "JSBSim-style executive (FGFDMExec) over libfdm.");
   init_jsbsim(jsbsim_m);
+  py::module_ dis_m = m.def_submodule("dis", "DIS (IEEE 1278.1-2012) Entity State PDUs (libdis).");
+  init_dis(dis_m);
 }
