@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "test_paths.hpp"
+#include "multicast_probe.hpp"
 #include "vsm/cucs_client.hpp"
 #include "vsm/edition25_codec.hpp"
 #include "vsm/error.hpp"
@@ -303,18 +304,17 @@ TEST_CASE("over UDP multicast a CUCS discovers the VSM through its group and the
   vsm::set_log_level(vsm::LogLevel::Off);
   // The VSM listens on 127.0.0.1-routed group 239.255.45.87 (as a real one would on e.g.
   // 224.10.10.10:4586) besides its unicast address.
+  // Skipped only when the machine does not loop multicast back (probed without our code).
+  if (const std::string why = test_multicast::loopback_unsupported("239.255.45.87"); !why.empty()) {
+    WARN("SKIPPED: multicast over 127.0.0.1 is not supported here (" << why << ")");
+    return;
+  }
   vsm::UdpOptions vo;
   vo.bind_address = "0.0.0.0";
   vo.port = 0;
   vo.multicast_groups = {"239.255.45.87"};
   vo.multicast_interface = "127.0.0.1";
-  std::unique_ptr<vsm::UdpTransport> vsm_udp;
-  try {
-    vsm_udp = std::make_unique<vsm::UdpTransport>(vo);
-  } catch (const vsm::Error& e) {
-    WARN("skipping: cannot join a multicast group on 127.0.0.1 here: " << e.what());
-    return;
-  }
+  auto vsm_udp = std::make_unique<vsm::UdpTransport>(vo);
   vsm::SimpleVehicle vehicle{vsm::SimpleVehicle::default_identity(kVehicle)};
   vsm::VsmConfig cfg;
   vsm::Vsm core{cfg, *vsm_udp};
@@ -338,10 +338,7 @@ TEST_CASE("over UDP multicast a CUCS discovers the VSM through its group and the
     return pred();
   };
   cucs.discover(t);
-  if (!run_until([&] { return cucs.vehicle(kVehicle) != nullptr; })) {
-    WARN("skipping: multicast loopback delivery is not available here");
-    return;
-  }
+  REQUIRE(run_until([&] { return cucs.vehicle(kVehicle) != nullptr; }));
   const auto* v = cucs.vehicle(kVehicle);
   REQUIRE(v->identity.has_value());
   CHECK(v->identity->vsm_id == cfg.vsm_id);

@@ -5,6 +5,7 @@
 #include <thread>
 #include <vector>
 
+#include "multicast_probe.hpp"
 #include "vsm/error.hpp"
 #include "vsm/transport.hpp"
 #include "vsm/udp_transport.hpp"
@@ -85,38 +86,35 @@ TEST_CASE("UDP options are validated", "[vsm]") {
 }
 
 TEST_CASE("UDP multicast on the loopback interface", "[vsm]") {
+  // Skipped only when the machine itself does not loop multicast back (probed without our
+  // code); when it does, our transport must join, send and receive.
+  if (const std::string why = test_multicast::loopback_unsupported("239.255.45.86"); !why.empty()) {
+    WARN("SKIPPED: multicast over 127.0.0.1 is not supported here (" << why << ")");
+    return;
+  }
   vsm::UdpOptions rx;
   rx.bind_address = "0.0.0.0";
   rx.port = 0;
   rx.multicast_groups = {"239.255.45.86"};
   rx.multicast_interface = "127.0.0.1";
-  std::unique_ptr<vsm::UdpTransport> listener;
-  try {
-    listener = std::make_unique<vsm::UdpTransport>(rx);
-  } catch (const vsm::Error& e) {
-    WARN("skipping: cannot join a multicast group on 127.0.0.1 here: " << e.what());
-    return;
-  }
+  vsm::UdpTransport listener{rx};
   vsm::UdpOptions tx;
   tx.bind_address = "127.0.0.1";
   tx.port = 0;
   tx.multicast_interface = "127.0.0.1";
   vsm::UdpTransport sender{tx};
   vsm::Endpoint group = vsm::Endpoint::parse("239.255.45.86");
-  group.port = listener->local_endpoint().port;
+  group.port = listener.local_endpoint().port;
   std::vector<std::uint8_t> m{7, 7, 7};
-  if (sender.send(m, group) != vsm::SendResult::Sent) {
-    WARN("skipping: multicast send on 127.0.0.1 is not routed here");
-    return;
-  }
+  REQUIRE(sender.send(m, group) == vsm::SendResult::Sent);
   std::size_t got = 0;
-  for (int i = 0; i < 500 && got == 0; ++i) {
-    got = listener->receive([](std::span<const std::uint8_t>, const vsm::Endpoint&) {}, 4);
+  std::vector<std::uint8_t> received;
+  for (int i = 0; i < 2000 && got == 0; ++i) {  // until it arrives; 2 s at most
+    got = listener.receive([&](std::span<const std::uint8_t> d, const vsm::Endpoint&) {
+      received.assign(d.begin(), d.end());
+    }, 4);
     if (got == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  if (got == 0) {
-    WARN("skipping: multicast loopback delivery is not available here");
-    return;
-  }
   CHECK(got == 1);
+  CHECK(received == m);
 }
