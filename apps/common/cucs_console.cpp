@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <ostream>
 #include <sstream>
+#include <vector>
 
 #include "avsim/failures.hpp"
 #include "avsim_vsm/adapter.hpp"
@@ -179,7 +181,8 @@ struct CucsConsole::Impl {
              " steer k=v..., loiter k=v..., fail KIND, recover KIND, engine start|stop [N],"
              " lights BITS, terminate arm|execute|reset, status, watch S, sleep S, wait-mode M,"
              " wait-to N, wait-passed N, wait-alert [TEXT], wait-alt M TOL, wait-heading DEG TOL,"
-             " expect-mode M, expect-control yes|no, wait-control yes|no, wait-link up|lost, quit\n";
+             " expect-mode M, expect-control yes|no, wait-control yes|no, acquire LOI... [T],"
+             " wait-link up|lost, quit\n";
       return Outcome::ok();
     }
     if (cmd == "quit" || cmd == "exit") {
@@ -244,6 +247,41 @@ struct CucsConsole::Impl {
                            " control=" + (client.in_control(vehicle) ? "yes" : "no"));
       });
     }
+    if (cmd == "acquire") {
+      // RequestControl of the levels, repeated every second until this CUCS is in control (e.g.
+      // once another CUCS has relinquished): an event to wait for instead of a guessed sleep.
+      if (!vehicle) return Outcome::fail("no vehicle selected (run discover first)");
+      // The last argument is the timeout when it cannot be a level (e.g. `acquire 2 4 60`).
+      double timeout = options.default_timeout_s;
+      if (a.size() > 2) {
+        const auto t = to_number(a.back());
+        if (t && (*t < 2 || *t > 5 || *t != std::floor(*t))) {
+          timeout = *t;
+          a.pop_back();
+        }
+      }
+      vsm::LoiSet loi;
+      for (std::size_t i = 1; i < a.size(); ++i) {
+        const auto l = to_number(a[i]);
+        if (!l || *l < 2 || *l > 5 || *l != std::floor(*l)) {
+          return Outcome::fail("level '" + a[i] + "' is not 2..5");
+        }
+        loi.add(static_cast<int>(*l));
+      }
+      if (!loi.has(4) && !loi.has(5)) return Outcome::fail("usage: acquire LOI... (4 or 5 among them) [TIMEOUT]");
+      client.request_loi(vehicle, loi, vsm::ControlledStationMode::RequestControl, {}, now_s);
+      return wait(timeout, [this, loi, last = now_s, requests = 1](double n) mutable {
+        if (client.in_control(vehicle)) {
+          return Outcome::ok("control=yes requests=" + std::to_string(requests));
+        }
+        if (n - last >= 1.0) {
+          client.request_loi(vehicle, loi, vsm::ControlledStationMode::RequestControl, {}, n);
+          last = n;
+          ++requests;
+        }
+        return Outcome{};
+      });
+    }
     if (cmd == "expect-control") {
       if (a.size() != 2 || (a[1] != "yes" && a[1] != "no")) {
         return Outcome::fail("usage: expect-control yes|no");
@@ -287,40 +325,60 @@ struct CucsConsole::Impl {
       alerts_seen = 0;
       const auto e = client.request_field_configuration(vehicle, type, now_s);
       if (!e.ok()) return Outcome::fail("cannot encode request");
-      // Done when answers stop arriving for one second.
-      auto last_count = std::make_shared<std::size_t>(0);
-      auto last_change = std::make_shared<double>(now_s);
-      auto retries = std::make_shared<int>(0);
-      return wait(timeout, [this, last_count, last_change, retries, type](double n) {
+      // Whole or failed: a round ends when answers stop for one second. Ed 2.5 gives no count,
+      // so answers lost after the last one received cannot be seen in their own round: a round
+      // is accepted only when the next round gives the same answers, without a gap in the
+      // VSM's numbering (which continues across rounds, so the next round's first answers also
+      // reveal a lost tail of this one). At most 5 requests, then FAIL with what was wrong.
+      struct Rounds {
+        std::size_t last_count{0};
+        double last_change{0};
+        int requests{1};
+        std::vector<vsm::Message> previous;
+        bool have_previous{false};
+        std::string last_problem;
+      };
+      auto st = std::make_shared<Rounds>();
+      st->last_change = now_s;
+      return wait(timeout, [this, st, type](double n) {
         const auto* v = view();
         const std::size_t c = v ? v->field_configuration.size() : 0;
-        if (c != *last_count) {
-          *last_count = c;
-          *last_change = n;
+        if (c != st->last_count) {
+          st->last_count = c;
+          st->last_change = n;
           return Outcome{};
         }
-        if (c > 0 && n - *last_change >= 1.0) {
-          std::size_t commands = 0;
-          for (const auto& m : v->field_configuration) {
-            if (std::holds_alternative<vsm::FieldConfigurationCommand>(m)) ++commands;
-          }
-          const std::string counts = "responses=" + std::to_string(c) + " fields=" +
-                                     std::to_string(commands);
-          if (v->field_configuration_missing != 0) {
-            // Answers lost on the way (gaps in the VSM's numbering): ask again, twice at most.
-            if (*retries < 2) {
-              ++*retries;
-              client.clear_received(vehicle);
-              (void)client.request_field_configuration(vehicle, type, n);
-              *last_count = 0;
-              *last_change = n;
-              return Outcome{};
-            }
-            return Outcome::fail(std::to_string(v->field_configuration_missing) +
-                                 " answer(s) lost after 3 requests (" + counts + ")");
-          }
-          return Outcome::ok(counts + (*retries ? " requests=" + std::to_string(*retries + 1) : ""));
+        if (n - st->last_change < 1.0) return Outcome{};
+        if (c == 0 && !st->have_previous && st->requests == 1) return Outcome{};  // nothing yet
+        std::size_t commands = 0;
+        for (const auto& m : v->field_configuration) {
+          if (std::holds_alternative<vsm::FieldConfigurationCommand>(m)) ++commands;
         }
+        const std::string counts = "responses=" + std::to_string(c) + " fields=" + std::to_string(commands);
+        if (v->field_configuration_missing != 0) {
+          st->last_problem = std::to_string(v->field_configuration_missing) + " answer(s) lost";
+          st->have_previous = false;  // the gap may be the previous round's lost tail
+        } else if (st->have_previous && v->field_configuration == st->previous) {
+          return Outcome::ok(counts + " requests=" + std::to_string(st->requests) + " (confirmed)");
+        } else {
+          if (st->have_previous) {
+            st->last_problem = "rounds differ (" + std::to_string(st->previous.size()) + " then " +
+                               std::to_string(c) + " answers)";
+          }
+          st->previous = v->field_configuration;
+          st->have_previous = true;
+        }
+        if (st->requests >= 5) {
+          return Outcome::fail("field configuration not whole after " + std::to_string(st->requests) +
+                               " requests: " + (st->last_problem.empty() ? "no confirming round" : st->last_problem) +
+                               " (" + counts + ")");
+        }
+        ++st->requests;
+        client.clear_received(vehicle);
+        alerts_seen = 0;
+        (void)client.request_field_configuration(vehicle, type, n);
+        st->last_count = 0;
+        st->last_change = n;
         return Outcome{};
       });
     }

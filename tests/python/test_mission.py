@@ -291,20 +291,35 @@ def test_remove_vehicle_and_trajectory_columns(data_dir):
 
 
 def test_the_gil_is_released_while_running(data_dir):
+    # Event-based, not timed: a thread flies the world in chunks of 100 s (run_until), and the
+    # main thread reads the clock until it sees a time strictly inside a chunk. Were the GIL held
+    # during run_until, the main thread could only run between calls and would only ever see
+    # chunk ends (multiples of 100 s); the flying stops as soon as the main thread saw one, and
+    # gives up after 100 chunks. (The read races with the stepping thread on one double: a test
+    # probe only, the value is only compared.)
     w = fresh_world(data_dir)
+    seen = threading.Event()
     done = threading.Event()
-    ticks = []
+    inside = []
+    chunks = []
 
     def fly():
-        w.run_until(300.0)
+        for k in range(1, 101):
+            if seen.is_set():
+                break
+            w.run_until(100.0 * k)
+            chunks.append(k)
         done.set()
 
     t = threading.Thread(target=fly)
     t.start()
-    while not done.is_set():
-        ticks.append(1)
-        done.wait(0.001)
+    while not done.is_set() and not seen.is_set():
+        now = w.time_s
+        off = now % 100.0
+        if 0.5 < off < 99.5:
+            inside.append(now)
+            seen.set()
     t.join()
-    # the main thread kept running Python while the simulation ran in C++
-    assert len(ticks) >= 5, f"main thread ran {len(ticks)} times during run_until"
-    assert w.time_s == pytest.approx(300.0, abs=0.021)
+    assert inside, f"main thread never ran inside run_until ({len(chunks)} chunks of 100 s flown)"
+    assert len(chunks) < 100
+    assert w.time_s == pytest.approx(100.0 * len(chunks), abs=0.021)

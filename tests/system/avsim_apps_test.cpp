@@ -170,8 +170,7 @@ TEST_CASE("avsim-cucs flies a mission through avsim-vsm over loopback UDP", "[sy
              "wait-alert generator 20\n"
              "wait-control no 60\n"          // B overrides
              "wait-mode loiter 30\n"         // B's command took effect
-             "sleep 3\n"                     // B relinquishes
-             "authorise 2 4\n"
+             "acquire 2 4 60\n"              // control again once B has relinquished
              "expect-control yes\n"
              "download " + (dir / "downloaded.json").string() + "\n"
              "compare " + (dir / "mission.json").string() + "\n"
@@ -252,8 +251,10 @@ TEST_CASE("avsim-cucs flies a mission through avsim-vsm over loopback UDP", "[sy
   CHECK(b.status == 0);
   CHECK(count_of(a_out, "FAIL") == 0);
   CHECK(count_of(b_out, "FAIL") == 0);
-  // The milestones, each printed once by A (30 commands) and B (23).
-  CHECK(count_of(a_out, "OK ") == 30);
+  // The milestones, each printed once by A (29 commands) and B (23).
+  CHECK(count_of(a_out, "OK ") == 29);
+  // A took control back after B relinquished, by asking again until granted (no guessed sleep).
+  CHECK(a_out.find("OK acquire 2 4 60: control=yes requests=") != std::string::npos);
   CHECK(count_of(b_out, "OK ") == 23);
   CHECK(a_out.find("OK compare") != std::string::npos);
   // Downloaded back identical: every item and the Mission ID.
@@ -265,9 +266,12 @@ TEST_CASE("avsim-cucs flies a mission through avsim-vsm over loopback UDP", "[sy
   CHECK(vsm_out.find("(signal)") != std::string::npos);
   std::smatch m;
   REQUIRE(std::regex_search(vsm_out, m, std::regex("refused=([0-9]+)")));
-  // B's 9 commands and its upload (5 items + Load) were refused, nothing else: 15 refusals,
-  // all for not holding control.
-  CHECK(std::stoi(m[1]) == 15);
+  // B's 9 commands and its upload (5 items + Load) were refused for not holding control: 15;
+  // besides, only A's control requests made while B still held control (ControlDenied).
+  std::smatch denied;
+  const int control_denied = std::regex_search(vsm_out, denied, std::regex("ControlDenied=([0-9]+)"))
+                                 ? std::stoi(denied[1]) : 0;
+  CHECK(std::stoi(m[1]) == 15 + control_denied);
   CHECK(vsm_out.find("NotInControl=15") != std::string::npos);
   // The downloaded file holds the same 5 items as the uploaded one.
   CHECK(count_of(read_file(dir / "downloaded.json"), "\"type\"") == 5);
