@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
   app.add_flag("--keep-going", keep_going, "go on after a failed script command");
   app.add_flag("--no-frame-check", no_frame_check,
                "the VSM does not number its frames per CUCS as libvsm does: accept mission "
-               "transfers as they come (reported NOT verified)");
+               "transfers as they come (reported NOT verified). Not needed for another Ed 2.5 "
+               "VSM: detected from its first frames");
   app.add_option("--session-timeout", session_timeout_s,
                  "the VSM's session timeout [s] (default 5): silence after which the link shows "
                  "as lost and control as ended");
@@ -119,8 +120,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   options.client.session_timeout_s = session_timeout_s;
-  options.client.vsm_numbers_frames = !no_frame_check;
-  if (no_frame_check) options.client.verify_upload = false;
+  // Default: detected per vehicle (CucsClientConfig::detect_frame_numbering), so another Ed 2.5
+  // VSM works without flags; --no-frame-check forces "not numbered" from the first frame.
+  if (no_frame_check) {
+    options.client.vsm_numbers_frames = false;
+    options.client.detect_frame_numbering = false;
+    options.client.verify_upload = false;
+  }
   if (!(timeout_s > 0.0) || wall_limit_s < 0.0) {
     std::cerr << "avsim-cucs: --timeout must be > 0 and --wall-limit >= 0\n";
     return 2;

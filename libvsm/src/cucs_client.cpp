@@ -65,6 +65,15 @@ struct UploadState {
   double next_send_s{0.0};
 };
 
+// Frame numbering detection for one VSM (one source address): the last instance ID per kind
+// (a VSM numbers per CUCS and type, across its vehicles), steps of exactly one and others.
+struct NumberingEvidence {
+  std::map<MessageKind, std::uint32_t> last;
+  int steps_by_one{0};
+  int other_steps{0};
+  std::optional<bool> numbered;
+};
+
 struct Tracker {
   std::map<MessageKind, std::uint32_t> field_last;            // highest instance ID per kind
   std::map<MessageKind, std::set<std::uint32_t>> field_missing;  // IDs skipped, not yet seen
@@ -97,6 +106,42 @@ struct CucsClient::Impl {
 
   void send_discovery(double now_s);
   double rx_now_s{0.0};
+
+  std::map<std::uint64_t, NumberingEvidence> numbering;  // by source address:port
+  static std::uint64_t source_key(const Endpoint& e) {
+    return (static_cast<std::uint64_t>(e.address) << 16) | e.port;
+  }
+
+  // Whether the frames of this vehicle's VSM are numbered one by one per CUCS and type.
+  bool numbered(std::uint32_t id) {
+    if (!cfg.detect_frame_numbering) return cfg.vsm_numbers_frames;
+    const auto v = views.find(id);
+    if (v == views.end() || !v->second.frames_numbered) return cfg.vsm_numbers_frames;
+    return *v->second.frames_numbered;
+  }
+
+  // Detection: decided from the first 8 pairs of consecutive frames of one kind from one VSM.
+  static constexpr int kNumberingPairs = 8;
+  void observe_numbering(VehicleView& v, const Endpoint& from, MessageKind k, std::uint32_t instance_id) {
+    if (!cfg.detect_frame_numbering) return;
+    NumberingEvidence& e = numbering[source_key(from)];
+    if (!e.numbered) {
+      auto [it, fresh] = e.last.try_emplace(k, instance_id);
+      if (!fresh) {
+        if (instance_id == it->second + 1) {
+          ++e.steps_by_one;
+        } else {
+          ++e.other_steps;
+        }
+        it->second = instance_id;
+        if (e.steps_by_one + e.other_steps >= kNumberingPairs) {
+          e.numbered = 2 * e.steps_by_one >= kNumberingPairs;
+          e.last.clear();
+        }
+      }
+    }
+    v.frames_numbered = e.numbered;
+  }
 
   // ---- mission transfers ------------------------------------------------------------------
   void sync_view(VehicleView& v, const Tracker& t) {
@@ -185,8 +230,8 @@ struct CucsClient::Impl {
   void evaluate_download(std::uint32_t id, VehicleView& v, Tracker& t, double now_s) {
     DownloadState& d = t.dl;
     if (!d.complete_seen) return;
-    if (!cfg.vsm_numbers_frames) {
-      download_done(id, v, t, true, false, "not verified (vsm_numbers_frames is false)", now_s);
+    if (!numbered(id)) {
+      download_done(id, v, t, true, false, "not verified (the VSM does not number its frames)", now_s);
       return;
     }
     const std::uint32_t expected = d.complete_instance - d.baseline900;
@@ -210,7 +255,8 @@ struct CucsClient::Impl {
       return;
     }
     const std::uint32_t k = part.status_instance;
-    if (cfg.vsm_numbers_frames) {
+    const bool by_number = numbered(id);
+    if (by_number) {
       if (k <= d.baseline900) {  // a late copy from an earlier transfer
         ++d.stale;
         return;
@@ -227,10 +273,10 @@ struct CucsClient::Impl {
     // The VSM refuses a download in its first answer; a later Aborted is another exchange's
     // (a late answer to an upload datagram) and only fills its place in the numbering.
     if (part.status->status == MissionTransferStatus::Aborted &&
-        (!cfg.vsm_numbers_frames || k == d.baseline900 + 1)) {
+        (!by_number || k == d.baseline900 + 1)) {
       // A single waypoint the VSM does not have is a refusal; the whole mission is never
       // refused to a session, so that Aborted is a late answer to another exchange: again.
-      if (d.mode == MissionPlanMode::DownloadSingleWaypoint || !cfg.vsm_numbers_frames) {
+      if (d.mode == MissionPlanMode::DownloadSingleWaypoint || !by_number) {
         download_done(id, v, t, false, false, "aborted by the VSM" + alert_reason(v, 0), now_s);
       } else {
         retry_download(id, v, t, "an Aborted (#900) in place of the download's first answer", now_s);
@@ -264,7 +310,7 @@ struct CucsClient::Impl {
     MissionUploadCommand cancel;  // empties the VSM's incoming buffer (a lost Load leaves items)
     cancel.mission_plan_mode = MissionPlanMode::CancelUploadDownload;
     // Without the numbering its Aborted answer cannot be told from a refusal: not sent then.
-    if (cfg.vsm_numbers_frames) ms.emplace_back(cancel);
+    if (numbered(id)) ms.emplace_back(cancel);
     for (const auto& item : u.mission.items) {
       std::visit([&](const auto& x) { ms.emplace_back(x); }, item);
     }
@@ -344,12 +390,13 @@ struct CucsClient::Impl {
     UploadState& u = t.ul;
     if (!part.status) return;
     const std::uint32_t k = part.status_instance;
-    if (cfg.vsm_numbers_frames && k <= u.baseline900) return;  // from an earlier exchange
+    const bool by_number = numbered(id);
+    if (by_number && k <= u.baseline900) return;  // from an earlier exchange
     const auto st = part.status->status;
     if (st == MissionTransferStatus::InProgress) return;
     u.last_progress_s = now_s;
     if (st == MissionTransferStatus::Complete) {
-      if (cfg.verify_upload) {
+      if (cfg.verify_upload && by_number) {
         start_download(id, MissionPlanMode::DownloadMission, 0, true, now_s);
       } else {
         upload_done(v, t, true, false, {});
@@ -357,7 +404,7 @@ struct CucsClient::Impl {
       return;
     }
     // Aborted: the first #900 after the request answers our Cancel.
-    if (cfg.vsm_numbers_frames && k == u.baseline900 + 1) return;
+    if (by_number && k == u.baseline900 + 1) return;
     const std::string why = "aborted by the VSM" + alert_reason(v, u.alerts_at_start);
     // Final when the reason cannot come from a lost frame: a loiter type or mode the vehicle
     // lacks, an item refused for itself, a full buffer. A refused plan may be one with a
@@ -516,13 +563,14 @@ struct CucsClient::Impl {
     const MessageKind k = kind_of(m);
     v.last[k] = m;
     ++v.counts[k];
+    observe_numbering(v, from, k, h.instance_id);
     switch (k) {
       case MessageKind::VehicleId: {
         ++vehicle_ids_seen;
         v.identity = std::get<VehicleId>(m);
         // A download starts with the vehicle's #20: its Mission ID names the mission sent.
         Tracker& t = trackers[h.vehicle_id];
-        if (t.dl.active && (!cfg.vsm_numbers_frames || h.instance_id > t.dl.baseline20)) {
+        if (t.dl.active && (!numbered(h.vehicle_id) || h.instance_id > t.dl.baseline20)) {
           t.dl.got_id = true;
           t.dl.mission_id = v.identity->mission_id;
           t.dl.last_progress_s = rx_now_s;
@@ -541,7 +589,7 @@ struct CucsClient::Impl {
       case MessageKind::FieldConfigurationEnumeratedResponse:
       case MessageKind::FieldConfigurationCommand: {
         Tracker& t = trackers[h.vehicle_id];
-        if (cfg.vsm_numbers_frames) {
+        if (numbered(h.vehicle_id)) {
           std::uint32_t& last = t.field_last[k];
           auto& missing = t.field_missing[k];
           if (last != 0 && h.instance_id <= last) {

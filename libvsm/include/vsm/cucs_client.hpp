@@ -47,7 +47,8 @@ namespace vsm {
 /// | transfer_attempts    | int         |      | 5           | tries of one upload or download before it fails (>= 1) |
 /// | upload_datagram_gap_s | double     | s    | 0.02        | the datagrams of one upload go this far apart (0: at once), so a link that reorders rarely delivers the Load before the items; the next is sent by poll() |
 /// | verify_upload        | bool        |      | true        | an upload counts as complete only when a download gives the same mission back |
-/// | vsm_numbers_frames   | bool        |      | true        | the VSM's Message Instance IDs count up by one per CUCS and message type, and each download datagram ends with its #900 (libvsm's Vsm does both): transfers are checked for lost, duplicated and reordered datagrams. false: accepted as they come (VehicleView::TransferOutcome::verified false) |
+/// | vsm_numbers_frames   | bool        |      | true        | the VSM's Message Instance IDs count up by one per CUCS and message type, and each download datagram ends with its #900 (libvsm's Vsm does both): transfers are checked for lost, duplicated and reordered datagrams. false: accepted as they come (VehicleView::TransferOutcome::verified false). With detect_frame_numbering this is only the assumption until a vehicle's frames tell |
+/// | detect_frame_numbering | bool      |      | true        | per VSM (source address), from its first 8 pairs of consecutive frames of one type (any vehicle): numbered when at least half step the Message Instance ID by exactly one, else (e.g. another Ed 2.5 VSM that sends 0, or one counter for all types) treated as vsm_numbers_frames false, upload not checked by download (VehicleView::frames_numbered) |
 /// | session_timeout_s    | double      | s    | 5           | the VSM's session timeout (VsmConfig::cucs_timeout_s): a vehicle silent this long is shown as link lost, its session as ended (> 0) |
 struct CucsClientConfig {
   std::uint32_t cucs_id{0x0700FF01u};
@@ -63,6 +64,7 @@ struct CucsClientConfig {
   double upload_datagram_gap_s{0.02};
   bool verify_upload{true};
   bool vsm_numbers_frames{true};
+  bool detect_frame_numbering{true};
 };
 
 /// How a mission transfer (upload or download) ended.
@@ -123,6 +125,9 @@ struct VehicleView {
   double last_heard_s{-1.0};      ///< Time [s] (poll clock) of the last frame from it; < 0: never.
   LinkState link{LinkState::Unknown};  ///< Link state, updated by poll().
   std::uint64_t link_losses{0};   ///< Times the link went Up -> Lost.
+  /// Whether this vehicle's VSM numbers its frames as libvsm does (see
+  /// CucsClientConfig::detect_frame_numbering); empty until decided (or detection is off).
+  std::optional<bool> frames_numbered;
   /// @return the age [s] of what was last heard at time now_s (infinity when nothing was).
   [[nodiscard]] double data_age_s(double now_s) const {
     return last_heard_s < 0.0 ? std::numeric_limits<double>::infinity() : now_s - last_heard_s;
