@@ -17,6 +17,11 @@ option(AVSIM_BUILD_APPS "Build the applications" ON)
 option(AVSIM_BUILD_BENCH "Build the benchmarks" ON)
 option(AVSIM_BUILD_C_API "Build the C ABI shared library" ON)
 option(AVSIM_BUILD_PYTHON "Build the Python module" ON)
+# scripts/ci's sanitizer stages: the libFuzzer targets of tests/fuzz linked to the libraries (which
+# the caller compiles with -fsanitize=fuzzer-no-link,...), and extra environment entries for the
+# tests that load the native module into Python (e.g. LD_PRELOAD of the ASan run time).
+option(AVSIM_FUZZ "Build every libFuzzer target against the (instrumented) libraries; clang only" OFF)
+set(AVSIM_PYTHON_TEST_ENV "" CACHE STRING "Extra NAME=VALUE environment entries for the Python tests")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)

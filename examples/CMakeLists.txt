@@ -26,7 +26,7 @@ endif()
 # Python examples (python/): run against the package built in bindings/python, with assertions on
 # the numbers inside each script.
 if(TARGET avsim_python_core)
-  set(_py_pkg_env "PYTHONPATH=$<TARGET_FILE_DIR:avsim_python_core>/..")
+  set(_py_pkg_env "PYTHONPATH=$<TARGET_FILE_DIR:avsim_python_core>/.." ${AVSIM_PYTHON_TEST_ENV})
   add_test(NAME "examples: python mission_engine_failure"
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/mission_engine_failure.py
                    --data ${PROJECT_SOURCE_DIR}/data

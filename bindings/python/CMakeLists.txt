@@ -24,7 +24,8 @@ foreach(f __init__.py __init__.pyi fdm.pyi sim.pyi vsm.pyi py.typed)
 endforeach()
 
 if(AVSIM_BUILD_TESTS)
-  set(_py_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/package" "AVSIM_SOURCE_DIR=${Avsim_SOURCE_DIR}")
+  set(_py_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/package" "AVSIM_SOURCE_DIR=${Avsim_SOURCE_DIR}"
+      ${AVSIM_PYTHON_TEST_ENV})
   if(AVSIM_BUILD_APPS)
     # avsim-vsm is defined later (apps/ comes after bindings/): resolved at generation.
     list(APPEND _py_env "AVSIM_VSM_EXE=$<TARGET_FILE:avsim-vsm>")
@@ -42,4 +43,7 @@ if(AVSIM_BUILD_TESTS)
             --prebuilt $<TARGET_FILE:avsim_python_core>
             --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pip_install_test)
   set_tests_properties(python_pip_install PROPERTIES LABELS python TIMEOUT 300)
+  if(AVSIM_PYTHON_TEST_ENV)
+    set_tests_properties(python_pip_install PROPERTIES ENVIRONMENT "${AVSIM_PYTHON_TEST_ENV}")
+  endif()
 endif()
