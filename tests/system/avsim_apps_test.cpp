@@ -253,6 +253,12 @@ TEST_CASE("avsim-cucs flies a mission through avsim-vsm over loopback UDP", "[sy
   CHECK(count_of(b_out, "FAIL") == 0);
   // The milestones, each printed once by A (29 commands) and B (23).
   CHECK(count_of(a_out, "OK ") == 29);
+  // The field configuration is accepted only once a second request gave the same answers (a
+  // clean link: exactly two requests).
+  std::smatch fields;
+  REQUIRE(std::regex_search(a_out, fields, std::regex("OK fields 4: responses=([0-9]+) fields=([0-9]+) requests=2 \\(confirmed\\)")));
+  CHECK(std::stoi(fields[1]) == 12);
+  CHECK(std::stoi(fields[2]) == 5);
   // A took control back after B relinquished, by asking again until granted (no guessed sleep).
   CHECK(a_out.find("OK acquire 2 4 60: control=yes requests=") != std::string::npos);
   CHECK(count_of(b_out, "OK ") == 23);
