@@ -42,6 +42,7 @@ class Obj {
   }
   const json& at(const std::string& key) {
     used_.insert(key);
+    if (!j_.contains(key)) fail_key(key, "is required");  // not the json library's out_of_range
     return j_.at(key);
   }
   double num(const std::string& key, double def) {

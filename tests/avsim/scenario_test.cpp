@@ -93,6 +93,12 @@ TEST_CASE("Scenario errors name the file, the JSON path and the problem", "[avsi
   REQUIRE_THROWS_WITH(
       parse(R"({ "seed": "x", "vehicles": [ { "id": "a" } ] })"), Catch::Contains("seed"));
   REQUIRE_THROWS_WITH(parse("{ nope"), Catch::Contains("JSON parse error"));
+  // Found by scenario_json_fuzz: a required object or array left out was the json library's
+  // out_of_range ("key 'routes' not found") without file or path.
+  REQUIRE_THROWS_MATCHES(
+      parse(R"({ "vehicles": [ { "id": "a", "mission": { "route": [] },
+        "initial": { "latitude_deg": 47, "longitude_deg": 8, "altitude_m": 1000, "airspeed_m_s": 41.7 } } ] })"),
+      avsim::Error, Catch::Message("test.json: vehicles[0].mission.routes: is required"));
   REQUIRE_THROWS_WITH(
       parse(R"({ "vehicles": [ { "id": "a", "aircraft": "no_such_plane",
         "initial": { "latitude_deg": 47, "longitude_deg": 8, "altitude_m": 1000, "airspeed_m_s": 41.7 } } ] })"),
