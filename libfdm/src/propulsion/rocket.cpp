@@ -23,6 +23,8 @@
 // Like JSBSim, a rocket does not count propulsion/engine[i]/fuel-used-lbs.
 #include <cmath>
 
+#include <Eigen/Geometry>  // Vector3d::cross (only declared by Eigen/Core)
+
 #include "propulsion/propulsion_impl.hpp"
 
 namespace fdm::internal {

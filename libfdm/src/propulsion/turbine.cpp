@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>  // Vector3d::cross (only declared by Eigen/Core)
+
 #include "propulsion/propulsion_impl.hpp"
 #include "propulsion/turboprop.hpp"
 

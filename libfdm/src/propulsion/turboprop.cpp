@@ -31,6 +31,8 @@
 #include <array>
 #include <cmath>
 
+#include <Eigen/Geometry>  // Vector3d::cross (only declared by Eigen/Core)
+
 #include "propulsion/propulsion_impl.hpp"
 #include "propulsion/turbine.hpp"
 
