@@ -30,7 +30,7 @@ endforeach()
 
 if(AVSIM_BUILD_TESTS)
   set(_py_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/package" "AVSIM_SOURCE_DIR=${Avsim_SOURCE_DIR}"
-      "AVSIM_BUILD_DIR=${PROJECT_BINARY_DIR}")
+      "AVSIM_BUILD_DIR=${PROJECT_BINARY_DIR}" ${AVSIM_PYTHON_TEST_ENV})
   if(AVSIM_BUILD_APPS)
     # avsim-vsm is defined later (apps/ comes after bindings/): resolved at generation.
     list(APPEND _py_env "AVSIM_VSM_EXE=$<TARGET_FILE:avsim-vsm>" "AVSIM_FDM_EXE=$<TARGET_FILE:avsim-fdm>")
@@ -48,4 +48,7 @@ if(AVSIM_BUILD_TESTS)
             --prebuilt $<TARGET_FILE:avsim_python_core>
             --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pip_install_test)
   set_tests_properties(python_pip_install PROPERTIES LABELS python TIMEOUT 300)
+  if(AVSIM_PYTHON_TEST_ENV)
+    set_tests_properties(python_pip_install PROPERTIES ENVIRONMENT "${AVSIM_PYTHON_TEST_ENV}")
+  endif()
 endif()
