@@ -60,7 +60,7 @@ FormationController::FormationController(std::string leader_id, const FormationO
   status_.offset = offset;
 }
 
-void FormationController::update(Vehicle& follower, const std::optional<PlayerState>& leader,
+void FormationController::update(Vehicle& follower, const std::optional<LeaderState>& leader,
                                  double dt_s) {
   if (status_.state == FormationState::Interrupted) return;
   if (started_) {

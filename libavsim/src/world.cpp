@@ -1073,12 +1073,12 @@ void World::update_formations() {
     if (!f.controller.active()) continue;
     SimulatedVehicle* follower = find(f.follower);
     if (follower == nullptr) continue;
-    std::optional<PlayerState> leader;
+    std::optional<LeaderState> leader;
     if (f.source) {
       leader = f.source();
     } else if (const SimulatedVehicle* lv = find(f.leader_id)) {
       const fdm::ModelState& t = lv->vehicle().truth();
-      PlayerState p;
+      LeaderState p;
       p.latitude_rad = t.latitude_geod_rad;
       p.longitude_rad = t.longitude_rad;
       p.altitude_msl_m = t.altitude_msl_m;

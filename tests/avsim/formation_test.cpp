@@ -188,10 +188,10 @@ TEST_CASE("Follow the lead: any player through a LeaderSource; a lost leader is 
   // A scripted player flying north at 42 m/s, level, starting at the origin.
   double time_s = 0.0;
   bool present = true;
-  avsim::LeaderSource src = [&]() -> std::optional<avsim::PlayerState> {
+  avsim::LeaderSource src = [&]() -> std::optional<avsim::LeaderState> {
     if (!present) return std::nullopt;
     const avsim_test::LocalNe ne(t0.latitude_geod_rad, t0.longitude_rad);
-    avsim::PlayerState p;
+    avsim::LeaderState p;
     p.latitude_rad = ne.lat_of(100.0 + 42.0 * time_s);
     p.longitude_rad = t0.longitude_rad;
     p.altitude_msl_m = t0.altitude_msl_m;
@@ -217,8 +217,8 @@ TEST_CASE("Follow the lead: any player through a LeaderSource; a lost leader is 
   // A non-finite leader state is a lost leader too; the follower flies on, finite.
   avsim::FormationOffset off2;
   REQUIRE(w.command_follow("wing",
-                           []() -> std::optional<avsim::PlayerState> {
-                             avsim::PlayerState p;
+                           []() -> std::optional<avsim::LeaderState> {
+                             avsim::LeaderState p;
                              p.latitude_rad = std::nan("");
                              return p;
                            },

@@ -5,7 +5,7 @@ from typing import Any, Callable, Dict, List, Optional, Tuple, Union, overload
 
 import numpy
 
-from . import fdm, sim, vsm
+from . import fdm, sim, vsm, jsbsim
 
 class Listener:
     """Receives DIS Entity State PDUs on a UDP port; bad datagrams are refused and counted."""

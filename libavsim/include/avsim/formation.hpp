@@ -3,7 +3,7 @@
 /// heading frame (behind, right, above), through the leader's turns and speed changes, within
 /// its own envelope.
 ///
-/// The leader is anything that can say where it is and how it moves (PlayerState): an avsim
+/// The leader is anything that can say where it is and how it moves (LeaderState): an avsim
 /// vehicle of the World today (World::command_follow by id), any other player through a
 /// LeaderSource callback.
 ///
@@ -44,7 +44,7 @@ namespace avsim {
 class Vehicle;
 
 /// Where a player (leader) is and how it moves. SI, geodetic WGS-84.
-struct PlayerState {
+struct LeaderState {
   double latitude_rad{0.0};
   double longitude_rad{0.0};
   double altitude_msl_m{0.0};                                 ///< above the WGS-84 ellipsoid
@@ -53,7 +53,7 @@ struct PlayerState {
 };
 
 /// Gives the leader's present state, or nothing when the leader is gone. Must not throw.
-using LeaderSource = std::function<std::optional<PlayerState>()>;
+using LeaderSource = std::function<std::optional<LeaderState>()>;
 
 /// Offset of the station from the leader, in the leader's heading frame. Slots:
 /// | name      | unit | default | valid                                |
@@ -134,7 +134,7 @@ class FormationController {
 
   /// One guidance step: reads `leader` (nullopt: lost) and commands `follower`.
   /// @param dt_s time since the last call [s] (> 0).
-  void update(Vehicle& follower, const std::optional<PlayerState>& leader, double dt_s);
+  void update(Vehicle& follower, const std::optional<LeaderState>& leader, double dt_s);
 
   /// @return false once the formation was interrupted by another command.
   bool active() const { return status_.state != FormationState::Interrupted; }
