@@ -187,7 +187,16 @@ TEST_CASE("a CUCS with LOI 3 points the simulated EO/IR turret over the wire and
     const double de = (s->image_longitude_rad - ps.longitude_rad) * 6.371e6 * std::cos(ps.latitude_rad);
     return std::hypot(dn, de) < 15.0 && std::fabs(s->horizontal_fov_rad - steer.horizontal_fov_rad) < 1e-6;
   };
-  CHECK(rig.until(near_sam, 3000));
+  // The VSM's periodic messages follow the wall clock (#302 at 1 Hz, the first ~2 s after the
+  // request) while the world runs faster than real time: pace the steps (at least 2 ms of wall
+  // time each) so that the 60 s of flight take at least 6 s, however fast the machine is.
+  bool seen = near_sam();
+  for (int i = 0; i < 3000 && !seen; ++i) {
+    rig.step();
+    std::this_thread::sleep_for(std::chrono::microseconds(1500));
+    seen = near_sam();
+  }
+  CHECK(seen);
   avsim_payload_state p = AVSIM_PAYLOAD_STATE_INIT;
   REQUIRE(avsim_vehicle_get_payload_state(&p, rig.world, 0, 1) == AVSIM_OK);
   CHECK(p.mode == AVSIM_GIMBAL_ACTIVE);
