@@ -31,7 +31,13 @@ set_target_properties(avsim_c PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR})
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
-  target_link_options(avsim_c PRIVATE "LINKER:--exclude-libs,ALL" "LINKER:--no-undefined")
+  target_link_options(avsim_c PRIVATE "LINKER:--exclude-libs,ALL")
+  # Every symbol resolved at link time, except in sanitizer builds: clang links its sanitizer run
+  # time into the executable, not into shared libraries, so their __asan_*/__tsan_* references
+  # are resolved when the library is loaded.
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+    target_link_options(avsim_c PRIVATE "LINKER:--no-undefined")
+  endif()
 endif()
 
 install(TARGETS avsim_c EXPORT AvsimTargets
