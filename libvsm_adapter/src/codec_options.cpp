@@ -8,25 +8,15 @@
 #include <stdexcept>
 
 #include "avsim/json_text.hpp"
+#include "json_fields.hpp"
 
 namespace avsim_vsm {
 namespace {
 
-using Json = nlohmann::json;
-
-[[noreturn]] void fail(const std::string& where, const std::string& why) {
-  throw std::runtime_error(where + ": " + why);
-}
-
-bool get_bool(const Json& j, const std::string& where) {
-  if (!j.is_boolean()) fail(where, "not true or false");
-  return j.get<bool>();
-}
-
-double get_number(const Json& j, const std::string& where) {
-  if (!j.is_number()) fail(where, "not a number");
-  return j.get<double>();
-}
+using json_fields::fail;
+using json_fields::get_bool;
+using json_fields::get_number;
+using json_fields::Json;
 
 std::uint64_t get_unsigned(const Json& j, const std::string& where, std::uint64_t max) {
   std::uint64_t v = 0;

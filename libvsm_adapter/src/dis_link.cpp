@@ -9,25 +9,18 @@
 #include <stdexcept>
 
 #include "avsim/json_text.hpp"
+#include "json_fields.hpp"
 #include "dis/geodesy.hpp"
 
 namespace avsim_vsm {
 namespace {
 
-using Json = nlohmann::json;
-
-[[noreturn]] void fail(const std::string& where, const std::string& why) {
-  throw std::runtime_error(where + ": " + why);
-}
-
-bool get_bool(const Json& j, const std::string& where) {
-  if (!j.is_boolean()) fail(where, "not true or false");
-  return j.get<bool>();
-}
+using json_fields::fail;
+using json_fields::get_bool;
+using json_fields::Json;
 
 double get_positive(const Json& j, const std::string& where) {
-  if (!j.is_number()) fail(where, "not a number");
-  const double v = j.get<double>();
+  const double v = json_fields::get_number(j, where);
   if (!(v > 0.0) || !std::isfinite(v)) fail(where, j.dump() + " is not a number > 0");
   return v;
 }
