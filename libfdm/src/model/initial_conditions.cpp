@@ -552,6 +552,9 @@ void settle_outputs(ModelImpl& m, double* v) {
   m.previous_loads = m.loads;
   m.have_previous_loads = false;
   m.history_count = 0;
+  m.stiff_last_dM.setZero();
+  m.stiff_alternations = {};
+  m.stiff_fallback = false;
 }
 
 }  // namespace internal

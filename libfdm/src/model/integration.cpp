@@ -123,6 +123,38 @@ struct InverseInertia {
   return kernels::low(z) + kernels::high(z) == 0.0;
 }
 
+// Steps in a row whose moment change flips sign, and the growth over them, after which a
+// moment axis counts as oscillating at the step rate (a numerical mode: a physical one at half
+// the step rate is not resolved by the step anyway).
+constexpr int kStiffAlternations = 4;
+constexpr double kStiffGrowth = 4.0;
+constexpr double kStiffFloor = 1e-5;  // of the weight (N) times 1 m
+
+// Watches the moment's change over the last step, dM, for an oscillation at the step rate that
+// grows: the linear extrapolation of the moment over the step (the Adams-Bashforth-2 pattern,
+// stable only while the rate damping times dt over the inertia stays below 1) amplifies a stiff
+// damping moment where JSBSim's rectangular Euler for the body rates (stable below 2) damps it.
+// Sets m.stiff_fallback when one axis has flipped sign kStiffAlternations steps in a row and
+// grown kStiffGrowth times over them, by more than the floor. Only in flight: on the ground
+// the friction is integrated as a constraint, and the multistep integrators there would change
+// ground handling that agrees with JSBSim today. A few comparisons a step.
+inline void watch_step_rate_oscillation(ModelImpl& m, const Eigen::Vector3d& dM) {
+  // Changes below 1e-5 of the weight times a metre are rounding, not a mode (a trimmed
+  // aircraft's moment alternates in its last digits).
+  const double floor_nm = kStiffFloor * m.mass.mass_kg * 9.80665;
+  for (int i = 0; i < 3; ++i) {
+    const double d = dM[i], last = m.stiff_last_dM[i];
+    if (d * last < 0.0 && std::abs(d) > floor_nm) {
+      if (m.stiff_alternations[i]++ == 0) m.stiff_run_start[i] = std::abs(last);
+      if (m.stiff_alternations[i] >= kStiffAlternations && std::abs(d) > kStiffGrowth * m.stiff_run_start[i])
+        m.stiff_fallback = true;
+    } else {
+      m.stiff_alternations[i] = 0;
+    }
+  }
+  m.stiff_last_dM = dM;
+}
+
 // One step of the rigid body under loads extrapolated linearly over the step: the classical RK4
 // for the attitude and body rates (Euler's equations are not linear), and for the position and
 // velocity the closed form that RK4 reproduces there. The translational equations are linear:
@@ -165,6 +197,7 @@ bool integrate_rk4(ModelImpl& m, double dt) {
   if (m.have_previous_loads) {
     a_slope = (trend_force_eci_n - m.previous_force_eci_n) * (inv_mass / dt);
     dM = trend_moment_nm - m.previous_loads.moment_nm;
+    if (!m.have_constraint_loads) watch_step_rate_oscillation(m, dM);
   }
   m.previous_force_eci_n = trend_force_eci_n;
 
@@ -242,9 +275,8 @@ bool integrate_rk4(ModelImpl& m, double dt) {
 }
 
 // One step of the multistep integrators (each state group with its own, IntegratorOptions).
-[[gnu::noinline]] bool integrate_multistep(ModelImpl& m, double dt) {
+[[gnu::noinline]] bool integrate_multistep(ModelImpl& m, double dt, const IntegratorOptions& io) {
   const double t = m.time_s;
-  const IntegratorOptions& io = m.options.integrators;
   const RigidDerivative d = rigid_derivative(m, m.x, t, m.loads);
   const int h = m.history_count;
   const RigidDerivative* h1 = h >= 1 ? &m.history[0] : nullptr;
@@ -276,8 +308,18 @@ bool integrate_rk4(ModelImpl& m, double dt) {
 // One step of the state; @return false when the new state is not finite.
 bool integrate(ModelImpl& m) {
   const double dt = m.options.dt_s;
-  const bool finite = m.options.integrators.translational_rate == Integrator::RungeKutta4 ? integrate_rk4(m, dt)
-                                                                                            : integrate_multistep(m, dt);
+  bool finite;
+  if (m.options.integrators.translational_rate != Integrator::RungeKutta4) {
+    finite = integrate_multistep(m, dt, m.options.integrators);
+  } else if (!m.stiff_fallback) {
+    finite = integrate_rk4(m, dt);
+  } else {
+    // JSBSim's defaults (FGPropagate): rectangular Euler for the body rates and the attitude,
+    // Adams-Bashforth 2 for the velocity and 3 for the position.
+    static constexpr IntegratorOptions kJsbsim{Integrator::RectangularEuler, Integrator::AdamsBashforth2,
+                                               Integrator::RectangularEuler, Integrator::AdamsBashforth3};
+    finite = integrate_multistep(m, dt, kJsbsim);
+  }
   m.previous_loads = m.loads;
   if (m.have_constraint_loads) m.previous_loads.moment_nm -= m.constraint_loads.moment_nm;
   m.have_previous_loads = true;

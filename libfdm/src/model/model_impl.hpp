@@ -179,6 +179,16 @@ struct ModelImpl {
   bool held_down = false;  // forces/hold-down was set in the last evaluation
   Eigen::Vector3d previous_force_eci_n = Eigen::Vector3d::Zero();  // previous_loads.force_n in ECI
   bool have_previous_loads = false;
+  // A moment that oscillates at the step rate with a growing amplitude (a damping derivative
+  // too stiff for RK4 with the moment extrapolated over the step, such as a paraglider's yaw
+  // damping against its 1.5 slug ft^2 of Izz): per body axis, the moment's change over the last
+  // step, how many steps in a row it has changed sign, and its size when that run began.
+  // Once detected (integration.cpp), the run goes on with JSBSim's own integrators
+  // (stiff_fallback) until the next initial conditions.
+  Eigen::Vector3d stiff_last_dM = Eigen::Vector3d::Zero();
+  std::array<int, 3> stiff_alternations{};
+  Eigen::Vector3d stiff_run_start = Eigen::Vector3d::Zero();
+  bool stiff_fallback = false;
   // Derivative history for the multistep integrators, newest first.
   std::array<RigidDerivative, 3> history{};
   int history_count = 0;
