@@ -348,3 +348,43 @@ TEST_CASE("turboprop: N1 by JSBSim's exponential seek, power from EnginePowerRPM
   CHECK(at("propulsion/engine/thrust-lbs") == Approx(0.1 * 0.0023768924 * n_rps * n_rps * std::pow(6.0, 4)).epsilon(1e-5));
   CHECK(f.x() == Approx(at("propulsion/engine/thrust-lbs")).epsilon(1e-12));
 }
+
+TEST_CASE("turboprop: the unit attributes of psfc, ielumaxtorque and the other plain numbers are "
+          "not read, as FGTurboProp reads them (JSBSim's M601 writes LBS/HR/HP and FT*LB)",
+          "[propulsion][turbine]") {
+  const test_paths::ScratchDir dir{"avsim_turboprop_units"};
+  std::string text = kTurboprop;
+  text.replace(text.find("<psfc>"), 6, "<psfc unit=\"LBS/HR/HP\">");
+  text.replace(text.find("<n1idle_max_delay>"), 18, "<ielumaxtorque unit=\"FT*LB\"> 5000 </ielumaxtorque>\n  <n1idle_max_delay>");
+  write(dir.path / "aircraft" / "Engines" / "tp.xml", text);
+  write(dir.path / "aircraft" / "Engines" / "flat.xml", kFlatProp);
+  const auto doc = fdm::xml::load_string(propulsion_xml("tp", "flat"), (dir.path / "aircraft" / "a.xml").string());
+  fdm::PropertyCatalog catalog;
+  Propulsion p;
+  REQUIRE_NOTHROW(p.load(doc.root(), dir.path / "aircraft", dir.path, catalog));
+  std::vector<double> v = catalog.make_values();
+  v[index(CoreProperty::AtmosphereTR)] = 518.67;
+  v[index(CoreProperty::AtmospherePPsf)] = 2116.22;
+  v[index(CoreProperty::AtmosphereRhoSlugsFt3)] = 0.0023768924;
+  v[index(CoreProperty::AtmosphereRhoSlSlugsFt3)] = 0.0023768924;
+  v[index(CoreProperty::AtmosphereAFps)] = 1116.45;
+  const auto at = [&](const char* name) -> double& {
+    const fdm::PropertyIndex i = catalog.find(name);
+    REQUIRE(i != fdm::kNoProperty);
+    return v[static_cast<std::size_t>(i)];
+  };
+  Eigen::Vector3d f, m;
+  at("fcs/throttle-pos-norm") = 0.5;
+  p.set_running(v.data(), 0, true);
+  {
+    StepContext ctx{v.data(), 0.0};
+    p.run(ctx, f, m);
+  }
+  StepContext ctx{v.data(), kDt};
+  p.run(ctx, f, m);
+  // the same fuel flow as with a bare <psfc> 0.6: psfc / efficiency(N1) * 150 hp
+  const double n1 = at("propulsion/engine/n1");
+  const double eff = 0.75 + (n1 - 96.0) / 4.0 * 0.25;
+  CHECK(at("propulsion/engine/power-hp") == Approx(150.0).epsilon(1e-12));
+  CHECK(at("propulsion/engine/fuel-flow-rate-pps") == Approx(0.6 / eff * 150.0 / 3600.0).epsilon(1e-12));
+}

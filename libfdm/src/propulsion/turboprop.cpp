@@ -99,6 +99,14 @@ double oil_pressure_psi(double n1, double oil_t_k) {
 
 }  // namespace
 
+// The number of child `name`, or `fallback` without one. Its unit attribute is not read, as
+// FGTurboProp reads these elements (FindElementValueAsNumber): JSBSim's M601 engine writes
+// <psfc unit="LBS/HR/HP"> and <ielumaxtorque unit="FT*LB">, units its table does not have.
+static double plain_child_number(const xml::Element& e, const char* name, double fallback) {
+  const xml::Element c = e.child(name);
+  return c ? c.number() : fallback;
+}
+
 std::shared_ptr<const TurbopropSpec> load_turboprop_spec(const xml::Element& e, int i, PropertyCatalog& c) {
   auto sp = std::make_shared<TurbopropSpec>();
   TurbopropSpec& s = *sp;
@@ -107,20 +115,20 @@ std::shared_ptr<const TurbopropSpec> load_turboprop_spec(const xml::Element& e, 
                            "n1idle_max_delay", "maxstartingtime", "startern1", "ielumaxtorque",
                            "itt_delay", "table", "function", "documentation", "description"});
   s.mil_thrust_lbs = e.child_number("milthrust", "LBS", s.mil_thrust_lbs);
-  s.idle_n1 = e.child_number("idlen1", "", s.idle_n1);
-  s.max_n1 = e.child_number("maxn1", "", s.max_n1);
-  s.beta_range_end = std::clamp(e.child_number("betarangeend", "", 0.0) / 100.0, 0.0, 0.99999);
-  s.reverse_max_power = e.child_number("reversemaxpower", "", 0.0) / 100.0;
+  s.idle_n1 = plain_child_number(e, "idlen1", s.idle_n1);
+  s.max_n1 = plain_child_number(e, "maxn1", s.max_n1);
+  s.beta_range_end = std::clamp(plain_child_number(e, "betarangeend", 0.0) / 100.0, 0.0, 0.99999);
+  s.reverse_max_power = plain_child_number(e, "reversemaxpower", 0.0) / 100.0;
   const xml::Element max_power = e.child("maxpower");
   if (!max_power) e.fail("<turboprop_engine> needs <maxpower> (hp)");
   s.max_power_hp = max_power.number();
   if (xml::Element f = e.child("idlefuelflow")) f.warn("<idlefuelflow> is obsolete (JSBSim ignores it too): use a CombustionEfficiency_N1 table");
-  s.psfc = e.child_number("psfc", "", 0.0);
-  s.idle_max_delay_s = e.child_number("n1idle_max_delay", "", s.idle_max_delay_s);
-  s.max_starting_time_s = e.child_number("maxstartingtime", "", s.max_starting_time_s);
-  s.starter_n1 = e.child_number("startern1", "", s.starter_n1);
-  s.ielu_max_torque = e.child_number("ielumaxtorque", "", s.ielu_max_torque);
-  s.itt_delay_s = e.child_number("itt_delay", "", s.itt_delay_s);
+  s.psfc = plain_child_number(e, "psfc", 0.0);
+  s.idle_max_delay_s = plain_child_number(e, "n1idle_max_delay", s.idle_max_delay_s);
+  s.max_starting_time_s = plain_child_number(e, "maxstartingtime", s.max_starting_time_s);
+  s.starter_n1 = plain_child_number(e, "startern1", s.starter_n1);
+  s.ielu_max_torque = plain_child_number(e, "ielumaxtorque", s.ielu_max_torque);
+  s.itt_delay_s = plain_child_number(e, "itt_delay", s.itt_delay_s);
   if (!(s.idle_max_delay_s > 0.0)) e.fail("<turboprop_engine>: <n1idle_max_delay> must be positive");
   if (!(s.itt_delay_s > 0.0)) e.fail("<turboprop_engine>: <itt_delay> must be positive");
 
