@@ -10,7 +10,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
+#include "fdm/log.hpp"
 #include "fdm/model.hpp"
 
 #include "test_paths.hpp"
@@ -63,4 +66,35 @@ TEST_CASE("a yaw damping too stiff for RK4 with the extrapolated moment: the gli
                                                        << reference.altitude_ft << " ft");
   CHECK(std::fabs(ours.heading_deg - reference.heading_deg) < 0.5);
   CHECK(std::fabs(ours.altitude_ft - reference.altitude_ft) < 0.5);
+}
+
+TEST_CASE("the switch to JSBSim's integrators is reported (info) for the stiff glider, and not made "
+          "for an ordinary aircraft in the same time",
+          "[fdm][integration]") {
+  std::vector<std::string> messages;
+  fdm::set_log_sink([&](fdm::LogLevel level, const std::string& text) {
+    if (level == fdm::LogLevel::Info) messages.push_back(text);
+  });
+  const fdm::LogLevel before = fdm::log_level();
+  fdm::set_log_level(fdm::LogLevel::Info);
+  const fs::path data = test_paths::source_dir() / "data";
+  {
+    const auto def = fdm::AircraftDefinition::load(data, "stiff_glider");
+    fdm::Model m(def);
+    m.set_initial_conditions(fdm::load_initial_conditions(def->aircraft_dir() / "glide.xml"));
+    m.run_until(2.0);
+  }
+  int switches = 0;
+  for (const std::string& text : messages) switches += text.find("JSBSim's integrators") != std::string::npos;
+  CHECK(switches == 1);
+  messages.clear();
+  {
+    const auto def = fdm::AircraftDefinition::load(data, "light_aircraft");
+    fdm::Model m(def);
+    m.set_initial_conditions(fdm::load_initial_conditions(def->aircraft_dir() / "cruise.xml"));
+    m.run_until(20.0);
+  }
+  for (const std::string& text : messages) CHECK(text.find("JSBSim's integrators") == std::string::npos);
+  fdm::set_log_level(before);
+  fdm::set_log_sink(nullptr);
 }

@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "fdm/units.hpp"
 #include "kernels/kernels.hpp"
+#include "log_impl.hpp"
 #include "model/model_impl.hpp"
 
 namespace fdm::internal {
@@ -146,8 +148,15 @@ inline void watch_step_rate_oscillation(ModelImpl& m, const Eigen::Vector3d& dM)
     const double d = dM[i], last = m.stiff_last_dM[i];
     if (d * last < 0.0 && std::abs(d) > floor_nm) {
       if (m.stiff_alternations[i]++ == 0) m.stiff_run_start[i] = std::abs(last);
-      if (m.stiff_alternations[i] >= kStiffAlternations && std::abs(d) > kStiffGrowth * m.stiff_run_start[i])
+      if (m.stiff_alternations[i] >= kStiffAlternations && std::abs(d) > kStiffGrowth * m.stiff_run_start[i] &&
+          !m.stiff_fallback) {
         m.stiff_fallback = true;
+        static const char* const kAxis[3] = {"roll", "pitch", "yaw"};
+        log(LogLevel::Info, "the " + std::string(kAxis[i]) + " moment oscillates at the step rate and grows (t = " +
+                                std::to_string(m.time_s) +
+                                " s): a damping too stiff for RK4 with the extrapolated moment; flying on with "
+                                "JSBSim's integrators (Euler rates and attitude, Adams-Bashforth 2 and 3)");
+      }
     } else {
       m.stiff_alternations[i] = 0;
     }
