@@ -7,6 +7,7 @@
 #include "fdm/model.hpp"
 #include "fdm/units.hpp"
 #include "model/atmosphere_inputs.hpp"
+#include "model/ic_properties.hpp"
 #include "model/definition_impl.hpp"
 #include "model/reactions.hpp"
 #include "output/output_impl.hpp"
@@ -368,6 +369,8 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   d->aero_batch.finish();
   // JSBSim's atmosphere/ gust, turbulence and temperature inputs (last: whether the files name one)
   d->files_name_atmosphere_inputs = intern_atmosphere_inputs(d->catalog);
+  // JSBSim's ic/ properties (model/ic_properties.hpp)
+  intern_ic_properties(d->catalog);
   (void)options;
 }
 

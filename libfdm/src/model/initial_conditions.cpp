@@ -696,6 +696,8 @@ void Model::set_initial_conditions(const InitialConditions& ic) {
   m.have_ic = true;
   internal::settle_outputs(m, values_.data());
   m.ic_state = m.state;
+  m.ic_dirty = false;
+  internal::publish_ic_properties(m.ic_properties, ic, m.ic_state, values_.data());
 }
 
 }  // namespace fdm

@@ -259,6 +259,7 @@ Model::Model(std::shared_ptr<const AircraftDefinition> definition, const ModelOp
   const PropertyCatalog& c = impl_->def->catalog;
   values_ = c.make_values();
   impl_->atmosphere_inputs.find_in(c);
+  impl_->ic_properties.find_in(c);
   impl_->pitch_trim_cmd = c.find("fcs/pitch-trim-cmd-norm");
   impl_->roll_trim_cmd = c.find("fcs/roll-trim-cmd-norm");
   impl_->yaw_trim_cmd = c.find("fcs/yaw-trim-cmd-norm");

@@ -15,6 +15,7 @@
 #include "fdm/model.hpp"
 #include "fdm/wind.hpp"
 #include "model/atmosphere_inputs.hpp"
+#include "model/ic_properties.hpp"
 #include "model/definition_impl.hpp"
 #include "model/fast_atan2.hpp"
 #include "model/reactions.hpp"
@@ -190,6 +191,8 @@ struct ModelImpl {
   InitialConditions last_ic;
   bool have_ic = false;
   ModelState ic_state;  // the state right after the last set_initial_conditions (trim starts there)
+  IcPropertyIndices ic_properties;  // JSBSim's ic/ properties (model/ic_properties.hpp)
+  bool ic_dirty = false;  // an ic/ property was written since ic_state was made from last_ic
 
   // Derived quantities publish_outputs() computes and later stages of the step reuse instead of
   // recomputing them (each with the value it belongs to, so a value written in between by a user

@@ -44,6 +44,16 @@ struct Residual {
 void Model::trim(TrimMode mode) {
   internal::ModelImpl& m = *impl_;
   if (m.diverged) throw TrimError("trim: the model has diverged; set initial conditions first");
+  if (m.ic_dirty) {
+    // ic/ properties were written since the initial conditions were set: as JSBSim's FGTrim, which
+    // initialises from its (changed) initial conditions, start from the state they give (a copy
+    // of the model is set to them, so that this one keeps its FCS and engine state and time).
+    Model probe(*this);
+    probe.set_initial_conditions(m.last_ic);
+    m.ic_state = probe.impl_->ic_state;
+    m.ic_dirty = false;
+    internal::publish_ic_properties(m.ic_properties, m.last_ic, m.ic_state, values_.data());
+  }
   const std::vector<double> saved_values = values_;
   const internal::RigidState saved_state = m.x;
   // As JSBSim, the trim starts from the last initial conditions (position, airspeed, heading,
@@ -330,6 +340,11 @@ void Model::set_property(PropertyIndex index, double value) {
   } else if (index == fdm::index(CoreProperty::PositionTerrainElevationAslFt)) {
     // JSBSim: the terrain under the aircraft moves (its ground callback's elevation).
     set_terrain_elevation_m(value * units::kFtToM);
+  } else if (const internal::IcProperty ic = impl_->ic_properties.which(index); ic != internal::IcProperty::Count) {
+    // JSBSim's ic/ setters: the stored initial conditions change; the next trim or
+    // simulation/reset uses them
+    internal::write_ic_property(ic, value, impl_->have_ic ? impl_->ic_state : impl_->state, impl_->last_ic);
+    impl_->ic_dirty = true;
   } else if (internal::write_atmosphere_input(*impl_, values_.data(), index, value)) {
     // atmosphere/ gusts, turbulence, wind heading and speed, temperature and pressure
   } else if (d.has_propulsion) {
