@@ -72,12 +72,19 @@ void Model::trim(TrimMode mode) {
   const double gamma0 = s0.ground_speed_m_s > 0.1 || std::abs(s0.velocity_ned_m_s.z()) > 0.1
                             ? std::atan2(-s0.velocity_ned_m_s.z(), s0.ground_speed_m_s)
                             : 0.0;
+  // JSBSim's turn trim varies the sideslip through FGInitialCondition::SetBetaRadIC, which keeps
+  // the airspeed vector (size and direction, climb included) and turns the heading instead: the
+  // trimmed aircraft flies the initial conditions' air track, its nose off it by the sideslip and
+  // by the bank's share of the angle of attack. The azimuth of the initial air velocity:
+  const Eigen::Vector3d v_air_ic_ned = s0.velocity_ned_m_s - s0.wind_ned_m_s;
+  const double air_track_ic = std::hypot(v_air_ic_ned.x(), v_air_ic_ned.y()) > 0.1
+                                  ? std::atan2(v_air_ic_ned.y(), v_air_ic_ned.x())
+                                  : s0.psi_rad;
   if (mode != TrimMode::Ground && vt < 1.0) {
     throw TrimError("trim " + std::string(to_string(mode)) + ": the airspeed is " + std::to_string(vt) +
                     " m/s; set a flying speed first");
   }
   const Eigen::Vector3d wind_ned = m.wind.wind_ned_m_s();
-  const double g0 = u::kStandardGravityMPerS2;
   const GravitationModel gm = m.options.gravity == GravityModel::Wgs84J2 ? GravitationModel::J2 : GravitationModel::Spherical;
 
   // Control properties: trim commands when the aircraft's FCS uses them, else the surfaces.
@@ -130,7 +137,7 @@ void Model::trim(TrimMode mode) {
   const bool cl_squared_read = d.catalog.referenced(CoreProperty::AeroClSquared);
   // Sets the state for the variables, runs the model without advancing it, returns residuals.
   auto evaluate = [&](const std::vector<double>& x) {
-    double alpha = 0, beta = 0, gamma = gamma0, theta = s0.theta_rad, phi = phi_turn, alt = alt0;
+    double alpha = 0, beta = 0, gamma = gamma0, theta = s0.theta_rad, phi = phi_turn, alt = alt0, heading = psi;
     for (std::size_t i = 0; i < n; ++i) {
       switch (ids[i]) {
         case kAlpha: alpha = x[i]; break;
@@ -151,14 +158,25 @@ void Model::trim(TrimMode mode) {
       const double a = ca * cb, b = sb * std::sin(phi) + sa * cb * std::cos(phi);
       const double r = std::hypot(a, b);
       theta = std::asin(std::clamp(std::sin(gamma) / r, -1.0, 1.0)) + std::atan2(b, a);
-      const Eigen::Matrix3d R = internal::R_ned_from_euler(phi, theta, psi);
+      if (mode == TrimMode::CoordinatedTurn) {
+        // the heading that puts the air velocity on the initial air track (see air_track_ic)
+        const Eigen::Vector3d v_air_ned = internal::R_ned_from_euler(phi, theta, 0.0) *
+                                          Eigen::Vector3d(ca * cb, sb, sa * cb);
+        heading = air_track_ic - std::atan2(v_air_ned.y(), v_air_ned.x());
+      }
+      const Eigen::Matrix3d R = internal::R_ned_from_euler(phi, theta, heading);
       v_body = Eigen::Vector3d(vt * ca * cb, vt * sb, vt * sa * cb) + R.transpose() * wind_ned;
       if (mode == TrimMode::CoordinatedTurn) {
-        const double psidot = g0 * std::tan(phi) / vt;
+        // JSBSim's FGTrim::updateRates: psidot = g tan(phi) / u, g the gravitation at the
+        // aircraft, u the body-axis velocity along x
+        const double g_here = internal::planet_gravitation(m.def->planet,
+                                                           internal::planet_ecef(m.def->planet, GeodeticPosition{lat, lon, alt}),
+                                                           gm == GravitationModel::J2).norm();
+        const double psidot = g_here * std::tan(phi) / v_body.x();
         w_body = psidot * Eigen::Vector3d(-std::sin(theta), std::sin(phi) * std::cos(theta), std::cos(phi) * std::cos(theta));
       }
     }
-    const Eigen::Matrix3d R_ned_b = internal::R_ned_from_euler(phi, theta, psi);
+    const Eigen::Matrix3d R_ned_b = internal::R_ned_from_euler(phi, theta, heading);
     internal::set_rigid_state(m, lat, lon, alt, R_ned_b, v_body, w_body);
     internal::publish_outputs(m, v, nullptr);
     internal::StepContext ctx{v, 0.0, &m.rng, true};
