@@ -4,7 +4,8 @@
 // ic/h-sl-ft = 14000, ic/vc-kts = 200 and ic/psi-true-deg = 60, then trims (do_simple_trim = 1):
 // JSBSim's FGTrim initialises from the changed initial conditions, so both programs must fly
 // the trimmed aircraft at 14000 ft, 200 kt CAS, heading 60 deg (a second run writes ic/mach =
-// 0.5 and ic/gamma-deg = 3 instead: a climb at Mach 0.5 from 10000 ft).
+// 0.5 and ic/gamma-deg = 3 instead: a climb at Mach 0.5 from 10000 ft; a third ic/roc-fpm =
+// 1500: a climb at 250 kt).
 // Asserted over 20 s at 10 Hz: altitude within 50 ft, calibrated airspeed within 3 kt, pitch and
 // roll within 3 deg, heading within 10 deg of JSBSim's (the corpus tolerances), and the start
 // point itself: the first trimmed row within 5 ft (the climb moves 2.8 ft in 0.1 s), 0.5 kt and 0.5 deg of the conditions written.
@@ -83,6 +84,7 @@ TEST_CASE("ic/ properties written by a script move the trimmed start point as in
       {"ic_mach_gamma",
        "      <set name=\"ic/mach\" value=\"0.5\"/>\n      <set name=\"ic/gamma-deg\" value=\"3\"/>\n",
        10000.0, 0.0, nan, 0.5},
+      {"ic_roc", "      <set name=\"ic/roc-fpm\" value=\"1500\"/>\n", 10000.0, 0.0, nan, nan},
   };
   for (const Case& c : cases) {
     SECTION(c.name) {

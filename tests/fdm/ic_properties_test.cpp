@@ -85,3 +85,15 @@ TEST_CASE("ic/u-fps and ic/alpha-deg: a body velocity, then an angle of attack o
   CHECK(m.state().alpha_rad * fdm::units::kRadToDeg == Approx(4.0).margin(1e-6));
   CHECK(m.state().true_airspeed_m_s == Approx(300.0 * fdm::units::kFtToM).margin(1e-6));
 }
+
+TEST_CASE("ic/roc-fpm: the climb rate of the airspeed, its size kept (JSBSim's SetClimbRateFpsIC)", "[fdm][ic]") {
+  fdm::Model m = make_drone();
+  CHECK(m.property("ic/roc-fpm") == Approx(0.0).margin(1e-6));
+  const double vt = m.state().true_airspeed_m_s;
+  m.set_property("ic/roc-fpm", 3000.0);
+  m.set_property("simulation/reset", 1.0);
+  CHECK(-m.state().velocity_ned_m_s.z() == Approx(3000.0 / 60.0 * fdm::units::kFtToM).margin(1e-6));
+  CHECK(m.state().true_airspeed_m_s == Approx(vt).margin(1e-9));
+  CHECK(m.property("ic/roc-fps") == Approx(50.0).margin(1e-6));
+  CHECK(m.property("ic/gamma-deg") == Approx(std::asin(50.0 * fdm::units::kFtToM / vt) * fdm::units::kRadToDeg).margin(1e-9));
+}

@@ -2,6 +2,7 @@
 // in the stored initial conditions (see ic_properties.hpp).
 #include "model/ic_properties.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -23,7 +24,7 @@ constexpr std::array<const char*, static_cast<std::size_t>(IcProperty::Count)> k
     "ic/ve-fps",      "ic/vd-fps",       "ic/alpha-deg",            "ic/alpha-rad",    "ic/beta-deg",
     "ic/beta-rad",    "ic/gamma-deg",    "ic/gamma-rad",            "ic/phi-deg",      "ic/phi-rad",
     "ic/theta-deg",   "ic/theta-rad",    "ic/psi-true-deg",         "ic/psi-true-rad", "ic/p-rad_sec",
-    "ic/q-rad_sec",   "ic/r-rad_sec",
+    "ic/q-rad_sec",   "ic/r-rad_sec",    "ic/roc-fps",              "ic/roc-fpm",
 };
 
 bool has_velocity_vector(const InitialConditions& ic) {
@@ -141,6 +142,7 @@ void publish_ic_properties(const IcPropertyIndices& ix, const InitialConditions&
       s.phi_rad * u::kRadToDeg, s.phi_rad, s.theta_rad * u::kRadToDeg, s.theta_rad,
       s.psi_rad * u::kRadToDeg, s.psi_rad,
       s.body_rates_rad_s.x(), s.body_rates_rad_s.y(), s.body_rates_rad_s.z(),
+      -s.velocity_ned_m_s.z() / u::kFtToM, -s.velocity_ned_m_s.z() / u::kFtToM * 60.0,
   };
   static_assert(sizeof(v) / sizeof(v[0]) == static_cast<std::size_t>(IcProperty::Count));
   for (std::size_t k = 0; k < ix.index.size(); ++k) {
@@ -225,6 +227,20 @@ void write_ic_property(IcProperty p, double value, const ModelState& s, InitialC
     case IcProperty::PRadSec: set_body_rate(0, value, s, ic); break;
     case IcProperty::QRadSec: set_body_rate(1, value, s, ic); break;
     case IcProperty::RRadSec: set_body_rate(2, value, s, ic); break;
+    case IcProperty::RocFps:
+    case IcProperty::RocFpm: {
+      // JSBSim's SetClimbRateFpsIC: the airspeed's vertical part becomes the climb rate, its size
+      // kept (nothing happens below 0.1 ft/s of airspeed)
+      const double roc_m_s = (p == IcProperty::RocFps ? value : value / 60.0) * ft;
+      const double vt = s.true_airspeed_m_s;
+      if (vt > 0.1 * ft) {
+        speed_as_airspeed(s, ic);
+        attitude_as_euler(s, ic);
+        if (!ic.alpha_rad) ic.alpha_rad = s.alpha_rad;
+        ic.gamma_rad = std::asin(std::clamp(roc_m_s / vt, -1.0, 1.0));
+      }
+      break;
+    }
     case IcProperty::Count: break;
   }
 }

@@ -28,6 +28,7 @@ enum class IcProperty : int {
   AlphaDeg, AlphaRad, BetaDeg, BetaRad, GammaDeg, GammaRad,
   PhiDeg, PhiRad, ThetaDeg, ThetaRad, PsiTrueDeg, PsiTrueRad,
   PRadSec, QRadSec, RRadSec,
+  RocFps, RocFpm,
   Count
 };
 
