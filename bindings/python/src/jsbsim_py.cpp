@@ -359,7 +359,10 @@ class Exec {
   std::vector<std::string> catalog_names() const {
     std::vector<std::string> names;
     if (model_) names = model_->property_names();
-    for (const auto& [n, k] : ic_names()) names.push_back(n);
+    // the model publishes most ic/ names itself (libfdm's ic/ properties): list each once
+    for (const auto& [n, k] : ic_names()) {
+      if (!model_ || model_->find_property(n) == fdm::kNoProperty) names.push_back(n);
+    }
     return names;
   }
 
