@@ -1,6 +1,7 @@
 // The console CUCS command interpreter (see cucs_console.hpp; commands in docs/avsim-vsm.md).
 #include "cucs_console.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -327,9 +328,11 @@ struct CucsConsole::Impl {
       if (!e.ok()) return Outcome::fail("cannot encode request");
       // Whole or failed: a round ends when answers stop for one second. Ed 2.5 gives no count,
       // so answers lost after the last one received cannot be seen in their own round: a round
-      // is accepted only when the next round gives the same answers, without a gap in the
-      // VSM's numbering (which continues across rounds, so the next round's first answers also
-      // reveal a lost tail of this one). At most 5 requests, then FAIL with what was wrong.
+      // is accepted only when the next round gives the same answers (in any order: the link
+      // may reorder them), without a gap in the VSM's numbering (which continues across
+      // rounds, so the next round's first answers also reveal a lost tail of this one). A
+      // round without any answer never confirms one (the request or every answer may have been
+      // lost). At most 5 requests, then FAIL with what was wrong.
       struct Rounds {
         std::size_t last_count{0};
         double last_change{0};
@@ -342,23 +345,31 @@ struct CucsConsole::Impl {
       st->last_change = now_s;
       return wait(timeout, [this, st, type](double n) {
         const auto* v = view();
-        const std::size_t c = v ? v->field_configuration.size() : 0;
+        if (!v) return Outcome{};  // until the timeout
+        const std::size_t c = v->field_configuration.size();
         if (c != st->last_count) {
           st->last_count = c;
           st->last_change = n;
           return Outcome{};
         }
         if (n - st->last_change < 1.0) return Outcome{};
-        if (c == 0 && !st->have_previous && st->requests == 1) return Outcome{};  // nothing yet
+        // Nothing yet: the first answer may take a while; after 3 s the request counts as lost.
+        if (c == 0 && !st->have_previous && st->requests == 1 && n - st->last_change < 3.0) return Outcome{};
         std::size_t commands = 0;
         for (const auto& m : v->field_configuration) {
           if (std::holds_alternative<vsm::FieldConfigurationCommand>(m)) ++commands;
         }
         const std::string counts = "responses=" + std::to_string(c) + " fields=" + std::to_string(commands);
-        if (v->field_configuration_missing != 0) {
+        const auto same_answers = [](const std::vector<vsm::Message>& x, const std::vector<vsm::Message>& y) {
+          return x.size() == y.size() && std::is_permutation(x.begin(), x.end(), y.begin());
+        };
+        if (c == 0) {
+          st->last_problem = "no answer";
+          st->have_previous = false;
+        } else if (v->field_configuration_missing != 0) {
           st->last_problem = std::to_string(v->field_configuration_missing) + " answer(s) lost";
           st->have_previous = false;  // the gap may be the previous round's lost tail
-        } else if (st->have_previous && v->field_configuration == st->previous) {
+        } else if (st->have_previous && same_answers(v->field_configuration, st->previous)) {
           return Outcome::ok(counts + " requests=" + std::to_string(st->requests) + " (confirmed)");
         } else {
           if (st->have_previous) {
