@@ -332,12 +332,15 @@ struct CucsConsole::Impl {
       // may reorder them), without a gap in the VSM's numbering (which continues across
       // rounds, so the next round's first answers also reveal a lost tail of this one). A
       // round without any answer never confirms one (the request or every answer may have been
-      // lost). At most 5 requests, then FAIL with what was wrong.
+      // lost), nor one that lacks an answer an earlier round of the same command had (a lost
+      // datagram holding every answer of one kind leaves no gap in that kind's numbering). At
+      // most 5 requests, then FAIL with what was wrong.
       struct Rounds {
         std::size_t last_count{0};
         double last_change{0};
         int requests{1};
         std::vector<vsm::Message> previous;
+        std::vector<vsm::Message> seen;  // every distinct answer of every round of this command
         bool have_previous{false};
         std::string last_problem;
       };
@@ -363,8 +366,21 @@ struct CucsConsole::Impl {
         const auto same_answers = [](const std::vector<vsm::Message>& x, const std::vector<vsm::Message>& y) {
           return x.size() == y.size() && std::is_permutation(x.begin(), x.end(), y.begin());
         };
+        std::size_t unseen = 0;  // answers of earlier rounds this round lacks
+        for (const auto& m : v->field_configuration) {
+          if (std::find(st->seen.begin(), st->seen.end(), m) == st->seen.end()) st->seen.push_back(m);
+        }
+        for (const auto& m : st->seen) {
+          if (std::find(v->field_configuration.begin(), v->field_configuration.end(), m) ==
+              v->field_configuration.end()) {
+            ++unseen;
+          }
+        }
         if (c == 0) {
           st->last_problem = "no answer";
+          st->have_previous = false;
+        } else if (unseen != 0) {
+          st->last_problem = std::to_string(unseen) + " answer(s) of an earlier round missing";
           st->have_previous = false;
         } else if (v->field_configuration_missing != 0) {
           st->last_problem = std::to_string(v->field_configuration_missing) + " answer(s) lost";
