@@ -3,7 +3,11 @@
 // odd: level turns at 0.05..0.2 rad/s) over loopback UDP to a Listener on its own thread, with
 // the standard's thresholds (1 m, 3 deg) and heartbeat (5 s), `speedup` times real time.
 // Prints PDUs sent and received (loss) and the mean PDU rate per entity, straight and turning,
-// against what the thresholds predict.
+// against what the thresholds predict: the threshold crossing time T of the continuous motion,
+// and, as a PDU can only go at a step, the interval the stepped sender must show, step * ceil(T /
+// step). The rate is measured per entity as (PDUs - 1) / (last PDU time - first PDU time), the
+// whole intervals only (a count over the window would lose the last part interval).
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -108,6 +112,8 @@ int main(int argc, char** argv) {
     }
   });
 
+  std::vector<double> first_s(vs.size(), -1.0), last_s(vs.size(), -1.0);
+  std::vector<long> count(vs.size(), 0);
   const auto start = std::chrono::steady_clock::now();
   const int steps = static_cast<int>(std::lround(seconds / step));
   double busy_s = 0.0;
@@ -116,25 +122,40 @@ int main(int argc, char** argv) {
     const auto due = start + std::chrono::duration<double>(t / speedup);
     std::this_thread::sleep_until(due);
     const auto b0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < entities; ++i) pub.publish(static_cast<std::size_t>(i), t, state_at(vs[static_cast<std::size_t>(i)], t));
+    for (int i = 0; i < entities; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      if (pub.publish(u, t, state_at(vs[u], t))) {
+        if (first_s[u] < 0.0) first_s[u] = t;
+        last_s[u] = t;
+        ++count[u];
+      }
+    }
     busy_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();
   }
   done = true;
   rx.join();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  double straight = 0.0, turning = 0.0, pred_turning = 0.0;
+  double straight = 0.0, turning = 0.0, pred_turning = 0.0, pred_stepped = 0.0;
+  double worst_ratio_lo = 1e9, worst_ratio_hi = 0.0;
   int ns = 0, nt = 0;
   for (int i = 0; i < entities; ++i) {
-    const auto& m = pub.model(static_cast<std::size_t>(i));
-    const double rate = static_cast<double>(m.sent() - 1) / seconds;
-    if (vs[static_cast<std::size_t>(i)].rate == 0.0) {
+    const auto u = static_cast<std::size_t>(i);
+    if (count[u] < 2) continue;  // fewer than one whole interval in the window
+    const double rate = static_cast<double>(count[u] - 1) / (last_s[u] - first_s[u]);
+    const double t_cross = vs[u].rate == 0.0 ? 5.0 : predicted_interval_s(alg, vs[u].speed, vs[u].rate);
+    // the first step at or past the crossing (a hair of tolerance for t = k * step rounding)
+    const double t_step = step * std::ceil(t_cross / step - 1e-9);
+    const double ratio = rate * t_step;
+    worst_ratio_lo = std::min(worst_ratio_lo, ratio);
+    worst_ratio_hi = std::max(worst_ratio_hi, ratio);
+    if (vs[u].rate == 0.0) {
       straight += rate;
       ++ns;
     } else {
       turning += rate;
-      pred_turning += 1.0 / predicted_interval_s(alg, vs[static_cast<std::size_t>(i)].speed,
-                                                 vs[static_cast<std::size_t>(i)].rate);
+      pred_turning += 1.0 / t_cross;
+      pred_stepped += 1.0 / t_step;
       ++nt;
     }
   }
@@ -152,6 +173,10 @@ int main(int argc, char** argv) {
     std::printf("  straight: %.4f PDU/s per entity (predicted 0.2000: heartbeat only)\n", straight / ns);
   if (nt > 0)
     std::printf("  turning:  %.4f PDU/s per entity (predicted %.4f from the 1 m / 3 deg thresholds, "
-                "ratio %.3f)\n", turning / nt, pred_turning / nt, turning / pred_turning);
+                "ratio %.3f; %.4f with the sender's %.3f s steps, ratio %.3f)\n", turning / nt,
+                pred_turning / nt, turning / pred_turning, pred_stepped / nt, step,
+                turning / pred_stepped);
+  std::printf("  per entity, measured rate / stepped prediction: %.3f .. %.3f over %d entities\n",
+              worst_ratio_lo, worst_ratio_hi, ns + nt);
   return c.accepted == pub.sent() ? 0 : 1;
 }
