@@ -40,6 +40,27 @@ bool Publisher::publish(std::size_t index, double time_s, const KinematicState& 
   return true;
 }
 
+EventId Publisher::fire(std::size_t index, double time_s, FirePdu pdu) {
+  const Local& l = entities_.at(index);
+  pdu.header.exercise_id = config_.exercise_id;
+  pdu.header.timestamp = make_timestamp(time_s, false);
+  pdu.firing_entity = l.pdu.entity_id;
+  pdu.event = {config_.site, config_.application, next_event_};
+  next_event_ = static_cast<std::uint16_t>(next_event_ == 0xFFFF ? 1 : next_event_ + 1);
+  socket_.send(encode(pdu));
+  ++warfare_sent_;
+  return pdu.event;
+}
+
+void Publisher::detonate(std::size_t index, double time_s, DetonationPdu pdu) {
+  const Local& l = entities_.at(index);
+  pdu.header.exercise_id = config_.exercise_id;
+  pdu.header.timestamp = make_timestamp(time_s, false);
+  pdu.firing_entity = l.pdu.entity_id;
+  socket_.send(encode(pdu));
+  ++warfare_sent_;
+}
+
 Listener::Listener(const Config& config)
     : config_(config),
       socket_(UdpSocket::receiver(config.port, config.bind_address)),

@@ -132,6 +132,14 @@ DisOptions parse_dis_options(const std::string& json_text, const std::string& or
       o.listen_port = static_cast<int>(get_int(x, where, 0, 65535));
     } else if (k == "players") {
       o.players = get_bool(x, where);
+    } else if (k == "fire_detonation") {
+      o.fire_detonation = get_bool(x, where);
+    } else if (k == "munition_type") {
+      o.munition.munition = get_type(x, where);
+    } else if (k == "warhead") {
+      o.munition.warhead = static_cast<std::uint16_t>(get_int(x, where, 0, 65535));
+    } else if (k == "fuse") {
+      o.munition.fuse = static_cast<std::uint16_t>(get_int(x, where, 0, 65535));
     } else if (k == "timeout_s") {
       o.timeout_s = get_positive(x, where);
     } else if (k == "vehicles") {
@@ -219,6 +227,63 @@ DisLink::DisLink(const DisOptions& o, avsim::World& world) : world_(world) {
     listener_ = std::make_unique<dis::Listener>(lc);
     players_enabled_ = o.players;
   }
+  if (o.fire_detonation) {
+    munition_ = o.munition;
+    for (std::size_t i = 0; i < world.size(); ++i)
+      for (const avsim::StoreStation& st : world.vehicle(i).setup().stores)
+        racks_.push_back({i, st.station, world.stores_remaining(world.vehicle(i).id(), st.station), {}});
+    impacts_seen_ = world.store_impacts().size();
+  }
+}
+
+void DisLink::update_stores() {
+  const double t = world_.time_s();
+  // a station with fewer stores than last time has released them: a Fire PDU each, from the
+  // carrier's state now (the release was within the last step)
+  for (Rack& r : racks_) {
+    const auto& v = world_.vehicle(r.vehicle);
+    const int now = world_.stores_remaining(v.id(), r.station);
+    for (; r.remaining > now; --r.remaining) {
+      const dis::KinematicState k = dis_kinematics(v.vehicle().truth());
+      dis::FirePdu f;
+      f.location_m = k.position_m;
+      f.velocity_m_s = {static_cast<float>(k.velocity_m_s.x), static_cast<float>(k.velocity_m_s.y),
+                        static_cast<float>(k.velocity_m_s.z)};
+      f.descriptor = munition_;
+      r.events.push_back(publisher_->fire(r.vehicle, t, f));
+    }
+    r.remaining = now;
+  }
+  // each new impact: a Detonation PDU with its release's event, at the impact point, with the
+  // impact velocity along the ground track from the release point
+  const auto& impacts = world_.store_impacts();
+  for (; impacts_seen_ < impacts.size(); ++impacts_seen_) {
+    const avsim::StoreImpact& imp = impacts[impacts_seen_];
+    auto rack = std::find_if(racks_.begin(), racks_.end(), [&](const Rack& r) {
+      return world_.vehicle(r.vehicle).id() == imp.vehicle && r.station == imp.station;
+    });
+    if (rack == racks_.end()) continue;
+    dis::DetonationPdu d;
+    if (!rack->events.empty()) {
+      d.event = rack->events.front();
+      rack->events.pop_front();
+    }
+    d.location_m = dis::geodetic_to_ecef({imp.latitude_rad, imp.longitude_rad, imp.altitude_msl_m});
+    const dis::Vec3d release_m = dis::geodetic_to_ecef(
+        {imp.release_latitude_rad, imp.release_longitude_rad, imp.release_altitude_msl_m});
+    const dis::Vec3d track = dis::ecef_to_ned(imp.latitude_rad, imp.longitude_rad,
+                                              {d.location_m.x - release_m.x, d.location_m.y - release_m.y,
+                                               d.location_m.z - release_m.z});
+    const double course = std::atan2(track.y, track.x);
+    const double horizontal = imp.impact_speed_m_s * std::cos(imp.impact_angle_rad);
+    const dis::Vec3d v = dis::ned_to_ecef(imp.latitude_rad, imp.longitude_rad,
+                                          {horizontal * std::cos(course), horizontal * std::sin(course),
+                                           imp.impact_speed_m_s * std::sin(imp.impact_angle_rad)});
+    d.velocity_m_s = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+    d.descriptor = munition_;
+    d.result = dis::DetonationResult::GroundImpact;
+    publisher_->detonate(rack->vehicle, imp.impact_time_s, d);
+  }
 }
 
 void DisLink::update() {
@@ -229,6 +294,7 @@ void DisLink::update() {
     if (!std::isfinite(s.latitude_geod_rad) || !std::isfinite(s.altitude_msl_m)) continue;
     publisher_->publish(i, t, dis_kinematics(s));
   }
+  if (!racks_.empty()) update_stores();
   if (listener_) listener_->poll(t);
   if (players_enabled_) update_players();
 }

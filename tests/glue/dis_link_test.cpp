@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <span>
+#include <vector>
 
 #include "avsim/vehicle_config.hpp"
 #include "avsim/world.hpp"
@@ -157,6 +159,9 @@ TEST_CASE("DIS options refuse bad keys and values, naming them", "[glue][dis]") 
   CHECK_THROWS_WITH(parse_dis_options(R"({"heartbeat_s": -1})", "d"), Catch::Contains("d.heartbeat_s"));
   CHECK_THROWS_WITH(parse_dis_options(R"({"address": "h:99999"})", "d"), Catch::Contains("d.address"));
   CHECK_THROWS_WITH(parse_dis_options(R"({"colour": 1})", "d"), Catch::Contains("d.colour: unknown key"));
+  CHECK_THROWS_WITH(parse_dis_options(R"({"warhead": 70000})", "d"), Catch::Contains("d.warhead"));
+  CHECK_THROWS_WITH(parse_dis_options(R"({"munition_type": [2, 9]})", "d"), Catch::Contains("d.munition_type"));
+  CHECK_THROWS_WITH(parse_dis_options(R"({"fire_detonation": 1})", "d"), Catch::Contains("d.fire_detonation"));
   CHECK_THROWS_WITH(parse_dis_options(R"({"vehicles": {"a": {"marking": "TWELVE-CHARS"}}})", "d"),
                     Catch::Contains("longer than 11"));
   CHECK_THROWS_WITH(parse_dis_options("[1]", "d"), Catch::Contains("not a JSON object"));
@@ -164,4 +169,99 @@ TEST_CASE("DIS options refuse bad keys and values, naming them", "[glue][dis]") 
   world.add_vehicle(uav("uav-1", 0.0));
   auto o = parse_dis_options(R"({"listen": false, "vehicles": {"nope": {}}})", "d");
   CHECK_THROWS_WITH(avsim_vsm::DisLink(o, world), Catch::Contains("nope: no vehicle"));
+}
+
+TEST_CASE("DisLink sends a Fire PDU at a store release and a Detonation PDU where it lands",
+          "[glue][dis]") {
+  dis::UdpSocket rx = dis::UdpSocket::receiver(0, "127.0.0.1");
+  avsim::World world;
+  avsim::VehicleSetup s = uav("uav-1", 0.0);
+  avsim::StoreStation st;
+  st.station = 3;
+  st.store = fdm::AircraftDefinition::load(test_paths::source_dir() / "data", "practice_bomb");
+  st.count = 2;
+  s.stores.push_back(st);
+  world.add_vehicle(s);
+  const std::string json = R"({"address": "127.0.0.1:)" + std::to_string(rx.local_port()) +
+                           R"(", "exercise_id": 5, "site": 12, "application": 34, "listen": false,
+      "munition_type": [2, 9, 225, 4, 1, 0, 0], "warhead": 5000, "fuse": 1000})";
+  avsim_vsm::DisLink link(avsim_vsm::parse_dis_options(json, "test"), world);
+  std::vector<dis::FirePdu> fires;
+  std::vector<dis::DetonationPdu> detonations;
+  std::vector<std::uint8_t> buf(2048);
+  std::size_t entity_states = 0;
+  auto drain = [&] {
+    for (int i = 0; i < 20 && rx.wait(2); ++i) {
+      for (long n; (n = rx.receive(buf)) > 0;) {
+        const std::span<const std::uint8_t> d(buf.data(), static_cast<std::size_t>(n));
+        if (auto f = dis::decode_fire(d)) fires.push_back(*f);
+        else if (auto x = dis::decode_detonation(d)) detonations.push_back(*x);
+        else if (dis::decode(d)) ++entity_states;
+      }
+    }
+  };
+  fdm::ModelState at_release;
+  const int steps = static_cast<int>(60.0 / world.options().step_s);
+  for (int k = 0; k < steps; ++k) {
+    if (k == 100 || k == 150) {
+      REQUIRE(world.release_store("uav-1", 3) == avsim::CommandResult::Accepted);
+      if (k == 100) at_release = world.vehicle(0).vehicle().truth();
+    }
+    world.step();
+    link.update();
+    drain();
+  }
+  REQUIRE(world.store_impacts().size() == 2);
+  REQUIRE(fires.size() == 2);
+  REQUIRE(detonations.size() == 2);
+  CHECK(entity_states > 0);
+  CHECK(link.publisher().warfare_sent() == 4);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const dis::FirePdu& f = fires[i];
+    const dis::DetonationPdu& d = detonations[i];
+    CHECK(f.header.exercise_id == 5);
+    CHECK(f.firing_entity == dis::EntityId{12, 34, 1});
+    CHECK(f.event == dis::EventId{12, 34, static_cast<std::uint16_t>(i + 1)});
+    CHECK(d.event == f.event);  // the detonation answers its shot
+    CHECK(d.firing_entity == f.firing_entity);
+    CHECK(f.descriptor.munition == dis::EntityType{2, 9, 225, 4, 1, 0, 0});
+    CHECK(f.descriptor.warhead == 5000);
+    CHECK(d.descriptor.fuse == 1000);
+    CHECK(d.result == dis::DetonationResult::GroundImpact);
+    // the Detonation is where the world says the store came down
+    const avsim::StoreImpact& imp = world.store_impacts()[i];
+    const dis::Geodetic g = dis::ecef_to_geodetic(d.location_m);
+    CHECK(g.latitude_rad == Approx(imp.latitude_rad).margin(1e-8));
+    CHECK(g.longitude_rad == Approx(imp.longitude_rad).margin(1e-8));
+    CHECK(g.height_m == Approx(imp.altitude_msl_m).margin(0.01));
+    // descending at the impact speed
+    const dis::Vec3d v_ned = dis::ecef_to_ned(g.latitude_rad, g.longitude_rad,
+                                              {d.velocity_m_s.x, d.velocity_m_s.y, d.velocity_m_s.z});
+    CHECK(std::hypot(v_ned.x, v_ned.y, v_ned.z) == Approx(imp.impact_speed_m_s).epsilon(1e-4));
+    CHECK(v_ned.z > 0.0);
+  }
+  // the first Fire PDU is where the carrier was at the release (within one step of flight)
+  const dis::Vec3d p0 = dis::geodetic_to_ecef(
+      {at_release.latitude_geod_rad, at_release.longitude_rad, at_release.altitude_msl_m});
+  const double miss = std::hypot(fires[0].location_m.x - p0.x, fires[0].location_m.y - p0.y,
+                                 fires[0].location_m.z - p0.z);
+  CHECK(miss < 2.0);
+  // the second went 50 steps later, so its impact is further along the track
+  CHECK(world.store_impacts()[1].release_time_s > world.store_impacts()[0].release_time_s);
+
+  // switched off: nothing but Entity State PDUs
+  avsim::World quiet;
+  quiet.add_vehicle(s);
+  avsim_vsm::DisLink off(avsim_vsm::parse_dis_options(
+                             R"({"address": "127.0.0.1:)" + std::to_string(rx.local_port()) +
+                                 R"(", "listen": false, "fire_detonation": false})",
+                             "test"),
+                         quiet);
+  REQUIRE(quiet.release_store("uav-1", 3) == avsim::CommandResult::Accepted);
+  for (int k = 0; k < steps; ++k) {
+    quiet.step();
+    off.update();
+  }
+  CHECK(quiet.store_impacts().size() == 1);
+  CHECK(off.publisher().warfare_sent() == 0);
 }

@@ -20,6 +20,7 @@
 #include "dis/dead_reckoning.hpp"
 #include "dis/entity_state.hpp"
 #include "dis/udp.hpp"
+#include "dis/warfare.hpp"
 
 namespace dis {
 
@@ -45,6 +46,16 @@ class Publisher {
   /// Checks entity `index`'s true state at simulation time `time_s`; sends a PDU when one is due.
   /// @return true when a PDU was sent.
   bool publish(std::size_t index, double time_s, const KinematicState& state);
+  /// Sends a Fire PDU: local entity `index` fires (or releases) a munition at `time_s`. The
+  /// exercise, timestamp, firing entity and event ID (our site and application, the next event
+  /// number) are filled in; the rest comes from `pdu`.
+  /// @return the event ID given to the shot (to pass to detonate()).
+  EventId fire(std::size_t index, double time_s, FirePdu pdu);
+  /// Sends a Detonation PDU for a munition of local entity `index` at `time_s` (exercise,
+  /// timestamp and firing entity filled in; `pdu.event` should be the Fire PDU's).
+  void detonate(std::size_t index, double time_s, DetonationPdu pdu);
+  /// Fire and Detonation PDUs sent.
+  [[nodiscard]] std::size_t warfare_sent() const { return warfare_sent_; }
   /// The PDU template of entity `index` (appearance, capabilities, alternate type may be set).
   EntityStatePdu& pdu(std::size_t index) { return entities_.at(index).pdu; }
   [[nodiscard]] std::size_t entity_count() const { return entities_.size(); }
@@ -66,6 +77,8 @@ class Publisher {
   std::vector<Local> entities_;
   std::vector<std::uint8_t> buffer_;
   std::size_t sent_{0};
+  std::size_t warfare_sent_{0};
+  std::uint16_t next_event_{1};
 };
 
 /// Receives Entity State PDUs.

@@ -26,6 +26,9 @@
 /// | listen_address, listen_port | string, integer | where to receive ("0.0.0.0", the address's port) |
 /// | timeout_s                 | number           | a remote entity not heard for this long is dropped (12) |
 /// | players                   | bool             | each remote entity is also a player of the World (id "dis:SITE.APP.ENTITY"), which payloads can track (true) |
+/// | fire_detonation           | bool             | a Fire PDU when a vehicle releases a store (World::release_store), a Detonation PDU (ground impact, the same event ID) where it comes down (true) |
+/// | munition_type             | array of 7 ints  | the stores' munition type in those PDUs ([2, 9, 0, 0, 0, 0, 0]: a munition, domain "other") |
+/// | warhead, fuse             | integer          | 0..65535, SISO-REF-010 warhead and fuse codes (0, 0: other) |
 ///
 ///     avsim_vsm::DisOptions o = avsim_vsm::parse_dis_options(R"({"exercise_id": 3})", "--dis");
 ///     avsim_vsm::DisLink link(o, world);
@@ -33,6 +36,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -72,6 +76,8 @@ struct DisOptions {
   int listen_port{-1};  ///< -1: address.port
   double timeout_s{dis::kDefaultEntityTimeout_s};
   bool players{true};  ///< remote entities become World players (needs listen)
+  bool fire_detonation{true};  ///< Fire / Detonation PDUs for store releases and impacts
+  dis::MunitionDescriptor munition;  ///< their munition descriptor (quantity 1, rate 0)
 };
 
 /// Reads DIS options.
@@ -130,6 +136,13 @@ class DisLink {
 
  private:
   void update_players();
+  void update_stores();
+  struct Rack {  // a store station of a published vehicle
+    std::size_t vehicle;
+    int station;
+    int remaining;
+    std::deque<dis::EventId> events;  // Fire PDUs sent whose Detonation is still to come
+  };
   struct Placed {
     std::string id;
     std::size_t pdus{0};
@@ -140,6 +153,9 @@ class DisLink {
   std::size_t refused_players_{0};
   std::unique_ptr<dis::Publisher> publisher_;
   std::unique_ptr<dis::Listener> listener_;
+  std::vector<Rack> racks_;  // empty: no stores (or fire_detonation off), nothing per step
+  std::size_t impacts_seen_{0};
+  dis::MunitionDescriptor munition_;
 };
 
 }  // namespace avsim_vsm
