@@ -404,3 +404,158 @@ def test_progress_bar_on_a_terminal():
     bar.update("ok")
     bar.close()
     assert quiet.getvalue() == ""
+
+
+def _dask_command(name):
+    """dask-scheduler / dask-worker: the command on PATH, else Debian's module."""
+    exe = shutil.which(name)
+    if exe:
+        return [exe]
+    return [sys.executable, "-m", {"dask-scheduler": "distributed.cli.dask_scheduler",
+                                   "dask-worker": "distributed.cli.dask_worker"}[name]]
+
+
+def _stop(procs):
+    """Stops processes this test started (each in a session of its own: its worker children go
+    with it), pass or fail."""
+    for p in procs:
+        if p.poll() is None:
+            p.terminate()
+    for p in procs:
+        try:
+            p.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait()
+    for p in procs:
+        try:  # whatever is left of the session (a nanny's worker)
+            os.killpg(p.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+
+
+def test_campaign_on_a_scheduler_and_workers_started_apart(data_dir, tmp_dir):
+    # dask-scheduler and two dask-worker processes, as on a cluster, on a free local port (the
+    # scheduler picks it and writes it to its scheduler file); avsim-campaign run --scheduler
+    # tcp://127.0.0.1:PORT flies the campaign on them.
+    (tmp_dir / "pid_metric.py").write_text("import os\ndef pid(trajectory, run):\n    return float(os.getpid())\n")
+    spec = short_campaign(data_dir, runs=8)
+    spec["metrics"].append({"type": "python", "name": "pid", "function": "pid_metric.py:pid"})
+    cfile = write(tmp_dir / "tcp.json", spec)
+    env = dict(os.environ)
+    env.update(campaign.execute.dask_environment())
+    sched_file = tmp_dir / "scheduler.json"
+    procs = []
+    try:
+        procs.append(subprocess.Popen(
+            _dask_command("dask-scheduler") + ["--host", "127.0.0.1", "--port", "0", "--no-dashboard",
+                                               "--scheduler-file", str(sched_file)],
+            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True))
+        deadline = time.monotonic() + 90
+        address = None
+        while time.monotonic() < deadline and address is None:
+            assert procs[0].poll() is None, "dask-scheduler exited"
+            try:
+                address = json.loads(sched_file.read_text())["address"]
+            except (OSError, ValueError, KeyError):
+                time.sleep(0.2)
+        assert address and address.startswith("tcp://127.0.0.1:"), address
+        for k in range(2):
+            procs.append(subprocess.Popen(
+                _dask_command("dask-worker") + [address, "--nworkers", "1", "--nthreads", "1",
+                                                "--no-dashboard", "--name", f"w{k}",
+                                                "--local-directory", str(tmp_dir / f"w{k}")],
+                env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True))
+        from distributed import Client
+        with Client(address, timeout="60s") as cl:
+            cl.wait_for_workers(2, timeout=120)
+            assert sorted(w["name"] for w in cl.scheduler_info()["workers"].values()) == ["w0", "w1"]
+        results = tmp_dir / "tcp.csv"
+        p = subprocess.run([sys.executable, "-m", "avsim.campaign", "run", str(cfile), "-o", str(results),
+                            "--scheduler", address, "--no-progress", "--batch", "1"],
+                           env=env, capture_output=True, text=True, timeout=300)
+        assert p.returncode == 0, p.stderr
+        assert "8 runs flown (0 failed), 0 already there, 8 in the campaign" in p.stdout, p.stdout
+        df = campaign.load_results(results)
+        assert list(df["run"]) == list(range(8)) and (df["status"] == "ok").all()
+        assert df["flight_time_s"].between(10, 60.05).all()
+        # rows as a plain loop in this process gives them, value for value
+        job = campaign.make_job(campaign.load_campaign(cfile))
+        lines = results.read_text().splitlines()
+        header = lines[0].split(",")
+        for line in lines[1:]:
+            written = dict(zip(header, line.split(",")))
+            row, _ = campaign.run_one(job, int(written["run"]))
+            for col in header:
+                if col not in ("wall_time_s", "pid"):
+                    assert csv_value(row[col]) == written[col], (written["run"], col)
+        # both worker processes flew runs (one task per run: the scheduler spreads them)
+        with Client(address, timeout="60s") as cl:
+            worker_pids = set(cl.run(os.getpid).values())
+        pids = set(df["pid"].astype(int))
+        assert pids == worker_pids and len(pids) == 2, (pids, worker_pids)
+    finally:
+        _stop(procs)
+    # an address where no scheduler listens: a clear error, exit status 2
+    bad = subprocess.run([sys.executable, "-m", "avsim.campaign", "run", str(cfile), "-o",
+                          str(tmp_dir / "none.csv"), "--scheduler", address, "--no-progress"],
+                         env=env, capture_output=True, text=True, timeout=120)
+    assert bad.returncode == 2 and f"scheduler {address}: cannot connect" in bad.stderr, bad.stderr
+
+
+def test_killed_campaign_resumes_without_flying_finished_runs_again(data_dir, tmp_dir):
+    # SIGKILL (no clean-up at all) part-way through; the resumed campaign flies only the runs
+    # without a row, and the file ends with exactly the rows of an uninterrupted campaign.
+    (tmp_dir / "count_metric.py").write_text(
+        "import os, time\n"
+        "def flown(trajectory, run):\n"
+        "    time.sleep(0.15)\n"
+        "    with open(os.path.join(os.path.dirname(__file__), 'flown.log'), 'a') as fh:\n"
+        "        fh.write(f\"{run['index']}\\n\")\n"
+        "    return float(run['index'])\n")
+    spec = short_campaign(data_dir, runs=16)
+    spec["metrics"].append({"type": "python", "name": "index", "function": "count_metric.py:flown"})
+    cfile = write(tmp_dir / "k.json", spec)
+    results = tmp_dir / "k.csv"
+    log = tmp_dir / "flown.log"
+    cmd = [sys.executable, "-m", "avsim.campaign", "run", str(cfile), "-o", str(results), "--no-progress"]
+    env = dict(os.environ, TMPDIR=str(tmp_dir))  # the local cluster's scratch space, left by the kill
+    p = subprocess.Popen(cmd + ["--workers", "2", "--batch", "1"], env=env,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and p.poll() is None:
+            if results.exists() and len(results.read_text().splitlines()) >= 1 + 4:
+                break
+            time.sleep(0.02)
+        assert p.poll() is None, "finished before the kill"
+        os.killpg(p.pid, signal.SIGKILL)  # the command and its Dask workers, at once
+        p.wait(timeout=30)
+    finally:
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait()
+    text = results.read_text()
+    kept = [l for l in text.splitlines()[1:] if text.endswith("\n") or l != text.splitlines()[-1]]
+    done_before = {int(l.split(",")[0]) for l in kept}
+    assert 4 <= len(done_before) < 16, done_before
+    log.unlink()
+    p2 = subprocess.run(cmd + ["--loop"], env=env, capture_output=True, text=True, timeout=300)
+    assert p2.returncode == 0, p2.stderr
+    assert f"{16 - len(done_before)} runs flown (0 failed), {len(done_before)} already there" in p2.stdout
+    flown_again = sorted(int(x) for x in log.read_text().split())
+    assert flown_again == sorted(set(range(16)) - done_before)  # no finished run flown twice
+    # the same rows as an uninterrupted campaign (in a loop: the executor does not change a row)
+    whole = tmp_dir / "whole.csv"
+    campaign.run_campaign(campaign.load_campaign(cfile), whole, executor="loop", progress=False)
+
+    def by_run(path):
+        lines = path.read_text().splitlines()
+        header = lines[0].split(",")
+        w = header.index("wall_time_s")
+        return lines[0], {l.split(",")[0]: l.split(",")[:w] + l.split(",")[w + 1:] for l in lines[1:]}
+
+    h1, r1 = by_run(results)
+    h2, r2 = by_run(whole)
+    assert h1 == h2 and sorted(r1) == sorted(r2) and len(r1) == 16
+    assert all(r1[k] == r2[k] for k in r1), [k for k in r1 if r1[k] != r2[k]]

@@ -25,8 +25,9 @@ def _parser():
                    help="save each run's trajectory (<results>.trajectories/run_NNNNNN.npz)")
     r.add_argument("--runs", type=int, help="override the campaign file's number of runs")
     r.add_argument("--max-runs", type=int, help="stop after this many new runs")
-    r.add_argument("--batch", type=int, help="runs per Dask task (default: about 4 tasks per worker, "
-                   "at most 8 runs each)")
+    r.add_argument("--batch", type=int, help="runs per Dask task (default: as many as take --task-s)")
+    r.add_argument("--task-s", type=float, default=1.0, help="CPU time of work per Dask task when "
+                   "--batch is not given, from the tasks done so far (default 1 s)")
     r.add_argument("--progress", dest="progress", action="store_true", default=None,
                    help="progress bar even when stderr is not a terminal")
     r.add_argument("--no-progress", dest="progress", action="store_false")
@@ -62,13 +63,15 @@ def main(argv=None):
                 campaign.runs = args.runs
             if args.batch is not None and args.batch < 1:
                 raise CampaignError(f"--batch {args.batch}: expected at least 1")
+            if not (args.task_s > 0 and math.isfinite(args.task_s)):
+                raise CampaignError(f"--task-s {args.task_s}: expected a positive number of seconds")
             if args.workers < 1:
                 raise CampaignError(f"--workers {args.workers}: expected at least 1")
             results = args.results or str(pathlib.Path(args.campaign).with_suffix("")) + ".results.csv"
             s = run_campaign(campaign, results, workers=args.workers, scheduler=args.scheduler,
                              overwrite=args.overwrite, progress=args.progress,
                              trajectories=args.trajectories, executor="loop" if args.loop else "dask",
-                             max_runs=args.max_runs, batch=args.batch)
+                             max_runs=args.max_runs, batch=args.batch, task_s=args.task_s)
             print(f"avsim-campaign: {results}: {s.ran} runs flown ({s.failed} failed), {s.skipped} already "
                   f"there, {s.total} in the campaign; {s.wall_s:.1f} s, {s.runs_per_s:.2f} runs/s")
             if args.plots:

@@ -25,15 +25,40 @@ from .run import make_job, run_one
 from .spec import CampaignError, metric_columns, run_seed
 
 
-# Dask settings of the local clusters run_campaign starts: its background monitors tick less
-# often than Dask's defaults (memory every 100 ms, system every 500 ms, event loop every 20 ms),
-# which cuts the idle CPU of a 2-worker cluster from about 9 % to 6 % of a core (runs are
-# CPU-bound and take tens of milliseconds, so nothing needs faster monitoring).
+# Dask settings of the local clusters run_campaign starts (and advised for a cluster's own
+# dask-scheduler/dask-worker processes, see docs/campaigns.md). Runs are CPU-bound, take tens of
+# milliseconds each, and nobody watches a dashboard, so Dask's background work is cut down:
+# - the workers' statistical profiler (a thread that walks every thread's stack each 10 ms, also
+#   while a run computes) is off: it was most of an idle worker's 3 % of a core;
+# - work stealing (a scheduler callback each 100 ms) is off: the tasks are equal and few;
+# - the active memory manager (each 2 s) is off: results are small rows, nothing is replicated;
+# - the monitors tick less often (memory 5 s instead of 100 ms, system 10 s instead of 500 ms,
+#   event-loop health 1 s instead of 20 ms, the cluster's repr and the client's scheduler info
+#   10 s instead of 0.5 / 2 s).
+# Measured on a 1-worker local cluster, idle: 4.2 % of a core with Dask's defaults, 0.7 % with
+# these (bench/campaign_dask gives the overhead while running).
 LOCAL_CLUSTER_CONFIG = {
-    "distributed.worker.memory.monitor-interval": "1s",
-    "distributed.admin.system-monitor.interval": "2s",
-    "distributed.admin.tick.interval": "200ms",
+    "distributed.worker.profile.enabled": False,
+    "distributed.scheduler.work-stealing": False,
+    "distributed.scheduler.active-memory-manager.start": False,
+    "distributed.worker.memory.monitor-interval": "5s",
+    "distributed.admin.system-monitor.interval": "10s",
+    "distributed.admin.tick.interval": "1s",
+    "distributed.deploy.cluster-repr-interval": "10s",
+    "distributed.client.scheduler-info-interval": "10s",
 }
+
+
+
+def dask_environment(config=None):
+    """The environment variables that give Dask processes started apart (dask-scheduler,
+    dask-worker) the settings of `config` (default LOCAL_CLUSTER_CONFIG), e.g.
+    ``DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False``. @return dict name -> value."""
+    out = {}
+    for key, value in (LOCAL_CLUSTER_CONFIG if config is None else config).items():
+        name = "DASK_" + "__".join(part.upper().replace("-", "_") for part in key.split("."))
+        out[name] = str(value)
+    return out
 
 
 def result_columns(campaign):
@@ -108,15 +133,21 @@ class ResultsFile:
                                     "campaign's results? (--overwrite starts it again)")
             self.done[run] = fields[2]
 
-    def _write_line(self, fields):
+    def _write_line(self, fields, flush=True):
         buf = io.StringIO()
         csv.writer(buf).writerow(fields)
         self._fh.write(buf.getvalue())
-        self._fh.flush()
+        if flush:
+            self._fh.flush()
 
-    def append(self, row):
-        self._write_line([_format(row.get(c)) for c in self.columns])
+    def append(self, row, flush=True):
+        """Appends a row; flush False leaves it in the buffer until flush() (a task's rows go
+        together)."""
+        self._write_line([_format(row.get(c)) for c in self.columns], flush)
         self.done[row["run"]] = row["status"]
+
+    def flush(self):
+        self._fh.flush()
 
     def close(self):
         self._fh.close()
@@ -156,16 +187,53 @@ class Progress:
 
 def _task(job, indices):
     # executed on a worker: a batch of runs, one after the other; the rows (and trajectories) go
-    # back to the client, which writes them
-    return [run_one(job, i) for i in indices]
+    # back to the client, which writes them, with the CPU time the batch took on its thread (what
+    # the next batches are sized by)
+    c0 = time.thread_time()
+    out = [run_one(job, i) for i in indices]
+    return {"results": out, "cpu_s": time.thread_time() - c0}
 
 
-def _batches(todo, workers, batch):
-    """todo split into tasks of `batch` runs (None: about 4 tasks per worker, at most 8 runs each,
-    so that Dask's per-task cost is shared by several runs while rows still arrive often)."""
-    if batch is None:
-        batch = max(1, min(8, len(todo) // (4 * max(workers, 1))))
-    return [todo[k:k + batch] for k in range(0, len(todo), batch)]
+# CPU time of work each Dask task aims at (batch None). Dask costs a few milliseconds of CPU per
+# task (scheduler, worker and client together: 2-15 ms on this machine, the more the busier it
+# is), 10-50 % of a run of 1 minute of flight (15-20 ms of CPU), so a task carries many runs: 1 s
+# of CPU keeps that cost well under 1 % while rows still reach the results file every second or so
+# from each worker on an idle machine. CPU rather than wall time, so that a loaded machine (where
+# a run's wall time is several times its CPU) does not cut the campaign into more tasks.
+TASK_TARGET_S = 1.0
+
+
+class _Batcher:
+    """Cuts the runs to do into Dask tasks as the campaign goes: one run per task until a task
+    has come back, then as many runs as take `target_s` of CPU (from the CPU per run of the
+    tasks so far), never more than an equal share of what is left per worker (so the workers
+    end together); or always `fixed` runs when given."""
+
+    def __init__(self, todo, workers, fixed=None, target_s=TASK_TARGET_S):
+        self.todo, self.pos = list(todo), 0
+        self.workers, self.fixed, self.target_s = max(1, workers), fixed, target_s
+        self.cpu_s, self.timed = 0.0, 0
+
+    def observe(self, runs, cpu_s):
+        if runs > 0 and math.isfinite(cpu_s) and cpu_s >= 0.0:
+            self.cpu_s += cpu_s
+            self.timed += runs
+
+    def size(self):
+        remaining = len(self.todo) - self.pos
+        if self.fixed is not None:
+            return min(self.fixed, remaining)
+        if self.timed == 0:
+            return min(1, remaining)
+        n = int(self.target_s / max(self.cpu_s / self.timed, 1e-6))
+        return max(1, min(n, math.ceil(remaining / self.workers), remaining))
+
+    def next(self):
+        """@return the next task's run indices, or [] when every run has been handed out."""
+        n = self.size()
+        out = self.todo[self.pos:self.pos + n]
+        self.pos += n
+        return out
 
 
 class Summary:
@@ -188,7 +256,8 @@ def _save_trajectory(results, index, traj):
 
 
 def run_campaign(campaign, results, workers=2, scheduler=None, client=None, overwrite=False,
-                 progress=None, trajectories=None, executor="dask", max_runs=None, batch=None):
+                 progress=None, trajectories=None, executor="dask", max_runs=None, batch=None,
+                 task_s=TASK_TARGET_S):
     """Run a campaign, appending one row per finished run to `results` (CSV).
 
     @param campaign a Campaign (load_campaign) or the path of a campaign file.
@@ -202,8 +271,11 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
            sampled trajectory as <results>.trajectories/run_NNNNNN.npz.
     @param executor "dask", or "loop" (in this process, one after the other; no Dask).
     @param max_runs stop after this many new runs (None: all).
-    @param batch runs per Dask task (None: about 4 tasks per worker, at most 8 runs per task);
-           rows are written when their task ends.
+    @param batch runs per Dask task (None: as many as take task_s of CPU, from the tasks done so
+           far; the first two tasks of each worker are one run each); rows are written when
+           their task ends.
+    @param task_s CPU time of work per Dask task when batch is None (default 1 s): Dask's cost
+           per task is shared by the runs of the task. Two tasks per worker are in flight.
     @return Summary. A failed run is a row with status "failed" and its error, not an exception.
     @throws CampaignError for a bad campaign or a results file of another campaign.
     """
@@ -212,6 +284,10 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
         campaign = load_campaign(campaign)
     if executor not in ("dask", "loop"):
         raise CampaignError(f"executor: '{executor}' is not one of dask, loop")
+    if batch is not None and (not isinstance(batch, int) or batch < 1):
+        raise CampaignError(f"batch: {batch!r}: expected a whole number of runs, at least 1")
+    if not (isinstance(task_s, (int, float)) and task_s > 0 and math.isfinite(task_s)):
+        raise CampaignError(f"task_s: {task_s!r}: expected a positive number of seconds")
     job = make_job(campaign)
     keep = campaign.trajectories if trajectories is None else bool(trajectories)
     job.trajectories = keep
@@ -224,11 +300,11 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
     failed = ran = 0
     t0 = time.perf_counter()
 
-    def record(row, traj):
+    def record(row, traj, flush=True):
         nonlocal failed, ran
         if traj is not None:
             _save_trajectory(results, row["run"], traj)
-        out.append(row)
+        out.append(row, flush)
         ran += 1
         failed += row["status"] != "ok"
         bar.update(row["status"])
@@ -255,22 +331,36 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
                     import dask
                     # the workers' scratch space in a folder of our own, removed at the end
                     own_space = tempfile.mkdtemp(prefix="avsim-campaign-dask-")
-                    with dask.config.set(LOCAL_CLUSTER_CONFIG):
+                    with dask.config.set(LOCAL_CLUSTER_CONFIG):  # read when each part starts
                         own_cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
                                                    processes=True, dashboard_address=":0",
                                                    silence_logs=40, local_directory=own_space)
-                    client = own_client = Client(own_cluster)
+                        client = own_client = Client(own_cluster)
             job_future = client.scatter(job, broadcast=True, hash=False)
             nworkers = max(1, sum(client.nthreads().values()))
-            batches = _batches(todo, nworkers, batch)
+            batcher = _Batcher(todo, nworkers, batch, task_s)
             tag = f"{os.getpid()}-{id(job)}-{time.monotonic_ns()}"
-            futures = client.map(_task, [job_future] * len(batches), batches, pure=False,
-                                 key=[f"avsim-campaign-runs-{b[0]}-{b[-1]}-{tag}" for b in batches])
-            batch_of = {f.key: b for f, b in zip(futures, batches)}
-            for fut in as_completed(futures):
+            batch_of = {}
+
+            def submit():
+                b = batcher.next()
+                if not b:
+                    return None
+                f = client.submit(_task, job_future, b, pure=False,
+                                  key=f"avsim-campaign-runs-{b[0]}-{b[-1]}-{tag}")
+                batch_of[f.key] = b
+                return f
+
+            # two tasks per worker in flight: each worker has its next task while one runs
+            first = [f for f in (submit() for _ in range(2 * nworkers)) if f is not None]
+            pending = as_completed(first)
+            for fut in pending:
                 if fut.status == "finished":
-                    for row, traj in fut.result():
-                        record(row, traj)
+                    done = fut.result()
+                    batcher.observe(len(done["results"]), done["cpu_s"])
+                    for row, traj in done["results"]:
+                        record(row, traj, flush=False)
+                    out.flush()
                 else:
                     # the task itself failed (e.g. its worker died): its runs are recorded as failed
                     exc = fut.exception()
@@ -279,7 +369,12 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
                         row = {"run": i, "seed": seed, "status": "failed",
                                "error": f"{type(exc).__name__}: {exc}", "wall_time_s": float("nan")}
                         row.update(params)
-                        record(row, None)
+                        record(row, None, flush=False)
+                    out.flush()
+                del batch_of[fut.key]
+                nxt = submit()
+                if nxt is not None:
+                    pending.add(nxt)
                 fut.release()
     finally:
         bar.close()
