@@ -204,8 +204,8 @@ TASK_TARGET_S = 1.0
 
 
 class _Batcher:
-    """Cuts the runs to do into Dask tasks as the campaign goes: one run per task until a task
-    has come back, then as many runs as take `target_s` of CPU (from the CPU per run of the
+    """Cuts the runs to do into Dask tasks as the campaign goes: one run per task (one per
+    worker) until a task has come back, then as many runs as take `target_s` of CPU (from the CPU per run of the
     tasks so far), never more than an equal share of what is left per worker (so the workers
     end together); or always `fixed` runs when given."""
 
@@ -272,8 +272,8 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
     @param executor "dask", or "loop" (in this process, one after the other; no Dask).
     @param max_runs stop after this many new runs (None: all).
     @param batch runs per Dask task (None: as many as take task_s of CPU, from the tasks done so
-           far; the first two tasks of each worker are one run each); rows are written when
-           their task ends.
+           far; the first task of each worker is one run); rows are written when their task
+           ends.
     @param task_s CPU time of work per Dask task when batch is None (default 1 s): Dask's cost
            per task is shared by the runs of the task. Two tasks per worker are in flight.
     @return Summary. A failed run is a row with status "failed" and its error, not an exception.
@@ -351,8 +351,9 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
                 batch_of[f.key] = b
                 return f
 
-            # two tasks per worker in flight: each worker has its next task while one runs
-            first = [f for f in (submit() for _ in range(2 * nworkers)) if f is not None]
+            # one run per worker first (to time a run); then two tasks per worker in flight, so
+            # that each worker has its next task while one runs
+            first = [f for f in (submit() for _ in range(nworkers)) if f is not None]
             pending = as_completed(first)
             for fut in pending:
                 if fut.status == "finished":
@@ -372,8 +373,10 @@ def run_campaign(campaign, results, workers=2, scheduler=None, client=None, over
                         record(row, None, flush=False)
                     out.flush()
                 del batch_of[fut.key]
-                nxt = submit()
-                if nxt is not None:
+                while len(batch_of) < 2 * nworkers:
+                    nxt = submit()
+                    if nxt is None:
+                        break
                     pending.add(nxt)
                 fut.release()
     finally:
