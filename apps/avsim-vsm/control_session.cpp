@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -276,27 +277,17 @@ std::string SimulationControl::execute(const ControlCommand& c, double wall_s, d
       for (std::size_t i = 0; i < w.size(); ++i) apply_wind(w.vehicle(i));
       return "ok wind from " + fixed(c.value, 1) + " deg at " + fixed(c.wind_speed_m_s, 1) + " m/s";
     case ControlVerb::Move: {
-      const std::size_t i = index_of(c.vehicle);
-      const avsim::VehicleSetup old = w.vehicle(i).setup();
-      avsim::VehicleSetup moved = old;
-      moved.initial.latitude_geod_rad = c.latitude_deg * kDeg;
-      moved.initial.longitude_rad = c.longitude_deg * kDeg;
-      moved.initial.altitude_msl_m = c.altitude_m;
-      moved.initial.altitude_agl_m.reset();
-      if (c.heading_deg) moved.initial.psi_rad = *c.heading_deg * kDeg;
-      const std::uint32_t id = adapters_[i]->vehicle_id();
-      detach(i);
-      std::string why;
+      // In place: the vehicle keeps its clock, mission, autopilot, failures and CUCS sessions.
+      avsim::SimulatedVehicle& v = w.vehicle(index_of(c.vehicle));
+      const double lat = c.latitude_deg * kDeg, lon = c.longitude_deg * kDeg;
       try {
-        w.add_vehicle(moved);
+        if (v.setup().terrain) v.vehicle().model().set_terrain_elevation_m(v.setup().terrain->elevation_m(lat, lon));
+        v.vehicle().reposition(lat, lon, c.altitude_m,
+                               c.heading_deg ? std::optional<double>(*c.heading_deg * kDeg) : std::nullopt);
       } catch (const std::exception& e) {
-        why = e.what();
-        w.add_vehicle(old);  // put it back where the scenario had it
+        throw ControlError(std::string("move: ") + e.what() + " (vehicle left where it was)");
       }
-      apply_wind(w.vehicle(w.size() - 1));
-      attach(w.size() - 1, id, unix_s);
-      if (!why.empty()) throw ControlError("move: " + why + " (vehicle restarted at its scenario position)");
-      return "ok " + c.vehicle + " restarted at " + fixed(c.latitude_deg, 6) + " " + fixed(c.longitude_deg, 6) + " " +
+      return "ok " + c.vehicle + " moved to " + fixed(c.latitude_deg, 6) + " " + fixed(c.longitude_deg, 6) + " " +
              fixed(c.altitude_m, 1) + " m at " + at();
     }
     case ControlVerb::Add: {

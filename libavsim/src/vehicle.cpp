@@ -2014,6 +2014,15 @@ void Vehicle::set_throttle_limit(double max_norm) {
   impl_->status.throttle_limit_norm = impl_->throttle_limit;
 }
 double Vehicle::throttle_limit() const { return impl_->throttle_limit; }
+void Vehicle::reposition(double latitude_rad, double longitude_rad, double altitude_msl_m,
+                         std::optional<double> psi_rad) {
+  try {
+    impl_->model.reposition(latitude_rad, longitude_rad, altitude_msl_m, psi_rad);
+  } catch (const fdm::Error& e) {
+    throw Error(e.what());
+  }
+  impl_->update_navigation();
+}
 bool Vehicle::engine_out_active() const { return impl_->glide.active; }
 double Vehicle::best_glide_speed_eas_m_s() const { return impl_->best_glide_eas; }
 const NavigationStatus& Vehicle::navigation_status() const { return impl_->nstat; }

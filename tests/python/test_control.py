@@ -66,10 +66,14 @@ def test_control_session(control_vsm):
         assert c.status()["wind"] == {"from_deg": pytest.approx(90.0), "speed_m_s": 7.5}
         c.add("uav-2", "tactical_uav", 47.02, 8.02, 1100, 40, 180)
         assert [v["id"] for v in c.status()["vehicles"]] == ["uav-1", "uav-2"]
-        c.move("uav-2", 47.03, 8.03, 1300)
+        before = [v for v in c.status()["vehicles"] if v["id"] == "uav-2"][0]
+        assert c.move("uav-2", 47.03, 8.03, 1300).startswith("uav-2 moved to 47.030000 8.030000 1300.0 m")
         v2 = [v for v in c.status()["vehicles"] if v["id"] == "uav-2"][0]
         assert v2["latitude_deg"] == pytest.approx(47.03, abs=1e-6)
         assert v2["altitude_msl_m"] == pytest.approx(1300.0, abs=1.0)
+        # in place: its clock and Vehicle ID stay, its heading too (none given)
+        assert v2["time_s"] == before["time_s"] and v2["vehicle_id"] == before["vehicle_id"]
+        assert v2["heading_deg"] == pytest.approx(before["heading_deg"], abs=1e-6)
         c.remove("uav-2")
         with pytest.raises(ControlError, match="no vehicle 'uav-2'"):
             c.remove("uav-2")

@@ -2,8 +2,9 @@
 // loopback: a test client sends the line protocol over TCP while a static monitor receives the
 // VSM's telemetry (Inertial States #101 and Engine Operating States #105 at 10 Hz). Paused: the
 // position and the time stamps in the telemetry stay fixed while the VSM keeps sending; step N
-// advances exactly N frames; an injected engine stop shows as a stopped engine in #105; added
-// and removed vehicles appear in and leave the telemetry; record writes a pcap.
+// advances exactly N frames; move puts a vehicle elsewhere keeping its clock; an injected engine
+// stop shows as a stopped engine in #105; added and removed vehicles appear in and leave the
+// telemetry; record writes a pcap.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <signal.h>
@@ -192,6 +193,38 @@ TEST_CASE("avsim-vsm --control: pause freezes the vehicles and the time stamps, 
   CHECK(s2["paused"] == true);
   CHECK(s2["vehicles"][0]["latitude_deg"].get<double>() > s1["vehicles"][0]["latitude_deg"].get<double>());
   CHECK(link.ask("step 0").rfind("error step:", 0) == 0);
+
+  // move: in place, while paused. The clock, the frame count, the speed and the Vehicle ID stay;
+  // the place and heading are the new ones, in the status and in the telemetry at once.
+  const double tas_before = s2["vehicles"][0]["true_airspeed_m_s"].get<double>();
+  CHECK(link.ask("move uav-0 47.2 8.1 1500 90").rfind("ok uav-0 moved to 47.200000 8.100000 1500.0 m at", 0) == 0);
+  const nlohmann::json s3 = link.status();
+  CHECK(s3["frames"] == s2["frames"]);
+  CHECK(s3["time_s"].get<double>() == s2["time_s"].get<double>());
+  CHECK(s3["vehicles"][0]["time_s"].get<double>() == s2["vehicles"][0]["time_s"].get<double>());
+  CHECK(s3["vehicles"][0]["vehicle_id"] == s2["vehicles"][0]["vehicle_id"]);
+  CHECK(s3["vehicles"][0]["latitude_deg"].get<double>() == Approx(47.2).margin(1e-9));
+  CHECK(s3["vehicles"][0]["longitude_deg"].get<double>() == Approx(8.1).margin(1e-9));
+  CHECK(s3["vehicles"][0]["altitude_msl_m"].get<double>() == Approx(1500.0).margin(1e-6));
+  CHECK(s3["vehicles"][0]["heading_deg"].get<double>() == Approx(90.0).margin(1e-6));
+  CHECK(s3["vehicles"][0]["true_airspeed_m_s"].get<double>() == Approx(tas_before).margin(0.5));
+  (void)receive_for(monitor, 0.15);
+  const auto moved = only<vsm::InertialStates>(receive_for(monitor, 0.5));
+  REQUIRE(!moved.empty());
+  CHECK(moved.back().second.latitude_rad == Approx(47.2 * M_PI / 180.0).margin(1e-4));
+  CHECK(moved.back().second.altitude_m == Approx(1500.0).margin(30.0));
+  CHECK(moved.back().first.time_s == Approx(frozen.back().first.time_s).margin(1e-9));  // still frozen
+  // it flies on from there (east at about its speed), its clock going on, not restarting
+  CHECK(link.ask("step 50").rfind("ok stepped 50 frame(s)", 0) == 0);
+  const nlohmann::json s4 = link.status();
+  CHECK(s4["vehicles"][0]["time_s"].get<double>() == Approx(s3["vehicles"][0]["time_s"].get<double>() + 1.0).margin(1e-9));
+  const double east_m = (s4["vehicles"][0]["longitude_deg"].get<double>() - 8.1) * M_PI / 180.0 * 6.371e6 *
+                        std::cos(47.2 * M_PI / 180.0);
+  CHECK(east_m == Approx(tas_before).margin(8.0));
+  CHECK(std::abs(s4["vehicles"][0]["altitude_msl_m"].get<double>() - 1500.0) < 20.0);
+  CHECK(link.ask("move uav-0 95 8.1 1500").rfind("error move:", 0) == 0);
+  CHECK(link.ask("move nobody 47 8 1500").rfind("error no vehicle 'nobody'", 0) == 0);
+  CHECK(link.status()["vehicles"][0]["latitude_deg"] == s4["vehicles"][0]["latitude_deg"]);
 
   // A failure injected shows in the telemetry: the engine is reported stopped.
   CHECK(link.ask("resume").rfind("ok running", 0) == 0);

@@ -145,8 +145,8 @@ class Control:
         return self.send("wind " + _number("from_deg", from_deg) + " " + _number("speed_m_s", speed_m_s))
 
     def move(self, vehicle, latitude_deg, longitude_deg, altitude_m, heading_deg=None):
-        """Restarts a vehicle at a new position (MSL altitude [m]), trimmed at its scenario
-        speed, keeping its mission and Vehicle ID (its CUCS sessions end)."""
+        """Moves a vehicle in place to a new position (MSL altitude [m]; heading [deg] if given):
+        it keeps its clock, mission, autopilot, speed, failures, Vehicle ID and CUCS sessions."""
         line = (f"move {vehicle} " + _number("latitude_deg", latitude_deg) + " " +
                 _number("longitude_deg", longitude_deg) + " " + _number("altitude_m", altitude_m))
         if heading_deg is not None:

@@ -52,6 +52,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -359,6 +360,13 @@ class Vehicle {
   void set_throttle_limit(double max_norm);
   /// @return the throttle limit in force [0, 1].
   double throttle_limit() const;
+  /// Puts the vehicle at another place without restarting it (a harness's `move`): its clock,
+  /// mode, mission, autopilot, engines and failures are kept, and so are its attitude relative to
+  /// the local level (heading `psi_rad` instead, if given), its velocity relative to the Earth and
+  /// its body rates (fdm::Model::reposition). The navigation solution follows at once.
+  /// @throws avsim::Error for a non-finite or out-of-range value (the vehicle is then unchanged).
+  void reposition(double latitude_rad, double longitude_rad, double altitude_msl_m,
+                  std::optional<double> psi_rad = std::nullopt);
   /// @return true while the engine-out glide is flown (see EngineOutOptions).
   bool engine_out_active() const;
   /// @return the best-glide speed (EAS) [m/s]: the configured one, or the derived one once a

@@ -394,6 +394,15 @@ class Model {
   /// own, as JSBSim's).
   /// @param force_body_n the force [N].
   void set_applied_force_body_n(const Eigen::Vector3d& force_body_n);
+  /// Puts the aircraft at another place in the middle of a run (a harness's `move`): the time,
+  /// the FCS, engine and system states are kept, and so are the attitude relative to the local
+  /// level frame (with heading `psi_rad` instead, if given), the velocity relative to the Earth
+  /// and the body rates (both in body axes). The ground contacts start afresh; the terrain
+  /// elevation stays what it was (set it for the new place with set_terrain_elevation_m()).
+  /// The outputs are made consistent at once (as JSBSim's RunIC, no time passes).
+  /// @throws fdm::Error for a non-finite or out-of-range value (the model is then unchanged).
+  void reposition(double latitude_geod_rad, double longitude_rad, double altitude_msl_m,
+                  std::optional<double> psi_rad = std::nullopt);
 
   struct Impl;
   /// Internal; not part of the stable API (fdm::OutputRun reads the state through it).
