@@ -1302,11 +1302,20 @@ struct Vsm::Impl {
     }
     auto b = bindings.find(cucs);
     if (b != bindings.end() && b->second.at != from) {
-      if (now_s - b->second.last_heard_s <= cfg.cucs_timeout_s) {
+      // Restart policy (VsmConfig::restart_from_same_host): an authorisation request from the
+      // bound IPv4 address on another port is the same CUCS restarted without releasing.
+      const bool restart = cfg.restart_from_same_host && !b->second.permanent &&
+                           k == MessageKind::CucsAuthorisationRequest && from.address == b->second.at.address;
+      if (!restart && now_s - b->second.last_heard_s <= cfg.cucs_timeout_s) {
         drop(DropReason::SpoofedSource, cucs, from, to_string(k));
         return;
       }
-      end_cucs(cucs, b->second.last_heard_s);  // the old binding had expired: start afresh
+      if (restart) {
+        ++stats.cucs_restarts;
+        internal::logger().info("vsm: CUCS 0x{:08X} restarted: {} replaces {}", cucs, from.to_string(),
+                                b->second.at.to_string());
+      }
+      end_cucs(cucs, b->second.last_heard_s);  // expired or restarted: start afresh
       erase_binding(b);
       b = bindings.end();
     }

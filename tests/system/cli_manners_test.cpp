@@ -142,14 +142,75 @@ TEST_CASE("avsim-cucs rerun with the same CUCS ID right after the previous run g
     CHECK(status == 0);
     CHECK(slurp(out).find("control=yes") != std::string::npos);
   }
-  // The guard stays: while a session lives, the same ID from another address is dropped.
+  // The guard stays: while a session lives, the same ID from another address (127.0.0.2, also
+  // loopback) is dropped.
   fs::create_directories(dir.path / "holder");
   system_test::Child holder(app("avsim-cucs"), {"--vsm=127.0.0.1:" + port, "--cucs-id=0x0700FF56", "--timeout=5",
                                                 "-c", "discover", "-c", "authorise 2 4", "-c", "watch 4"},
                             dir.path / "holder");
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  CHECK(run("", app("avsim-cucs"), "--vsm=127.0.0.1:" + port + " --cucs-id=0x0700FF56 --timeout=1.5 -c discover",
-            out, err) == 1);
+  CHECK(run("", app("avsim-cucs"),
+            "--vsm=127.0.0.1:" + port + " --listen=127.0.0.2 --cucs-id=0x0700FF56 --timeout=1.5 -c discover", out,
+            err) == 1);
   holder.wait(20);
   CHECK(holder.status == 0);
+}
+
+TEST_CASE("avsim-cucs killed with SIGKILL: rerun from the same host gets control at once (restart "
+          "policy); another address is still refused", "[system][apps]") {
+  test_paths::ScratchDir dir{"avsim_cli_sigkill"};
+  const std::string scenario = (test_paths::source_dir() / "data" / "scenarios" / "default.json").string();
+  system_test::Child vsm(app("avsim-vsm"), {scenario, "--port=0", "--listen=127.0.0.1", "--wall-limit=60", "--quiet"},
+                         dir.path);
+  std::string port;
+  for (int i = 0; i < 3000 && !vsm.finished() && port.empty(); ++i) {
+    std::smatch m;
+    const std::string text = slurp(vsm.out);
+    if (std::regex_search(text, m, std::regex("listening on 127\\.0\\.0\\.1:([0-9]+)"))) port = m[1].str();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  REQUIRE(!port.empty());
+  const std::string vsm_at = "--vsm=127.0.0.1:" + port;
+  // A CUCS takes control and holds it (watching) until it is killed: no release is sent.
+  fs::create_directories(dir.path / "killed");
+  system_test::Child killed(app("avsim-cucs"), {vsm_at, "--cucs-id=0x0700FF60", "--timeout=5", "-c", "discover", "-c",
+                                                "authorise 2 4", "-c", "status", "-c", "watch 30"},
+                            dir.path / "killed");
+  bool in_control = false;
+  for (int i = 0; i < 1000 && !killed.finished() && !in_control; ++i) {
+    in_control = slurp(killed.out).find("control=yes") != std::string::npos;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  INFO("killed CUCS: " << slurp(killed.out) << slurp(dir.path / "killed" / "vsm.err"));
+  REQUIRE(in_control);
+  REQUIRE(::kill(killed.pid, SIGKILL) == 0);
+  killed.wait(10);
+  CHECK(killed.status == 128 + SIGKILL);
+  // At once, the same CUCS ID from the same host (a new port): control within its 3 s timeout,
+  // well before the VSM's 5 s session timeout would have freed the ID.
+  const fs::path out = dir.path / "cucs.out", err = dir.path / "cucs.err";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int status = run("", app("avsim-cucs"),
+                         vsm_at + " --cucs-id=0x0700FF60 --timeout=3 -c discover -c 'authorise 2 4' -c status", out, err);
+  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  INFO("rerun: " << slurp(out) << slurp(err));
+  CHECK(status == 0);
+  CHECK(slurp(out).find("control=yes") != std::string::npos);
+  CHECK(took_s < 4.0);
+  // Killed again while holding control, then the same ID from another address (127.0.0.2): not a
+  // restart, refused while the dead session lives.
+  fs::create_directories(dir.path / "killed2");
+  system_test::Child killed2(app("avsim-cucs"), {vsm_at, "--cucs-id=0x0700FF60", "--timeout=5", "-c", "discover", "-c",
+                                                 "authorise 2 4", "-c", "status", "-c", "watch 30"},
+                             dir.path / "killed2");
+  in_control = false;
+  for (int i = 0; i < 1000 && !killed2.finished() && !in_control; ++i) {
+    in_control = slurp(killed2.out).find("control=yes") != std::string::npos;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  REQUIRE(in_control);
+  REQUIRE(::kill(killed2.pid, SIGKILL) == 0);
+  killed2.wait(10);
+  CHECK(run("", app("avsim-cucs"), vsm_at + " --listen=127.0.0.2 --cucs-id=0x0700FF60 --timeout=1.5 -c discover", out,
+            err) == 1);
 }

@@ -200,3 +200,53 @@ TEST_CASE("a CUCS that relinquishes everything frees its address for a restart; 
   CHECK(rig.dropped(DropReason::SpoofedSource) == 1);
   CHECK(rig.vsm->granted_loi(kV1, kA) == levels({2, 4}));
 }
+
+TEST_CASE("restart policy: a CUCS killed without releasing comes back from its host on a new port; "
+          "other addresses and other messages stay guarded", "[vsm]") {
+  vsm::CucsAuthorisationRequest again;
+  again.vsm_id = kVsmId;
+  again.requested_loi = levels({2, 4});
+  again.controlled_station_mode = vsm::ControlledStationMode::RequestControl;
+  const vsm::Endpoint restarted = vsm::Endpoint::parse("10.0.1.1:5001");  // kA was at 10.0.1.1:5000
+  SECTION("on (the default)") {
+    ForgeryRig rig;
+    REQUIRE(rig.cucs_endpoint(0) == vsm::Endpoint::parse("10.0.1.1:5000"));
+    // Another host may not take the ID over, not even with an authorisation request.
+    rig.inject(Rig::frame(kV1, kA, again), rig.attacker);
+    CHECK(rig.dropped(DropReason::SpoofedSource) == 1);
+    rig.check_unchanged();
+    // The same host on another port, with anything but #1: still dropped.
+    rig.inject(Rig::frame(kV1, kA, waypoint_mode()), restarted);
+    CHECK(rig.dropped(DropReason::SpoofedSource) == 2);
+    rig.check_unchanged();
+    // Its #1: the old session ends at once (control released, the vehicle told) and the new one
+    // gets control, long before the 5 s session timeout.
+    rig.inject(Rig::frame(kV1, kA, again), restarted);
+    CHECK(rig.vsm->stats().cucs_restarts == 1);
+    CHECK(rig.vsm->controller(kV1) == kA);
+    CHECK(rig.vsm->granted_loi(kV1, kA) == levels({2, 4}));
+    CHECK(rig.vsm->session_count() == 1);
+    CHECK(rig.vsm->stats().link_losses == 1);
+    // Now the new port is the bound one: a command from it acts, the dead old port is guarded.
+    rig.inject(Rig::frame(kV1, kA, waypoint_mode()), restarted);
+    CHECK(rig.v1.operating_mode().mode == vsm::FlightPathControlMode::Waypoint);
+    const auto spoofed = rig.dropped(DropReason::SpoofedSource);
+    vsm::VehicleOperatingModeCommand loiter;
+    loiter.mode = vsm::FlightPathControlMode::Loiter;
+    rig.inject(Rig::frame(kV1, kA, loiter), rig.cucs_endpoint(0));
+    CHECK(rig.dropped(DropReason::SpoofedSource) > spoofed);
+    CHECK(rig.v1.operating_mode().mode == vsm::FlightPathControlMode::Waypoint);
+  }
+  SECTION("off: only a release or the timeout frees the binding") {
+    vsm::VsmConfig c = immediate_config();
+    c.restart_from_same_host = false;
+    Rig rig{c};
+    vsm::CucsClient& a = rig.add_cucs(kA);
+    rig.authorise(a, kV1, levels({2, 4}));
+    REQUIRE(rig.vsm->controller(kV1) == kA);
+    (void)rig.net.inject(Rig::frame(kV1, kA, again), restarted, rig.vsm_at);
+    rig.step(2);
+    CHECK(rig.dropped(DropReason::SpoofedSource) == 1);
+    CHECK(rig.vsm->stats().cucs_restarts == 0);
+  }
+}

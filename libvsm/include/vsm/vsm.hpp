@@ -34,6 +34,13 @@
 ///   or the CUCS has released it: a Relinquish with no level (from the bound address) that
 ///   leaves it no session with any vehicle frees the binding, so a restarted CUCS with the same
 ///   ID is heard at once from its new address (avsim-cucs sends it on exit).
+/// - Restart policy (VsmConfig::restart_from_same_host, on by default): a CUCS killed without
+///   releasing (SIGKILL, a crash) and started again comes back from the same IPv4 address on a
+///   new port. Its CUCS Authorisation Request (#1) from the bound address's host is taken as the
+///   restart: the old sessions end at once (as on a timeout: control released, the vehicle's
+///   on_link_loss() called, counted in VsmStats::cucs_restarts) and the CUCS is bound to its new
+///   port. Any other message from another port of that host, and anything from another address,
+///   is still dropped as SpoofedSource while the session lives; a static monitor never moves.
 /// - A CUCS silent for longer than VsmConfig::cucs_timeout_s loses its session and whatever it
 ///   controlled; the vehicle hears it through VehicleInterface::on_link_loss(). Any message from
 ///   the CUCS (a Generic Information Request for message 0 is a pure keep-alive) refreshes it.
@@ -141,6 +148,7 @@ namespace vsm {
 /// | global_rate_hz         | double    | Hz   | 5000        | the same for all such sources together (> 0) |
 /// | global_burst           | double    |      | 10000       | burst of the same (>= 1) |
 /// | max_sources            | size      |      | 1024        | sources whose rate is tracked; a new one beyond it (none idle) is dropped |
+/// | restart_from_same_host | bool      |      | true        | a #1 from the bound CUCS's IPv4 address on another port ends its sessions and rebinds it (restart policy above); false: only a release or the timeout frees the binding |
 /// | status_silence_s       | double    | s    | 5           | periodic status goes only to a CUCS heard within this time (and the session timeout); > 0. The default equals the default session timeout, so a CUCS that keeps its session alive as the protocol asks never sees a gap in its status |
 ///
 /// Bounds and amplification (issue 16). A CUCS is *pending* from its first datagram until it
@@ -182,6 +190,7 @@ struct VsmConfig {
   double global_burst{10000.0};
   std::size_t max_sources{1024};
   double status_silence_s{5.0};
+  bool restart_from_same_host{true};
   /// @param error receives the first bad option (may be null). @return true when valid.
   [[nodiscard]] bool is_valid(std::string* error) const;
 };
@@ -262,6 +271,7 @@ struct VsmStats {
   std::uint64_t bytes_out{0};          ///< Bytes of the datagrams sent.
   std::uint64_t frames_withheld{0};    ///< Frames not sent to a pending CUCS: over its byte budget.
   std::uint64_t log_lines_suppressed{0};  ///< Log lines folded into a later "... and N more".
+  std::uint64_t cucs_restarts{0};      ///< Bindings moved by the restart policy (VsmConfig::restart_from_same_host).
   /// @return the counter of r.
   [[nodiscard]] std::uint64_t count(DropReason r) const {
     return dropped[static_cast<std::size_t>(r)];
