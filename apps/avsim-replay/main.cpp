@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
                                   "the VSM's address for --side=cucs)");
   app.add_option("--recorded-vsm", recorded_vsm_text,
                  "the VSM's address in the recording (default: the endpoint in every datagram "
-                 "that sent the most; else the one on port 4586)");
+                 "that sent vehicle-to-CUCS messages, else the most; else the one on port 4586)");
   app.add_option("--speed", speed, "pacing: recorded intervals divided by this factor (> 0)");
   app.add_flag("--as-fast-as-possible", as_fast, "no pacing");
   app.add_option("--bind", bind_address, "local IPv4 address of the replay's sockets");
@@ -162,20 +162,36 @@ int main(int argc, char** argv) {
     recorded_vsm = resolve(recorded_vsm_text, "--recorded-vsm");
   } else {
     // A recording by avsim-vsm --record: the VSM's endpoint is in every datagram; of two such
-    // endpoints (one peer) the VSM is the one that sent more. Otherwise (a capture of more
-    // traffic): the endpoint on port 4586, else the one in the most datagrams.
+    // endpoints (one peer) the VSM is the one that sent vehicle-to-CUCS messages (#20, #21,
+    // status), else the one that sent more (a short session: the CUCS may have sent more).
+    // Otherwise (a capture of more traffic): the endpoint on port 4586, else the one in the most
+    // datagrams.
     std::map<vsm::Endpoint, std::pair<std::size_t, std::size_t>> seen;  // involved, sent
+    std::map<vsm::Endpoint, std::size_t> sent_vehicle_frames;
+    auto codec = vsm::make_codec(edition_text == "3" ? vsm::Edition::Edition3 : vsm::Edition::Edition25);
+    vsm::Header fh;
+    vsm::Message fm;
     for (const auto& p : packets) {
       ++seen[p.source].first;
       ++seen[p.source].second;
       if (p.destination != p.source) ++seen[p.destination].first;
+      codec->decode_datagram(std::span<const std::uint8_t>(p.payload), fh, fm,
+                             [&](const vsm::FrameResult& r, const vsm::Header&, const vsm::Message& m) {
+                               if (r.ok() && vsm::message_info(vsm::kind_of(m)).direction ==
+                                                 vsm::Direction::VehicleToCucs) {
+                                 ++sent_vehicle_frames[p.source];
+                               }
+                             });
     }
     bool found = false;
-    std::size_t best_sent = 0, best_involved = 0;
+    std::size_t best_sent = 0, best_involved = 0, best_vehicle_frames = 0;
     for (const auto& [e, n] : seen) {
-      if (n.first == packets.size() && (!found || n.second > best_sent)) {
+      const std::size_t v = sent_vehicle_frames.count(e) ? sent_vehicle_frames.at(e) : 0;
+      if (n.first == packets.size() &&
+          (!found || v > best_vehicle_frames || (v == best_vehicle_frames && n.second > best_sent))) {
         recorded_vsm = e;
         best_sent = n.second;
+        best_vehicle_frames = v;
         found = true;
       }
     }
