@@ -51,4 +51,16 @@ if(AVSIM_BUILD_TESTS)
   if(AVSIM_PYTHON_TEST_ENV)
     set_tests_properties(python_pip_install PROPERTIES ENVIRONMENT "${AVSIM_PYTHON_TEST_ENV}")
   endif()
+  # pip install reusing this build (setup.py brings avsim_python_core up to date here without
+  # touching the cache or relinking the module): seconds for CMake; the bound is pip's own work
+  # on a loaded machine (docs/python.md).
+  add_test(NAME python_pip_install_reuse
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/pip_install_test.py
+            --source-dir ${Avsim_SOURCE_DIR}
+            --reuse-build ${PROJECT_BINARY_DIR} --max-seconds 120
+            --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pip_install_reuse_test)
+  set_tests_properties(python_pip_install_reuse PROPERTIES LABELS python TIMEOUT 300)
+  if(AVSIM_PYTHON_TEST_ENV)
+    set_tests_properties(python_pip_install_reuse PROPERTIES ENVIRONMENT "${AVSIM_PYTHON_TEST_ENV}")
+  endif()
 endif()

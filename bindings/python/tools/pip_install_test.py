@@ -4,8 +4,10 @@ fresh virtual environment made with Debian's venv (--system-site-packages for nu
 tree) and flies the default scenario for a few seconds, checking the numbers.
 
 By default the extension already built by CMake is reused (--prebuilt, read by setup.py as
-AVSIM_PREBUILT_CORE) so the test does not recompile the project; --full builds it through
-setup.py's CMake path instead (slow)."""
+AVSIM_PREBUILT_CORE) so the test does not recompile the project; --reuse-build DIR lets setup.py
+bring the module's target up to date in an existing CMake build of the repository (its cache must
+stay as it was, and the install must take seconds: --max-seconds); --full builds it through
+setup.py's CMake path in a folder of its own (slow: minutes)."""
 import argparse
 import os
 import pathlib
@@ -13,6 +15,7 @@ import shutil
 import subprocess
 import sys
 import textwrap
+import time
 
 
 def main():
@@ -21,6 +24,8 @@ def main():
     ap.add_argument("--prebuilt", type=pathlib.Path)
     ap.add_argument("--work-dir", required=True, type=pathlib.Path)
     ap.add_argument("--full", action="store_true", help="let setup.py build with CMake")
+    ap.add_argument("--reuse-build", type=pathlib.Path, help="an existing CMake build of the repository")
+    ap.add_argument("--max-seconds", type=float, default=0.0, help="fail if pip install takes longer")
     a = ap.parse_args()
 
     work = a.work_dir.resolve()
@@ -36,14 +41,37 @@ def main():
     py = venv / "bin" / "python"
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME")}
     env["AVSIM_SOURCE_DIR"] = str(a.source_dir.resolve())
-    if not a.full:
+    cache_before = None
+    if a.reuse_build:
+        cache_file = a.reuse_build.resolve() / "CMakeCache.txt"
+        if not cache_file.is_file():
+            sys.exit(f"pip_install_test: --reuse-build {a.reuse_build} is not a configured CMake build")
+        cache_before = cache_file.read_text()
+        modules = sorted((a.reuse_build.resolve() / "bindings" / "python" / "package" / "avsim").glob("_core*.so"))
+        modules_before = {m: m.stat().st_mtime_ns for m in modules}
+        env["AVSIM_CMAKE_BUILD_DIR"] = str(a.reuse_build.resolve())
+    elif not a.full:
         if a.prebuilt is None or not a.prebuilt.is_file():
             sys.exit(f"pip_install_test: --prebuilt {a.prebuilt} is not a file")
         env["AVSIM_PREBUILT_CORE"] = str(a.prebuilt.resolve())
     else:
         env["AVSIM_CMAKE_BUILD_DIR"] = str(work / "cmake-build")
+    started = time.monotonic()
     subprocess.run([str(py), "-m", "pip", "install", "--no-build-isolation", "--no-index",
                     "--disable-pip-version-check", "-q", str(src)], check=True, env=env, cwd=work)
+    took_s = time.monotonic() - started
+    how = "reusing " + str(a.reuse_build) if a.reuse_build else "full CMake build" if a.full else "prebuilt module"
+    print(f"pip_install_test: pip install ({how}) took {took_s:.1f} s")
+    if cache_before is not None and cache_file.read_text() != cache_before:
+        sys.exit(f"pip_install_test: pip install changed {cache_file} (the build's options must stay)")
+    if cache_before is not None:
+        # an up-to-date build is reused as it is: nothing compiled or linked again
+        relinked = [str(m) for m, t in modules_before.items() if m.stat().st_mtime_ns != t]
+        if not modules_before or relinked:
+            sys.exit(f"pip_install_test: the module was {'relinked: ' + str(relinked) if relinked else 'not built'} "
+                     "(build the avsim_python_core target first)")
+    if a.max_seconds and took_s > a.max_seconds:
+        sys.exit(f"pip_install_test: pip install took {took_s:.1f} s, more than --max-seconds {a.max_seconds:g}")
 
     check = textwrap.dedent(f"""
         import math, pathlib, sys
