@@ -460,9 +460,7 @@ void SimulatedVehicle::maybe_begin_landing() {
 
 void SimulatedVehicle::run_ground_plan(double t) {
   // The setup's engine start and launch times (VehicleSetup::engine_start_s, launch_s).
-  // (Not before the first step: the default UAV's engine started at t = 0 dies within 2 s, while
-  // one started at 0.3 s or later runs; seen in libfdm, not understood yet.)
-  if (!engine_start_done_ && t >= setup_.engine_start_s && t > 0.0) {
+  if (!engine_start_done_ && t >= setup_.engine_start_s) {
     engine_start_done_ = true;
     if (!systems_.engine_failed) {
       try {

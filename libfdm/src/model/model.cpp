@@ -241,6 +241,8 @@ void compute_loads(ModelImpl& m, double* v, StepContext& ctx) {
   v[index(CP::ForcesLodNorm)] = std::abs(fwx) > 1e-9 ? -fwz / -fwx : 0.0;
 }
 
+void settle_outputs(ModelImpl& m, double* v);  // initial_conditions.cpp (JSBSim's RunIC)
+
 }  // namespace internal
 
 // ---------------------------------------------------------------------------------------------
@@ -417,7 +419,17 @@ void Model::set_engine_running(int engine, bool running) {
     throw Error("set_engine_running: engine " + std::to_string(engine) + " does not exist (the aircraft has " +
                 std::to_string(n) + ")");
   }
-  if (impl_->def->has_propulsion) impl_->def->propulsion->set_running(values_.data(), engine, running);
+  if (!impl_->def->has_propulsion) return;
+  // Before the first step the flight control system has not run since the initial condition:
+  // its outputs (the throttle position an engine starts at, among them) still read the
+  // definition's defaults, not the controls set since. An engine started then would settle at
+  // throttle 0 (a low manifold pressure, a deeper undershoot of its rpm toward idle, and a piston
+  // engine idling close to its 80 %-of-idle cut-out stopped within 2 s). So the model is
+  // evaluated first (dt = 0, as the initial condition does), then again after the start.
+  const bool before_first_step = running && impl_->frame == 0 && impl_->have_ic;
+  if (before_first_step) internal::settle_outputs(*impl_, values_.data());
+  impl_->def->propulsion->set_running(values_.data(), engine, running);
+  if (before_first_step) internal::settle_outputs(*impl_, values_.data());
 }
 
 void Model::set_terrain_elevation_m(double elevation_m) {
