@@ -83,6 +83,10 @@ std::string RecoveryOptions::validate() const {
   check("steer_gain_1_m", steer_gain_1_m, steer_gain_1_m >= 0.0 && steer_gain_1_m <= 10.0, "in [0, 10] 1/m");
   check("steer_heading_gain_1_rad", steer_heading_gain_1_rad,
         steer_heading_gain_1_rad >= 0.0 && steer_heading_gain_1_rad <= 50.0, "in [0, 50] 1/rad");
+  check("decrab_height_m", decrab_height_m, decrab_height_m >= 0.0 && decrab_height_m <= 100.0,
+        "in [0, 100] m");
+  check("decrab_max_bank_rad", decrab_max_bank_rad,
+        decrab_max_bank_rad >= 0.0 && decrab_max_bank_rad <= 30.0 * deg, "in [0, 30] deg");
   if (e.tellp() == 0 && flap_property.empty()) e << "recovery.flap_property is empty";
   return e.str();
 }
@@ -94,7 +98,52 @@ constexpr double kStopSpeed_m_s = 0.3;
 constexpr double kGlidePathGain_1_s = 0.3;
 constexpr double kFloatFraction = 0.35;
 constexpr double kFlarePitchGain = 5.0;  // flight-path error -> pitch in the flare
+// Decrab: heading loop (with the vehicle's derived yaw gains and the added rate term the yaw closes as s^2 + 4 s + 10,
+// about 0.6 damping), the integral holds the rudder a steady sideslip needs; the heading
+// reference turns from the crab to the runway over kDecrabRamp_s; the wing-low bank follows the
+// side force with a time constant of kDecrabBankTau_s.
+constexpr double kDecrabHeadingGain = 10.0;
+constexpr double kDecrabRateGain_s = 2.0;  // doubles the vehicle's yaw damping
+constexpr double kDecrabIntegralGain_1_s = 6.0;
+constexpr double kDecrabIntegralLimit_rad = 1.0;
+constexpr double kDecrabRamp_s = 0.5;
+constexpr double kDecrabBankTau_s = 0.5;
+constexpr double kDecrabRollIntegralGain_1_s = 2.0;
 }  // namespace
+
+// Wing-low decrab: yaw onto the runway heading, bank into the wind against the side force.
+void RecoveryLaw::decrab(const RecoveryInputs& in, RecoveryDemand& out) {
+  const NavigationSolution& nav = *in.nav;
+  if (!decrab_on_) {
+    decrab_on_ = true;
+    decrab_i_ = 0.0;
+    decrab_bank_ = 0.0;
+    decrab_roll_i_ = 0.0;
+    decrab_t_s_ = 0.0;
+    decrab_psi0_ = nav.psi_rad;
+  }
+  decrab_t_s_ += in.dt_s;
+  const double ramp = clampd(decrab_t_s_ / kDecrabRamp_s, 0.0, 1.0);
+  const double psi_ref = decrab_psi0_ + ramp * wrap_pi(runway_.heading_rad - decrab_psi0_);
+  const double e = wrap_pi(psi_ref - nav.psi_rad);
+  decrab_i_ = clampd(decrab_i_ + kDecrabIntegralGain_1_s * e * in.dt_s, -kDecrabIntegralLimit_rad,
+                     kDecrabIntegralLimit_rad);
+  out.decrab_yaw_error_rad = kDecrabHeadingGain * e + decrab_i_ - kDecrabRateGain_s * nav.body_rates_rad_s.z();
+  // Straight flight in a sideslip: the side force (specific force fy) is balanced by the weight's
+  // component along the wing, g sin(phi) cos(theta).
+  const double smax = std::sin(opt_.decrab_max_bank_rad);
+  const double s = clampd(-nav.specific_force_body_m_s2.y() / (kG * std::max(0.5, std::cos(nav.theta_rad))),
+                          -smax, smax);
+  decrab_bank_ += (std::asin(s) - decrab_bank_) * std::min(1.0, in.dt_s / kDecrabBankTau_s);
+  // The sideslip also rolls the vehicle away from the wind (dihedral effect), which the roll loop
+  // alone leaves as a steady bank error: an integral of the bank error (against the bank the
+  // centreline tracking and the side force ask for) makes it up.
+  const double phi_target = std::atan(out.lateral_accel_m_s2 / kG) + decrab_bank_;
+  const double imax = 0.5 * opt_.decrab_max_bank_rad;
+  decrab_roll_i_ = clampd(decrab_roll_i_ + kDecrabRollIntegralGain_1_s * (phi_target - nav.phi_rad) * in.dt_s,
+                          -imax, imax);
+  out.decrab_bank_rad = clampd(decrab_bank_ + decrab_roll_i_, -opt_.decrab_max_bank_rad, opt_.decrab_max_bank_rad);
+}
 
 void RecoveryLaw::configure(const RecoveryOptions& options, double approach_eas_m_s,
                             double gear_height_m) {
@@ -284,10 +333,12 @@ RecoveryDemand RecoveryLaw::tick(const RecoveryInputs& in) {
         flare_thr0_ = in.throttle_norm;
       }
       out.free_sink = true;
+      if (on_path && opt_.decrab_height_m > 0.0 && h < opt_.decrab_height_m) decrab(in, out);
       break;
     }
     case RecoveryPhase::Flare: {
       fly_centreline();
+      if (opt_.decrab_height_m > 0.0) decrab(in, out);
       out.flap_norm = opt_.landing_flap_norm;
       flare_t_s_ += in.dt_s;
       const double hdot_dem = -(std::max(0.0, h) / opt_.flare_time_s + opt_.touchdown_sink_m_s);
@@ -326,6 +377,7 @@ RecoveryDemand RecoveryLaw::tick(const RecoveryInputs& in) {
     }
   }
 
+  if (!std::isfinite(out.decrab_yaw_error_rad)) decrab_on_ = false;
   // Touchdown: weight on the wheels in the flare, the final or a go-around's first seconds.
   const bool airborne_phase = status_.phase == RecoveryPhase::Final ||
                               status_.phase == RecoveryPhase::Flare ||
@@ -344,6 +396,9 @@ RecoveryDemand RecoveryLaw::tick(const RecoveryInputs& in) {
   }
   if (status_.phase == RecoveryPhase::Rollout || status_.phase == RecoveryPhase::Stopped) {
     out.ground = true;
+    out.decrab_yaw_error_rad = std::numeric_limits<double>::quiet_NaN();
+    out.decrab_bank_rad = 0.0;
+    decrab_on_ = false;
     out.flap_norm = opt_.landing_flap_norm;
     ground_t_s_ += in.dt_s;
     status_.max_rollout_cross_m = std::max(status_.max_rollout_cross_m, std::abs(cross));

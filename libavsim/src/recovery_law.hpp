@@ -44,6 +44,12 @@ struct RecoveryDemand {
   double flap_norm{0.0};
   bool stop_engines{false};        ///< stopped and configured to shut the engines down
   bool end_in_loiter{false};       ///< the landing is given up: loiter over the aim point
+  /// Decrab (finite while it is flown): the heading error the rudder flies out, in place of the
+  /// sideslip the sideslip damper nulls (rad; positive: the nose must go right; proportional
+  /// plus integral of the runway heading less the heading), with no coordinated-turn yaw rate;
+  /// and the wing-low bank added to the roll demand (rad, right wing down positive).
+  double decrab_yaw_error_rad{std::numeric_limits<double>::quiet_NaN()};
+  double decrab_bank_rad{0.0};
 };
 
 class RecoveryLaw {
@@ -86,6 +92,10 @@ class RecoveryLaw {
   double flare_theta0_{0.0}, flare_hdot0_{0.0}, flare_i_{0.0}, flare_t_s_{0.0}, flare_thr0_{0.0};
   double ground_t_s_{0.0};
   bool captured_{false};
+  // Decrab: heading-error integral, filtered wing-low bank.
+  double decrab_i_{0.0}, decrab_bank_{0.0}, decrab_roll_i_{0.0}, decrab_psi0_{0.0}, decrab_t_s_{0.0};
+  bool decrab_on_{false};
+  void decrab(const RecoveryInputs& in, RecoveryDemand& out);
 };
 
 }  // namespace avsim::internal

@@ -706,6 +706,7 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   }
   if (eff.kind != LateralDemand::Kind::TurnRate) i_turn *= std::max(0.0, 1.0 - dt / 2.0);
   report_lateral(eff);
+  if (landing) phi_dem += rd.decrab_bank_rad;  // decrab: wing low into the wind
   status.bank_limited = std::abs(phi_dem) > bank_limit;
   phi_dem = clampd(phi_dem, -bank_limit, bank_limit);
   last_phi_dem = phi_dem;
@@ -888,9 +889,11 @@ void Vehicle::Impl::autopilot_tick(double dt) {
       trim_elev - sign_elev * sched * (g.pitch_rate_gain_s * (q_dem - q) + g.pitch_integral_gain * i_pitch),
       -1.0, 1.0);
   // Yaw: damp the yaw rate towards the coordinated value and null the sideslip.
-  const double r_coord = kG / V * sphi * std::cos(nav.theta_rad);
+  // (Decrab, recovery.cpp: the heading error replaces the sideslip, no turn rate is coordinated.)
+  const bool decrab = landing && std::isfinite(rd.decrab_yaw_error_rad);
+  const double r_coord = decrab ? 0.0 : kG / V * sphi * std::cos(nav.theta_rad);
   double rud = clampd(trim_rud + sign_rud * sched * (g.yaw_rate_gain_s * (r - r_coord) -
-                                                g.sideslip_gain * nav.beta_rad),
+                                                g.sideslip_gain * (decrab ? rd.decrab_yaw_error_rad : nav.beta_rad)),
                             -1.0, 1.0);
 
   if (landing) {

@@ -377,7 +377,9 @@ VehicleConfig load_vehicle_config(const std::filesystem::path& file) {
                     {"rollout_elevator_norm", req(ro.rollout_elevator_norm)},
                     {"steer_gain_1_m", req(ro.steer_gain_1_m)},
                     {"steer_heading_gain_1_rad", req(ro.steer_heading_gain_1_rad)},
-                    {"stop_engine_on_stop", flag(ro.stop_engine_on_stop)}});
+                    {"stop_engine_on_stop", flag(ro.stop_engine_on_stop)},
+                    {"decrab_height_m", req(ro.decrab_height_m)},
+                    {"decrab_max_bank_deg", req(ro.decrab_max_bank_rad, d)}});
         }},
        {"launch", [&](const json& v, const std::string& k) {
           LaunchOptions& lo = c.launch;

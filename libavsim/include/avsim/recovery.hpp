@@ -23,6 +23,13 @@
 ///    track within 30 deg of the runway), the glide path is captured from below or ahead
 ///    (height demand = the lower of approach height and the glide path; the landing flap set);
 ///    the stability gate (below gate_height_m) checks the speed, path and lateral errors;
+///  - Decrab (the Flare, and the Final below decrab_height_m when the flare begins lower): in a
+///    crosswind the vehicle flies the final crabbed (nose into the wind). Then the rudder yaws the nose onto the
+///    runway heading (a heading loop with an integral, in place of the sideslip damper) and the
+///    wings are lowered into the wind by the bank that balances the sideslip's side force
+///    (measured by the accelerometers, up to decrab_max_bank_rad), on top of the bank the
+///    centreline tracking asks for: a wing-low (sideslip) approach, so the wheels touch aligned
+///    with the runway and on the centreline;
 ///  - Flare: from flare_height (tau times the glide sink rate, less the touchdown sink) the
 ///    sink-rate demand is -(height / flare_time_s + touchdown_sink_m_s), so the sink falls
 ///    exponentially to the touchdown sink; throttle to idle; pitch flies the sink rate;
@@ -76,6 +83,8 @@ namespace avsim {
 /// | steer_gain_1_m           | 1/m  | 0.05    | cross-track -> nose-wheel/rudder command (per m) |
 /// | steer_heading_gain_1_rad | 1/rad| 2       | heading error -> command |
 /// | stop_engine_on_stop      | bool | false   | shut the engines down once stopped (else on command) |
+/// | decrab_height_m          | m    | 1.5     | [0, 100]: in the flare, and below this wheel height on the glide path, the nose is yawed onto the runway heading (decrab); 0: land crabbed |
+/// | decrab_max_bank_rad      | rad  | 10 deg  | (file: decrab_max_bank_deg) [0, 30] deg: largest wing-low bank the decrab's sideslip may add |
 struct RecoveryOptions {
   double glide_path_rad{3.0 * fdm::units::kDegToRad};
   double approach_height_m{80.0};
@@ -101,6 +110,8 @@ struct RecoveryOptions {
   double steer_gain_1_m{0.05};
   double steer_heading_gain_1_rad{2.0};
   bool stop_engine_on_stop{false};
+  double decrab_height_m{1.5};
+  double decrab_max_bank_rad{10.0 * fdm::units::kDegToRad};
 
   /// @return empty when valid, else a message naming the slot ("recovery.<slot>"), its value
   ///         and the valid range.
@@ -151,7 +162,7 @@ struct RecoveryStatus {
   double touchdown_cross_m{0.0};
   double touchdown_sink_m_s{0.0};  ///< sink rate at the first weight on wheels
   double touchdown_speed_eas_m_s{0.0};
-  double touchdown_heading_error_rad{0.0};  ///< heading minus the runway's at touchdown
+  double touchdown_heading_error_rad{0.0};  ///< heading minus the runway's at touchdown (navigation's)
   double aim_point_m{0.0};         ///< from the threshold
   bool stopped{false};
   double stop_along_m{0.0};
