@@ -386,9 +386,28 @@ void Vehicle::Impl::derive_in_flight() {
     }
   }
   if (!trimmed) {
+    // Untrimmed in flight at 1.5 Vs is still the right dynamic pressure for the controls' signs
+    // and effects; at rest they are the gear's (turboprop_uav measured its elevator reversed at
+    // rest, held its nose on the ground after a catapult launch and sank back).
+    bool in_flight = false;
+    try {
+      fdm::InitialConditions ic;
+      ic.latitude_geod_rad = s.latitude_geod_rad;
+      ic.longitude_rad = s.longitude_rad;
+      ic.terrain_elevation_m = ground.terrain_elevation_m();
+      ic.altitude_msl_m = s.altitude_msl_m + 300.0;
+      ic.calibrated_airspeed_m_s = 1.5 * stall;
+      ic.psi_rad = s.psi_rad;
+      ic.gamma_rad = 0.0;
+      ic.running_engines = {-1};
+      model.set_initial_conditions(ic);
+      in_flight = true;
+    } catch (const std::exception&) {
+    }
     spdlog::warn("avsim vehicle '{}': parked start: the aircraft could not be trimmed in flight "
-                 "for its gains; they are measured at rest", cfg.name);
-    model = ground;
+                 "for its gains; they are measured {}", cfg.name,
+                 in_flight ? "untrimmed in flight at 1.5 times its stall speed" : "at rest");
+    if (!in_flight) model = ground;
   }
   const NavigationSolution saved_nav = nav;
   update_navigation();
