@@ -386,9 +386,28 @@ void Vehicle::Impl::derive_in_flight() {
     }
   }
   if (!trimmed) {
+    // Untrimmed in flight at 1.5 Vs is still the right dynamic pressure for the controls' signs
+    // and effects; at rest they are the gear's (turboprop_uav measured its elevator reversed at
+    // rest, held its nose on the ground after a catapult launch and sank back).
+    bool in_flight = false;
+    try {
+      fdm::InitialConditions ic;
+      ic.latitude_geod_rad = s.latitude_geod_rad;
+      ic.longitude_rad = s.longitude_rad;
+      ic.terrain_elevation_m = ground.terrain_elevation_m();
+      ic.altitude_msl_m = s.altitude_msl_m + 300.0;
+      ic.calibrated_airspeed_m_s = 1.5 * stall;
+      ic.psi_rad = s.psi_rad;
+      ic.gamma_rad = 0.0;
+      ic.running_engines = {-1};
+      model.set_initial_conditions(ic);
+      in_flight = true;
+    } catch (const std::exception&) {
+    }
     spdlog::warn("avsim vehicle '{}': parked start: the aircraft could not be trimmed in flight "
-                 "for its gains; they are measured at rest", cfg.name);
-    model = ground;
+                 "for its gains; they are measured {}", cfg.name,
+                 in_flight ? "untrimmed in flight at 1.5 times its stall speed" : "at rest");
+    if (!in_flight) model = ground;
   }
   const NavigationSolution saved_nav = nav;
   update_navigation();
@@ -706,6 +725,7 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   }
   if (eff.kind != LateralDemand::Kind::TurnRate) i_turn *= std::max(0.0, 1.0 - dt / 2.0);
   report_lateral(eff);
+  if (landing) phi_dem += rd.decrab_bank_rad;  // decrab: wing low into the wind
   status.bank_limited = std::abs(phi_dem) > bank_limit;
   phi_dem = clampd(phi_dem, -bank_limit, bank_limit);
   last_phi_dem = phi_dem;
@@ -888,9 +908,11 @@ void Vehicle::Impl::autopilot_tick(double dt) {
       trim_elev - sign_elev * sched * (g.pitch_rate_gain_s * (q_dem - q) + g.pitch_integral_gain * i_pitch),
       -1.0, 1.0);
   // Yaw: damp the yaw rate towards the coordinated value and null the sideslip.
-  const double r_coord = kG / V * sphi * std::cos(nav.theta_rad);
+  // (Decrab, recovery.cpp: the heading error replaces the sideslip, no turn rate is coordinated.)
+  const bool decrab = landing && std::isfinite(rd.decrab_yaw_error_rad);
+  const double r_coord = decrab ? 0.0 : kG / V * sphi * std::cos(nav.theta_rad);
   double rud = clampd(trim_rud + sign_rud * sched * (g.yaw_rate_gain_s * (r - r_coord) -
-                                                g.sideslip_gain * nav.beta_rad),
+                                                g.sideslip_gain * (decrab ? rd.decrab_yaw_error_rad : nav.beta_rad)),
                             -1.0, 1.0);
 
   if (landing) {
