@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "fdm/error.hpp"
 #include "fdm/units.hpp"
 #include "kernels/kernels.hpp"
+#include "log_impl.hpp"
 #include "model/fast_atan2.hpp"
 #include "model/model_impl.hpp"
 #include "propulsion/propulsion.hpp"
@@ -120,6 +122,25 @@ const AtmosphereState& ModelImpl::sea_level_atmosphere() {
 
 namespace {
 
+// An impact: the ground pushes on the contacts with more than kImpactLoadFactor times the
+// weight (a contact driven deep into the ground, e.g. an aircraft started below the runway).
+// The step then does not resolve the contact's spring and damping, and what the run does
+// depends on how the integrator treats it; libfdm then flies on with JSBSim's integrators
+// (Euler rates and attitude, Adams-Bashforth 2 and 3: ModelImpl::stiff_fallback, as for a
+// stiff damping in flight) until the next initial conditions. Landings and take-offs stay far
+// below it (1-3 times the weight).
+constexpr double kImpactLoadFactor = 10.0;
+
+[[gnu::noinline]] void watch_ground_impact(ModelImpl& m, const Eigen::Vector3d& f_gear_lbf) {
+  const double weight_lbf = m.mass.mass_kg * 9.80665 / u::kLbfToN;
+  if (!(f_gear_lbf.norm() > kImpactLoadFactor * weight_lbf)) return;
+  m.stiff_fallback = true;
+  log(LogLevel::Info, "ground impact at t = " + std::to_string(m.time_s) + " s (contact force " +
+                          std::to_string(f_gear_lbf.norm() / weight_lbf) +
+                          " times the weight): flying on with JSBSim's integrators (Euler rates and attitude, "
+                          "Adams-Bashforth 2 and 3)");
+}
+
 // Ground contact loads (body axes, lbf and lbf*ft about the CG) on flat terrain into f_lbf and
 // mom_lbsft (zero on entry); @return true when friction constraints wait for
 // resolve_friction() (ground_reactions.cpp).
@@ -189,6 +210,9 @@ void compute_loads(ModelImpl& m, double* v, StepContext& ctx) {
 
   Eigen::Vector3d f_gear = Eigen::Vector3d::Zero(), m_gear = Eigen::Vector3d::Zero();
   const bool friction = ground_loads(m, v, ctx, f_gear, m_gear);
+  if (!m.stiff_fallback && ctx.dt_s > 0.0 && !ctx.trimming && !d.contacts.empty()) [[unlikely]] {
+    watch_ground_impact(m, f_gear);
+  }
 
   Eigen::Vector3d f_total = Eigen::Vector3d(fax, fay, faz) + f_prop + f_gear;
   Eigen::Vector3d m_total = Eigen::Vector3d(max_, may, maz) + m_prop + m_gear;
