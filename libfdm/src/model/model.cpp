@@ -133,7 +133,8 @@ constexpr double kImpactLoadFactor = 10.0;
 
 [[gnu::noinline]] void watch_ground_impact(ModelImpl& m, const Eigen::Vector3d& f_gear_lbf) {
   const double weight_lbf = m.mass.mass_kg * 9.80665 / u::kLbfToN;
-  if (!(f_gear_lbf.norm() > kImpactLoadFactor * weight_lbf)) return;
+  const double limit_lbf = kImpactLoadFactor * weight_lbf;
+  if (!(f_gear_lbf.squaredNorm() > limit_lbf * limit_lbf)) return;
   m.stiff_fallback = true;
   log(LogLevel::Info, "ground impact at t = " + std::to_string(m.time_s) + " s (contact force " +
                           std::to_string(f_gear_lbf.norm() / weight_lbf) +
