@@ -1,6 +1,7 @@
 // A ground impact: our light aircraft started with its CG 1 ft above the runway, its wheels
 // 2.5 ft into the ground (data/aircraft/light_aircraft/runway.xml with altitudeAGL 1 ft instead
-// of 3.45 ft, brakes set). The gear pushes with about 13 times the weight in the first step and
+// of 3.45 ft, brakes set). The gear (12 600 lbf/ft of springs 2.5 ft deep) pushes with about 15
+// times the weight (2 060 lbs) in the first step and
 // throws the aircraft up and nose down. The step does not resolve that, so what the run does
 // depends on the integrator: libfdm then flies on with JSBSim's integrators, as for a stiff
 // damping in flight (JSBSim's p51d, whose reset00 starts 0.44 ft below the runway, agrees with
