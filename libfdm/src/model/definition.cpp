@@ -326,7 +326,6 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   root.warn_unknown_children({"fileheader", "metrics", "mass_balance", "ground_reactions", "external_reactions",
                               "propulsion", "system", "autopilot", "flight_control", "aerodynamics", "input",
                               "output", "buoyant_forces", "documentation", "description", "planet", "function"});
-  if (xml::Element e = root.child("buoyant_forces")) e.warn("<buoyant_forces> is not supported; ignored");
   if (xml::Element e = root.child("input")) e.warn("<input> (socket input) is not supported; ignored");
   for (const xml::Element& e : root.children("output")) d->outputs.push_back(parse_output_directive(e, d->aircraft_dir, d->root_dir));
 
@@ -342,6 +341,7 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   load_mass_balance(*d, section_content(*d, root.required_child("mass_balance")));
   if (xml::Element gr = root.child("ground_reactions")) load_ground_reactions(*d, section_content(*d, gr));
   if (xml::Element er = root.child("external_reactions")) load_external_reactions(*d, section_content(*d, er));
+  if (xml::Element bf = root.child("buoyant_forces")) load_buoyant_forces(*d, section_content(*d, bf));
   for (const Contact& c : d->contacts) {
     d->contact_reach_in = std::max(d->contact_reach_in, (c.location_in - d->empty_cg_in).norm());
   }

@@ -144,6 +144,31 @@ struct Definition {
   };
   std::vector<ExternalForce> external_forces;
 
+  // <buoyant_forces>: the gas cells (JSBSim's FGGasCell) with their ballonets (FGBallonet),
+  // JSBSim units; model/buoyant_forces.cpp loads and steps them.
+  struct GasCell {
+    double molar_mass_slug_mol = 0.0019186;  // M: hydrogen, helium or air (a ballonet: air)
+    double cv = 2.5;                         // heat capacity at constant volume over R
+    Eigen::Vector3d location_in = Eigen::Vector3d::Zero();  // structural frame
+    double x_radius_ft = 0.0, y_radius_ft = 0.0, z_radius_ft = 0.0;
+    double x_width_ft = 0.0, y_width_ft = 0.0, z_width_ft = 0.0;
+    double max_volume_ft3 = 0.0, max_overpressure_psf = 0.0, valve_coefficient_ft4_s_slug = 0.0;
+    Eigen::Vector3d inertia_per_slug_ft2 = Eigen::Vector3d::Zero();  // own Ixx, Iyy, Izz per slug of gas
+    std::vector<Function> heat;  // <heat><function>s: heat flow, lbs ft / s
+    bool has_blower = false;     // a ballonet's <blower_input><function>: ft^3/s of air
+    Function blower;
+    // The state, published and writable (buoyant_forces/gas-cell[i]/... and
+    // .../ballonet[j]/...); buoyancy_lbs: a gas cell only.
+    PropertyIndex temp_r = kNoProperty, pressure_psf = kNoProperty, volume_ft3 = kNoProperty;
+    PropertyIndex contents_mol = kNoProperty, valve_open = kNoProperty, buoyancy_lbs = kNoProperty;
+    int slot = 0;  // of ModelImpl::gas (the step-to-step state not in properties)
+    std::vector<GasCell> ballonets;
+  };
+  std::vector<GasCell> gas_cells;
+  int gas_slots = 0;  // gas cells and ballonets
+  PropertyIndex buoyancy_force_lbs[3] = {kNoProperty, kNoProperty, kNoProperty};     // forces/fb{x,y,z}-buoyancy-lbs
+  PropertyIndex buoyancy_moment_lbsft[3] = {kNoProperty, kNoProperty, kNoProperty};  // moments/{l,m,n}-buoyancy-lbsft
+
   // <output> directives of the aircraft file (written by an fdm::OutputRun, not by the model)
   std::vector<OutputDirective> outputs;
 

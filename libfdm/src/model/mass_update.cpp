@@ -131,6 +131,26 @@ constexpr double kGravityFtS2 = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.17
       qyz += wy * oz;
     }
   }
+  Eigen::Vector3d gas_own_inertia = Eigen::Vector3d::Zero();
+  if (!d.gas_cells.empty()) {
+    // the gas cells' and ballonets' contents, each at its location, as a tank's contents
+    gas_mass_points(m, v, m.gas_points, gas_own_inertia);
+    for (const auto& [w, at] : m.gas_points) {
+      const double ox = at.x() - ref_in.x(), oy = at.y() - ref_in.y(), oz = at.z() - ref_in.z();
+      const double wx = w * ox, wy = w * oy, wz = w * oz;
+      weight += w;
+      mx += wx;
+      my += wy;
+      mz += wz;
+      qxx += wx * ox;
+      qyy += wy * oy;
+      qzz += wz * oz;
+      qxy += wx * oy;
+      qxz += wx * oz;
+      qyz += wy * oz;
+    }
+    changed = true;
+  }
   double* out = v + index(CoreProperty::InertiaMassSlugs);  // inertia/*, MassCache::published's order
   if (!changed) {
     std::memcpy(out, mc.published.data(), sizeof mc.published);
@@ -163,6 +183,9 @@ constexpr double kGravityFtS2 = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.17
       jzz += local.z();
     }
   }
+  jxx += gas_own_inertia.x();
+  jyy += gas_own_inertia.y();
+  jzz += gas_own_inertia.z();
   const double jxy = s[kXY] + k * (qxy - mx * cy);  // -(-x) y: the body x axis is the structural -x
   const double jxz = s[kXZ] - k * (qxz - mx * cz);  // -(-x)(-z)
   const double jyz = s[kYZ] + k * (qyz - my * cz);  // -y (-z)
@@ -202,7 +225,7 @@ void update_mass(ModelImpl& m, double* v) {
     return combine_mass(m, v, mc);
   }
   // with tanks (or the first time) the tanks are read and compared there
-  if (!mc.have_result || !mc.tank_weights_lbs.empty()) return combine_mass(m, v, mc);
+  if (!mc.have_result || !mc.tank_weights_lbs.empty() || !d.gas_cells.empty()) return combine_mass(m, v, mc);
   static_assert(index(CoreProperty::InertiaIyzSlugsFt2) - index(CoreProperty::InertiaMassSlugs) == 11 &&
                     index(CoreProperty::InertiaCgXIn) - index(CoreProperty::InertiaMassSlugs) == 3 &&
                     index(CoreProperty::InertiaIxxSlugsFt2) - index(CoreProperty::InertiaMassSlugs) == 6 &&

@@ -199,6 +199,12 @@ void compute_loads(ModelImpl& m, double* v, StepContext& ctx) {
     f_total += f_ext;
     m_total += m_ext;
   }
+  if (!d.gas_cells.empty()) {
+    Eigen::Vector3d f_gas = Eigen::Vector3d::Zero(), m_gas = Eigen::Vector3d::Zero();
+    buoyant_loads(m, v, ctx.dt_s, !ctx.trimming, f_gas, m_gas);
+    f_total += f_gas;
+    m_total += m_gas;
+  }
   const bool held = v[d.forces_hold_down] != 0.0;
   if (held != m.held_down) {
     m.held_down = held;

@@ -170,6 +170,8 @@ struct ModelImpl {
   MassProperties mass;
   MassCache mass_cache;
   GroundState ground;                // contacts' state between steps (ground_reactions.cpp)
+  std::vector<GasCellState> gas;     // per Definition::GasCell::slot (buoyant_forces.cpp)
+  std::vector<std::pair<double, Eigen::Vector3d>> gas_points;  // update_mass()'s scratch: weight, location
   std::vector<double> ground_scratch;  // the friction solve's matrix (no allocation once sized)
   Loads loads, previous_loads;
   // The ground's friction within `loads` (resolve_friction()), when have_constraint_loads:

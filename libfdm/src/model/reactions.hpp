@@ -16,6 +16,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 #include "model/definition_impl.hpp"
@@ -55,7 +56,17 @@ struct GroundState {
   bool active = true;
 };
 
+// What a gas cell or ballonet keeps from one step to the next besides its published
+// properties (JSBSim's FGGasCell / FGBallonet members).
+struct GasCellState {
+  double dvolume_ideal_ft3 = 0.0;  // the ideal-gas volume's change over the last step
+  double heat_flow = 0.0;          // a ballonet's heat flow of its last step (lbs ft / s)
+  double mass_slug = 0.0;          // the gas's mass (a gas cell: with its ballonets') of the last step
+  bool made = false;               // mass_slug set (the first use sets it from the contents)
+};
+
 // Loading (definition.cpp calls these for the sections).
+void load_buoyant_forces(Definition& d, const xml::Element& buoyant_forces);
 void load_ground_reactions(Definition& d, const xml::Element& ground_reactions);
 void load_external_reactions(Definition& d, const xml::Element& external_reactions);
 
@@ -78,6 +89,18 @@ void resolve_friction(ModelImpl& m, double dt_s, const Eigen::Vector3d& f_total_
 // loads that keep the body's velocity and rates relative to the Earth as they are (at rest after
 // an initial condition at rest), and makes them the step's constraint loads (not extrapolated).
 void hold_down_loads(ModelImpl& m);
+
+// After step 3: the gas cells' buoyancy (body axes, lbs and lbs*ft about the CG). advance:
+// the cells' state steps by dt_s (JSBSim runs them with dt = 0 at an initial condition);
+// false (trimming): the buoyancy of the current state only.
+void buoyant_loads(ModelImpl& m, double* v, double dt_s, bool advance, Eigen::Vector3d& f_lbs,
+                   Eigen::Vector3d& m_lbsft);
+// For the mass properties: // properties: each gas cell's and ballonet's weight (lbs) at its location (structural, in) into
+// points (cleared first), their own moments of inertia (slug ft^2, diagonal, body axes) summed
+// into own_inertia_slug_ft2; the masses of the last step, as JSBSim's mass balance runs before
+// its buoyant forces.
+void gas_mass_points(ModelImpl& m, const double* v, std::vector<std::pair<double, Eigen::Vector3d>>& points,
+                     Eigen::Vector3d& own_inertia_slug_ft2);
 
 // Step 3: the external forces' and moments' sum (body axes, lbs and lbs*ft about the CG).
 void external_loads(ModelImpl& m, double* v, Eigen::Vector3d& f_lbs, Eigen::Vector3d& m_lbsft);

@@ -88,6 +88,7 @@ const std::multimap<std::string, UnitInfo>& unit_table() {
     add("KG/M3", "density", 1.0); add("SLUG/FT3", "density", slug / (ft * ft * ft));
     add("LBS/HP/HR", "bsfc", lbm / (hp * 3600.0)); add("FT/MIN", "speed", ft / 60.0);
     add("FT3/SEC2", "gm", ft * ft * ft); add("M3/SEC2", "gm", 1.0); add("M3/S2", "gm", 1.0);  // <planet><GM>
+    add("FT4*SEC/SLUG", "valve", ft * ft * ft * ft / slug); add("M4*SEC/KG", "valve", 1.0);  // gas cell valves
     add("AH", "charge", 3600.0); add("V", "voltage", 1.0); add("OHM", "resistance", 1.0);
     return t;
   }();
