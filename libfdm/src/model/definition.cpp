@@ -306,6 +306,8 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   d->simulation_reset = c.intern("simulation/reset");
   d->simulation_terminate = c.intern("simulation/terminate");
   d->forces_hold_down = c.intern("forces/hold-down");
+  d->simulation_gravity_model = c.intern("simulation/gravity-model", 1.0);
+  d->simulation_gravitational_torque = c.intern("simulation/gravitational-torque");
   d->propulsion_set_running = c.intern("propulsion/set-running", -2.0);
   d->alpha_max_rad = c.intern("aero/alpha-max-rad");
   d->alpha_min_rad = c.intern("aero/alpha-min-rad");

@@ -91,6 +91,14 @@ Eigen::Vector3d ModelImpl::gravitation_eci(const Eigen::Vector3d& r_eci, double 
   return planet_gravitation(def->planet, r_eci, options.gravity == GravityModel::Wgs84J2);
 }
 
+void ModelImpl::set_gravity_model(double value) {
+  // JSBSim's FGAccelerations: 0 the spherical gravitation GM / r^2, else WGS-84's with J2
+  gravity_model_value = value;
+  options.gravity = value == 0.0 ? GravityModel::Spherical : GravityModel::Wgs84J2;
+  gravitation_wgs84_j2 = options.gravity == GravityModel::Wgs84J2 && def->planet.wgs84_gravitation();
+  have_gravitation = false;
+}
+
 void ModelImpl::update_gravitation_at_state() const {
   // Asked twice for the same position: by the publication after a step and by the first
   // integration stage of the next step.
@@ -142,6 +150,18 @@ namespace {
 }
 
 }  // namespace
+
+// simulation/gravitational-torque (JSBSim's FGAccelerations, after Harris and Lyle, NASA
+// SP-8024): the gravity-gradient torque 3 (GM / r^3) u x (J u), u the unit vector from the
+// Earth's centre to the vehicle in body axes, J the inertia about the CG; added to the loads
+// integrated, not to the published moments/*-total-lbsft (as JSBSim).
+[[gnu::noinline, gnu::cold]] void add_gravity_gradient_torque(ModelImpl& m) {
+  const double r = m.x.r_eci_m.norm();
+  if (!(r > 0.0)) return;
+  const Eigen::Vector3d u_body = m.R_eci_from_body().transpose() * (m.x.r_eci_m / r);
+  const Eigen::Vector3d ju = matrix_of(m.mass.inertia_sym_kg_m2) * u_body;
+  m.loads.moment_nm += (3.0 * m.def->planet.gm_m3_s2 / (r * r * r)) * u_body.cross(ju);
+}
 
 void compute_loads(ModelImpl& m, double* v, StepContext& ctx) {
   using CP = CoreProperty;
@@ -224,6 +244,7 @@ void compute_loads(ModelImpl& m, double* v, StepContext& ctx) {
   }
   m.loads.force_n = f_total * u::kLbfToN;
   m.loads.moment_nm = m_total * u::kFtLbfToNm;
+  if (v[d.simulation_gravitational_torque] != 0.0) [[unlikely]] add_gravity_gradient_torque(m);
   // forces/hold-down: the loads that keep the body still relative to the Earth replace them (the
   // published forces and moments stay the aircraft's own, as JSBSim's)
   if (held) hold_down_loads(m);
@@ -276,6 +297,8 @@ Model::Model(std::shared_ptr<const AircraftDefinition> definition, const ModelOp
   }
   // Outputs the aircraft's files read are computed in every step, the others when read.
   impl_->gravitation_wgs84_j2 = options.gravity == GravityModel::Wgs84J2 && impl_->def->planet.wgs84_gravitation();
+  impl_->gravity_model_value = options.gravity == GravityModel::Wgs84J2 ? 1.0 : 0.0;
+  values_[impl_->def->simulation_gravity_model] = impl_->gravity_model_value;
   impl_->every_step_outputs = internal::kOutputsAll;
   if (options.outputs_on_demand) {
     impl_->every_step_outputs = 0;
@@ -309,6 +332,7 @@ void Model::step() {
   if (m.diverged) return;
   double* v = values_.data();
   internal::StepContext ctx{v, m.options.dt_s, &m.rng, false};
+  if (v[m.def->simulation_gravity_model] != m.gravity_model_value) [[unlikely]] m.set_gravity_model(v[m.def->simulation_gravity_model]);
   internal::compute_loads(m, v, ctx);
   const bool finite = internal::integrate(m);
   m.time_s += m.options.dt_s;

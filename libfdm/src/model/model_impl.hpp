@@ -215,6 +215,10 @@ struct ModelImpl {
   // True when the gravitation is WGS-84's J2 model (the options and the planet say so), decided
   // once when the model is made: gravitation_eci() is then fdm::gravitation_ecef() inline.
   bool gravitation_wgs84_j2 = false;
+  // The value of simulation/gravity-model options.gravity was last set from (Model::step()
+  // follows a write of it: set_gravity_model()).
+  double gravity_model_value = 1.0;
+  void set_gravity_model(double value);
   // The same at x.r_eci_m, kept for the position it was evaluated at.
   Eigen::Vector3d gravitation_at_state() const {
     if (!have_gravitation || x.r_eci_m != gravitation_at_m) update_gravitation_at_state();
