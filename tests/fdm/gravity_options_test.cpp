@@ -74,3 +74,39 @@ TEST_CASE("gravity model: simulation/gravity-model 0 is GM/r^2, 1 (the default) 
   m.step();
   CHECK(m.property("accelerations/gravity-ft_sec2") == Approx(g_j2).epsilon(1e-6));
 }
+
+TEST_CASE("integrators: JSBSim's simulation/integrator/* properties select every state group's integrator", "[fdm][gravity]") {
+  test_paths::ScratchDir dir("avsim_integrators");
+  auto def = fdm::AircraftDefinition::load_file(dir.write("body/body.xml", kBody), dir.path);
+  fdm::InitialConditions ic;
+  ic.altitude_msl_m = 200e3;
+  ic.velocity_body_m_s = Eigen::Vector3d(7000.0, 0.0, 0.0);
+  ic.theta_rad = 0.3;
+  ic.body_rates_rad_s = Eigen::Vector3d(0.2, 0.1, 0.0);
+  // JSBSim's defaults: rates and attitude by rectangular Euler, velocity AB2, position AB3;
+  // a script naming one of them (here the attitude's, trapezoidal) gets that set with its change
+  fdm::ModelOptions jsbsim;
+  jsbsim.integrators = {fdm::Integrator::RectangularEuler, fdm::Integrator::AdamsBashforth2,
+                        fdm::Integrator::Trapezoidal, fdm::Integrator::AdamsBashforth3};
+  fdm::Model expected(def, jsbsim);
+  expected.set_initial_conditions(ic);
+  fdm::Model named(def);
+  CHECK(named.property("simulation/integrator/rate/rotational") == 1.0);
+  CHECK(named.property("simulation/integrator/position/translational") == 4.0);
+  named.set_property("simulation/integrator/position/rotational", 2.0);
+  named.set_initial_conditions(ic);
+  fdm::Model rk4(def);
+  rk4.set_initial_conditions(ic);
+  for (int i = 0; i < 50; ++i) {
+    expected.step();
+    named.step();
+    rk4.step();
+  }
+  for (const char* p : {"position/h-sl-ft", "velocities/u-fps", "attitude/theta-rad", "attitude/phi-rad"}) {
+    INFO(p);
+    CHECK(named.property(p) == expected.property(p));  // the same integration, to the bit
+  }
+  CHECK(std::abs(rk4.property("attitude/phi-rad") - expected.property("attitude/phi-rad")) > 1e-9);  // not RK4's
+  CHECK_THROWS_WITH(named.set_property("simulation/integrator/rate/rotational", 7.0),
+                    Catch::Contains("simulation/integrator/rate/rotational") && Catch::Contains("Buss"));
+}

@@ -307,6 +307,13 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   d->simulation_terminate = c.intern("simulation/terminate");
   d->forces_hold_down = c.intern("forces/hold-down");
   d->simulation_gravity_model = c.intern("simulation/gravity-model", 1.0);
+  {
+    // JSBSim 2020.3's defaults (FGPropagate): rectangular Euler for the rates and the attitude,
+    // Adams-Bashforth 2 for the velocity, 3 for the position
+    const char* const names[4] = {"rate/rotational", "rate/translational", "position/rotational", "position/translational"};
+    const double defaults[4] = {1.0, 3.0, 1.0, 4.0};
+    for (int k = 0; k < 4; ++k) d->simulation_integrator[k] = c.intern(std::string("simulation/integrator/") + names[k], defaults[k]);
+  }
   d->simulation_gravitational_torque = c.intern("simulation/gravitational-torque");
   d->propulsion_set_running = c.intern("propulsion/set-running", -2.0);
   d->alpha_max_rad = c.intern("aero/alpha-max-rad");

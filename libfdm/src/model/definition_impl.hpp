@@ -183,6 +183,9 @@ struct Definition {
   // simulation/gravity-model (0: spherical, 1: WGS-84 with J2; JSBSim's FGAccelerations) and
   // simulation/gravitational-torque (non-zero: the gravity-gradient torque is applied)
   PropertyIndex simulation_gravity_model = kNoProperty, simulation_gravitational_torque = kNoProperty;
+  // simulation/integrator/{rate/rotational, rate/translational, position/rotational,
+  // position/translational}: JSBSim's integrator numbers (Model::set_property applies them)
+  PropertyIndex simulation_integrator[4] = {kNoProperty, kNoProperty, kNoProperty, kNoProperty};
   PropertyIndex forces_hold_down = kNoProperty;  // forces/hold-down: non-zero holds the body to the Earth
   PropertyIndex propulsion_set_running = kNoProperty;
   PropertyIndex alpha_max_rad = kNoProperty, alpha_min_rad = kNoProperty;

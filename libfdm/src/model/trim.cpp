@@ -323,6 +323,40 @@ void Model::set_property(PropertyIndex index, double value) {
       // as JSBSim: the property write leaves the mixture command (written before it) as it is
       if (d.has_propulsion) d.propulsion->set_running(values_.data(), e, true, true);
     }
+  } else if (index == d.simulation_integrator[0] || index == d.simulation_integrator[1] ||
+             index == d.simulation_integrator[2] || index == d.simulation_integrator[3]) {
+    // A write of any of JSBSim's four integrator properties (a script's <property value=> or
+    // <set>) switches every state group to the integrators those properties name (JSBSim's
+    // numbers; the groups not written keep JSBSim's defaults), as JSBSim integrates.
+    IntegratorOptions io;
+    Integrator* groups[4] = {&io.rotational_rate, &io.translational_rate, &io.rotational_position, &io.translational_position};
+    for (int k = 0; k < 4; ++k) {
+      const double n = values_[static_cast<std::size_t>(d.simulation_integrator[k])];
+      switch (static_cast<int>(n)) {
+        case 0: *groups[k] = Integrator::None; break;
+        case 1: *groups[k] = Integrator::RectangularEuler; break;
+        case 2: *groups[k] = Integrator::Trapezoidal; break;
+        case 3: *groups[k] = Integrator::AdamsBashforth2; break;
+        case 4: *groups[k] = Integrator::AdamsBashforth3; break;
+        case 5: *groups[k] = Integrator::AdamsBashforth4; break;
+        case 6:
+        case 7:
+        case 8:
+          if (k == 2) {
+            // JSBSim's quaternion integrators (Buss 1st and 2nd order, local linearisation):
+            // not in libfdm; the attitude is integrated by rectangular Euler instead
+            *groups[k] = Integrator::RectangularEuler;
+            break;
+          }
+          [[fallthrough]];
+        default:
+          throw Error(d.catalog.name(d.simulation_integrator[k]) + " = " + std::to_string(n) +
+                      ": JSBSim's integrators are 0 (none), 1 (rectangular Euler), 2 (trapezoidal), 3, 4, 5 "
+                      "(Adams-Bashforth 2, 3, 4), and for position/rotational 6, 7, 8 (Buss 1, Buss 2, local "
+                      "linearisation: rectangular Euler in libfdm)");
+      }
+    }
+    impl_->options.integrators = io;
   } else if (index == d.simulation_reset) {
     // Any write resets, as JSBSim's simulation/reset (its value only picks whether JSBSim starts
     // a new output file).
