@@ -165,7 +165,11 @@ class ScriptRunner {
   /// the model already has the property and value= is given, set to it), and every condition, set
   /// and notify is resolved to property indices. A property the script reads or sets that is
   /// neither published by the aircraft nor declared by the script is created on the instance
-  /// with a warning naming the script's file and line.
+  /// with a warning naming the script's file and line. The model then integrates with JSBSim's
+  /// integrators, as JSBSim flies every script: those the script's `simulation/integrator/*`
+  /// declarations name, else JSBSim 2020.3's defaults (rectangular Euler for the body rates and
+  /// the attitude, Adams-Bashforth 2 for the velocity, 3 for the position), whatever
+  /// ModelOptions::integrators the model was made with.
   /// @throws fdm::XmlError naming file and line if something does not compile against the model.
   ScriptRunner(const Script& script, Model& model);
   ~ScriptRunner();

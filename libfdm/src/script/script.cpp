@@ -503,6 +503,13 @@ ScriptRunner::ScriptRunner(const Script& script, Model& model) : impl_(std::make
     }
   }
 
+  // JSBSim flies every script with its own integrators: the four simulation/integrator/*
+  // properties (2020.3's defaults, 1 3 1 4, unless the script's declarations named others)
+  // are applied to the model (Model::set_property switches every state group on the write).
+  if (const PropertyIndex ii = model.find_property("simulation/integrator/rate/rotational"); ii != kNoProperty) {
+    model.set_property(ii, model.property(ii));
+  }
+
   // Compile against a copy of the instance's layout, then add whatever the script introduced.
   PropertyCatalog catalog = model.catalog();
   const std::size_t known = catalog.size();
