@@ -122,3 +122,22 @@ TEST_CASE("buoyant forces: a gas cell without a shape or location is refused wit
 )");
   CHECK_THROWS_WITH(fdm::AircraftDefinition::load_file(no_location, dir.path), Catch::Contains("location") && Catch::Contains("b.xml"));
 }
+
+TEST_CASE("point masses: a written inertia/pointmass-location-*-inches moves the mass, as JSBSim's", "[fdm][buoyant][mass]") {
+  // the radiosonde of JSBSim's weather balloon hangs below its growing envelope this way
+  fdm::Model m = aerostat();
+  CHECK(m.property("inertia/pointmass-location-Z-inches") == -90.0);
+  m.step();
+  const double w = m.property(fdm::CoreProperty::InertiaWeightLbs);
+  const double cg_z = m.property(fdm::CoreProperty::InertiaCgZIn);
+  const double iyy = m.property(fdm::CoreProperty::InertiaIyySlugsFt2);
+  m.set_property("inertia/pointmass-location-Z-inches", -190.0);
+  m.step();
+  const double gondola_lbs = 3.0 / 0.45359237;
+  // the gas weight changes a little with the step: compare the moments
+  const double w1 = m.property(fdm::CoreProperty::InertiaWeightLbs);
+  CHECK(w1 == Approx(w).epsilon(1e-6));
+  CHECK(m.property(fdm::CoreProperty::InertiaCgZIn) * w1 - cg_z * w == Approx(-100.0 * gondola_lbs).epsilon(1e-4));
+  CHECK(m.property(fdm::CoreProperty::InertiaIyySlugsFt2) > iyy + 1.0);  // 0.2 slug moved 100 in further down
+  CHECK(m.property("inertia/pointmass-location-Z-inches") == -190.0);
+}

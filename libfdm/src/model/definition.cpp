@@ -139,9 +139,11 @@ void load_mass_balance(Definition& d, const xml::Element& mb) {
       else form.fail("unknown pointmass form shape '" + shape + "' (tube, cylinder, sphere, ball)");
     }
     p.weight_lbs = d.catalog.intern("inertia/pointmass-weight-lbs[" + std::to_string(i) + "]", w);
-    d.catalog.intern("inertia/pointmass-location-X-inches[" + std::to_string(i) + "]", p.location_in.x());
-    d.catalog.intern("inertia/pointmass-location-Y-inches[" + std::to_string(i) + "]", p.location_in.y());
-    d.catalog.intern("inertia/pointmass-location-Z-inches[" + std::to_string(i) + "]", p.location_in.z());
+    const char* const axes[3] = {"X", "Y", "Z"};
+    for (int k = 0; k < 3; ++k) {
+      p.location_prop[k] = d.catalog.intern("inertia/pointmass-location-" + std::string(axes[k]) + "-inches[" + std::to_string(i) + "]");
+      d.catalog.set_default_value(p.location_prop[k], p.location_in[k]);
+    }
     d.point_masses.push_back(std::move(p));
     ++i;
   }

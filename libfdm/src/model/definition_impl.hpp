@@ -31,6 +31,8 @@ enum class MomentFrame { Body, Stability, Wind };
 struct PointMass {
   std::string name;
   PropertyIndex weight_lbs = kNoProperty;  // inertia/pointmass-weight-lbs[i] (writable)
+  // inertia/pointmass-location-{X,Y,Z}-inches[i] (writable: the mass moves, as in JSBSim)
+  PropertyIndex location_prop[3] = {kNoProperty, kNoProperty, kNoProperty};
   Eigen::Vector3d location_in = Eigen::Vector3d::Zero();  // structural frame
   Eigen::Matrix3d inertia_slug_ft2 = Eigen::Matrix3d::Zero();  // own inertia (body axes)
   // Shape for the own inertia, recomputed when the weight changes (0: none).

@@ -63,6 +63,7 @@ constexpr double kGravityFtS2 = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.17
 [[gnu::noinline, gnu::cold]] void cache_static_mass(const Definition& d, const double* v, MassCache& mc) {
   const Eigen::Vector3d& ref_in = d.empty_cg_in;
   mc.point_weights_lbs.resize(d.point_masses.size());
+  mc.point_locations_in.resize(3 * d.point_masses.size());
   double weight = d.empty_weight_lbs;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // about the reference
   Eigen::Matrix3d j = d.empty_inertia_slug_ft2;
@@ -70,10 +71,12 @@ constexpr double kGravityFtS2 = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.17
     const PointMass& p = d.point_masses[i];
     const double w = v[p.weight_lbs];
     mc.point_weights_lbs[i] = w;
+    const Eigen::Vector3d at(v[p.location_prop[0]], v[p.location_prop[1]], v[p.location_prop[2]]);
+    for (int k = 0; k < 3; ++k) mc.point_locations_in[3 * i + static_cast<std::size_t>(k)] = at[k];
     weight += w;
-    moment += w * (p.location_in - ref_in);
+    moment += w * (at - ref_in);
     const double ms = w * (1.0 / kGravityFtS2);
-    const Eigen::Vector3d b = structural_to_body_ft(p.location_in - ref_in);
+    const Eigen::Vector3d b = structural_to_body_ft(at - ref_in);
     j += shape_inertia(p, ms) + matrix_of(parallel_axis(ms, b.x(), b.y(), b.z()));
   }
   mc.static_weight_lbs = weight;
@@ -218,7 +221,12 @@ void update_mass(ModelImpl& m, double* v) {
     const double* w = mc.point_weights_lbs.data();
     const PointMass* p = d.point_masses.data();
     const std::size_t n_pm = mc.point_weights_lbs.size();  // d.point_masses.size()
-    for (std::size_t i = 0; i < n_pm; ++i) same &= w[i] == v[p[i].weight_lbs];
+    const double* at = mc.point_locations_in.data();
+    for (std::size_t i = 0; i < n_pm; ++i) {
+      same &= w[i] == v[p[i].weight_lbs];
+      same &= (at[3 * i] == v[p[i].location_prop[0]]) & (at[3 * i + 1] == v[p[i].location_prop[1]]) &
+              (at[3 * i + 2] == v[p[i].location_prop[2]]);
+    }
   }
   if (!same) {
     cache_static_mass(d, v, mc);

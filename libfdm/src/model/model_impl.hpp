@@ -68,6 +68,7 @@ struct MassProperties {
 struct MassCache {
   bool valid = false;
   std::vector<double> point_weights_lbs;  // the weights it was made with
+  std::vector<double> point_locations_in;  // and the locations (x, y, z of each point mass)
   double static_weight_lbs = 0.0;
   Eigen::Vector3d static_moment_lbs_in = Eigen::Vector3d::Zero();  // about the empty CG
   SymmetricTensor static_inertia_slug_ft2{};                      // about the empty CG, body axes
