@@ -140,9 +140,11 @@ void load_mass_balance(Definition& d, const xml::Element& mb) {
       else form.fail("unknown pointmass form shape '" + shape + "' (tube, cylinder, sphere, ball)");
     }
     p.weight_lbs = d.catalog.intern("inertia/pointmass-weight-lbs[" + std::to_string(i) + "]", w);
-    d.catalog.intern("inertia/pointmass-location-X-inches[" + std::to_string(i) + "]", p.location_in.x());
-    d.catalog.intern("inertia/pointmass-location-Y-inches[" + std::to_string(i) + "]", p.location_in.y());
-    d.catalog.intern("inertia/pointmass-location-Z-inches[" + std::to_string(i) + "]", p.location_in.z());
+    const char* const axes[3] = {"X", "Y", "Z"};
+    for (int k = 0; k < 3; ++k) {
+      p.location_prop[k] = d.catalog.intern("inertia/pointmass-location-" + std::string(axes[k]) + "-inches[" + std::to_string(i) + "]");
+      d.catalog.set_default_value(p.location_prop[k], p.location_in[k]);
+    }
     d.point_masses.push_back(std::move(p));
     ++i;
   }
@@ -307,6 +309,15 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   d->simulation_reset = c.intern("simulation/reset");
   d->simulation_terminate = c.intern("simulation/terminate");
   d->forces_hold_down = c.intern("forces/hold-down");
+  d->simulation_gravity_model = c.intern("simulation/gravity-model", 1.0);
+  {
+    // JSBSim 2020.3's defaults (FGPropagate): rectangular Euler for the rates and the attitude,
+    // Adams-Bashforth 2 for the velocity, 3 for the position
+    const char* const names[4] = {"rate/rotational", "rate/translational", "position/rotational", "position/translational"};
+    const double defaults[4] = {1.0, 3.0, 1.0, 4.0};
+    for (int k = 0; k < 4; ++k) d->simulation_integrator[k] = c.intern(std::string("simulation/integrator/") + names[k], defaults[k]);
+  }
+  d->simulation_gravitational_torque = c.intern("simulation/gravitational-torque");
   d->propulsion_set_running = c.intern("propulsion/set-running", -2.0);
   d->alpha_max_rad = c.intern("aero/alpha-max-rad");
   d->alpha_min_rad = c.intern("aero/alpha-min-rad");
@@ -327,7 +338,6 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   root.warn_unknown_children({"fileheader", "metrics", "mass_balance", "ground_reactions", "external_reactions",
                               "propulsion", "system", "autopilot", "flight_control", "aerodynamics", "input",
                               "output", "buoyant_forces", "documentation", "description", "planet", "function"});
-  if (xml::Element e = root.child("buoyant_forces")) e.warn("<buoyant_forces> is not supported; ignored");
   if (xml::Element e = root.child("input")) e.warn("<input> (socket input) is not supported; ignored");
   for (const xml::Element& e : root.children("output")) d->outputs.push_back(parse_output_directive(e, d->aircraft_dir, d->root_dir));
 
@@ -343,6 +353,7 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   load_mass_balance(*d, section_content(*d, root.required_child("mass_balance")));
   if (xml::Element gr = root.child("ground_reactions")) load_ground_reactions(*d, section_content(*d, gr));
   if (xml::Element er = root.child("external_reactions")) load_external_reactions(*d, section_content(*d, er));
+  if (xml::Element bf = root.child("buoyant_forces")) load_buoyant_forces(*d, section_content(*d, bf));
   for (const Contact& c : d->contacts) {
     d->contact_reach_in = std::max(d->contact_reach_in, (c.location_in - d->empty_cg_in).norm());
   }

@@ -31,6 +31,8 @@ enum class MomentFrame { Body, Stability, Wind };
 struct PointMass {
   std::string name;
   PropertyIndex weight_lbs = kNoProperty;  // inertia/pointmass-weight-lbs[i] (writable)
+  // inertia/pointmass-location-{X,Y,Z}-inches[i] (writable: the mass moves, as in JSBSim)
+  PropertyIndex location_prop[3] = {kNoProperty, kNoProperty, kNoProperty};
   Eigen::Vector3d location_in = Eigen::Vector3d::Zero();  // structural frame
   Eigen::Matrix3d inertia_slug_ft2 = Eigen::Matrix3d::Zero();  // own inertia (body axes)
   // Shape for the own inertia, recomputed when the weight changes (0: none).
@@ -144,6 +146,31 @@ struct Definition {
   };
   std::vector<ExternalForce> external_forces;
 
+  // <buoyant_forces>: the gas cells (JSBSim's FGGasCell) with their ballonets (FGBallonet),
+  // JSBSim units; model/buoyant_forces.cpp loads and steps them.
+  struct GasCell {
+    double molar_mass_slug_mol = 0.0019186;  // M: hydrogen, helium or air (a ballonet: air)
+    double cv = 2.5;                         // heat capacity at constant volume over R
+    Eigen::Vector3d location_in = Eigen::Vector3d::Zero();  // structural frame
+    double x_radius_ft = 0.0, y_radius_ft = 0.0, z_radius_ft = 0.0;
+    double x_width_ft = 0.0, y_width_ft = 0.0, z_width_ft = 0.0;
+    double max_volume_ft3 = 0.0, max_overpressure_psf = 0.0, valve_coefficient_ft4_s_slug = 0.0;
+    Eigen::Vector3d inertia_per_slug_ft2 = Eigen::Vector3d::Zero();  // own Ixx, Iyy, Izz per slug of gas
+    std::vector<Function> heat;  // <heat><function>s: heat flow, lbs ft / s
+    bool has_blower = false;     // a ballonet's <blower_input><function>: ft^3/s of air
+    Function blower;
+    // The state, published and writable (buoyant_forces/gas-cell[i]/... and
+    // .../ballonet[j]/...); buoyancy_lbs: a gas cell only.
+    PropertyIndex temp_r = kNoProperty, pressure_psf = kNoProperty, volume_ft3 = kNoProperty;
+    PropertyIndex contents_mol = kNoProperty, valve_open = kNoProperty, buoyancy_lbs = kNoProperty;
+    int slot = 0;  // of ModelImpl::gas (the step-to-step state not in properties)
+    std::vector<GasCell> ballonets;
+  };
+  std::vector<GasCell> gas_cells;
+  int gas_slots = 0;  // gas cells and ballonets
+  PropertyIndex buoyancy_force_lbs[3] = {kNoProperty, kNoProperty, kNoProperty};     // forces/fb{x,y,z}-buoyancy-lbs
+  PropertyIndex buoyancy_moment_lbsft[3] = {kNoProperty, kNoProperty, kNoProperty};  // moments/{l,m,n}-buoyancy-lbsft
+
   // <output> directives of the aircraft file (written by an fdm::OutputRun, not by the model)
   std::vector<OutputDirective> outputs;
 
@@ -155,6 +182,12 @@ struct Definition {
   PropertyIndex simulation_do_simple_trim = kNoProperty;
   PropertyIndex simulation_reset = kNoProperty;
   PropertyIndex simulation_terminate = kNoProperty;
+  // simulation/gravity-model (0: spherical, 1: WGS-84 with J2; JSBSim's FGAccelerations) and
+  // simulation/gravitational-torque (non-zero: the gravity-gradient torque is applied)
+  PropertyIndex simulation_gravity_model = kNoProperty, simulation_gravitational_torque = kNoProperty;
+  // simulation/integrator/{rate/rotational, rate/translational, position/rotational,
+  // position/translational}: JSBSim's integrator numbers (Model::set_property applies them)
+  PropertyIndex simulation_integrator[4] = {kNoProperty, kNoProperty, kNoProperty, kNoProperty};
   PropertyIndex forces_hold_down = kNoProperty;  // forces/hold-down: non-zero holds the body to the Earth
   PropertyIndex propulsion_set_running = kNoProperty;
   PropertyIndex alpha_max_rad = kNoProperty, alpha_min_rad = kNoProperty;

@@ -69,6 +69,7 @@ struct MassProperties {
 struct MassCache {
   bool valid = false;
   std::vector<double> point_weights_lbs;  // the weights it was made with
+  std::vector<double> point_locations_in;  // and the locations (x, y, z of each point mass)
   double static_weight_lbs = 0.0;
   Eigen::Vector3d static_moment_lbs_in = Eigen::Vector3d::Zero();  // about the empty CG
   SymmetricTensor static_inertia_slug_ft2{};                      // about the empty CG, body axes
@@ -171,6 +172,8 @@ struct ModelImpl {
   MassProperties mass;
   MassCache mass_cache;
   GroundState ground;                // contacts' state between steps (ground_reactions.cpp)
+  std::vector<GasCellState> gas;     // per Definition::GasCell::slot (buoyant_forces.cpp)
+  std::vector<std::pair<double, Eigen::Vector3d>> gas_points;  // update_mass()'s scratch: weight, location
   std::vector<double> ground_scratch;  // the friction solve's matrix (no allocation once sized)
   Loads loads, previous_loads;
   // The ground's friction within `loads` (resolve_friction()), when have_constraint_loads:
@@ -226,6 +229,10 @@ struct ModelImpl {
   // True when the gravitation is WGS-84's J2 model (the options and the planet say so), decided
   // once when the model is made: gravitation_eci() is then fdm::gravitation_ecef() inline.
   bool gravitation_wgs84_j2 = false;
+  // The value of simulation/gravity-model options.gravity was last set from (Model::step()
+  // follows a write of it: set_gravity_model()).
+  double gravity_model_value = 1.0;
+  void set_gravity_model(double value);
   // The same at x.r_eci_m, kept for the position it was evaluated at.
   Eigen::Vector3d gravitation_at_state() const {
     if (!have_gravitation || x.r_eci_m != gravitation_at_m) update_gravitation_at_state();
