@@ -11,6 +11,8 @@
 
 #include "avsim/scenario.hpp"
 #include "avsim/world.hpp"
+#include "fdm/properties.hpp"
+#include "flight_helpers.hpp"
 #include "test_paths.hpp"
 
 namespace {
@@ -76,4 +78,29 @@ TEST_CASE("an engine started at t = 0, before the first step, runs as one starte
   CHECK(scenario0.rpm_end == Approx(at1.rpm_end).epsilon(0.01));
   CHECK(at0.rpm_min > 1600.0);
   CHECK(scenario0.rpm_min > 1600.0);
+}
+
+TEST_CASE("a bare flight model on its gear, throttle at 0, engine started before the first step, "
+          "then full throttle: it runs", "[avsim][launch][engine_start]") {
+  const fdm::InitialConditions cruise = avsim_test::cruise_ic();
+  fdm::InitialConditions ic;
+  ic.latitude_geod_rad = cruise.latitude_geod_rad;
+  ic.longitude_rad = cruise.longitude_rad;
+  ic.terrain_elevation_m = 420.0;
+  ic.altitude_agl_m = 0.45;
+  ic.velocity_ned_m_s = Eigen::Vector3d::Zero();
+  fdm::Model m(avsim_test::tactical_uav());
+  m.set_initial_conditions(ic);
+  m.set_engine_running(-1, true);
+  // A started engine turns at no less than twice its idle rpm (2000), as JSBSim's.
+  CHECK(m.property("propulsion/engine/engine-rpm") >= 4000.0);
+  m.set_property("fcs/throttle-cmd-norm", 1.0);
+  m.step(240);  // 2 s
+  const double rpm = m.property("propulsion/engine/engine-rpm");
+  const double thrust_lbf = m.property(fdm::CoreProperty::ForcesFbxPropLbs);
+  std::printf("[engine start] bare model, throttle 0 then 1: %.0f rpm, %.1f lbf after 2 s\n", rpm, thrust_lbf);
+  REQUIRE(std::isfinite(thrust_lbf));
+  CHECK(m.property("propulsion/engine/set-running") == 1.0);
+  CHECK(rpm > 4500.0);
+  CHECK(thrust_lbf > 150.0);
 }

@@ -425,11 +425,11 @@ void Model::set_engine_running(int engine, bool running) {
   // definition's defaults, not the controls set since. An engine started then would settle at
   // throttle 0 (a low manifold pressure, a deeper undershoot of its rpm toward idle, and a piston
   // engine idling close to its 80 %-of-idle cut-out stopped within 2 s). So the model is
-  // evaluated first (dt = 0, as the initial condition does), then again after the start.
-  const bool before_first_step = running && impl_->frame == 0 && impl_->have_ic;
-  if (before_first_step) internal::settle_outputs(*impl_, values_.data());
+  // evaluated first (dt = 0, as the initial condition does). (Not again after the start: that
+  // evaluation would balance the propeller at the throttle, below the twice-idle rpm a started
+  // engine turns at, and a piston engine at throttle 0 would stop at the first step.)
+  if (running && impl_->frame == 0 && impl_->have_ic) internal::settle_outputs(*impl_, values_.data());
   impl_->def->propulsion->set_running(values_.data(), engine, running);
-  if (before_first_step) internal::settle_outputs(*impl_, values_.data());
 }
 
 void Model::set_terrain_elevation_m(double elevation_m) {
