@@ -87,6 +87,29 @@ struct Probe {
   double energy_rate_per_throttle{0.0};  // m/s per unit throttle
 };
 
+// What the modes ask of the control laws for one autopilot step.
+struct ModeDemands {
+  bool launching{false};           // Launch mode (after its ground roll)
+  internal::LaunchDemand launch;   // launching: the launch's demands
+  bool landing{false};             // Landing mode with the landing active
+  internal::RecoveryDemand recovery;  // landing: its demands replace the mode's
+  LateralDemand lateral;           // what the roll law steers to
+};
+
+// The control laws' values within one step, from the roll demand to the surface commands.
+struct LawState {
+  double dt{0.0};
+  double V{0.0}, Vg{0.0};          // TAS and ground speed (floored) [m/s]
+  double sphi{0.0}, cphi{1.0};     // of the present roll angle
+  double phi_dem{0.0}, r_dem{0.0}, roll_rate_limit{0.0};
+  double v_min{0.0}, v_max{0.0}, v_dem{0.0};  // TAS [m/s]
+  double hdot{0.0}, hdot_dem{0.0}, h_target{0.0}, h_final{0.0};
+  double ste_dot{0.0};             // specific total energy rate [m/s]
+  double thr{0.0}, theta_dem{0.0};
+  double ail{0.0}, elev{0.0}, rud{0.0};
+  double sched{1.0}, q_err{0.0};   // gain schedule, pitch-rate error (the launch's elevator)
+};
+
 }  // namespace
 
 struct Vehicle::Impl {
@@ -189,6 +212,18 @@ struct Vehicle::Impl {
   Probe probe() const;
   void update_navigation();
   void autopilot_tick(double dt);
+  // Mode logic: what to fly this step. @return false when the autopilot commands nothing
+  // (Manual mode, or the launch's ground roll flying the controls itself).
+  bool mode_demands(double dt, ModeDemands& d);
+  void detect_derate(const LawState& s, double thr);
+  // Control laws, in their order within a step.
+  void roll_demand_law(const ModeDemands& d, LawState& s);
+  void speed_envelope_law(const ModeDemands& d, LawState& s);
+  void altitude_law(const ModeDemands& d, LawState& s);
+  void energy_law(const ModeDemands& d, LawState& s);
+  void inner_loop_laws(const ModeDemands& d, LawState& s);
+  void apply_commands(const ModeDemands& d, LawState& s);
+  void report_laws(const LawState& s);
   void report_lateral(const LateralDemand& eff);
   void refresh_status();
   void hold_present();
@@ -630,38 +665,48 @@ void Vehicle::Impl::hold_present() {
 
 void Vehicle::Impl::autopilot_tick(double dt) {
   update_navigation();
-  const AutopilotGains& g = cfg.gains;
-  const EnvelopeLimits& l = cfg.envelope;
-  const double V = std::max(nav.true_airspeed_m_s, 5.0);
-  const double Vg = std::max(vel_ne.norm(), 1.0);
-
   // Wind correction for ground-speed commands: TAS - GS, filtered over 5 s.
   wind_corr_m_s += (nav.true_airspeed_m_s - vel_ne.norm() - wind_corr_m_s) * std::min(1.0, dt / 5.0);
+  ModeDemands d;
+  if (!mode_demands(dt, d)) return;  // Manual, or the launch flies the controls itself
 
+  LawState s;
+  s.dt = dt;
+  s.V = std::max(nav.true_airspeed_m_s, 5.0);
+  s.Vg = std::max(vel_ne.norm(), 1.0);
+  s.sphi = std::sin(nav.phi_rad);
+  s.cphi = std::cos(nav.phi_rad);
+  roll_demand_law(d, s);
+  speed_envelope_law(d, s);
+  altitude_law(d, s);
+  energy_law(d, s);
+  inner_loop_laws(d, s);
+  apply_commands(d, s);
+  report_laws(s);
+}
+
+bool Vehicle::Impl::mode_demands(double dt, ModeDemands& d) {
   // Mode logic sets lat / alt / spd.
   // (Not while the engine-out glide steers to its target: the route or pattern is not being
   // flown, so its progress is left as it was when the glide began.)
   const bool glide_steers = glide.active && glide.steer;
   if (mode == FlightMode::Waypoint && !glide_steers) waypoint_tick(dt);
   if (mode == FlightMode::Loiter && !glide_steers) loiter_tick(dt);
-  if (mode == FlightMode::Manual) return;
-  internal::LaunchDemand launch_d;
-  const bool launching = mode == FlightMode::Launch;
-  if (launching && !launch_step(dt, launch_d)) return;  // on the ground roll: the launch flies
+  if (mode == FlightMode::Manual) return false;
+  d.launching = mode == FlightMode::Launch;
+  if (d.launching && !launch_step(dt, d.launch)) return false;  // on the ground roll: the launch flies
   // Landing (recovery.cpp): its demands replace the mode's below.
-  internal::RecoveryDemand rd;
-  bool landing = mode == FlightMode::Landing && recovery.active();
-  if (landing) {
-    rd = recovery.tick(recovery_inputs(dt));
-    if (rd.end_in_loiter) {
+  d.landing = mode == FlightMode::Landing && recovery.active();
+  if (d.landing) {
+    d.recovery = recovery.tick(recovery_inputs(dt));
+    if (d.recovery.end_in_loiter) {
       end_landing_in_loiter();
-      landing = false;
+      d.landing = false;
     }
   }
   // Engine-out: every engine stopped starts the glide; an engine running again ends it. (Not
   // while landing: the landing goes on without the engine.)
-  if (cfg.engine_out.enabled && !landing) {
-
+  if (cfg.engine_out.enabled && !d.landing) {
     const bool stopped = engines_stopped();
     if (stopped && !glide.active) {
       begin_glide(false);
@@ -680,23 +725,49 @@ void Vehicle::Impl::autopilot_tick(double dt) {
     lat.value = internal::l1_lateral_accel(t, e, vel_ne, guidance_l1_m(), 0.0, &lat.course);
     nstat.cross_track_m = e;
   }
+  // The engine-out glide may steer (to its target point); otherwise the mode's demand.
+  const internal::RecoveryDemand& rd = d.recovery;
+  d.lateral = d.landing ? LateralDemand{LateralDemand::Kind::Accel, rd.lateral_accel_m_s2, 0.0,
+                                        rd.course_rad}
+              : (glide.active && glide.steer) ? glide_lateral()
+                                              : lat;
+  return true;
+}
 
-  // ---- lateral: roll demand ----
-  const double sphi = std::sin(nav.phi_rad), cphi = std::cos(nav.phi_rad);
-  const double psi_dot = (nav.body_rates_rad_s.y() * sphi + nav.body_rates_rad_s.z() * cphi) /
+void Vehicle::Impl::detect_derate(const LawState& s, double thr) {
+  // Derate detection: at full available throttle, at or below the trim speed, wings nearly
+  // level, and still losing total energy: the engines cannot hold level flight.
+  energy_rate_f += (s.ste_dot - energy_rate_f) * std::min(1.0, s.dt / 3.0);
+  const EngineOutOptions& eo = cfg.engine_out;
+  if (eo.enabled && eo.detect_derate) {
+    const bool full = thr >= throttle_limit - 0.02;
+    if (!glide.active) {
+      const bool deficit = full && energy_rate_f < -eo.derate_energy_rate_m_s &&
+                           s.V <= 1.05 * trim_tas && std::abs(nav.phi_rad) < 15.0 * fdm::units::kDegToRad;
+      derate_timer_s = deficit ? derate_timer_s + s.dt : 0.0;
+      if (derate_timer_s >= eo.derate_detection_s) begin_glide(true);
+    } else if (glide.derated) {
+      const bool surplus = energy_rate_f > eo.derate_energy_rate_m_s;
+      recover_timer_s = surplus ? recover_timer_s + s.dt : 0.0;
+      if (recover_timer_s >= eo.derate_detection_s) end_glide();
+    }
+  }
+}
+
+void Vehicle::Impl::roll_demand_law(const ModeDemands& d, LawState& s) {
+  const AutopilotGains& g = cfg.gains;
+  const double V = s.V, Vg = s.Vg, dt = s.dt;
+  const double psi_dot = (nav.body_rates_rad_s.y() * s.sphi + nav.body_rates_rad_s.z() * s.cphi) /
                          std::max(0.2, std::cos(nav.theta_rad));
   const double turn_rate_max = kG * std::tan(bank_limit) / V;
   double phi_dem = 0.0;
-  double roll_rate_limit = l.max_roll_rate_rad_s;
   double r_dem = 0.0;
-  // The engine-out glide may steer (to its target point); otherwise the mode's demand.
-  const LateralDemand eff =
-      landing ? LateralDemand{LateralDemand::Kind::Accel, rd.lateral_accel_m_s2, 0.0, rd.course_rad}
-              : (glide.active && glide.steer) ? glide_lateral() : lat;
+  s.roll_rate_limit = cfg.envelope.max_roll_rate_rad_s;
+  const LateralDemand& eff = d.lateral;
   switch (eff.kind) {
     case LateralDemand::Kind::Roll:
       phi_dem = eff.value;
-      if (eff.roll_rate_limit > 0.0) roll_rate_limit = eff.roll_rate_limit;
+      if (eff.roll_rate_limit > 0.0) s.roll_rate_limit = eff.roll_rate_limit;
       r_dem = kG * std::tan(phi_dem) / V;
       break;
     case LateralDemand::Kind::Heading: {
@@ -725,26 +796,34 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   }
   if (eff.kind != LateralDemand::Kind::TurnRate) i_turn *= std::max(0.0, 1.0 - dt / 2.0);
   report_lateral(eff);
-  if (landing) phi_dem += rd.decrab_bank_rad;  // decrab: wing low into the wind
+  if (d.landing) phi_dem += d.recovery.decrab_bank_rad;  // decrab: wing low into the wind
   status.bank_limited = std::abs(phi_dem) > bank_limit;
   phi_dem = clampd(phi_dem, -bank_limit, bank_limit);
   last_phi_dem = phi_dem;
+  s.phi_dem = phi_dem;
+  s.r_dem = r_dem;
+}
 
-  // ---- speed demand and envelope ----
+void Vehicle::Impl::speed_envelope_law(const ModeDemands& d, LawState& s) {
+  const EnvelopeLimits& l = cfg.envelope;
   const double tas_per_eas = nav.equivalent_airspeed_m_s > 1.0
                                  ? nav.true_airspeed_m_s / nav.equivalent_airspeed_m_s
                                  : 1.0;
-  const double n_turn = 1.0 / std::max(0.1, std::cos(std::max(std::abs(phi_dem),
+  const double n_turn = 1.0 / std::max(0.1, std::cos(std::max(std::abs(s.phi_dem),
                                                               std::abs(nav.phi_rad))));
-  const double v_min = l.stall_margin * stall_eas * std::sqrt(n_turn) * tas_per_eas;
-  const double v_max = max_eas * tas_per_eas;
-  double v_dem_raw = landing        ? rd.tas_m_s
-                     : glide.active ? best_glide_eas * tas_per_eas
-                                    : tas_from(spd.type, spd.value_m_s);
-  double v_dem = clampd(v_dem_raw, v_min, std::max(v_min, v_max));
-  status.speed_limited = v_dem != v_dem_raw;
+  s.v_min = l.stall_margin * stall_eas * std::sqrt(n_turn) * tas_per_eas;
+  s.v_max = max_eas * tas_per_eas;
+  const double v_dem_raw = d.landing    ? d.recovery.tas_m_s
+                           : glide.active ? best_glide_eas * tas_per_eas
+                                          : tas_from(spd.type, spd.value_m_s);
+  s.v_dem = clampd(v_dem_raw, s.v_min, std::max(s.v_min, s.v_max));
+  status.speed_limited = s.v_dem != v_dem_raw;
+}
 
-  // ---- altitude demand ----
+void Vehicle::Impl::altitude_law(const ModeDemands& d, LawState& s) {
+  const AutopilotGains& g = cfg.gains;
+  const EnvelopeLimits& l = cfg.envelope;
+  const double dt = s.dt;
   const double off = reference_offset_m(alt.reference, alt.qnh_pa);
   const double h = nav.altitude_msl_m;
   const double hdot = -nav.velocity_ned_m_s.z();
@@ -780,7 +859,8 @@ void Vehicle::Impl::autopilot_tick(double dt) {
     }
   }
   hdot_dem = clampd(hdot_dem, -l.max_sink_rate_m_s, climb_max);
-  if (landing) {
+  if (d.landing) {
+    const internal::RecoveryDemand& rd = d.recovery;
     h_target = h_final = rd.altitude_target_msl_m;
     hdot_dem = clampd(rd.climb_rate_m_s, rd.free_sink ? -3.0 * l.max_sink_rate_m_s : -l.max_sink_rate_m_s,
                       climb_max);
@@ -790,8 +870,17 @@ void Vehicle::Impl::autopilot_tick(double dt) {
     hdot_dem = hdot;
     h_target = h_final = h;
   }
+  s.hdot = hdot;
+  s.hdot_dem = hdot_dem;
+  s.h_target = h_target;
+  s.h_final = h_final;
+}
 
-  // ---- total energy control ----
+void Vehicle::Impl::energy_law(const ModeDemands& d, LawState& s) {
+  const AutopilotGains& g = cfg.gains;
+  const EnvelopeLimits& l = cfg.envelope;
+  const double V = s.V, dt = s.dt, sphi = s.sphi, cphi = s.cphi;
+  const double hdot = s.hdot, hdot_dem = s.hdot_dem, v_dem = s.v_dem;
   // Air velocity in body axes: R_ned_from_body^T (v - w), with R_ned_from_body = Rz(psi)
   // Ry(theta) Rx(phi) written out (cheaper than building the matrix).
   Eigen::Vector3d v_air_body;
@@ -811,12 +900,14 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   const double vdot_dem = clampd(g.speed_gain_1_s * (v_dem - V), -1.5, 1.5);
   const double ste_dot_dem = hdot_dem + V * vdot_dem / kG;
   const double ste_dot = hdot + V * vdot / kG;
-  status.underspeed = V < v_min * 0.97 || V > v_max * 1.03;
+  s.ste_dot = ste_dot;
+  status.underspeed = V < s.v_min * 0.97 || V > s.v_max * 1.03;
   // Speed weight in the balance: 2 = pitch flies speed only (underspeed, engine-out glide).
-  const double ws = (status.underspeed || glide.active || launching) ? 2.0 : 1.0;
+  const double ws = (status.underspeed || glide.active || d.launching) ? 2.0 : 1.0;
   const double seb_dot_dem = (2.0 - ws) * hdot_dem - ws * V * vdot_dem / kG;
   const double seb_dot = (2.0 - ws) * hdot - ws * V * vdot / kG;
 
+  // Throttle: the total energy rate.
   const double thr_gain = g.throttle_energy_gain_s_m;
   const double ste_err = ste_dot_dem - ste_dot;
   double thr = 0.0;
@@ -824,8 +915,8 @@ void Vehicle::Impl::autopilot_tick(double dt) {
     // Engine out: no throttle when stopped; what is left of the engine when derated.
     thr = glide.derated ? throttle_limit : 0.0;
     i_thr = 0.0;
-  } else if (landing && rd.throttle_norm >= 0.0) {
-    thr = std::min(rd.throttle_norm, throttle_limit);  // flare, rollout: the landing's setting
+  } else if (d.landing && d.recovery.throttle_norm >= 0.0) {
+    thr = std::min(d.recovery.throttle_norm, throttle_limit);  // flare, rollout: the landing's setting
   } else {
     thr = trim_thr + thr_gain * (ste_dot_dem + 0.5 * ste_err) + i_thr;
     if (!((thr >= throttle_limit && ste_err > 0) || (thr <= 0.0 && ste_err < 0))) {
@@ -833,30 +924,16 @@ void Vehicle::Impl::autopilot_tick(double dt) {
     }
     thr = clampd(trim_thr + thr_gain * (ste_dot_dem + 0.5 * ste_err) + i_thr, 0.0, throttle_limit);
   }
-  if (launching && !glide.active) {
+  if (d.launching && !glide.active) {
     // Take-off throttle all through the climb-out; the integrator follows it so that the energy
     // control takes over without a jump.
-    thr = std::min(launch_d.throttle, throttle_limit);
+    thr = std::min(d.launch.throttle, throttle_limit);
     i_thr = clampd(thr - trim_thr - thr_gain * (ste_dot_dem + 0.5 * ste_err), -1.0, 1.0);
   }
-  // Derate detection: at full available throttle, at or below the trim speed, wings nearly
-  // level, and still losing total energy: the engines cannot hold level flight.
-  energy_rate_f += (ste_dot - energy_rate_f) * std::min(1.0, dt / 3.0);
-  const EngineOutOptions& eo = cfg.engine_out;
-  if (eo.enabled && eo.detect_derate) {
-    const bool full = thr >= throttle_limit - 0.02;
-    if (!glide.active) {
-      const bool deficit = full && energy_rate_f < -eo.derate_energy_rate_m_s &&
-                           V <= 1.05 * trim_tas && std::abs(nav.phi_rad) < 15.0 * fdm::units::kDegToRad;
-      derate_timer_s = deficit ? derate_timer_s + dt : 0.0;
-      if (derate_timer_s >= eo.derate_detection_s) begin_glide(true);
-    } else if (glide.derated) {
-      const bool surplus = energy_rate_f > eo.derate_energy_rate_m_s;
-      recover_timer_s = surplus ? recover_timer_s + dt : 0.0;
-      if (recover_timer_s >= eo.derate_detection_s) end_glide();
-    }
-  }
+  s.thr = thr;
+  detect_derate(s, thr);  // may begin or end the glide: the pitch below follows at once
 
+  // Pitch: the energy balance.
   const double seb_err = seb_dot_dem - seb_dot;
   const double theta_ff = trim_theta + (glide.active ? glide.pitch_ff_rad : 0.0);
   double theta_dem = theta_ff + i_seb + (seb_dot_dem + g.pitch_energy_gain * seb_err) / V;
@@ -866,35 +943,39 @@ void Vehicle::Impl::autopilot_tick(double dt) {
     i_seb = clampd(i_seb + g.pitch_energy_integral_1_s * seb_err / V * dt, -0.35, 0.35);
   }
   theta_dem = theta_ff + i_seb + (seb_dot_dem + g.pitch_energy_gain * seb_err) / V;
-  if (launching && launch_d.hold_pitch) {
+  if (d.launching && d.launch.hold_pitch) {
     // Rotation, attitude hold, climb at the climb speed: the energy integrator follows so that
     // the energy control takes over without a jump.
-    i_seb = clampd(launch_d.pitch_rad - theta_ff - (seb_dot_dem + g.pitch_energy_gain * seb_err) / V,
+    i_seb = clampd(d.launch.pitch_rad - theta_ff - (seb_dot_dem + g.pitch_energy_gain * seb_err) / V,
                    -0.35, 0.35);
-    theta_dem = launch_d.pitch_rad;
+    theta_dem = d.launch.pitch_rad;
   }
   status.pitch_limited = theta_dem > l.max_pitch_rad || theta_dem < l.min_pitch_rad;
-  if (landing && std::isfinite(rd.pitch_rad)) theta_dem = rd.pitch_rad;  // the flare's pitch
-  theta_dem = clampd(theta_dem, l.min_pitch_rad, l.max_pitch_rad);
+  if (d.landing && std::isfinite(d.recovery.pitch_rad)) theta_dem = d.recovery.pitch_rad;  // the flare's pitch
+  s.theta_dem = clampd(theta_dem, l.min_pitch_rad, l.max_pitch_rad);
+}
 
-  // ---- inner loops ----
+void Vehicle::Impl::inner_loop_laws(const ModeDemands& d, LawState& s) {
+  const AutopilotGains& g = cfg.gains;
+  const EnvelopeLimits& l = cfg.envelope;
+  const double V = s.V, dt = s.dt, sphi = s.sphi, cphi = s.cphi;
   const double qbar = std::max(nav.dynamic_pressure_pa, 1.0);
   const double sched = clampd(g.gain_reference_qbar_pa / qbar, 0.25, 4.0);
   const double p = nav.body_rates_rad_s.x(), q = nav.body_rates_rad_s.y(),
                r = nav.body_rates_rad_s.z();
   // Roll.
-  const double phi_err = phi_dem - nav.phi_rad;
-  const double p_dem = clampd(g.roll_angle_gain_1_s * phi_err, -roll_rate_limit, roll_rate_limit);
+  const double phi_err = s.phi_dem - nav.phi_rad;
+  const double p_dem = clampd(g.roll_angle_gain_1_s * phi_err, -s.roll_rate_limit, s.roll_rate_limit);
   // Conditional integration: only near the demand, so a large roll-in does not wind up and
   // overshoot the bank limit.
   if (std::abs(phi_err) < 5.0 * fdm::units::kDegToRad) i_roll += phi_err * dt;
   i_roll = clampd(i_roll, -0.3 / std::max(1e-6, g.roll_integral_gain),
                   0.3 / std::max(1e-6, g.roll_integral_gain));
-  const double ail = clampd(
+  s.ail = clampd(
       trim_ail + sign_ail * sched * (g.roll_rate_gain_s * (p_dem - p) + g.roll_integral_gain * i_roll),
       -1.0, 1.0);
   // Pitch, with the pitch rate a coordinated turn needs.
-  const double theta_err = theta_dem - nav.theta_rad;
+  const double theta_err = s.theta_dem - nav.theta_rad;
   const double q_turn = kG / V * std::tan(nav.phi_rad) * sphi;
   double q_dem = g.pitch_angle_gain_1_s * theta_err / std::max(0.5, cphi) + q_turn;
   // Load factor: n ~ cos(phi) + V q / g in the pitch plane.
@@ -904,22 +985,28 @@ void Vehicle::Impl::autopilot_tick(double dt) {
   if (std::abs(theta_err) < 5.0 * fdm::units::kDegToRad) i_pitch += theta_err * dt;
   i_pitch = clampd(i_pitch, -0.5 / std::max(1e-6, g.pitch_integral_gain),
                    0.5 / std::max(1e-6, g.pitch_integral_gain));
-  double elev = clampd(
+  s.elev = clampd(
       trim_elev - sign_elev * sched * (g.pitch_rate_gain_s * (q_dem - q) + g.pitch_integral_gain * i_pitch),
       -1.0, 1.0);
   // Yaw: damp the yaw rate towards the coordinated value and null the sideslip.
   // (Decrab, recovery.cpp: the heading error replaces the sideslip, no turn rate is coordinated.)
-  const bool decrab = landing && std::isfinite(rd.decrab_yaw_error_rad);
+  const bool decrab = d.landing && std::isfinite(d.recovery.decrab_yaw_error_rad);
   const double r_coord = decrab ? 0.0 : kG / V * sphi * std::cos(nav.theta_rad);
-  double rud = clampd(trim_rud + sign_rud * sched * (g.yaw_rate_gain_s * (r - r_coord) -
-                                                g.sideslip_gain * (decrab ? rd.decrab_yaw_error_rad : nav.beta_rad)),
-                            -1.0, 1.0);
+  s.rud = clampd(trim_rud + sign_rud * sched * (g.yaw_rate_gain_s * (r - r_coord) -
+                                                g.sideslip_gain * (decrab ? d.recovery.decrab_yaw_error_rad
+                                                                          : nav.beta_rad)),
+                 -1.0, 1.0);
+  s.sched = sched;
+  s.q_err = q_dem - q;
+}
 
-  if (landing) {
+void Vehicle::Impl::apply_commands(const ModeDemands& d, LawState& s) {
+  if (d.landing) {
     // On the wheels: nose down, rudder and nose wheel steer onto the centreline, brakes.
+    const internal::RecoveryDemand& rd = d.recovery;
     if (rd.ground) {
-      elev = clampd(trim_elev + sign_elev * rd.elevator_down_norm, -1.0, 1.0);
-      rud = clampd(trim_rud - sign_rud * rd.yaw_right_norm, -1.0, 1.0);
+      s.elev = clampd(trim_elev + sign_elev * rd.elevator_down_norm, -1.0, 1.0);
+      s.rud = clampd(trim_rud - sign_rud * rd.yaw_right_norm, -1.0, 1.0);
       if (p_steer != fdm::kNoProperty) model.set_property(p_steer, rd.yaw_right_norm);
     }
     for (auto b : p_brake) {
@@ -934,29 +1021,31 @@ void Vehicle::Impl::autopilot_tick(double dt) {
       }
     }
   }
-  if (launching) apply_launch_surfaces(launch_d, elev, rud, sched, q_dem - q);
-  model.set_property(p_ail, ail);
-  model.set_property(p_elev, elev);
-  model.set_property(p_rud, rud);
-  for (auto pt : p_thr) model.set_property(pt, thr);
+  if (d.launching) apply_launch_surfaces(d.launch, s.elev, s.rud, s.sched, s.q_err);
+  model.set_property(p_ail, s.ail);
+  model.set_property(p_elev, s.elev);
+  model.set_property(p_rud, s.rud);
+  for (auto pt : p_thr) model.set_property(pt, s.thr);
   if (cfg.set_mixture_rich && !engines_shut_down) {
     for (auto m : p_mix) model.set_property(m, 1.0);
   }
+}
 
-  status.altitude_target_msl_m = h_target;
-  status.altitude_final_msl_m = h_final;
-  status.climb_rate_demand_m_s = hdot_dem;
-  status.airspeed_target_tas_m_s = v_dem;
+void Vehicle::Impl::report_laws(const LawState& s) {
+  status.altitude_target_msl_m = s.h_target;
+  status.altitude_final_msl_m = s.h_final;
+  status.climb_rate_demand_m_s = s.hdot_dem;
+  status.airspeed_target_tas_m_s = s.v_dem;
   status.altitude_command_type = glide.active ? AltitudeCommandType::None : alt.type;
-  status.roll_demand_rad = phi_dem;
-  status.pitch_demand_rad = theta_dem;
-  status.turn_rate_demand_rad_s = r_dem;
-  status.elevator_cmd_norm = elev;
-  status.aileron_cmd_norm = ail;
-  status.rudder_cmd_norm = rud;
-  status.throttle_cmd_norm = thr;
-  status.min_speed_tas_m_s = v_min;
-  status.max_speed_tas_m_s = v_max;
+  status.roll_demand_rad = s.phi_dem;
+  status.pitch_demand_rad = s.theta_dem;
+  status.turn_rate_demand_rad_s = s.r_dem;
+  status.elevator_cmd_norm = s.elev;
+  status.aileron_cmd_norm = s.ail;
+  status.rudder_cmd_norm = s.rud;
+  status.throttle_cmd_norm = s.thr;
+  status.min_speed_tas_m_s = s.v_min;
+  status.max_speed_tas_m_s = s.v_max;
   status.engine_out = glide.active;
   status.engine_out_derated = glide.active && glide.derated;
   status.glide_speed_eas_m_s = glide.active ? best_glide_eas : 0.0;
