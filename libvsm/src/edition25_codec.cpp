@@ -468,6 +468,21 @@ VSM_BODY(ScheduleMessageUpdateCommand) {  // #1402
 VSM_BODY(GenericInformationRequest) {  // #1403
   io.u4(F(vsm_id)); io.u4(F(data_link_id)); io.u4(F(station)); io.u4(F(requested_message_type));
 }
+// This VSM's own layouts ([U], vsm/messages/vehicle_specific.hpp).
+VSM_BODY(StoresManagementCommand) {  // #203
+  io.stations(F(station)); io.u1(F(release));
+}
+VSM_BODY(StoresManagementStatus) {  // #304
+  io.stations(F(station)); io.u2(F(stores_remaining)); io.u1(F(state));
+  io.d8(F(impact_latitude_rad)); io.d8(F(impact_longitude_rad)); io.f4(F(impact_altitude_m));
+  io.f4(F(impact_ground_range_m));
+}
+VSM_BODY(FollowTheLeadCommand) {  // #2100
+  io.text(m.leader_id, 16, "leader_id"); io.f4(F(behind_m)); io.f4(F(right_m)); io.f4(F(above_m));
+}
+VSM_BODY(TargetDesignationCommand) {  // #2101
+  io.stations(F(station)); io.text(m.target_id, 16, "target_id");
+}
 
 #undef F
 #undef VSM_BODY
@@ -586,7 +601,7 @@ constexpr std::array<DecodeFn, sizeof...(I)> make_decode_table(std::index_sequen
 constexpr auto kDecodeTable = make_decode_table(std::make_index_sequence<kMessageKindCount>{});
 
 // Ed 2.5 message number -> kind index (0xFF = none).
-constexpr std::size_t kMaxEdition25Type = 1403;
+constexpr std::size_t kMaxEdition25Type = 2101;
 const std::array<std::uint8_t, kMaxEdition25Type + 1>& edition25_kinds() {
   static const auto table = [] {
     std::array<std::uint8_t, kMaxEdition25Type + 1> t{};

@@ -1,5 +1,6 @@
 // to_string() for the message enumerations.
 #include "vsm/messages/enums.hpp"
+#include "vsm/messages/vehicle_specific.hpp"
 
 namespace vsm {
 
@@ -348,6 +349,24 @@ const char* to_string(PayloadBayDoor v) {
   switch (v) {
     case PayloadBayDoor::Closed: return "Closed";
     case PayloadBayDoor::Open: return "Open";
+  }
+  return "unnamed";
+}
+
+const char* to_string(StoreRelease v) {
+  switch (v) {
+    case StoreRelease::NoAction: return "NoAction";
+    case StoreRelease::ReleaseOne: return "ReleaseOne";
+  }
+  return "unnamed";
+}
+
+const char* to_string(StoreState v) {
+  switch (v) {
+    case StoreState::Loaded: return "Loaded";
+    case StoreState::Falling: return "Falling";
+    case StoreState::Impacted: return "Impacted";
+    case StoreState::Empty: return "Empty";
   }
   return "unnamed";
 }

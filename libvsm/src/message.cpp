@@ -63,14 +63,19 @@ constexpr std::array<MessageInfo, kMessageKindCount> kInfo{{
     {"GenericInformationRequest", 1403, 0, kBoth},
     {"PayloadBayCommand", 206, 0, kCv},
     {"PayloadBayStatus", 308, 0, kVc},
+    {"StoresManagementCommand", 203, 0, kCv},
+    {"StoresManagementStatus", 304, 0, kVc},
+    {"FollowTheLeadCommand", 2100, 0, kCv},
+    {"TargetDesignationCommand", 2101, 0, kCv},
 }};
 
 static_assert(kInfo[static_cast<std::size_t>(MessageKind::InertialStates)].edition25_type == 101);
 static_assert(kInfo[static_cast<std::size_t>(MessageKind::GenericInformationRequest)].edition25_type == 1403);
 static_assert(kInfo[static_cast<std::size_t>(MessageKind::MissionUploadCommand)].edition25_type == 800);
 static_assert(kInfo[static_cast<std::size_t>(MessageKind::PayloadBayStatus)].edition25_type == 308);
+static_assert(kInfo[static_cast<std::size_t>(MessageKind::TargetDesignationCommand)].edition25_type == 2101);
 static_assert(std::variant_size_v<Message> ==
-              static_cast<std::size_t>(MessageKind::PayloadBayStatus) + 1);
+              static_cast<std::size_t>(MessageKind::TargetDesignationCommand) + 1);
 
 }  // namespace
 

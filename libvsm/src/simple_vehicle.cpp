@@ -43,6 +43,21 @@ CommandResult VehicleInterface::command_eo_ir(const EoIrLaserPayloadCommand&) {
 CommandResult VehicleInterface::command_payload_bay(const PayloadBayCommand&) {
   return CommandResult::Unsupported;
 }
+CommandResult VehicleInterface::command_stores(const StoresManagementCommand&) {
+  return CommandResult::Unsupported;
+}
+CommandResult VehicleInterface::designate_target(const TargetDesignationCommand&) {
+  return CommandResult::Unsupported;
+}
+CommandResult VehicleInterface::command_follow(const FollowTheLeadCommand&) {
+  return CommandResult::Unsupported;
+}
+StoresManagementStatus VehicleInterface::stores_state(int station) const {
+  StoresManagementStatus s;
+  s.station.add(station);
+  s.state = StoreState::Empty;
+  return s;
+}
 PayloadBayStatus VehicleInterface::payload_bay_state(int station) const {
   PayloadBayStatus s;
   s.station.add(station);

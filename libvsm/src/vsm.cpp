@@ -39,7 +39,8 @@ bool finite_all(std::initializer_list<double> xs) {
 
 // Status message numbers a CUCS may schedule (#1402) and defaults may name.
 bool schedulable(std::uint32_t type) {
-  return (type >= 100 && type <= 110) || type == 302 || type == 308 || type == 1101;
+  return (type >= 100 && type <= 110) || type == 302 || type == 304 || type == 308 ||
+         type == 1101;
 }
 // ... and what a Generic Information Request may ask for once.
 bool requestable(std::uint32_t type) {
@@ -956,6 +957,7 @@ struct Vsm::Impl {
       case 300:
       case 301:
       case 302:
+      case 304:
       case 308:
         for (const auto& p : ve.caps.payloads) {
           StationSet st;
@@ -970,6 +972,11 @@ struct Vsm::Impl {
           } else if (type == 302) {
             if (!p.is_eo_ir()) continue;
             EoIrLaserOperatingState c = v.payload_state(p.station);
+            c.station = st;
+            emit_to_cucs(cucs, id, c);
+          } else if (type == 304) {
+            if (!p.is_dispensable()) continue;
+            StoresManagementStatus c = v.stores_state(p.station);
             c.station = st;
             emit_to_cucs(cucs, id, c);
           } else {
@@ -1012,7 +1019,8 @@ struct Vsm::Impl {
   // ---- vehicle commands -----------------------------------------------------------------
   bool handle_mode(VehicleEntry& ve, std::uint32_t cucs, const VehicleOperatingModeCommand& c) {
     const MessageKind k = MessageKind::VehicleOperatingModeCommand;
-    if (!named(c.mode)) return bad_value(ve, cucs, k);
+    // A value without a name is refused unless the vehicle declares it (a vehicle-specific mode).
+    if (!named(c.mode) && !ve.caps.supports(c.mode)) return bad_value(ve, cucs, k);
     const bool launch_recovery = c.mode == FlightPathControlMode::Launch ||
                                  c.mode == FlightPathControlMode::AutolandEngage ||
                                  c.mode == FlightPathControlMode::AutolandWaveOff;
@@ -1097,7 +1105,7 @@ struct Vsm::Impl {
   // every one. A station that does not exist is refused as NoSuchStation with a Caution alert
   // (warning ID 4500 + station number, "PAYLOAD STATION n DOES NOT EXIST" / "... HAS NO DOOR").
   bool handle_payload_gate(VehicleEntry& ve, std::uint32_t cucs, StationSet st, MessageKind k,
-                           bool need_door = false) {
+                           bool need_door = false, bool need_stores = false) {
     if (!gate(ve, cucs, 3, k)) return false;
     if (st.bits() == 0) {
       refuse(ve, cucs, RefusalReason::StationNotControlled, k);
@@ -1106,11 +1114,12 @@ struct Vsm::Impl {
     for (int n = 1; n <= 32; ++n) {
       if (!st.has(n)) continue;
       const PayloadStation* p = ve.caps.find_station(n);
-      if (p == nullptr || (need_door && !p->has_door())) {
+      if (p == nullptr || (need_door && !p->has_door()) || (need_stores && !p->is_dispensable())) {
         refuse(ve, cucs, RefusalReason::NoSuchStation, k);
         refusal_alert(ve, cucs, 4500 + n,
                       "PAYLOAD STATION " + std::to_string(n) +
-                          (p == nullptr ? " DOES NOT EXIST" : " HAS NO DOOR"));
+                          (p == nullptr ? " DOES NOT EXIST"
+                                        : need_door ? " HAS NO DOOR" : " HAS NO STORES"));
         return false;
       }
     }
@@ -1193,6 +1202,23 @@ struct Vsm::Impl {
         if (!handle_payload_gate(ve, cucs, c.station, k, true)) return false;
         if (!named(c.doors)) return bad_value(ve, cucs, k);
         return vehicle_result(ve, cucs, v.command_payload_bay(c), k);
+      }
+      case MessageKind::StoresManagementCommand: {
+        const auto& c = std::get<StoresManagementCommand>(m);
+        if (!handle_payload_gate(ve, cucs, c.station, k, false, true)) return false;
+        if (!named(c.release)) return bad_value(ve, cucs, k);
+        return vehicle_result(ve, cucs, v.command_stores(c), k);
+      }
+      case MessageKind::TargetDesignationCommand: {
+        const auto& c = std::get<TargetDesignationCommand>(m);
+        if (!handle_payload_gate(ve, cucs, c.station, k)) return false;
+        return vehicle_result(ve, cucs, v.designate_target(c), k);
+      }
+      case MessageKind::FollowTheLeadCommand: {
+        const auto& c = std::get<FollowTheLeadCommand>(m);
+        if (!gate(ve, cucs, 4, k)) return false;
+        if (!finite_all({c.behind_m, c.right_m, c.above_m})) return bad_value(ve, cucs, k);
+        return vehicle_result(ve, cucs, v.command_follow(c), k);
       }
       case MessageKind::MissionUploadCommand:
         return handle_mission_command(ve, cucs, std::get<MissionUploadCommand>(m));
@@ -1649,7 +1675,7 @@ bool VsmConfig::is_valid(std::string* error) const {
 
 std::map<std::uint32_t, double> VehicleConfig::default_status_rates() {
   return {{101, 10.0}, {102, 5.0}, {103, 5.0}, {104, 2.0}, {105, 1.0}, {106, 1.0},
-          {107, 1.0},  {108, 1.0}, {110, 1.0}, {302, 1.0}, {308, 1.0}, {1101, 0.2}};
+          {107, 1.0},  {108, 1.0}, {110, 1.0}, {302, 1.0}, {304, 1.0}, {308, 1.0}, {1101, 0.2}};
 }
 
 Vsm::Vsm(const VsmConfig& config, Transport& transport)
@@ -1670,7 +1696,7 @@ void Vsm::add_vehicle(VehicleInterface& vehicle, VehicleConfig config) {
   for (const auto& [type, hz] : config.status_rates_hz) {
     if (!schedulable(type)) {
       throw Error(name + ": status_rates_hz names message " + std::to_string(type) +
-                  ", which is not a periodic status message (100-110, 302, 308, 1101)");
+                  ", which is not a periodic status message (100-110, 302, 304, 308, 1101)");
     }
     if (!std::isfinite(hz) || hz < 0.0 || hz > impl_->cfg.max_rate_hz) {
       throw Error(name + ": status rate of message " + std::to_string(type) +

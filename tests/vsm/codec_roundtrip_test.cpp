@@ -113,6 +113,9 @@ TEST_CASE("Ed 2.5: data lengths equal the byte counts of the spec table", "[vsm]
       {MessageKind::PayloadBayCommand, 21}, {MessageKind::PayloadConfiguration, 31},
       {MessageKind::EoIrConfiguration, 59}, {MessageKind::EoIrLaserOperatingState, 77},
       {MessageKind::PayloadBayStatus, 21},
+      // this VSM's own layouts, vsm/messages/vehicle_specific.hpp
+      {MessageKind::StoresManagementCommand, 21}, {MessageKind::StoresManagementStatus, 47},
+      {MessageKind::FollowTheLeadCommand, 44}, {MessageKind::TargetDesignationCommand, 36},
   };
   for (const auto& [kind, bytes] : table) {
     INFO(to_string(kind));

@@ -387,6 +387,28 @@ inline std::vector<vsm::Message> all_sample_messages() {
     m.station = StationSet::from_bits(0x2); m.door_status = PayloadBayDoor::Open;
     out.emplace_back(m);
   }
+  {
+    StoresManagementCommand m;
+    m.station = StationSet::from_bits(0x4); m.release = StoreRelease::ReleaseOne;
+    out.emplace_back(m);
+  }
+  {
+    StoresManagementStatus m;
+    m.station = StationSet::from_bits(0x4); m.stores_remaining = 3; m.state = StoreState::Impacted;
+    m.impact_latitude_rad = 0.8206; m.impact_longitude_rad = 0.1403; m.impact_altitude_m = 412.5;
+    m.impact_ground_range_m = 574.75;
+    out.emplace_back(m);
+  }
+  {
+    FollowTheLeadCommand m;
+    (void)m.leader_id.assign("lead"); m.behind_m = 60.0; m.right_m = -40.0; m.above_m = 20.0;
+    out.emplace_back(m);
+  }
+  {
+    TargetDesignationCommand m;
+    m.station = StationSet::from_bits(0x1); (void)m.target_id.assign("convoy-2");
+    out.emplace_back(m);
+  }
   return out;
 }
 

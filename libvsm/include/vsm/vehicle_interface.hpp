@@ -60,6 +60,10 @@ struct PayloadStation {
   EoIrConfiguration eo_ir;                 ///< #301 content (station field filled by the VSM).
   /// @return whether this station reports #301/#302 (an EO, IR, EO/IR or fixed camera payload).
   [[nodiscard]] bool is_eo_ir() const;
+  /// @return whether it is a dispensable (Payload Type 7) station: #203 / #304.
+  [[nodiscard]] bool is_dispensable() const {
+    return configuration.payload_type == PayloadType::Dispensable;
+  }
   /// @return whether it has a payload bay door (#206/#308).
   [[nodiscard]] bool has_door() const { return configuration.station_door == StationDoor::Yes; }
 };
@@ -144,6 +148,10 @@ class VehicleInterface {
   /// @param station a station from capabilities() with a door (PayloadStation::has_door()).
   /// @return its Payload Bay Status (#308) (station field filled by the VSM). Default: Closed.
   [[nodiscard]] virtual PayloadBayStatus payload_bay_state(int station) const;
+  /// @param station a dispensable station from capabilities() (PayloadStation::is_dispensable()).
+  /// @return its Stores Management System Status (#304 [U layout]) (station filled by the
+  ///         VSM). Default: Empty.
+  [[nodiscard]] virtual StoresManagementStatus stores_state(int station) const;
 
   // ---- commands (authorised and range-checked by the VSM) ---------------------------------
   /// Select a flight path control mode (#42). Modes outside capabilities().modes never arrive:
@@ -176,6 +184,15 @@ class VehicleInterface {
   /// Payload bay doors (#206) for the stations in command.station (checked as for #200; each
   /// has a door). Default: Unsupported.
   [[nodiscard]] virtual CommandResult command_payload_bay(const PayloadBayCommand& command);
+  /// Stores Management System Command (#203 [U layout]) for the stations in command.station
+  /// (checked as for #200; each is dispensable). Default: Unsupported.
+  [[nodiscard]] virtual CommandResult command_stores(const StoresManagementCommand& command);
+  /// Target Designation Command (#2101, VSM specific) for the stations in command.station
+  /// (checked as for #200): the player target-slaved pointing tracks. Default: Unsupported.
+  [[nodiscard]] virtual CommandResult designate_target(const TargetDesignationCommand& command);
+  /// Follow-the-Lead Command (#2100, VSM specific): leader and offset (LOI 4 control, finite
+  /// numbers checked by the VSM). Default: Unsupported.
+  [[nodiscard]] virtual CommandResult command_follow(const FollowTheLeadCommand& command);
 
   // ---- mission ----------------------------------------------------------------------------
   /// Replace the current mission with a complete, validated plan (the VSM's incoming buffer).

@@ -191,14 +191,13 @@ struct VehicleConfig {
   /// Field configuration (from FieldTable::load_file). Empty: every field "not supported".
   FieldTable fields;
   /// Default status rates by Ed 2 message number [Hz] for every monitoring CUCS. Known
-  /// numbers: 100-110, 302 (every EO/IR station), 308 (every station with a door), 1101 (every
-  /// subsystem). Default:
-  /// default_status_rates().
+  /// numbers: 100-110, 302 (every EO/IR station), 304 (every dispensable station), 308 (every
+  /// station with a door), 1101 (every subsystem). Default: default_status_rates().
   std::map<std::uint32_t, double> status_rates_hz{default_status_rates()};
   /// CUCS allowed to talk to this vehicle, with the levels each may be granted. Empty: any CUCS,
   /// every level the vehicle offers.
   std::map<std::uint32_t, LoiSet> authorised_cucs;
-  /// @return 101 at 10 Hz, 102/103 at 5 Hz, 104 at 2 Hz, 105-108/110/302/308 at 1 Hz, 1101 at
+  /// @return 101 at 10 Hz, 102/103 at 5 Hz, 104 at 2 Hz, 105-108/110/302/304/308 at 1 Hz, 1101 at
   ///         0.2 Hz.
   static std::map<std::uint32_t, double> default_status_rates();
 };

@@ -18,6 +18,7 @@
 #include "vsm/messages/subsystem.hpp"
 #include "vsm/messages/system_id.hpp"
 #include "vsm/messages/vehicle_command.hpp"
+#include "vsm/messages/vehicle_specific.hpp"
 #include "vsm/messages/vehicle_status.hpp"
 
 namespace vsm {
@@ -40,7 +41,9 @@ using Message = std::variant<
     FieldConfigurationIntegerResponse, FieldConfigurationDoubleResponse,
     FieldConfigurationEnumeratedResponse, FieldConfigurationCommand,
     MessageAcknowledgement, MessageAcknowledgeConfiguration, ScheduleMessageUpdateCommand,
-    GenericInformationRequest, PayloadBayCommand, PayloadBayStatus>;
+    GenericInformationRequest, PayloadBayCommand, PayloadBayStatus,
+    StoresManagementCommand, StoresManagementStatus, FollowTheLeadCommand,
+    TargetDesignationCommand>;
 
 /// Which message a Message holds; the value is the variant index.
 enum class MessageKind : std::uint8_t {
@@ -60,7 +63,9 @@ enum class MessageKind : std::uint8_t {
   FieldConfigurationIntegerResponse, FieldConfigurationDoubleResponse,
   FieldConfigurationEnumeratedResponse, FieldConfigurationCommand,
   MessageAcknowledgement, MessageAcknowledgeConfiguration, ScheduleMessageUpdateCommand,
-  GenericInformationRequest, PayloadBayCommand, PayloadBayStatus
+  GenericInformationRequest, PayloadBayCommand, PayloadBayStatus,
+  StoresManagementCommand, StoresManagementStatus, FollowTheLeadCommand,
+  TargetDesignationCommand
 };
 
 /// Number of message kinds (= std::variant_size_v<Message>).
