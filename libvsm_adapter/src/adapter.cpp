@@ -498,7 +498,16 @@ vsm::VehicleCapabilities SimulatedVehicleAdapter::capabilities() const {
                     vsm::LoiterType::Racetrack, vsm::LoiterType::FigureEight};
   c.engine_count = std::max(1, vehicle_.vehicle().model().definition().engine_count());
   c.payloads = internal::payload_stations(vehicle_.payloads());
+  // Store stations (Payload Type 7, #203/#304), unless a gimbal has the same number.
+  for (const avsim::StoreStation& st : vehicle_.setup().stores) {
+    if (st.station < 1 || st.station > 32 || !is_store_station(st.station)) continue;
+    vsm::PayloadStation p;
+    p.station = st.station;
+    p.configuration.payload_type = vsm::PayloadType::Dispensable;
+    c.payloads.push_back(p);
+  }
   if (!c.payloads.empty()) c.levels.add(3);  // LOI 3: payload control
+  if (command_world_ != nullptr) c.modes.push_back(kFollowTheLeadMode);  // vehicle specific
   return c;
 }
 
@@ -629,6 +638,7 @@ std::vector<vsm::EngineOperatingStates> SimulatedVehicleAdapter::engine_states()
 }
 
 vsm::VehicleOperatingModeReport SimulatedVehicleAdapter::operating_mode() const {
+  if (following()) return {kFollowTheLeadMode};
   return {to_vsm_mode(vehicle_.vehicle().mode())};
 }
 
@@ -803,6 +813,9 @@ vsm::CommandResult SimulatedVehicleAdapter::set_operating_mode(vsm::FlightPathCo
       v.launch_status().phase == avsim::LaunchPhase::GroundRoll) {
     return to_vsm(v.abort_launch());
   }
+  if (mode == kFollowTheLeadMode) return start_follow();
+  // Any other mode ends a formation (the follower then flies that mode).
+  if (command_world_ != nullptr && following()) (void)command_world_->stop_follow(vehicle_.id());
   switch (mode) {
     case vsm::FlightPathControlMode::Launch: return launch();
     case vsm::FlightPathControlMode::FlightDirector: {
@@ -1097,6 +1110,17 @@ vsm::CommandResult SimulatedVehicleAdapter::load_mission(const vsm::Mission& mis
   std::string why;
   auto m = to_avsim_mission(mission, lat0, lon0, &why);
   if (!m) return vsm::CommandResult::Rejected;
+  // #804 on a dispensable station: release one store there when the waypoint is reached.
+  for (avsim::Route& route : m->routes) {
+    for (avsim::Waypoint& w : route.waypoints) {
+      for (avsim::WaypointAction& a : w.actions) {
+        if (a.type == avsim::WaypointActionType::Payload && is_store_station(a.target_id)) {
+          a.text = "release_store";
+          a.payload.reset();
+        }
+      }
+    }
+  }
   const bool was_flying_waypoints = v.mode() == avsim::FlightMode::Waypoint;
   const auto r = v.set_mission(*m);
   if (to_vsm(r) != vsm::CommandResult::Accepted) return to_vsm(r);

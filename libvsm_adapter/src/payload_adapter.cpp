@@ -209,8 +209,14 @@ std::optional<avsim::PayloadCommand> SimulatedVehicleAdapter::pointing_command(
       c.azimuth_rate_rad_s = s ? s->horizontal_slew_rate_rad_s : 0.0;
       c.elevation_rate_rad_s = s ? s->vertical_slew_rate_rad_s : 0.0;
       break;
-    case avsim::PointingMode::LatLonSlaved:
-    case avsim::PointingMode::TargetSlaved: {
+    case avsim::PointingMode::TargetSlaved:
+      // A target designated by id (#2101) wins over the #200 point.
+      if (auto d = designated_.find(station); d != designated_.end()) {
+        c.target_id = d->second;
+        break;
+      }
+      [[fallthrough]];
+    case avsim::PointingMode::LatLonSlaved: {
       // The #200 stare point; without one, the present image centre.
       if (s != nullptr && (s->latitude_rad != 0.0 || s->longitude_rad != 0.0)) {
         c.latitude_rad = s->latitude_rad;

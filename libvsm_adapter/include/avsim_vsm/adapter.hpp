@@ -41,6 +41,17 @@ inline constexpr std::uint8_t kRecoverFailureMode = 200;
 /// Number of avsim::FailureKind values.
 inline constexpr int kFailureKindCount = 8;
 
+/// Select Flight Path Control Mode (#42 / #106) of follow the lead: a vehicle-specific value
+/// (the public Ed 2.5 list names 0-22; 23-31 are reserved there). Offered once a World is
+/// attached with attach_world(World*); the leader and the offset come from a Follow-the-Lead
+/// Command (#2100) or the scenario's `follow`. See docs/avsim-vsm.md.
+inline constexpr auto kFollowTheLeadMode = static_cast<vsm::FlightPathControlMode>(32);
+/// #1100 Warning ID of a refused follow-the-lead command (unknown leader, offset out of range,
+/// no leader set).
+inline constexpr std::int32_t kFollowRefusedWarningId = 1002;
+/// #1100 Warning ID of a refused store release or target designation: 2100 + station.
+inline constexpr std::int32_t kStoreRefusedWarningId = 2100;
+
 /// AV State (Ed 3 #3002) values of this VSM for the in-flight phases, in the VSM-specific range
 /// 10-255 (the public list names only 0 unknown, 1 power up, 2 pre-start, 3 pre-launch and
 /// 4 launch abort). See avsim::VehiclePhase.
@@ -101,7 +112,19 @@ class SimulatedVehicleAdapter final : public vsm::VehicleInterface {
   /// ID 1001, cleared when back on station) and the impact point of each store it released (a
   /// #1100 on Payload, DisplayForFixedTime, warning ID 2000 + station). See docs/avsim-vsm.md.
   /// @param world the world holding the vehicle (must outlive the adapter), or null.
-  void attach_world(const avsim::World* world) { world_ = world; }
+  void attach_world(const avsim::World* world) {
+    world_ = world;
+    command_world_ = nullptr;
+  }
+  /// Same, and lets the CUCS command the world for this vehicle: follow the lead (the #42
+  /// vehicle-specific mode kFollowTheLeadMode, #2100), store releases (#203, #804 on a
+  /// dispensable station) and target designation by id (#2101). Call before the VSM's
+  /// add_vehicle() (the capabilities include the follow mode only then).
+  /// @param world the world holding the vehicle (must outlive the adapter), or null.
+  void attach_world(avsim::World* world) {
+    world_ = world;
+    command_world_ = world;
+  }
   /// @return the vehicle adapted.
   [[nodiscard]] const avsim::SimulatedVehicle& vehicle() const { return vehicle_; }
   /// @return the ID.
@@ -125,6 +148,9 @@ class SimulatedVehicleAdapter final : public vsm::VehicleInterface {
   /// Position valid only when avsim says so: not beyond the field of regard, not obstructed,
   /// on the terrain), pointing mode, rangefinder range.
   [[nodiscard]] vsm::EoIrLaserOperatingState payload_state(int station) const override;
+  /// #304 of a store station (VehicleSetup::stores): stores remaining, the last release's state
+  /// (Loaded / Falling / Impacted / Empty) and its impact point.
+  [[nodiscard]] vsm::StoresManagementStatus stores_state(int station) const override;
 
   [[nodiscard]] vsm::CommandResult set_operating_mode(vsm::FlightPathControlMode mode) override;
   [[nodiscard]] vsm::CommandResult steer(const vsm::VehicleSteeringCommand& command) override;
@@ -147,6 +173,19 @@ class SimulatedVehicleAdapter final : public vsm::VehicleInterface {
   /// image centre), the laser rangefinder (Addressed Sensor with the laser bit: Fire Laser != 0
   /// fires, 0 stops).
   [[nodiscard]] vsm::CommandResult command_eo_ir(const vsm::EoIrLaserPayloadCommand& command) override;
+  /// #203: releases one store from each addressed station (World::release_store). Without a
+  /// commanding world: Unsupported; a station with no store left: Rejected with a #1100
+  /// (warning ID 2100 + station).
+  [[nodiscard]] vsm::CommandResult command_stores(const vsm::StoresManagementCommand& command) override;
+  /// #2101: the player or vehicle (by avsim id) that target-slaved pointing of the stations
+  /// tracks from now on (applied at once to a station in TargetSlaved); an empty id restores
+  /// the nearest-to-the-#200-point rule. Unknown id or a station without a gimbal: Rejected
+  /// with a #1100 (warning ID 2100 + station), nothing changed.
+  [[nodiscard]] vsm::CommandResult designate_target(const vsm::TargetDesignationCommand& command) override;
+  /// #2100: sets the leader (a world vehicle or player, by avsim id) and the offset; applied at
+  /// once while the vehicle follows. Unknown leader, itself, or an offset out of range
+  /// (FormationOffset::validate()): Rejected with a #1100 (warning ID 1002), nothing changed.
+  [[nodiscard]] vsm::CommandResult command_follow(const vsm::FollowTheLeadCommand& command) override;
   /// @return why the last payload command was refused (empty if none).
   [[nodiscard]] const std::string& last_payload_refusal() const { return last_payload_refusal_; }
 
@@ -187,6 +226,15 @@ class SimulatedVehicleAdapter final : public vsm::VehicleInterface {
   std::vector<vsm::SubsystemStatusAlert> alerts_;
   bool link_loss_injected_{false};
   const avsim::World* world_{nullptr};
+  avsim::World* command_world_{nullptr};   // set by attach_world(World*)
+  std::map<int, std::string> designated_;  // #2101 target per station
+  std::optional<std::string> follow_leader_;  // #2100 (or the scenario's follow)
+  avsim::FormationOffset follow_offset_{};
+  bool following() const;
+  vsm::CommandResult start_follow();
+  void follow_refusal(const std::string& text);
+  void store_refusal(int station, const std::string& text);
+  bool is_store_station(int station) const;
   avsim::FormationState last_formation_{avsim::FormationState::Inactive};
   std::size_t impacts_seen_{0};
   void report_world();
