@@ -96,8 +96,10 @@ void FormationController::update(Vehicle& follower, const std::optional<LeaderSt
   const Vec2 leader_ne = frame.to_ne(leader->latitude_rad, leader->longitude_rad);
   const Vec2 v_leader(leader->velocity_ned_m_s.x(), leader->velocity_ned_m_s.y());
 
-  // Leader turn rate from its heading, first-order filtered.
-  if (started_) {
+  // Leader turn rate: given (a vehicle's, from its bank), else from its heading, filtered.
+  if (std::isfinite(leader->turn_rate_rad_s)) {
+    turn_rate_rad_s_ = leader->turn_rate_rad_s;
+  } else if (started_) {
     const double raw = internal::wrap_pi(leader->heading_rad - last_heading_rad_) / dt_s;
     const double a = dt_s / (options_.turn_rate_filter_s + dt_s);
     turn_rate_rad_s_ += a * (raw - turn_rate_rad_s_);
@@ -120,16 +122,53 @@ void FormationController::update(Vehicle& follower, const std::optional<LeaderSt
   const double station_alt = leader->altitude_msl_m + status_.offset.above_m;
   const double vertical = station_alt - nav.altitude_msl_m;
 
-  // Speed: the station's speed plus a correction for the along-track error.
-  const double correction = clampd(options_.along_gain_1_s * along,
+  // The point the follower steers for: the station, unless the leader's turn puts it on a
+  // circle (about the leader's turn centre) the follower cannot fly at the same turn rate within
+  // its bank limit: then the same angle on the widest circle it can fly (it cuts inside the
+  // station's arc instead of falling behind and outside; back on the station when the turn ends).
+  Vec2 aim = station;
+  Vec2 v_aim = v_station;
+  const double w = turn_rate_rad_s_;
+  const double v_lead = v_leader.norm();
+  if (std::abs(w) > 1e-3 && v_lead > 1.0) {
+    const EnvelopeLimits& env = follower.effective_config().envelope;
+    double bank = env.max_bank_rad;
+    if (env.max_load_factor > 1.0) bank = std::min(bank, std::acos(1.0 / env.max_load_factor));
+    const double usable_tan = options_.bank_use * std::tan(bank);
+    const Vec2 to_centre = (w > 0.0 ? 1.0 : -1.0) * internal::right_of(v_leader / v_lead);
+    const Vec2 centre = leader_ne + (v_lead / std::abs(w)) * to_centre;
+    const Vec2 radius = station - centre;
+    const double r_station = radius.norm();
+    // Circles it can fly at the leader's turn rate: V = |w| r with tan(bank) = |w| V / g within
+    // the usable bank, and V at least its minimum speed at that bank's load factor.
+    const double r_max = 9.80665 * usable_tan / (w * w);
+    const double phi = follower.truth().phi_rad;
+    const double n_now = 1.0 / std::max(0.2, std::cos(phi));
+    const double n_turn = std::sqrt(1.0 + usable_tan * usable_tan);
+    const double v_min = follower.autopilot_status().min_speed_tas_m_s * std::sqrt(n_turn / n_now);
+    const double r_min = std::min(r_max, v_min / std::abs(w));
+    const double r_aim = clampd(r_station, r_min, r_max);
+    if (r_aim != r_station && r_station > 1.0) {
+      aim = centre + radius * (r_aim / r_station);
+      v_aim = v_station * (r_aim / r_station);
+    }
+  }
+  const double aim_speed = v_aim.norm();
+  const double aim_track = aim_speed > 0.5 ? internal::bearing_of(v_aim) : track;
+  const Vec2 ta = internal::unit_from_bearing(aim_track);
+  const double aim_along = aim.dot(ta);
+  const double aim_cross = aim.dot(internal::right_of(ta));
+
+  // Speed: the aim point's speed plus a correction for the along-track error.
+  const double correction = clampd(options_.along_gain_1_s * aim_along,
                                    -options_.max_speed_correction_m_s,
                                    options_.max_speed_correction_m_s);
-  const double gs_cmd = std::max(1.0, station_speed + correction);
+  const double gs_cmd = std::max(1.0, aim_speed + correction);
 
-  // Lateral: the station's track, led by the leader's turn, plus a cross-track capture.
-  const double lookahead = std::max(options_.min_lookahead_m, station_speed * options_.lookahead_s);
-  const double course = internal::wrap_2pi(track + turn_rate_rad_s_ * options_.course_lead_s +
-                                           std::atan2(cross, lookahead));
+  // Lateral: the aim point's track, led by the leader's turn, plus a cross-track capture.
+  const double lookahead = std::max(options_.min_lookahead_m, aim_speed * options_.lookahead_s);
+  const double course = internal::wrap_2pi(aim_track + turn_rate_rad_s_ * options_.course_lead_s +
+                                           std::atan2(aim_cross, lookahead));
 
   // Envelope: the airspeed the station needs against the follower's speed range.
   const Vec2 wind(nav.wind_ned_m_s.x(), nav.wind_ned_m_s.y());

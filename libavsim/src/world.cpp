@@ -1084,6 +1084,8 @@ void World::update_formations() {
       p.altitude_msl_m = t.altitude_msl_m;
       p.velocity_ned_m_s = t.velocity_ned_m_s;
       p.heading_rad = t.psi_rad;
+      // Coordinated-turn rate from bank and airspeed: it leads the heading change.
+      p.turn_rate_rad_s = 9.80665 * std::tan(t.phi_rad) / std::max(1.0, t.true_airspeed_m_s);
       leader = p;
     }
     f.controller.update(follower->vehicle(), leader, dt);

@@ -280,3 +280,49 @@ TEST_CASE("Follow the lead: the follower's engine-out glide ends the formation",
   CHECK(w.vehicle(1).vehicle().autopilot_status().engine_out);
   CHECK(w.formation_status("wing")->state == avsim::FormationState::Interrupted);
 }
+
+TEST_CASE("Follow the lead: a 90 deg turn of the leader at its bank limit, follower inside and "
+          "outside the turn", "[avsim][formation][bank]") {
+  // Measured (course lead 3 s from the leader's bank-derived turn rate, aim point cut inside the
+  // station's arc when the follower's bank / minimum speed cannot fly it): inside RMS 10.8 m
+  // (max 35 m), outside RMS 16.5 m (max 60 m); before: 21.0 m (70 m) and 28.3 m (94 m).
+  // The leader turns right by 90 deg with a heading step: its heading loop saturates at the bank
+  // limit (35 deg, about 9 deg/s at 42 m/s, radius ~250 m). The follower has the same limit.
+  for (const double right_m : {40.0, -40.0}) {
+    avsim::World w;
+    w.add_vehicle(setup("lead", 0.0, 0.0));
+    w.add_vehicle(setup("wing", -60.0, right_m));
+    avsim::FormationOffset off;
+    off.behind_m = 60.0;
+    off.right_m = right_m;
+    REQUIRE(w.command_follow("wing", "lead", off) == avsim::CommandResult::Accepted);
+    const double v0 = w.vehicle(0).vehicle().truth().true_airspeed_m_s;
+    command_leader(w, 0.0, v0);
+    double sum_sq = 0.0, max_err = 0.0, max_bank = 0.0;
+    int n = 0;
+    bool turned = false;
+    while (w.time_s() < 120.0) {
+      if (!turned && w.time_s() >= 30.0) {
+        command_leader(w, 90.0 * kDeg, v0);
+        turned = true;
+      }
+      w.step();
+      if (w.time_s() >= 25.0) {
+        const double e = station_error_m(w, off);
+        REQUIRE(std::isfinite(e));
+        sum_sq += e * e;
+        max_err = std::max(max_err, e);
+        max_bank = std::max(max_bank, std::abs(w.vehicle(0).vehicle().truth().phi_rad));
+        ++n;
+      }
+    }
+    const double rms = std::sqrt(sum_sq / n);
+    WARN("follower " << (right_m > 0 ? "inside" : "outside") << ": RMS " << rms << " m, max "
+                     << max_err << " m, leader bank max " << max_bank / kDeg << " deg");
+    CHECK(max_bank > 33.0 * kDeg);  // the leader did turn at its limit
+    CHECK(rms < (right_m > 0 ? 13.0 : 19.0));
+    CHECK(max_err < (right_m > 0 ? 45.0 : 70.0));
+    // Back on station after the turn.
+    CHECK(station_error_m(w, off) < 10.0);
+  }
+}

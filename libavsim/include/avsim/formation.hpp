@@ -36,6 +36,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -50,6 +51,9 @@ struct LeaderState {
   double altitude_msl_m{0.0};                                 ///< above the WGS-84 ellipsoid
   Eigen::Vector3d velocity_ned_m_s{Eigen::Vector3d::Zero()};  ///< relative to the Earth
   double heading_rad{0.0};                                    ///< true heading of the nose
+  /// Turn rate, right positive [rad/s] (a vehicle leader: its coordinated-turn rate from bank
+  /// and airspeed, which leads its heading). NaN: estimated from the heading (filtered).
+  double turn_rate_rad_s{std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// Gives the leader's present state, or nothing when the leader is gone. Must not throw.
@@ -83,8 +87,9 @@ struct FormationOptions {
   double max_speed_correction_m_s{8.0}; ///< clip of the along-track speed correction [m/s]
   double lookahead_s{3.0};              ///< lateral look-ahead distance per unit speed [s]
   double min_lookahead_m{40.0};         ///< smallest look-ahead distance [m]
-  double course_lead_s{1.5};            ///< course lead for the leader's turn rate [s]
+  double course_lead_s{3.0};            ///< course lead for the leader's turn rate [s]
   double turn_rate_filter_s{1.0};       ///< time constant of the leader turn-rate estimate [s]
+  double bank_use{0.85};                ///< share of tan(bank limit) the aim circle may need [-]
   double envelope_report_s{3.0};        ///< out of envelope this long before it is reported [s]
 };
 
