@@ -80,6 +80,10 @@ std::string PlayerSetup::validate() const {
     e << who << "start_s = " << start_s << " (must be finite and >= 0)";
     return e.str();
   }
+  if (!(turn_radius_m >= 0.0 && turn_radius_m <= 10000.0)) {
+    e << who << "turn_radius_m = " << turn_radius_m << " (must be in [0, 10000] m)";
+    return e.str();
+  }
   if (!(height_agl_m >= 0.0 && height_agl_m <= 1000.0)) {
     e << who << "height_agl_m = " << height_agl_m << " (must be in [0, 1000] m)";
     return e.str();
@@ -118,12 +122,66 @@ void Player::place(const Terrain* terrain) {
   if (lon > kPi) lon -= 2.0 * kPi;
   if (lon < -kPi) lon += 2.0 * kPi;
   state_.longitude_rad = lon;
+  round_corner();
   if (is_ground(setup_.kind) && terrain != nullptr) {
     state_.altitude_m = terrain->elevation_m(state_.latitude_rad, lon) + setup_.height_agl_m;
   } else {
     state_.altitude_m = a.altitude_m + f * (b.altitude_m - a.altitude_m) +
                         (is_ground(setup_.kind) ? setup_.height_agl_m : 0.0);
   }
+}
+
+// Within the arc of a rounded corner (turn_radius_m): the point of the arc tangent to both legs
+// at the same fraction of the way through the corner, and its heading.
+void Player::round_corner() {
+  const double radius = setup_.turn_radius_m;
+  const std::size_t legs = leg_length_m_.size();
+  if (!(radius > 0.0) || legs < 2) return;
+  const std::size_t i = static_cast<std::size_t>(state_.leg);
+  if (i >= legs) return;
+  // The corner this position is near: the end of leg i, or its start (corner k = point k,
+  // between legs k-1 and k).
+  auto reach = [&](std::size_t k) {  // distance from corner k where its arc starts
+    const double turn = std::remainder(leg_heading_rad_[k] - leg_heading_rad_[k - 1], 2.0 * kPi);
+    if (std::abs(turn) < 1e-6 || std::abs(turn) > kPi - 1e-3) return std::pair{0.0, 0.0};
+    const double d = std::min({radius * std::tan(0.5 * std::abs(turn)), 0.5 * leg_length_m_[k - 1],
+                               0.5 * leg_length_m_[k]});
+    return std::pair{d, turn};
+  };
+  std::size_t k = 0;
+  double x = 0.0;  // signed distance from the corner along the path (negative: before it)
+  if (i + 1 < legs && (setup_.loop || i + 1 < legs) && leg_length_m_[i] - along_m_ < reach(i + 1).first) {
+    k = i + 1;
+    x = along_m_ - leg_length_m_[i];
+  } else if (i > 0 && along_m_ < reach(i).first) {
+    k = i;
+    x = along_m_;
+  } else {
+    return;
+  }
+  const auto [d, turn] = reach(k);
+  if (!(d > 0.0)) return;
+  const double h_in = leg_heading_rad_[k - 1];
+  const double sigma = std::clamp((x + d) / (2.0 * d), 0.0, 1.0);
+  const double r = d / std::tan(0.5 * std::abs(turn));
+  const double side = turn > 0.0 ? 1.0 : -1.0;  // right turn: centre to the right
+  // In north/east metres from the corner: tangent point on the incoming leg, arc centre.
+  const Eigen::Vector2d u_in(std::cos(h_in), std::sin(h_in));
+  const Eigen::Vector2d n_in = side * Eigen::Vector2d(-u_in.y(), u_in.x());
+  const Eigen::Vector2d centre = -d * u_in + r * n_in;
+  const double a = sigma * turn;  // rotation of the radius vector, clockwise positive
+  const Eigen::Vector2d from_centre = -r * n_in;
+  const Eigen::Vector2d rotated(from_centre.x() * std::cos(a) - from_centre.y() * std::sin(a),
+                                from_centre.x() * std::sin(a) + from_centre.y() * std::cos(a));
+  const Eigen::Vector2d p = centre + rotated;
+  const RoutePoint& c = setup_.route[k];
+  state_.latitude_rad = c.latitude_rad + p.x() / fdm::meridian_radius_m(c.latitude_rad);
+  state_.longitude_rad = c.longitude_rad + p.y() / (fdm::prime_vertical_radius_m(c.latitude_rad) *
+                                                    std::cos(c.latitude_rad));
+  double h = h_in + a;
+  h = std::fmod(h, 2.0 * kPi);
+  if (h < 0.0) h += 2.0 * kPi;
+  state_.heading_rad = h;
 }
 
 void Player::step(double dt_s, const Terrain* terrain) {

@@ -256,6 +256,7 @@ void players(Obj o, const Anchor& anchor, std::vector<PlayerSetup>& out) {
   p.start_s = o.num_range("start_s", 0.0, 0.0, 1e7);
   p.loop = o.boolean("loop", false);
   p.height_agl_m = o.num_range("height_agl_m", 0.0, 0.0, 1000.0);
+  p.turn_radius_m = o.num_range("turn_radius_m", 0.0, 0.0, 10000.0);
   const int count = static_cast<int>(o.integer("count", 1, 1, 1000));
   const double interval = o.num_range("interval_s", 0.0, 0.0, 1e5);
   o.finish();

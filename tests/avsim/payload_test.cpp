@@ -196,6 +196,7 @@ TEST_CASE("gimbal: a ground vehicle at 15 m/s turning at a crossroads stays insi
   truck.route = {{xlat, ne.lon_of(1200.0 - 1500.0), 0.0}, {xlat, xlon, 0.0}, {ne.lat_of(4000.0), xlon, 0.0}};
   truck.speed_m_s = 15.0;
   truck.start_s = 80.0;
+  truck.turn_radius_m = 30.0;  // the corner is an arc (continuous track), 7.5 m/s2 at 15 m/s
   players.add(truck);
   PlayerTargets targets;
   targets.set = &players;

@@ -7,7 +7,7 @@
 /// Motion: a player starts at its first route point at start_s and moves along the legs between
 /// consecutive points at speed_m_s (along the rhumb line between two points, latitude and
 /// longitude interpolated linearly: legs are meant to be some km, at most 500 km), turning at each point at once (a road vehicle at a
-/// crossroads). At the last point it stops (or starts again at the first point when `loop`).
+/// crossroads), or on an arc of turn_radius_m tangent to both legs. At the last point it stops (or starts again at the first point when `loop`).
 /// Ground players (GroundVehicle, StationaryTarget) sit on the terrain (+ height_agl_m) when a
 /// Terrain is given, else at each point's altitude_m; aircraft fly at the points' altitudes,
 /// interpolated along each leg. A player with one point is stationary.
@@ -73,6 +73,7 @@ struct RoutePoint {
 /// | start_s      | double       | s    | 0              | [0, inf): waits at the first point until then |
 /// | loop         | bool         | -    | false          | at the last point start again from the first |
 /// | height_agl_m | double       | m    | 0              | [0, 1000]: ground players: height above the terrain (where the sensor looks: e.g. 1.5 for a truck) |
+/// | turn_radius_m | double      | m    | 0              | [0, 10000]: 0 turns at once at each route point; else the corner is rounded by an arc of this radius tangent to both legs (smaller where a leg is too short: the arc starts at most half a leg before the point), so position and heading are continuous |
 struct PlayerSetup {
   std::string id;
   std::string identity;
@@ -83,6 +84,7 @@ struct PlayerSetup {
   double start_s{0.0};
   bool loop{false};
   double height_agl_m{0.0};
+  double turn_radius_m{0.0};
 
   /// @return empty when valid, else a message naming the player, the slot and its value.
   [[nodiscard]] std::string validate() const;
@@ -119,6 +121,7 @@ class Player {
 
  private:
   void place(const Terrain* terrain);
+  void round_corner();
 
   PlayerSetup setup_;
   std::vector<double> leg_length_m_;   // leg i: point i -> i+1
