@@ -46,6 +46,8 @@ constexpr int kExitBadArguments = 2;
 const char* const kDefaultAircraft = "tactical_uav";
 const char* const kDefaultInitFile = "cruise";
 constexpr double kDefaultSummaryEndS = 60.0;
+// --planet=wgs84: libfdm's WGS-84 ellipsoid instead of the default (JSBSim 2020.3's sphere).
+const char* const kPlanetWgs84Keyword = "wgs84";
 
 // A bad command line: reported as one line, exit status 2.
 struct UsageError {
@@ -195,7 +197,10 @@ int run(int argc, char** argv) {
   app.add_option("--end", o.end_s, "simulation end time (s)");
   app.add_option("--dt", o.dt_s, "step length (s); overrides the script's <run dt>");
   app.add_option("--script", o.script, "JSBSim run script");
-  app.add_option("--planet", o.planet, "planet file (root <planet>) overriding the aircraft's Earth model");
+  app.add_option("--planet", o.planet,
+                 "planet file (root <planet>) overriding the aircraft's Earth model, or 'wgs84' for libfdm's "
+                 "WGS-84 ellipsoid; without it an aircraft with no <planet> flies JSBSim 2020.3's Earth "
+                 "(a sphere of the equatorial radius, as the reference JSBSim)");
   app.add_option("--set", o.sets, "PROPERTY=VALUE written before the run (repeatable)");
   app.add_option("--csv", o.csv, "CSV output file ('-': standard output); none: no output");
   app.add_option("--property", o.properties, "NAME=VALUE written before the run, as JSBSim's --property (repeatable)");
@@ -217,7 +222,9 @@ int run(int argc, char** argv) {
   }
   if (o.version) {
     std::cout << "avsim-fdm " << fdm::version_string()
-              << " (libfdm; JSBSim-format aircraft and scripts, JSBSim's command line)\n";
+              << " (libfdm; JSBSim-format aircraft and scripts, JSBSim's command line)\n"
+              << "Earth: JSBSim 2020.3's (a sphere of the WGS-84 equatorial radius) unless the aircraft has a "
+                 "<planet> or --planet is given (--planet=wgs84: the WGS-84 ellipsoid)\n";
     return kExitOk;
   }
   if (o.nice) (void)::setpriority(PRIO_PROCESS, 0, 19);
@@ -326,8 +333,14 @@ int run(int argc, char** argv) {
   parse_sets(o.properties, "--property");
 
   // Load and initialise (errors here: exit 1).
+  // The Earth: an aircraft without <planet> flies the reference JSBSim 2020.3's (libfdm's library
+  // default is WGS-84); --planet=wgs84 selects the WGS-84 ellipsoid, --planet=FILE a planet file,
+  // both over the aircraft's own <planet>.
   fdm::LoadOptions load_options;
-  if (!o.planet.empty()) {
+  load_options.default_planet = fdm::BuiltinPlanet::Jsbsim2020;
+  if (o.planet == kPlanetWgs84Keyword) {
+    load_options.planet_override = fdm::BuiltinPlanet::Wgs84;
+  } else if (!o.planet.empty()) {
     if (!std::filesystem::is_regular_file(o.planet, ec)) {
       throw UsageError{"--planet=" + o.planet + ": no such file"};
     }

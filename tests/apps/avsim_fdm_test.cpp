@@ -400,6 +400,76 @@ TEST_CASE("avsim-fdm --planet=FILE: a non-rotating sphere with GM = 1.0e16 ft3/s
   CHECK(wrong.err.find("<planet>") != std::string::npos);
 }
 
+// The first CSV row (t = 0) of the test body at 45 deg, 5000 ft with `extra` options: the
+// geocentric and geodetic latitudes (deg) and the gravitation (ft/s2).
+std::vector<double> earth_row(const Root& root, const std::string& aircraft, const std::string& extra) {
+  const fs::path csv = root.dir / "earth.csv";
+  const Run r = run_app(root, "--root='" + root.dir.string() + "' --aircraft=" + aircraft +
+                                  " --initfile=start --end=0.1 --rate=10 --csv='" + csv.string() +
+                                  "' --column=position/lat-gc-deg --column=position/lat-geod-deg"
+                                  " --column=accelerations/gravity-ft_sec2 " + extra);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto rows = parse_csv(read_file(csv));
+  REQUIRE(rows.size() >= 2);
+  REQUIRE(rows[1].size() == 4);
+  std::vector<double> v{std::stod(rows[1][1]), std::stod(rows[1][2]), std::stod(rows[1][3])};
+  for (double x : v) REQUIRE(std::isfinite(x));
+  return v;
+}
+
+TEST_CASE("avsim-fdm flies JSBSim 2020.3's spherical Earth for an aircraft without <planet>; "
+          "--planet=wgs84 and the aircraft's own <planet> select the WGS-84 ellipsoid",
+          "[apps][avsim-fdm][planet]") {
+  if (!have_app()) return;
+  Root root;
+  // The test body with the WGS-84 ellipsoid named in its own <planet>.
+  std::string with_planet = kBody;
+  const std::string metrics = "  <metrics>";
+  with_planet.replace(with_planet.find(metrics), 0,
+                      "  <planet name=\"WGS-84\">\n"
+                      "    <semimajor_axis unit=\"M\">6378137.0</semimajor_axis>\n"
+                      "    <semiminor_axis unit=\"M\">6356752.314245179</semiminor_axis>\n"
+                      "  </planet>\n");
+  with_planet.replace(with_planet.find("app_test_body"), 13, "app_test_wgs84");
+  write_file(root.dir / "aircraft" / "app_test_wgs84" / "app_test_wgs84.xml", with_planet);
+  write_file(root.dir / "aircraft" / "app_test_wgs84" / "start.xml", kInit);
+
+  // The sphere of the equatorial radius: geodetic and geocentric latitudes coincide, the height
+  // is above the sphere, r = 6378137 m + 5000 ft; gravitation GM/r^2 with WGS-84's J2 term. (The
+  // init file's geocentric 45 deg are converted to geodetic on WGS-84 when the file is read,
+  // before the planet is known, so the sphere is flown at 45.19 deg: see
+  // docs/jsbsim-compatibility.md difference 4.)
+  const std::vector<double> sphere = earth_row(root, "app_test_body", "");
+  CHECK(sphere[0] == Approx(sphere[1]).margin(1e-9));
+  CHECK(sphere[0] == Approx(45.1924).margin(0.001));
+  const double r_m = 6378137.0 + 5000.0 * 0.3048, gm = 3.986004418e14, j2 = 1.08262982131e-3;
+  const double s_lat = std::sin(sphere[0] * 3.14159265358979323846 / 180.0), c_lat = std::sqrt(1.0 - s_lat * s_lat);
+  const double k = 1.5 * j2 * (6378137.0 / r_m) * (6378137.0 / r_m);
+  const double gxy = gm / (r_m * r_m) * (1.0 + k * (1.0 - 5.0 * s_lat * s_lat)) * c_lat;
+  const double gz = gm / (r_m * r_m) * (1.0 + k * (3.0 - 5.0 * s_lat * s_lat)) * s_lat;
+  CHECK(sphere[2] == Approx(std::hypot(gxy, gz) / 0.3048).epsilon(1e-6));
+
+  // WGS-84: the init file's 45 deg geocentric are 45.19 deg geodetic; gravitation 0.11 ft/s2
+  // stronger (the radius 10 km shorter).
+  const std::vector<double> wgs84 = earth_row(root, "app_test_body", "--planet=wgs84");
+  CHECK(wgs84[0] == Approx(45.0).margin(1e-9));
+  CHECK(wgs84[1] == Approx(45.1924).margin(0.001));
+  CHECK(wgs84[2] - sphere[2] == Approx(0.106).margin(0.01));
+  // The aircraft's own <planet> wins over the default, and gives the same Earth bit for bit.
+  const std::vector<double> own = earth_row(root, "app_test_wgs84", "");
+  CHECK(own == wgs84);
+  // --planet=FILE wins over the aircraft's <planet>: the 2020.3 Earth's file flies the sphere.
+  const fs::path sphere_file = test_paths::source_dir() / "data" / "planets" / "jsbsim_2020_earth.xml";
+  const std::vector<double> from_file = earth_row(root, "app_test_wgs84", "--planet='" + sphere_file.string() + "'");
+  CHECK(from_file == sphere);
+
+  const Run v = run_app(root, "--version");
+  CHECK(v.status == 0);
+  CHECK(v.out.find("JSBSim 2020.3's") != std::string::npos);
+  CHECK(v.out.find("--planet=wgs84") != std::string::npos);
+}
+
 TEST_CASE("avsim-fdm takes JSBSim's command line: --script relative to --root, positional script, "
           "--property=NAME=VALUE, --simulation-rate, --catalog, --version and the flags",
           "[apps][avsim-fdm]") {

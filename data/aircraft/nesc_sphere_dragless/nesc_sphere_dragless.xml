@@ -18,6 +18,16 @@
     <reference refID="NASA/TM-2015-218675" author="E. B. Jackson et al." title="Check-cases for verification of 6-degree-of-freedom flight vehicle simulations" date="2015"/>
   </fileheader>
 
+  <planet name="WGS-84">
+    <!-- The NASA case's Earth: the WGS-84 ellipsoid, rotating, with J2 gravitation. Written out
+         because avsim-fdm flies JSBSim 2020.3's spherical Earth when an aircraft has no <planet>. -->
+    <semimajor_axis unit="M">6378137.0</semimajor_axis>
+    <semiminor_axis unit="M">6356752.314245179</semiminor_axis>
+    <rotation_rate unit="RAD/SEC">7.292115e-5</rotation_rate>
+    <GM unit="M3/SEC2">3.986004418e14</GM>
+    <J2>1.08262982131e-3</J2>
+  </planet>
+
   <metrics>
     <wingarea unit="FT2">0.1963495</wingarea>
     <wingspan unit="FT">0.50000</wingspan>

@@ -39,6 +39,17 @@ namespace fdm {
 
 class Model;
 
+/// A built-in Earth model (LoadOptions::default_planet and LoadOptions::planet_override).
+enum class BuiltinPlanet {
+  /// The WGS-84 ellipsoid with WGS-84's rotation rate, GM and J2: geodetic latitudes, heights
+  /// above the ellipsoid. libfdm's default.
+  Wgs84,
+  /// The Earth of the reference JSBSim 2020.3 program: a sphere of the WGS-84 equatorial radius
+  /// (geocentric latitudes, heights above the sphere, local axes levelled with the radius) with
+  /// WGS-84's rotation rate, GM and J2. avsim-fdm's default (docs/jsbsim-compatibility.md).
+  Jsbsim2020,
+};
+
 /// Options for loading an aircraft.
 struct LoadOptions {
   /// Log a warning for each unknown element (file and line). Unknown elements never change the
@@ -47,8 +58,16 @@ struct LoadOptions {
   bool warn_unknown_elements{true};
   /// A planet file (root element `<planet>`, JSBSim 1.1+'s format: semimajor_axis,
   /// semiminor_axis, rotation_rate, GM, J2) that overrides the aircraft file's `<planet>`, as
-  /// JSBSim's --planet option does. Empty: the aircraft's `<planet>`, else WGS-84.
+  /// JSBSim's --planet option does. Empty: planet_override, else the aircraft's `<planet>`,
+  /// else default_planet.
   std::filesystem::path planet_file;
+  /// A built-in Earth that overrides the aircraft file's `<planet>` as planet_file does
+  /// (avsim-fdm --planet=wgs84). Giving it with planet_file is refused (std::invalid_argument).
+  std::optional<BuiltinPlanet> planet_override;
+  /// The Earth of an aircraft whose file has no `<planet>` (when neither planet_file nor
+  /// planet_override is given). WGS-84 for the library; avsim-fdm and avsim.jsbsim.FGFDMExec fly
+  /// Jsbsim2020, as the reference JSBSim 2020.3 program does.
+  BuiltinPlanet default_planet{BuiltinPlanet::Wgs84};
 };
 
 /// A parsed, compiled aircraft. Immutable and shareable between threads once loaded.

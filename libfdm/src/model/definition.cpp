@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "fdm/error.hpp"
 #include "fdm/model.hpp"
@@ -14,6 +15,7 @@
 #include "systems/systems.hpp"
 #include "xml/element.hpp"
 #include "load_settings.hpp"
+#include "log_impl.hpp"
 #include "math/templates.hpp"
 
 namespace fdm::internal {
@@ -279,6 +281,13 @@ void load_planet(Definition& d, const xml::Element& p) {
   }
 }
 
+// The figures of a built-in Earth (fdm::BuiltinPlanet).
+Planet builtin_planet(BuiltinPlanet which) {
+  Planet p;  // WGS-84
+  if (which == BuiltinPlanet::Jsbsim2020) p.semiminor_axis_m = p.semimajor_axis_m;
+  return p;
+}
+
 // A model section written in a file of its own (<aerodynamics file="..."/>, as JSBSim allows for
 // every section): the file's root element, which must have the section's name; else the element.
 xml::Element section_content(const Definition& d, const xml::Element& el) {
@@ -330,13 +339,25 @@ void load_definition(Definition& definition, const fs::path& file, const fs::pat
   if (xml::Element e = root.child("input")) e.warn("<input> (socket input) is not supported; ignored");
   for (const xml::Element& e : root.children("output")) d->outputs.push_back(parse_output_directive(e, d->aircraft_dir, d->root_dir));
 
-  if (!options.planet_file.empty()) {
+  if (!options.planet_file.empty() && options.planet_override) {
+    throw std::invalid_argument("fdm::LoadOptions: planet_file (" + options.planet_file.string() +
+                                ") and planet_override both given; give one");
+  }
+  if (options.planet_override) {
+    d->planet = builtin_planet(*options.planet_override);
+  } else if (!options.planet_file.empty()) {
     const xml::Document planet_doc = xml::load_file(options.planet_file);
     const xml::Element pr = planet_doc.root();
     if (pr.name() != "planet") pr.fail("expected <planet> as the root element of the planet file, found <" + pr.name() + ">");
     load_planet(*d, pr);
   } else if (xml::Element pe = root.child("planet")) {
     load_planet(*d, section_content(*d, pe));
+  } else {
+    d->planet = builtin_planet(options.default_planet);
+    if (options.default_planet == BuiltinPlanet::Jsbsim2020) {
+      log(LogLevel::Info, file.string() + ": no <planet>: flying JSBSim 2020.3's Earth (a sphere of the WGS-84 "
+                          "equatorial radius, geocentric latitudes; WGS-84 rotation, GM and J2)");
+    }
   }
   load_metrics(*d, section_content(*d, root.required_child("metrics")));
   load_mass_balance(*d, section_content(*d, root.required_child("mass_balance")));
