@@ -42,7 +42,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kProperties[] = {"position/lat-geod-deg", "position/long-gc-deg", "attitude/psi-deg",
+// The track from the geocentric latitude: JSBSim 2020.3 (and avsim-fdm, which flies its spherical
+// Earth by default) places the aircraft on a sphere, while 2020.3's lat-geod-deg is taken on the
+// WGS-84 ellipsoid (0.67 % more degrees per foot north at the equator).
+const char* const kProperties[] = {"position/lat-gc-deg", "position/long-gc-deg", "attitude/psi-deg",
                                    "velocities/vg-fps",     "attitude/theta-deg",   "attitude/phi-deg",
                                    "gear/unit[0]/WOW"};
 enum Column { kLat, kLon, kPsi, kVg, kTheta, kPhi, kWow, kColumns };

@@ -17,7 +17,9 @@
 // flies 12.4 km above the WGS-84 ellipsoid at 47 deg N (position/geod-alt-ft 40661 for h-sl-ft
 // 3281) in gravity 0.35 % weaker and tilted 0.19 deg towards the equator from its "level", where
 // libfdm flies at the altitude asked for above the ellipsoid. At the equator both coincide, so
-// the second pass compares the flight models alone, and every case in it is asserted.
+// the second pass compares the flight models alone. avsim-fdm flies that 2020.3 Earth itself for
+// an aircraft without <planet> (its default; libfdm's library default is WGS-84), so both passes
+// are asserted.
 //
 // Metrics (per case, over 1 s <= t <= 120 s, ours interpolated linearly at JSBSim's 10 Hz times;
 // headings unwrapped first):
@@ -83,20 +85,11 @@ Series series(const conformance::CsvTable& table, const Quantity& q, const std::
 
 namespace {
 
-// The manoeuvres of the first pass (the files as they are, 47 deg N) in which libfdm and JSBSim
-// differ beyond the tolerances, all in altitude and all from JSBSim's geodesy (see the header),
-// not from the flight model: JSBSim's lighter, tilted gravity changes the climb once the heading
-// turns away from north (measured with the 2020.3 binary: tactical UAV aileron step 9.7 ft, 19.3
-// % of the 50 ft floor; tactical UAV throttle step 49.8 ft, 16.6 % of its 301 ft climb; light
-// aircraft aileron step 42.8 ft, 85.5 % of the floor). The same cases at the equator (second
-// pass) agree within 0.3 %, 0.0 % and 0.2 %.
-bool known_difference(const std::string& name, bool at_equator) {
-  if (at_equator) return false;
-  for (const char* k : {"tactical_uav_aileron_step", "tactical_uav_throttle_step", "light_aircraft_aileron_step"}) {
-    if (name == k) return true;
-  }
-  return false;
-}
+// The manoeuvres of the first pass (the files as they are, 47 deg N) reported but not asserted.
+// None since avsim-fdm flies JSBSim 2020.3's Earth for aircraft without <planet> (see the
+// header): the three that differed in altitude on the WGS-84 ellipsoid (tactical UAV aileron
+// step 9.7 ft, throttle step 49.8 ft, light aircraft aileron step 42.8 ft) agree to 0.06-0.16 ft.
+bool known_difference(const std::string& /*name*/, bool /*at_equator*/) { return false; }
 
 // Copies init file `from` to `to` with the text of its <latitude> element replaced by 0.
 void write_at_equator(const fs::path& from, const fs::path& to) {
