@@ -71,7 +71,11 @@ def test_ic_properties_fly_like_initial_conditions(data_dir):
     assert f["velocities/vc-kts"] == pytest.approx(100.0, abs=1e-6)
     assert f["attitude/psi-deg"] == pytest.approx(90.0, abs=1e-9)
 
-    d = avfdm.AircraftDefinition.load(data_dir, "light_aircraft")
+    # FGFDMExec flies the reference JSBSim's Earth, as avsim-fdm does, for an aircraft naming none.
+    options = avfdm.LoadOptions()
+    assert options.default_planet == avfdm.BuiltinPlanet.Wgs84
+    options.default_planet = avfdm.BuiltinPlanet.Jsbsim2020
+    d = avfdm.AircraftDefinition.load(data_dir, "light_aircraft", options)
     m = avfdm.Model(d)
     ic = avfdm.InitialConditions()
     ic.latitude_geod_rad = math.radians(47.0)

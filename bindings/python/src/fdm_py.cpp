@@ -34,10 +34,21 @@ void init_fdm(py::module_& m) {
   py::register_exception<fdm::XmlError>(m, "XmlError", error.ptr());
   py::register_exception<fdm::TrimError>(m, "TrimError", error.ptr());
 
+  py::enum_<fdm::BuiltinPlanet>(m, "BuiltinPlanet", "A built-in Earth model.")
+      .value("Wgs84", fdm::BuiltinPlanet::Wgs84,
+             "The WGS-84 ellipsoid (geodetic latitudes, heights above it): libfdm's default.")
+      .value("Jsbsim2020", fdm::BuiltinPlanet::Jsbsim2020,
+             "The reference JSBSim 2020.3's Earth (a sphere of the equatorial radius): "
+             "avsim-fdm's and avsim.jsbsim's default.");
+
   py::class_<fdm::LoadOptions>(m, "LoadOptions", "Options for loading an aircraft definition.")
       .def(py::init<>())
       .def_readwrite("warn_unknown_elements", &fdm::LoadOptions::warn_unknown_elements,
-                     "Log a warning for XML elements the loader does not know.");
+                     "Log a warning for XML elements the loader does not know.")
+      .def_readwrite("default_planet", &fdm::LoadOptions::default_planet,
+                     "The Earth of an aircraft that names no <planet> (default Wgs84).")
+      .def_readwrite("planet_override", &fdm::LoadOptions::planet_override,
+                     "A built-in Earth that replaces the aircraft's own <planet> (None: keep it).");
 
   py::class_<fdm::AircraftDefinition, DefinitionPtr>(
       m, "AircraftDefinition",

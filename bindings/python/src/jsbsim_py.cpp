@@ -145,9 +145,17 @@ class Exec {
     return true;
   }
 
+  // As avsim-fdm (JSBSim's command line) loads: an aircraft that names no <planet> flies the
+  // Earth of the reference JSBSim 2020.3 (docs/jsbsim-compatibility.md, difference 4).
+  static fdm::LoadOptions load_options() {
+    fdm::LoadOptions o;
+    o.default_planet = fdm::BuiltinPlanet::Jsbsim2020;
+    return o;
+  }
+
   bool load_model(const std::string& model, bool /*add_model_to_path*/) {
     reset();
-    def_ = fdm::AircraftDefinition::load(root_, model);
+    def_ = fdm::AircraftDefinition::load(root_, model, load_options());
     fdm::ModelOptions o;
     o.dt_s = dt_s_;
     model_ = std::make_unique<fdm::Model>(def_, o);
@@ -166,7 +174,7 @@ class Exec {
     fdm::ModelOptions o;
     o.dt_s = delta_t > 0.0 ? delta_t : script_->dt_s();
     dt_s_ = o.dt_s;
-    model_ = std::make_unique<fdm::Model>(script_->make_model(root_, o));
+    model_ = std::make_unique<fdm::Model>(script_->make_model(root_, o, load_options()));
     def_ = model_->definition_ptr();
     model_name_ = script_->aircraft_name();
     if (!initfile.empty()) {

@@ -138,9 +138,11 @@ class Script {
   /// `<run dt>` (when given; else `options.dt_s`) and applies the script's init file.
   /// @param root_dir JSBSim-style root (aircraft/, engine/, systems/).
   /// @param options instance options; dt_s is replaced by the script's dt when it has one.
+  /// @param load how the aircraft is loaded (its Earth when it names none, for example).
   /// @return the ready model at time 0.
   /// @throws fdm::XmlError from loading the aircraft or init file, fdm::Error otherwise.
-  Model make_model(const std::filesystem::path& root_dir, ModelOptions options = {}) const;
+  Model make_model(const std::filesystem::path& root_dir, ModelOptions options = {},
+                   const LoadOptions& load = {}) const;
 
   struct Impl;
   /// Internal; not part of the stable API.

@@ -362,8 +362,9 @@ std::filesystem::path Script::initial_conditions_file(const AircraftDefinition& 
   return definition.aircraft_dir() / file;
 }
 
-Model Script::make_model(const std::filesystem::path& root_dir, ModelOptions options) const {
-  auto definition = AircraftDefinition::load(root_dir, impl_->aircraft);
+Model Script::make_model(const std::filesystem::path& root_dir, ModelOptions options,
+                         const LoadOptions& load) const {
+  auto definition = AircraftDefinition::load(root_dir, impl_->aircraft, load);
   if (impl_->has_dt) options.dt_s = impl_->dt_s;
   Model model(definition, options);
   if (!impl_->initialize.empty()) {
