@@ -107,6 +107,22 @@ constexpr double kGravityFtS2 = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.17
   double weight = mc.static_weight_lbs;
   double mx = mc.static_moment_lbs_in.x(), my = mc.static_moment_lbs_in.y(), mz = mc.static_moment_lbs_in.z();
   double qxx = 0.0, qyy = 0.0, qzz = 0.0, qxy = 0.0, qxz = 0.0, qyz = 0.0;  // lbs in^2
+  // A mass of weight w at `at` (structural, in): its weight, moment and second moment about the
+  // reference (the tanks' contents, the gas cells' and ballonets' contents).
+  auto add_point = [&](double w, const Eigen::Vector3d& at) {
+    const double ox = at.x() - ref_in.x(), oy = at.y() - ref_in.y(), oz = at.z() - ref_in.z();
+    const double wx = w * ox, wy = w * oy, wz = w * oz;
+    weight += w;
+    mx += wx;
+    my += wy;
+    mz += wz;
+    qxx += wx * ox;
+    qyy += wy * oy;
+    qzz += wz * oz;
+    qxy += wx * oy;
+    qxz += wx * oz;
+    qyz += wy * oz;
+  };
   if (d.has_propulsion) {
     const Propulsion& prop = *d.propulsion;
     const int n = prop.tank_count();
@@ -119,39 +135,14 @@ constexpr double kGravityFtS2 = u::kStandardGravityMPerS2 / u::kFtToM;  // 32.17
       const double w = prop.tank_weight_lbs(v, i);
       changed |= (w != last[i]) | (w == 0.0);
       last[i] = w;
-      const Eigen::Vector3d at = prop.tank_location_in(v, i);
-      const double ox = at.x() - ref_in.x(), oy = at.y() - ref_in.y(), oz = at.z() - ref_in.z();
-      const double wx = w * ox, wy = w * oy, wz = w * oz;
-      weight += w;
-      mx += wx;
-      my += wy;
-      mz += wz;
-      qxx += wx * ox;
-      qyy += wy * oy;
-      qzz += wz * oz;
-      qxy += wx * oy;
-      qxz += wx * oz;
-      qyz += wy * oz;
+      add_point(w, prop.tank_location_in(v, i));
     }
   }
   Eigen::Vector3d gas_own_inertia = Eigen::Vector3d::Zero();
   if (!d.gas_cells.empty()) {
     // the gas cells' and ballonets' contents, each at its location, as a tank's contents
     gas_mass_points(m, v, m.gas_points, gas_own_inertia);
-    for (const auto& [w, at] : m.gas_points) {
-      const double ox = at.x() - ref_in.x(), oy = at.y() - ref_in.y(), oz = at.z() - ref_in.z();
-      const double wx = w * ox, wy = w * oy, wz = w * oz;
-      weight += w;
-      mx += wx;
-      my += wy;
-      mz += wz;
-      qxx += wx * ox;
-      qyy += wy * oy;
-      qzz += wz * oz;
-      qxy += wx * oy;
-      qxz += wx * oz;
-      qyz += wy * oz;
-    }
+    for (const auto& [w, at] : m.gas_points) add_point(w, at);
     changed = true;
   }
   double* out = v + index(CoreProperty::InertiaMassSlugs);  // inertia/*, MassCache::published's order
