@@ -11,33 +11,10 @@ namespace {
 using detail::Reader;
 using detail::Writer;
 
-void write_header(Writer& w, const PduHeader& h, std::uint8_t type, std::size_t length) {
-  w.u8(h.protocol_version);
-  w.u8(h.exercise_id);
-  w.u8(type);
-  w.u8(kFamilyWarfare);
-  w.u32(h.timestamp);
-  w.u16(static_cast<std::uint16_t>(length));
-  w.u8(h.pdu_status);
-  w.u8(0);
-}
-
-void write_id(Writer& w, const EntityId& id) {
-  w.u16(id.site);
-  w.u16(id.application);
-  w.u16(id.entity);
-}
-
 void write_event(Writer& w, const EventId& e) {
   w.u16(e.site);
   w.u16(e.application);
   w.u16(e.event);
-}
-
-void write_v3d(Writer& w, const Vec3d& v) {
-  w.f64(v.x);
-  w.f64(v.y);
-  w.f64(v.z);
 }
 
 void write_descriptor(Writer& w, const MunitionDescriptor& d) {
@@ -48,41 +25,12 @@ void write_descriptor(Writer& w, const MunitionDescriptor& d) {
   w.u16(d.rate);
 }
 
-PduHeader read_header(Reader& r) {
-  PduHeader h;
-  h.protocol_version = r.u8();
-  h.exercise_id = r.u8();
-  h.pdu_type = r.u8();
-  h.protocol_family = r.u8();
-  h.timestamp = r.u32();
-  h.length_bytes = r.u16();
-  h.pdu_status = r.u8();
-  (void)r.u8();
-  return h;
-}
-
-EntityId read_id(Reader& r) {
-  EntityId id;
-  id.site = r.u16();
-  id.application = r.u16();
-  id.entity = r.u16();
-  return id;
-}
-
 EventId read_event(Reader& r) {
   EventId e;
   e.site = r.u16();
   e.application = r.u16();
   e.event = r.u16();
   return e;
-}
-
-Vec3d read_v3d(Reader& r) {
-  Vec3d v;
-  v.x = r.f64();
-  v.y = r.f64();
-  v.z = r.f64();
-  return v;
 }
 
 MunitionDescriptor read_descriptor(Reader& r) {
@@ -107,7 +55,7 @@ std::optional<PduHeader> checked_header(std::span<const std::uint8_t> bytes, std
   if (error != nullptr) *error = DecodeError::None;
   if (bytes.size() < kHeaderBytes) return fail(DecodeError::Short);
   Reader r(bytes);
-  const PduHeader h = read_header(r);
+  const PduHeader h = r.header();
   if (h.protocol_version != kProtocolVersion7) return fail(DecodeError::WrongVersion);
   if (h.pdu_type != type || h.protocol_family != kFamilyWarfare) return fail(DecodeError::WrongPduType);
   if (bytes.size() < fixed_bytes || h.length_bytes > bytes.size()) return fail(DecodeError::Short);
@@ -120,13 +68,13 @@ std::vector<std::uint8_t> encode(const FirePdu& pdu) {
   std::vector<std::uint8_t> out;
   out.reserve(kFirePduBytes);
   Writer w(out);
-  write_header(w, pdu.header, kPduTypeFire, kFirePduBytes);
-  write_id(w, pdu.firing_entity);
-  write_id(w, pdu.target_entity);
-  write_id(w, pdu.munition_entity);
+  w.header(pdu.header, kPduTypeFire, kFamilyWarfare, kFirePduBytes);
+  w.id(pdu.firing_entity);
+  w.id(pdu.target_entity);
+  w.id(pdu.munition_entity);
   write_event(w, pdu.event);
   w.u32(pdu.fire_mission_index);
-  write_v3d(w, pdu.location_m);
+  w.v3d(pdu.location_m);
   write_descriptor(w, pdu.descriptor);
   w.v3f(pdu.velocity_m_s);
   w.f32(pdu.range_m);
@@ -139,13 +87,13 @@ std::vector<std::uint8_t> encode(const DetonationPdu& pdu) {
   std::vector<std::uint8_t> out;
   out.reserve(length);
   Writer w(out);
-  write_header(w, pdu.header, kPduTypeDetonation, length);
-  write_id(w, pdu.firing_entity);
-  write_id(w, pdu.target_entity);
-  write_id(w, pdu.munition_entity);
+  w.header(pdu.header, kPduTypeDetonation, kFamilyWarfare, length);
+  w.id(pdu.firing_entity);
+  w.id(pdu.target_entity);
+  w.id(pdu.munition_entity);
   write_event(w, pdu.event);
   w.v3f(pdu.velocity_m_s);
-  write_v3d(w, pdu.location_m);
+  w.v3d(pdu.location_m);
   write_descriptor(w, pdu.descriptor);
   w.v3f(pdu.location_in_entity_m);
   w.u8(static_cast<std::uint8_t>(pdu.result));
@@ -165,15 +113,15 @@ std::optional<FirePdu> decode_fire(std::span<const std::uint8_t> bytes, DecodeEr
   };
   if (h->length_bytes != kFirePduBytes) return fail(DecodeError::BadLength);
   Reader r(bytes);
-  (void)read_header(r);
+  (void)r.header();
   FirePdu p;
   p.header = *h;
-  p.firing_entity = read_id(r);
-  p.target_entity = read_id(r);
-  p.munition_entity = read_id(r);
+  p.firing_entity = r.id();
+  p.target_entity = r.id();
+  p.munition_entity = r.id();
   p.event = read_event(r);
   p.fire_mission_index = r.u32();
-  p.location_m = read_v3d(r);
+  p.location_m = r.v3d();
   p.descriptor = read_descriptor(r);
   p.velocity_m_s = r.v3f();
   p.range_m = r.f32();
@@ -191,15 +139,15 @@ std::optional<DetonationPdu> decode_detonation(std::span<const std::uint8_t> byt
     return std::nullopt;
   };
   Reader r(bytes);
-  (void)read_header(r);
+  (void)r.header();
   DetonationPdu p;
   p.header = *h;
-  p.firing_entity = read_id(r);
-  p.target_entity = read_id(r);
-  p.munition_entity = read_id(r);
+  p.firing_entity = r.id();
+  p.target_entity = r.id();
+  p.munition_entity = r.id();
   p.event = read_event(r);
   p.velocity_m_s = r.v3f();
-  p.location_m = read_v3d(r);
+  p.location_m = r.v3d();
   p.descriptor = read_descriptor(r);
   p.location_in_entity_m = r.v3f();
   p.result = static_cast<DetonationResult>(r.u8());

@@ -29,6 +29,13 @@ class Writer {
   void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
   void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
   void v3f(const Vec3f& v) { f32(v.x); f32(v.y); f32(v.z); }
+  void v3d(const Vec3d& v) { f64(v.x); f64(v.y); f64(v.z); }
+  /// The 12-byte PDU header with this type, family and length (the rest from h).
+  void header(const PduHeader& h, std::uint8_t pdu_type, std::uint8_t family, std::size_t length) {
+    u8(h.protocol_version); u8(h.exercise_id); u8(pdu_type); u8(family); u32(h.timestamp);
+    u16(static_cast<std::uint16_t>(length)); u8(h.pdu_status); u8(0);
+  }
+  void id(const EntityId& e) { u16(e.site); u16(e.application); u16(e.entity); }
   void type(const EntityType& t) {
     u8(t.kind); u8(t.domain); u16(t.country); u8(t.category); u8(t.subcategory);
     u8(t.specific); u8(t.extra);
@@ -63,6 +70,23 @@ class Reader {
     Vec3f v;
     v.x = f32(); v.y = f32(); v.z = f32();
     return v;
+  }
+  Vec3d v3d() {
+    Vec3d v;
+    v.x = f64(); v.y = f64(); v.z = f64();
+    return v;
+  }
+  PduHeader header() {
+    PduHeader h;
+    h.protocol_version = u8(); h.exercise_id = u8(); h.pdu_type = u8(); h.protocol_family = u8();
+    h.timestamp = u32(); h.length_bytes = u16(); h.pdu_status = u8();
+    (void)u8();  // padding
+    return h;
+  }
+  EntityId id() {
+    EntityId e;
+    e.site = u16(); e.application = u16(); e.entity = u16();
+    return e;
   }
   EntityType type() {
     EntityType t;
